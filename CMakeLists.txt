@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.25)
+project(heed VERSION 0.1.0 LANGUAGES C CXX)
+
+# heed: a head tracker for a stereo camera on a pan/tilt unit (Cogniron D3.3.1, section 2),
+# a software-rendered simulator of that rig, hardware backends, and scenario scoring.
+#
+# Module boundaries (see README.md, "Architecture"):
+#   tracker/   the seed's tracker; OpenCV + Eigen only; defines the ports (frame, camera, pan/tilt)
+#   io/        session folders, JSON and MOTChallenge writers (tracker types + nlohmann-json)
+#   scoring/   tracking and interest metrics (knows neither the simulator nor tracker internals)
+#   sim/       OSMesa renderer, animated humans (assimp), simulated pan/tilt, ground truth
+#   hardware/  MEGA-DCS (libdc1394), UVC stereo, TrackerPod (libusb), PTU-D46 (serial)
+#   tools/     the `heed` command line: wiring only
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(HEED_BUILD_SIM "Build the OSMesa simulator (sim/)" ON)
+option(HEED_BUILD_HARDWARE "Build the hardware backends (hardware/)" ON)
+option(HEED_BUILD_TESTS "Build the unit tests" ON)
+option(HEED_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
+option(HEED_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HEED_WERROR "Treat warnings as errors" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(HEED_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(HEED_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Only the OpenCV components used: highgui/viz would pull libGL into binaries that use OSMesa.
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d objdetect videoio)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+
+set(HEED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data" CACHE PATH "heed's data folder")
+
+enable_testing()
+if(HEED_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+if(HEED_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+add_subdirectory(tracker)
+add_subdirectory(io)
+add_subdirectory(scoring)
+if(HEED_BUILD_SIM)
+  add_subdirectory(sim)
+endif()
+if(HEED_BUILD_HARDWARE)
+  add_subdirectory(hardware)
+endif()
+add_subdirectory(tools)
+if(HEED_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,28 @@
+# The simulator. Two libraries so that their parts build on their own:
+#   heed_sim_humans  characters: glTF humanoid generator, assimp loading, skeletal animation,
+#                    skinning, faces (no OpenGL)
+#   heed_sim         OSMesa renderer, virtual stereo head, simulated pan/tilt, scenes, ground truth
+# Never link libGL here (facts.md): GL calls would silently go to libGL and images turn black.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(assimp REQUIRED)
+
+file(GLOB HEED_SIM_HUMANS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/humans/*.cc)
+if(HEED_SIM_HUMANS_SOURCES)
+  add_library(heed_sim_humans ${HEED_SIM_HUMANS_SOURCES})
+  target_include_directories(heed_sim_humans PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(heed_sim_humans PUBLIC heed_tracker opencv_imgcodecs
+                        nlohmann_json::nlohmann_json PRIVATE assimp::assimp)
+endif()
+
+file(GLOB HEED_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
+if(HEED_SIM_SOURCES)
+  add_library(heed_sim ${HEED_SIM_SOURCES})
+  target_include_directories(heed_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_compile_definitions(heed_sim PRIVATE GL_GLEXT_PROTOTYPES)
+  target_link_libraries(heed_sim PUBLIC heed_tracker opencv_imgcodecs PRIVATE PkgConfig::OSMESA)
+  if(TARGET heed_sim_humans)
+    target_link_libraries(heed_sim PUBLIC heed_sim_humans)
+  endif()
+endif()

@@ -1,0 +1,1 @@
+# The heed command line (filled in below).

@@ -1,0 +1,96 @@
+#pragma once
+// Every number of the seed's section 2 in one struct, defaults from the seed (Cogniron D3.3.1).
+// Values the seed leaves open carry documented defaults and say so. Units are in the names.
+
+#include <string>
+
+namespace heed {
+
+struct TrackerParams {
+  // --- 2.1.1 motion ---
+  int motion_threshold_grey = 20;  ///< delta_m: |I(t) - I(t-1)| > this marks motion
+
+  // --- 2.1.2 skin colour (HSV, H in degrees [0,360), S and V in [0,255]) ---
+  double skin_hue_low_deg = 8.0;    ///< h_l; Circ(h_l, h_u) wraps when h_u < h_l
+  double skin_hue_high_deg = 48.0;  ///< h_u (exclusive)
+  double skin_sat_low = 65.0;       ///< s_l
+  double skin_sat_high = 205.0;     ///< s_u
+  double skin_val_low = 89.0;       ///< v_l
+  double skin_val_high = 256.0;     ///< v_u (256: never cuts)
+
+  // --- 2.1.3 stereo ---
+  int stereo_window_px = 11;     ///< side of the matched square window
+  int stereo_disparities = 48;   ///< disparities searched (a multiple of 16 for StereoBM)
+  /// Not in the seed: StereoBM's texture and uniqueness filters, which stand in for SVS's
+  /// "thresh" and "unique" confidence filters.
+  int stereo_texture_threshold = 10;
+  int stereo_uniqueness_ratio = 5;
+  /// Horopter control: the offset keeps the tracked head's disparity this many pixels inside
+  /// the search range (not in the seed).
+  int horopter_margin_px = 8;
+
+  // --- 2.1.4 face detection ---
+  /// Haar cascade file; the alt cascade gave no false positives on a poster wall where
+  /// _default gave two (facts.md).
+  std::string face_cascade_path =
+      "/usr/share/opencv4/haarcascades/haarcascade_frontalface_alt.xml";
+  /// A search region whose expected face is smaller than this is upscaled before detection.
+  int face_min_size_px = 24;
+  /// Not in the seed: a detection only counts when its box is at least this fraction of the
+  /// expected face width at the predicted depth (rejects tiny faces in posters behind).
+  double face_min_relative_size = 0.5;
+
+  // --- 2.2.1 head state ---
+  double alpha_v = 0.05;  ///< forgetting rate of V-hat
+  double alpha_m = 0.03;  ///< forgetting rate of m-hat
+  double alpha_f = 0.3;   ///< forgetting rate of f-hat
+
+  // --- 2.2.2 updating ---
+  double head_width_mm = 140.0;    ///< W
+  double head_height_mm = 168.0;   ///< H
+  double search_border_mm = 66.0;  ///< b_0; doubled while the pan/tilt moves
+  double invisible_timeout_s = 1.0;  ///< delta_inv
+  /// delta_faceTry: not given in the seed; 0.2 s (every 6th frame at 30 Hz).
+  double face_try_interval_s = 0.2;
+  double skin_depth_band_mm = 300.0;  ///< d: J = C_m and filter(D, T'_z - d, T'_z + d)
+  double depth_further_mm = 70.0;     ///< d_further: K = filter(D, T''_z - d_closer, T''_z + d_further)
+  double depth_closer_mm = 200.0;     ///< d_closer
+  int motion_pixels_min = 20;  ///< delta_m of 2.2.2: count(M_m, faceRect) > this means motion
+  /// Not in the seed: calc3DPos fails with fewer valid depth pixels than this.
+  int min_depth_pixels = 12;
+
+  // --- 2.2.3 exploration ---
+  double explore_band_mm = 250.0;        ///< delta_r
+  double explore_match_threshold = 0.15;  ///< delta_f, on the score documented in explore.h
+  double explore_min_depth_mm = 400.0;
+  double explore_max_depth_mm = 10000.0;
+  double explore_step_mm = 250.0;
+  /// Not in the seed: depths scanned per frame (1 cycles 400..10000 mm in 39 frames).
+  int explore_depths_per_step = 1;
+
+  // --- 2.2.4 controlling ---
+  double gamma_face_s = 20.0;
+  double gamma_motion_s = 7.0;
+  double beta_face_s = 5.0;
+  double beta_motion_s = 3.0;
+  double beta_z_mm = 300.0;    ///< not given in the seed
+  double beta_v_mm_s = 100.0;  ///< not given in the seed
+  double merge_distance_mm = 50.0;  ///< delta_q
+  /// The seed's "too high or too low": heads outside this height band above the floor are
+  /// removed (not given in the seed).
+  double min_head_height_mm = 900.0;
+  double max_head_height_mm = 2100.0;
+  int max_heads = 5;
+  double eta_lat_mm_s = 50.0;
+  double eta_front_mm_s = 20.0;
+  double theta_face = 0.5;  ///< on f-hat; the seed prints "<", read as ">" (seed-reading.md)
+  double interest_hysteresis = 2.0;  ///< eta's multiplied and theta divided to keep the status
+  double mu_motion = 0.5;
+  double mu_face = 0.1;
+  double centre_band_fraction = 0.10;  ///< the pan/tilt moves when project(T) leaves this band
+
+  /// Throws std::invalid_argument naming the first bad field and its value.
+  void Validate() const;
+};
+
+}  // namespace heed
