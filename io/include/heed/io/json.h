@@ -1,0 +1,33 @@
+#pragma once
+// JSON forms of the tracker's types, shared by session folders, `heed track` and `heed run`.
+// Field names carry their units; a value that is missing or of the wrong type throws
+// std::invalid_argument naming the field (and the file, where the caller passes one).
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "heed/tracker/camera_model.h"
+#include "heed/tracker/geometry.h"
+#include "heed/tracker/output.h"
+
+namespace heed::io {
+
+nlohmann::json ToJson(const CameraModel& camera);
+/// `where` names the file (and key path) in error messages.
+CameraModel CameraModelFromJson(const nlohmann::json& j, const std::string& where);
+
+nlohmann::json ToJson(const RigGeometry& rig);
+RigGeometry RigGeometryFromJson(const nlohmann::json& j, const std::string& where);
+
+/// One line of `outputs.jsonl`: everything the tracker decided in a step.
+nlohmann::json ToJson(const TrackerOutput& output);
+
+/// Reads a required member of an object, with an error naming `where`.`key` and the expected type.
+template <typename T>
+T Require(const nlohmann::json& j, const char* key, const std::string& where);
+/// Reads an optional member, returning `fallback` when absent (wrong type still throws).
+template <typename T>
+T Optional(const nlohmann::json& j, const char* key, const T& fallback, const std::string& where);
+
+}  // namespace heed::io

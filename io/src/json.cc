@@ -1,0 +1,151 @@
+#include "heed/io/json.h"
+
+#include <stdexcept>
+
+namespace heed::io {
+
+namespace {
+const char* TypeName() { return "a value"; }
+
+template <typename T>
+const char* Expected() {
+  if constexpr (std::is_same_v<T, bool>) return "a boolean";
+  if constexpr (std::is_integral_v<T>) return "an integer";
+  if constexpr (std::is_floating_point_v<T>) return "a number";
+  if constexpr (std::is_same_v<T, std::string>) return "a string";
+  return TypeName();
+}
+
+template <typename T>
+bool HasType(const nlohmann::json& v) {
+  if constexpr (std::is_same_v<T, bool>) return v.is_boolean();
+  if constexpr (std::is_integral_v<T>) return v.is_number_integer();
+  if constexpr (std::is_floating_point_v<T>) return v.is_number();
+  if constexpr (std::is_same_v<T, std::string>) return v.is_string();
+  return true;
+}
+
+nlohmann::json Vec(const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+nlohmann::json Rect(const cv::Rect& r) {
+  return nlohmann::json::array({r.x, r.y, r.width, r.height});
+}
+}  // namespace
+
+template <typename T>
+T Require(const nlohmann::json& j, const char* key, const std::string& where) {
+  if (!j.is_object()) throw std::invalid_argument(where + ": expected an object");
+  const auto it = j.find(key);
+  if (it == j.end()) throw std::invalid_argument(where + ": missing key '" + key + "'");
+  if (!HasType<T>(*it)) {
+    throw std::invalid_argument(where + "." + key + ": expected " + Expected<T>() + ", got " +
+                                it->dump());
+  }
+  return it->template get<T>();
+}
+
+template <typename T>
+T Optional(const nlohmann::json& j, const char* key, const T& fallback, const std::string& where) {
+  if (!j.is_object() || !j.contains(key)) return fallback;
+  return Require<T>(j, key, where);
+}
+
+template double Require<double>(const nlohmann::json&, const char*, const std::string&);
+template int Require<int>(const nlohmann::json&, const char*, const std::string&);
+template bool Require<bool>(const nlohmann::json&, const char*, const std::string&);
+template std::string Require<std::string>(const nlohmann::json&, const char*, const std::string&);
+template double Optional<double>(const nlohmann::json&, const char*, const double&,
+                                 const std::string&);
+template int Optional<int>(const nlohmann::json&, const char*, const int&, const std::string&);
+template bool Optional<bool>(const nlohmann::json&, const char*, const bool&, const std::string&);
+template std::string Optional<std::string>(const nlohmann::json&, const char*,
+                                           const std::string&, const std::string&);
+
+nlohmann::json ToJson(const CameraModel& c) {
+  return {{"width_px", c.width_px}, {"height_px", c.height_px}, {"fx_px", c.fx_px},
+          {"fy_px", c.fy_px},       {"cx_px", c.cx_px},         {"cy_px", c.cy_px},
+          {"baseline_mm", c.baseline_mm}, {"rectified", c.rectified}};
+}
+
+CameraModel CameraModelFromJson(const nlohmann::json& j, const std::string& where) {
+  CameraModel c;
+  c.width_px = Require<int>(j, "width_px", where);
+  c.height_px = Require<int>(j, "height_px", where);
+  c.fx_px = Require<double>(j, "fx_px", where);
+  c.fy_px = Require<double>(j, "fy_px", where);
+  c.cx_px = Require<double>(j, "cx_px", where);
+  c.cy_px = Require<double>(j, "cy_px", where);
+  c.baseline_mm = Require<double>(j, "baseline_mm", where);
+  c.rectified = Optional<bool>(j, "rectified", true, where);
+  try {
+    c.Validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(where + ": " + e.what());
+  }
+  return c;
+}
+
+nlohmann::json ToJson(const RigGeometry& rig) {
+  return {{"base_height_mm", rig.base_height_mm}, {"p_NoL_N_mm", Vec(rig.p_NoL_N_mm)}};
+}
+
+RigGeometry RigGeometryFromJson(const nlohmann::json& j, const std::string& where) {
+  RigGeometry rig;
+  rig.base_height_mm = Require<double>(j, "base_height_mm", where);
+  if (j.contains("p_NoL_N_mm")) {
+    const auto& p = j["p_NoL_N_mm"];
+    if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() ||
+        !p[2].is_number()) {
+      throw std::invalid_argument(where + ".p_NoL_N_mm: expected [x, y, z] in mm, got " +
+                                  p.dump());
+    }
+    rig.p_NoL_N_mm = {p[0].get<double>(), p[1].get<double>(), p[2].get<double>()};
+  }
+  try {
+    rig.Validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(where + ": " + e.what());
+  }
+  return rig;
+}
+
+nlohmann::json ToJson(const TrackerOutput& o) {
+  nlohmann::json heads = nlohmann::json::array();
+  for (const HeadReport& h : o.heads) {
+    heads.push_back({{"id", h.id},
+                     {"p_LoH_L_mm", Vec(h.p_LoH_L_mm)},
+                     {"p_PoH_P_mm", Vec(h.p_PoH_P_mm)},
+                     {"height_above_floor_mm", h.height_above_floor_mm},
+                     {"v_L_mm_s", Vec(h.v_L_mm_s)},
+                     {"v_hat_L_mm_s", Vec(h.v_hat_L_mm_s)},
+                     {"f_hat", h.f_hat},
+                     {"m_hat", h.m_hat},
+                     {"age_s", h.age_s},
+                     {"since_face_s", h.since_face_s},
+                     {"since_motion_s", h.since_motion_s},
+                     {"since_face_try_s", h.since_face_try_s},
+                     {"invisible_s", h.invisible_s},
+                     {"face_rect_px", Rect(h.face_rect_px)},
+                     {"search_rect_px", Rect(h.search_rect_px)},
+                     {"updated", h.updated},
+                     {"face_tried", h.face_tried},
+                     {"face_found", h.face_found}});
+  }
+  nlohmann::json j = {{"t_s", o.timestamp_s},
+                      {"heads", heads},
+                      {"interested_id", nullptr},
+                      {"tracked_id", nullptr},
+                      {"tracked_reason", ToString(o.tracked_reason)},
+                      {"command",
+                       {{"move", o.command.move},
+                        {"pan_rad", o.command.pan_rad},
+                        {"tilt_rad", o.command.tilt_rad}}},
+                      {"horopter_offset_px", o.horopter_offset_px},
+                      {"explored_depth_mm", o.explored_depth_mm},
+                      {"new_heads", o.new_heads},
+                      {"removed_heads", o.removed_heads}};
+  if (o.interested_id) j["interested_id"] = *o.interested_id;
+  if (o.tracked_id) j["tracked_id"] = *o.tracked_id;
+  return j;
+}
+
+}  // namespace heed::io

@@ -1,0 +1,170 @@
+#pragma once
+// A scenario: a scripted scene that `heed run` plays closed-loop and scores. Files are YAML,
+// written in metres, seconds and degrees (scenes/README.md documents every key); they are
+// converted once, here, to the millimetres and radians used inside heed.
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "heed/tracker/camera_model.h"
+#include "heed/tracker/geometry.h"
+#include "heed/tracker/ports.h"
+
+namespace heed::scenes {
+
+/// A piecewise-linear function of time given by (t_s, value) keys; constant outside the keys.
+template <typename T>
+struct Keyframes {
+  std::vector<std::pair<double, T>> keys;
+  T At(double t_s) const;
+};
+
+struct RoomSpec {
+  Eigen::Vector3d size_mm{8000, 6000, 3000};  ///< x (depth), y (width), z (height); the rig
+                                              ///< stands at the origin, the room spans
+                                              ///< x in [-1000, size.x - 1000], y centred
+  std::string floor_material = "carpet";  ///< carpet, wood, tiles, plaster, skin
+  std::string wall_material = "plaster";
+  Eigen::Vector3d floor_colour_rgb{-1, -1, -1};  ///< optional tint, 0..1; negative: material's own
+};
+
+struct PropSpec {
+  std::string type;  ///< box, picture, mesh
+  Eigen::Vector3d position_W_mm = Eigen::Vector3d::Zero();  ///< centre (box, picture) or origin
+  Eigen::Vector3d size_mm{500, 500, 500};  ///< box extent; picture: (unused, width, height)
+  double yaw_rad = 0.0;       ///< about +z_W; a picture's normal faces +x rotated by yaw
+  std::string material = "wood";  ///< box material
+  std::string image;          ///< picture: "cartoon", "photo", or a file path
+  std::string file;           ///< mesh: a file assimp reads
+  double scale = 1.0;         ///< mesh: metres-to-mm factor is applied on top (file units m)
+};
+
+struct LightSpec {
+  std::string type = "point";  ///< point, directional
+  Eigen::Vector3d position_W_mm{0, 0, 2800};  ///< point: position; directional: direction *to*
+  Keyframes<double> intensity;                ///< 0.. (1 = nominal)
+  Eigen::Vector3d colour_rgb{1, 1, 1};
+};
+
+struct PanTiltSpec {
+  PanTiltLimits limits;
+  double max_accel_rad_s2 = 6.0;
+  double latency_s = 0.03;
+  double step_rad = 0.0;  ///< position quantisation; 0: none
+};
+
+struct RigSpec {
+  Eigen::Vector2d position_W_mm = Eigen::Vector2d::Zero();
+  double yaw_rad = 0.0;  ///< 0 looks along +x_W
+  RigGeometry geometry;  ///< base height and camera mount
+  CameraModel camera = CameraModel::MegaDcs320x240();
+  PanTiltSpec pantilt;
+  double initial_pan_rad = 0.0;
+  double initial_tilt_rad = 0.0;
+  double noise_sigma = 0.0;  ///< Gaussian pixel noise, grey levels
+  double exposure = 1.0;     ///< multiplies the rendered radiance
+};
+
+/// How a person looks: a generated humanoid (parameters) or a model file.
+struct CharacterSpec {
+  std::string file;  ///< a model assimp reads; empty: generate from the parameters below
+  double height_mm = 1750.0;
+  double build = 1.0;  ///< girth and shoulder width factor
+  Eigen::Vector3d skin_rgb{0.87, 0.68, 0.55};
+  std::string hair = "short";  ///< none, short, long
+  Eigen::Vector3d hair_rgb{0.15, 0.1, 0.07};
+  Eigen::Vector3d shirt_rgb{0.2, 0.3, 0.6};
+  Eigen::Vector3d trousers_rgb{0.15, 0.15, 0.2};
+  std::string face = "photo";  ///< "photo" (public-domain photo) or "procedural"
+  std::uint32_t face_seed = 1;
+};
+
+/// One timed action of a person's script.
+struct ActionSpec {
+  enum class Kind { kWalkTo, kStand, kFaceRobot, kFacePoint, kLookAway, kLookAtRobot, kDrink,
+                    kNod, kLeave };
+  Kind kind = Kind::kStand;
+  double at_s = 0.0;  ///< start time
+  Eigen::Vector2d target_W_mm = Eigen::Vector2d::Zero();  ///< walk_to, leave, face_point
+  double speed_mm_s = 1000.0;  ///< walk_to, leave
+  double yaw_rad = 0.0;        ///< look_away: head yaw relative to the body
+  double duration_s = 0.0;     ///< drink, nod: how long (0: until the next action)
+  int source_line = 0;         ///< 1-based line in the scenario file, for messages
+};
+const char* ToString(ActionSpec::Kind kind);
+
+struct PersonSpec {
+  int id = 1;  ///< ground-truth id, unique in the scenario, >= 1
+  CharacterSpec character;
+  Eigen::Vector2d start_W_mm = Eigen::Vector2d::Zero();
+  double start_yaw_rad = 0.0;  ///< body heading, 0 along +x_W
+  double enter_s = 0.0;        ///< the person appears at this time
+  std::vector<ActionSpec> script;  ///< sorted by at_s
+  std::vector<std::pair<double, double>> intent_s;  ///< intervals [start, end) of intent
+  bool IntendsAt(double t_s) const;
+};
+
+/// A moving object that is not a person (a rolling ball, a swinging door, a pet-sized box).
+struct DistractorSpec {
+  std::string type;  ///< ball, box, door
+  Eigen::Vector3d size_mm{300, 300, 300};  ///< ball: diameter in x; door: (thickness, width, height)
+  Eigen::Vector3d colour_rgb{0.8, 0.2, 0.2};
+  Keyframes<Eigen::Vector3d> position_W_mm;  ///< door: hinge position
+  Keyframes<double> yaw_rad;
+};
+
+struct Expectation {
+  std::string metric;  ///< dotted path into metrics.json, e.g. "interest.f1"
+  std::string op;      ///< ">=", "<=", ">", "<", "=="
+  double value = 0.0;
+  int source_line = 0;
+  bool Holds(double measured) const;
+};
+
+struct Scenario {
+  std::string path;  ///< the file it came from
+  std::string name;
+  std::string description;
+  double duration_s = 10.0;
+  double frame_rate_hz = 30.0;
+  std::uint64_t seed = 1;
+  /// The perception mode (sim/include/heed/sim/sim_stereo_camera.h): "full", "oracle-depth",
+  /// "oracle-faces" or "oracle".
+  std::string mode = "full";
+  RoomSpec room;
+  std::vector<PropSpec> props;
+  std::vector<LightSpec> lights;
+  RigSpec rig;
+  std::vector<PersonSpec> people;
+  std::vector<DistractorSpec> distractors;
+  std::vector<Expectation> expectations;
+  std::map<std::string, double> tracker_params;  ///< overrides of TrackerParams by field name
+};
+
+/// Reads and checks a scenario file. Throws std::invalid_argument with "FILE:LINE:COL: KEY: what
+/// was expected" for any unknown key, wrong type, value out of range or inconsistent script.
+Scenario LoadScenario(const std::string& path);
+/// The same from text (`name` stands for the file in messages).
+Scenario ParseScenario(const std::string& yaml_text, const std::string& name);
+
+/// Where a person is and what they do at time t, derived from the script alone.
+struct PersonPoseAt {
+  bool present = false;
+  Eigen::Vector2d position_W_mm = Eigen::Vector2d::Zero();
+  double yaw_rad = 0.0;           ///< body heading
+  double speed_mm_s = 0.0;        ///< along the heading
+  std::string clip = "idle";      ///< idle, walk, drink, nod
+  double clip_time_s = 0.0;       ///< time into the clip
+  bool look_at_robot = false;     ///< the head turns to the robot's camera
+  double head_yaw_rad = 0.0;      ///< head yaw relative to the body when not looking at the robot
+  bool show_glass = false;
+  bool intends = false;           ///< the scripted intent
+};
+PersonPoseAt EvaluatePerson(const PersonSpec& person, double t_s);
+
+}  // namespace heed::scenes

@@ -1,0 +1,626 @@
+#include "heed/scenes/scenario.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
+
+namespace heed::scenes {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+double Deg(double deg) { return deg * kPi / 180.0; }
+
+// --- Reading YAML with messages that name the file, line, column and key path ---
+
+struct Where {
+  std::string file;
+  std::string Message(const YAML::Node& n, const std::string& path, const std::string& what) const {
+    std::ostringstream os;
+    os << file;
+    if (n.IsDefined() && n.Mark().line >= 0) {
+      os << ":" << n.Mark().line + 1 << ":" << n.Mark().column + 1;
+    }
+    os << ": " << path << ": " << what;
+    return os.str();
+  }
+  [[noreturn]] void Fail(const YAML::Node& n, const std::string& path,
+                         const std::string& what) const {
+    throw std::invalid_argument(Message(n, path, what));
+  }
+};
+
+std::string Show(const YAML::Node& n) {
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsSequence()) return "a list";
+  if (n.IsMap()) return "a mapping";
+  return "nothing";
+}
+
+class Map {
+ public:
+  Map(const YAML::Node& node, std::string path, const Where& where)
+      : node_(node), path_(std::move(path)), where_(where) {
+    if (!node_.IsMap()) where_.Fail(node_, path_, "expected a mapping, got " + Show(node_));
+  }
+  ~Map() = default;
+
+  bool Has(const char* key) const { return static_cast<bool>(node_[key]); }
+  YAML::Node Node(const char* key) {
+    used_.insert(key);
+    return node_[key];
+  }
+  std::string PathOf(const char* key) const { return path_.empty() ? key : path_ + "." + key; }
+  const Where& where() const { return where_; }
+
+  double Number(const char* key, double fallback) {
+    if (!Has(key)) return fallback;
+    return NumberOf(Node(key), PathOf(key));
+  }
+  double RequiredNumber(const char* key) {
+    if (!Has(key)) where_.Fail(node_, path_.empty() ? "(top level)" : path_,
+                               std::string("missing key '") + key + "'");
+    return NumberOf(Node(key), PathOf(key));
+  }
+  double Positive(const char* key, double fallback) {
+    const double v = Number(key, fallback);
+    if (!(v > 0)) where_.Fail(node_[key], PathOf(key), "expected a positive number");
+    return v;
+  }
+  std::string String(const char* key, const std::string& fallback) {
+    if (!Has(key)) return fallback;
+    YAML::Node n = Node(key);
+    if (!n.IsScalar()) where_.Fail(n, PathOf(key), "expected a string, got " + Show(n));
+    return n.Scalar();
+  }
+  std::string OneOf(const char* key, const std::string& fallback,
+                    const std::vector<std::string>& allowed) {
+    const std::string v = String(key, fallback);
+    if (std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      where_.Fail(node_[key], PathOf(key), "expected one of " + list + ", got '" + v + "'");
+    }
+    return v;
+  }
+  bool Bool(const char* key, bool fallback) {
+    if (!Has(key)) return fallback;
+    YAML::Node n = Node(key);
+    try {
+      return n.as<bool>();
+    } catch (const YAML::Exception&) {
+      where_.Fail(n, PathOf(key), "expected true or false, got " + Show(n));
+    }
+  }
+  Eigen::VectorXd Vector(const char* key, int size, const Eigen::VectorXd& fallback) {
+    if (!Has(key)) return fallback;
+    return VectorOf(Node(key), PathOf(key), size);
+  }
+  double NumberOf(const YAML::Node& n, const std::string& path) const {
+    if (n.IsScalar()) {
+      try {
+        const double v = n.as<double>();
+        if (std::isfinite(v)) return v;
+      } catch (const YAML::Exception&) {
+      }
+    }
+    where_.Fail(n, path, "expected a number, got " + Show(n));
+  }
+  Eigen::VectorXd VectorOf(const YAML::Node& n, const std::string& path, int size) const {
+    if (!n.IsSequence() || static_cast<int>(n.size()) != size) {
+      where_.Fail(n, path, "expected a list of " + std::to_string(size) + " numbers, got " +
+                               Show(n) + (n.IsSequence() ? " of " + std::to_string(n.size()) : ""));
+    }
+    Eigen::VectorXd v(size);
+    for (int i = 0; i < size; ++i) v[i] = NumberOf(n[i], path + "[" + std::to_string(i) + "]");
+    return v;
+  }
+  /// Fails on the first key that was never read: catches typos instead of ignoring them.
+  void RejectUnknownKeys() const {
+    for (const auto& kv : node_) {
+      const std::string key = kv.first.Scalar();
+      if (!used_.count(key)) where_.Fail(kv.first, PathOf(key.c_str()), "unknown key");
+    }
+  }
+
+ private:
+  YAML::Node node_;
+  std::string path_;
+  const Where& where_;
+  std::set<std::string> used_;
+};
+
+Eigen::Vector3d Vec3(const Eigen::VectorXd& v) { return {v[0], v[1], v[2]}; }
+Eigen::Vector2d Vec2(const Eigen::VectorXd& v) { return {v[0], v[1]}; }
+Eigen::VectorXd X(std::initializer_list<double> values) {
+  Eigen::VectorXd v(values.size());
+  int i = 0;
+  for (double d : values) v[i++] = d;
+  return v;
+}
+
+Eigen::Vector3d Colour(Map& m, const char* key, const Eigen::Vector3d& fallback) {
+  const Eigen::Vector3d c = Vec3(m.Vector(key, 3, X({fallback.x(), fallback.y(), fallback.z()})));
+  if ((c.array() < 0).any() || (c.array() > 1).any()) {
+    m.where().Fail(m.Node(key), m.PathOf(key), "expected colour components in 0..1");
+  }
+  return c;
+}
+
+template <typename Each>
+void ForEach(Map& parent, const char* key, Each each) {
+  if (!parent.Has(key)) return;
+  YAML::Node list = parent.Node(key);
+  if (!list.IsSequence()) {
+    parent.where().Fail(list, parent.PathOf(key), "expected a list, got " + Show(list));
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    Map item(list[i], parent.PathOf(key) + "[" + std::to_string(i) + "]", parent.where());
+    each(item, static_cast<int>(list[i].Mark().line + 1));
+    item.RejectUnknownKeys();
+  }
+}
+
+// Keyframes: either a number (constant) or a list of [t_s, value...] rows.
+Keyframes<double> ScalarKeys(Map& m, const char* key, double fallback) {
+  Keyframes<double> k;
+  if (!m.Has(key)) {
+    k.keys = {{0.0, fallback}};
+    return k;
+  }
+  YAML::Node n = m.Node(key);
+  if (n.IsScalar()) {
+    k.keys = {{0.0, m.NumberOf(n, m.PathOf(key))}};
+    return k;
+  }
+  if (!n.IsSequence() || n.size() == 0) {
+    m.where().Fail(n, m.PathOf(key), "expected a number or a list of [t_s, value]");
+  }
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const Eigen::VectorXd row = m.VectorOf(n[i], m.PathOf(key) + "[" + std::to_string(i) + "]", 2);
+    if (!k.keys.empty() && row[0] <= k.keys.back().first) {
+      m.where().Fail(n[i], m.PathOf(key), "key times must increase");
+    }
+    k.keys.push_back({row[0], row[1]});
+  }
+  return k;
+}
+
+ActionSpec::Kind ParseKind(Map& m, const char* key) {
+  static const std::vector<std::pair<std::string, ActionSpec::Kind>> kinds = {
+      {"walk_to", ActionSpec::Kind::kWalkTo},       {"stand", ActionSpec::Kind::kStand},
+      {"face_robot", ActionSpec::Kind::kFaceRobot}, {"face_point", ActionSpec::Kind::kFacePoint},
+      {"look_away", ActionSpec::Kind::kLookAway},   {"look_at_robot", ActionSpec::Kind::kLookAtRobot},
+      {"drink", ActionSpec::Kind::kDrink},          {"nod", ActionSpec::Kind::kNod},
+      {"leave", ActionSpec::Kind::kLeave}};
+  std::vector<std::string> names;
+  for (const auto& k : kinds) names.push_back(k.first);
+  const std::string v = m.OneOf(key, "", names);
+  for (const auto& k : kinds) {
+    if (k.first == v) return k.second;
+  }
+  return ActionSpec::Kind::kStand;
+}
+
+void ParseRig(Map& m, RigSpec* rig) {
+  rig->position_W_mm = 1000.0 * Vec2(m.Vector("position_m", 2, X({0, 0})));
+  rig->yaw_rad = Deg(m.Number("yaw_deg", 0));
+  rig->geometry.base_height_mm = 1000.0 * m.Positive("height_m", 1.2);
+  rig->initial_pan_rad = Deg(m.Number("pan_deg", 0));
+  rig->initial_tilt_rad = Deg(m.Number("tilt_deg", 0));
+  rig->noise_sigma = m.Number("noise_sigma", 0);
+  rig->exposure = m.Positive("exposure", 1.0);
+  if (rig->noise_sigma < 0) m.where().Fail(m.Node("noise_sigma"), m.PathOf("noise_sigma"),
+                                           "expected a non-negative number");
+  if (m.Has("camera")) {
+    Map c(m.Node("camera"), m.PathOf("camera"), m.where());
+    CameraModel& cam = rig->camera;
+    cam.width_px = static_cast<int>(c.Number("width_px", cam.width_px));
+    cam.height_px = static_cast<int>(c.Number("height_px", cam.height_px));
+    const double scale = cam.width_px / 320.0;
+    cam.fx_px = c.Number("fx_px", 577.0 * scale);
+    cam.fy_px = c.Number("fy_px", cam.fx_px * 1.0);
+    cam.cx_px = c.Number("cx_px", (cam.width_px - 1) / 2.0);
+    cam.cy_px = c.Number("cy_px", (cam.height_px - 1) / 2.0);
+    cam.baseline_mm = c.Number("baseline_mm", cam.baseline_mm);
+    c.RejectUnknownKeys();
+    try {
+      cam.Validate();
+    } catch (const std::invalid_argument& e) {
+      m.where().Fail(m.Node("camera"), m.PathOf("camera"), e.what());
+    }
+  }
+  if (m.Has("pantilt")) {
+    Map p(m.Node("pantilt"), m.PathOf("pantilt"), m.where());
+    PanTiltSpec& pt = rig->pantilt;
+    const Eigen::VectorXd pan = p.Vector("pan_range_deg", 2, X({-70, 70}));
+    const Eigen::VectorXd tilt = p.Vector("tilt_range_deg", 2, X({-30, 40}));
+    if (!(pan[0] < pan[1])) p.where().Fail(p.Node("pan_range_deg"), p.PathOf("pan_range_deg"),
+                                           "expected [min, max] with min < max");
+    if (!(tilt[0] < tilt[1])) p.where().Fail(p.Node("tilt_range_deg"), p.PathOf("tilt_range_deg"),
+                                             "expected [min, max] with min < max");
+    pt.limits = {Deg(pan[0]), Deg(pan[1]), Deg(tilt[0]), Deg(tilt[1]),
+                 Deg(p.Positive("max_speed_deg_s", 90))};
+    pt.max_accel_rad_s2 = Deg(p.Positive("max_accel_deg_s2", 360));
+    pt.latency_s = p.Number("latency_s", 0.03);
+    pt.step_rad = Deg(p.Number("step_deg", 0.0));
+    if (pt.latency_s < 0 || pt.latency_s > 1) {
+      p.where().Fail(p.Node("latency_s"), p.PathOf("latency_s"), "expected 0..1 s");
+    }
+    p.RejectUnknownKeys();
+  }
+  if (m.Has("camera_offset_mm")) {
+    rig->geometry.p_NoL_N_mm = Vec3(m.Vector("camera_offset_mm", 3, X({0, 0, 0})));
+  }
+}
+
+void ParseCharacter(Map& m, CharacterSpec* c) {
+  c->file = m.String("file", "");
+  c->height_mm = 1000.0 * m.Positive("height_m", 1.75);
+  if (c->height_mm < 900 || c->height_mm > 2300) {
+    m.where().Fail(m.Node("height_m"), m.PathOf("height_m"), "expected 0.9..2.3 m");
+  }
+  c->build = m.Positive("build", 1.0);
+  c->skin_rgb = Colour(m, "skin", c->skin_rgb);
+  c->hair = m.OneOf("hair", "short", {"none", "short", "long"});
+  c->hair_rgb = Colour(m, "hair_colour", c->hair_rgb);
+  c->shirt_rgb = Colour(m, "shirt", c->shirt_rgb);
+  c->trousers_rgb = Colour(m, "trousers", c->trousers_rgb);
+  c->face = m.OneOf("face", "photo", {"photo", "procedural"});
+  c->face_seed = static_cast<std::uint32_t>(m.Number("face_seed", 1));
+}
+
+void ParsePerson(Map& m, PersonSpec* p) {
+  p->id = static_cast<int>(m.RequiredNumber("id"));
+  if (p->id < 1) m.where().Fail(m.Node("id"), m.PathOf("id"), "expected an integer >= 1");
+  if (m.Has("character")) {
+    Map c(m.Node("character"), m.PathOf("character"), m.where());
+    ParseCharacter(c, &p->character);
+    c.RejectUnknownKeys();
+  }
+  p->start_W_mm = 1000.0 * Vec2(m.Vector("start_m", 2, X({3, 0})));
+  p->start_yaw_rad = Deg(m.Number("start_yaw_deg", 180));
+  p->enter_s = m.Number("enter_s", 0.0);
+  ForEach(m, "script", [&](Map& a, int line) {
+    ActionSpec s;
+    s.kind = ParseKind(a, "do");
+    s.at_s = a.RequiredNumber("at_s");
+    s.source_line = line;
+    using K = ActionSpec::Kind;
+    if (s.kind == K::kWalkTo || s.kind == K::kLeave || s.kind == K::kFacePoint) {
+      if (!a.Has("target_m")) a.where().Fail(a.Node("do"), a.PathOf("target_m"),
+                                             "this action needs target_m: [x, y]");
+      s.target_W_mm = 1000.0 * Vec2(a.Vector("target_m", 2, X({0, 0})));
+    }
+    if (s.kind == K::kWalkTo || s.kind == K::kLeave) {
+      s.speed_mm_s = 1000.0 * a.Positive("speed_m_s", 1.0);
+    }
+    if (s.kind == K::kLookAway) s.yaw_rad = Deg(a.Number("yaw_deg", 60));
+    if (s.kind == K::kDrink || s.kind == K::kNod) s.duration_s = a.Number("duration_s", 0);
+    if (!p->script.empty() && s.at_s < p->script.back().at_s) {
+      a.where().Fail(a.Node("at_s"), a.PathOf("at_s"),
+                     "actions must be in time order (at_s not before the previous action's)");
+    }
+    p->script.push_back(s);
+  });
+  if (m.Has("intent")) {
+    YAML::Node n = m.Node("intent");
+    if (!n.IsSequence()) m.where().Fail(n, m.PathOf("intent"), "expected a list of [start_s, end_s]");
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const std::string path = m.PathOf("intent") + "[" + std::to_string(i) + "]";
+      const Eigen::VectorXd iv = m.VectorOf(n[i], path, 2);
+      if (!(iv[0] < iv[1])) m.where().Fail(n[i], path, "expected start_s < end_s");
+      if (!p->intent_s.empty() && iv[0] < p->intent_s.back().second) {
+        m.where().Fail(n[i], path, "intent intervals must be in order and not overlap");
+      }
+      p->intent_s.push_back({iv[0], iv[1]});
+    }
+  }
+}
+
+}  // namespace
+
+template <>
+double Keyframes<double>::At(double t_s) const {
+  if (keys.empty()) return 0.0;
+  if (t_s <= keys.front().first) return keys.front().second;
+  for (std::size_t i = 1; i < keys.size(); ++i) {
+    if (t_s <= keys[i].first) {
+      const double a = (t_s - keys[i - 1].first) / (keys[i].first - keys[i - 1].first);
+      return (1 - a) * keys[i - 1].second + a * keys[i].second;
+    }
+  }
+  return keys.back().second;
+}
+
+template <>
+Eigen::Vector3d Keyframes<Eigen::Vector3d>::At(double t_s) const {
+  if (keys.empty()) return Eigen::Vector3d::Zero();
+  if (t_s <= keys.front().first) return keys.front().second;
+  for (std::size_t i = 1; i < keys.size(); ++i) {
+    if (t_s <= keys[i].first) {
+      const double a = (t_s - keys[i - 1].first) / (keys[i].first - keys[i - 1].first);
+      return (1 - a) * keys[i - 1].second + a * keys[i].second;
+    }
+  }
+  return keys.back().second;
+}
+
+const char* ToString(ActionSpec::Kind kind) {
+  using K = ActionSpec::Kind;
+  switch (kind) {
+    case K::kWalkTo: return "walk_to";
+    case K::kStand: return "stand";
+    case K::kFaceRobot: return "face_robot";
+    case K::kFacePoint: return "face_point";
+    case K::kLookAway: return "look_away";
+    case K::kLookAtRobot: return "look_at_robot";
+    case K::kDrink: return "drink";
+    case K::kNod: return "nod";
+    case K::kLeave: return "leave";
+  }
+  return "stand";
+}
+
+bool PersonSpec::IntendsAt(double t_s) const {
+  for (const auto& [a, b] : intent_s) {
+    if (t_s >= a && t_s < b) return true;
+  }
+  return false;
+}
+
+bool Expectation::Holds(double v) const {
+  if (op == ">=") return v >= value;
+  if (op == "<=") return v <= value;
+  if (op == ">") return v > value;
+  if (op == "<") return v < value;
+  return v == value;
+}
+
+Scenario ParseScenario(const std::string& text, const std::string& name) {
+  Where where{name};
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw std::invalid_argument(name + ":" + std::to_string(e.mark.line + 1) + ":" +
+                                std::to_string(e.mark.column + 1) + ": not valid YAML: " + e.msg);
+  }
+  Scenario s;
+  s.path = name;
+  Map m(root, "", where);
+  s.name = m.String("name", name);
+  s.description = m.String("description", "");
+  s.duration_s = m.Positive("duration_s", 10.0);
+  if (s.duration_s > 3600) where.Fail(m.Node("duration_s"), "duration_s", "expected at most 3600 s");
+  s.frame_rate_hz = m.Positive("frame_rate_hz", 30.0);
+  if (s.frame_rate_hz > 240) where.Fail(m.Node("frame_rate_hz"), "frame_rate_hz", "expected at most 240");
+  const double seed = m.Number("seed", 1);
+  if (seed < 0 || seed != std::floor(seed)) where.Fail(m.Node("seed"), "seed", "expected an integer >= 0");
+  s.seed = static_cast<std::uint64_t>(seed);
+  s.mode = m.OneOf("mode", "full", {"full", "oracle-depth", "oracle-faces", "oracle"});
+
+  if (m.Has("room")) {
+    Map r(m.Node("room"), "room", where);
+    s.room.size_mm = 1000.0 * Vec3(r.Vector("size_m", 3, X({8, 6, 3})));
+    if ((s.room.size_mm.array() < 1000).any()) {
+      where.Fail(r.Node("size_m"), "room.size_m", "expected each side at least 1 m");
+    }
+    const std::vector<std::string> materials = {"carpet", "wood", "tiles", "plaster", "skin"};
+    s.room.floor_material = r.OneOf("floor", "carpet", materials);
+    s.room.wall_material = r.OneOf("walls", "plaster", materials);
+    r.RejectUnknownKeys();
+  }
+  ForEach(m, "props", [&](Map& p, int) {
+    PropSpec prop;
+    prop.type = p.OneOf("type", "box", {"box", "picture", "mesh"});
+    prop.position_W_mm = 1000.0 * Vec3(p.Vector("position_m", 3, X({0, 0, 0})));
+    prop.yaw_rad = Deg(p.Number("yaw_deg", 0));
+    if (prop.type == "box") {
+      prop.size_mm = 1000.0 * Vec3(p.Vector("size_m", 3, X({0.5, 0.5, 0.5})));
+      prop.material = p.OneOf("material", "wood", {"carpet", "wood", "tiles", "plaster", "skin"});
+    } else if (prop.type == "picture") {
+      const Eigen::Vector2d wh = 1000.0 * Vec2(p.Vector("size_m", 2, X({0.3, 0.4})));
+      prop.size_mm = {0, wh.x(), wh.y()};
+      prop.image = p.String("image", "photo");
+    } else {
+      prop.file = p.String("file", "");
+      if (prop.file.empty()) p.where().Fail(p.Node("type"), p.PathOf("file"), "a mesh needs a file");
+      prop.scale = p.Positive("scale", 1.0);
+    }
+  });
+  ForEach(m, "lights", [&](Map& l, int) {
+    LightSpec light;
+    light.type = l.OneOf("type", "point", {"point", "directional"});
+    light.position_W_mm = 1000.0 * Vec3(l.Vector("position_m", 3, X({0, 0, 2.8})));
+    light.intensity = ScalarKeys(l, "intensity", 1.0);
+    light.colour_rgb = Colour(l, "colour", light.colour_rgb);
+    s.lights.push_back(light);
+  });
+  if (m.Has("rig")) {
+    Map r(m.Node("rig"), "rig", where);
+    ParseRig(r, &s.rig);
+    r.RejectUnknownKeys();
+  }
+  std::set<int> ids;
+  ForEach(m, "people", [&](Map& p, int) {
+    PersonSpec person;
+    ParsePerson(p, &person);
+    if (!ids.insert(person.id).second) {
+      p.where().Fail(p.Node("id"), p.PathOf("id"), "id " + std::to_string(person.id) + " is used twice");
+    }
+    // face_robot turns the body towards the rig.
+    for (ActionSpec& a : person.script) {
+      if (a.kind == ActionSpec::Kind::kFaceRobot) a.target_W_mm = s.rig.position_W_mm;
+    }
+    s.people.push_back(person);
+  });
+  ForEach(m, "distractors", [&](Map& d, int) {
+    DistractorSpec dis;
+    dis.type = d.OneOf("type", "ball", {"ball", "box", "door"});
+    dis.size_mm = 1000.0 * Vec3(d.Vector("size_m", 3, X({0.3, 0.3, 0.3})));
+    dis.colour_rgb = Colour(d, "colour", dis.colour_rgb);
+    if (!d.Has("path")) d.where().Fail(d.Node("type"), d.PathOf("path"),
+                                       "a distractor needs path: [[t_s, x_m, y_m, z_m, yaw_deg], ...]");
+    YAML::Node path = d.Node("path");
+    if (!path.IsSequence() || path.size() == 0) {
+      d.where().Fail(path, d.PathOf("path"), "expected a list of [t_s, x_m, y_m, z_m, yaw_deg]");
+    }
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      const std::string at = d.PathOf("path") + "[" + std::to_string(i) + "]";
+      const Eigen::VectorXd row = d.VectorOf(path[i], at, 5);
+      if (!dis.yaw_rad.keys.empty() && row[0] <= dis.yaw_rad.keys.back().first) {
+        d.where().Fail(path[i], at, "key times must increase");
+      }
+      dis.position_W_mm.keys.push_back({row[0], 1000.0 * Eigen::Vector3d(row[1], row[2], row[3])});
+      dis.yaw_rad.keys.push_back({row[0], Deg(row[4])});
+    }
+    s.distractors.push_back(dis);
+  });
+  ForEach(m, "expect", [&](Map& e, int line) {
+    Expectation x;
+    x.metric = e.String("metric", "");
+    if (x.metric.empty()) e.where().Fail(e.Node("metric"), e.PathOf("metric"), "expected a metric name");
+    x.op = e.OneOf("op", ">=", {">=", "<=", ">", "<", "=="});
+    x.value = e.RequiredNumber("value");
+    x.source_line = line;
+    s.expectations.push_back(x);
+  });
+  if (m.Has("tracker")) {
+    YAML::Node t = m.Node("tracker");
+    if (!t.IsMap()) where.Fail(t, "tracker", "expected a mapping of TrackerParams fields");
+    for (const auto& kv : t) {
+      const std::string key = kv.first.Scalar();
+      Map dummy(t, "tracker", where);
+      s.tracker_params[key] = dummy.NumberOf(kv.second, "tracker." + key);
+    }
+  }
+  m.RejectUnknownKeys();
+  return s;
+}
+
+Scenario LoadScenario(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument(path + ": cannot open scenario file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return ParseScenario(text.str(), path);
+}
+
+// --- Evaluating a person's script at a time ---
+
+namespace {
+
+double WrapAngle(double a) {
+  while (a > kPi) a -= 2 * kPi;
+  while (a < -kPi) a += 2 * kPi;
+  return a;
+}
+
+constexpr double kTurnRateRadS = kPi;  // a person turns on the spot at 180 deg/s
+
+}  // namespace
+
+PersonPoseAt EvaluatePerson(const PersonSpec& person, double t_s) {
+  PersonPoseAt pose;
+  pose.intends = person.IntendsAt(t_s);
+  if (t_s < person.enter_s) return pose;
+  pose.present = true;
+  pose.position_W_mm = person.start_W_mm;
+  pose.yaw_rad = person.start_yaw_rad;
+  pose.clip_time_s = t_s - person.enter_s;
+
+  // Replays the script action by action up to t: each action starts from where the previous one
+  // left the person (a walk cut short by the next action ends where the person then is).
+  for (std::size_t i = 0; i < person.script.size(); ++i) {
+    const ActionSpec& a = person.script[i];
+    if (a.at_s > t_s) break;
+    const double next_s = i + 1 < person.script.size() ? person.script[i + 1].at_s
+                                                       : std::numeric_limits<double>::infinity();
+    const double end_s = std::min(t_s, next_s);
+    const double elapsed = end_s - a.at_s;
+    const bool current = t_s < next_s;
+    using K = ActionSpec::Kind;
+    switch (a.kind) {
+      case K::kWalkTo:
+      case K::kLeave: {
+        const Eigen::Vector2d d = a.target_W_mm - pose.position_W_mm;
+        const double dist = d.norm();
+        const double walked = std::min(dist, a.speed_mm_s * elapsed);
+        if (dist > 1e-6) {
+          pose.yaw_rad = std::atan2(d.y(), d.x());
+          pose.position_W_mm += d / dist * walked;
+        }
+        const bool arrived = walked >= dist - 1e-6;
+        if (current) {
+          pose.look_at_robot = false;
+          pose.head_yaw_rad = 0.0;
+          pose.show_glass = false;
+          pose.clip = arrived ? "idle" : "walk";
+          pose.speed_mm_s = arrived ? 0.0 : a.speed_mm_s;
+          pose.clip_time_s = elapsed;
+          if (arrived && a.kind == K::kLeave) pose.present = false;
+        }
+        if (arrived && a.kind == K::kLeave && !current) pose.present = false;
+        break;
+      }
+      case K::kFaceRobot:
+      case K::kFacePoint: {
+        // The body turns to the target (for face_robot, the rig's position, set at parse time).
+        const Eigen::Vector2d d = a.target_W_mm - pose.position_W_mm;
+        const double goal = std::atan2(d.y(), d.x());
+        const double delta = WrapAngle(goal - pose.yaw_rad);
+        const double turned = std::min(std::abs(delta), kTurnRateRadS * elapsed);
+        pose.yaw_rad = WrapAngle(pose.yaw_rad + std::copysign(turned, delta));
+        pose.look_at_robot = a.kind == K::kFaceRobot;
+        pose.head_yaw_rad = 0.0;
+        if (current) {
+          pose.clip = "idle";
+          pose.speed_mm_s = 0.0;
+          pose.clip_time_s = elapsed;
+        }
+        break;
+      }
+      case K::kStand:
+        if (current) {
+          pose.clip = "idle";
+          pose.speed_mm_s = 0.0;
+          pose.clip_time_s = elapsed;
+          pose.show_glass = false;
+        }
+        break;
+      case K::kLookAway:
+        pose.look_at_robot = false;
+        pose.head_yaw_rad = a.yaw_rad;
+        if (current) {
+          pose.clip = "idle";
+          pose.speed_mm_s = 0.0;
+          pose.clip_time_s = elapsed;
+        }
+        break;
+      case K::kLookAtRobot:
+        pose.look_at_robot = true;
+        pose.head_yaw_rad = 0.0;
+        break;
+      case K::kDrink:
+      case K::kNod: {
+        const bool active = a.duration_s <= 0 || elapsed < a.duration_s;
+        if (current) {
+          pose.clip = active ? (a.kind == K::kDrink ? "drink" : "nod") : "idle";
+          pose.speed_mm_s = 0.0;
+          pose.clip_time_s = active ? elapsed : elapsed - a.duration_s;
+          pose.show_glass = a.kind == K::kDrink && active;
+        }
+        break;
+      }
+    }
+  }
+  return pose;
+}
+
+}  // namespace heed::scenes

@@ -1,0 +1,173 @@
+#include "heed/io/session.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "heed/io/json.h"
+
+namespace heed::io {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+class SessionTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("heed_session_test_" + std::string(::testing::UnitTest::GetInstance()
+                                                   ->current_test_info()
+                                                   ->name()));
+    fs::remove_all(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  StereoFrame MakeFrame(double t, int shade) {
+    StereoFrame f;
+    f.timestamp_s = t;
+    f.left_bgr = cv::Mat(240, 320, CV_8UC3, cv::Scalar(shade, 10, 20));
+    f.right_bgr = cv::Mat(240, 320, CV_8UC3, cv::Scalar(shade, 30, 40));
+    f.disparity_px16 = cv::Mat(240, 320, CV_16S, cv::Scalar(16 * 20));
+    f.disparity_px16.at<short>(0, 0) = -16;  // invalid: stored and read back as 0
+    f.pantilt = {0.25, -0.125, true};
+    f.known_faces = std::vector<KnownFace>{{cv::Rect(10, 20, 30, 40)}};
+    return f;
+  }
+
+  // With partial_ground_truth, only the second frame gets a ground-truth line (an error).
+  void WriteTwoFrames(bool partial_ground_truth = false) {
+    SessionInfo info;
+    info.camera.fx_px = 500;
+    info.rig.base_height_mm = 1300;
+    info.source = "test";
+    SessionWriter w(dir_.string(), info);
+    w.Append(MakeFrame(0.0, 100));
+    const nlohmann::json gt = {{"people", nlohmann::json::array()}};
+    w.Append(MakeFrame(0.1, 200), partial_ground_truth ? &gt : nullptr);
+  }
+
+  void RewriteIndexLine(int line, const std::string& text) {
+    std::ifstream in(dir_ / "frames.jsonl");
+    std::vector<std::string> lines;
+    for (std::string s; std::getline(in, s);) lines.push_back(s);
+    lines.at(line) = text;
+    std::ofstream out(dir_ / "frames.jsonl");
+    for (const auto& s : lines) out << s << "\n";
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(SessionTest, RoundTripKeepsImagesStateAndCamera) {
+  WriteTwoFrames();
+  SessionReader r(dir_.string());
+  EXPECT_EQ(r.frame_count(), 2u);
+  EXPECT_EQ(r.info().camera.fx_px, 500);
+  EXPECT_EQ(r.info().rig.base_height_mm, 1300);
+  StereoFrame f;
+  ASSERT_TRUE(r.Grab(&f));
+  EXPECT_EQ(f.timestamp_s, 0.0);
+  EXPECT_EQ(f.left_bgr.at<cv::Vec3b>(5, 5), cv::Vec3b(100, 10, 20));
+  EXPECT_EQ(f.right_bgr.at<cv::Vec3b>(5, 5), cv::Vec3b(100, 30, 40));
+  EXPECT_EQ(f.disparity_px16.type(), CV_16S);
+  EXPECT_EQ(f.disparity_px16.at<short>(1, 1), 16 * 20);
+  EXPECT_EQ(f.disparity_px16.at<short>(0, 0), 0);
+  EXPECT_DOUBLE_EQ(f.pantilt.pan_rad, 0.25);
+  EXPECT_DOUBLE_EQ(f.pantilt.tilt_rad, -0.125);
+  EXPECT_TRUE(f.pantilt.moving);
+  ASSERT_TRUE(f.known_faces.has_value());
+  EXPECT_EQ(f.known_faces->at(0).box_px, cv::Rect(10, 20, 30, 40));
+  EXPECT_EQ(f.camera.fx_px, 500);
+  ASSERT_TRUE(r.Grab(&f));
+  EXPECT_EQ(f.left_bgr.at<cv::Vec3b>(5, 5), cv::Vec3b(200, 10, 20));
+  EXPECT_FALSE(r.Grab(&f));
+}
+
+TEST_F(SessionTest, GroundTruthMustCoverEveryFrame) {
+  WriteTwoFrames(/*partial_ground_truth=*/true);
+  try {
+    SessionReader r(dir_.string());
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("ground_truth.jsonl: has 1 lines for 2 frames"));
+  }
+}
+
+TEST_F(SessionTest, WriterRefusesToOverwriteASession) {
+  fs::create_directories(dir_);
+  std::ofstream(dir_ / "session.json") << "{}";
+  EXPECT_THROW(
+      {
+        try {
+          SessionWriter w(dir_.string(), SessionInfo{});
+        } catch (const std::runtime_error& e) {
+          EXPECT_THAT(e.what(), HasSubstr("already holds a session"));
+          throw;
+        }
+      },
+      std::runtime_error);
+}
+
+TEST_F(SessionTest, MissingFrameFileNamesLineAndFile) {
+  WriteTwoFrames();
+  fs::remove(dir_ / "left" / "000001.png");
+  try {
+    SessionReader r(dir_.string());
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("frames.jsonl:2: missing frame file"));
+    EXPECT_THAT(e.what(), HasSubstr("000001.png"));
+  }
+}
+
+TEST_F(SessionTest, TimestampsMustIncrease) {
+  WriteTwoFrames();
+  RewriteIndexLine(1, R"({"t_s": 0.0, "left": "left/000001.png", "right": "right/000001.png"})");
+  try {
+    SessionReader r(dir_.string());
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("frames.jsonl:2: t_s 0.000000 is not after"));
+  }
+}
+
+TEST_F(SessionTest, WrongTypeNamesTheKey) {
+  WriteTwoFrames();
+  RewriteIndexLine(0, R"({"t_s": "zero", "left": "left/000000.png"})");
+  try {
+    SessionReader r(dir_.string());
+    FAIL() << "expected an error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("frames.jsonl:1.t_s: expected a number, got \"zero\""));
+  }
+}
+
+TEST_F(SessionTest, BadCameraInHeaderNamesTheField) {
+  WriteTwoFrames();
+  std::ofstream(dir_ / "session.json")
+      << R"({"format": "heed-session", "version": 1, "camera": {"width_px": 320,
+      "height_px": 240, "fx_px": -5, "fy_px": 500, "cx_px": 160, "cy_px": 120,
+      "baseline_mm": 90}})";
+  try {
+    SessionReader r(dir_.string());
+    FAIL() << "expected an error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("camera: CameraModel.fx_px = -5"));
+  }
+}
+
+TEST_F(SessionTest, NotASessionFolder) {
+  fs::create_directories(dir_);
+  try {
+    SessionReader r(dir_.string());
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("not a session folder (no session.json)"));
+  }
+}
+
+}  // namespace
+}  // namespace heed::io

@@ -1,0 +1,179 @@
+#include "heed/scenes/scenario.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace heed::scenes {
+namespace {
+
+using ::testing::HasSubstr;
+
+constexpr const char* kValid = R"(name: two people
+duration_s: 12
+frame_rate_hz: 25
+seed: 7
+mode: oracle-depth
+room: {size_m: [6, 5, 2.8], floor: skin}
+rig:
+  height_m: 1.3
+  camera: {width_px: 640, height_px: 480}
+  pantilt: {pan_range_deg: [-60, 60], tilt_range_deg: [-20, 30], max_speed_deg_s: 60}
+people:
+  - id: 3
+    start_m: [4, 1]
+    script:
+      - {at_s: 0, do: walk_to, target_m: [2, 1], speed_m_s: 0.5}
+      - {at_s: 6, do: face_robot}
+      - {at_s: 8, do: drink, duration_s: 2}
+    intent: [[6, 12]]
+lights:
+  - {type: point, position_m: [1, 0, 2.5], intensity: [[0, 1.0], [10, 0.5]]}
+expect:
+  - {metric: interest.f1, op: ">=", value: 0.5}
+)";
+
+TEST(ScenarioTest, ParsesEveryKeyWithUnits) {
+  const Scenario s = ParseScenario(kValid, "valid.yaml");
+  EXPECT_EQ(s.name, "two people");
+  EXPECT_DOUBLE_EQ(s.duration_s, 12);
+  EXPECT_DOUBLE_EQ(s.frame_rate_hz, 25);
+  EXPECT_EQ(s.seed, 7u);
+  EXPECT_EQ(s.mode, "oracle-depth");
+  EXPECT_EQ(s.room.floor_material, "skin");
+  EXPECT_DOUBLE_EQ(s.room.size_mm.y(), 5000);
+  EXPECT_DOUBLE_EQ(s.rig.geometry.base_height_mm, 1300);
+  EXPECT_EQ(s.rig.camera.width_px, 640);
+  EXPECT_DOUBLE_EQ(s.rig.camera.fx_px, 1154);  // 577 px at 320 wide, scaled with the width
+  EXPECT_NEAR(s.rig.pantilt.limits.pan_max_rad, M_PI / 3, 1e-12);
+  ASSERT_EQ(s.people.size(), 1u);
+  EXPECT_EQ(s.people[0].id, 3);
+  ASSERT_EQ(s.people[0].script.size(), 3u);
+  EXPECT_DOUBLE_EQ(s.people[0].script[0].speed_mm_s, 500);
+  EXPECT_EQ(s.people[0].script[0].source_line, 15);
+  EXPECT_TRUE(s.people[0].IntendsAt(6.0));
+  EXPECT_FALSE(s.people[0].IntendsAt(5.99));
+  EXPECT_FALSE(s.people[0].IntendsAt(12.0));
+  ASSERT_EQ(s.lights.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.lights[0].intensity.At(5), 0.75);
+  EXPECT_DOUBLE_EQ(s.lights[0].intensity.At(20), 0.5);
+  ASSERT_EQ(s.expectations.size(), 1u);
+  EXPECT_TRUE(s.expectations[0].Holds(0.5));
+  EXPECT_FALSE(s.expectations[0].Holds(0.49));
+}
+
+std::string ErrorOf(const std::string& text) {
+  try {
+    ParseScenario(text, "bad.yaml");
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(ScenarioTest, UnknownKeyNamesFileLineAndKey) {
+  EXPECT_THAT(ErrorOf("duration_s: 5\ndurration_s: 6\n"),
+              HasSubstr("bad.yaml:2:1: durration_s: unknown key"));
+  EXPECT_THAT(ErrorOf("people:\n  - id: 1\n    strat_m: [1, 2]\n"),
+              HasSubstr("bad.yaml:3:5: people[0].strat_m: unknown key"));
+}
+
+TEST(ScenarioTest, WrongTypesAndRangesAreNamed) {
+  EXPECT_THAT(ErrorOf("duration_s: long\n"),
+              HasSubstr("bad.yaml:1:13: duration_s: expected a number, got 'long'"));
+  EXPECT_THAT(ErrorOf("duration_s: -1\n"), HasSubstr("duration_s: expected a positive number"));
+  EXPECT_THAT(ErrorOf("mode: fancy\n"),
+              HasSubstr("mode: expected one of full, oracle-depth, oracle-faces, oracle, got 'fancy'"));
+  EXPECT_THAT(ErrorOf("rig: {camera: {fx_px: -3}}\n"), HasSubstr("CameraModel.fx_px = -3"));
+  EXPECT_THAT(ErrorOf("rig: {pantilt: {pan_range_deg: [10, -10]}}\n"),
+              HasSubstr("rig.pantilt.pan_range_deg: expected [min, max] with min < max"));
+  EXPECT_THAT(ErrorOf("people:\n  - {id: 1, start_m: [1]}\n"),
+              HasSubstr("people[0].start_m: expected a list of 2 numbers"));
+  EXPECT_THAT(ErrorOf("room: {floor: lava}\n"), HasSubstr("room.floor: expected one of"));
+  EXPECT_THAT(ErrorOf("key: [unclosed\n"), HasSubstr("not valid YAML"));
+}
+
+TEST(ScenarioTest, ScriptMistakesAreNamed) {
+  EXPECT_THAT(ErrorOf("people:\n  - id: 1\n    script:\n      - {at_s: 0, do: walk_to}\n"),
+              HasSubstr("people[0].script[0].target_m: this action needs target_m"));
+  EXPECT_THAT(ErrorOf("people:\n  - id: 1\n    script:\n      - {at_s: 2, do: stand}\n"
+                      "      - {at_s: 1, do: stand}\n"),
+              HasSubstr("bad.yaml:5:16: people[0].script[1].at_s: actions must be in time order"));
+  EXPECT_THAT(ErrorOf("people:\n  - id: 1\n    script:\n      - {at_s: 0, do: dance}\n"),
+              HasSubstr("people[0].script[0].do: expected one of walk_to"));
+  EXPECT_THAT(ErrorOf("people:\n  - {id: 1}\n  - {id: 1}\n"), HasSubstr("id 1 is used twice"));
+  EXPECT_THAT(ErrorOf("people:\n  - {id: 1, intent: [[5, 3]]}\n"),
+              HasSubstr("people[0].intent[0]: expected start_s < end_s"));
+}
+
+TEST(ScenarioTest, MissingFileIsNamed) {
+  try {
+    LoadScenario("/nonexistent/scene.yaml");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("/nonexistent/scene.yaml: cannot open scenario file"));
+  }
+}
+
+TEST(ScenarioTest, WalkerMovesAtSpeedThenStops) {
+  const Scenario s = ParseScenario(kValid, "valid.yaml");
+  const PersonSpec& p = s.people[0];
+  // Walks from (4, 1) m to (2, 1) m at 0.5 m/s: 4 s, heading -x (yaw pi).
+  PersonPoseAt at = EvaluatePerson(p, 2.0);
+  EXPECT_TRUE(at.present);
+  EXPECT_NEAR(at.position_W_mm.x(), 3000, 1e-9);
+  EXPECT_NEAR(at.position_W_mm.y(), 1000, 1e-9);
+  EXPECT_NEAR(std::abs(at.yaw_rad), M_PI, 1e-9);
+  EXPECT_EQ(at.clip, "walk");
+  EXPECT_DOUBLE_EQ(at.speed_mm_s, 500);
+  at = EvaluatePerson(p, 5.0);
+  EXPECT_NEAR(at.position_W_mm.x(), 2000, 1e-9);
+  EXPECT_EQ(at.clip, "idle");
+  EXPECT_FALSE(at.intends);
+  // face_robot at 6 s: turns towards the rig at the origin at 180 deg/s, then looks at it.
+  at = EvaluatePerson(p, 7.5);
+  EXPECT_NEAR(at.yaw_rad, std::atan2(-1000.0, -2000.0), 1e-9);
+  EXPECT_TRUE(at.look_at_robot);
+  EXPECT_TRUE(at.intends);
+  // drink from 8 s for 2 s, then idle with the glass away.
+  at = EvaluatePerson(p, 9.0);
+  EXPECT_EQ(at.clip, "drink");
+  EXPECT_TRUE(at.show_glass);
+  EXPECT_NEAR(at.clip_time_s, 1.0, 1e-12);
+  at = EvaluatePerson(p, 11.0);
+  EXPECT_EQ(at.clip, "idle");
+  EXPECT_FALSE(at.show_glass);
+  EXPECT_TRUE(at.look_at_robot);
+}
+
+TEST(ScenarioTest, LeaveRemovesThePersonOnArrival) {
+  const Scenario s = ParseScenario(R"(people:
+  - id: 1
+    start_m: [2, 0]
+    enter_s: 1
+    script:
+      - {at_s: 1, do: leave, target_m: [2, 3], speed_m_s: 1}
+)",
+                                   "leave.yaml");
+  EXPECT_FALSE(EvaluatePerson(s.people[0], 0.5).present);
+  EXPECT_TRUE(EvaluatePerson(s.people[0], 2.0).present);
+  EXPECT_NEAR(EvaluatePerson(s.people[0], 2.0).position_W_mm.y(), 1000, 1e-9);
+  EXPECT_FALSE(EvaluatePerson(s.people[0], 4.5).present);
+}
+
+TEST(ScenarioTest, EveryShippedScenarioParses) {
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(HEED_SOURCE_DIR "/scenes")) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().string());
+    EXPECT_NO_THROW(LoadScenario(entry.path().string()));
+    ++count;
+  }
+  EXPECT_GE(count, 0);
+}
+
+}  // namespace
+}  // namespace heed::scenes

@@ -1,0 +1,30 @@
+#pragma once
+// `heed track`: the tracker over a recorded stereo sequence, open loop (the recorded pan/tilt
+// states are used as they are), writing per-frame outputs.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "heed/tracker/geometry.h"
+#include "heed/tracker/params.h"
+#include "heed/tracker/ports.h"
+
+namespace heed::cli {
+
+struct TrackSummary {
+  std::int64_t frames = 0;
+  std::int64_t frames_with_heads = 0;
+  std::int64_t frames_interested = 0;
+  int distinct_ids = 0;
+  double median_step_ms = 0.0;  ///< tracker Step only, wall time
+};
+
+/// Writes OUT/outputs.jsonl (one JSON line per frame, io/json.h) and OUT/tracks.txt (head boxes,
+/// MOTChallenge text: frame,id,left,top,width,height,conf,-1,-1,-1 with frames from 1).
+/// `progress(done, total)` is called after each frame (total 0 when unknown).
+TrackSummary RunTrack(StereoCamera& source, std::int64_t total_frames, const TrackerParams& params,
+                      const RigGeometry& rig, const std::string& out_dir,
+                      const std::function<void(std::int64_t, std::int64_t)>& progress);
+
+}  // namespace heed::cli

@@ -1,0 +1,187 @@
+#include "heed/cli/batch.h"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "heed/cli/run.h"
+
+extern char** environ;
+
+namespace heed::cli {
+
+namespace fs = std::filesystem;
+
+void ParseShard(const std::string& text, int* index, int* count) {
+  const auto slash = text.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("");
+    std::size_t used_k = 0, used_n = 0;
+    const int k = std::stoi(text.substr(0, slash), &used_k);
+    const int n = std::stoi(text.substr(slash + 1), &used_n);
+    if (used_k != slash || used_n != text.size() - slash - 1 || n < 1 || k < 0 || k >= n) {
+      throw std::invalid_argument("");
+    }
+    *index = k;
+    *count = n;
+  } catch (const std::exception&) {
+    throw std::invalid_argument("--shard " + text + ": expected K/N with 0 <= K < N, e.g. 0/4");
+  }
+}
+
+std::vector<std::string> ListScenarios(const BatchOptions& o) {
+  std::vector<std::string> all;
+  for (const std::string& p : o.paths) {
+    if (fs::is_directory(p)) {
+      for (const auto& e : fs::directory_iterator(p)) {
+        if (e.path().extension() == ".yaml") all.push_back(e.path().string());
+      }
+    } else if (fs::is_regular_file(p) && fs::path(p).extension() == ".yaml") {
+      all.push_back(p);
+    } else {
+      throw std::invalid_argument(p + ": not a scenario file (.yaml) or a folder of them");
+    }
+  }
+  std::sort(all.begin(), all.end());
+  all.erase(std::unique(all.begin(), all.end()), all.end());
+  std::vector<std::string> mine;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (static_cast<int>(i % o.shard_count) == o.shard_index) mine.push_back(all[i]);
+  }
+  return mine;
+}
+
+namespace {
+
+struct Job {
+  std::string scenario, seed, out_dir;
+};
+
+pid_t Spawn(const std::string& binary, const Job& job, const std::string& mode) {
+  std::vector<std::string> args = {binary, "run", job.scenario, "--out", job.out_dir, "--quiet"};
+  if (!job.seed.empty()) args.insert(args.end(), {"--seed", job.seed});
+  if (!mode.empty()) args.insert(args.end(), {"--mode", mode});
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  fs::create_directories(job.out_dir);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  const std::string log = job.out_dir + "/run.log";
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, binary.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) throw std::runtime_error(binary + ": cannot start: " + std::strerror(rc));
+  return pid;
+}
+
+std::string Cell(const nlohmann::json& m, const char* path, int decimals) {
+  const auto v = MetricAt(m, path);
+  if (!v) return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.*f", decimals, *v);
+  return buf;
+}
+
+std::string Verdict(int code) {
+  return code == 0 ? "pass" : code == 1 ? "FAIL" : code == 2 ? "bad input" : "error";
+}
+
+}  // namespace
+
+std::string SummaryMarkdown(const std::vector<BatchRow>& rows) {
+  std::ostringstream md;
+  md << "| scenario | seed | result | MOTA | IDF1 | HOTA | interest F1 | latency s | centred | "
+        "x realtime |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const BatchRow& r : rows) {
+    md << "| " << fs::path(r.scenario).stem().string() << " | " << (r.seed.empty() ? "-" : r.seed)
+       << " | " << Verdict(r.exit_code) << " | " << Cell(r.metrics, "tracking.clear.mota", 3)
+       << " | " << Cell(r.metrics, "tracking.identity.idf1", 3) << " | "
+       << Cell(r.metrics, "tracking.hota.hota", 3) << " | " << Cell(r.metrics, "interest.f1", 3)
+       << " | " << Cell(r.metrics, "interest.mean_latency_s", 2) << " | "
+       << Cell(r.metrics, "centring.centred_fraction", 2) << " | "
+       << Cell(r.metrics, "timing.realtime_factor", 1) << " |\n";
+  }
+  return md.str();
+}
+
+std::vector<BatchRow> RunBatch(const BatchOptions& o) {
+  if (o.jobs < 1) throw std::invalid_argument("--jobs " + std::to_string(o.jobs) + ": expected >= 1");
+  const std::vector<std::string> scenarios = ListScenarios(o);
+  std::vector<Job> jobs;
+  for (const std::string& s : scenarios) {
+    const std::string stem = fs::path(s).stem().string();
+    if (o.seeds.empty()) {
+      jobs.push_back({s, "", o.out_dir + "/" + stem});
+    } else {
+      for (unsigned long long seed : o.seeds) {
+        jobs.push_back({s, std::to_string(seed), o.out_dir + "/" + stem + "_seed" + std::to_string(seed)});
+      }
+    }
+  }
+  std::vector<BatchRow> rows(jobs.size());
+  std::map<pid_t, std::pair<std::size_t, std::chrono::steady_clock::time_point>> running;
+  std::size_t next = 0, done = 0;
+  while (done < jobs.size()) {
+    while (next < jobs.size() && static_cast<int>(running.size()) < o.jobs) {
+      running[Spawn(o.heed_binary, jobs[next], o.mode)] = {next, std::chrono::steady_clock::now()};
+      ++next;
+    }
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, 0);
+    if (pid < 0) throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
+    const auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const auto [index, start] = it->second;
+    running.erase(it);
+    BatchRow& row = rows[index];
+    row.scenario = jobs[index].scenario;
+    row.seed = jobs[index].seed;
+    row.out_dir = jobs[index].out_dir;
+    row.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    row.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::ifstream metrics(row.out_dir + "/metrics.json");
+    if (metrics) {
+      try {
+        row.metrics = nlohmann::json::parse(metrics);
+      } catch (const nlohmann::json::parse_error&) {
+      }
+    }
+    ++done;
+    std::fprintf(stderr, "[%zu/%zu] %-9s %s (%.1f s)\n", done, jobs.size(),
+                 Verdict(row.exit_code).c_str(), row.scenario.c_str(), row.wall_s);
+  }
+  fs::create_directories(o.out_dir);
+  nlohmann::json summary = nlohmann::json::array();
+  for (const BatchRow& r : rows) {
+    summary.push_back({{"scenario", r.scenario},
+                       {"seed", r.seed},
+                       {"exit_code", r.exit_code},
+                       {"result", Verdict(r.exit_code)},
+                       {"wall_s", r.wall_s},
+                       {"out_dir", r.out_dir},
+                       {"metrics", r.metrics}});
+  }
+  std::ofstream(o.out_dir + "/summary.json") << summary.dump(2) << "\n";
+  const std::string md = SummaryMarkdown(rows);
+  std::ofstream(o.out_dir + "/summary.md") << md;
+  std::printf("%s", md.c_str());
+  return rows;
+}
+
+}  // namespace heed::cli

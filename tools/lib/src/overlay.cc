@@ -1,0 +1,49 @@
+#include "heed/cli/overlay.h"
+
+#include <cstdio>
+#include <string>
+
+#include <opencv2/imgproc.hpp>
+
+namespace heed::cli {
+
+cv::Mat DrawTrackerOverlay(const cv::Mat& left_bgr, const TrackerOutput& out, int scale) {
+  cv::Mat view;
+  cv::resize(left_bgr, view, cv::Size(), scale, scale, cv::INTER_NEAREST);
+  auto scaled = [scale](const cv::Rect& r) {
+    return cv::Rect(r.x * scale, r.y * scale, r.width * scale, r.height * scale);
+  };
+  const cv::Scalar grey(160, 160, 160), yellow(0, 220, 255), green(60, 220, 60),
+      red(40, 40, 230);
+  for (const HeadReport& h : out.heads) {
+    const bool interested = out.interested_id && *out.interested_id == h.id;
+    const bool tracked = out.tracked_id && *out.tracked_id == h.id;
+    cv::rectangle(view, scaled(h.search_rect_px), grey, 1);  // S_rect (seed 2.2.2)
+    const cv::Scalar colour = interested ? green : tracked ? yellow : red;
+    cv::rectangle(view, scaled(h.face_rect_px), colour, interested ? 3 : 2);
+    char label[96];
+    std::snprintf(label, sizeof(label), "#%d %.1fm f%.2f m%.2f", h.id, h.p_LoH_L_mm.z() / 1000.0,
+                  h.f_hat, h.m_hat);
+    const cv::Point at(h.face_rect_px.x * scale, std::max(12, h.face_rect_px.y * scale - 4));
+    cv::putText(view, label, at, cv::FONT_HERSHEY_SIMPLEX, 0.4, colour, 1, cv::LINE_AA);
+    if (h.face_found) {
+      cv::circle(view, (at + cv::Point(-6, -4)), 3, green, cv::FILLED);
+    }
+  }
+  char status[160];
+  std::snprintf(status, sizeof(status), "t %.2fs  interested %s  tracked %s (%s)  horopter %d",
+                out.timestamp_s,
+                out.interested_id ? std::to_string(*out.interested_id).c_str() : "-",
+                out.tracked_id ? std::to_string(*out.tracked_id).c_str() : "-",
+                ToString(out.tracked_reason), out.horopter_offset_px);
+  cv::rectangle(view, cv::Rect(0, 0, view.cols, 16), cv::Scalar(0, 0, 0), cv::FILLED);
+  cv::putText(view, status, cv::Point(4, 12), cv::FONT_HERSHEY_SIMPLEX, 0.4,
+              cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  // The seed's centring band (2.2.4): the pan/tilt moves when the head leaves it.
+  const int bx = static_cast<int>(0.1 * view.cols), by = static_cast<int>(0.1 * view.rows);
+  cv::rectangle(view, cv::Rect(view.cols / 2 - bx, view.rows / 2 - by, 2 * bx, 2 * by),
+                cv::Scalar(255, 200, 0), 1);
+  return view;
+}
+
+}  // namespace heed::cli
