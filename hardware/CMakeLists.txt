@@ -1,2 +1,13 @@
-# Hardware backends (filled in by the hardware work): MEGA-DCS (libdc1394), UVC stereo (OpenCV),
-# TrackerPod (libusb), PTU-D46 (serial).
+# Hardware backends: MEGA-DCS (libdc1394), UVC stereo (OpenCV), TrackerPod (libusb), PTU-D46
+# (serial). libdc1394 and libusb stay private: no public header includes them.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(DC1394 REQUIRED IMPORTED_TARGET libdc1394-2)
+pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)
+
+file(GLOB HEED_HARDWARE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
+add_library(heed_hardware ${HEED_HARDWARE_SOURCES})
+target_include_directories(heed_hardware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(heed_hardware
+  PUBLIC heed_tracker opencv_core opencv_imgproc opencv_calib3d
+  PRIVATE opencv_videoio PkgConfig::DC1394 PkgConfig::LIBUSB)

@@ -17,12 +17,12 @@ namespace heed {
 struct CameraModel {
   int width_px = 320;
   int height_px = 240;
-  double fx_px = 577.0;  ///< focal length in pixels along u
-  double fy_px = 577.0;  ///< focal length in pixels along v
-  double cx_px = 159.5;  ///< principal point u
-  double cy_px = 119.5;  ///< principal point v
+  double fx_px = 577.0;       ///< focal length in pixels along u
+  double fy_px = 577.0;       ///< focal length in pixels along v
+  double cx_px = 159.5;       ///< principal point u
+  double cy_px = 119.5;       ///< principal point v
   double baseline_mm = 90.0;  ///< distance between the left and right optical centres
-  bool rectified = true;  ///< the tracker requires rectified images
+  bool rectified = true;      ///< the tracker requires rectified images
 
   /// The assumed MEGA-DCS at 320x240: 12 mm lens (seed 2), 1280x960 imager of 5.2 um pixels
   /// binned x4 (20.8 um effective pixels), so f = 12 / 0.0208 = 577 px; 90 mm baseline. The real

@@ -34,32 +34,32 @@ struct HeadReport {
   double height_above_floor_mm = 0.0;
   Eigen::Vector3d v_L_mm_s = Eigen::Vector3d::Zero();      ///< V, camera frame
   Eigen::Vector3d v_hat_L_mm_s = Eigen::Vector3d::Zero();  ///< V-hat, camera frame
-  double f_hat = 0.0;            ///< average face detection rate
-  double m_hat = 0.0;            ///< average motion detection rate
+  double f_hat = 0.0;                                      ///< average face detection rate
+  double m_hat = 0.0;                                      ///< average motion detection rate
   double age_s = 0.0;
-  double since_face_s = 0.0;     ///< Delta_face
-  double since_motion_s = 0.0;   ///< Delta_motion
-  double since_face_try_s = 0.0; ///< Delta_faceTry
-  double invisible_s = 0.0;      ///< Delta_inv
-  cv::Rect face_rect_px;         ///< faceRect(T) in the left image (the head box)
-  cv::Rect search_rect_px;       ///< S_rect used by this step's update
-  bool updated = false;          ///< this step's update succeeded
-  bool face_tried = false;       ///< face detection was tried this step
-  bool face_found = false;       ///< ... and found a face
+  double since_face_s = 0.0;      ///< Delta_face
+  double since_motion_s = 0.0;    ///< Delta_motion
+  double since_face_try_s = 0.0;  ///< Delta_faceTry
+  double invisible_s = 0.0;       ///< Delta_inv
+  cv::Rect face_rect_px;          ///< faceRect(T) in the left image (the head box)
+  cv::Rect search_rect_px;        ///< S_rect used by this step's update
+  bool updated = false;           ///< this step's update succeeded
+  bool face_tried = false;        ///< face detection was tried this step
+  bool face_found = false;        ///< ... and found a face
 };
 
 /// Everything the tracker decided in one step.
 struct TrackerOutput {
   double timestamp_s = 0.0;
-  std::vector<HeadReport> heads;       ///< kept head states, in the controlling order
-  std::optional<int> interested_id;    ///< the head judged interested in the robot, if any
-  std::optional<int> tracked_id;       ///< the head the pan/tilt follows, if any
+  std::vector<HeadReport> heads;     ///< kept head states, in the controlling order
+  std::optional<int> interested_id;  ///< the head judged interested in the robot, if any
+  std::optional<int> tracked_id;     ///< the head the pan/tilt follows, if any
   TrackReason tracked_reason = TrackReason::kNone;
   PanTiltCommand command;
-  int horopter_offset_px = 0;          ///< the stereo matcher's minimum disparity (2.1.3)
-  double explored_depth_mm = 0.0;      ///< the depth the exploration process scanned (2.2.3)
-  int new_heads = 0;                   ///< head states created this step
-  int removed_heads = 0;               ///< head states removed this step
+  int horopter_offset_px = 0;      ///< the stereo matcher's minimum disparity (2.1.3)
+  double explored_depth_mm = 0.0;  ///< the depth the exploration process scanned (2.2.3)
+  int new_heads = 0;               ///< head states created this step
+  int removed_heads = 0;           ///< head states removed this step
 };
 
 }  // namespace heed

@@ -19,8 +19,8 @@ struct TrackerParams {
   double skin_val_high = 256.0;     ///< v_u (256: never cuts)
 
   // --- 2.1.3 stereo ---
-  int stereo_window_px = 11;     ///< side of the matched square window
-  int stereo_disparities = 48;   ///< disparities searched (a multiple of 16 for StereoBM)
+  int stereo_window_px = 11;    ///< side of the matched square window
+  int stereo_disparities = 48;  ///< disparities searched (a multiple of 16 for StereoBM)
   /// Not in the seed: StereoBM's texture and uniqueness filters, which stand in for SVS's
   /// "thresh" and "unique" confidence filters.
   int stereo_texture_threshold = 10;
@@ -28,17 +28,30 @@ struct TrackerParams {
   /// Horopter control: the offset keeps the tracked head's disparity this many pixels inside
   /// the search range (not in the seed).
   int horopter_margin_px = 8;
+  /// Not in the seed: the main matcher's offset (px) while no head state exists. 0 covers
+  /// z > f B / 48 (about 1.1 m with the MEGA-DCS model).
+  int horopter_default_offset_px = 0;
+  /// Not in the seed: the window (px, odd) of the half-resolution matcher that serves the
+  /// exploration of depths outside the main horopter (see explore.h, "Horopter").
+  int coarse_stereo_window_px = 7;
+  /// Not in the seed: pad the images on the left before matching so that StereoBM's blind left
+  /// border (offset + disparities + window/2 columns) does not hide the image's left part.
+  bool stereo_pad_left = true;
 
   // --- 2.1.4 face detection ---
   /// Haar cascade file; the alt cascade gave no false positives on a poster wall where
   /// _default gave two (facts.md).
-  std::string face_cascade_path =
-      "/usr/share/opencv4/haarcascades/haarcascade_frontalface_alt.xml";
+  std::string face_cascade_path = "/usr/share/opencv4/haarcascades/haarcascade_frontalface_alt.xml";
   /// A search region whose expected face is smaller than this is upscaled before detection.
   int face_min_size_px = 24;
   /// Not in the seed: a detection only counts when its box is at least this fraction of the
   /// expected face width at the predicted depth (rejects tiny faces in posters behind).
   double face_min_relative_size = 0.5;
+  /// Not in the seed: a detection counts only when its box is at most this multiple of the
+  /// expected face width.
+  double face_max_relative_size = 2.0;
+  /// Not in the seed: the largest upscaling factor applied to a small search region.
+  double face_max_upscale = 4.0;
 
   // --- 2.2.1 head state ---
   double alpha_v = 0.05;  ///< forgetting rate of V-hat
@@ -46,35 +59,47 @@ struct TrackerParams {
   double alpha_f = 0.3;   ///< forgetting rate of f-hat
 
   // --- 2.2.2 updating ---
-  double head_width_mm = 140.0;    ///< W
-  double head_height_mm = 168.0;   ///< H
-  double search_border_mm = 66.0;  ///< b_0; doubled while the pan/tilt moves
+  double head_width_mm = 140.0;      ///< W
+  double head_height_mm = 168.0;     ///< H
+  double search_border_mm = 66.0;    ///< b_0; doubled while the pan/tilt moves
   double invisible_timeout_s = 1.0;  ///< delta_inv
   /// delta_faceTry: not given in the seed; 0.2 s (every 6th frame at 30 Hz).
   double face_try_interval_s = 0.2;
   double skin_depth_band_mm = 300.0;  ///< d: J = C_m and filter(D, T'_z - d, T'_z + d)
-  double depth_further_mm = 70.0;     ///< d_further: K = filter(D, T''_z - d_closer, T''_z + d_further)
-  double depth_closer_mm = 200.0;     ///< d_closer
-  int motion_pixels_min = 20;  ///< delta_m of 2.2.2: count(M_m, faceRect) > this means motion
+  double depth_further_mm =
+      70.0;  ///< d_further: K = filter(D, T''_z - d_closer, T''_z + d_further)
+  double depth_closer_mm = 200.0;  ///< d_closer
+  int motion_pixels_min = 20;      ///< delta_m of 2.2.2: count(M_m, faceRect) > this means motion
   /// Not in the seed: calc3DPos fails with fewer valid depth pixels than this.
   int min_depth_pixels = 12;
+  /// The seed computes T'' = calc3DPos(D, F_rect) over all of F_rect. true (default): only the
+  /// pixels of J (skin at depth T'_z +- d) inside F_rect count, because the background visible
+  /// in F_rect's corners would otherwise pull T''_z behind the head (a head box at 1.5 m before a
+  /// wall at 3.5 m gives T''_z ~ 1.9 m, and K = [T''_z - 200, T''_z + 70] misses the head).
+  /// A rectangle without such pixels makes the update fail (the head counts as invisible).
+  /// false: the literal unmasked mean.
+  bool t2_skin_depth_mask = true;
 
   // --- 2.2.3 exploration ---
-  double explore_band_mm = 250.0;        ///< delta_r
+  double explore_band_mm = 250.0;         ///< delta_r
   double explore_match_threshold = 0.15;  ///< delta_f, on the score documented in explore.h
   double explore_min_depth_mm = 400.0;
   double explore_max_depth_mm = 10000.0;
   double explore_step_mm = 250.0;
   /// Not in the seed: depths scanned per frame (1 cycles 400..10000 mm in 39 frames).
   int explore_depths_per_step = 1;
+  /// Not in the seed: the template's side margins are this fraction of the head width wide and
+  /// its top margin this fraction of the head height high (explore.h).
+  double explore_side_margin_fraction = 0.5;
+  double explore_top_margin_fraction = 0.25;
 
   // --- 2.2.4 controlling ---
   double gamma_face_s = 20.0;
   double gamma_motion_s = 7.0;
   double beta_face_s = 5.0;
   double beta_motion_s = 3.0;
-  double beta_z_mm = 300.0;    ///< not given in the seed
-  double beta_v_mm_s = 100.0;  ///< not given in the seed
+  double beta_z_mm = 300.0;         ///< not given in the seed
+  double beta_v_mm_s = 100.0;       ///< not given in the seed
   double merge_distance_mm = 50.0;  ///< delta_q
   /// The seed's "too high or too low": heads outside this height band above the floor are
   /// removed (not given in the seed).
@@ -84,6 +109,9 @@ struct TrackerParams {
   double eta_lat_mm_s = 50.0;
   double eta_front_mm_s = 20.0;
   double theta_face = 0.5;  ///< on f-hat; the seed prints "<", read as ">" (seed-reading.md)
+  /// The seed prints "V-hat_z < eta_front". true (default): read as |V-hat_z| < eta_front (a head
+  /// approaching fast is not "still"); false: the literal signed test.
+  bool interest_front_abs = true;
   double interest_hysteresis = 2.0;  ///< eta's multiplied and theta divided to keep the status
   double mu_motion = 0.5;
   double mu_face = 0.1;

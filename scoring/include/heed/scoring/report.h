@@ -1,0 +1,103 @@
+#pragma once
+// A self-contained offline HTML report of one scenario run: expectations with pass/fail, an
+// intent/attention timeline and a pan/tilt plot as inline SVG, metrics tables and key frames as
+// base64 data URIs. No JavaScript, no network; the same input gives the same bytes.
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "heed/scoring/centring.h"
+#include "heed/scoring/interest.h"
+#include "heed/scoring/tracking.h"
+
+namespace heed::scoring {
+
+/// One checked expectation of a scenario, e.g. {"visitor is tracked", "clear.mota", ">=", 0.8}.
+struct Expectation {
+  std::string name;
+  std::string metric;
+  std::string comparison;  ///< one of ">=", ">", "<=", "<", "=="
+  double threshold = 0.0;
+  std::optional<double> value;  ///< empty if the run did not produce the metric
+  bool pass = false;
+};
+
+/// Fills pass = value compares with threshold (false if value is empty). Throws
+/// std::invalid_argument naming the expectation if the comparison is not one of the five.
+Expectation MakeExpectation(std::string name, std::string metric, std::string comparison,
+                            double threshold, std::optional<double> value);
+
+/// A table of text cells (already formatted); rows shorter than the header are padded.
+struct ReportTable {
+  std::string title;
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+};
+
+/// A timeline lane label for a ground-truth person.
+struct ReportPerson {
+  int gt_id = 0;
+  std::string label;  ///< e.g. "visitor (1)"
+};
+
+/// One frame of the time series. Ids are ground-truth person ids (tracker heads mapped through
+/// the frame's matches).
+struct ReportSample {
+  double time_s = 0.0;                  ///< strictly increasing
+  std::vector<int> intent_gt_ids;       ///< persons whose ground-truth intent is 1
+  std::optional<int> interested_gt_id;  ///< the tracker's detected interest
+  bool interest_unmatched = false;      ///< detected interest on a head matching nobody
+  std::optional<int> attended_gt_id;    ///< the head the pan/tilt follows
+  bool attending_unmatched = false;     ///< following a head that matches nobody
+  std::vector<int> tracked_gt_ids;      ///< persons with a tracker head matched this frame
+  std::optional<double> pan_deg;
+  std::optional<double> tilt_deg;
+};
+
+struct KeyFrame {
+  std::string caption;
+  std::optional<double> time_s;
+  std::vector<std::uint8_t> png;  ///< PNG file bytes
+};
+
+struct ReportInput {
+  std::string title;
+  std::vector<std::pair<std::string, std::string>> summary;  ///< key/value lines under the title
+  std::vector<Expectation> expectations;
+  std::vector<ReportTable> tables;
+  /// Timeline lanes, in this order; if empty, one lane per id seen in samples, by id.
+  std::vector<ReportPerson> persons;
+  std::vector<ReportSample> samples;
+  std::vector<KeyFrame> key_frames;
+};
+
+/// The HTML page. Throws std::invalid_argument if sample times are not finite and strictly
+/// increasing, an angle is not finite, or a key frame is not PNG data (naming the item).
+std::string BuildHtmlReport(const ReportInput& input);
+
+/// Writes BuildHtmlReport(input); throws std::runtime_error naming the file on failure.
+void WriteHtmlReport(const ReportInput& input, const std::filesystem::path& path);
+
+/// Escapes & < > " ' for HTML text and attribute values.
+std::string EscapeHtml(std::string_view text);
+
+/// Standard base64 (RFC 4648) with '=' padding.
+std::string Base64Encode(const std::vector<std::uint8_t>& bytes);
+
+/// Fixed-point decimal, independent of the C++ and C locales ("-0.000" prints as "0.000").
+std::string FormatFixed(double value, int decimals);
+
+// Tables of the scoring results, ready for ReportInput::tables.
+ReportTable TrackingSummaryTable(const std::string& title, const TrackingMetrics& m);
+ReportTable TrackingPerPersonTable(const std::string& title, const TrackingMetrics& m);
+ReportTable InterestSummaryTable(const std::string& title, const InterestMetrics& m);
+ReportTable InterestPerPersonTable(const std::string& title, const InterestMetrics& m);
+ReportTable IntentIntervalTable(const std::string& title, const InterestMetrics& m);
+ReportTable CentringSummaryTable(const std::string& title, const CentringMetrics& m);
+
+}  // namespace heed::scoring

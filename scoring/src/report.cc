@@ -1,0 +1,669 @@
+#include "heed/scoring/report.h"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace heed::scoring {
+namespace {
+
+// SVG geometry (user units; the SVG scales to the page width).
+constexpr double kSvgWidth = 1000.0;
+constexpr double kPlotLeft = 130.0;
+constexpr double kPlotRight = 20.0;
+constexpr double kPlotWidth = kSvgWidth - kPlotLeft - kPlotRight;
+constexpr double kLaneHeight = 58.0;
+
+// Colours (also used by the legend and the CSS).
+constexpr const char* kIntentColour = "#2e7d32";
+constexpr const char* kInterestColour = "#ef6c00";
+constexpr const char* kAttendedColour = "#1565c0";
+constexpr const char* kTrackedColour = "#9e9e9e";
+constexpr const char* kPanColour = "#1565c0";
+constexpr const char* kTiltColour = "#c62828";
+
+constexpr const char* kCss = R"css(
+:root { color-scheme: light; }
+body { font-family: "DejaVu Sans", "Segoe UI", Roboto, Helvetica, Arial, sans-serif; margin: 0;
+  background: #f5f6f8; color: #1f2328; font-size: 15px; line-height: 1.45; }
+main { max-width: 1100px; margin: 0 auto; padding: 24px 28px 48px; }
+h1 { font-size: 26px; margin: 0 0 6px; word-wrap: break-word; }
+h2 { font-size: 19px; margin: 14px 0 10px; border-bottom: 1px solid #d0d7de; padding-bottom: 4px; }
+section { background: #fff; border: 1px solid #d0d7de; border-radius: 8px; padding: 4px 18px 16px;
+  margin-top: 18px; }
+.verdict { display: inline-block; font-weight: bold; padding: 4px 12px; border-radius: 14px;
+  margin: 6px 0 10px; }
+.verdict.pass { background: #dafbe1; color: #116329; border: 1px solid #4ac26b; }
+.verdict.fail { background: #ffebe9; color: #a40e26; border: 1px solid #ff8182; }
+.verdict.none { background: #eaeef2; color: #424a53; border: 1px solid #afb8c1; }
+dl.summary { display: grid; grid-template-columns: max-content 1fr; gap: 2px 16px; margin: 6px 0; }
+dl.summary dt { font-weight: bold; color: #57606a; }
+dl.summary dd { margin: 0; }
+table { border-collapse: collapse; margin: 10px 0 14px; font-size: 14px; }
+caption { text-align: left; font-weight: bold; padding: 4px 0; }
+table.metrics { min-width: 260px; }
+th, td { border: 1px solid #d0d7de; padding: 4px 10px; text-align: left; }
+th { background: #f0f2f4; }
+td.num { text-align: right; font-variant-numeric: tabular-nums; }
+tr.pass td { background: #eefbf1; }
+tr.fail td { background: #fff0ee; }
+td.result { font-weight: bold; }
+tr.pass td.result { color: #116329; }
+tr.fail td.result { color: #a40e26; }
+.metrics-grid { display: flex; flex-wrap: wrap; gap: 0 28px; align-items: flex-start; }
+svg { width: 100%; height: auto; display: block; }
+svg text { font-family: "DejaVu Sans", Helvetica, Arial, sans-serif; font-size: 12px; fill: #1f2328; }
+svg .axis { stroke: #57606a; stroke-width: 1; }
+svg .grid { stroke: #e1e4e8; stroke-width: 1; }
+figure { margin: 8px 0 16px; display: inline-block; vertical-align: top; max-width: 100%; }
+figure img { max-width: 100%; height: auto; border: 1px solid #d0d7de; image-rendering: auto; }
+figcaption { font-size: 13px; color: #424a53; margin-top: 4px; }
+p.empty { color: #57606a; font-style: italic; }
+)css";
+
+struct Ticks {
+  double lo = 0.0;
+  double hi = 1.0;
+  double step = 1.0;
+  int decimals = 0;
+};
+
+// Ticks at 1, 2 or 5 times a power of ten covering [lo, hi] with about `target` intervals.
+Ticks NiceTicks(double lo, double hi, int target) {
+  if (!(hi > lo)) {
+    lo -= 0.5;
+    hi += 0.5;
+  }
+  const double raw = (hi - lo) / target;
+  const double exponent = std::floor(std::log10(raw));
+  const double magnitude = std::pow(10.0, exponent);
+  const double norm = raw / magnitude;
+  const double unit = norm < 1.5 ? 1.0 : norm < 3.0 ? 2.0 : norm < 7.0 ? 5.0 : 10.0;
+  Ticks t;
+  t.step = unit * magnitude;
+  t.lo = std::floor(lo / t.step + 1e-9) * t.step;
+  t.hi = std::ceil(hi / t.step - 1e-9) * t.step;
+  t.decimals = static_cast<int>(std::max(0.0, -(exponent + (unit == 10.0 ? 1.0 : 0.0))));
+  return t;
+}
+
+std::string Num(double v) { return FormatFixed(v, 1); }  // SVG coordinates
+
+std::string Opt(const std::optional<double>& v, int decimals) {
+  return v.has_value() ? FormatFixed(*v, decimals) : "n/a";
+}
+
+std::string OptInt(const std::optional<int>& v) {
+  return v.has_value() ? std::to_string(*v) : "n/a";
+}
+
+bool IsNumericCell(const std::string& s) {
+  if (s.empty() || s == "n/a") return s == "n/a";
+  double v = 0.0;
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  return ec == std::errc() && ptr == s.data() + s.size();
+}
+
+void ValidateInput(const ReportInput& in) {
+  for (size_t i = 0; i < in.samples.size(); ++i) {
+    const ReportSample& s = in.samples[i];
+    const std::string where = "report sample " + std::to_string(i);
+    if (!std::isfinite(s.time_s)) throw std::invalid_argument(where + ": time_s is not finite");
+    if (i > 0 && !(s.time_s > in.samples[i - 1].time_s)) {
+      throw std::invalid_argument(where + ": time_s = " + std::to_string(s.time_s) +
+                                  " is not after the previous sample's");
+    }
+    if ((s.pan_deg && !std::isfinite(*s.pan_deg)) || (s.tilt_deg && !std::isfinite(*s.tilt_deg))) {
+      throw std::invalid_argument(where + ": pan_deg / tilt_deg is not finite");
+    }
+  }
+  static constexpr std::array<std::uint8_t, 8> kPngSignature = {0x89, 'P',  'N',  'G',
+                                                                '\r', '\n', 0x1a, '\n'};
+  for (size_t i = 0; i < in.key_frames.size(); ++i) {
+    const auto& png = in.key_frames[i].png;
+    if (png.size() < 24 || !std::equal(kPngSignature.begin(), kPngSignature.end(), png.begin()) ||
+        std::string(png.begin() + 12, png.begin() + 16) != "IHDR") {
+      throw std::invalid_argument("key frame " + std::to_string(i) + " (\"" +
+                                  in.key_frames[i].caption + "\"): not PNG data");
+    }
+  }
+}
+
+std::uint32_t BigEndian32(const std::vector<std::uint8_t>& b, size_t at) {
+  return (std::uint32_t{b[at]} << 24) | (std::uint32_t{b[at + 1]} << 16) |
+         (std::uint32_t{b[at + 2]} << 8) | std::uint32_t{b[at + 3]};
+}
+
+// ---- timeline ----
+
+struct Lane {
+  std::optional<int> gt_id;  // empty: the "no person" lane
+  std::string label;
+};
+
+std::vector<Lane> Lanes(const ReportInput& in) {
+  std::vector<Lane> lanes;
+  if (!in.persons.empty()) {
+    for (const ReportPerson& p : in.persons) lanes.push_back({p.gt_id, p.label});
+  } else {
+    std::set<int> ids;
+    for (const ReportSample& s : in.samples) {
+      ids.insert(s.intent_gt_ids.begin(), s.intent_gt_ids.end());
+      ids.insert(s.tracked_gt_ids.begin(), s.tracked_gt_ids.end());
+      if (s.interested_gt_id) ids.insert(*s.interested_gt_id);
+      if (s.attended_gt_id) ids.insert(*s.attended_gt_id);
+    }
+    for (int id : ids) lanes.push_back({id, "person " + std::to_string(id)});
+  }
+  const bool any_unmatched = std::any_of(
+      in.samples.begin(), in.samples.end(),
+      [](const ReportSample& s) { return s.interest_unmatched || s.attending_unmatched; });
+  if (any_unmatched) lanes.push_back({std::nullopt, "no person"});
+  return lanes;
+}
+
+bool Has(const std::vector<int>& ids, int id) {
+  return std::find(ids.begin(), ids.end(), id) != ids.end();
+}
+
+// End time of each sample: the next sample's time; the last as long as the one before it.
+std::vector<double> SampleEnds(const std::vector<ReportSample>& samples) {
+  std::vector<double> end(samples.size());
+  for (size_t i = 0; i + 1 < samples.size(); ++i) end[i] = samples[i + 1].time_s;
+  if (samples.size() >= 2) {
+    end.back() =
+        samples.back().time_s + (samples.back().time_s - samples[samples.size() - 2].time_s);
+  } else if (samples.size() == 1) {
+    end.back() = samples.back().time_s + 1.0;
+  }
+  return end;
+}
+
+struct TimeAxis {
+  double t0 = 0.0;
+  double t1 = 1.0;
+  Ticks ticks;
+  double X(double t) const { return kPlotLeft + (t - t0) / (t1 - t0) * kPlotWidth; }
+};
+
+TimeAxis MakeTimeAxis(const std::vector<ReportSample>& samples, const std::vector<double>& ends) {
+  TimeAxis a;
+  a.t0 = samples.front().time_s;
+  a.t1 = ends.back();
+  a.ticks = NiceTicks(a.t0, a.t1, 10);
+  return a;
+}
+
+void DrawTimeTicks(std::ostringstream& o, const TimeAxis& a, double top, double bottom) {
+  for (int k = 0;; ++k) {
+    const double t = a.ticks.lo + k * a.ticks.step;
+    if (t > a.t1 + 1e-9 * a.ticks.step) break;
+    if (t < a.t0 - 1e-9 * a.ticks.step) continue;
+    const double x = a.X(t);
+    o << "<line class=\"grid\" x1=\"" << Num(x) << "\" y1=\"" << Num(top) << "\" x2=\"" << Num(x)
+      << "\" y2=\"" << Num(bottom) << "\"/>\n";
+    o << "<text x=\"" << Num(x) << "\" y=\"" << Num(bottom + 16) << "\" text-anchor=\"middle\">"
+      << FormatFixed(t, a.ticks.decimals) << "</text>\n";
+  }
+  o << "<line class=\"axis\" x1=\"" << Num(kPlotLeft) << "\" y1=\"" << Num(bottom) << "\" x2=\""
+    << Num(kPlotLeft + kPlotWidth) << "\" y2=\"" << Num(bottom) << "\"/>\n";
+  o << "<text x=\"" << Num(kPlotLeft + kPlotWidth / 2) << "\" y=\"" << Num(bottom + 34)
+    << "\" text-anchor=\"middle\">time (s)</text>\n";
+}
+
+void LegendItem(std::ostringstream& o, double x, double y, const char* colour, const char* text) {
+  o << "<rect x=\"" << Num(x) << "\" y=\"" << Num(y - 10) << "\" width=\"14\" height=\"10\" fill=\""
+    << colour << "\"/><text x=\"" << Num(x + 19) << "\" y=\"" << Num(y) << "\">" << text
+    << "</text>\n";
+}
+
+// One bar per maximal run of samples for which `on(i)` holds.
+template <typename Pred>
+void DrawRuns(std::ostringstream& o, const std::vector<ReportSample>& samples,
+              const std::vector<double>& ends, const TimeAxis& axis, double y, double h,
+              const char* colour, const char* what, Pred on) {
+  size_t i = 0;
+  while (i < samples.size()) {
+    if (!on(i)) {
+      ++i;
+      continue;
+    }
+    size_t j = i;
+    while (j + 1 < samples.size() && on(j + 1)) ++j;
+    const double x0 = axis.X(samples[i].time_s);
+    const double x1 = axis.X(ends[j]);
+    o << "<rect x=\"" << Num(x0) << "\" y=\"" << Num(y) << "\" width=\""
+      << Num(std::max(0.5, x1 - x0)) << "\" height=\"" << Num(h) << "\" fill=\"" << colour
+      << "\"><title>" << what << " " << FormatFixed(samples[i].time_s, 2) << " - "
+      << FormatFixed(ends[j], 2) << " s</title></rect>\n";
+    i = j + 1;
+  }
+}
+
+std::string TimelineSvg(const ReportInput& in) {
+  const std::vector<Lane> lanes = Lanes(in);
+  const std::vector<double> ends = SampleEnds(in.samples);
+  const TimeAxis axis = MakeTimeAxis(in.samples, ends);
+  const double top = 34.0;
+  const double bottom = top + kLaneHeight * lanes.size();
+  const double height = bottom + 44.0;
+  std::ostringstream o;
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"timeline\" viewBox=\"0 0 "
+    << Num(kSvgWidth) << " " << Num(height)
+    << "\" role=\"img\" aria-label=\"intent and attention timeline\">\n";
+  LegendItem(o, kPlotLeft, 16, kIntentColour, "ground-truth intent");
+  LegendItem(o, kPlotLeft + 185, 16, kInterestColour, "detected interest");
+  LegendItem(o, kPlotLeft + 355, 16, kAttendedColour, "attended (pan/tilt target)");
+  LegendItem(o, kPlotLeft + 580, 16, kTrackedColour, "tracked (matched head)");
+  for (size_t l = 0; l < lanes.size(); ++l) {
+    const double y = top + kLaneHeight * l;
+    o << "<rect x=\"" << Num(kPlotLeft) << "\" y=\"" << Num(y) << "\" width=\"" << Num(kPlotWidth)
+      << "\" height=\"" << Num(kLaneHeight) << "\" fill=\"" << (l % 2 == 0 ? "#f6f8fa" : "#ffffff")
+      << "\"/>\n";
+    o << "<text x=\"" << Num(kPlotLeft - 8) << "\" y=\"" << Num(y + kLaneHeight / 2 + 4)
+      << "\" text-anchor=\"end\">" << EscapeHtml(lanes[l].label) << "</text>\n";
+  }
+  DrawTimeTicks(o, axis, top, bottom);
+  const auto& s = in.samples;
+  for (size_t l = 0; l < lanes.size(); ++l) {
+    const double y = top + kLaneHeight * l;
+    if (lanes[l].gt_id.has_value()) {
+      const int id = *lanes[l].gt_id;
+      DrawRuns(o, s, ends, axis, y + 5, 12, kIntentColour, "intent",
+               [&](size_t i) { return Has(s[i].intent_gt_ids, id); });
+      DrawRuns(o, s, ends, axis, y + 19, 12, kInterestColour, "interest",
+               [&](size_t i) { return s[i].interested_gt_id == id; });
+      DrawRuns(o, s, ends, axis, y + 33, 12, kAttendedColour, "attended",
+               [&](size_t i) { return s[i].attended_gt_id == id; });
+      DrawRuns(o, s, ends, axis, y + 48, 5, kTrackedColour, "tracked",
+               [&](size_t i) { return Has(s[i].tracked_gt_ids, id); });
+    } else {
+      DrawRuns(o, s, ends, axis, y + 19, 12, kInterestColour, "interest on no person",
+               [&](size_t i) { return s[i].interest_unmatched; });
+      DrawRuns(o, s, ends, axis, y + 33, 12, kAttendedColour, "attending no person",
+               [&](size_t i) { return s[i].attending_unmatched; });
+    }
+  }
+  o << "</svg>\n";
+  return o.str();
+}
+
+// ---- pan/tilt ----
+
+std::string PanTiltSvg(const ReportInput& in) {
+  const auto& s = in.samples;
+  double lo = 0.0;
+  double hi = 0.0;
+  for (const ReportSample& r : s) {
+    for (const auto& v : {r.pan_deg, r.tilt_deg}) {
+      if (!v) continue;
+      lo = std::min(lo, *v);
+      hi = std::max(hi, *v);
+    }
+  }
+  const Ticks yt = NiceTicks(lo, hi, 6);
+  const std::vector<double> ends = SampleEnds(s);
+  const TimeAxis axis = MakeTimeAxis(s, ends);
+  const double top = 34.0;
+  const double bottom = 294.0;
+  auto Y = [&](double deg) { return bottom - (deg - yt.lo) / (yt.hi - yt.lo) * (bottom - top); };
+  std::ostringstream o;
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"pan-tilt\" viewBox=\"0 0 "
+    << Num(kSvgWidth) << " " << Num(bottom + 44)
+    << "\" role=\"img\" aria-label=\"pan and tilt angles\">\n";
+  LegendItem(o, kPlotLeft, 16, kPanColour, "pan (deg)");
+  LegendItem(o, kPlotLeft + 120, 16, kTiltColour, "tilt (deg)");
+  for (int k = 0;; ++k) {
+    const double v = yt.lo + k * yt.step;
+    if (v > yt.hi + 1e-9 * yt.step) break;
+    o << "<line class=\"grid\" x1=\"" << Num(kPlotLeft) << "\" y1=\"" << Num(Y(v)) << "\" x2=\""
+      << Num(kPlotLeft + kPlotWidth) << "\" y2=\"" << Num(Y(v)) << "\"/>\n";
+    o << "<text x=\"" << Num(kPlotLeft - 8) << "\" y=\"" << Num(Y(v) + 4)
+      << "\" text-anchor=\"end\">" << FormatFixed(v, yt.decimals) << "</text>\n";
+  }
+  o << "<text x=\"" << Num(kPlotLeft - 60) << "\" y=\"" << Num((top + bottom) / 2)
+    << "\" text-anchor=\"middle\" transform=\"rotate(-90 " << Num(kPlotLeft - 60) << " "
+    << Num((top + bottom) / 2) << ")\">angle (deg)</text>\n";
+  o << "<line class=\"axis\" x1=\"" << Num(kPlotLeft) << "\" y1=\"" << Num(top) << "\" x2=\""
+    << Num(kPlotLeft) << "\" y2=\"" << Num(bottom) << "\"/>\n";
+  DrawTimeTicks(o, axis, top, bottom);
+  // One polyline per run of samples that have the angle.
+  auto draw = [&](const char* colour, auto get) {
+    std::string points;
+    auto flush = [&]() {
+      if (!points.empty()) {
+        o << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"2\" points=\""
+          << points << "\"/>\n";
+      }
+      points.clear();
+    };
+    for (const ReportSample& r : s) {
+      const std::optional<double> v = get(r);
+      if (!v) {
+        flush();
+        continue;
+      }
+      if (!points.empty()) points += ' ';
+      points += Num(axis.X(r.time_s)) + "," + Num(Y(*v));
+    }
+    flush();
+  };
+  draw(kPanColour, [](const ReportSample& r) { return r.pan_deg; });
+  draw(kTiltColour, [](const ReportSample& r) { return r.tilt_deg; });
+  o << "</svg>\n";
+  return o.str();
+}
+
+// ---- tables ----
+
+void WriteTable(std::ostringstream& o, const ReportTable& t) {
+  o << "<table class=\"metrics\">\n<caption>" << EscapeHtml(t.title) << "</caption>\n<thead><tr>";
+  for (const std::string& h : t.header) o << "<th>" << EscapeHtml(h) << "</th>";
+  o << "</tr></thead>\n<tbody>\n";
+  for (const auto& row : t.rows) {
+    o << "<tr>";
+    const size_t n = std::max(row.size(), t.header.size());
+    for (size_t c = 0; c < n; ++c) {
+      const std::string cell = c < row.size() ? row[c] : std::string();
+      o << (IsNumericCell(cell) ? "<td class=\"num\">" : "<td>") << EscapeHtml(cell) << "</td>";
+    }
+    o << "</tr>\n";
+  }
+  o << "</tbody>\n</table>\n";
+}
+
+void WriteExpectations(std::ostringstream& o, const std::vector<Expectation>& ex) {
+  if (ex.empty()) {
+    o << "<p class=\"empty\">No expectations were given.</p>\n";
+    return;
+  }
+  o << "<table class=\"expectations\">\n<thead><tr><th>Result</th><th>Expectation</th>"
+       "<th>Metric</th><th>Value</th><th>Required</th></tr></thead>\n<tbody>\n";
+  for (const Expectation& e : ex) {
+    o << "<tr class=\"" << (e.pass ? "pass" : "fail") << "\"><td class=\"result\">"
+      << (e.pass ? "PASS" : "FAIL") << "</td><td>" << EscapeHtml(e.name) << "</td><td><code>"
+      << EscapeHtml(e.metric) << "</code></td><td class=\"num\">" << Opt(e.value, 3) << "</td><td>"
+      << EscapeHtml(e.comparison) << " " << FormatFixed(e.threshold, 3) << "</td></tr>\n";
+  }
+  o << "</tbody>\n</table>\n";
+}
+
+}  // namespace
+
+std::string EscapeHtml(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+std::string Base64Encode(const std::vector<std::uint8_t>& bytes) {
+  static constexpr char kAlphabet[] =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3) {
+    const std::uint32_t v = (bytes[i] << 16) | (bytes[i + 1] << 8) | bytes[i + 2];
+    out += kAlphabet[(v >> 18) & 63];
+    out += kAlphabet[(v >> 12) & 63];
+    out += kAlphabet[(v >> 6) & 63];
+    out += kAlphabet[v & 63];
+  }
+  const size_t rest = bytes.size() - i;
+  if (rest > 0) {
+    const std::uint32_t v = (bytes[i] << 16) | (rest == 2 ? bytes[i + 1] << 8 : 0);
+    out += kAlphabet[(v >> 18) & 63];
+    out += kAlphabet[(v >> 12) & 63];
+    out += rest == 2 ? kAlphabet[(v >> 6) & 63] : '=';
+    out += '=';
+  }
+  return out;
+}
+
+std::string FormatFixed(double value, int decimals) {
+  if (!std::isfinite(value)) return std::isnan(value) ? "nan" : (value > 0 ? "inf" : "-inf");
+  std::array<char, 512> buf;
+  const auto [ptr, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), value,
+                                       std::chars_format::fixed, std::max(0, decimals));
+  if (ec != std::errc()) return std::to_string(value);
+  std::string s(buf.data(), ptr);
+  if (s.front() == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
+  return s;
+}
+
+Expectation MakeExpectation(std::string name, std::string metric, std::string comparison,
+                            double threshold, std::optional<double> value) {
+  Expectation e{std::move(name), std::move(metric), std::move(comparison), threshold, value, false};
+  const std::string& c = e.comparison;
+  if (c != ">=" && c != ">" && c != "<=" && c != "<" && c != "==") {
+    throw std::invalid_argument("expectation '" + e.name + "': comparison '" + c +
+                                "' is not one of >=, >, <=, <, ==");
+  }
+  if (value.has_value()) {
+    const double v = *value;
+    e.pass = c == ">="   ? v >= threshold
+             : c == ">"  ? v > threshold
+             : c == "<=" ? v <= threshold
+             : c == "<"  ? v < threshold
+                         : v == threshold;
+  }
+  return e;
+}
+
+std::string BuildHtmlReport(const ReportInput& in) {
+  ValidateInput(in);
+  std::ostringstream o;
+  o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>"
+    << EscapeHtml(in.title) << "</title>\n<style>" << kCss << "</style>\n</head>\n<body>\n<main>\n";
+
+  // Header: title, verdict, summary.
+  o << "<header>\n<h1>" << EscapeHtml(in.title) << "</h1>\n";
+  const auto passed = std::count_if(in.expectations.begin(), in.expectations.end(),
+                                    [](const Expectation& e) { return e.pass; });
+  if (in.expectations.empty()) {
+    o << "<p class=\"verdict none\">no expectations</p>\n";
+  } else {
+    const bool all = passed == static_cast<long>(in.expectations.size());
+    o << "<p class=\"verdict " << (all ? "pass" : "fail") << "\">" << (all ? "PASS" : "FAIL")
+      << ": " << passed << " of " << in.expectations.size() << " expectations met</p>\n";
+  }
+  if (!in.summary.empty()) {
+    o << "<dl class=\"summary\">\n";
+    for (const auto& [k, v] : in.summary) {
+      o << "<dt>" << EscapeHtml(k) << "</dt><dd>" << EscapeHtml(v) << "</dd>\n";
+    }
+    o << "</dl>\n";
+  }
+  o << "</header>\n";
+
+  o << "<section id=\"expectations\">\n<h2>Expectations</h2>\n";
+  WriteExpectations(o, in.expectations);
+  o << "</section>\n";
+
+  o << "<section id=\"timeline\">\n<h2>Intent and attention</h2>\n";
+  if (in.samples.empty()) {
+    o << "<p class=\"empty\">No time series was recorded.</p>\n";
+  } else {
+    o << TimelineSvg(in);
+  }
+  o << "</section>\n";
+
+  o << "<section id=\"pan-tilt\">\n<h2>Pan and tilt</h2>\n";
+  const bool any_angle = std::any_of(in.samples.begin(), in.samples.end(), [](const auto& s) {
+    return s.pan_deg.has_value() || s.tilt_deg.has_value();
+  });
+  if (!any_angle) {
+    o << "<p class=\"empty\">No pan/tilt angles were recorded.</p>\n";
+  } else {
+    o << PanTiltSvg(in);
+  }
+  o << "</section>\n";
+
+  o << "<section id=\"metrics\">\n<h2>Metrics</h2>\n";
+  if (in.tables.empty()) o << "<p class=\"empty\">No metrics were given.</p>\n";
+  o << "<div class=\"metrics-grid\">\n";
+  for (const ReportTable& t : in.tables) WriteTable(o, t);
+  o << "</div>\n</section>\n";
+
+  o << "<section id=\"key-frames\">\n<h2>Key frames</h2>\n";
+  if (in.key_frames.empty()) o << "<p class=\"empty\">No key frames were given.</p>\n";
+  for (const KeyFrame& k : in.key_frames) {
+    const std::string caption =
+        k.time_s.has_value() ? FormatFixed(*k.time_s, 2) + " s: " + k.caption : k.caption;
+    o << "<figure><img src=\"data:image/png;base64," << Base64Encode(k.png) << "\" width=\""
+      << BigEndian32(k.png, 16) << "\" height=\"" << BigEndian32(k.png, 20) << "\" alt=\""
+      << EscapeHtml(caption) << "\"><figcaption>" << EscapeHtml(caption)
+      << "</figcaption></figure>\n";
+  }
+  o << "</section>\n</main>\n</body>\n</html>\n";
+  return o.str();
+}
+
+void WriteHtmlReport(const ReportInput& input, const std::filesystem::path& path) {
+  const std::string html = BuildHtmlReport(input);
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw std::runtime_error(path.string() + ": cannot open for writing");
+  out << html;
+  out.flush();
+  if (!out) throw std::runtime_error(path.string() + ": write failed");
+}
+
+// ---- tables of results ----
+
+ReportTable TrackingSummaryTable(const std::string& title, const TrackingMetrics& m) {
+  const ClearResult& c = m.clear;
+  const IdentityResult& i = m.identity;
+  const HotaResult& h = m.hota;
+  ReportTable t{title, {"metric", "value"}, {}};
+  auto add = [&](const std::string& k, const std::string& v) { t.rows.push_back({k, v}); };
+  add("HOTA", FormatFixed(h.hota_mean, 3));
+  add("DetA", FormatFixed(h.det_a_mean, 3));
+  add("AssA", FormatFixed(h.ass_a_mean, 3));
+  add("LocA", FormatFixed(h.loc_a_mean, 3));
+  add("MOTA", FormatFixed(c.mota, 3));
+  add("MOTP", FormatFixed(c.motp, 3));
+  add("IDF1", FormatFixed(i.idf1, 3));
+  add("IDP", FormatFixed(i.idp, 3));
+  add("IDR", FormatFixed(i.idr, 3));
+  add("TP", std::to_string(c.tp));
+  add("FN", std::to_string(c.fn));
+  add("FP", std::to_string(c.fp));
+  add("IDSW", std::to_string(c.idsw));
+  add("Frag", std::to_string(c.frag));
+  add("MT / PT / ML",
+      std::to_string(c.mt) + " / " + std::to_string(c.pt) + " / " + std::to_string(c.ml));
+  return t;
+}
+
+ReportTable TrackingPerPersonTable(const std::string& title, const TrackingMetrics& m) {
+  ReportTable t{
+      title,
+      {"person", "frames", "matched", "ratio", "status", "IDSW", "Frag", "ID track", "IDTP"},
+      {}};
+  for (const ClearPerGt& p : m.clear.per_gt) {
+    std::string track = "n/a";
+    std::string idtp = "0";
+    for (const IdentityPerGt& q : m.identity.per_gt) {
+      if (q.gt_id != p.gt_id) continue;
+      track = OptInt(q.tracker_id);
+      idtp = std::to_string(q.idtp);
+    }
+    t.rows.push_back({std::to_string(p.gt_id), std::to_string(p.frames), std::to_string(p.matched),
+                      FormatFixed(p.tracked_ratio, 3), ToString(p.status), std::to_string(p.idsw),
+                      std::to_string(p.frag), track, idtp});
+  }
+  return t;
+}
+
+ReportTable InterestSummaryTable(const std::string& title, const InterestMetrics& m) {
+  ReportTable t{title, {"metric", "value"}, {}};
+  auto add = [&](const std::string& k, const std::string& v) { t.rows.push_back({k, v}); };
+  add("precision", FormatFixed(m.precision, 3));
+  add("recall", FormatFixed(m.recall, 3));
+  add("F1", FormatFixed(m.f1, 3));
+  add("TP / FP / FN / TN frames", std::to_string(m.tp) + " / " + std::to_string(m.fp) + " / " +
+                                      std::to_string(m.fn) + " / " + std::to_string(m.tn));
+  add("intent intervals", std::to_string(m.intervals.size()));
+  add("never attended", std::to_string(m.intervals_never_attended));
+  add("mean onset latency (s)", Opt(m.mean_latency_s, 2));
+  add("median onset latency (s)", Opt(m.median_latency_s, 2));
+  add("max onset latency (s)", Opt(m.max_latency_s, 2));
+  add("attention without intent (s)", FormatFixed(m.attention_without_intent_s, 2));
+  add("attention on no person (s)", FormatFixed(m.attention_unmatched_s, 2));
+  add("attention switches", std::to_string(m.attention_switches));
+  return t;
+}
+
+ReportTable InterestPerPersonTable(const std::string& title, const InterestMetrics& m) {
+  ReportTable t{
+      title,
+      {"person", "intent (s)", "attended (s)", "attended with intent (frames)",
+       "attended without intent (s)", "intervals", "attended intervals", "mean latency (s)"},
+      {}};
+  for (const InterestPerPerson& p : m.per_person) {
+    t.rows.push_back({std::to_string(p.gt_id), FormatFixed(p.intent_s, 2),
+                      FormatFixed(p.attended_s, 2), std::to_string(p.attended_with_intent_frames),
+                      FormatFixed(p.attended_without_intent_s, 2), std::to_string(p.intervals),
+                      std::to_string(p.intervals_attended), Opt(p.mean_latency_s, 2)});
+  }
+  return t;
+}
+
+ReportTable IntentIntervalTable(const std::string& title, const InterestMetrics& m) {
+  ReportTable t{title, {"person", "start (s)", "end (s)", "latency (s)"}, {}};
+  for (const IntentInterval& iv : m.intervals) {
+    t.rows.push_back({std::to_string(iv.gt_id), FormatFixed(iv.start_s, 2),
+                      FormatFixed(iv.end_s, 2),
+                      iv.latency_s ? FormatFixed(*iv.latency_s, 2) : "never attended"});
+  }
+  return t;
+}
+
+ReportTable CentringSummaryTable(const std::string& title, const CentringMetrics& m) {
+  ReportTable t{title, {"metric", "value"}, {}};
+  auto add = [&](const std::string& k, const std::string& v) { t.rows.push_back({k, v}); };
+  add("centred fraction", FormatFixed(m.centred_fraction, 3));
+  add("centred / attended frames",
+      std::to_string(m.centred_frames) + " / " + std::to_string(m.attended_frames));
+  add("attended frames without face", std::to_string(m.no_face_frames));
+  add("mean |u - cx| / W", FormatFixed(m.mean_abs_du_fraction, 3));
+  add("mean |v - cy| / H", FormatFixed(m.mean_abs_dv_fraction, 3));
+  add("first intent (s)", Opt(m.first_intent_s, 2));
+  add("time to acquire (s)", Opt(m.time_to_acquire_s, 2));
+  add("acquired person", OptInt(m.acquired_gt_id));
+  for (const CentringPerPerson& p : m.per_person) {
+    add("person " + std::to_string(p.gt_id) + " centred",
+        FormatFixed(p.centred_fraction, 3) + " (" + std::to_string(p.centred_frames) + " / " +
+            std::to_string(p.attended_frames) + ")");
+  }
+  return t;
+}
+
+}  // namespace heed::scoring

@@ -1,0 +1,151 @@
+#include "heed/scoring/sequence.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <stdexcept>
+#include <string>
+
+namespace heed::scoring {
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+void CheckUniqueIds(const std::vector<int>& ids, const char* what, size_t frame) {
+  std::set<int> seen;
+  for (int id : ids) {
+    if (!seen.insert(id).second) {
+      throw std::invalid_argument(std::string(what) + " has id " + std::to_string(id) +
+                                  " more than once in frame " + std::to_string(frame + 1));
+    }
+  }
+}
+
+std::vector<int> IdsOf(const std::vector<HeadObservation>& heads, const char* what, size_t frame) {
+  std::vector<int> ids;
+  ids.reserve(heads.size());
+  for (const HeadObservation& h : heads) ids.push_back(h.id);
+  CheckUniqueIds(ids, what, frame);
+  return ids;
+}
+
+void CheckBox(const HeadObservation& h, const char* what, size_t frame) {
+  const Box2d& b = h.box_px;
+  const bool finite = std::isfinite(b.left_px) && std::isfinite(b.top_px) &&
+                      std::isfinite(b.width_px) && std::isfinite(b.height_px);
+  if (!finite || b.width_px < 0.0 || b.height_px < 0.0) {
+    throw std::invalid_argument(std::string(what) + " frame " + std::to_string(frame + 1) + " id " +
+                                std::to_string(h.id) +
+                                ": box must be finite with width_px, height_px >= 0");
+  }
+}
+
+void CheckPosition(const HeadObservation& h, const char* what, size_t frame) {
+  if (!h.p_WoH_W_mm.allFinite()) {
+    throw std::invalid_argument(std::string(what) + " frame " + std::to_string(frame + 1) + " id " +
+                                std::to_string(h.id) + ": p_WoH_W_mm is not finite");
+  }
+}
+
+void CheckLengths(const HeadSequence& gt, const HeadSequence& tracker) {
+  if (gt.frames.size() != tracker.frames.size()) {
+    throw std::invalid_argument("ground truth has " + std::to_string(gt.frames.size()) +
+                                " frames but the tracker output has " +
+                                std::to_string(tracker.frames.size()));
+  }
+}
+
+}  // namespace
+
+double BoxIou(const Box2d& a, const Box2d& b) {
+  // TrackEval _calculate_box_ious: zero-area boxes and empty unions give 0.
+  const double ax1 = a.left_px + a.width_px;
+  const double ay1 = a.top_px + a.height_px;
+  const double bx1 = b.left_px + b.width_px;
+  const double by1 = b.top_px + b.height_px;
+  const double iw = std::max(std::min(ax1, bx1) - std::max(a.left_px, b.left_px), 0.0);
+  const double ih = std::max(std::min(ay1, by1) - std::max(a.top_px, b.top_px), 0.0);
+  const double intersection = iw * ih;
+  const double area_a = (ax1 - a.left_px) * (ay1 - a.top_px);
+  const double area_b = (bx1 - b.left_px) * (by1 - b.top_px);
+  const double union_area = area_a + area_b - intersection;
+  if (area_a <= kEps || area_b <= kEps || union_area <= kEps) return 0.0;
+  return intersection / union_area;
+}
+
+void ValidateSimilarity(const SimilaritySequence& sequence) {
+  for (size_t t = 0; t < sequence.frames.size(); ++t) {
+    const SimilarityFrame& f = sequence.frames[t];
+    CheckUniqueIds(f.gt_ids, "ground truth", t);
+    CheckUniqueIds(f.tracker_ids, "tracker output", t);
+    if (f.similarity.rows() != static_cast<Eigen::Index>(f.gt_ids.size()) ||
+        f.similarity.cols() != static_cast<Eigen::Index>(f.tracker_ids.size())) {
+      throw std::invalid_argument("frame " + std::to_string(t + 1) + ": similarity is " +
+                                  std::to_string(f.similarity.rows()) + "x" +
+                                  std::to_string(f.similarity.cols()) + ", expected " +
+                                  std::to_string(f.gt_ids.size()) + "x" +
+                                  std::to_string(f.tracker_ids.size()) + " (gt ids x tracker ids)");
+    }
+    for (Eigen::Index i = 0; i < f.similarity.rows(); ++i) {
+      for (Eigen::Index j = 0; j < f.similarity.cols(); ++j) {
+        const double s = f.similarity(i, j);
+        if (!(s >= 0.0 && s <= 1.0)) {
+          throw std::invalid_argument("frame " + std::to_string(t + 1) + ": similarity(" +
+                                      std::to_string(i) + ", " + std::to_string(j) +
+                                      ") = " + std::to_string(s) + ", expected a value in [0, 1]");
+        }
+      }
+    }
+  }
+}
+
+SimilaritySequence BoxIouSimilarity(const HeadSequence& gt, const HeadSequence& tracker) {
+  CheckLengths(gt, tracker);
+  SimilaritySequence out;
+  out.frames.resize(gt.frames.size());
+  for (size_t t = 0; t < gt.frames.size(); ++t) {
+    const auto& g = gt.frames[t];
+    const auto& k = tracker.frames[t];
+    SimilarityFrame& f = out.frames[t];
+    f.gt_ids = IdsOf(g, "ground truth", t);
+    f.tracker_ids = IdsOf(k, "tracker output", t);
+    for (const auto& h : g) CheckBox(h, "ground truth", t);
+    for (const auto& h : k) CheckBox(h, "tracker output", t);
+    f.similarity.resize(static_cast<Eigen::Index>(g.size()), static_cast<Eigen::Index>(k.size()));
+    for (size_t i = 0; i < g.size(); ++i) {
+      for (size_t j = 0; j < k.size(); ++j) f.similarity(i, j) = BoxIou(g[i].box_px, k[j].box_px);
+    }
+  }
+  return out;
+}
+
+SimilaritySequence CentreDistanceSimilarity(const HeadSequence& gt, const HeadSequence& tracker,
+                                            double threshold_mm) {
+  if (!(threshold_mm > 0.0) || !std::isfinite(threshold_mm)) {
+    throw std::invalid_argument("CentreDistanceSimilarity: threshold_mm = " +
+                                std::to_string(threshold_mm) + ", expected a finite value > 0");
+  }
+  CheckLengths(gt, tracker);
+  SimilaritySequence out;
+  out.frames.resize(gt.frames.size());
+  for (size_t t = 0; t < gt.frames.size(); ++t) {
+    const auto& g = gt.frames[t];
+    const auto& k = tracker.frames[t];
+    SimilarityFrame& f = out.frames[t];
+    f.gt_ids = IdsOf(g, "ground truth", t);
+    f.tracker_ids = IdsOf(k, "tracker output", t);
+    for (const auto& h : g) CheckPosition(h, "ground truth", t);
+    for (const auto& h : k) CheckPosition(h, "tracker output", t);
+    f.similarity.resize(static_cast<Eigen::Index>(g.size()), static_cast<Eigen::Index>(k.size()));
+    for (size_t i = 0; i < g.size(); ++i) {
+      for (size_t j = 0; j < k.size(); ++j) {
+        const double d_mm = (g[i].p_WoH_W_mm - k[j].p_WoH_W_mm).norm();
+        f.similarity(i, j) = std::max(0.0, 1.0 - d_mm / threshold_mm);
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace heed::scoring

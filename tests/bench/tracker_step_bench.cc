@@ -1,0 +1,113 @@
+// One Tracker::Step at 320x240 with three heads present, stereo matching included (right image
+// given, StereoBM runs), one core; and, side by side, whole-frame Haar detection on the same
+// left images, so the ratio can be reported. Run with --benchmark_repetitions=5.
+#include <time.h>
+
+#include <algorithm>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/objdetect.hpp>
+
+#include "../tracker/synthetic_scene.h"
+#include "heed/tracker/tracker.h"
+
+namespace {
+
+constexpr int kFrames = 60;
+
+// This thread's CPU time (ms): the machine is shared, so wall time overstates the cost.
+double ThreadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+// Three heads moving slowly in front of a textured wall; frames rendered once, outside timing.
+std::vector<heed::StereoFrame> MakeFrames() {
+  const heed::CameraModel cam;
+  heed::testing::Scene scene;
+  scene.background_z_mm = 4000;
+  scene.heads.resize(3);
+  std::vector<heed::StereoFrame> frames;
+  for (int i = 0; i < kFrames; ++i) {
+    const double t = i / 30.0;
+    scene.heads[0].centre_mm = Eigen::Vector3d(-450 + 60 * t, 0, 1700);
+    scene.heads[1].centre_mm = Eigen::Vector3d(50, -80, 2100 - 40 * t);
+    scene.heads[2].centre_mm = Eigen::Vector3d(550, 40, 2600);
+    frames.push_back(heed::testing::MakeFrame(cam, scene, t, heed::testing::DepthSource::kStereo));
+  }
+  return frames;
+}
+
+const std::vector<heed::StereoFrame>& Frames() {
+  static const std::vector<heed::StereoFrame> frames = MakeFrames();
+  return frames;
+}
+
+void BM_TrackerStep(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const auto& frames = Frames();
+  heed::Tracker tracker{heed::TrackerParams(), heed::RigGeometry()};
+  // Warm up: one exploration cycle so the three heads exist.
+  double t = 0;
+  std::size_t i = 0;
+  auto next = [&]() {
+    heed::StereoFrame f = frames[i % frames.size()];
+    f.timestamp_s = t;
+    t += 1 / 30.0;
+    ++i;
+    return f;
+  };
+  for (int k = 0; k < 45; ++k) tracker.Step(next());
+  std::size_t heads = 0;
+  std::vector<double> cpu_ms;
+  for (auto _ : state) {
+    state.PauseTiming();
+    const heed::StereoFrame f = next();
+    state.ResumeTiming();
+    const double c0 = ThreadCpuMs();
+    const heed::TrackerOutput out = tracker.Step(f);
+    cpu_ms.push_back(ThreadCpuMs() - c0);
+    heads = out.heads.size();
+    benchmark::DoNotOptimize(heads);
+  }
+  // Per-frame CPU time: Google Benchmark reports means; the median frame is what the target
+  // speaks of (frames with face detection are the slow tail).
+  std::sort(cpu_ms.begin(), cpu_ms.end());
+  if (!cpu_ms.empty()) {
+    state.counters["frame_cpu_median_ms"] = cpu_ms[cpu_ms.size() / 2];
+    state.counters["frame_cpu_p90_ms"] = cpu_ms[cpu_ms.size() * 9 / 10];
+  }
+  state.counters["heads"] = static_cast<double>(heads);
+}
+BENCHMARK(BM_TrackerStep)->Unit(benchmark::kMillisecond);
+
+void BM_WholeFrameHaar(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const auto& frames = Frames();
+  cv::CascadeClassifier cascade(heed::TrackerParams().face_cascade_path);
+  if (cascade.empty()) {
+    state.SkipWithError("cascade not found");
+    return;
+  }
+  std::vector<cv::Mat> greys;
+  for (const auto& f : frames) {
+    cv::Mat g;
+    cv::cvtColor(f.left_bgr, g, cv::COLOR_BGR2GRAY);
+    greys.push_back(g);
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    std::vector<cv::Rect> faces;
+    cascade.detectMultiScale(greys[i++ % greys.size()], faces, 1.1, 3, 0, cv::Size(20, 20));
+    benchmark::DoNotOptimize(faces);
+  }
+}
+BENCHMARK(BM_WholeFrameHaar)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

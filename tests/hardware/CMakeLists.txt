@@ -1,0 +1,35 @@
+# Hardware backend tests, all without the devices. One GoogleTest executable per *_test.cc.
+# *_umockdev_test.cc run under umockdev-wrapper (LD_PRELOAD) as ONE ctest entry each; they fail
+# (never skip) when the preload is missing, and any "[  SKIPPED ]" in their output fails them.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HEED_HW_TEST_USB REQUIRED IMPORTED_TARGET libusb-1.0)
+pkg_check_modules(HEED_HW_TEST_UMOCKDEV REQUIRED IMPORTED_TARGET umockdev-1.0)
+find_program(HEED_UMOCKDEV_WRAPPER umockdev-wrapper REQUIRED)
+
+file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+foreach(source ${sources})
+  get_filename_component(name ${source} NAME_WE)
+  set(target hardware_${name})
+  add_executable(${target} ${source})
+  target_link_libraries(${target} PRIVATE heed_hardware opencv_videoio opencv_imgcodecs
+                                          GTest::gtest GTest::gmock GTest::gtest_main)
+  # Tests may use the library's internal headers (message texts).
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/hardware/src)
+  target_compile_definitions(${target} PRIVATE
+      HEED_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HEED_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  if(name MATCHES "_umockdev_test$")
+    target_link_libraries(${target} PRIVATE PkgConfig::HEED_HW_TEST_UMOCKDEV
+                                            PkgConfig::HEED_HW_TEST_USB)
+    add_test(NAME hardware.${name}
+             COMMAND ${HEED_UMOCKDEV_WRAPPER} $<TARGET_FILE:${target}>
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    # ASan must otherwise come first in the preload list; leaks are checked elsewhere.
+    set_tests_properties(hardware.${name} PROPERTIES
+        ENVIRONMENT "ASAN_OPTIONS=verify_asan_link_order=0:detect_leaks=0"
+        FAIL_REGULAR_EXPRESSION "\\[  SKIPPED \\];not running under umockdev"
+        TIMEOUT 120)
+  else()
+    gtest_discover_tests(${target} TEST_PREFIX "hardware." DISCOVERY_TIMEOUT 60
+                         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  endif()
+endforeach()

@@ -1,0 +1,111 @@
+// The skin colour mask C_m (seed 2.1.2) against hand-computed pixels, incl. a wrapping interval.
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "heed/tracker/channels.h"
+
+namespace heed {
+namespace {
+
+// BGR order, as OpenCV stores pixels.
+bool Skin(const SkinClassifier& c, int b, int g, int r) {
+  cv::Mat img(1, 1, CV_8UC3, cv::Scalar(b, g, r)), mask;
+  c.Compute(img, &mask);
+  const bool image = mask.at<uchar>(0, 0) == 255;
+  EXPECT_EQ(image, c.IsSkin(b, g, r)) << b << "," << g << "," << r;
+  EXPECT_TRUE(mask.at<uchar>(0, 0) == 0 || mask.at<uchar>(0, 0) == 255);
+  return image;
+}
+
+TEST(Skin, UsualHsvByHand) {
+  Hsv h = ToHsv(100, 140, 200);  // R max: H = 60 (G - B) / (V - min) = 60 * 40 / 100
+  EXPECT_DOUBLE_EQ(h.h_deg, 24.0);
+  EXPECT_DOUBLE_EQ(h.s, 127.5);
+  EXPECT_DOUBLE_EQ(h.v, 200.0);
+  h = ToHsv(50, 200, 100);  // G max: H = 120 + 60 (B - R) / 150 = 100
+  EXPECT_DOUBLE_EQ(h.h_deg, 100.0);
+  h = ToHsv(200, 50, 100);  // B max: H = 240 + 60 (R - G) / 150 = 260
+  EXPECT_DOUBLE_EQ(h.h_deg, 260.0);
+  h = ToHsv(110, 100, 200);  // R max, G < B: H = 60 * (-10) / 100 + 360 = 354
+  EXPECT_DOUBLE_EQ(h.h_deg, 354.0);
+  h = ToHsv(128, 128, 128);
+  EXPECT_DOUBLE_EQ(h.h_deg, 0.0);
+  EXPECT_DOUBLE_EQ(h.s, 0.0);
+  h = ToHsv(0, 0, 0);
+  EXPECT_DOUBLE_EQ(h.s, 0.0);
+}
+
+TEST(Skin, SeedBoundsByHand) {
+  const SkinClassifier c{TrackerParams()};
+  EXPECT_TRUE(Skin(c, 100, 140, 200));   // H 24, S 127.5, V 200
+  EXPECT_FALSE(Skin(c, 100, 100, 200));  // H 0 < 8
+  EXPECT_TRUE(Skin(c, 50, 70, 200));     // H = 60 * 20 / 150 = 8 exactly: [8, 48[ includes 8
+  EXPECT_FALSE(Skin(c, 50, 69, 200));    // H = 7.6
+  EXPECT_FALSE(Skin(c, 100, 180, 200));  // H = 48 exactly: excluded
+  EXPECT_TRUE(Skin(c, 100, 179, 200));   // H = 47.4
+  EXPECT_TRUE(Skin(c, 50, 150, 255));    // S = 255 * 205 / 255 = 205: included
+  EXPECT_FALSE(Skin(c, 49, 150, 255));   // S = 206
+  EXPECT_TRUE(Skin(c, 190, 220, 255));   // S = 65: included, H = 27.7
+  EXPECT_FALSE(Skin(c, 191, 220, 255));  // S = 64
+  EXPECT_TRUE(Skin(c, 40, 60, 89));      // V = 89: included
+  EXPECT_FALSE(Skin(c, 40, 60, 88));     // V = 88
+  EXPECT_FALSE(Skin(c, 128, 128, 128));  // grey
+  EXPECT_FALSE(Skin(c, 200, 140, 100));  // blue: H = 240 + 60 * (100 - 140) / 100 = 216
+  EXPECT_TRUE(Skin(c, 150, 200, 255));   // V = 255 < v_u = 256: the upper bound never cuts
+}
+
+TEST(Skin, WrappingHueInterval) {
+  TrackerParams p;
+  p.skin_hue_low_deg = 340;  // Circ(340, 20) = [340, 360[ u [0, 20[
+  p.skin_hue_high_deg = 20;
+  const SkinClassifier c{p};
+  EXPECT_TRUE(InCircularInterval(350, 340, 20));
+  EXPECT_TRUE(InCircularInterval(0, 340, 20));
+  EXPECT_FALSE(InCircularInterval(20, 340, 20));
+  EXPECT_FALSE(InCircularInterval(339.9, 340, 20));
+  EXPECT_TRUE(Skin(c, 110, 100, 200));   // H 354
+  EXPECT_TRUE(Skin(c, 100, 100, 200));   // H 0
+  EXPECT_TRUE(Skin(c, 100, 115, 200));   // H 9
+  EXPECT_FALSE(Skin(c, 100, 134, 200));  // H 20.4
+  EXPECT_FALSE(Skin(c, 100, 150, 200));  // H 30
+  EXPECT_TRUE(Skin(c, 133, 100, 200));   // H = 360 - 60 * 33 / 100 = 340.2
+  EXPECT_FALSE(Skin(c, 134, 100, 200));  // H = 339.6
+  EXPECT_FALSE(Skin(c, 200, 140, 100));  // H 216
+}
+
+// The table must agree with the direct formula on every kind of colour.
+void CompareWithFormula(const TrackerParams& p, unsigned seed) {
+  const SkinClassifier c{p};
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> d(0, 255);
+  cv::Mat img(200, 250, CV_8UC3), mask;
+  for (int y = 0; y < img.rows; ++y)
+    for (int x = 0; x < img.cols; ++x) img.at<cv::Vec3b>(y, x) = cv::Vec3b(d(rng), d(rng), d(rng));
+  c.Compute(img, &mask);
+  int skin = 0;
+  for (int y = 0; y < img.rows; ++y) {
+    for (int x = 0; x < img.cols; ++x) {
+      const cv::Vec3b px = img.at<cv::Vec3b>(y, x);
+      const Hsv h = ToHsv(px[0], px[1], px[2]);
+      const bool expected = InCircularInterval(h.h_deg, p.skin_hue_low_deg, p.skin_hue_high_deg) &&
+                            h.s >= p.skin_sat_low && h.s <= p.skin_sat_high &&
+                            h.v >= p.skin_val_low && h.v <= p.skin_val_high;
+      ASSERT_EQ(mask.at<uchar>(y, x) == 255, expected) << px;
+      skin += expected;
+    }
+  }
+  EXPECT_GT(skin, 100);
+}
+
+TEST(Skin, TableAgreesWithTheFormula) {
+  CompareWithFormula(TrackerParams(), 1);
+  TrackerParams wrap;
+  wrap.skin_hue_low_deg = 300;
+  wrap.skin_hue_high_deg = 30.5;
+  wrap.skin_val_high = 200;
+  CompareWithFormula(wrap, 2);
+}
+
+}  // namespace
+}  // namespace heed

@@ -1,0 +1,76 @@
+#pragma once
+// The controlling process (seed 2.2.4), apart from the ordering (ordering.h):
+//   - the interest criterion on V-hat (camera frame) and f-hat, with hysteresis for the holder;
+//   - the fallback criterion m-hat > mu_motion and f-hat > mu_face;
+//   - the choice of the tracked head;
+//   - the absolute pan/tilt target that centres the tracked head when project(T) deviates from
+//     the image centre by more than centre_band_fraction of the image size in x or y;
+//   - the compensation of T, V, V-hat when the pan/tilt turns;
+//   - the horopter offset that keeps the tracked head's disparity inside the search range (2.1.3).
+
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "heed/tracker/camera_model.h"
+#include "heed/tracker/frame.h"
+#include "heed/tracker/geometry.h"
+#include "heed/tracker/head_state.h"
+#include "heed/tracker/output.h"
+#include "heed/tracker/params.h"
+
+namespace heed {
+
+/// The interest criterion (seed 2.2.4): sqrt(Vhx^2 + Vhy^2) < eta_lat, |Vhz| < eta_front (or the
+/// signed Vhz < eta_front when params.interest_front_abs is false), f-hat > theta_face. With
+/// `relaxed` (to keep the status): eta_lat and eta_front multiplied and theta_face divided by
+/// params.interest_hysteresis.
+bool MeetsInterest(const HeadState& head, const TrackerParams& params, bool relaxed);
+
+/// The fallback criterion (seed 2.2.4): m-hat > mu_motion and f-hat > mu_face.
+bool MeetsFallback(const HeadState& head, const TrackerParams& params);
+
+struct Selection {
+  std::optional<int> interested_id;
+  std::optional<int> tracked_id;
+  TrackReason reason = TrackReason::kNone;
+};
+
+/// Picks the interested and tracked heads among `ordered` (the kept heads in the controlling
+/// order). The previous holder keeps the status while it meets the relaxed criterion; otherwise
+/// the first head in the order meeting the strict criterion gets it. The tracked head is the
+/// interested one, else the first one meeting the fallback criterion.
+Selection SelectHeads(const std::vector<const HeadState*>& ordered,
+                      std::optional<int> previous_interested_id, const TrackerParams& params);
+
+/// Absolute pan/tilt angles that put p_LoH_L (camera frame at the current angles) on the optical
+/// axis, accounting for the camera's offset from the axes (fixed-point iteration on X_PL).
+PanTiltCommand CentreTarget(const RigGeometry& rig, const PanTiltState& current,
+                            const Eigen::Vector3d& p_LoH_L_mm);
+
+/// The seed's command rule: move (to CentreTarget) only when project(T) deviates from the image
+/// centre by more than params.centre_band_fraction of the width in u or of the height in v.
+PanTiltCommand PanTiltCommandFor(const CameraModel& camera, const RigGeometry& rig,
+                                 const TrackerParams& params, const PanTiltState& current,
+                                 const Eigen::Vector3d& p_LoH_L_mm);
+
+/// The pose change of the camera between two pan/tilt readings: X_L1L0 = X_PL(new)^-1 X_PL(old),
+/// mapping points of the old camera frame into the new one.
+Eigen::Isometry3d CameraMotion(const RigGeometry& rig, const PanTiltState& old_pt,
+                               const PanTiltState& new_pt);
+
+/// Applies a camera motion to a head state: T transformed, V and V-hat rotated only (seed 2.2.4).
+void CompensateHead(const Eigen::Isometry3d& X_L1L0, HeadState* head);
+
+/// The horopter offset for the next frame (2.1.3). `target_disparity_px` is the disparity of the
+/// head the offset follows (nullopt: none), `other_disparities_px` those of the other heads.
+/// With a target, the result keeps it inside [offset + margin, offset + disparities - margin]
+/// (clamped at offset >= 0) and, among such offsets, covers the most other heads inside
+/// [offset, offset + disparities), ties going to the offset nearest to `current_offset`.
+/// Without a target: params.horopter_default_offset_px.
+int ChooseHoropterOffset(std::optional<double> target_disparity_px,
+                         const std::vector<double>& other_disparities_px, int current_offset,
+                         int disparities, const TrackerParams& params);
+
+}  // namespace heed

@@ -1,0 +1,55 @@
+#pragma once
+// The controlling process's order relation (seed 2.2.4) and a sort that is well defined for it.
+//
+// greater(a, b), with the seed's pseudocode read as (one `if` guards the line below it):
+//   if only one of a, b has Delta_face < gamma_face:   return that one is a      (brief's reading)
+//   if both have Delta_face < gamma_face and |a.Df - b.Df| > beta_face: return a.Df < b.Df
+//   if |a.Tz - b.Tz| > beta_z:                         return a.Tz <= b.Tz
+//   if | |a.V| - |b.V| | > beta_V:                     return |a.V| < |b.V|
+//   if both have Delta_motion < gamma_motion and |a.Dm - b.Dm| > beta_motion: return a.Dm < b.Dm
+//   return a.age > b.age
+// (gamma_face 20 s, gamma_motion 7 s, beta_face 5 s, beta_motion 3 s, beta_z 300 mm, beta_V
+// 100 mm/s; the last two are not given by the seed.)
+//
+// Thresholded differences make this relation intransitive (a > b > c > a is possible), so it is
+// not a strict weak ordering and std::sort with it is undefined behaviour. OrderHeads ranks
+// instead: each head scores the number of other heads it is greater than ("wins"); heads are
+// listed by wins (most first), ties by age (older first), then id (smaller first). The result is
+// deterministic, well defined for any relation, does not depend on the input order, and equals
+// the sorted order whenever the relation happens to be a strict total order on the input.
+
+#include <algorithm>
+#include <vector>
+
+#include "heed/tracker/head_state.h"
+#include "heed/tracker/params.h"
+
+namespace heed {
+
+/// The seed's greater(a, b) (2.2.4).
+bool Greater(const HeadState& a, const HeadState& b, const TrackerParams& params);
+
+/// Indices into `heads` in the controlling order (see above).
+std::vector<int> OrderHeads(const std::vector<HeadState>& heads, const TrackerParams& params);
+
+/// The same ranking for any relation greater(i, j) on n items, with tie keys age (larger first)
+/// and id (smaller first): used by OrderHeads and by the tests with intransitive inputs.
+template <typename GreaterFn>
+std::vector<int> RankByWins(int n, GreaterFn&& greater, const std::vector<double>& age,
+                            const std::vector<int>& id) {
+  std::vector<int> wins(n, 0);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      if (i != j && greater(i, j)) ++wins[i];
+  std::vector<int> order(n);
+  for (int i = 0; i < n; ++i) order[i] = i;
+  // (wins, age, -id) is a strict total order (ids are unique), so std::sort is well defined.
+  std::sort(order.begin(), order.end(), [&](int i, int j) {
+    if (wins[i] != wins[j]) return wins[i] > wins[j];
+    if (age[i] != age[j]) return age[i] > age[j];
+    return id[i] < id[j];
+  });
+  return order;
+}
+
+}  // namespace heed

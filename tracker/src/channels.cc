@@ -1,0 +1,280 @@
+// Input channels (seed 2.1) and the image helpers of the updating process (seed 2.2.2).
+#include "heed/tracker/channels.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <opencv2/imgproc.hpp>
+
+namespace heed {
+
+Hsv ToHsv(std::uint8_t b, std::uint8_t g, std::uint8_t r) {
+  const int mx = std::max({r, g, b});
+  const int mn = std::min({r, g, b});
+  const int delta = mx - mn;
+  Hsv hsv;
+  hsv.v = mx;
+  hsv.s = mx == 0 ? 0.0 : 255.0 * delta / mx;
+  if (delta == 0) return hsv;  // grey: H = 0
+  double h;
+  // seed 2.1.2: the sector of the maximum, R first, then G, then B (usual HSV offsets 0, 120,
+  // 240; the seed prints 180 for the G sector, read as the usual 120).
+  if (mx == r) {
+    h = 60.0 * (g - b) / delta;
+  } else if (mx == g) {
+    h = 120.0 + 60.0 * (b - r) / delta;
+  } else {
+    h = 240.0 + 60.0 * (r - g) / delta;
+  }
+  if (h < 0) h += 360.0;
+  if (h >= 360.0) h -= 360.0;
+  hsv.h_deg = h;
+  return hsv;
+}
+
+bool InCircularInterval(double h_deg, double a_deg, double b_deg) {
+  if (a_deg <= b_deg) return h_deg >= a_deg && h_deg < b_deg;  // [a, b[
+  return h_deg >= a_deg || h_deg < b_deg;                      // [a, 360[ u [0, b[
+}
+
+SkinClassifier::SkinClassifier(const TrackerParams& params)
+    : hue_ok_(3 * 256 * 511, 0), s_low_(params.skin_sat_low), s_high_(params.skin_sat_high) {
+  // V in [v_l, v_u] on integers.
+  v_low_ = static_cast<int>(std::ceil(params.skin_val_low));
+  v_high_ = static_cast<int>(std::floor(params.skin_val_high));
+  // The hue table: exact real-valued hue of every (sector, delta, numerator) in the same
+  // arithmetic as ToHsv.
+  const double offsets[3] = {0.0, 120.0, 240.0};
+  for (int sector = 0; sector < 3; ++sector) {
+    for (int delta = 0; delta < 256; ++delta) {
+      for (int num = -delta; num <= delta; ++num) {
+        double h = 0.0;
+        if (delta > 0) {
+          h = offsets[sector] + 60.0 * num / delta;
+          if (h < 0) h += 360.0;
+          if (h >= 360.0) h -= 360.0;
+        }
+        hue_ok_[(sector * 256 + delta) * 511 + num + 255] =
+            InCircularInterval(h, params.skin_hue_low_deg, params.skin_hue_high_deg) ? 1 : 0;
+      }
+    }
+  }
+  // S and V tests as one table over (max, max - min).
+  sv_ok_.assign(256 * 256, 0);
+  for (int v = 0; v < 256; ++v)
+    for (int d = 0; d <= v; ++d) sv_ok_[v * 256 + d] = SvOk(v, v - d) ? 255 : 0;
+}
+
+bool SkinClassifier::SvOk(int v, int mn) const {
+  if (v < v_low_ || v > v_high_) return false;
+  const double s = v == 0 ? 0.0 : 255.0 * (v - mn) / v;
+  return s >= s_low_ && s <= s_high_;
+}
+
+bool SkinClassifier::IsSkin(std::uint8_t b, std::uint8_t g, std::uint8_t r) const {
+  const int mx = std::max({r, g, b});
+  const int mn = std::min({r, g, b});
+  if (!SvOk(mx, mn)) return false;
+  const int delta = mx - mn;
+  int sector, num;
+  if (mx == r) {
+    sector = 0, num = g - b;
+  } else if (mx == g) {
+    sector = 1, num = b - r;
+  } else {
+    sector = 2, num = r - g;
+  }
+  return hue_ok_[(sector * 256 + delta) * 511 + num + 255] != 0;
+}
+
+void SkinClassifier::Compute(const cv::Mat& bgr, cv::Mat* mask) const {
+  CV_Assert(bgr.type() == CV_8UC3);
+  mask->create(bgr.size(), CV_8U);
+  const std::uint8_t* hue = hue_ok_.data();
+  const std::uint8_t* sv = sv_ok_.data();
+  for (int y = 0; y < bgr.rows; ++y) {
+    const std::uint8_t* p = bgr.ptr<std::uint8_t>(y);
+    std::uint8_t* out = mask->ptr<std::uint8_t>(y);
+    for (int x = 0; x < bgr.cols; ++x, p += 3) {
+      const int b = p[0], g = p[1], r = p[2];
+      const int mx = std::max(r, std::max(g, b));
+      const int mn = std::min(r, std::min(g, b));
+      const int delta = mx - mn;
+      int sector, num;
+      if (mx == r) {
+        sector = 0, num = g - b;
+      } else if (mx == g) {
+        sector = 1, num = b - r;
+      } else {
+        sector = 2, num = r - g;
+      }
+      out[x] = sv[mx * 256 + delta] & (hue[(sector * 256 + delta) * 511 + num + 255] ? 255 : 0);
+    }
+  }
+}
+
+void ComputeMotionMask(const cv::Mat& grey_now, const cv::Mat& grey_prev, int threshold_grey,
+                       cv::Mat* mask) {
+  CV_Assert(grey_now.type() == CV_8U && grey_prev.type() == CV_8U &&
+            grey_now.size() == grey_prev.size());
+  cv::Mat diff;
+  cv::absdiff(grey_now, grey_prev, diff);
+  // seed 2.1.1: M_m = |I(t) - I(t-1)| > delta_m
+  cv::threshold(diff, *mask, threshold_grey, 255, cv::THRESH_BINARY);
+}
+
+void DepthFromDisparity(const cv::Mat& disparity_px16, const CameraModel& camera,
+                        cv::Mat* depth_mm) {
+  CV_Assert(disparity_px16.type() == CV_16S);
+  depth_mm->create(disparity_px16.size(), CV_32F);
+  // z = f B / (D / 16), through a table over the 1/16 px disparities (built when f B changes).
+  thread_local std::vector<float> lut;
+  thread_local double lut_k = 0.0;
+  const double k = 16.0 * camera.fx_px * camera.baseline_mm;
+  if (lut.empty() || lut_k != k) {
+    lut.assign(32768, 0.0f);
+    for (int d = 1; d < 32768; ++d) lut[d] = static_cast<float>(k / d);
+    lut_k = k;
+  }
+  const float* table = lut.data();
+  for (int y = 0; y < disparity_px16.rows; ++y) {
+    const short* d = disparity_px16.ptr<short>(y);
+    float* z = depth_mm->ptr<float>(y);
+    for (int x = 0; x < disparity_px16.cols; ++x) z[x] = d[x] > 0 ? table[d[x]] : 0.0f;
+  }
+}
+
+void DisparityFromDepth(const cv::Mat& depth_mm, const CameraModel& camera,
+                        cv::Mat* disparity_px16) {
+  CV_Assert(depth_mm.type() == CV_32F);
+  disparity_px16->create(depth_mm.size(), CV_16S);
+  const double k = 16.0 * camera.fx_px * camera.baseline_mm;
+  for (int y = 0; y < depth_mm.rows; ++y) {
+    const float* z = depth_mm.ptr<float>(y);
+    short* d = disparity_px16->ptr<short>(y);
+    for (int x = 0; x < depth_mm.cols; ++x) {
+      const double v = z[x] > 0 && std::isfinite(z[x]) ? std::round(k / z[x]) : 0.0;
+      d[x] = static_cast<short>(std::min(v, 32767.0));
+    }
+  }
+}
+
+void SanitizeDepth(const cv::Mat& depth_mm, cv::Mat* out) {
+  CV_Assert(depth_mm.type() == CV_32F);
+  out->create(depth_mm.size(), CV_32F);
+  for (int y = 0; y < depth_mm.rows; ++y) {
+    const float* z = depth_mm.ptr<float>(y);
+    float* o = out->ptr<float>(y);
+    for (int x = 0; x < depth_mm.cols; ++x) o[x] = (z[x] > 0 && std::isfinite(z[x])) ? z[x] : 0.0f;
+  }
+}
+
+cv::Rect ClipRect(const cv::Rect& r, int width, int height) {
+  return r & cv::Rect(0, 0, width, height);
+}
+
+cv::Mat FilterDepth(const cv::Mat& depth_mm, const cv::Rect& roi, double low_mm, double high_mm) {
+  const cv::Rect c = ClipRect(roi, depth_mm.cols, depth_mm.rows);
+  cv::Mat out;
+  if (c.empty())
+    return cv::Mat(std::max(roi.height, 0), std::max(roi.width, 0), CV_8U, cv::Scalar(0));
+  // Depth 0 marks invalid pixels: never inside the band.
+  const double low = std::max(low_mm, static_cast<double>(std::numeric_limits<float>::min()));
+  cv::inRange(depth_mm(c), low, high_mm, out);
+  return out;
+}
+
+int CountInRect(const cv::Mat& mask, const cv::Rect& r) {
+  const cv::Rect c = ClipRect(r, mask.cols, mask.rows);
+  if (c.empty()) return 0;
+  return cv::countNonZero(mask(c));
+}
+
+std::optional<MaxRectResult> MaxRect(const cv::Mat& mask, const cv::Rect& r, int w, int h,
+                                     const cv::Point2d& prefer_centre) {
+  CV_Assert(mask.type() == CV_8U);
+  const cv::Rect c = ClipRect(r, mask.cols, mask.rows);
+  if (c.empty() || w <= 0 || h <= 0) return std::nullopt;
+  w = std::min(w, c.width);
+  h = std::min(h, c.height);
+  cv::Mat ones, integral;
+  cv::min(mask(c), 1, ones);  // non-zero -> 1
+  cv::integral(ones, integral, CV_32S);
+  MaxRectResult best;
+  double best_d2 = std::numeric_limits<double>::infinity();
+  bool have = false;
+  for (int y = 0; y + h <= c.height; ++y) {
+    for (int x = 0; x + w <= c.width; ++x) {
+      const int n = IntegralSum(integral, x, y, w, h);
+      if (have && n < best.count) continue;
+      const double dx = c.x + x + (w - 1) / 2.0 - prefer_centre.x;
+      const double dy = c.y + y + (h - 1) / 2.0 - prefer_centre.y;
+      const double d2 = dx * dx + dy * dy;
+      if (!have || n > best.count || d2 < best_d2) {
+        best.rect = cv::Rect(c.x + x, c.y + y, w, h);
+        best.count = n;
+        best_d2 = d2;
+        have = true;
+      }
+    }
+  }
+  return best;
+}
+
+namespace {
+
+template <typename Accept>
+std::optional<Eigen::Vector3d> Mean3D(const cv::Mat& depth_mm, const CameraModel& camera,
+                                      const cv::Rect& r, int min_pixels, Accept&& accept) {
+  CV_Assert(depth_mm.type() == CV_32F);
+  const cv::Rect c = ClipRect(r, depth_mm.cols, depth_mm.rows);
+  double su = 0, sv = 0, sz = 0;
+  long n = 0;
+  for (int y = c.y; y < c.y + c.height; ++y) {
+    const float* z = depth_mm.ptr<float>(y);
+    double row_u = 0, row_z = 0;
+    long row_n = 0;
+    for (int x = c.x; x < c.x + c.width; ++x) {
+      const float zz = z[x];
+      if (zz > 0 && accept(x, y, zz)) {
+        row_u += x * static_cast<double>(zz);
+        row_z += zz;
+        ++row_n;
+      }
+    }
+    su += row_u;
+    sv += y * row_z;
+    sz += row_z;
+    n += row_n;
+  }
+  if (n < min_pixels || n == 0) return std::nullopt;
+  // mean of ((u - cx) z / fx, (v - cy) z / fy, z)
+  return Eigen::Vector3d((su - camera.cx_px * sz) / (n * camera.fx_px),
+                         (sv - camera.cy_px * sz) / (n * camera.fy_px), sz / n);
+}
+
+}  // namespace
+
+std::optional<Eigen::Vector3d> Calc3DPos(const cv::Mat& depth_mm, const CameraModel& camera,
+                                         const cv::Rect& r, const cv::Mat* mask, int min_pixels,
+                                         const cv::Point& mask_origin) {
+  if (mask == nullptr || mask->empty())
+    return Mean3D(depth_mm, camera, r, min_pixels, [](int, int, float) { return true; });
+  CV_Assert(mask->type() == CV_8U);
+  // Only the part of r the mask covers can count.
+  const cv::Rect covered = r & cv::Rect(mask_origin, mask->size());
+  return Mean3D(depth_mm, camera, covered, min_pixels, [&](int x, int y, float) {
+    return mask->at<std::uint8_t>(y - mask_origin.y, x - mask_origin.x) != 0;
+  });
+}
+
+std::optional<Eigen::Vector3d> Calc3DPosInBand(const cv::Mat& depth_mm, const CameraModel& camera,
+                                               const cv::Rect& r, double low_mm, double high_mm,
+                                               int min_pixels) {
+  const float lo = static_cast<float>(low_mm), hi = static_cast<float>(high_mm);
+  return Mean3D(depth_mm, camera, r, min_pixels,
+                [lo, hi](int, int, float z) { return z >= lo && z <= hi; });
+}
+
+}  // namespace heed

@@ -1,0 +1,142 @@
+// The controlling process (seed 2.2.4): interest, tracking choice, pan/tilt command,
+// compensation, and the horopter offset (2.1.3).
+#include "heed/tracker/control.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace heed {
+
+bool MeetsInterest(const HeadState& head, const TrackerParams& p, bool relaxed) {
+  const double k = relaxed ? p.interest_hysteresis : 1.0;
+  const Eigen::Vector3d vh = head.VHat();
+  const double lateral = std::hypot(vh.x(), vh.y());
+  const double front = p.interest_front_abs ? std::abs(vh.z()) : vh.z();
+  // seed 2.2.4: sqrt(Vhx^2 + Vhy^2) < eta_lat, Vhz < eta_front, f-hat > theta_face (printed "<").
+  return lateral < k * p.eta_lat_mm_s && front < k * p.eta_front_mm_s &&
+         head.FHat() > p.theta_face / k;
+}
+
+bool MeetsFallback(const HeadState& head, const TrackerParams& p) {
+  return head.MHat() > p.mu_motion && head.FHat() > p.mu_face;
+}
+
+Selection SelectHeads(const std::vector<const HeadState*>& ordered,
+                      std::optional<int> previous_interested_id, const TrackerParams& params) {
+  Selection s;
+  // The holder keeps the status under the relaxed criterion.
+  if (previous_interested_id) {
+    for (const HeadState* h : ordered) {
+      if (h->id == *previous_interested_id && MeetsInterest(*h, params, /*relaxed=*/true)) {
+        s.interested_id = h->id;
+        break;
+      }
+    }
+  }
+  // Otherwise the first head in the order meeting the strict criterion.
+  if (!s.interested_id) {
+    for (const HeadState* h : ordered) {
+      if (MeetsInterest(*h, params, /*relaxed=*/false)) {
+        s.interested_id = h->id;
+        break;
+      }
+    }
+  }
+  if (s.interested_id) {
+    s.tracked_id = s.interested_id;
+    s.reason = TrackReason::kInterested;
+    return s;
+  }
+  for (const HeadState* h : ordered) {
+    if (MeetsFallback(*h, params)) {
+      s.tracked_id = h->id;
+      s.reason = TrackReason::kFallback;
+      break;
+    }
+  }
+  return s;
+}
+
+PanTiltCommand CentreTarget(const RigGeometry& rig, const PanTiltState& current,
+                            const Eigen::Vector3d& p_LoH_L_mm) {
+  const Eigen::Vector3d p_PoH_P = X_PL(rig, current.pan_rad, current.tilt_rad) * p_LoH_L_mm;
+  double pan = current.pan_rad, tilt = current.tilt_rad;
+  // Fixed-point iteration: turn by the head's angular offset as seen from the camera until it
+  // lies on the optical axis (the camera sits off the axes, so one step is not exact).
+  for (int i = 0; i < 50; ++i) {
+    const Eigen::Vector3d p_L = X_PL(rig, pan, tilt).inverse() * p_PoH_P;
+    if (!(p_L.z() > 0)) break;
+    const double ex = std::atan2(p_L.x(), p_L.z());                       // > 0: head to the right
+    const double ey = std::atan2(p_L.y(), std::hypot(p_L.x(), p_L.z()));  // > 0: head below
+    pan += ex;                                                            // pan > 0 turns right
+    tilt -= ey;                                                           // tilt > 0 turns up
+    if (std::abs(ex) < 1e-10 && std::abs(ey) < 1e-10) break;
+  }
+  PanTiltCommand c;
+  c.move = true;
+  c.pan_rad = pan;
+  c.tilt_rad = tilt;
+  return c;
+}
+
+PanTiltCommand PanTiltCommandFor(const CameraModel& camera, const RigGeometry& rig,
+                                 const TrackerParams& params, const PanTiltState& current,
+                                 const Eigen::Vector3d& p_LoH_L_mm) {
+  PanTiltCommand none;
+  none.pan_rad = current.pan_rad;
+  none.tilt_rad = current.tilt_rad;
+  if (!(p_LoH_L_mm.z() > 0)) return none;
+  const Eigen::Vector2d uv = camera.Project(p_LoH_L_mm);
+  // seed 2.2.4: move when x or y deviates more than 10 % of the image size from the centre.
+  const double du = std::abs(uv.x() - (camera.width_px - 1) / 2.0);
+  const double dv = std::abs(uv.y() - (camera.height_px - 1) / 2.0);
+  if (du <= params.centre_band_fraction * camera.width_px &&
+      dv <= params.centre_band_fraction * camera.height_px)
+    return none;
+  return CentreTarget(rig, current, p_LoH_L_mm);
+}
+
+Eigen::Isometry3d CameraMotion(const RigGeometry& rig, const PanTiltState& old_pt,
+                               const PanTiltState& new_pt) {
+  return X_PL(rig, new_pt.pan_rad, new_pt.tilt_rad).inverse() *
+         X_PL(rig, old_pt.pan_rad, old_pt.tilt_rad);
+}
+
+void CompensateHead(const Eigen::Isometry3d& X_L1L0, HeadState* head) {
+  const Eigen::Matrix3d R = X_L1L0.linear();
+  head->T_mm = X_L1L0 * head->T_mm;
+  // V and V-hat: orientation only, not the pan/tilt's own speed (seed 2.2.4).
+  head->V_mm_s = R * head->V_mm_s;
+  if (head->V_hat_mm_s.initialised) head->V_hat_mm_s.value = R * head->V_hat_mm_s.value;
+}
+
+int ChooseHoropterOffset(std::optional<double> target_disparity_px,
+                         const std::vector<double>& other_disparities_px, int current_offset,
+                         int disparities, const TrackerParams& params) {
+  if (!target_disparity_px || !std::isfinite(*target_disparity_px))
+    return params.horopter_default_offset_px;
+  const double d = *target_disparity_px;
+  const int m = params.horopter_margin_px;
+  // Keep d inside [o + m, o + disparities - m].
+  int lo = static_cast<int>(std::ceil(d - (disparities - m)));
+  int hi = static_cast<int>(std::floor(d - m));
+  lo = std::max(lo, 0);
+  if (hi < lo) return lo;  // the target is nearer than margin px of disparity: offset 0
+  int best = lo, best_count = -1;
+  int best_dist = std::numeric_limits<int>::max();
+  for (int o = lo; o <= hi; ++o) {
+    int count = 0;
+    for (double od : other_disparities_px)
+      if (od >= o && od < o + disparities) ++count;
+    const int dist = std::abs(o - current_offset);
+    if (count > best_count || (count == best_count && dist < best_dist)) {
+      best = o;
+      best_count = count;
+      best_dist = dist;
+    }
+  }
+  return best;
+}
+
+}  // namespace heed

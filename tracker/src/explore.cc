@@ -1,0 +1,108 @@
+// The exploration process's template matching (seed 2.2.3); the score is documented in explore.h.
+#include "heed/tracker/explore.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+#include "heed/tracker/channels.h"
+
+namespace heed {
+
+ExploreTemplate MakeExploreTemplate(const CameraModel& camera, const TrackerParams& params,
+                                    double depth_mm) {
+  ExploreTemplate t;
+  // seed 2.2.3: the inner rectangle has the expected size of a head at depth r.
+  t.inner_w_px =
+      std::max(1, static_cast<int>(std::lround(camera.fx_px * params.head_width_mm / depth_mm)));
+  t.inner_h_px =
+      std::max(1, static_cast<int>(std::lround(camera.fy_px * params.head_height_mm / depth_mm)));
+  t.side_margin_px = std::max(
+      1, static_cast<int>(std::lround(params.explore_side_margin_fraction * t.inner_w_px)));
+  t.top_margin_px =
+      std::max(1, static_cast<int>(std::lround(params.explore_top_margin_fraction * t.inner_h_px)));
+  return t;
+}
+
+namespace {
+
+// Fraction of ones in [x0, x1) x [y0, y1) clipped to the image; 0 when nothing is inside.
+double ClippedFraction(const cv::Mat& integral, int width, int height, int x0, int y0, int x1,
+                       int y1) {
+  x0 = std::max(x0, 0);
+  y0 = std::max(y0, 0);
+  x1 = std::min(x1, width);
+  y1 = std::min(y1, height);
+  if (x1 <= x0 || y1 <= y0) return 0.0;
+  const int area = (x1 - x0) * (y1 - y0);
+  return static_cast<double>(IntegralSum(integral, x0, y0, x1 - x0, y1 - y0)) / area;
+}
+
+double MarginFraction(const cv::Mat& integral, int width, int height, int x, int y,
+                      const ExploreTemplate& t) {
+  const int w = t.inner_w_px, h = t.inner_h_px, m = t.side_margin_px, mt = t.top_margin_px;
+  const double left = ClippedFraction(integral, width, height, x - m, y, x, y + h);
+  const double right = ClippedFraction(integral, width, height, x + w, y, x + w + m, y + h);
+  const double top = ClippedFraction(integral, width, height, x - m, y - mt, x + w + m, y);
+  return std::max({left, right, top});
+}
+
+}  // namespace
+
+double ExploreScore(const cv::Mat& integral01, int width, int height, int x, int y,
+                    const ExploreTemplate& t) {
+  const double inner =
+      static_cast<double>(IntegralSum(integral01, x, y, t.inner_w_px, t.inner_h_px)) /
+      (static_cast<double>(t.inner_w_px) * t.inner_h_px);
+  return inner - MarginFraction(integral01, width, height, x, y, t);
+}
+
+std::vector<ExploreMatch> FindHeadMatches(const cv::Mat& mask_j, const ExploreTemplate& t,
+                                          double threshold) {
+  CV_Assert(mask_j.type() == CV_8U);
+  std::vector<ExploreMatch> matches;
+  const int width = mask_j.cols, height = mask_j.rows;
+  const int w = t.inner_w_px, h = t.inner_h_px;
+  if (w > width || h > height) return matches;
+  cv::Mat ones, integral;
+  cv::min(mask_j, 1, ones);
+  cv::integral(ones, integral, CV_32S);
+  const int stride = w < 16 ? 1 : w / 16;
+  const double area = static_cast<double>(w) * h;
+  for (int y = 0; y + h <= height; y += stride) {
+    for (int x = 0; x + w <= width; x += stride) {
+      const double inner = IntegralSum(integral, x, y, w, h) / area;
+      if (inner <= threshold) continue;  // score <= frac(I)
+      const double score = inner - MarginFraction(integral, width, height, x, y, t);
+      if (score > threshold) matches.push_back({cv::Rect(x, y, w, h), score});
+    }
+  }
+  // Best first; equal scores keep raster order (stable).
+  std::stable_sort(matches.begin(), matches.end(),
+                   [](const ExploreMatch& a, const ExploreMatch& b) { return a.score > b.score; });
+  std::vector<ExploreMatch> kept;
+  for (const ExploreMatch& m : matches) {
+    bool overlaps = false;
+    for (const ExploreMatch& k : kept) {
+      if ((m.inner_px & k.inner_px).area() > 0) {
+        overlaps = true;
+        break;
+      }
+    }
+    if (!overlaps) kept.push_back(m);
+  }
+  return kept;
+}
+
+std::vector<double> ExploreDepths(const TrackerParams& params) {
+  std::vector<double> depths;
+  for (int i = 0;; ++i) {
+    const double r = params.explore_min_depth_mm + i * params.explore_step_mm;
+    if (r > params.explore_max_depth_mm + 1e-9) break;
+    depths.push_back(r);
+  }
+  return depths;
+}
+
+}  // namespace heed

@@ -1,0 +1,487 @@
+// The seed's tracker (Cogniron D3.3.1, section 2): one Step per frame runs compensation (2.2.4),
+// the channels (2.1), updating (2.2.2), exploring (2.2.3) and controlling (2.2.4) in this order.
+#include "heed/tracker/tracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include <opencv2/core/check.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "heed/tracker/channels.h"
+#include "heed/tracker/control.h"
+#include "heed/tracker/explore.h"
+#include "heed/tracker/face_detector.h"
+#include "heed/tracker/head_state.h"
+#include "heed/tracker/ordering.h"
+#include "heed/tracker/stereo_matcher.h"
+
+namespace heed {
+
+namespace {
+
+const TrackerParams& Validated(const TrackerParams& p) {
+  p.Validate();
+  return p;
+}
+const RigGeometry& Validated(const RigGeometry& r) {
+  r.Validate();
+  return r;
+}
+
+std::string SizeString(const cv::Size& s) {
+  std::ostringstream os;
+  os << s.width << "x" << s.height;
+  return os.str();
+}
+
+[[noreturn]] void BadFrame(const std::string& what) {
+  throw std::invalid_argument("StereoFrame." + what);
+}
+
+void CheckImage(const cv::Mat& m, const char* name, int type, const cv::Size& size,
+                const char* size_what) {
+  if (m.empty()) BadFrame(std::string(name) + ": empty image");
+  if (m.type() != type)
+    BadFrame(std::string(name) + ": type " + cv::typeToString(m.type()) + ", expected " +
+             cv::typeToString(type));
+  if (m.size() != size)
+    BadFrame(std::string(name) + ": size " + SizeString(m.size()) + ", expected " + size_what +
+             " " + SizeString(size));
+}
+
+StereoMatcherConfig MainConfig(const TrackerParams& p) {
+  StereoMatcherConfig c;
+  c.window_px = p.stereo_window_px;
+  c.disparities = p.stereo_disparities;
+  c.texture_threshold = p.stereo_texture_threshold;
+  c.uniqueness_ratio = p.stereo_uniqueness_ratio;
+  c.pad_left = p.stereo_pad_left;
+  return c;
+}
+
+StereoMatcherConfig CoarseConfig(const TrackerParams& p) {
+  StereoMatcherConfig c = MainConfig(p);
+  c.window_px = p.coarse_stereo_window_px;
+  return c;
+}
+
+// The camera model of an image downscaled by 2 (pixel centres: u' = (u + 0.5) / 2 - 0.5).
+CameraModel HalfResolution(const CameraModel& c) {
+  CameraModel h = c;
+  h.width_px = c.width_px / 2;
+  h.height_px = c.height_px / 2;
+  h.fx_px = c.fx_px / 2;
+  h.fy_px = c.fy_px / 2;
+  h.cx_px = (c.cx_px + 0.5) / 2 - 0.5;
+  h.cy_px = (c.cy_px + 0.5) / 2 - 0.5;
+  return h;
+}
+
+}  // namespace
+
+struct Tracker::Impl {
+  Impl(const TrackerParams& p, const RigGeometry& r)
+      : params(Validated(p)),
+        rig(Validated(r)),
+        skin(params),
+        faces(params),
+        main_matcher(MainConfig(params)),
+        coarse_matcher(CoarseConfig(params)),
+        depths(ExploreDepths(params)),
+        horopter_offset(params.horopter_default_offset_px) {}
+
+  TrackerParams params;
+  RigGeometry rig;
+  SkinClassifier skin;
+  FaceDetector faces;
+  StereoMatcher main_matcher;
+  StereoMatcher coarse_matcher;
+  std::vector<double> depths;
+  std::size_t next_depth = 0;
+
+  // The state (seed 2.2: "uniquely determined by a set of head states"), in the last order.
+  std::vector<HeadState> heads;
+  int next_id = 1;  // monotonic, never reused
+  std::optional<int> interested_id;
+  int horopter_offset = 0;
+
+  // The previous frame.
+  bool have_prev = false;
+  double prev_t_s = 0.0;
+  PanTiltState prev_pantilt;
+  cv::Size prev_size;
+  cv::Mat prev_grey;
+
+  // This frame's channels.
+  const StereoFrame* frame = nullptr;
+  CameraModel camera;
+  cv::Mat grey, right_grey, skin_mask, motion_mask, disparity, depth;
+  bool motion_valid = false;
+  bool matched = false;  // D came from our matcher (not supplied)
+  TrackerDebugImages debug;
+
+  void ValidateFrame(const StereoFrame& f) const;
+  void ComputeChannels(const StereoFrame& f);
+  void UpdateHead(HeadState* h, double dt_s);
+  int Explore(double depth_mm);
+  void Control(TrackerOutput* out, int* removed);
+  TrackerOutput Step(const StereoFrame& f);
+};
+
+void Tracker::Impl::ValidateFrame(const StereoFrame& f) const {
+  f.camera.Validate();
+  if (!std::isfinite(f.timestamp_s)) {
+    std::ostringstream os;
+    os << "timestamp_s = " << f.timestamp_s << ": expected a finite time";
+    BadFrame(os.str());
+  }
+  if (have_prev && !(f.timestamp_s > prev_t_s)) {
+    std::ostringstream os;
+    os.precision(17);
+    os << "timestamp_s = " << f.timestamp_s << ": expected > the previous frame's " << prev_t_s
+       << " (timestamps must strictly increase)";
+    BadFrame(os.str());
+  }
+  if (!std::isfinite(f.pantilt.pan_rad) || !std::isfinite(f.pantilt.tilt_rad))
+    BadFrame("pantilt: pan_rad and tilt_rad must be finite");
+  const cv::Size size(f.camera.width_px, f.camera.height_px);
+  CheckImage(f.left_bgr, "left_bgr", CV_8UC3, size, "the camera model's");
+  if (have_prev && size != prev_size)
+    BadFrame("camera: image size changed from " + SizeString(prev_size) + " to " +
+             SizeString(size) + " within a stream");
+  const bool supplied = !f.disparity_px16.empty() || !f.depth_mm.empty();
+  if (!f.right_bgr.empty() || !supplied) {
+    if (f.right_bgr.empty())
+      BadFrame("right_bgr: empty image, and neither disparity_px16 nor depth_mm is given");
+    CheckImage(f.right_bgr, "right_bgr", CV_8UC3, f.left_bgr.size(), "the left image's");
+  }
+  if (!f.disparity_px16.empty())
+    CheckImage(f.disparity_px16, "disparity_px16", CV_16SC1, size, "the left image's");
+  if (!f.depth_mm.empty()) CheckImage(f.depth_mm, "depth_mm", CV_32FC1, size, "the left image's");
+}
+
+void Tracker::Impl::ComputeChannels(const StereoFrame& f) {
+  // Reuse a buffer only when nobody outside holds it, so images handed out by LastDebugImages
+  // stay unchanged after later steps (and steady-state steps allocate nothing).
+  debug = TrackerDebugImages();
+  for (cv::Mat* m : {&grey, &skin_mask, &motion_mask, &disparity, &depth})
+    if (m->u != nullptr && m->u->refcount > 1) m->release();
+  cv::cvtColor(f.left_bgr, grey, cv::COLOR_BGR2GRAY);  // I(t)
+  skin.Compute(f.left_bgr, &skin_mask);                // C_m (2.1.2)
+  // seed 2.1.1: only while the pan/tilt is still, and was still at the previous frame.
+  motion_valid = have_prev && !f.pantilt.moving && !prev_pantilt.moving;
+  if (motion_valid)
+    ComputeMotionMask(grey, prev_grey, params.motion_threshold_grey, &motion_mask);
+  else
+    motion_mask.release();
+  matched = false;
+  if (!f.disparity_px16.empty()) {
+    f.disparity_px16.copyTo(disparity);
+    DepthFromDisparity(disparity, camera, &depth);
+  } else if (!f.depth_mm.empty()) {
+    SanitizeDepth(f.depth_mm, &depth);
+    DisparityFromDepth(depth, camera, &disparity);
+  } else {
+    // seed 2.1.3: block matching with the horopter offset.
+    cv::cvtColor(f.right_bgr, right_grey, cv::COLOR_BGR2GRAY);
+    main_matcher.Compute(grey, right_grey, horopter_offset, &disparity);
+    DepthFromDisparity(disparity, camera, &depth);
+    matched = true;
+  }
+}
+
+void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
+  const TrackerParams& p = params;
+  h->updated = h->face_tried = h->face_found = false;
+  h->age_s += dt_s;
+  h->since_face_s += dt_s;
+  h->since_face_try_s += dt_s;
+  h->since_motion_s += dt_s;
+  // Time since the last successful update: Delta, plus the frames the head was invisible.
+  const double dt_meas = h->invisible_s + dt_s;
+  auto invisible = [&] { h->invisible_s += dt_s; };  // Delta_inv(t+1) = Delta_inv + Delta
+
+  const bool moving = frame->pantilt.moving;
+  const double b = moving ? 2.0 * p.search_border_mm : p.search_border_mm;
+  // seed 2.2.2: T' = T + Delta V, B_rect = faceRect(T'), S_rect = searchRect(T').
+  const Eigen::Vector3d T1 = h->T_mm + dt_meas * h->V_mm_s;
+  const auto B = FaceRect(camera, T1, p.head_width_mm, p.head_height_mm);
+  const auto S = SearchRect(camera, T1, p.head_width_mm, p.head_height_mm, b);
+  h->search_rect_px = S ? ClipRect(*S, camera.width_px, camera.height_px) : cv::Rect();
+  if (!B || !InsideImage(*B, camera.width_px, camera.height_px)) return invisible();
+  const cv::Rect S_rect = h->search_rect_px;
+
+  // seed 2.2.2: J = C_m AND filter(D, T'_z - d, T'_z + d) over S_rect.
+  cv::Mat J =
+      FilterDepth(depth, S_rect, T1.z() - p.skin_depth_band_mm, T1.z() + p.skin_depth_band_mm);
+  cv::bitwise_and(J, skin_mask(S_rect), J);
+
+  std::optional<cv::Rect> F;
+  if (h->since_face_try_s >= p.face_try_interval_s) {
+    // seed 2.2.2: F_rect = detectFace(I, S_rect).
+    h->face_tried = true;
+    h->since_face_try_s = 0.0;
+    const std::optional<cv::Rect> face = frame->known_faces
+                                             ? faces.SelectKnown(*frame->known_faces, S_rect, *B)
+                                             : faces.Detect(grey, S_rect, *B);
+    h->f_hat.Add(face ? 1.0 : 0.0, p.alpha_f);
+    if (face) {
+      h->face_found = true;
+      h->since_face_s = 0.0;
+      F = face;
+    }
+  }
+  if (!F) {
+    // Not tried, or tried and failed: F_rect = maxRect(J, S_rect, width(B_rect), height(B_rect)).
+    const cv::Point2d centre(B->x + (B->width - 1) / 2.0 - S_rect.x,
+                             B->y + (B->height - 1) / 2.0 - S_rect.y);
+    const auto best =
+        MaxRect(J, cv::Rect(0, 0, S_rect.width, S_rect.height), B->width, B->height, centre);
+    if (!best) return invisible();
+    F = best->rect + S_rect.tl();
+  }
+  // seed 2.2.2: T'' = calc3DPos(D, F_rect), over J's pixels (params.t2_skin_depth_mask).
+  const auto T2 = p.t2_skin_depth_mask
+                      ? Calc3DPos(depth, camera, *F, &J, p.min_depth_pixels, S_rect.tl())
+                      : Calc3DPos(depth, camera, *F, nullptr, p.min_depth_pixels);
+  if (!T2) return invisible();
+  // K = filter(D, T''_z - d_closer, T''_z + d_further); T(t+1) = calc3DPos(D, searchRect(T''), K).
+  const auto S2 = SearchRect(camera, *T2, p.head_width_mm, p.head_height_mm, b);
+  if (!S2) return invisible();
+  const auto T_new = Calc3DPosInBand(depth, camera, *S2, T2->z() - p.depth_closer_mm,
+                                     T2->z() + p.depth_further_mm, p.min_depth_pixels);
+  if (!T_new) return invisible();
+  // V(t+1) = (T(t+1) - T(t)) / Delta, Delta in seconds from the timestamps.
+  if (dt_meas > 0) h->V_mm_s = (*T_new - h->T_mm) / dt_meas;
+  h->V_hat_mm_s.Add(h->V_mm_s, p.alpha_v);
+  h->T_mm = *T_new;
+  h->invisible_s = 0.0;
+  h->updated = true;
+  // Motion: count(M_m, faceRect(T(t+1))) > delta_m, only while the pan/tilt is still.
+  if (motion_valid) {
+    const auto fr = FaceRect(camera, h->T_mm, p.head_width_mm, p.head_height_mm);
+    const bool m = fr && CountInRect(motion_mask, *fr) > p.motion_pixels_min;
+    h->m_hat.Add(m ? 1.0 : 0.0, p.alpha_m);
+    if (m) h->since_motion_s = 0.0;
+  }
+}
+
+int Tracker::Impl::Explore(double r) {
+  const TrackerParams& p = params;
+  const double lo = r - p.explore_band_mm, hi = r + p.explore_band_mm;
+  // Horopter (explore.h): use the main map when r's disparity lies in its range, else a coarse
+  // half-resolution matcher centred on r's slice.
+  const double d_r = camera.DisparityPx(r);
+  const bool coarse =
+      matched && !(d_r >= horopter_offset && d_r < horopter_offset + main_matcher.disparities());
+  CameraModel cam = camera;
+  cv::Mat skin_r, depth_r;
+  int min_pixels = p.min_depth_pixels;
+  if (coarse) {
+    cam = HalfResolution(camera);
+    cv::Mat l, rr, disp;
+    cv::resize(grey, l, cv::Size(cam.width_px, cam.height_px), 0, 0, cv::INTER_AREA);
+    cv::resize(right_grey, rr, l.size(), 0, 0, cv::INTER_AREA);
+    const int offset =
+        std::max(0, static_cast<int>(std::lround(d_r / 2 - coarse_matcher.disparities() / 2.0)));
+    coarse_matcher.Compute(l, rr, offset, &disp);
+    DepthFromDisparity(disp, cam, &depth_r);
+    cv::resize(skin_mask, skin_r, l.size(), 0, 0, cv::INTER_NEAREST);
+    min_pixels = std::max(1, min_pixels / 4);
+  } else {
+    skin_r = skin_mask;
+    depth_r = depth;
+  }
+  // seed 2.2.3: J = C_m AND filter(D, r - delta_r, r + delta_r).
+  cv::Mat J = FilterDepth(depth_r, cv::Rect(0, 0, depth_r.cols, depth_r.rows), lo, hi);
+  cv::bitwise_and(J, skin_r, J);
+  const ExploreTemplate t = MakeExploreTemplate(cam, p, r);
+  const std::vector<ExploreMatch> matches = FindHeadMatches(J, t, p.explore_match_threshold);
+  const Eigen::Isometry3d X_PL_now = X_PL(rig, frame->pantilt.pan_rad, frame->pantilt.tilt_rad);
+  int created = 0;
+  for (const ExploreMatch& m : matches) {
+    // The position as the updating process measures it: T'' from J's pixels in the rectangle,
+    // then T = calc3DPos(D, searchRect(T''), K).
+    const auto T2 = Calc3DPos(depth_r, cam, m.inner_px, &J, min_pixels);
+    if (!T2) continue;
+    const auto S2 = SearchRect(cam, *T2, p.head_width_mm, p.head_height_mm, p.search_border_mm);
+    if (!S2) continue;
+    const auto T = Calc3DPosInBand(depth_r, cam, *S2, T2->z() - p.depth_closer_mm,
+                                   T2->z() + p.depth_further_mm, min_pixels);
+    if (!T) continue;
+    const auto fr = FaceRect(camera, *T, p.head_width_mm, p.head_height_mm);
+    if (!fr) continue;
+    // Not where a head state already is (faceRects intersect, or within delta_q).
+    bool known = false;
+    for (const HeadState& h : heads) {
+      const auto hr = FaceRect(camera, h.T_mm, p.head_width_mm, p.head_height_mm);
+      if ((hr && (*hr & *fr).area() > 0) || (h.T_mm - *T).norm() < p.merge_distance_mm) {
+        known = true;
+        break;
+      }
+    }
+    if (known) continue;
+    // Not at a height the controlling process would remove at once (2.2.4).
+    const double height = HeightAboveFloorMm(rig, X_PL_now * *T);
+    if (height < p.min_head_height_mm || height > p.max_head_height_mm) continue;
+    HeadState h;
+    h.id = next_id++;
+    h.T_mm = *T;
+    h.V_hat_mm_s.Add(Eigen::Vector3d::Zero(), p.alpha_v);  // V-hat_0 = V_0 = 0 at creation
+    h.since_face_try_s = kNever;                           // never tried: the first update tries
+    heads.push_back(h);
+    ++created;
+  }
+  return created;
+}
+
+void Tracker::Impl::Control(TrackerOutput* out, int* removed) {
+  const TrackerParams& p = params;
+  // seed 2.2.4: order (ordering.h), merge closer than delta_q (earlier wins), height band,
+  // keep the first max_heads.
+  const std::vector<int> order = OrderHeads(heads, p);
+  std::vector<HeadState> merged;
+  for (int i : order) {
+    bool close = false;
+    for (const HeadState& k : merged)
+      if ((k.T_mm - heads[i].T_mm).norm() < p.merge_distance_mm) close = true;
+    if (!close) merged.push_back(heads[i]);
+  }
+  const Eigen::Isometry3d X = X_PL(rig, frame->pantilt.pan_rad, frame->pantilt.tilt_rad);
+  std::vector<HeadState> kept;
+  for (const HeadState& h : merged) {
+    const double height = HeightAboveFloorMm(rig, X * h.T_mm);
+    if (height < p.min_head_height_mm || height > p.max_head_height_mm) continue;
+    if (static_cast<int>(kept.size()) >= p.max_heads) continue;
+    kept.push_back(h);
+  }
+  *removed += static_cast<int>(heads.size() - kept.size());
+  heads = std::move(kept);
+
+  std::vector<const HeadState*> ordered;
+  for (const HeadState& h : heads) ordered.push_back(&h);
+  const Selection sel = SelectHeads(ordered, interested_id, p);
+  interested_id = sel.interested_id;
+  out->interested_id = sel.interested_id;
+  out->tracked_id = sel.tracked_id;
+  out->tracked_reason = sel.reason;
+
+  out->command.pan_rad = frame->pantilt.pan_rad;
+  out->command.tilt_rad = frame->pantilt.tilt_rad;
+  const HeadState* tracked = nullptr;
+  for (const HeadState& h : heads)
+    if (sel.tracked_id && h.id == *sel.tracked_id) tracked = &h;
+  if (tracked) out->command = PanTiltCommandFor(camera, rig, p, frame->pantilt, tracked->T_mm);
+
+  // seed 2.1.3: the offset follows the tracked head (else the first head in the order).
+  const HeadState* follow = tracked ? tracked : (heads.empty() ? nullptr : &heads.front());
+  std::optional<double> target;
+  std::vector<double> others;
+  for (const HeadState& h : heads) {
+    if (!(h.T_mm.z() > 0)) continue;
+    const double d = camera.DisparityPx(h.T_mm.z());
+    if (&h == follow)
+      target = d;
+    else
+      others.push_back(d);
+  }
+  horopter_offset =
+      ChooseHoropterOffset(target, others, horopter_offset, main_matcher.disparities(), p);
+}
+
+TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
+  ValidateFrame(f);
+  frame = &f;
+  camera = f.camera;
+  const double dt_s = have_prev ? f.timestamp_s - prev_t_s : 0.0;
+  TrackerOutput out;
+  out.timestamp_s = f.timestamp_s;
+
+  // seed 2.2.4: the pan/tilt turned since the last frame: T = X_PL(new)^-1 X_PL(old) T,
+  // V and V-hat rotated only.
+  if (have_prev &&
+      (f.pantilt.pan_rad != prev_pantilt.pan_rad || f.pantilt.tilt_rad != prev_pantilt.tilt_rad)) {
+    const Eigen::Isometry3d X_L1L0 = CameraMotion(rig, prev_pantilt, f.pantilt);
+    for (HeadState& h : heads) CompensateHead(X_L1L0, &h);
+  }
+
+  // seed 2.1: channels.
+  const int offset_used = horopter_offset;
+  ComputeChannels(f);
+
+  // seed 2.2.2: updating; removal after delta_inv invisible.
+  int removed = 0;
+  for (HeadState& h : heads) UpdateHead(&h, dt_s);
+  const auto gone = std::remove_if(heads.begin(), heads.end(), [&](const HeadState& h) {
+    return h.invisible_s > params.invisible_timeout_s;
+  });
+  removed += static_cast<int>(heads.end() - gone);
+  heads.erase(gone, heads.end());
+
+  // seed 2.2.3: exploring, cycling through the depths.
+  for (int k = 0; k < params.explore_depths_per_step && !depths.empty(); ++k) {
+    const double r = depths[next_depth];
+    next_depth = (next_depth + 1) % depths.size();
+    out.new_heads += Explore(r);
+    out.explored_depth_mm = r;
+  }
+
+  // seed 2.2.4: controlling.
+  Control(&out, &removed);
+  out.removed_heads = removed;
+  out.horopter_offset_px = offset_used;
+
+  const Eigen::Isometry3d X = X_PL(rig, f.pantilt.pan_rad, f.pantilt.tilt_rad);
+  for (const HeadState& h : heads) {
+    HeadReport r;
+    r.id = h.id;
+    r.p_LoH_L_mm = h.T_mm;
+    r.p_PoH_P_mm = X * h.T_mm;
+    r.height_above_floor_mm = HeightAboveFloorMm(rig, r.p_PoH_P_mm);
+    r.v_L_mm_s = h.V_mm_s;
+    r.v_hat_L_mm_s = h.VHat();
+    r.f_hat = h.FHat();
+    r.m_hat = h.MHat();
+    r.age_s = h.age_s;
+    r.since_face_s = h.since_face_s;
+    r.since_motion_s = h.since_motion_s;
+    r.since_face_try_s = h.since_face_try_s;
+    r.invisible_s = h.invisible_s;
+    const auto fr = FaceRect(camera, h.T_mm, params.head_width_mm, params.head_height_mm);
+    r.face_rect_px = fr ? *fr : cv::Rect();
+    r.search_rect_px = h.search_rect_px;
+    r.updated = h.updated;
+    r.face_tried = h.face_tried;
+    r.face_found = h.face_found;
+    out.heads.push_back(r);
+  }
+
+  debug.skin_mask = skin_mask;
+  debug.motion_mask = motion_mask;
+  debug.disparity_px16 = disparity;
+  debug.depth_mm = depth;
+
+  have_prev = true;
+  prev_t_s = f.timestamp_s;
+  prev_pantilt = f.pantilt;
+  prev_size = f.left_bgr.size();
+  std::swap(prev_grey, grey);  // grey's old buffer is reused by the next frame
+  frame = nullptr;
+  return out;
+}
+
+Tracker::Tracker(const TrackerParams& params, const RigGeometry& rig)
+    : impl_(std::make_unique<Impl>(params, rig)) {}
+Tracker::~Tracker() = default;
+Tracker::Tracker(Tracker&&) noexcept = default;
+Tracker& Tracker::operator=(Tracker&&) noexcept = default;
+
+TrackerOutput Tracker::Step(const StereoFrame& frame) { return impl_->Step(frame); }
+const TrackerDebugImages& Tracker::LastDebugImages() const { return impl_->debug; }
+const TrackerParams& Tracker::params() const { return impl_->params; }
+const RigGeometry& Tracker::rig() const { return impl_->rig; }
+
+}  // namespace heed
