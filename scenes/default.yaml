@@ -7,8 +7,6 @@ frame_rate_hz: 15
 seed: 1
 mode: full
 room: {size_m: [8, 6, 2.8], floor: carpet, walls: plaster}
-rig:
-  height_m: 1.25
 people:
   - id: 1
     character: {height_m: 1.75, face: photo}
@@ -19,5 +17,9 @@ people:
       - {at_s: 13, do: look_away, yaw_deg: 70}
       - {at_s: 15, do: leave, target_m: [3, -2.8], speed_m_s: 1.0}
     intent: [[4.5, 13]]
+# Thresholds are what the tracker achieves today (seed 1, full perception), tightened as it improves.
 expect:
-  - {metric: tracking.clear.mota, op: ">=", value: 0.0}
+  - {metric: tracking_3d.identity.idf1, op: ">=", value: 0.9}
+  - {metric: interest.precision, op: ">=", value: 0.85}
+  - {metric: interest.f1, op: ">=", value: 0.6}
+  - {metric: interest.attention_unmatched_s, op: "<=", value: 0.5}

@@ -25,7 +25,9 @@ bool HasType(const nlohmann::json& v) {
   return true;
 }
 
-nlohmann::json Vec(const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+nlohmann::json Vec(const Eigen::Vector3d& v) {
+  return nlohmann::json::array({v.x(), v.y(), v.z()});
+}
 nlohmann::json Rect(const cv::Rect& r) {
   return nlohmann::json::array({r.x, r.y, r.width, r.height});
 }
@@ -57,13 +59,18 @@ template double Optional<double>(const nlohmann::json&, const char*, const doubl
                                  const std::string&);
 template int Optional<int>(const nlohmann::json&, const char*, const int&, const std::string&);
 template bool Optional<bool>(const nlohmann::json&, const char*, const bool&, const std::string&);
-template std::string Optional<std::string>(const nlohmann::json&, const char*,
-                                           const std::string&, const std::string&);
+template std::string Optional<std::string>(const nlohmann::json&, const char*, const std::string&,
+                                           const std::string&);
 
 nlohmann::json ToJson(const CameraModel& c) {
-  return {{"width_px", c.width_px}, {"height_px", c.height_px}, {"fx_px", c.fx_px},
-          {"fy_px", c.fy_px},       {"cx_px", c.cx_px},         {"cy_px", c.cy_px},
-          {"baseline_mm", c.baseline_mm}, {"rectified", c.rectified}};
+  return {{"width_px", c.width_px},
+          {"height_px", c.height_px},
+          {"fx_px", c.fx_px},
+          {"fy_px", c.fy_px},
+          {"cx_px", c.cx_px},
+          {"cy_px", c.cy_px},
+          {"baseline_mm", c.baseline_mm},
+          {"rectified", c.rectified}};
 }
 
 CameraModel CameraModelFromJson(const nlohmann::json& j, const std::string& where) {
@@ -95,8 +102,7 @@ RigGeometry RigGeometryFromJson(const nlohmann::json& j, const std::string& wher
     const auto& p = j["p_NoL_N_mm"];
     if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() ||
         !p[2].is_number()) {
-      throw std::invalid_argument(where + ".p_NoL_N_mm: expected [x, y, z] in mm, got " +
-                                  p.dump());
+      throw std::invalid_argument(where + ".p_NoL_N_mm: expected [x, y, z] in mm, got " + p.dump());
     }
     rig.p_NoL_N_mm = {p[0].get<double>(), p[1].get<double>(), p[2].get<double>()};
   }

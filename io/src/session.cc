@@ -164,8 +164,8 @@ SessionReader::SessionReader(const std::string& dir) : dir_(dir) {
         if (!f.is_array() || f.size() != 4) {
           throw std::runtime_error(at + ": known_faces: expected [x, y, w, h] boxes");
         }
-        faces.push_back({cv::Rect(f[0].get<int>(), f[1].get<int>(), f[2].get<int>(),
-                                  f[3].get<int>())});
+        faces.push_back(
+            {cv::Rect(f[0].get<int>(), f[1].get<int>(), f[2].get<int>(), f[3].get<int>())});
       }
       e.known_faces = std::move(faces);
     }
@@ -188,9 +188,8 @@ SessionReader::SessionReader(const std::string& dir) : dir_(dir) {
       }
     }
     if (ground_truth_.size() != entries_.size()) {
-      throw std::runtime_error(gt_path.string() + ": has " +
-                               std::to_string(ground_truth_.size()) + " lines for " +
-                               std::to_string(entries_.size()) + " frames");
+      throw std::runtime_error(gt_path.string() + ": has " + std::to_string(ground_truth_.size()) +
+                               " lines for " + std::to_string(entries_.size()) + " frames");
     }
   }
 }

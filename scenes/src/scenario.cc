@@ -63,8 +63,9 @@ class Map {
     return NumberOf(Node(key), PathOf(key));
   }
   double RequiredNumber(const char* key) {
-    if (!Has(key)) where_.Fail(node_, path_.empty() ? "(top level)" : path_,
-                               std::string("missing key '") + key + "'");
+    if (!Has(key))
+      where_.Fail(node_, path_.empty() ? "(top level)" : path_,
+                  std::string("missing key '") + key + "'");
     return NumberOf(Node(key), PathOf(key));
   }
   double Positive(const char* key, double fallback) {
@@ -113,8 +114,9 @@ class Map {
   }
   Eigen::VectorXd VectorOf(const YAML::Node& n, const std::string& path, int size) const {
     if (!n.IsSequence() || static_cast<int>(n.size()) != size) {
-      where_.Fail(n, path, "expected a list of " + std::to_string(size) + " numbers, got " +
-                               Show(n) + (n.IsSequence() ? " of " + std::to_string(n.size()) : ""));
+      where_.Fail(n, path,
+                  "expected a list of " + std::to_string(size) + " numbers, got " + Show(n) +
+                      (n.IsSequence() ? " of " + std::to_string(n.size()) : ""));
     }
     Eigen::VectorXd v(size);
     for (int i = 0; i < size; ++i) v[i] = NumberOf(n[i], path + "[" + std::to_string(i) + "]");
@@ -193,10 +195,14 @@ Keyframes<double> ScalarKeys(Map& m, const char* key, double fallback) {
 
 ActionSpec::Kind ParseKind(Map& m, const char* key) {
   static const std::vector<std::pair<std::string, ActionSpec::Kind>> kinds = {
-      {"walk_to", ActionSpec::Kind::kWalkTo},       {"stand", ActionSpec::Kind::kStand},
-      {"face_robot", ActionSpec::Kind::kFaceRobot}, {"face_point", ActionSpec::Kind::kFacePoint},
-      {"look_away", ActionSpec::Kind::kLookAway},   {"look_at_robot", ActionSpec::Kind::kLookAtRobot},
-      {"drink", ActionSpec::Kind::kDrink},          {"nod", ActionSpec::Kind::kNod},
+      {"walk_to", ActionSpec::Kind::kWalkTo},
+      {"stand", ActionSpec::Kind::kStand},
+      {"face_robot", ActionSpec::Kind::kFaceRobot},
+      {"face_point", ActionSpec::Kind::kFacePoint},
+      {"look_away", ActionSpec::Kind::kLookAway},
+      {"look_at_robot", ActionSpec::Kind::kLookAtRobot},
+      {"drink", ActionSpec::Kind::kDrink},
+      {"nod", ActionSpec::Kind::kNod},
       {"leave", ActionSpec::Kind::kLeave}};
   std::vector<std::string> names;
   for (const auto& k : kinds) names.push_back(k.first);
@@ -210,13 +216,14 @@ ActionSpec::Kind ParseKind(Map& m, const char* key) {
 void ParseRig(Map& m, RigSpec* rig) {
   rig->position_W_mm = 1000.0 * Vec2(m.Vector("position_m", 2, X({0, 0})));
   rig->yaw_rad = Deg(m.Number("yaw_deg", 0));
-  rig->geometry.base_height_mm = 1000.0 * m.Positive("height_m", 1.2);
+  rig->geometry.base_height_mm = 1000.0 * m.Positive("height_m", 1.45);
   rig->initial_pan_rad = Deg(m.Number("pan_deg", 0));
   rig->initial_tilt_rad = Deg(m.Number("tilt_deg", 0));
   rig->noise_sigma = m.Number("noise_sigma", 0);
   rig->exposure = m.Positive("exposure", 1.0);
-  if (rig->noise_sigma < 0) m.where().Fail(m.Node("noise_sigma"), m.PathOf("noise_sigma"),
-                                           "expected a non-negative number");
+  if (rig->noise_sigma < 0)
+    m.where().Fail(m.Node("noise_sigma"), m.PathOf("noise_sigma"),
+                   "expected a non-negative number");
   if (m.Has("camera")) {
     Map c(m.Node("camera"), m.PathOf("camera"), m.where());
     CameraModel& cam = rig->camera;
@@ -240,10 +247,12 @@ void ParseRig(Map& m, RigSpec* rig) {
     PanTiltSpec& pt = rig->pantilt;
     const Eigen::VectorXd pan = p.Vector("pan_range_deg", 2, X({-70, 70}));
     const Eigen::VectorXd tilt = p.Vector("tilt_range_deg", 2, X({-30, 40}));
-    if (!(pan[0] < pan[1])) p.where().Fail(p.Node("pan_range_deg"), p.PathOf("pan_range_deg"),
-                                           "expected [min, max] with min < max");
-    if (!(tilt[0] < tilt[1])) p.where().Fail(p.Node("tilt_range_deg"), p.PathOf("tilt_range_deg"),
-                                             "expected [min, max] with min < max");
+    if (!(pan[0] < pan[1]))
+      p.where().Fail(p.Node("pan_range_deg"), p.PathOf("pan_range_deg"),
+                     "expected [min, max] with min < max");
+    if (!(tilt[0] < tilt[1]))
+      p.where().Fail(p.Node("tilt_range_deg"), p.PathOf("tilt_range_deg"),
+                     "expected [min, max] with min < max");
     pt.limits = {Deg(pan[0]), Deg(pan[1]), Deg(tilt[0]), Deg(tilt[1]),
                  Deg(p.Positive("max_speed_deg_s", 90))};
     pt.max_accel_rad_s2 = Deg(p.Positive("max_accel_deg_s2", 360));
@@ -293,8 +302,8 @@ void ParsePerson(Map& m, PersonSpec* p) {
     s.source_line = line;
     using K = ActionSpec::Kind;
     if (s.kind == K::kWalkTo || s.kind == K::kLeave || s.kind == K::kFacePoint) {
-      if (!a.Has("target_m")) a.where().Fail(a.Node("do"), a.PathOf("target_m"),
-                                             "this action needs target_m: [x, y]");
+      if (!a.Has("target_m"))
+        a.where().Fail(a.Node("do"), a.PathOf("target_m"), "this action needs target_m: [x, y]");
       s.target_W_mm = 1000.0 * Vec2(a.Vector("target_m", 2, X({0, 0})));
     }
     if (s.kind == K::kWalkTo || s.kind == K::kLeave) {
@@ -310,7 +319,8 @@ void ParsePerson(Map& m, PersonSpec* p) {
   });
   if (m.Has("intent")) {
     YAML::Node n = m.Node("intent");
-    if (!n.IsSequence()) m.where().Fail(n, m.PathOf("intent"), "expected a list of [start_s, end_s]");
+    if (!n.IsSequence())
+      m.where().Fail(n, m.PathOf("intent"), "expected a list of [start_s, end_s]");
     for (std::size_t i = 0; i < n.size(); ++i) {
       const std::string path = m.PathOf("intent") + "[" + std::to_string(i) + "]";
       const Eigen::VectorXd iv = m.VectorOf(n[i], path, 2);
@@ -354,15 +364,24 @@ Eigen::Vector3d Keyframes<Eigen::Vector3d>::At(double t_s) const {
 const char* ToString(ActionSpec::Kind kind) {
   using K = ActionSpec::Kind;
   switch (kind) {
-    case K::kWalkTo: return "walk_to";
-    case K::kStand: return "stand";
-    case K::kFaceRobot: return "face_robot";
-    case K::kFacePoint: return "face_point";
-    case K::kLookAway: return "look_away";
-    case K::kLookAtRobot: return "look_at_robot";
-    case K::kDrink: return "drink";
-    case K::kNod: return "nod";
-    case K::kLeave: return "leave";
+    case K::kWalkTo:
+      return "walk_to";
+    case K::kStand:
+      return "stand";
+    case K::kFaceRobot:
+      return "face_robot";
+    case K::kFacePoint:
+      return "face_point";
+    case K::kLookAway:
+      return "look_away";
+    case K::kLookAtRobot:
+      return "look_at_robot";
+    case K::kDrink:
+      return "drink";
+    case K::kNod:
+      return "nod";
+    case K::kLeave:
+      return "leave";
   }
   return "stand";
 }
@@ -397,11 +416,14 @@ Scenario ParseScenario(const std::string& text, const std::string& name) {
   s.name = m.String("name", name);
   s.description = m.String("description", "");
   s.duration_s = m.Positive("duration_s", 10.0);
-  if (s.duration_s > 3600) where.Fail(m.Node("duration_s"), "duration_s", "expected at most 3600 s");
+  if (s.duration_s > 3600)
+    where.Fail(m.Node("duration_s"), "duration_s", "expected at most 3600 s");
   s.frame_rate_hz = m.Positive("frame_rate_hz", 30.0);
-  if (s.frame_rate_hz > 240) where.Fail(m.Node("frame_rate_hz"), "frame_rate_hz", "expected at most 240");
+  if (s.frame_rate_hz > 240)
+    where.Fail(m.Node("frame_rate_hz"), "frame_rate_hz", "expected at most 240");
   const double seed = m.Number("seed", 1);
-  if (seed < 0 || seed != std::floor(seed)) where.Fail(m.Node("seed"), "seed", "expected an integer >= 0");
+  if (seed < 0 || seed != std::floor(seed))
+    where.Fail(m.Node("seed"), "seed", "expected an integer >= 0");
   s.seed = static_cast<std::uint64_t>(seed);
   s.mode = m.OneOf("mode", "full", {"full", "oracle-depth", "oracle-faces", "oracle"});
 
@@ -430,7 +452,8 @@ Scenario ParseScenario(const std::string& text, const std::string& name) {
       prop.image = p.String("image", "photo");
     } else {
       prop.file = p.String("file", "");
-      if (prop.file.empty()) p.where().Fail(p.Node("type"), p.PathOf("file"), "a mesh needs a file");
+      if (prop.file.empty())
+        p.where().Fail(p.Node("type"), p.PathOf("file"), "a mesh needs a file");
       prop.scale = p.Positive("scale", 1.0);
     }
   });
@@ -452,7 +475,8 @@ Scenario ParseScenario(const std::string& text, const std::string& name) {
     PersonSpec person;
     ParsePerson(p, &person);
     if (!ids.insert(person.id).second) {
-      p.where().Fail(p.Node("id"), p.PathOf("id"), "id " + std::to_string(person.id) + " is used twice");
+      p.where().Fail(p.Node("id"), p.PathOf("id"),
+                     "id " + std::to_string(person.id) + " is used twice");
     }
     // face_robot turns the body towards the rig.
     for (ActionSpec& a : person.script) {
@@ -465,8 +489,9 @@ Scenario ParseScenario(const std::string& text, const std::string& name) {
     dis.type = d.OneOf("type", "ball", {"ball", "box", "door"});
     dis.size_mm = 1000.0 * Vec3(d.Vector("size_m", 3, X({0.3, 0.3, 0.3})));
     dis.colour_rgb = Colour(d, "colour", dis.colour_rgb);
-    if (!d.Has("path")) d.where().Fail(d.Node("type"), d.PathOf("path"),
-                                       "a distractor needs path: [[t_s, x_m, y_m, z_m, yaw_deg], ...]");
+    if (!d.Has("path"))
+      d.where().Fail(d.Node("type"), d.PathOf("path"),
+                     "a distractor needs path: [[t_s, x_m, y_m, z_m, yaw_deg], ...]");
     YAML::Node path = d.Node("path");
     if (!path.IsSequence() || path.size() == 0) {
       d.where().Fail(path, d.PathOf("path"), "expected a list of [t_s, x_m, y_m, z_m, yaw_deg]");
@@ -485,7 +510,8 @@ Scenario ParseScenario(const std::string& text, const std::string& name) {
   ForEach(m, "expect", [&](Map& e, int line) {
     Expectation x;
     x.metric = e.String("metric", "");
-    if (x.metric.empty()) e.where().Fail(e.Node("metric"), e.PathOf("metric"), "expected a metric name");
+    if (x.metric.empty())
+      e.where().Fail(e.Node("metric"), e.PathOf("metric"), "expected a metric name");
     x.op = e.OneOf("op", ">=", {">=", "<=", ">", "<", "=="});
     x.value = e.RequiredNumber("value");
     x.source_line = line;

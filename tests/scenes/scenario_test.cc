@@ -46,6 +46,7 @@ TEST(ScenarioTest, ParsesEveryKeyWithUnits) {
   EXPECT_EQ(s.room.floor_material, "skin");
   EXPECT_DOUBLE_EQ(s.room.size_mm.y(), 5000);
   EXPECT_DOUBLE_EQ(s.rig.geometry.base_height_mm, 1300);
+  EXPECT_DOUBLE_EQ(ParseScenario("seed: 1\n", "d.yaml").rig.geometry.base_height_mm, 1450);
   EXPECT_EQ(s.rig.camera.width_px, 640);
   EXPECT_DOUBLE_EQ(s.rig.camera.fx_px, 1154);  // 577 px at 320 wide, scaled with the width
   EXPECT_NEAR(s.rig.pantilt.limits.pan_max_rad, M_PI / 3, 1e-12);
@@ -85,8 +86,9 @@ TEST(ScenarioTest, WrongTypesAndRangesAreNamed) {
   EXPECT_THAT(ErrorOf("duration_s: long\n"),
               HasSubstr("bad.yaml:1:13: duration_s: expected a number, got 'long'"));
   EXPECT_THAT(ErrorOf("duration_s: -1\n"), HasSubstr("duration_s: expected a positive number"));
-  EXPECT_THAT(ErrorOf("mode: fancy\n"),
-              HasSubstr("mode: expected one of full, oracle-depth, oracle-faces, oracle, got 'fancy'"));
+  EXPECT_THAT(
+      ErrorOf("mode: fancy\n"),
+      HasSubstr("mode: expected one of full, oracle-depth, oracle-faces, oracle, got 'fancy'"));
   EXPECT_THAT(ErrorOf("rig: {camera: {fx_px: -3}}\n"), HasSubstr("CameraModel.fx_px = -3"));
   EXPECT_THAT(ErrorOf("rig: {pantilt: {pan_range_deg: [10, -10]}}\n"),
               HasSubstr("rig.pantilt.pan_range_deg: expected [min, max] with min < max"));
@@ -172,7 +174,7 @@ TEST(ScenarioTest, EveryShippedScenarioParses) {
     EXPECT_NO_THROW(LoadScenario(entry.path().string()));
     ++count;
   }
-  EXPECT_GE(count, 0);
+  EXPECT_GE(count, 12);  // the suite: the seed's six results and more (scenes/README.md)
 }
 
 }  // namespace

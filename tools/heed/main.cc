@@ -3,26 +3,38 @@
 
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
+#include <atomic>
+#include <csignal>
+
 #include "heed/cli/batch.h"
+#include "heed/cli/live.h"
 #include "heed/cli/progress.h"
 #include "heed/cli/run.h"
 #include "heed/cli/synthetic_sequence.h"
 #include "heed/cli/track.h"
 #include "heed/io/session.h"
+#ifdef HEED_HAVE_HARDWARE
+#include "heed/hardware/devices.h"
+#endif
 
 namespace {
 
 constexpr int kExitExpectationFailed = 1;
 constexpr int kExitBadInput = 2;
 constexpr int kExitInternal = 3;
+
+std::atomic<bool> g_stop{false};
+extern "C" void OnSignal(int) { g_stop.store(true); }
 
 int Track(const std::string& session_dir, const std::string& out_dir) {
   heed::io::SessionReader reader(session_dir);
@@ -50,10 +62,11 @@ int Run(heed::cli::RunOptions options, bool quiet) {
     const auto v = heed::cli::MetricAt(m, path);
     return v ? *v : std::nan("");
   };
-  std::printf("%s: %lld frames, MOTA %.3f, IDF1 %.3f, HOTA %.3f, interest F1 %.3f, %.1fx realtime\n",
-              m.value("scenario", "").c_str(), static_cast<long long>(r.frames),
-              num("tracking.clear.mota"), num("tracking.identity.idf1"), num("tracking.hota.hota"),
-              num("interest.f1"), num("timing.realtime_factor"));
+  std::printf(
+      "%s: %lld frames, MOTA %.3f, IDF1 %.3f, HOTA %.3f, interest F1 %.3f, %.1fx realtime\n",
+      m.value("scenario", "").c_str(), static_cast<long long>(r.frames), num("tracking.clear.mota"),
+      num("tracking.identity.idf1"), num("tracking.hota.hota"), num("interest.f1"),
+      num("timing.realtime_factor"));
   for (const auto& e : m["expectations"]) {
     const bool pass = e.value("pass", false);
     std::printf("  %s  %s %s %g (measured %s)\n", pass ? "pass" : "FAIL",
@@ -77,7 +90,8 @@ int main(int argc, char** argv) {
   std::uint64_t run_seed = 0;
   std::string run_mode;
   bool quiet = false;
-  auto* run_cmd = app.add_subcommand("run", "Run a scenario closed-loop in the simulator and score it");
+  auto* run_cmd =
+      app.add_subcommand("run", "Run a scenario closed-loop in the simulator and score it");
   run_cmd->add_option("SCENARIO", run.scenario_path, "Scenario file (scenes/README.md)")
       ->required();
   run_cmd->add_option("--out", run.out_dir, "Output folder (default out/<scenario name>)");
@@ -108,13 +122,31 @@ int main(int argc, char** argv) {
   // heed make-sequence
   std::string sequence_dir;
   heed::cli::SyntheticSequenceOptions seq;
-  auto* make_seq = app.add_subcommand(
-      "make-sequence", "Write a synthetic stereo session (no renderer needed)");
+  auto* make_seq =
+      app.add_subcommand("make-sequence", "Write a synthetic stereo session (no renderer needed)");
   make_seq->add_option("DIR", sequence_dir, "Output session folder (must not exist)")->required();
   make_seq->add_option("--seed", seq.seed, "Texture seed")->capture_default_str();
   make_seq->add_option("--duration", seq.duration_s, "Seconds")->capture_default_str();
   make_seq->add_option("--fps", seq.frame_rate_hz, "Frame rate")->capture_default_str();
   make_seq->add_flag("--disparity", seq.write_disparity, "Also store exact disparity");
+
+  // heed live / heed devices
+  std::string camera_device, pantilt_device = "none", calibration;
+  heed::cli::LiveOptions live;
+  auto* live_cmd = app.add_subcommand(
+      "live", "Track with real devices or a recorded session until Ctrl-C (optionally recording)");
+  live_cmd
+      ->add_option("--camera", camera_device,
+                   "megadcs[:GUID], uvc:LEFT,RIGHT, uvc-sbs:N, or session:DIR")
+      ->required();
+  live_cmd->add_option("--pantilt", pantilt_device, "trackerpod, ptu46:PORT, or none")
+      ->capture_default_str();
+  live_cmd->add_option("--calibration", calibration,
+                       "SVS .ini (megadcs) or OpenCV stereo file (uvc)");
+  live_cmd->add_option("--record", live.record_dir, "Record the session into this folder");
+  live_cmd->add_option("--frames", live.max_frames, "Stop after this many frames (0: no limit)");
+  live_cmd->add_option("--out", live.out_dir, "Output folder")->capture_default_str();
+  auto* devices = app.add_subcommand("devices", "List the cameras and pan/tilt units connected");
 
   // heed demo
   std::string demo_out = "out/demo";
@@ -152,6 +184,64 @@ int main(int argc, char** argv) {
       return failed > 0 ? kExitExpectationFailed : 0;
     }
     if (*track) return Track(session_dir, out_dir);
+    if (*devices) {
+#ifdef HEED_HAVE_HARDWARE
+      std::printf("%s", heed::hw::ListDevices().c_str());
+      return 0;
+#else
+      throw std::invalid_argument(
+          "this heed was built without hardware support (HEED_BUILD_HARDWARE=OFF)");
+#endif
+    }
+    if (*live_cmd) {
+      std::unique_ptr<heed::StereoCamera> camera;
+      std::unique_ptr<heed::PanTiltUnit> pantilt;
+      if (camera_device.rfind("session:", 0) == 0) {
+        auto reader = std::make_unique<heed::io::SessionReader>(camera_device.substr(8));
+        live.rig = reader->info().rig;
+        camera = std::move(reader);
+      } else {
+#ifdef HEED_HAVE_HARDWARE
+        heed::hw::StereoCameraOptions copts;
+        copts.calibration_path = calibration;
+        copts.clock_s = [] {
+          return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+              .count();
+        };
+        camera = heed::hw::OpenStereoCamera(camera_device, copts);
+#else
+        throw std::invalid_argument("--camera " + camera_device +
+                                    ": built without hardware support");
+#endif
+      }
+      if (pantilt_device != "none") {
+#ifdef HEED_HAVE_HARDWARE
+        pantilt = heed::hw::OpenPanTilt(pantilt_device, heed::hw::PanTiltOptions{});
+#else
+        throw std::invalid_argument("--pantilt " + pantilt_device +
+                                    ": built without hardware support");
+#endif
+      }
+      std::signal(SIGINT, OnSignal);
+      std::signal(SIGTERM, OnSignal);
+      heed::cli::Progress progress("live " + camera->Describe());
+      const auto summary = heed::cli::RunLive(*camera, pantilt.get(), live, g_stop,
+                                              [&](std::int64_t n) { progress.Update(n, 0); });
+      progress.Finish();
+      std::printf("%lld frames (%s); outputs in %s/outputs.jsonl",
+                  static_cast<long long>(summary.frames), summary.ended_because.c_str(),
+                  live.out_dir.c_str());
+      if (!live.record_dir.empty()) {
+        std::printf("; %lld frames recorded in %s", static_cast<long long>(summary.frames_recorded),
+                    live.record_dir.c_str());
+      }
+      std::printf("\n");
+      const bool device_error = summary.ended_because != "end of stream" &&
+                                summary.ended_because != "stopped" &&
+                                summary.ended_because != "frame limit";
+      if (device_error) std::fprintf(stderr, "heed: %s\n", summary.ended_because.c_str());
+      return device_error ? kExitBadInput : 0;
+    }
     if (*make_seq) {
       const int n = heed::cli::WriteSyntheticSequence(sequence_dir, seq);
       std::printf("wrote %d frames to %s\n", n, sequence_dir.c_str());

@@ -6,8 +6,8 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -121,7 +121,8 @@ std::string SummaryMarkdown(const std::vector<BatchRow>& rows) {
 }
 
 std::vector<BatchRow> RunBatch(const BatchOptions& o) {
-  if (o.jobs < 1) throw std::invalid_argument("--jobs " + std::to_string(o.jobs) + ": expected >= 1");
+  if (o.jobs < 1)
+    throw std::invalid_argument("--jobs " + std::to_string(o.jobs) + ": expected >= 1");
   const std::vector<std::string> scenarios = ListScenarios(o);
   std::vector<Job> jobs;
   for (const std::string& s : scenarios) {
@@ -130,7 +131,8 @@ std::vector<BatchRow> RunBatch(const BatchOptions& o) {
       jobs.push_back({s, "", o.out_dir + "/" + stem});
     } else {
       for (unsigned long long seed : o.seeds) {
-        jobs.push_back({s, std::to_string(seed), o.out_dir + "/" + stem + "_seed" + std::to_string(seed)});
+        jobs.push_back(
+            {s, std::to_string(seed), o.out_dir + "/" + stem + "_seed" + std::to_string(seed)});
       }
     }
   }

@@ -13,8 +13,7 @@ cv::Mat DrawTrackerOverlay(const cv::Mat& left_bgr, const TrackerOutput& out, in
   auto scaled = [scale](const cv::Rect& r) {
     return cv::Rect(r.x * scale, r.y * scale, r.width * scale, r.height * scale);
   };
-  const cv::Scalar grey(160, 160, 160), yellow(0, 220, 255), green(60, 220, 60),
-      red(40, 40, 230);
+  const cv::Scalar grey(160, 160, 160), yellow(0, 220, 255), green(60, 220, 60), red(40, 40, 230);
   for (const HeadReport& h : out.heads) {
     const bool interested = out.interested_id && *out.interested_id == h.id;
     const bool tracked = out.tracked_id && *out.tracked_id == h.id;

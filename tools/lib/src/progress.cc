@@ -13,9 +13,8 @@ Progress::Progress(std::string label)
 void Progress::Update(std::int64_t done, std::int64_t total) {
   if (!enabled_) return;
   // Wall time only paces the display; it never reaches a result.
-  const double now_s = std::chrono::duration<double>(
-                           std::chrono::steady_clock::now().time_since_epoch())
-                           .count();
+  const double now_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
   if (done != total && now_s - last_shown_s_ < 0.1) return;
   last_shown_s_ = now_s;
   if (total > 0) {

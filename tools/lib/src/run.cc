@@ -75,7 +75,7 @@ std::shared_ptr<const sim::Character> MakeCharacter(const scenes::PersonSpec& pe
   p.girth = c.build;
   p.skin_rgb = c.skin_rgb.cast<float>();
   p.hair_rgb = c.hair_rgb.cast<float>();
-  p.hair = c.hair == "none" ? sim::HairStyle::kNone
+  p.hair = c.hair == "none"   ? sim::HairStyle::kNone
            : c.hair == "long" ? sim::HairStyle::kLong
                               : sim::HairStyle::kShort;
   p.shirt_rgb = c.shirt_rgb.cast<float>();
@@ -134,8 +134,8 @@ Scene BuildScene(const Scenario& s, const fs::path& out_dir) {
   for (const scenes::LightSpec& spec : s.lights) {
     world.AddLight([spec](double t_s) {
       sim::Light light;
-      light.kind = spec.type == "directional" ? sim::Light::Kind::kDirectional
-                                              : sim::Light::Kind::kPoint;
+      light.kind =
+          spec.type == "directional" ? sim::Light::Kind::kDirectional : sim::Light::Kind::kPoint;
       light.position_W_mm = spec.position_W_mm;
       light.direction_W = spec.position_W_mm.normalized();
       light.colour_rgb = spec.colour_rgb.cast<float>();
@@ -161,9 +161,9 @@ Scene BuildScene(const Scenario& s, const fs::path& out_dir) {
     } else {
       meshes.push_back(sim::MakeBox(d.size_mm, m));
     }
-    scene.distractor_object[static_cast<int>(i)] = world.AddObject(
-        d.type + "_" + std::to_string(i), sim::ObjectKind::kDistractor, std::move(meshes),
-        PoseOnFloor(d.position_W_mm.At(0), d.yaw_rad.At(0)));
+    scene.distractor_object[static_cast<int>(i)] =
+        world.AddObject(d.type + "_" + std::to_string(i), sim::ObjectKind::kDistractor,
+                        std::move(meshes), PoseOnFloor(d.position_W_mm.At(0), d.yaw_rad.At(0)));
   }
   for (const scenes::PersonSpec& person : s.people) {
     world.AddPerson(person.id, MakeCharacter(person, out_dir / "characters"));
@@ -203,8 +203,9 @@ void PoseScene(const Scenario& s, double t_s, const Eigen::Vector3d& p_WoL_W_mm,
 }
 
 scoring::Box2d ToBox(const cv::Rect2d& r) { return {r.x, r.y, r.width, r.height}; }
-scoring::Box2d ToBox(const cv::Rect& r) { return {double(r.x), double(r.y), double(r.width),
-                                                  double(r.height)}; }
+scoring::Box2d ToBox(const cv::Rect& r) {
+  return {double(r.x), double(r.y), double(r.width), double(r.height)};
+}
 
 double Median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -356,11 +357,12 @@ RunResult RunScenario(const RunOptions& options) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
   // --- Scoring (scoring/ knows neither the simulator nor the tracker) ---
+  // Interest and attention name a person through the 3D matches (head centres within 300 mm):
+  // they judge whom the tracker attends, not how well its box fits the head's silhouette.
   std::vector<scoring::FrameMatches> matches;
-  const scoring::TrackingMetrics tracking =
-      scoring::EvaluateBoxTracking(gt_seq, tracker_seq, {}, &matches);
+  const scoring::TrackingMetrics tracking = scoring::EvaluateBoxTracking(gt_seq, tracker_seq, {});
   const scoring::TrackingMetrics tracking_3d =
-      scoring::EvaluateCentreTracking(gt_seq, tracker_seq, {});
+      scoring::EvaluateCentreTracking(gt_seq, tracker_seq, {}, &matches);
   std::vector<scoring::AttentionFrame> attention;
   std::vector<scoring::ReportSample> samples;
   for (std::size_t i = 0; i < records.size(); ++i) {
@@ -419,8 +421,8 @@ RunResult RunScenario(const RunOptions& options) {
   nlohmann::json expectations = nlohmann::json::array();
   for (const scenes::Expectation& e : s.expectations) {
     const std::optional<double> value = MetricAt(metrics, e.metric);
-    scoring::Expectation x = scoring::MakeExpectation(
-        s.path + ":" + std::to_string(e.source_line), e.metric, e.op, e.value, value);
+    scoring::Expectation x = scoring::MakeExpectation(s.path + ":" + std::to_string(e.source_line),
+                                                      e.metric, e.op, e.value, value);
     if (!x.pass) ++result.expectations_failed;
     checked.push_back(x);
     expectations.push_back(x);
@@ -468,13 +470,15 @@ RunResult RunScenario(const RunOptions& options) {
   }
   scoring::ReportInput report;
   report.title = s.name;
-  report.summary = {{"file", s.path},
-                    {"seed", std::to_string(s.seed)},
-                    {"mode", s.mode},
-                    {"frames", std::to_string(frames)},
-                    {"result", result.expectations_hold ? "PASS" : "FAIL"},
-                    {"realtime factor", scoring::FormatFixed(metrics["timing"]["realtime_factor"], 2)}};
-  if (!s.description.empty()) report.summary.insert(report.summary.begin() + 1, {"about", s.description});
+  report.summary = {
+      {"file", s.path},
+      {"seed", std::to_string(s.seed)},
+      {"mode", s.mode},
+      {"frames", std::to_string(frames)},
+      {"result", result.expectations_hold ? "PASS" : "FAIL"},
+      {"realtime factor", scoring::FormatFixed(metrics["timing"]["realtime_factor"], 2)}};
+  if (!s.description.empty())
+    report.summary.insert(report.summary.begin() + 1, {"about", s.description});
   report.expectations = checked;
   report.tables = {scoring::TrackingSummaryTable("Tracking (head boxes, IoU 0.5)", tracking),
                    scoring::TrackingPerPersonTable("Tracking per person", tracking),

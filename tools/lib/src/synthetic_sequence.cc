@@ -146,9 +146,21 @@ int WriteSyntheticSequence(const std::string& dir, const SyntheticSequenceOption
     // Layers: wall at 3.5 m covering the view, body below the head, the head.
     std::vector<Layer> layers = {
         {3500.0, -2500, -2000, 2500, 2000, false, &wall, {}},
-        {head_z_mm + 60.0, head_x_mm - 200, head_y_mm + 100, head_x_mm + 200, head_y_mm + 800,
-         false, &shirt, {}},
-        {head_z_mm, head_x_mm - 70, head_y_mm - 84, head_x_mm + 70, head_y_mm + 84, true, &head,
+        {head_z_mm + 60.0,
+         head_x_mm - 200,
+         head_y_mm + 100,
+         head_x_mm + 200,
+         head_y_mm + 800,
+         false,
+         &shirt,
+         {}},
+        {head_z_mm,
+         head_x_mm - 70,
+         head_y_mm - 84,
+         head_x_mm + 70,
+         head_y_mm + 84,
+         true,
+         &head,
          {}},
     };
     StereoFrame frame;

@@ -36,8 +36,8 @@ TrackSummary RunTrack(StereoCamera& source, std::int64_t total_frames, const Tra
     outputs << io::ToJson(out).dump() << "\n";
     for (const HeadReport& h : out.heads) {
       const cv::Rect& r = h.face_rect_px;
-      tracks << summary.frames << "," << h.id << "," << r.x << "," << r.y << "," << r.width
-             << "," << r.height << ",1,-1,-1,-1\n";
+      tracks << summary.frames << "," << h.id << "," << r.x << "," << r.y << "," << r.width << ","
+             << r.height << ",1,-1,-1,-1\n";
       ids.insert(h.id);
     }
     if (!out.heads.empty()) ++summary.frames_with_heads;

@@ -28,24 +28,24 @@ struct RoomSpec {
   Eigen::Vector3d size_mm{8000, 6000, 3000};  ///< x (depth), y (width), z (height); the rig
                                               ///< stands at the origin, the room spans
                                               ///< x in [-1000, size.x - 1000], y centred
-  std::string floor_material = "carpet";  ///< carpet, wood, tiles, plaster, skin
+  std::string floor_material = "carpet";      ///< carpet, wood, tiles, plaster, skin
   std::string wall_material = "plaster";
   Eigen::Vector3d floor_colour_rgb{-1, -1, -1};  ///< optional tint, 0..1; negative: material's own
 };
 
 struct PropSpec {
-  std::string type;  ///< box, picture, mesh
+  std::string type;                                         ///< box, picture, mesh
   Eigen::Vector3d position_W_mm = Eigen::Vector3d::Zero();  ///< centre (box, picture) or origin
   Eigen::Vector3d size_mm{500, 500, 500};  ///< box extent; picture: (unused, width, height)
-  double yaw_rad = 0.0;       ///< about +z_W; a picture's normal faces +x rotated by yaw
+  double yaw_rad = 0.0;           ///< about +z_W; a picture's normal faces +x rotated by yaw
   std::string material = "wood";  ///< box material
-  std::string image;          ///< picture: "cartoon", "photo", or a file path
-  std::string file;           ///< mesh: a file assimp reads
-  double scale = 1.0;         ///< mesh: metres-to-mm factor is applied on top (file units m)
+  std::string image;              ///< picture: "cartoon", "photo", or a file path
+  std::string file;               ///< mesh: a file assimp reads
+  double scale = 1.0;             ///< mesh: metres-to-mm factor is applied on top (file units m)
 };
 
 struct LightSpec {
-  std::string type = "point";  ///< point, directional
+  std::string type = "point";                 ///< point, directional
   Eigen::Vector3d position_W_mm{0, 0, 2800};  ///< point: position; directional: direction *to*
   Keyframes<double> intensity;                ///< 0.. (1 = nominal)
   Eigen::Vector3d colour_rgb{1, 1, 1};
@@ -61,7 +61,8 @@ struct PanTiltSpec {
 struct RigSpec {
   Eigen::Vector2d position_W_mm = Eigen::Vector2d::Zero();
   double yaw_rad = 0.0;  ///< 0 looks along +x_W
-  RigGeometry geometry;  ///< base height and camera mount
+  /// Base height (default 1.45 m, about eye level) and camera mount.
+  RigGeometry geometry{1450.0};
   CameraModel camera = CameraModel::MegaDcs320x240();
   PanTiltSpec pantilt;
   double initial_pan_rad = 0.0;
@@ -86,15 +87,24 @@ struct CharacterSpec {
 
 /// One timed action of a person's script.
 struct ActionSpec {
-  enum class Kind { kWalkTo, kStand, kFaceRobot, kFacePoint, kLookAway, kLookAtRobot, kDrink,
-                    kNod, kLeave };
+  enum class Kind {
+    kWalkTo,
+    kStand,
+    kFaceRobot,
+    kFacePoint,
+    kLookAway,
+    kLookAtRobot,
+    kDrink,
+    kNod,
+    kLeave
+  };
   Kind kind = Kind::kStand;
-  double at_s = 0.0;  ///< start time
+  double at_s = 0.0;                                      ///< start time
   Eigen::Vector2d target_W_mm = Eigen::Vector2d::Zero();  ///< walk_to, leave, face_point
-  double speed_mm_s = 1000.0;  ///< walk_to, leave
-  double yaw_rad = 0.0;        ///< look_away: head yaw relative to the body
-  double duration_s = 0.0;     ///< drink, nod: how long (0: until the next action)
-  int source_line = 0;         ///< 1-based line in the scenario file, for messages
+  double speed_mm_s = 1000.0;                             ///< walk_to, leave
+  double yaw_rad = 0.0;     ///< look_away: head yaw relative to the body
+  double duration_s = 0.0;  ///< drink, nod: how long (0: until the next action)
+  int source_line = 0;      ///< 1-based line in the scenario file, for messages
 };
 const char* ToString(ActionSpec::Kind kind);
 
@@ -102,9 +112,9 @@ struct PersonSpec {
   int id = 1;  ///< ground-truth id, unique in the scenario, >= 1
   CharacterSpec character;
   Eigen::Vector2d start_W_mm = Eigen::Vector2d::Zero();
-  double start_yaw_rad = 0.0;  ///< body heading, 0 along +x_W
-  double enter_s = 0.0;        ///< the person appears at this time
-  std::vector<ActionSpec> script;  ///< sorted by at_s
+  double start_yaw_rad = 0.0;                       ///< body heading, 0 along +x_W
+  double enter_s = 0.0;                             ///< the person appears at this time
+  std::vector<ActionSpec> script;                   ///< sorted by at_s
   std::vector<std::pair<double, double>> intent_s;  ///< intervals [start, end) of intent
   bool IntendsAt(double t_s) const;
 };
@@ -112,7 +122,8 @@ struct PersonSpec {
 /// A moving object that is not a person (a rolling ball, a swinging door, a pet-sized box).
 struct DistractorSpec {
   std::string type;  ///< ball, box, door
-  Eigen::Vector3d size_mm{300, 300, 300};  ///< ball: diameter in x; door: (thickness, width, height)
+  Eigen::Vector3d size_mm{300, 300,
+                          300};  ///< ball: diameter in x; door: (thickness, width, height)
   Eigen::Vector3d colour_rgb{0.8, 0.2, 0.2};
   Keyframes<Eigen::Vector3d> position_W_mm;  ///< door: hinge position
   Keyframes<double> yaw_rad;
@@ -156,14 +167,14 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& name);
 struct PersonPoseAt {
   bool present = false;
   Eigen::Vector2d position_W_mm = Eigen::Vector2d::Zero();
-  double yaw_rad = 0.0;           ///< body heading
-  double speed_mm_s = 0.0;        ///< along the heading
-  std::string clip = "idle";      ///< idle, walk, drink, nod
-  double clip_time_s = 0.0;       ///< time into the clip
-  bool look_at_robot = false;     ///< the head turns to the robot's camera
-  double head_yaw_rad = 0.0;      ///< head yaw relative to the body when not looking at the robot
+  double yaw_rad = 0.0;        ///< body heading
+  double speed_mm_s = 0.0;     ///< along the heading
+  std::string clip = "idle";   ///< idle, walk, drink, nod
+  double clip_time_s = 0.0;    ///< time into the clip
+  bool look_at_robot = false;  ///< the head turns to the robot's camera
+  double head_yaw_rad = 0.0;   ///< head yaw relative to the body when not looking at the robot
   bool show_glass = false;
-  bool intends = false;           ///< the scripted intent
+  bool intends = false;  ///< the scripted intent
 };
 PersonPoseAt EvaluatePerson(const PersonSpec& person, double t_s);
 

@@ -29,8 +29,8 @@ std::vector<std::string> ListScenarios(const BatchOptions& options);
 
 struct BatchRow {
   std::string scenario;
-  std::string seed;       ///< "" for the scenario's own
-  int exit_code = 0;      ///< of `heed run`: 0 pass, 1 expectation failed, 2 bad input
+  std::string seed;   ///< "" for the scenario's own
+  int exit_code = 0;  ///< of `heed run`: 0 pass, 1 expectation failed, 2 bad input
   double wall_s = 0.0;
   std::string out_dir;
   nlohmann::json metrics;  ///< metrics.json when written

@@ -18,11 +18,11 @@ namespace heed::cli {
 
 struct RunOptions {
   std::string scenario_path;
-  std::string out_dir;                 ///< created; outputs listed in README.md
-  std::optional<std::uint64_t> seed;   ///< overrides the scenario's seed
-  std::optional<std::string> mode;     ///< overrides the perception mode
-  bool video = false;                  ///< also write run.mp4 with the tracker's state drawn
-  int key_frames = 8;                  ///< annotated frames in the report
+  std::string out_dir;                ///< created; outputs listed in README.md
+  std::optional<std::uint64_t> seed;  ///< overrides the scenario's seed
+  std::optional<std::string> mode;    ///< overrides the perception mode
+  bool video = false;                 ///< also write run.mp4 with the tracker's state drawn
+  int key_frames = 8;                 ///< annotated frames in the report
   /// Called after each frame with (frames done, frames in all).
   std::function<void(std::int64_t, std::int64_t)> progress;
 };

@@ -15,8 +15,7 @@ struct SyntheticSequenceOptions {
   std::uint32_t seed = 1;  ///< texture noise; the same seed gives byte-identical images
   /// Face photo pasted on the head (public domain, Debian package python-matplotlib-data).
   std::string face_image_path = "/usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg";
-  std::string face_cascade_path =
-      "/usr/share/opencv4/haarcascades/haarcascade_frontalface_alt.xml";
+  std::string face_cascade_path = "/usr/share/opencv4/haarcascades/haarcascade_frontalface_alt.xml";
   bool write_disparity = false;  ///< also store the exact disparity (oracle depth)
 
   void Validate() const;

@@ -1,0 +1,39 @@
+#pragma once
+// `heed live`: the tracker on real (or recorded) devices, unscripted, until the stream ends or
+// the user presses Ctrl-C. The loop is the same as `heed run`'s: grab, read the pan/tilt state,
+// step, command. Optionally records the session (io/session.h) as it goes.
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "heed/tracker/geometry.h"
+#include "heed/tracker/params.h"
+#include "heed/tracker/ports.h"
+
+namespace heed::cli {
+
+struct LiveOptions {
+  std::string out_dir = "out/live";  ///< outputs.jsonl
+  std::string record_dir;            ///< empty: do not record
+  std::int64_t max_frames = 0;       ///< 0: until the stream ends or stop is set
+  RigGeometry rig;
+  TrackerParams params;
+};
+
+struct LiveSummary {
+  std::int64_t frames = 0;
+  std::int64_t frames_recorded = 0;
+  std::string ended_because;  ///< "end of stream", "stopped", "frame limit", or the device error
+};
+
+/// Runs until the camera's stream ends, `stop` becomes true or max_frames. `pantilt` may be
+/// null (a fixed camera; the frame's own pan/tilt state is then kept). The pan/tilt is stopped
+/// and released on every way out, errors included. A device error ends the run with its message
+/// in ended_because; every frame recorded before it is kept.
+LiveSummary RunLive(StereoCamera& camera, PanTiltUnit* pantilt, const LiveOptions& options,
+                    const std::atomic<bool>& stop,
+                    const std::function<void(std::int64_t)>& progress = {});
+
+}  // namespace heed::cli

@@ -1,0 +1,82 @@
+#include "heed/cli/live.h"
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <stdexcept>
+
+#include "heed/io/json.h"
+#include "heed/io/session.h"
+#include "heed/tracker/tracker.h"
+
+namespace heed::cli {
+
+namespace {
+
+// Stops and releases the pan/tilt however the loop ends (seed rig safety).
+class PanTiltGuard final {
+ public:
+  explicit PanTiltGuard(PanTiltUnit* unit) : unit_(unit) {}
+  ~PanTiltGuard() {
+    if (unit_ != nullptr) unit_->Stop();
+  }
+  PanTiltGuard(const PanTiltGuard&) = delete;
+  PanTiltGuard& operator=(const PanTiltGuard&) = delete;
+
+ private:
+  PanTiltUnit* unit_;
+};
+
+}  // namespace
+
+LiveSummary RunLive(StereoCamera& camera, PanTiltUnit* pantilt, const LiveOptions& o,
+                    const std::atomic<bool>& stop,
+                    const std::function<void(std::int64_t)>& progress) {
+  PanTiltGuard guard(pantilt);
+  std::filesystem::create_directories(o.out_dir);
+  std::ofstream outputs(o.out_dir + "/outputs.jsonl");
+  if (!outputs) throw std::runtime_error(o.out_dir + "/outputs.jsonl: cannot write");
+  Tracker tracker(o.params, o.rig);
+  std::unique_ptr<io::SessionWriter> recorder;
+  if (!o.record_dir.empty()) {
+    recorder = std::make_unique<io::SessionWriter>(
+        o.record_dir, io::SessionInfo{camera.Model(), o.rig, camera.Describe()});
+  }
+  LiveSummary summary;
+  StereoFrame frame;
+  while (true) {
+    if (stop.load()) {
+      summary.ended_because = "stopped";
+      break;
+    }
+    if (o.max_frames > 0 && summary.frames >= o.max_frames) {
+      summary.ended_because = "frame limit";
+      break;
+    }
+    try {
+      if (!camera.Grab(&frame)) {
+        summary.ended_because = "end of stream";
+        break;
+      }
+      if (pantilt != nullptr) frame.pantilt = pantilt->Read();
+      if (recorder) {
+        recorder->Append(frame);
+        ++summary.frames_recorded;
+      }
+      const TrackerOutput out = tracker.Step(frame);
+      outputs << io::ToJson(out).dump() << "\n" << std::flush;
+      if (pantilt != nullptr && out.command.move) {
+        pantilt->MoveTo(out.command.pan_rad, out.command.tilt_rad);
+      }
+    } catch (const std::runtime_error& e) {
+      // A camera that disappears or a pan/tilt that fails ends the run, keeping what was saved.
+      summary.ended_because = e.what();
+      break;
+    }
+    ++summary.frames;
+    if (progress) progress(summary.frames);
+  }
+  return summary;
+}
+
+}  // namespace heed::cli
