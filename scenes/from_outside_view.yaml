@@ -15,4 +15,5 @@ people:
     intent: [[2.5, 18]]
 # Thresholds are what the tracker achieves today (seed 1, full perception), tightened as it improves.
 expect:
-  - {metric: centring.centred_fraction, op: ">=", value: 0.0}
+  - {metric: centring.centred_fraction, op: ">=", value: 0.5,
+     known_failure: "a person who starts outside the view is not explored: exploration only scans the current view"}

@@ -21,8 +21,12 @@ if(HEED_SIM_SOURCES)
   target_include_directories(heed_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_definitions(heed_sim PRIVATE GL_GLEXT_PROTOTYPES)
-  target_link_libraries(heed_sim PUBLIC heed_tracker opencv_imgcodecs PRIVATE PkgConfig::OSMESA)
+  # assimp reads static props (shapes.h LoadStaticModel); OSMesa renders. Both stay PRIVATE.
+  target_link_libraries(heed_sim PUBLIC heed_tracker opencv_imgcodecs
+                        PRIVATE PkgConfig::OSMESA assimp::assimp)
   if(TARGET heed_sim_humans)
     target_link_libraries(heed_sim PUBLIC heed_sim_humans)
+    # world.h's MakeCharacterModel / AddPerson(Character) exist only with the humans library.
+    target_compile_definitions(heed_sim PUBLIC HEED_SIM_HAVE_HUMANS=1)
   endif()
 endif()

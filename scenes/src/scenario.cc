@@ -514,6 +514,7 @@ Scenario ParseScenario(const std::string& text, const std::string& name) {
       e.where().Fail(e.Node("metric"), e.PathOf("metric"), "expected a metric name");
     x.op = e.OneOf("op", ">=", {">=", "<=", ">", "<", "=="});
     x.value = e.RequiredNumber("value");
+    x.known_failure = e.String("known_failure", "");
     x.source_line = line;
     s.expectations.push_back(x);
   });

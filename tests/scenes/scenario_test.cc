@@ -63,6 +63,7 @@ TEST(ScenarioTest, ParsesEveryKeyWithUnits) {
   EXPECT_DOUBLE_EQ(s.lights[0].intensity.At(20), 0.5);
   ASSERT_EQ(s.expectations.size(), 1u);
   EXPECT_TRUE(s.expectations[0].Holds(0.5));
+  EXPECT_TRUE(s.expectations[0].known_failure.empty());
   EXPECT_FALSE(s.expectations[0].Holds(0.49));
 }
 

@@ -69,7 +69,11 @@ int Run(heed::cli::RunOptions options, bool quiet) {
       num("timing.realtime_factor"));
   for (const auto& e : m["expectations"]) {
     const bool pass = e.value("pass", false);
-    std::printf("  %s  %s %s %g (measured %s)\n", pass ? "pass" : "FAIL",
+    const bool known = !e.value("known_failure", "").empty();
+    std::printf("  %s  %s %s %g (measured %s)\n",
+                pass    ? "pass"
+                : known ? "known failure"
+                        : "FAIL",
                 e.value("metric", "").c_str(), e.value("comparison", "").c_str(),
                 e.value("threshold", 0.0),
                 e["value"].is_number() ? std::to_string(e["value"].get<double>()).c_str() : "none");

@@ -421,11 +421,15 @@ RunResult RunScenario(const RunOptions& options) {
   nlohmann::json expectations = nlohmann::json::array();
   for (const scenes::Expectation& e : s.expectations) {
     const std::optional<double> value = MetricAt(metrics, e.metric);
-    scoring::Expectation x = scoring::MakeExpectation(s.path + ":" + std::to_string(e.source_line),
-                                                      e.metric, e.op, e.value, value);
-    if (!x.pass) ++result.expectations_failed;
+    const std::string where = s.path + ":" + std::to_string(e.source_line);
+    scoring::Expectation x = scoring::MakeExpectation(
+        e.known_failure.empty() ? where : where + " (known failure: " + e.known_failure + ")",
+        e.metric, e.op, e.value, value);
+    if (!x.pass && e.known_failure.empty()) ++result.expectations_failed;
     checked.push_back(x);
-    expectations.push_back(x);
+    nlohmann::json j = x;
+    j["known_failure"] = e.known_failure;
+    expectations.push_back(j);
   }
   metrics["expectations"] = expectations;
   metrics["pass"] = result.expectations_failed == 0;

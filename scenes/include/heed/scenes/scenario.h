@@ -134,6 +134,9 @@ struct Expectation {
   std::string op;      ///< ">=", "<=", ">", "<", "=="
   double value = 0.0;
   int source_line = 0;
+  /// A known gap: checked and reported, but its failure does not fail the run (the reason is
+  /// shown in the report). Empty: an ordinary expectation.
+  std::string known_failure;
   bool Holds(double measured) const;
 };
 

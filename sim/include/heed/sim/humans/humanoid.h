@@ -1,0 +1,66 @@
+#pragma once
+// A generated glTF 2.0 humanoid (no package ships animated people, facts.md): a skinned mesh of
+// capsules and ellipsoids on a 20-joint skeleton, a textured head, a hair cap, a glass prop on
+// the right hand, and clips idle, walk, turn_head, nod, drink and crouch. Written as .glb
+// (binary) or .gltf (JSON with the buffer embedded as base64), chosen by the file extension.
+// Load it back with Character::Load (character.h).
+//
+// Bytes are deterministic: the same params give the same file.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "heed/sim/humans/face.h"
+
+namespace heed::sim {
+
+enum class HairStyle { kNone, kShort, kLong };
+
+struct HumanoidParams {
+  double height_mm = 1750.0;  ///< floor to crown, 1000..2300
+  /// Shoulder width (mm, biacromial) ; 0 = 0.23 * height.
+  double shoulder_width_mm = 0.0;
+  /// Girth of torso and limbs relative to an average build, 0.7..1.6.
+  double girth = 1.0;
+  /// Colours 0..1 RGB, the space of Material::base_colour_rgb.
+  Eigen::Vector3f skin_rgb{0.80f, 0.62f, 0.50f};
+  Eigen::Vector3f hair_rgb{0.20f, 0.14f, 0.10f};
+  HairStyle hair = HairStyle::kShort;
+  Eigen::Vector3f shirt_rgb{0.25f, 0.35f, 0.60f};
+  Eigen::Vector3f trousers_rgb{0.20f, 0.20f, 0.24f};
+  Eigen::Vector3f shoes_rgb{0.10f, 0.08f, 0.07f};
+  Eigen::Vector3f glass_rgb{0.75f, 0.85f, 0.90f};
+  /// The face texture. head_width_mm / head_height_mm are overwritten with the head's size;
+  /// a procedural face without skin_rgb takes this skin_rgb.
+  FaceParams face;
+
+  void Validate() const;  ///< throws std::invalid_argument naming the field and value
+};
+
+/// Writes the humanoid to `path` (.glb or .gltf). Throws std::invalid_argument for bad params or
+/// an extension other than .glb/.gltf, std::runtime_error naming the file if it cannot be written.
+void WriteHumanoidGltf(const HumanoidParams& params, const std::string& path);
+
+/// The clip names the generator writes, in file order.
+std::vector<std::string> HumanoidClipNames();
+/// The joint names the generator writes, parents before children.
+std::vector<std::string> HumanoidJointNames();
+
+/// Authored angles and times of the clips (for runners and tests).
+struct HumanoidClipFacts {
+  static constexpr double kIdleDurationS = 4.0;
+  static constexpr double kWalkCycleS = 1.1;       ///< one full gait cycle (two steps), in place
+  static constexpr double kWalkStrideMm = 1300.0;  ///< distance per cycle at height 1750 mm
+  static constexpr double kTurnHeadDurationS = 4.0;
+  static constexpr double kTurnHeadYawDeg = 60.0;  ///< left at 1 s, right (-) at 3 s
+  static constexpr double kNodDurationS = 1.6;
+  static constexpr double kNodPitchDeg = 20.0;  ///< face down at 0.4 s and 1.2 s
+  static constexpr double kNodPeakS = 0.4;
+  static constexpr double kDrinkDurationS = 3.0;
+  static constexpr double kDrinkAtMouthS = 1.2;    ///< glass at the mouth from here to the end
+  static constexpr double kCrouchDurationS = 3.0;  ///< down by 1 s, held to 2 s, up by 3 s
+};
+
+}  // namespace heed::sim

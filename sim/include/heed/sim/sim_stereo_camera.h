@@ -1,0 +1,90 @@
+#pragma once
+// The simulator's StereoCamera port (heed/tracker/ports.h): renders the World at the simulated
+// pan/tilt's true pose at the pan/tilt's current time and fills a heed::StereoFrame.
+//
+// Time: the pan/tilt holds the simulation's clock. One tick of the run loop is
+//   runner sets the World's state for time t  ->  pantilt.AdvanceTo(t)  ->  camera.Grab(&frame)
+//   ->  tracker.Step(frame)  ->  pantilt.MoveTo(command)
+// Grab() stamps frame.timestamp_s = pantilt.TimeS() and throws if that time did not advance.
+//
+// Camera pose: X_WL = X_WP(base) * X_PL(rig, pan, tilt) from heed/tracker/geometry.h, with the
+// pan/tilt's true (unquantised) angles; the right camera is L moved by the baseline along +x_L.
+//
+// Perception modes (the oracle lives here, not in the tracker; design.md):
+//   kFull         rendered left and right images; the tracker does stereo matching and Haar.
+//   kOracleDepth  + frame.disparity_px16 from ground truth (the right image is not rendered
+//                 unless render_right_in_oracle_depth).
+//   kOracleFaces  + frame.known_faces = the face_box_pixels of every person whose face is
+//                 visible (FrameGroundTruth face_visible: visible fraction >= 0.5, |yaw| <= 30
+//                 deg, |pitch| <= 30 deg, at least half the face box in the image).
+//   kOracle       both.
+// Ground truth of the last frame is available from LastGroundTruth() for scoring only.
+
+#include <memory>
+#include <string>
+
+#include "heed/sim/ground_truth.h"
+#include "heed/sim/pantilt.h"
+#include "heed/sim/stereo_head.h"
+#include "heed/sim/world.h"
+#include "heed/tracker/geometry.h"
+#include "heed/tracker/ports.h"
+
+namespace heed::sim {
+
+enum class PerceptionMode { kFull, kOracleDepth, kOracleFaces, kOracle };
+
+/// "full", "oracle-depth", "oracle-faces", "oracle"; ParsePerceptionMode throws
+/// std::invalid_argument naming the text and the choices.
+std::string ToString(PerceptionMode mode);
+PerceptionMode ParsePerceptionMode(const std::string& text);
+
+struct SimStereoCameraConfig {
+  StereoHeadConfig head;  ///< camera model, renderer, sensor effects, noise seed
+  RigGeometry rig;        ///< base height and the left camera's offset from the axes
+  /// The pan/tilt base on the floor: X_WP = heed::X_WP(base_x_mm, base_y_mm,
+  /// rig.base_height_mm, base_yaw_rad).
+  double base_x_mm = 0.0;
+  double base_y_mm = 0.0;
+  double base_yaw_rad = 0.0;
+  PerceptionMode mode = PerceptionMode::kFull;
+  bool render_right_in_oracle_depth = false;
+  void Validate() const;  ///< throws std::invalid_argument naming the field
+};
+
+class SimStereoCamera final : public StereoCamera {
+ public:
+  /// Throws std::invalid_argument for a bad config or null world/pantilt, std::runtime_error
+  /// if the renderer cannot start.
+  SimStereoCamera(const SimStereoCameraConfig& config, std::shared_ptr<const World> world,
+                  std::shared_ptr<SimulatedPanTilt> pantilt);
+  SimStereoCamera(const SimStereoCamera&) = delete;
+  SimStereoCamera& operator=(const SimStereoCamera&) = delete;
+
+  // StereoCamera
+  bool Grab(StereoFrame* frame) override;  ///< always true (the stream does not end)
+  CameraModel Model() const override { return config_.head.camera; }
+  std::string Describe() const override { return "sim:" + ToString(config_.mode); }
+
+  /// Ground truth of the last Grab (for scoring; never give it to the tracker).
+  const FrameGroundTruth& LastGroundTruth() const { return last_gt_; }
+  /// The last frame's rendered images including depth and ids (debugging, recording).
+  const StereoImages& LastImages() const { return last_images_; }
+  /// The left camera pose at the pan/tilt's current true angles.
+  Eigen::Isometry3d X_WL() const;
+  Eigen::Isometry3d X_WP() const;
+  const SimStereoCameraConfig& Config() const { return config_; }
+  StereoHead& Head() { return head_; }
+
+ private:
+  SimStereoCameraConfig config_;
+  std::shared_ptr<const World> world_;
+  std::shared_ptr<SimulatedPanTilt> pantilt_;
+  StereoHead head_;
+  FrameGroundTruth last_gt_;
+  StereoImages last_images_;
+  bool grabbed_ = false;
+  double last_t_s_ = 0.0;
+};
+
+}  // namespace heed::sim

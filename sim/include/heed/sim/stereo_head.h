@@ -1,0 +1,99 @@
+#pragma once
+// The virtual stereo head, modelled on the MEGA-DCS (facts.md): two identical rectified pinhole
+// cameras with a horizontal baseline (default 90 mm, 320x240, f = 577 px from
+// heed::CameraModel::MegaDcs320x240()). The right camera R is L translated by the baseline along
+// +x_L (geometry.h). It renders a World at a time and a left-camera pose and computes the frame's
+// ground truth.
+
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
+
+#include "heed/sim/ground_truth.h"
+#include "heed/sim/renderer.h"
+#include "heed/sim/sensor.h"
+#include "heed/sim/world.h"
+#include "heed/tracker/camera_model.h"
+
+namespace heed::sim {
+
+struct StereoHeadConfig {
+  CameraModel camera = CameraModel::MegaDcs320x240();  ///< left camera and baseline
+  RendererConfig renderer;
+  SensorConfig sensor;  ///< applied to both colour images alike
+  GroundTruthConfig ground_truth;
+  /// Seed of the sensor noise. Each frame's noise comes from a std::mt19937 seeded with
+  /// (seed, the frame's time bits, camera index), so a frame's bytes depend only on the scene,
+  /// the time and this seed, not on which frames were rendered before.
+  std::uint64_t seed = 1;
+
+  /// Throws std::invalid_argument naming the field (camera sizes up to 1280x1024).
+  void Validate() const;
+};
+
+/// One rendered stereo frame.
+struct StereoImages {
+  double time_s = 0.0;
+  Eigen::Isometry3d X_WL = Eigen::Isometry3d::Identity();
+  cv::Mat left_bgr;        ///< CV_8UC3, after sensor effects
+  cv::Mat right_bgr;       ///< CV_8UC3, after sensor effects; empty if not requested
+  cv::Mat depth_mm;        ///< left, CV_32F, z in L (mm), 0 = nothing; ideal (no effects)
+  cv::Mat disparity_px16;  ///< left, CV_16S, round(16 f B / z), 0 where nothing
+  cv::Mat ids;             ///< left, CV_32S instance ids (world.h), 0 = background
+};
+
+struct RenderRequest {
+  bool right = true;         ///< render the right camera
+  bool ground_truth = true;  ///< compute FrameGroundTruth (extra id-only renders per head)
+};
+
+/// Ground-truth disparity from left depth: round(16 f B / z) in 1/16 px, 0 where z <= 0,
+/// saturated at 32767.
+cv::Mat DisparityFromDepth(const cv::Mat& depth_mm, const CameraModel& camera);
+
+class StereoHead final {
+ public:
+  /// Throws std::invalid_argument for a bad config, std::runtime_error if OSMesa fails.
+  explicit StereoHead(const StereoHeadConfig& config = {});
+  ~StereoHead();
+  StereoHead(const StereoHead&) = delete;
+  StereoHead& operator=(const StereoHead&) = delete;
+
+  const StereoHeadConfig& Config() const { return config_; }
+  const CameraModel& Camera() const { return config_.camera; }
+
+  /// Renders `world` at time t from a left camera at X_WL: PoseWorld + RenderPosed (+ ground
+  /// truth into *gt when requested and gt is not null).
+  StereoImages Render(const World& world, double t_s, const Eigen::Isometry3d& X_WL,
+                      const RenderRequest& request = {}, FrameGroundTruth* gt = nullptr);
+
+  /// Step 1 alone: evaluates the lights at t and poses (skins) every present person. Keeps a
+  /// pointer to `world`, which must outlive the following RenderPosed call.
+  void PoseWorld(const World& world, double t_s);
+  /// Step 2 alone: uploads the posed people once and renders the left (and right) camera.
+  StereoImages RenderPosed(const Eigen::Isometry3d& X_WL, const RenderRequest& request = {},
+                           FrameGroundTruth* gt = nullptr);
+
+  Renderer& GetRenderer() { return *renderer_; }
+
+ private:
+  struct PosedPerson {
+    std::vector<Mesh> meshes_M;
+    HeadKeypoints head;
+    std::vector<std::shared_ptr<const Mesh>> static_meshes;  // StaticMeshes() models
+  };
+  FrameGroundTruth ComputeGroundTruth(const StereoImages& images);
+
+  StereoHeadConfig config_;
+  std::unique_ptr<Renderer> renderer_;
+  const World* world_ = nullptr;
+  double t_s_ = 0.0;
+  Lighting lighting_;
+  std::vector<PosedPerson> posed_;  // parallel to world_->People()
+};
+
+}  // namespace heed::sim

@@ -1,0 +1,752 @@
+// OSMesa renderer (see renderer.h). GL calls go to libOSMesa, which exports the GL 4.5 core
+// functions (facts.md: GL_GLEXT_PROTOTYPES + -lOSMesa, never libGL).
+#include "heed/sim/renderer.h"
+
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <GL/osmesa.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include <opencv2/core.hpp>
+
+namespace heed::sim {
+
+namespace {
+
+[[noreturn]] void FailField(const std::string& where, const std::string& field, double value,
+                            const std::string& expected) {
+  std::ostringstream os;
+  os << where << "." << field << " = " << value << ": expected " << expected;
+  throw std::invalid_argument(os.str());
+}
+
+bool Finite(const Eigen::Vector3d& v) { return v.allFinite(); }
+
+const char* kVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 a_pos_M;
+layout(location = 1) in vec3 a_nrm_M;
+layout(location = 2) in vec2 a_uv;
+uniform mat4 u_X_CM;
+uniform mat4 u_proj;
+out vec3 v_pos_C;
+out vec3 v_nrm_C;
+out vec2 v_uv;
+void main() {
+  vec4 p = u_X_CM * vec4(a_pos_M, 1.0);
+  v_pos_C = p.xyz;
+  v_nrm_C = mat3(u_X_CM) * a_nrm_M;
+  v_uv = a_uv;
+  gl_Position = u_proj * p;
+}
+)";
+
+// Compiled per (TEXTURED, NUM_LIGHTS) on first use: llvmpipe runs both sides of a branch, so a
+// runtime texture switch would sample for every fragment, and a loop over a uniform light count
+// made the shader ten times slower than the unrolled constant loop (measured).
+const char* kShadeFragmentShader = R"(
+in vec3 v_pos_C;
+in vec3 v_nrm_C;
+in vec2 v_uv;
+uniform vec3 u_base;
+uniform sampler2D u_tex;
+uniform float u_specular;
+uniform vec3 u_ambient;
+uniform vec4 u_light_pos[8];
+uniform vec3 u_light_rgb[8];
+uniform float u_light_inv_range2[8];
+uniform uint u_id;
+layout(location = 0) out vec4 o_colour;
+layout(location = 1) out float o_z;
+layout(location = 2) out uint o_id;
+void main() {
+  vec3 n = normalize(v_nrm_C);
+  vec3 view = normalize(-v_pos_C);
+  if (dot(n, view) < 0.0) n = -n;  // two-sided surfaces
+  vec3 albedo = u_base;
+#ifdef TEXTURED
+  albedo *= texture(u_tex, v_uv).rgb;
+#endif
+  vec3 c = u_ambient * albedo;
+  for (int i = 0; i < NUM_LIGHTS; ++i) {
+    vec3 l;
+    float att = 1.0;
+    if (u_light_pos[i].w > 0.5) {
+      vec3 d = u_light_pos[i].xyz - v_pos_C;
+      float dd = dot(d, d);
+      l = d * inversesqrt(dd);
+      att = 1.0 / (1.0 + dd * u_light_inv_range2[i]);
+    } else {
+      l = u_light_pos[i].xyz;
+    }
+    float lambert = max(dot(n, l), 0.0);
+    float spec = 0.0;
+    if (lambert > 0.0) spec = u_specular * pow(max(dot(n, normalize(l + view)), 0.0), 32.0);
+    c += u_light_rgb[i] * att * (albedo * lambert + vec3(spec));
+  }
+  o_colour = vec4(c, 1.0);
+  o_z = v_pos_C.z;
+  o_id = u_id;
+}
+)";
+
+const char* kIdFragmentShader = R"(#version 330 core
+uniform uint u_id;
+layout(location = 2) out uint o_id;
+void main() { o_id = u_id; }
+)";
+
+GLuint Compile(GLenum type, const char* source, const char* prefix = "") {
+  GLuint s = glCreateShader(type);
+  const char* sources[2] = {prefix, source};
+  glShaderSource(s, 2, sources, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048] = {0};
+    glGetShaderInfoLog(s, sizeof(log) - 1, nullptr, log);
+    throw std::runtime_error(std::string("heed::sim::Renderer: shader compile failed: ") + log);
+  }
+  return s;
+}
+
+GLuint Link(const char* vs, const char* fs, const char* fs_prefix = "") {
+  GLuint v = Compile(GL_VERTEX_SHADER, vs), f = Compile(GL_FRAGMENT_SHADER, fs, fs_prefix);
+  GLuint p = glCreateProgram();
+  glAttachShader(p, v);
+  glAttachShader(p, f);
+  glLinkProgram(p);
+  glDeleteShader(v);
+  glDeleteShader(f);
+  GLint ok = 0;
+  glGetProgramiv(p, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[2048] = {0};
+    glGetProgramInfoLog(p, sizeof(log) - 1, nullptr, log);
+    throw std::runtime_error(std::string("heed::sim::Renderer: shader link failed: ") + log);
+  }
+  return p;
+}
+
+void ValidateMesh(const Mesh& mesh) {
+  const size_t n = mesh.positions_M_mm.size();
+  if (mesh.normals_M.size() != n)
+    FailField("Mesh", "normals_M.size()", static_cast<double>(mesh.normals_M.size()),
+              "one normal per position (" + std::to_string(n) + ")");
+  if (!mesh.uvs.empty() && mesh.uvs.size() != n)
+    FailField("Mesh", "uvs.size()", static_cast<double>(mesh.uvs.size()),
+              "0 or one per position (" + std::to_string(n) + ")");
+  if (mesh.indices.size() % 3 != 0)
+    FailField("Mesh", "indices.size()", static_cast<double>(mesh.indices.size()),
+              "a multiple of 3");
+  for (std::uint32_t i : mesh.indices)
+    if (i >= n) FailField("Mesh", "indices[]", i, "< " + std::to_string(n) + " (the vertex count)");
+  const auto& tex = mesh.material.texture_rgb;
+  if (tex && (tex->empty() || tex->type() != CV_8UC3))
+    FailField("Mesh", "material.texture_rgb type", tex->empty() ? -1 : tex->type(),
+              "a non-empty CV_8UC3 RGB image");
+}
+
+// Camera-frame projection from the pinhole model: pixel centres at integer (u, v), window
+// x = u + 0.5 and window y = v + 0.5. GL's window row 0 is then the image's top row, so
+// glReadPixels (bottom-up) returns the image top-down and no flip is needed. (The mirror this
+// makes in window space only swaps the facing of triangles; nothing is culled.)
+Eigen::Matrix4f Projection(const CameraModel& c, double near_mm, double far_mm) {
+  const double W = c.width_px, H = c.height_px, n = near_mm, f = far_mm;
+  Eigen::Matrix4d P = Eigen::Matrix4d::Zero();
+  P(0, 0) = 2.0 * c.fx_px / W;
+  P(0, 2) = 2.0 * (c.cx_px + 0.5) / W - 1.0;
+  P(1, 1) = 2.0 * c.fy_px / H;
+  P(1, 2) = 2.0 * (c.cy_px + 0.5) / H - 1.0;
+  P(2, 2) = (f + n) / (f - n);
+  P(2, 3) = -2.0 * f * n / (f - n);
+  P(3, 2) = 1.0;
+  return P.cast<float>();
+}
+
+// A bounding sphere (centre in M, radius) for draw ordering.
+struct Sphere {
+  Eigen::Vector3d centre_M = Eigen::Vector3d::Zero();
+  double radius = 0.0;
+};
+Sphere Bound(const Mesh& mesh) {
+  Sphere s;
+  if (mesh.positions_M_mm.empty()) return s;
+  Eigen::Vector3f lo = mesh.positions_M_mm[0], hi = lo;
+  for (const auto& p : mesh.positions_M_mm) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  s.centre_M = (0.5f * (lo + hi)).cast<double>();
+  s.radius = 0.5 * (hi - lo).cast<double>().norm();
+  return s;
+}
+
+struct GpuMesh {
+  GLuint vao = 0;
+  GLuint vbo[3] = {0, 0, 0};
+  GLuint ebo = 0;
+  GLsizei index_count = 0;
+  size_t capacity[4] = {0, 0, 0, 0};  // bytes allocated in vbo[0..2], ebo
+};
+
+// Uploads into a buffer, reusing its storage when the data fits (new storage means fresh pages,
+// and page faults are expensive on virtual machines).
+void BufferInto(GLenum target, GLuint buffer, size_t bytes, const void* data, GLenum usage,
+                size_t* capacity) {
+  glBindBuffer(target, buffer);
+  if (bytes <= *capacity && usage != GL_STATIC_DRAW) {
+    glBufferSubData(target, 0, static_cast<GLsizeiptr>(bytes), data);
+  } else {
+    glBufferData(target, static_cast<GLsizeiptr>(bytes), data, usage);
+    *capacity = bytes;
+  }
+}
+
+void UploadInto(const Mesh& mesh, GpuMesh* g, GLenum usage) {
+  if (g->vao == 0) {
+    glGenVertexArrays(1, &g->vao);
+    glGenBuffers(3, g->vbo);
+    glGenBuffers(1, &g->ebo);
+  }
+  glBindVertexArray(g->vao);
+  const size_t n = mesh.positions_M_mm.size();
+  BufferInto(GL_ARRAY_BUFFER, g->vbo[0], n * sizeof(Eigen::Vector3f), mesh.positions_M_mm.data(),
+             usage, &g->capacity[0]);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Eigen::Vector3f), nullptr);
+  glEnableVertexAttribArray(0);
+  BufferInto(GL_ARRAY_BUFFER, g->vbo[1], n * sizeof(Eigen::Vector3f), mesh.normals_M.data(), usage,
+             &g->capacity[1]);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Eigen::Vector3f), nullptr);
+  glEnableVertexAttribArray(1);
+  if (!mesh.uvs.empty()) {
+    BufferInto(GL_ARRAY_BUFFER, g->vbo[2], n * sizeof(Eigen::Vector2f), mesh.uvs.data(), usage,
+               &g->capacity[2]);
+    glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, sizeof(Eigen::Vector2f), nullptr);
+    glEnableVertexAttribArray(2);
+  } else {
+    glDisableVertexAttribArray(2);
+    glVertexAttrib2f(2, 0.0f, 0.0f);
+  }
+  BufferInto(GL_ELEMENT_ARRAY_BUFFER, g->ebo, mesh.indices.size() * sizeof(std::uint32_t),
+             mesh.indices.data(), usage, &g->capacity[3]);
+  g->index_count = static_cast<GLsizei>(mesh.indices.size());
+  glBindVertexArray(0);
+}
+
+void FreeGpuMesh(GpuMesh* g) {
+  if (g->vao == 0) return;
+  glDeleteVertexArrays(1, &g->vao);
+  glDeleteBuffers(3, g->vbo);
+  glDeleteBuffers(1, &g->ebo);
+  *g = GpuMesh{};
+}
+
+}  // namespace
+
+void Light::Validate() const {
+  if (kind == Kind::kPoint && !Finite(position_W_mm))
+    FailField("Light", "position_W_mm", position_W_mm.norm(), "finite coordinates");
+  if (kind == Kind::kDirectional && (!Finite(direction_W) || direction_W.norm() < 1e-9))
+    FailField("Light", "direction_W", direction_W.norm(), "a finite, non-zero direction");
+  for (int i = 0; i < 3; ++i)
+    if (!(colour_rgb[i] >= 0.0f) || !std::isfinite(colour_rgb[i]))
+      FailField("Light", "colour_rgb[" + std::to_string(i) + "]", colour_rgb[i], ">= 0");
+  if (!(intensity >= 0.0f) || !std::isfinite(intensity))
+    FailField("Light", "intensity", intensity, ">= 0");
+  if (!(range_mm >= 0.0) || !std::isfinite(range_mm))
+    FailField("Light", "range_mm", range_mm, ">= 0 (0 = no attenuation)");
+}
+
+void Lighting::Validate() const {
+  for (int i = 0; i < 3; ++i)
+    if (!(ambient_rgb[i] >= 0.0f) || !std::isfinite(ambient_rgb[i]))
+      FailField("Lighting", "ambient_rgb[" + std::to_string(i) + "]", ambient_rgb[i], ">= 0");
+  if (lights.size() > static_cast<size_t>(Renderer::kMaxLights))
+    FailField("Lighting", "lights.size()", static_cast<double>(lights.size()),
+              "at most " + std::to_string(Renderer::kMaxLights));
+  for (const Light& l : lights) l.Validate();
+}
+
+void RendererConfig::Validate() const {
+  if (!(near_mm > 0.0) || !std::isfinite(near_mm))
+    FailField("RendererConfig", "near_mm", near_mm, "> 0");
+  if (!(far_mm > near_mm) || !std::isfinite(far_mm))
+    FailField("RendererConfig", "far_mm", far_mm, "finite and > near_mm");
+  for (int i = 0; i < 3; ++i)
+    if (!(background_rgb[i] >= 0.0f && background_rgb[i] <= 1.0f))
+      FailField("RendererConfig", "background_rgb[" + std::to_string(i) + "]", background_rgb[i],
+                "0..1");
+}
+
+struct Renderer::Impl {
+  RendererConfig config;
+  OSMesaContext ctx = nullptr;
+  std::vector<unsigned char> dummy_buffer;  // OSMesa's own framebuffer; we draw into fbo
+  GLuint vao_empty = 0;
+  GLuint fbo = 0;
+  GLuint rb[4] = {0, 0, 0, 0};  // colour RGBA8, z R32F, id R32UI, depth 24
+  int fbo_w = 0, fbo_h = 0;
+  struct ShadeProgram {
+    GLuint prog = 0;
+    GLint X_CM, proj, base, tex, specular, ambient, light_pos, light_rgb, light_inv_range2, id;
+  };
+  std::map<int, ShadeProgram> shade;  // key: textured * 16 + number of lights
+  const ShadeProgram& Shade(bool textured, int num_lights) {
+    const int key = (textured ? 16 : 0) + num_lights;
+    auto it = shade.find(key);
+    if (it != shade.end()) return it->second;
+    ShadeProgram sp;
+    const std::string prefix = std::string("#version 330 core\n") +
+                               (textured ? "#define TEXTURED 1\n" : "") + "#define NUM_LIGHTS " +
+                               std::to_string(num_lights) + "\n";
+    sp.prog = Link(kVertexShader, kShadeFragmentShader, prefix.c_str());
+    const GLuint p = sp.prog;
+    sp.X_CM = glGetUniformLocation(p, "u_X_CM");
+    sp.proj = glGetUniformLocation(p, "u_proj");
+    sp.base = glGetUniformLocation(p, "u_base");
+    sp.tex = glGetUniformLocation(p, "u_tex");
+    sp.specular = glGetUniformLocation(p, "u_specular");
+    sp.ambient = glGetUniformLocation(p, "u_ambient");
+    sp.light_pos = glGetUniformLocation(p, "u_light_pos");
+    sp.light_rgb = glGetUniformLocation(p, "u_light_rgb");
+    sp.light_inv_range2 = glGetUniformLocation(p, "u_light_inv_range2");
+    sp.id = glGetUniformLocation(p, "u_id");
+    return shade.emplace(key, sp).first->second;
+  }
+  GLuint id_prog = 0;
+  struct {
+    GLint X_CM, proj, id;
+  } uid{};
+
+  struct StaticEntry {
+    std::weak_ptr<const Mesh> mesh;
+    GpuMesh gpu;
+    Sphere bound;
+  };
+  std::map<const Mesh*, StaticEntry> statics;
+  struct TexEntry {
+    std::weak_ptr<const cv::Mat> image;
+    GLuint tex = 0;
+  };
+  std::map<const cv::Mat*, TexEntry> textures;
+  std::vector<GpuMesh> dynamic_pool;
+  size_t dynamic_used = 0;
+  std::int64_t dynamic_bytes = 0;
+
+  struct Draw {
+    GLuint vao;
+    GLsizei index_count;
+    Eigen::Vector3f base;
+    float specular;
+    GLuint tex;
+    Eigen::Isometry3d X_WM;
+    std::uint32_t id;
+    std::shared_ptr<const Mesh> keep;  // static meshes stay alive while queued
+    Sphere bound;
+  };
+  std::vector<std::pair<double, size_t>> order;  // per view: draw order
+  std::vector<Draw> draws;
+  Lighting lighting;
+  cv::Mat count_buffer;  // CountUnoccludedPixels' readback, reused
+
+  void MakeCurrent() {
+    if (!OSMesaMakeCurrent(ctx, dummy_buffer.data(), GL_UNSIGNED_BYTE, 16, 16))
+      throw std::runtime_error("heed::sim::Renderer: OSMesaMakeCurrent failed");
+  }
+
+  void EnsureFbo(int w, int h) {
+    if (w <= fbo_w && h <= fbo_h) return;
+    fbo_w = std::max(w, fbo_w);
+    fbo_h = std::max(h, fbo_h);
+    if (fbo == 0) {
+      glGenFramebuffers(1, &fbo);
+      glGenRenderbuffers(4, rb);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    const GLenum formats[4] = {GL_RGBA8, GL_R32F, GL_R32UI, GL_DEPTH_COMPONENT24};
+    const GLenum attach[4] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2,
+                              GL_DEPTH_ATTACHMENT};
+    for (int i = 0; i < 4; ++i) {
+      glBindRenderbuffer(GL_RENDERBUFFER, rb[i]);
+      glRenderbufferStorage(GL_RENDERBUFFER, formats[i], fbo_w, fbo_h);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, attach[i], GL_RENDERBUFFER, rb[i]);
+    }
+    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+      std::ostringstream os;
+      os << "heed::sim::Renderer: framebuffer " << fbo_w << "x" << fbo_h << " incomplete (status 0x"
+         << std::hex << status << ")";
+      throw std::runtime_error(os.str());
+    }
+  }
+
+  GLuint Texture(const std::shared_ptr<const cv::Mat>& image) {
+    if (!image) return 0;
+    auto it = textures.find(image.get());
+    if (it != textures.end()) {
+      auto alive = it->second.image.lock();
+      if (alive && alive.get() == image.get()) return it->second.tex;
+      glDeleteTextures(1, &it->second.tex);
+      textures.erase(it);
+    }
+    cv::Mat rgb = image->isContinuous() ? *image : image->clone();
+    GLuint tex = 0;
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    // Row 0 of the image goes to t = 0, so uv (0, 0) is the image's top-left (mesh.h).
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, rgb.cols, rgb.rows, 0, GL_RGB, GL_UNSIGNED_BYTE,
+                 rgb.data);
+    glGenerateMipmap(GL_TEXTURE_2D);
+    // Bilinear within the nearest mip level: trilinear doubled llvmpipe's texture cost.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    textures[image.get()] = TexEntry{image, tex};
+    return tex;
+  }
+
+  // Draws the queue into the bound FBO, all of it or only `only_id` (> 0) with the id program.
+  void DrawQueue(const CameraModel& camera, const Eigen::Isometry3d& X_WC, std::uint32_t only_id) {
+    const Eigen::Matrix4f P = Projection(camera, config.near_mm, config.far_mm);
+    const Eigen::Isometry3d X_CW = X_WC.inverse();
+    const bool shading = only_id == 0;
+    if (shading) {
+      const int nl = static_cast<int>(lighting.lights.size());
+      float pos[4 * kMaxLights] = {0}, rgb[3 * kMaxLights] = {0}, inv_r2[kMaxLights] = {0};
+      for (int i = 0; i < nl; ++i) {
+        const Light& l = lighting.lights[i];
+        Eigen::Vector3d p;
+        if (l.kind == Light::Kind::kPoint) {
+          p = X_CW * l.position_W_mm;
+          pos[4 * i + 3] = 1.0f;
+        } else {
+          p = -(X_CW.linear() * l.direction_W.normalized());  // towards the light
+          pos[4 * i + 3] = 0.0f;
+        }
+        for (int k = 0; k < 3; ++k) {
+          pos[4 * i + k] = static_cast<float>(p[k]);
+          rgb[3 * i + k] = l.colour_rgb[k] * l.intensity;
+        }
+        inv_r2[i] = l.range_mm > 0 ? static_cast<float>(1.0 / (l.range_mm * l.range_mm)) : 0.0f;
+      }
+      for (const ShadeProgram* spp : {&Shade(false, nl), &Shade(true, nl)}) {
+        const ShadeProgram& sp = *spp;
+        glUseProgram(sp.prog);
+        glUniformMatrix4fv(sp.proj, 1, GL_FALSE, P.data());
+        glUniform3fv(sp.ambient, 1, lighting.ambient_rgb.data());
+        glUniform4fv(sp.light_pos, kMaxLights, pos);
+        glUniform3fv(sp.light_rgb, kMaxLights, rgb);
+        glUniform1fv(sp.light_inv_range2, kMaxLights, inv_r2);
+        glUniform1i(sp.tex, 0);
+      }
+      glActiveTexture(GL_TEXTURE0);
+    } else {
+      glUseProgram(id_prog);
+      glUniformMatrix4fv(uid.proj, 1, GL_FALSE, P.data());
+    }
+    // Front to back, so that the early depth test spares hidden fragments (shading dominates
+    // llvmpipe's cost): objects by the distance of their bounding sphere's centre, and the
+    // room-sized shells (floor, walls: radius > 1.5 m), which rarely hide one another, last.
+    // The order changes only the work, not the image (depth test GL_LESS).
+    order.clear();
+    for (size_t i = 0; i < draws.size(); ++i) {
+      const Draw& d = draws[i];
+      const double dist = (X_CW * (d.X_WM * d.bound.centre_M)).norm();
+      order.emplace_back((d.bound.radius > 1500.0 ? 1e9 : 0.0) + dist, i);
+    }
+    std::stable_sort(order.begin(), order.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    GLuint current = shading ? 0 : id_prog;
+    for (const auto& [key, index] : order) {
+      const Draw& d = draws[index];
+      if (d.index_count == 0) continue;
+      if (!shading && d.id != only_id) continue;
+      const Eigen::Matrix4f X_CM = (X_CW * d.X_WM).matrix().cast<float>();
+      if (shading) {
+        const ShadeProgram& sp = Shade(d.tex != 0, static_cast<int>(lighting.lights.size()));
+        if (current != sp.prog) glUseProgram(current = sp.prog);
+        glUniformMatrix4fv(sp.X_CM, 1, GL_FALSE, X_CM.data());
+        glUniform1ui(sp.id, d.id);
+        glUniform3fv(sp.base, 1, d.base.data());
+        glUniform1f(sp.specular, d.specular);
+        if (d.tex != 0) glBindTexture(GL_TEXTURE_2D, d.tex);
+      } else {
+        glUniformMatrix4fv(uid.X_CM, 1, GL_FALSE, X_CM.data());
+        glUniform1ui(uid.id, d.id);
+      }
+      glBindVertexArray(d.vao);
+      glDrawElements(GL_TRIANGLES, d.index_count, GL_UNSIGNED_INT, nullptr);
+    }
+    glBindVertexArray(vao_empty);
+  }
+
+  void Prepare(int w, int h, bool shade) {
+    EnsureFbo(w, h);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    if (shade) {
+      const GLenum bufs[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
+      glDrawBuffers(3, bufs);
+    } else {
+      const GLenum bufs[3] = {GL_NONE, GL_NONE, GL_COLOR_ATTACHMENT2};
+      glDrawBuffers(3, bufs);
+    }
+    glViewport(0, 0, w, h);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, 0, w, h);
+    const float bg[4] = {config.background_rgb[0], config.background_rgb[1],
+                         config.background_rgb[2], 1.0f};
+    const float zero_f[4] = {0, 0, 0, 0};
+    const GLuint zero_u[4] = {0, 0, 0, 0};
+    const float one = 1.0f;
+    if (shade) {
+      glClearBufferfv(GL_COLOR, 0, bg);
+      glClearBufferfv(GL_COLOR, 1, zero_f);
+    }
+    glClearBufferuiv(GL_COLOR, 2, zero_u);
+    glClearBufferfv(GL_DEPTH, 0, &one);
+  }
+
+  // Output images are reused once the caller has let go of them (refcount back to 1), so that a
+  // steady stream of frames allocates no fresh pages.
+  cv::Mat out_pool[3][2];  // [colour, depth, ids][left/right use alternately]
+  cv::Mat Output(int slot, int h, int w, int cv_type) {
+    for (cv::Mat& m : out_pool[slot]) {
+      if (!m.empty() && m.u != nullptr && m.u->refcount == 1 && m.rows == h && m.cols == w &&
+          m.type() == cv_type)
+        return m;
+    }
+    cv::Mat fresh(h, w, cv_type);
+    // Keep it for later reuse in the pool's least useful place.
+    cv::Mat& spot = (out_pool[slot][0].empty() || out_pool[slot][0].u->refcount == 1)
+                        ? out_pool[slot][0]
+                        : out_pool[slot][1];
+    spot = fresh;
+    return fresh;
+  }
+
+  // Reads one attachment's w x h region; rows come top-down (see Projection).
+  cv::Mat Read(int slot, GLenum attachment, int w, int h, int cv_type, GLenum format, GLenum type) {
+    glReadBuffer(attachment);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    cv::Mat out = Output(slot, h, w, cv_type);
+    glReadPixels(0, 0, w, h, format, type, out.data);
+    return out;
+  }
+};
+
+Renderer::Renderer(const RendererConfig& config) : impl_(std::make_unique<Impl>()) {
+  config.Validate();
+  impl_->config = config;
+  // Determinism and a writable shader cache (facts.md); the user's settings win.
+  setenv("LP_NUM_THREADS", "0", 0);
+  if (std::getenv("MESA_SHADER_CACHE_DIR") == nullptr) {
+    std::string dir = config.shader_cache_dir;
+    if (dir.empty()) {
+      std::error_code ec;
+      dir = (std::filesystem::temp_directory_path(ec) / "heed-mesa-cache").string();
+    }
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    setenv("MESA_SHADER_CACHE_DIR", dir.c_str(), 0);
+  }
+  const int attribs[] = {OSMESA_FORMAT,
+                         OSMESA_RGBA,
+                         OSMESA_DEPTH_BITS,
+                         24,
+                         OSMESA_STENCIL_BITS,
+                         0,
+                         OSMESA_ACCUM_BITS,
+                         0,
+                         OSMESA_PROFILE,
+                         OSMESA_CORE_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION,
+                         3,
+                         OSMESA_CONTEXT_MINOR_VERSION,
+                         3,
+                         0};
+  impl_->ctx = OSMesaCreateContextAttribs(attribs, nullptr);
+  if (impl_->ctx == nullptr)
+    throw std::runtime_error(
+        "heed::sim::Renderer: OSMesaCreateContextAttribs (core profile 3.3) failed: is Mesa's "
+        "libOSMesa (libosmesa6) installed, and is libGL kept out of this binary?");
+  impl_->dummy_buffer.assign(16 * 16 * 4, 0);
+  impl_->MakeCurrent();
+  const GLubyte* version = glGetString(GL_VERSION);
+  if (version == nullptr) {
+    OSMesaDestroyContext(impl_->ctx);
+    impl_->ctx = nullptr;
+    throw std::runtime_error(
+        "heed::sim::Renderer: GL_VERSION is NULL: GL calls do not reach OSMesa (libGL linked?)");
+  }
+  glGenVertexArrays(1, &impl_->vao_empty);
+  glBindVertexArray(impl_->vao_empty);  // a core context needs a bound VAO
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  glDisable(GL_DITHER);
+  impl_->Shade(false, 0);  // compiles now, so a broken shader fails at construction
+  impl_->id_prog = Link(kVertexShader, kIdFragmentShader);
+  impl_->uid.X_CM = glGetUniformLocation(impl_->id_prog, "u_X_CM");
+  impl_->uid.proj = glGetUniformLocation(impl_->id_prog, "u_proj");
+  impl_->uid.id = glGetUniformLocation(impl_->id_prog, "u_id");
+  impl_->EnsureFbo(320, 240);
+  const GLenum err = glGetError();
+  if (err != GL_NO_ERROR) {
+    std::ostringstream os;
+    os << "heed::sim::Renderer: GL error 0x" << std::hex << err << " during set-up";
+    throw std::runtime_error(os.str());
+  }
+}
+
+Renderer::~Renderer() {
+  if (impl_->ctx == nullptr) return;
+  try {
+    impl_->MakeCurrent();
+  } catch (...) {
+    OSMesaDestroyContext(impl_->ctx);
+    return;
+  }
+  for (auto& [key, e] : impl_->statics) FreeGpuMesh(&e.gpu);
+  for (auto& g : impl_->dynamic_pool) FreeGpuMesh(&g);
+  for (auto& [key, t] : impl_->textures) glDeleteTextures(1, &t.tex);
+  if (impl_->fbo) {
+    glDeleteFramebuffers(1, &impl_->fbo);
+    glDeleteRenderbuffers(4, impl_->rb);
+  }
+  for (const auto& [key, sp] : impl_->shade) glDeleteProgram(sp.prog);
+  glDeleteProgram(impl_->id_prog);
+  glDeleteVertexArrays(1, &impl_->vao_empty);
+  OSMesaDestroyContext(impl_->ctx);
+}
+
+std::string Renderer::GlDescription() const {
+  impl_->MakeCurrent();
+  const char* v = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+  const char* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  return std::string(v ? v : "?") + " / " + (r ? r : "?");
+}
+
+void Renderer::BeginFrame(const Lighting& lighting) {
+  lighting.Validate();
+  impl_->MakeCurrent();
+  impl_->lighting = lighting;
+  impl_->draws.clear();
+  impl_->dynamic_used = 0;
+  // Free GPU copies of static meshes and textures whose owners are gone.
+  for (auto it = impl_->statics.begin(); it != impl_->statics.end();) {
+    if (it->second.mesh.expired()) {
+      FreeGpuMesh(&it->second.gpu);
+      it = impl_->statics.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  for (auto it = impl_->textures.begin(); it != impl_->textures.end();) {
+    if (it->second.image.expired()) {
+      glDeleteTextures(1, &it->second.tex);
+      it = impl_->textures.erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
+
+void Renderer::DrawStatic(const std::shared_ptr<const Mesh>& mesh_M, const Eigen::Isometry3d& X_WM,
+                          std::uint32_t instance_id) {
+  if (!mesh_M) throw std::invalid_argument("Renderer::DrawStatic: mesh_M is null");
+  impl_->MakeCurrent();
+  auto it = impl_->statics.find(mesh_M.get());
+  if (it != impl_->statics.end() && it->second.mesh.lock().get() != mesh_M.get()) {
+    FreeGpuMesh(&it->second.gpu);  // the address was reused by a new mesh
+    impl_->statics.erase(it);
+    it = impl_->statics.end();
+  }
+  if (it == impl_->statics.end()) {
+    ValidateMesh(*mesh_M);
+    Impl::StaticEntry e;
+    e.mesh = mesh_M;
+    e.bound = Bound(*mesh_M);
+    UploadInto(*mesh_M, &e.gpu, GL_STATIC_DRAW);
+    it = impl_->statics.emplace(mesh_M.get(), e).first;
+  }
+  const Material& m = mesh_M->material;
+  impl_->draws.push_back(Impl::Draw{it->second.gpu.vao, it->second.gpu.index_count,
+                                    m.base_colour_rgb, m.specular, impl_->Texture(m.texture_rgb),
+                                    X_WM, instance_id, mesh_M, it->second.bound});
+}
+
+void Renderer::DrawDynamic(const Mesh& mesh_M, const Eigen::Isometry3d& X_WM,
+                           std::uint32_t instance_id) {
+  if (mesh_M.indices.empty()) return;  // e.g. a hidden prop
+  ValidateMesh(mesh_M);
+  impl_->MakeCurrent();
+  if (impl_->dynamic_used == impl_->dynamic_pool.size()) impl_->dynamic_pool.emplace_back();
+  GpuMesh& g = impl_->dynamic_pool[impl_->dynamic_used++];
+  UploadInto(mesh_M, &g, GL_STREAM_DRAW);
+  impl_->dynamic_bytes += static_cast<std::int64_t>(
+      mesh_M.positions_M_mm.size() * (2 * sizeof(Eigen::Vector3f)) +
+      mesh_M.uvs.size() * sizeof(Eigen::Vector2f) + mesh_M.indices.size() * 4);
+  const Material& m = mesh_M.material;
+  impl_->draws.push_back(Impl::Draw{g.vao, g.index_count, m.base_colour_rgb, m.specular,
+                                    impl_->Texture(m.texture_rgb), X_WM, instance_id, nullptr,
+                                    Bound(mesh_M)});
+}
+
+RenderedView Renderer::Render(const CameraModel& camera, const Eigen::Isometry3d& X_WC,
+                              const ViewOutputs& outputs) {
+  camera.Validate();
+  impl_->MakeCurrent();
+  const int w = camera.width_px, h = camera.height_px;
+  impl_->Prepare(w, h, true);
+  impl_->DrawQueue(camera, X_WC, 0);
+  RenderedView view;
+  if (outputs.colour)
+    view.bgr = impl_->Read(0, GL_COLOR_ATTACHMENT0, w, h, CV_8UC3, GL_BGR, GL_UNSIGNED_BYTE);
+  if (outputs.depth)
+    view.depth_mm = impl_->Read(1, GL_COLOR_ATTACHMENT1, w, h, CV_32F, GL_RED, GL_FLOAT);
+  if (outputs.ids)
+    view.ids = impl_->Read(2, GL_COLOR_ATTACHMENT2, w, h, CV_32S, GL_RED_INTEGER, GL_UNSIGNED_INT);
+  return view;
+}
+
+int Renderer::CountUnoccludedPixels(const CameraModel& camera, const Eigen::Isometry3d& X_WC,
+                                    std::uint32_t instance_id) {
+  if (instance_id == 0) return 0;
+  // A sub-window camera (ground truth): its principal point may lie outside it.
+  if (camera.width_px < 1 || camera.height_px < 1 || camera.width_px > 4096 ||
+      camera.height_px > 4096 || !(camera.fx_px > 0) || !(camera.fy_px > 0))
+    FailField("Renderer::CountUnoccludedPixels", "camera.width_px", camera.width_px,
+              "a window of 1..4096 px with positive focal lengths");
+  impl_->MakeCurrent();
+  const int w = camera.width_px, h = camera.height_px;
+  impl_->Prepare(w, h, false);
+  impl_->DrawQueue(camera, X_WC, instance_id);
+  impl_->count_buffer.create(h, w, CV_32S);
+  glReadBuffer(GL_COLOR_ATTACHMENT2);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, GL_RED_INTEGER, GL_UNSIGNED_INT, impl_->count_buffer.data);
+  int n = 0;
+  const auto want = static_cast<std::int32_t>(instance_id);
+  for (int r = 0; r < h; ++r) {
+    const std::int32_t* p = impl_->count_buffer.ptr<std::int32_t>(r);
+    for (int c = 0; c < w; ++c) n += p[c] == want;
+  }
+  return n;
+}
+
+int Renderer::CachedStaticMeshes() const { return static_cast<int>(impl_->statics.size()); }
+int Renderer::CachedTextures() const { return static_cast<int>(impl_->textures.size()); }
+std::int64_t Renderer::DynamicBytesUploaded() const { return impl_->dynamic_bytes; }
+
+}  // namespace heed::sim

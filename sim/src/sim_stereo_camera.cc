@@ -1,0 +1,113 @@
+#include "heed/sim/sim_stereo_camera.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace heed::sim {
+
+std::string ToString(PerceptionMode mode) {
+  switch (mode) {
+    case PerceptionMode::kFull:
+      return "full";
+    case PerceptionMode::kOracleDepth:
+      return "oracle-depth";
+    case PerceptionMode::kOracleFaces:
+      return "oracle-faces";
+    case PerceptionMode::kOracle:
+      return "oracle";
+  }
+  return "?";
+}
+
+PerceptionMode ParsePerceptionMode(const std::string& text) {
+  for (PerceptionMode m : {PerceptionMode::kFull, PerceptionMode::kOracleDepth,
+                           PerceptionMode::kOracleFaces, PerceptionMode::kOracle})
+    if (text == ToString(m)) return m;
+  throw std::invalid_argument("perception mode '" + text +
+                              "': expected one of full, oracle-depth, oracle-faces, oracle");
+}
+
+void SimStereoCameraConfig::Validate() const {
+  head.Validate();
+  auto fail = [](const char* f, double v, const char* e) {
+    std::ostringstream os;
+    os << "SimStereoCameraConfig." << f << " = " << v << ": expected " << e;
+    throw std::invalid_argument(os.str());
+  };
+  // RigGeometry's own Validate lives in the tracker; the simulator checks what it uses.
+  if (!(rig.base_height_mm > 0 && rig.base_height_mm < 5000))
+    fail("rig.base_height_mm", rig.base_height_mm, "0..5000 mm");
+  if (!rig.p_NoL_N_mm.allFinite() || rig.p_NoL_N_mm.norm() > 1000)
+    fail("rig.p_NoL_N_mm (norm)", rig.p_NoL_N_mm.norm(), "finite and within 1000 mm of the axes");
+  if (!std::isfinite(base_x_mm)) fail("base_x_mm", base_x_mm, "a finite position");
+  if (!std::isfinite(base_y_mm)) fail("base_y_mm", base_y_mm, "a finite position");
+  if (!std::isfinite(base_yaw_rad)) fail("base_yaw_rad", base_yaw_rad, "a finite angle");
+}
+
+namespace {
+const SimStereoCameraConfig& Checked(const SimStereoCameraConfig& c) {
+  c.Validate();
+  return c;
+}
+}  // namespace
+
+SimStereoCamera::SimStereoCamera(const SimStereoCameraConfig& config,
+                                 std::shared_ptr<const World> world,
+                                 std::shared_ptr<SimulatedPanTilt> pantilt)
+    : config_(Checked(config)),
+      world_(std::move(world)),
+      pantilt_(std::move(pantilt)),
+      head_(config_.head) {
+  if (!world_) throw std::invalid_argument("SimStereoCamera: world: expected a World, got null");
+  if (!pantilt_)
+    throw std::invalid_argument("SimStereoCamera: pantilt: expected a SimulatedPanTilt, got null");
+}
+
+Eigen::Isometry3d SimStereoCamera::X_WP() const {
+  return heed::X_WP(config_.base_x_mm, config_.base_y_mm, config_.rig.base_height_mm,
+                    config_.base_yaw_rad);
+}
+
+Eigen::Isometry3d SimStereoCamera::X_WL() const { return X_WP() * pantilt_->X_PL(config_.rig); }
+
+bool SimStereoCamera::Grab(StereoFrame* frame) {
+  if (frame == nullptr) throw std::invalid_argument("SimStereoCamera::Grab: frame is null");
+  const double t = pantilt_->TimeS();
+  if (grabbed_ && !(t > last_t_s_)) {
+    std::ostringstream os;
+    os << "sim: Grab at t = " << t << " s, not after the previous frame's t = " << last_t_s_
+       << " s: advance the pan/tilt's time between frames";
+    throw std::runtime_error(os.str());
+  }
+  const bool oracle_depth =
+      config_.mode == PerceptionMode::kOracleDepth || config_.mode == PerceptionMode::kOracle;
+  const bool oracle_faces =
+      config_.mode == PerceptionMode::kOracleFaces || config_.mode == PerceptionMode::kOracle;
+  RenderRequest req;
+  req.right = !oracle_depth || config_.render_right_in_oracle_depth;
+  req.ground_truth = true;
+  FrameGroundTruth gt;
+  last_images_ = head_.Render(*world_, t, X_WL(), req, &gt);
+  gt.pantilt_true = pantilt_->TrueState();
+  last_gt_ = gt;
+  grabbed_ = true;
+  last_t_s_ = t;
+
+  *frame = StereoFrame{};
+  frame->timestamp_s = t;
+  frame->left_bgr = last_images_.left_bgr;
+  frame->right_bgr = last_images_.right_bgr;
+  if (oracle_depth) frame->disparity_px16 = last_images_.disparity_px16;
+  if (oracle_faces) {
+    std::vector<KnownFace> faces;
+    for (const PersonGroundTruth& p : gt.people)
+      if (p.face_visible) faces.push_back(KnownFace{p.face_box_pixels});
+    frame->known_faces = faces;
+  }
+  frame->pantilt = pantilt_->Read();  // the run loop may overwrite it with its own reading
+  frame->camera = config_.head.camera;
+  return true;
+}
+
+}  // namespace heed::sim

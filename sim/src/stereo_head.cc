@@ -1,0 +1,344 @@
+#include "heed/sim/stereo_head.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+#include <stdexcept>
+
+namespace heed::sim {
+
+namespace {
+
+[[noreturn]] void Fail(const std::string& field, double value, const std::string& expected) {
+  std::ostringstream os;
+  os << field << " = " << value << ": expected " << expected;
+  throw std::invalid_argument(os.str());
+}
+
+std::uint32_t TimeBits(double t, int word) {
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &t, sizeof(bits));
+  return static_cast<std::uint32_t>(word == 0 ? bits : bits >> 32);
+}
+
+// Bounding box of an ellipsoid's silhouette, from the image dual conic C* = K Q*_3x3 K^T where
+// Q* = A A^T - c c^T (camera-frame centre c, axes A): tangent lines u = a solve
+// C00 - 2 a C02 + a^2 C22 = 0 (and likewise for v).
+bool EllipsoidBox(const CameraModel& cam, const Eigen::Vector3d& c, const Eigen::Matrix3d& A,
+                  cv::Rect2d* box) {
+  Eigen::Matrix4d Qs = Eigen::Matrix4d::Zero();
+  Qs.topLeftCorner<3, 3>() = A * A.transpose() - c * c.transpose();
+  Qs.topRightCorner<3, 1>() = -c;
+  Qs.bottomLeftCorner<1, 3>() = -c.transpose();
+  Qs(3, 3) = -1.0;
+  Eigen::Matrix<double, 3, 4> P = Eigen::Matrix<double, 3, 4>::Zero();
+  P << cam.fx_px, 0, cam.cx_px, 0, 0, cam.fy_px, cam.cy_px, 0, 0, 0, 1, 0;
+  const Eigen::Matrix3d C = P * Qs * P.transpose();
+  double lo[2], hi[2];
+  for (int k = 0; k < 2; ++k) {
+    const double a = C(2, 2), b = C(k, 2), d = b * b - C(k, k) * a;
+    if (!(d >= 0) || a == 0) return false;
+    const double r1 = (b - std::sqrt(d)) / a, r2 = (b + std::sqrt(d)) / a;
+    lo[k] = std::min(r1, r2);
+    hi[k] = std::max(r1, r2);
+  }
+  *box = cv::Rect2d(lo[0], lo[1], hi[0] - lo[0], hi[1] - lo[1]);
+  return true;
+}
+
+// The pixels whose centres lie in a continuous box, clipped to the image.
+cv::Rect PixelsInside(const cv::Rect2d& b, int w, int h) {
+  if (b.width <= 0 || b.height <= 0) return {};
+  const int x0 = std::max(0, static_cast<int>(std::ceil(b.x))),
+            y0 = std::max(0, static_cast<int>(std::ceil(b.y)));
+  const int x1 = std::min(w - 1, static_cast<int>(std::floor(b.x + b.width))),
+            y1 = std::min(h - 1, static_cast<int>(std::floor(b.y + b.height)));
+  if (x1 < x0 || y1 < y0) return {};
+  return {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+}
+
+double InImageFraction(const cv::Rect2d& b, int w, int h) {
+  const double area = b.width * b.height;
+  if (!(area > 0)) return 0.0;
+  const cv::Rect2d img(-0.5, -0.5, w, h);
+  return (b & img).area() / area;
+}
+
+}  // namespace
+
+void GroundTruthConfig::Validate() const {
+  if (!(face_min_visible_fraction >= 0 && face_min_visible_fraction <= 1))
+    Fail("GroundTruthConfig.face_min_visible_fraction", face_min_visible_fraction, "0..1");
+  if (!(face_max_abs_yaw_deg >= 0 && face_max_abs_yaw_deg <= 180))
+    Fail("GroundTruthConfig.face_max_abs_yaw_deg", face_max_abs_yaw_deg, "0..180");
+  if (!(face_max_abs_pitch_deg >= 0 && face_max_abs_pitch_deg <= 90))
+    Fail("GroundTruthConfig.face_max_abs_pitch_deg", face_max_abs_pitch_deg, "0..90");
+  if (!(face_min_in_image_fraction >= 0 && face_min_in_image_fraction <= 1))
+    Fail("GroundTruthConfig.face_min_in_image_fraction", face_min_in_image_fraction, "0..1");
+}
+
+void StereoHeadConfig::Validate() const {
+  camera.Validate();
+  if (camera.width_px > 1280 || camera.height_px > 1024)
+    Fail("StereoHeadConfig.camera.width_px x height_px",
+         camera.width_px * 10000.0 + camera.height_px, "at most 1280x1024 (the MEGA-DCS imager)");
+  if (camera.fx_px != camera.fy_px && std::fabs(camera.fx_px - camera.fy_px) > 0.2 * camera.fx_px)
+    Fail("StereoHeadConfig.camera.fy_px", camera.fy_px, "within 20% of fx_px (square-ish pixels)");
+  renderer.Validate();
+  sensor.Validate();
+  ground_truth.Validate();
+}
+
+cv::Mat DisparityFromDepth(const cv::Mat& depth_mm, const CameraModel& camera) {
+  if (depth_mm.type() != CV_32F)
+    throw std::invalid_argument("DisparityFromDepth: depth_mm: expected CV_32F");
+  cv::Mat d(depth_mm.size(), CV_16S);
+  const double k = 16.0 * camera.fx_px * camera.baseline_mm;
+  for (int v = 0; v < depth_mm.rows; ++v) {
+    const float* z = depth_mm.ptr<float>(v);
+    std::int16_t* out = d.ptr<std::int16_t>(v);
+    for (int u = 0; u < depth_mm.cols; ++u)
+      out[u] = z[u] > 0 ? static_cast<std::int16_t>(std::min(32767.0, std::round(k / z[u]))) : 0;
+  }
+  return d;
+}
+
+StereoHead::StereoHead(const StereoHeadConfig& config) : config_(config) {
+  config_.Validate();
+  renderer_ = std::make_unique<Renderer>(config_.renderer);
+}
+
+StereoHead::~StereoHead() = default;
+
+void StereoHead::PoseWorld(const World& world, double t_s) {
+  if (!std::isfinite(t_s))
+    throw std::invalid_argument("StereoHead::PoseWorld: t_s: expected a finite time");
+  if (world_ != &world) posed_.clear();
+  world_ = &world;
+  t_s_ = t_s;
+  lighting_ = world.LightingAt(t_s);
+  const auto& people = world.People();
+  posed_.resize(people.size());
+  for (size_t k = 0; k < people.size(); ++k) {
+    const World::Person& p = people[k];
+    if (!p.state.present) continue;
+    PosedPerson& pp = posed_[k];
+    if (p.model->StaticMeshes() && !pp.static_meshes.empty()) {
+      p.model->Pose(p.state.pose, nullptr, &pp.head);
+      continue;
+    }
+    p.model->Pose(p.state.pose, &pp.meshes_M, &pp.head);
+    if (pp.meshes_M.size() != p.model->MeshParts().size())
+      throw std::runtime_error("StereoHead: person " + std::to_string(p.id) + " (" +
+                               p.model->Describe() + "): Pose returned " +
+                               std::to_string(pp.meshes_M.size()) + " meshes for " +
+                               std::to_string(p.model->MeshParts().size()) + " mesh parts");
+    if (p.model->StaticMeshes()) {
+      for (Mesh& m : pp.meshes_M)
+        pp.static_meshes.push_back(std::make_shared<const Mesh>(std::move(m)));
+      pp.meshes_M.clear();
+    }
+  }
+}
+
+StereoImages StereoHead::Render(const World& world, double t_s, const Eigen::Isometry3d& X_WL,
+                                const RenderRequest& request, FrameGroundTruth* gt) {
+  PoseWorld(world, t_s);
+  return RenderPosed(X_WL, request, gt);
+}
+
+StereoImages StereoHead::RenderPosed(const Eigen::Isometry3d& X_WL, const RenderRequest& request,
+                                     FrameGroundTruth* gt) {
+  if (world_ == nullptr) throw std::logic_error("StereoHead::RenderPosed: call PoseWorld first");
+  const World& world = *world_;
+  Renderer& r = *renderer_;
+  r.BeginFrame(lighting_);
+  for (const World::Object& o : world.Objects()) {
+    if (!o.visible) continue;
+    for (const auto& m : o.meshes_O) r.DrawStatic(m, o.X_WO, static_cast<std::uint32_t>(o.id));
+  }
+  const auto& people = world.People();
+  for (size_t k = 0; k < people.size(); ++k) {
+    const World::Person& p = people[k];
+    if (!p.state.present) continue;
+    const auto& parts = p.model->MeshParts();
+    const PosedPerson& pp = posed_[k];
+    for (size_t i = 0; i < parts.size(); ++i) {
+      const std::uint32_t id =
+          parts[i] == MeshPart::kHead ? p.head_instance_id : p.body_instance_id;
+      if (!pp.static_meshes.empty())
+        r.DrawStatic(pp.static_meshes[i], p.state.X_WM, id);
+      else
+        r.DrawDynamic(pp.meshes_M[i], p.state.X_WM, id);
+    }
+  }
+
+  StereoImages out;
+  out.time_s = t_s_;
+  out.X_WL = X_WL;
+  const CameraModel& cam = config_.camera;
+  RenderedView left = r.Render(cam, X_WL);
+  out.left_bgr = left.bgr;
+  out.depth_mm = left.depth_mm;
+  out.ids = left.ids;
+  out.disparity_px16 = DisparityFromDepth(out.depth_mm, cam);
+  if (request.right) {
+    Eigen::Isometry3d X_LR = Eigen::Isometry3d::Identity();
+    X_LR.translation() = Eigen::Vector3d(cam.baseline_mm, 0.0, 0.0);  // R = L + B along +x_L
+    out.right_bgr = r.Render(cam, X_WL * X_LR, ViewOutputs{true, false, false}).bgr;
+  }
+  if (config_.sensor.Active()) {
+    for (int i = 0; i < 2; ++i) {
+      cv::Mat* img = i == 0 ? &out.left_bgr : &out.right_bgr;
+      if (img->empty()) continue;
+      std::seed_seq seq{static_cast<std::uint32_t>(config_.seed),
+                        static_cast<std::uint32_t>(config_.seed >> 32), TimeBits(t_s_, 0),
+                        TimeBits(t_s_, 1), static_cast<std::uint32_t>(i)};
+      std::mt19937 rng(seq);
+      ApplySensorEffects(config_.sensor, cam, &rng, img);
+    }
+  }
+  if (request.ground_truth && gt != nullptr) *gt = ComputeGroundTruth(out);
+  return out;
+}
+
+FrameGroundTruth StereoHead::ComputeGroundTruth(const StereoImages& images) {
+  const World& world = *world_;
+  const CameraModel& cam = config_.camera;
+  const GroundTruthConfig& gc = config_.ground_truth;
+  const int W = cam.width_px, H = cam.height_px;
+  FrameGroundTruth gt;
+  gt.time_s = images.time_s;
+  gt.X_WL = images.X_WL;
+  const Eigen::Isometry3d X_LW = images.X_WL.inverse();
+
+  // One pass over the id image: pixel counts and boxes per instance.
+  const auto& objects = world.Objects();
+  const auto& people = world.People();
+  std::vector<int> obj_count(objects.size() + 1, 0), head_count(people.size(), 0);
+  std::vector<cv::Rect> obj_box(objects.size() + 1);
+  for (int v = 0; v < H; ++v) {
+    const std::int32_t* ids = images.ids.ptr<std::int32_t>(v);
+    for (int u = 0; u < W; ++u) {
+      const auto id = static_cast<std::uint32_t>(ids[u]);
+      if (id == 0) continue;
+      if (id < kPersonInstanceBase) {
+        if (id <= objects.size()) {
+          if (obj_count[id]++ == 0)
+            obj_box[id] = cv::Rect(u, v, 1, 1);
+          else
+            obj_box[id] |= cv::Rect(u, v, 1, 1);
+        }
+      } else if ((id - kPersonInstanceBase) % 2 == 1) {
+        const std::uint32_t k = (id - kPersonInstanceBase) / 2;
+        if (k < people.size()) ++head_count[k];
+      }
+    }
+  }
+  for (const World::Object& o : objects) {
+    if (o.kind == ObjectKind::kProp) continue;
+    ObjectGroundTruth og;
+    og.id = o.id;
+    og.name = o.name;
+    og.kind = o.kind;
+    og.p_WoO_W_mm = o.X_WO.translation();
+    og.p_LoO_L_mm = X_LW * og.p_WoO_W_mm;
+    og.pixels_visible = o.visible ? obj_count[o.id] : 0;
+    if (og.pixels_visible > 0) og.visible_box_pixels = obj_box[o.id];
+    gt.objects.push_back(og);
+  }
+
+  const double near_mm = config_.renderer.near_mm;
+  for (size_t k = 0; k < people.size(); ++k) {
+    const World::Person& p = people[k];
+    if (!p.state.present) continue;
+    const HeadKeypoints& hk = posed_[k].head;
+    const Eigen::Isometry3d X_LM = X_LW * p.state.X_WM;
+    PersonGroundTruth pg;
+    pg.id = p.id;
+    pg.body_instance_id = p.body_instance_id;
+    pg.head_instance_id = p.head_instance_id;
+    pg.intent = p.state.intent;
+    pg.p_WoH_W_mm = p.state.X_WM * hk.head_centre_M_mm;
+    pg.p_LoH_L_mm = X_LM * hk.head_centre_M_mm;
+    pg.head_pixels_visible = head_count[k];
+
+    // Head ellipsoid axes in L: forward, across (to the character's left), up.
+    Eigen::Vector3d f = X_LM.linear() * hk.face_forward_M, up = X_LM.linear() * hk.face_up_M;
+    f.normalize();
+    up = (up - up.dot(f) * f).normalized();
+    const Eigen::Vector3d left = up.cross(f);
+    Eigen::Matrix3d A;
+    A.col(0) = f * (hk.head_depth_mm / 2);
+    A.col(1) = left * (hk.head_width_mm / 2);
+    A.col(2) = up * (hk.head_height_mm / 2);
+    const double r_max = std::max({hk.head_depth_mm, hk.head_width_mm, hk.head_height_mm}) / 2;
+    pg.in_front = pg.p_LoH_L_mm.z() - r_max > near_mm && r_max > 0;
+
+    // Face orientation relative to the line of sight (head -> camera).
+    const Eigen::Vector3d d = (-pg.p_LoH_L_mm).normalized();
+    Eigen::Vector3d right = Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitX().dot(d) * d;
+    right.normalize();
+    const Eigen::Vector3d img_up = d.cross(right);
+    pg.face_yaw_deg = std::atan2(f.dot(right), f.dot(d)) * 180.0 / M_PI;
+    pg.face_pitch_deg =
+        std::atan2(f.dot(img_up), std::hypot(f.dot(right), f.dot(d))) * 180.0 / M_PI;
+
+    if (pg.in_front && EllipsoidBox(cam, pg.p_LoH_L_mm, A, &pg.head_box_px)) {
+      pg.head_box_pixels = PixelsInside(pg.head_box_px, W, H);
+      // Face square in the face plane from the eyes (fallback: from the head's size).
+      Eigen::Vector3d eyes_L = X_LM * (0.5 * (hk.left_eye_M_mm + hk.right_eye_M_mm));
+      double iod = (hk.left_eye_M_mm - hk.right_eye_M_mm).norm();
+      if (iod < 1.0) {
+        iod = 0.42 * hk.head_width_mm;
+        eyes_L = pg.p_LoH_L_mm + f * (hk.head_depth_mm / 2) + up * (0.05 * hk.head_height_mm);
+      }
+      const double s = 2.2 * iod;
+      double u0 = 1e9, v0 = 1e9, u1 = -1e9, v1 = -1e9;
+      bool ok = true;
+      for (double a : {-0.5, 0.5})
+        for (double b : {0.4, -0.6}) {
+          const Eigen::Vector3d q = eyes_L + left * (a * s) + up * (b * s);
+          if (q.z() <= near_mm) ok = false;
+          const Eigen::Vector2d px = cam.Project(q);
+          u0 = std::min(u0, px.x()), u1 = std::max(u1, px.x());
+          v0 = std::min(v0, px.y()), v1 = std::max(v1, px.y());
+        }
+      if (ok) {
+        pg.face_box_px = cv::Rect2d(u0, v0, u1 - u0, v1 - v0);
+        pg.face_box_pixels = PixelsInside(pg.face_box_px, W, H);
+      }
+
+      // Unoccluded head pixels: the head meshes alone, with a camera covering the head box
+      // (scaled down if the box is large; the count is scaled back).
+      const cv::Rect2d& hb = pg.head_box_px;
+      const int i0 = static_cast<int>(std::floor(hb.x)) - 1,
+                j0 = static_cast<int>(std::floor(hb.y)) - 1;
+      const int i1 = static_cast<int>(std::ceil(hb.x + hb.width)) + 1,
+                j1 = static_cast<int>(std::ceil(hb.y + hb.height)) + 1;
+      const double scale = std::min(1.0, 1024.0 / std::max(i1 - i0 + 1, j1 - j0 + 1));
+      CameraModel sub = cam;
+      sub.width_px = std::max(1, static_cast<int>(std::ceil((i1 - i0 + 1) * scale)));
+      sub.height_px = std::max(1, static_cast<int>(std::ceil((j1 - j0 + 1) * scale)));
+      sub.fx_px = cam.fx_px * scale;
+      sub.fy_px = cam.fy_px * scale;
+      sub.cx_px = (cam.cx_px - i0 + 0.5) * scale - 0.5;
+      sub.cy_px = (cam.cy_px - j0 + 0.5) * scale - 0.5;
+      const int n = renderer_->CountUnoccludedPixels(sub, images.X_WL, p.head_instance_id);
+      pg.head_pixels_unoccluded = n / (scale * scale);
+      pg.visible_fraction = pg.head_pixels_unoccluded > 0
+                                ? std::min(1.0, pg.head_pixels_visible / pg.head_pixels_unoccluded)
+                                : 0.0;
+      pg.face_visible = ok && pg.visible_fraction >= gc.face_min_visible_fraction &&
+                        std::fabs(pg.face_yaw_deg) <= gc.face_max_abs_yaw_deg &&
+                        std::fabs(pg.face_pitch_deg) <= gc.face_max_abs_pitch_deg &&
+                        InImageFraction(pg.face_box_px, W, H) >= gc.face_min_in_image_fraction &&
+                        !pg.face_box_pixels.empty();
+    }
+    gt.people.push_back(pg);
+  }
+  return gt;
+}
+
+}  // namespace heed::sim

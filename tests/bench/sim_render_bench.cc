@@ -1,0 +1,135 @@
+// Speed of the simulator at 320x240: skinning three people, rendering + reading back a stereo
+// pair of a furnished room with three people, and a whole SimStereoCamera frame with ground
+// truth. Target (issue): >= 150 pairs/s median on one core for the render step.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <memory>
+
+#include "heed/sim/room.h"
+#include "heed/sim/stand_in_person.h"
+#include "heed/sim/stereo_head.h"
+#include "heed/tracker/geometry.h"
+#ifdef HEED_SIM_HAVE_HUMANS
+#include "heed/sim/humans/character.h"
+#include "heed/sim/humans/humanoid.h"
+#endif
+
+namespace heed::sim {
+namespace {
+
+// People: generated humanoids walking (if the humans library is built), or stand-ins.
+std::shared_ptr<const PersonModel> Model(bool humanoid) {
+#ifdef HEED_SIM_HAVE_HUMANS
+  if (humanoid) {
+    static std::shared_ptr<const PersonModel> m = [] {
+      const std::string path =
+          (std::filesystem::temp_directory_path() / "heed_sim_render_bench.glb").string();
+      WriteHumanoidGltf(HumanoidParams{}, path);
+      std::shared_ptr<const Character> c = Character::Load(path);
+      std::filesystem::remove(path);
+      return MakeCharacterModel(c);
+    }();
+    return m;
+  }
+#endif
+  (void)humanoid;
+  static auto m = std::make_shared<const StandInPerson>(StandInPersonParams{});
+  return m;
+}
+
+struct Scene {
+  World world;
+  Eigen::Isometry3d X_WL;
+  int triangles = 0;
+  explicit Scene(bool humanoid) {
+    AddRoom(RoomConfig{}, &world);
+    RigGeometry rig;
+    X_WL = heed::X_WP(0, 0, rig.base_height_mm, 0) * heed::X_PL(rig, 0, 0.1);
+    auto model = Model(humanoid);
+    for (int k = 0; k < 3; ++k) {
+      PersonState s;
+      s.X_WM.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      s.X_WM.translation() = Eigen::Vector3d(1800 + 700 * k, -700 + 700 * k, 0);
+      world.AddPerson(k + 1, model, s);
+    }
+    std::vector<Mesh> meshes;
+    HeadKeypoints hk;
+    model->Pose(world.GetPersonState(1).pose, &meshes, &hk);
+    for (const Mesh& m : meshes) triangles += static_cast<int>(m.indices.size() / 3);
+  }
+  // The people walk (clip time advances with t) when the model has clips.
+  void SetTime(double t, bool humanoid) {
+    for (int k = 0; k < 3; ++k) {
+      PersonState s = world.GetPersonState(k + 1);
+      if (humanoid) s.pose.clips = {ClipSample{"walk", t + 0.3 * k, 1.0, true}};
+      s.pose.look = HeadLook{0.3 * std::sin(t + k), 0.0, 1.0};
+      world.SetPersonState(k + 1, s);
+    }
+  }
+};
+
+bool HaveHumans() {
+#ifdef HEED_SIM_HAVE_HUMANS
+  return true;
+#else
+  return false;
+#endif
+}
+
+void BM_SkinThreePeople(benchmark::State& state) {
+  const bool humanoid = state.range(0) == 1 && HaveHumans();
+  Scene scene(humanoid);
+  StereoHead head;
+  double t = 0;
+  for (auto _ : state) {
+    scene.SetTime(t += 1.0 / 30, humanoid);
+    head.PoseWorld(scene.world, t);
+  }
+  state.counters["tris_per_person"] = scene.triangles;
+  state.SetLabel(humanoid ? "humanoid" : "stand-in");
+}
+
+// Render + readback of the pair (colour L/R, depth and ids L), people re-uploaded each frame.
+void BM_RenderStereoPair(benchmark::State& state) {
+  const bool humanoid = state.range(0) == 1 && HaveHumans();
+  Scene scene(humanoid);
+  StereoHead head;
+  scene.SetTime(0, humanoid);
+  head.PoseWorld(scene.world, 0);
+  RenderRequest req;
+  req.ground_truth = false;
+  head.RenderPosed(scene.X_WL, req);  // warm-up: shader compile, static uploads
+  for (auto _ : state) benchmark::DoNotOptimize(head.RenderPosed(scene.X_WL, req));
+  state.counters["pairs_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["tris_per_person"] = scene.triangles;
+  state.SetLabel(humanoid ? "humanoid" : "stand-in");
+}
+
+// Everything a SimStereoCamera::Grab does: skinning, the pair, and ground truth.
+void BM_FullFrameWithGroundTruth(benchmark::State& state) {
+  const bool humanoid = state.range(0) == 1 && HaveHumans();
+  Scene scene(humanoid);
+  StereoHead head;
+  FrameGroundTruth gt;
+  double t = 0;
+  head.Render(scene.world, t, scene.X_WL, {}, &gt);
+  for (auto _ : state) {
+    scene.SetTime(t += 1.0 / 30, humanoid);
+    benchmark::DoNotOptimize(head.Render(scene.world, t, scene.X_WL, {}, &gt));
+  }
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.SetLabel(humanoid ? "humanoid" : "stand-in");
+}
+
+// Arg 1 = generated humanoids (Character), 0 = ~5k-triangle stand-ins re-uploaded as if skinned.
+BENCHMARK(BM_SkinThreePeople)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RenderStereoPair)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FullFrameWithGroundTruth)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace heed::sim
+
+BENCHMARK_MAIN();

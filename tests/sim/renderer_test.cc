@@ -1,0 +1,243 @@
+// The renderer's geometry to the pixel, its depth and id images, caches and determinism.
+#include "heed/sim/renderer.h"
+
+#include <cmath>
+#include <memory>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "heed/sim/shapes.h"
+#include "heed/sim/stereo_head.h"
+#include "heed/sim/textures.h"
+#include "sim_test_util.h"
+
+namespace heed::sim {
+namespace {
+
+using testing::Flat;
+using ::testing::HasSubstr;
+using testing::QuadFacingCamera;
+
+// Full ambient, no lights: a surface shows its albedo exactly.
+Lighting FlatLight() {
+  Lighting l;
+  l.ambient_rgb = Eigen::Vector3f::Ones();
+  return l;
+}
+
+Renderer& SharedRenderer() {
+  static Renderer r;  // one context for the file (creation costs ~0.1 s)
+  return r;
+}
+
+TEST(Renderer, CreatesCoreProfileLlvmpipeContext) {
+  const std::string d = SharedRenderer().GlDescription();
+  EXPECT_THAT(d, HasSubstr("Core Profile"));
+  EXPECT_THAT(d, HasSubstr("llvmpipe"));
+}
+
+// A quad 0.6 px wide centred on CameraModel::Project(p) lights exactly that one pixel.
+TEST(Renderer, PointRendersAtTheProjectedPixel) {
+  Renderer& r = SharedRenderer();
+  for (const CameraModel cam :
+       {CameraModel::MegaDcs320x240(), [] {
+          CameraModel c;  // off-centre principal point, non-square pixels, 640x480
+          c.width_px = 640, c.height_px = 480, c.fx_px = 700.0, c.fy_px = 690.0;
+          c.cx_px = 301.25, c.cy_px = 250.75;
+          return c;
+        }()}) {
+    for (const auto& [u, v, z] : std::vector<std::tuple<int, int, double>>{
+             {100, 60, 1500.0},
+             {3, 4, 800.0},
+             {cam.width_px - 2, cam.height_px - 1, 3000.0},
+             {static_cast<int>(cam.cx_px), static_cast<int>(cam.cy_px), 2000.0}}) {
+      const Eigen::Vector3d p = cam.BackProject(u, v, z);
+      const Eigen::Vector2d uv = cam.Project(p);
+      ASSERT_NEAR(uv.x(), u, 1e-9);
+      const double side = 0.6 * z / cam.fx_px;
+      auto quad = std::make_shared<const Mesh>(MakeQuad(side, side, Flat(1, 1, 1)));
+      r.BeginFrame(FlatLight());
+      r.DrawStatic(quad, QuadFacingCamera(p), 7);
+      const RenderedView view = r.Render(cam, Eigen::Isometry3d::Identity());
+      ASSERT_EQ(view.ids.size(), cv::Size(cam.width_px, cam.height_px));
+      EXPECT_EQ(cv::countNonZero(view.ids), 1) << "u " << u << " v " << v;
+      EXPECT_EQ(view.ids.at<int>(v, u), 7) << "u " << u << " v " << v;
+      EXPECT_EQ(view.bgr.at<cv::Vec3b>(v, u), cv::Vec3b(255, 255, 255));
+      EXPECT_NEAR(view.depth_mm.at<float>(v, u), z, 1e-3 * z * 1e-3);
+    }
+  }
+}
+
+// A plane's left edge at a fractional u: the first covered column is the first pixel centre
+// right of the edge (no half-pixel shift).
+TEST(Renderer, SharpEdgeFallsBetweenPixelCentres) {
+  Renderer& r = SharedRenderer();
+  const CameraModel cam = CameraModel::MegaDcs320x240();
+  const double z = 2000.0;
+  for (double edge_u : {100.3, 100.7, 99.8}) {
+    const double x_edge = (edge_u - cam.cx_px) * z / cam.fx_px;
+    const double width = 1000.0;  // extends far to the right
+    auto plane = std::make_shared<const Mesh>(MakeQuad(width, 3000.0, Flat(1, 1, 1)));
+    r.BeginFrame(FlatLight());
+    r.DrawStatic(plane, QuadFacingCamera({x_edge + width / 2, 0, z}), 1);
+    const RenderedView view = r.Render(cam, Eigen::Isometry3d::Identity());
+    const int first = static_cast<int>(std::ceil(edge_u));
+    EXPECT_EQ(view.ids.at<int>(120, first - 1), 0) << edge_u;
+    EXPECT_EQ(view.ids.at<int>(120, first), 1) << edge_u;
+  }
+}
+
+// Depth of a plane tilted about the vertical: z = z0 + a x, so at pixel (u, v)
+// z = z0 / (1 - a (u - cx) / fx). Tolerance 1e-5 relative (float attachment).
+TEST(Renderer, DepthOfTiltedPlaneIsAnalytic) {
+  Renderer& r = SharedRenderer();
+  const CameraModel cam = CameraModel::MegaDcs320x240();
+  const double z0 = 2000.0, a = 0.5;                                 // 26.6 degrees
+  const Eigen::Vector3d n = Eigen::Vector3d(-a, 0, 1).normalized();  // plane normal
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear().col(0) = -n;  // faces the camera
+  X.linear().col(2) = -Eigen::Vector3d::UnitY();
+  X.linear().col(1) = X.linear().col(2).cross(X.linear().col(0));
+  X.translation() = Eigen::Vector3d(0, 0, z0);
+  auto plane = std::make_shared<const Mesh>(MakeQuad(3000, 3000, Flat(0.5, 0.5, 0.5)));
+  r.BeginFrame(FlatLight());
+  r.DrawStatic(plane, X, 3);
+  const RenderedView view = r.Render(cam, Eigen::Isometry3d::Identity());
+  double worst = 0;
+  for (int v = 0; v < cam.height_px; v += 7)
+    for (int u = 0; u < cam.width_px; u += 5) {
+      const double expected = z0 / (1.0 - a * (u - cam.cx_px) / cam.fx_px);
+      ASSERT_EQ(view.ids.at<int>(v, u), 3);
+      worst = std::max(worst, std::fabs(view.depth_mm.at<float>(v, u) - expected) / expected);
+    }
+  EXPECT_LT(worst, 1e-5);
+}
+
+TEST(Renderer, BackgroundHasZeroDepthAndIdAndBackgroundColour) {
+  RendererConfig rc;
+  rc.background_rgb = Eigen::Vector3f(0.0f, 0.5f, 1.0f);
+  Renderer r(rc);
+  r.BeginFrame(FlatLight());
+  const RenderedView view = r.Render(CameraModel::MegaDcs320x240(), Eigen::Isometry3d::Identity());
+  EXPECT_EQ(cv::countNonZero(view.ids), 0);
+  EXPECT_EQ(cv::countNonZero(view.depth_mm), 0);
+  EXPECT_EQ(view.bgr.at<cv::Vec3b>(10, 10), cv::Vec3b(255, 128, 0));  // BGR
+}
+
+// The texture's top-left (uv 0,0) shows at the picture's top-left; rows are not flipped.
+TEST(Renderer, TextureIsUprightAndNotMirrored) {
+  Renderer& r = SharedRenderer();
+  const CameraModel cam = CameraModel::MegaDcs320x240();
+  cv::Mat img(64, 64, CV_8UC3, cv::Scalar(0, 0, 0));
+  img(cv::Rect(0, 0, 32, 32)).setTo(cv::Scalar(255, 0, 0));    // top-left red (RGB)
+  img(cv::Rect(32, 32, 32, 32)).setTo(cv::Scalar(0, 0, 255));  // bottom-right blue
+  Material m = Flat(1, 1, 1);
+  m.texture_rgb = std::make_shared<const cv::Mat>(img);
+  auto quad = std::make_shared<const Mesh>(MakeQuad(400, 400, m));
+  r.BeginFrame(FlatLight());
+  r.DrawStatic(quad, QuadFacingCamera({0, 0, 1000}), 1);
+  const RenderedView view = r.Render(cam, Eigen::Isometry3d::Identity());
+  const cv::Vec3b tl = view.bgr.at<cv::Vec3b>(80, 120), br = view.bgr.at<cv::Vec3b>(160, 200);
+  EXPECT_GT(tl[2], 200);  // red in BGR's third channel
+  EXPECT_LT(tl[0], 50);
+  EXPECT_GT(br[0], 200);  // blue
+  EXPECT_LT(br[2], 50);
+}
+
+TEST(Renderer, LambertFollowsTheLightAngle) {
+  Renderer& r = SharedRenderer();
+  const CameraModel cam = CameraModel::MegaDcs320x240();
+  auto quad = std::make_shared<const Mesh>(MakeQuad(2000, 2000, Flat(1, 1, 1)));
+  auto grey_at = [&](double angle_rad) {
+    Lighting l;
+    l.ambient_rgb = Eigen::Vector3f::Zero();
+    Light d;
+    d.kind = Light::Kind::kDirectional;
+    d.direction_W = Eigen::Vector3d(std::sin(angle_rad), 0, std::cos(angle_rad));  // into the plane
+    d.intensity = 0.8f;
+    l.lights.push_back(d);
+    r.BeginFrame(l);
+    r.DrawStatic(quad, QuadFacingCamera({0, 0, 1500}), 1);
+    return r.Render(cam, Eigen::Isometry3d::Identity()).bgr.at<cv::Vec3b>(120, 160)[1];
+  };
+  EXPECT_NEAR(grey_at(0.0), 0.8 * 255, 1.0);
+  EXPECT_NEAR(grey_at(M_PI / 3), 0.4 * 255, 1.0);
+}
+
+TEST(Renderer, StaticMeshesAndTexturesAreCachedDynamicOnesReuploaded) {
+  Renderer r;
+  Material m = Flat(1, 1, 1);
+  m.texture_rgb = MakeWoodTexture(3, 64);
+  auto box = std::make_shared<const Mesh>(MakeBox({100, 100, 100}, m));
+  const Mesh dyn = MakeEllipsoid({50, 50, 50}, 16, m);
+  for (int i = 0; i < 3; ++i) {
+    r.BeginFrame(FlatLight());
+    r.DrawStatic(box, QuadFacingCamera({0, 0, 1000}), 1);
+    r.DrawDynamic(dyn, QuadFacingCamera({200, 0, 1000}), 2);
+    r.Render(CameraModel::MegaDcs320x240(), Eigen::Isometry3d::Identity());
+  }
+  EXPECT_EQ(r.CachedStaticMeshes(), 1);
+  EXPECT_EQ(r.CachedTextures(), 1);
+  const std::int64_t per_frame = static_cast<std::int64_t>(
+      dyn.positions_M_mm.size() * 24 + dyn.uvs.size() * 8 + dyn.indices.size() * 4);
+  EXPECT_EQ(r.DynamicBytesUploaded(), 3 * per_frame);
+  box.reset();  // the owner lets go: the GPU copy goes at the next frame
+  r.BeginFrame(FlatLight());
+  EXPECT_EQ(r.CachedStaticMeshes(), 0);
+}
+
+TEST(Renderer, SameDrawsGiveIdenticalBytes) {
+  auto draw = [](Renderer* r) {
+    Lighting l;
+    Light p;
+    p.position_W_mm = Eigen::Vector3d(300, -500, 0);
+    l.lights.push_back(p);
+    r->BeginFrame(l);
+    Material m = Flat(1, 1, 1, 0.3f);
+    m.texture_rgb = MakeCarpetTexture(5, 128);
+    static auto sphere = std::make_shared<const Mesh>(MakeEllipsoid({300, 300, 300}, 48, m));
+    r->DrawStatic(sphere, QuadFacingCamera({100, 50, 1800}), 1);
+    return r->Render(CameraModel::MegaDcs320x240(), Eigen::Isometry3d::Identity());
+  };
+  Renderer a, b;
+  const RenderedView va = draw(&a), vb = draw(&b), va2 = draw(&a);
+  EXPECT_EQ(testing::Hash(va.bgr), testing::Hash(vb.bgr));
+  EXPECT_EQ(testing::Hash(va.bgr), testing::Hash(va2.bgr));
+  EXPECT_EQ(testing::Hash(va.depth_mm), testing::Hash(vb.depth_mm));
+  EXPECT_GT(cv::countNonZero(va.ids), 1000);
+}
+
+TEST(Renderer, BadInputNamesTheField) {
+  Renderer& r = SharedRenderer();
+  r.BeginFrame(FlatLight());
+  Mesh bad = MakeBox({10, 10, 10}, Flat(1, 1, 1));
+  bad.indices.push_back(999);
+  bad.indices.push_back(0);
+  bad.indices.push_back(1);
+  try {
+    r.DrawDynamic(bad, Eigen::Isometry3d::Identity(), 1);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("indices"));
+  }
+  Mesh no_normals = MakeBox({10, 10, 10}, Flat(1, 1, 1));
+  no_normals.normals_M.pop_back();
+  EXPECT_THAT([&] { r.DrawDynamic(no_normals, Eigen::Isometry3d::Identity(), 1); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("normals_M")));
+  RendererConfig rc;
+  rc.near_mm = -1;
+  EXPECT_THAT([&] { Renderer bad_r(rc); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("near_mm")));
+  Lighting l;
+  l.lights.resize(Renderer::kMaxLights + 1);
+  EXPECT_THAT([&] { r.BeginFrame(l); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("lights.size()")));
+  CameraModel cam;
+  cam.fx_px = 0;
+  EXPECT_THAT([&] { r.Render(cam, Eigen::Isometry3d::Identity()); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("fx_px")));
+}
+
+}  // namespace
+}  // namespace heed::sim
