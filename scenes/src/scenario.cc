@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include <yaml-cpp/yaml.h>
 
@@ -335,31 +336,26 @@ void ParsePerson(Map& m, PersonSpec* p) {
 
 }  // namespace
 
-template <>
-double Keyframes<double>::At(double t_s) const {
-  if (keys.empty()) return 0.0;
+template <typename T>
+T Keyframes<T>::At(double t_s) const {
+  if (keys.empty()) {
+    if constexpr (std::is_arithmetic_v<T>) {
+      return T{};
+    } else {
+      return T::Zero();
+    }
+  }
   if (t_s <= keys.front().first) return keys.front().second;
   for (std::size_t i = 1; i < keys.size(); ++i) {
     if (t_s <= keys[i].first) {
       const double a = (t_s - keys[i - 1].first) / (keys[i].first - keys[i - 1].first);
-      return (1 - a) * keys[i - 1].second + a * keys[i].second;
+      return T((1 - a) * keys[i - 1].second + a * keys[i].second);
     }
   }
   return keys.back().second;
 }
-
-template <>
-Eigen::Vector3d Keyframes<Eigen::Vector3d>::At(double t_s) const {
-  if (keys.empty()) return Eigen::Vector3d::Zero();
-  if (t_s <= keys.front().first) return keys.front().second;
-  for (std::size_t i = 1; i < keys.size(); ++i) {
-    if (t_s <= keys[i].first) {
-      const double a = (t_s - keys[i - 1].first) / (keys[i].first - keys[i - 1].first);
-      return (1 - a) * keys[i - 1].second + a * keys[i].second;
-    }
-  }
-  return keys.back().second;
-}
+template struct Keyframes<double>;
+template struct Keyframes<Eigen::Vector3d>;
 
 const char* ToString(ActionSpec::Kind kind) {
   using K = ActionSpec::Kind;
