@@ -14,6 +14,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "heed/cli/overlay.h"
+#include "heed/cli/stats.h"
 #include "heed/cli/tracker_params_io.h"
 #include "heed/io/json.h"
 #include "heed/scenes/scenario.h"
@@ -207,12 +208,6 @@ scoring::Box2d ToBox(const cv::Rect& r) {
   return {double(r.x), double(r.y), double(r.width), double(r.height)};
 }
 
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
-
 std::vector<std::uint8_t> EncodePng(const cv::Mat& image) {
   std::vector<std::uint8_t> bytes;
   cv::imencode(".png", image, bytes);
@@ -299,8 +294,7 @@ RunResult RunScenario(const RunOptions& options) {
     PoseScene(s, t_s, camera.X_WL().translation(), &scene);
     pantilt->AdvanceTo(t_s);
     StereoFrame frame;
-    camera.Grab(&frame);
-    frame.pantilt = pantilt->Read();
+    camera.Grab(&frame);  // fills frame.pantilt from the simulated unit's reading too
     const auto t1 = std::chrono::steady_clock::now();
     const TrackerOutput output = tracker.Step(frame);
     const auto t2 = std::chrono::steady_clock::now();

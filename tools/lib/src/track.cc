@@ -8,7 +8,9 @@
 #include <stdexcept>
 #include <vector>
 
+#include "heed/cli/stats.h"
 #include "heed/io/json.h"
+#include "heed/scoring/mot_io.h"
 #include "heed/tracker/tracker.h"
 
 namespace heed::cli {
@@ -34,21 +36,20 @@ TrackSummary RunTrack(StereoCamera& source, std::int64_t total_frames, const Tra
             .count());
     ++summary.frames;
     outputs << io::ToJson(out).dump() << "\n";
+    std::vector<scoring::MotRecord> records;  // head boxes, MOTChallenge frames from 1
     for (const HeadReport& h : out.heads) {
       const cv::Rect& r = h.face_rect_px;
-      tracks << summary.frames << "," << h.id << "," << r.x << "," << r.y << "," << r.width << ","
-             << r.height << ",1,-1,-1,-1\n";
+      records.push_back({static_cast<int>(summary.frames), h.id,
+                         {double(r.x), double(r.y), double(r.width), double(r.height)}});
       ids.insert(h.id);
     }
+    scoring::WriteMot(tracks, records);
     if (!out.heads.empty()) ++summary.frames_with_heads;
     if (out.interested_id) ++summary.frames_interested;
     if (progress) progress(summary.frames, total_frames);
   }
   summary.distinct_ids = static_cast<int>(ids.size());
-  if (!step_ms.empty()) {
-    std::nth_element(step_ms.begin(), step_ms.begin() + step_ms.size() / 2, step_ms.end());
-    summary.median_step_ms = step_ms[step_ms.size() / 2];
-  }
+  summary.median_step_ms = Median(std::move(step_ms));
   return summary;
 }
 
