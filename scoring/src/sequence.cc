@@ -100,7 +100,13 @@ void ValidateSimilarity(const SimilaritySequence& sequence) {
   }
 }
 
-SimilaritySequence BoxIouSimilarity(const HeadSequence& gt, const HeadSequence& tracker) {
+namespace {
+
+// One similarity matrix per frame: `check(head, side, t)` validates each observation and
+// `similarity(gt_head, tracker_head)` scores a pair.
+template <typename Check, typename Similarity>
+SimilaritySequence PairwiseSimilarity(const HeadSequence& gt, const HeadSequence& tracker,
+                                      Check check, Similarity similarity) {
   CheckLengths(gt, tracker);
   SimilaritySequence out;
   out.frames.resize(gt.frames.size());
@@ -110,14 +116,23 @@ SimilaritySequence BoxIouSimilarity(const HeadSequence& gt, const HeadSequence& 
     SimilarityFrame& f = out.frames[t];
     f.gt_ids = IdsOf(g, "ground truth", t);
     f.tracker_ids = IdsOf(k, "tracker output", t);
-    for (const auto& h : g) CheckBox(h, "ground truth", t);
-    for (const auto& h : k) CheckBox(h, "tracker output", t);
+    for (const auto& h : g) check(h, "ground truth", t);
+    for (const auto& h : k) check(h, "tracker output", t);
     f.similarity.resize(static_cast<Eigen::Index>(g.size()), static_cast<Eigen::Index>(k.size()));
     for (size_t i = 0; i < g.size(); ++i) {
-      for (size_t j = 0; j < k.size(); ++j) f.similarity(i, j) = BoxIou(g[i].box_px, k[j].box_px);
+      for (size_t j = 0; j < k.size(); ++j) f.similarity(i, j) = similarity(g[i], k[j]);
     }
   }
   return out;
+}
+
+}  // namespace
+
+SimilaritySequence BoxIouSimilarity(const HeadSequence& gt, const HeadSequence& tracker) {
+  return PairwiseSimilarity(gt, tracker, CheckBox,
+                            [](const HeadObservation& a, const HeadObservation& b) {
+                              return BoxIou(a.box_px, b.box_px);
+                            });
 }
 
 SimilaritySequence CentreDistanceSimilarity(const HeadSequence& gt, const HeadSequence& tracker,
@@ -126,26 +141,11 @@ SimilaritySequence CentreDistanceSimilarity(const HeadSequence& gt, const HeadSe
     throw std::invalid_argument("CentreDistanceSimilarity: threshold_mm = " +
                                 std::to_string(threshold_mm) + ", expected a finite value > 0");
   }
-  CheckLengths(gt, tracker);
-  SimilaritySequence out;
-  out.frames.resize(gt.frames.size());
-  for (size_t t = 0; t < gt.frames.size(); ++t) {
-    const auto& g = gt.frames[t];
-    const auto& k = tracker.frames[t];
-    SimilarityFrame& f = out.frames[t];
-    f.gt_ids = IdsOf(g, "ground truth", t);
-    f.tracker_ids = IdsOf(k, "tracker output", t);
-    for (const auto& h : g) CheckPosition(h, "ground truth", t);
-    for (const auto& h : k) CheckPosition(h, "tracker output", t);
-    f.similarity.resize(static_cast<Eigen::Index>(g.size()), static_cast<Eigen::Index>(k.size()));
-    for (size_t i = 0; i < g.size(); ++i) {
-      for (size_t j = 0; j < k.size(); ++j) {
-        const double d_mm = (g[i].p_WoH_W_mm - k[j].p_WoH_W_mm).norm();
-        f.similarity(i, j) = std::max(0.0, 1.0 - d_mm / threshold_mm);
-      }
-    }
-  }
-  return out;
+  return PairwiseSimilarity(gt, tracker, CheckPosition,
+                            [threshold_mm](const HeadObservation& a, const HeadObservation& b) {
+                              const double d_mm = (a.p_WoH_W_mm - b.p_WoH_W_mm).norm();
+                              return std::max(0.0, 1.0 - d_mm / threshold_mm);
+                            });
 }
 
 }  // namespace heed::scoring
