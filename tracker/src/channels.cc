@@ -9,6 +9,22 @@
 
 namespace heed {
 
+namespace {
+
+// The skin hue table is indexed by (sector of the maximum, max - min, the sector's numerator).
+int HueTableIndex(int sector, int delta, int num) {
+  return (sector * 256 + delta) * 511 + num + 255;
+}
+
+// seed 2.1.2's three hue cases: the maximum in R, then G, then B, as in ToHsv.
+int HueTableIndexOf(int b, int g, int r, int mx, int delta) {
+  if (mx == r) return HueTableIndex(0, delta, g - b);
+  if (mx == g) return HueTableIndex(1, delta, b - r);
+  return HueTableIndex(2, delta, r - g);
+}
+
+}  // namespace
+
 Hsv ToHsv(std::uint8_t b, std::uint8_t g, std::uint8_t r) {
   const int mx = std::max({r, g, b});
   const int mn = std::min({r, g, b});
@@ -55,7 +71,7 @@ SkinClassifier::SkinClassifier(const TrackerParams& params)
           if (h < 0) h += 360.0;
           if (h >= 360.0) h -= 360.0;
         }
-        hue_ok_[(sector * 256 + delta) * 511 + num + 255] =
+        hue_ok_[HueTableIndex(sector, delta, num)] =
             InCircularInterval(h, params.skin_hue_low_deg, params.skin_hue_high_deg) ? 1 : 0;
       }
     }
@@ -76,16 +92,7 @@ bool SkinClassifier::IsSkin(std::uint8_t b, std::uint8_t g, std::uint8_t r) cons
   const int mx = std::max({r, g, b});
   const int mn = std::min({r, g, b});
   if (!SvOk(mx, mn)) return false;
-  const int delta = mx - mn;
-  int sector, num;
-  if (mx == r) {
-    sector = 0, num = g - b;
-  } else if (mx == g) {
-    sector = 1, num = b - r;
-  } else {
-    sector = 2, num = r - g;
-  }
-  return hue_ok_[(sector * 256 + delta) * 511 + num + 255] != 0;
+  return hue_ok_[HueTableIndexOf(b, g, r, mx, mx - mn)] != 0;
 }
 
 void SkinClassifier::Compute(const cv::Mat& bgr, cv::Mat* mask) const {
@@ -101,15 +108,7 @@ void SkinClassifier::Compute(const cv::Mat& bgr, cv::Mat* mask) const {
       const int mx = std::max(r, std::max(g, b));
       const int mn = std::min(r, std::min(g, b));
       const int delta = mx - mn;
-      int sector, num;
-      if (mx == r) {
-        sector = 0, num = g - b;
-      } else if (mx == g) {
-        sector = 1, num = b - r;
-      } else {
-        sector = 2, num = r - g;
-      }
-      out[x] = sv[mx * 256 + delta] & (hue[(sector * 256 + delta) * 511 + num + 255] ? 255 : 0);
+      out[x] = sv[mx * 256 + delta] & (hue[HueTableIndexOf(b, g, r, mx, delta)] ? 255 : 0);
     }
   }
 }
