@@ -5,7 +5,6 @@
 namespace heed::io {
 
 namespace {
-const char* TypeName() { return "a value"; }
 
 template <typename T>
 const char* Expected() {
@@ -13,7 +12,7 @@ const char* Expected() {
   if constexpr (std::is_integral_v<T>) return "an integer";
   if constexpr (std::is_floating_point_v<T>) return "a number";
   if constexpr (std::is_same_v<T, std::string>) return "a string";
-  return TypeName();
+  return "a value";
 }
 
 template <typename T>
@@ -23,6 +22,17 @@ bool HasType(const nlohmann::json& v) {
   if constexpr (std::is_floating_point_v<T>) return v.is_number();
   if constexpr (std::is_same_v<T, std::string>) return v.is_string();
   return true;
+}
+
+// Runs a struct's Validate(), prefixing its message with where the struct came from.
+template <typename T>
+T Validated(T value, const std::string& where) {
+  try {
+    value.Validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(where + ": " + e.what());
+  }
+  return value;
 }
 
 nlohmann::json Vec(const Eigen::Vector3d& v) {
@@ -83,12 +93,7 @@ CameraModel CameraModelFromJson(const nlohmann::json& j, const std::string& wher
   c.cy_px = Require<double>(j, "cy_px", where);
   c.baseline_mm = Require<double>(j, "baseline_mm", where);
   c.rectified = Optional<bool>(j, "rectified", true, where);
-  try {
-    c.Validate();
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(where + ": " + e.what());
-  }
-  return c;
+  return Validated(c, where);
 }
 
 nlohmann::json ToJson(const RigGeometry& rig) {
@@ -106,12 +111,7 @@ RigGeometry RigGeometryFromJson(const nlohmann::json& j, const std::string& wher
     }
     rig.p_NoL_N_mm = {p[0].get<double>(), p[1].get<double>(), p[2].get<double>()};
   }
-  try {
-    rig.Validate();
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(where + ": " + e.what());
-  }
-  return rig;
+  return Validated(rig, where);
 }
 
 nlohmann::json ToJson(const TrackerOutput& o) {

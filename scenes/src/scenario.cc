@@ -517,10 +517,10 @@ Scenario ParseScenario(const std::string& text, const std::string& name) {
   if (m.Has("tracker")) {
     YAML::Node t = m.Node("tracker");
     if (!t.IsMap()) where.Fail(t, "tracker", "expected a mapping of TrackerParams fields");
+    const Map fields(t, "tracker", where);
     for (const auto& kv : t) {
       const std::string key = kv.first.Scalar();
-      Map dummy(t, "tracker", where);
-      s.tracker_params[key] = dummy.NumberOf(kv.second, "tracker." + key);
+      s.tracker_params[key] = fields.NumberOf(kv.second, "tracker." + key);
     }
   }
   m.RejectUnknownKeys();
@@ -568,6 +568,13 @@ PersonPoseAt EvaluatePerson(const PersonSpec& person, double t_s) {
     const double end_s = std::min(t_s, next_s);
     const double elapsed = end_s - a.at_s;
     const bool current = t_s < next_s;
+    // Only the action under way at t chooses the clip; earlier ones leave position and heading.
+    auto play = [&](const char* clip, double speed_mm_s, double clip_time_s) {
+      if (!current) return;
+      pose.clip = clip;
+      pose.speed_mm_s = speed_mm_s;
+      pose.clip_time_s = clip_time_s;
+    };
     using K = ActionSpec::Kind;
     switch (a.kind) {
       case K::kWalkTo:
@@ -584,12 +591,9 @@ PersonPoseAt EvaluatePerson(const PersonSpec& person, double t_s) {
           pose.look_at_robot = false;
           pose.head_yaw_rad = 0.0;
           pose.show_glass = false;
-          pose.clip = arrived ? "idle" : "walk";
-          pose.speed_mm_s = arrived ? 0.0 : a.speed_mm_s;
-          pose.clip_time_s = elapsed;
-          if (arrived && a.kind == K::kLeave) pose.present = false;
         }
-        if (arrived && a.kind == K::kLeave && !current) pose.present = false;
+        play(arrived ? "idle" : "walk", arrived ? 0.0 : a.speed_mm_s, elapsed);
+        if (arrived && a.kind == K::kLeave) pose.present = false;
         break;
       }
       case K::kFaceRobot:
@@ -602,29 +606,17 @@ PersonPoseAt EvaluatePerson(const PersonSpec& person, double t_s) {
         pose.yaw_rad = WrapAngle(pose.yaw_rad + std::copysign(turned, delta));
         pose.look_at_robot = a.kind == K::kFaceRobot;
         pose.head_yaw_rad = 0.0;
-        if (current) {
-          pose.clip = "idle";
-          pose.speed_mm_s = 0.0;
-          pose.clip_time_s = elapsed;
-        }
+        play("idle", 0.0, elapsed);
         break;
       }
       case K::kStand:
-        if (current) {
-          pose.clip = "idle";
-          pose.speed_mm_s = 0.0;
-          pose.clip_time_s = elapsed;
-          pose.show_glass = false;
-        }
+        play("idle", 0.0, elapsed);
+        if (current) pose.show_glass = false;
         break;
       case K::kLookAway:
         pose.look_at_robot = false;
         pose.head_yaw_rad = a.yaw_rad;
-        if (current) {
-          pose.clip = "idle";
-          pose.speed_mm_s = 0.0;
-          pose.clip_time_s = elapsed;
-        }
+        play("idle", 0.0, elapsed);
         break;
       case K::kLookAtRobot:
         pose.look_at_robot = true;
@@ -633,12 +625,12 @@ PersonPoseAt EvaluatePerson(const PersonSpec& person, double t_s) {
       case K::kDrink:
       case K::kNod: {
         const bool active = a.duration_s <= 0 || elapsed < a.duration_s;
-        if (current) {
-          pose.clip = active ? (a.kind == K::kDrink ? "drink" : "nod") : "idle";
-          pose.speed_mm_s = 0.0;
-          pose.clip_time_s = active ? elapsed : elapsed - a.duration_s;
-          pose.show_glass = a.kind == K::kDrink && active;
+        if (active) {
+          play(a.kind == K::kDrink ? "drink" : "nod", 0.0, elapsed);
+        } else {
+          play("idle", 0.0, elapsed - a.duration_s);
         }
+        if (current) pose.show_glass = a.kind == K::kDrink && active;
         break;
       }
     }
