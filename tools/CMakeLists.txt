@@ -2,10 +2,22 @@
 # tools/. heed_cli_lib holds the subcommands so tests can call them without a process.
 find_package(CLI11 REQUIRED)
 
+# The live view: the panel and its wire format (no highgui, no OSMesa), and heed-view, the one
+# binary that opens a window (highgui pulls in libGL, which must never meet OSMesa; facts.md).
+add_library(heed_view view/src/overlay.cc view/src/panel.cc view/src/stream.cc)
+target_include_directories(heed_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/view/include)
+target_link_libraries(heed_view PUBLIC heed_tracker opencv_core opencv_imgproc)
+if(TARGET opencv_highgui)
+  add_executable(heed-view view/heed_view_main.cc)
+  target_link_libraries(heed-view PRIVATE heed_view opencv_highgui CLI11::CLI11)
+else()
+  message(STATUS "heed: OpenCV highgui not found, heed-view (the live view window) is not built")
+endif()
+
 file(GLOB HEED_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/src/*.cc)
 add_library(heed_cli_lib ${HEED_CLI_SOURCES})
 target_include_directories(heed_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib/include)
-target_link_libraries(heed_cli_lib PUBLIC heed_tracker heed_io heed_scenes heed_scoring heed_sim
+target_link_libraries(heed_cli_lib PUBLIC heed_tracker heed_view heed_io heed_scenes heed_scoring heed_sim
                                            opencv_imgcodecs opencv_objdetect opencv_videoio)
 if(TARGET heed_hardware)
   target_link_libraries(heed_cli_lib PUBLIC heed_hardware)

@@ -46,13 +46,15 @@ std::string CameraDeviceForms() {
          "  megadcs:GUID       the camera with that GUID (16 hex digits, see `heed devices`)\n"
          "  uvc:LEFT,RIGHT     two webcams: indices (uvc:0,1), /dev/video paths or video files\n"
          "  uvc-sbs:N          one side-by-side webcam (index, /dev/video path or video file)\n"
-         "  sim                the simulator (handled by the caller)";
+         "  session:DIR        a recorded session folder (heed live)\n"
+         "  sim                the simulated head (heed run, heed record --scenario)";
 }
 
 std::string PanTiltDeviceForms() {
   return "  trackerpod         the first USB device with vendor id 0x0c35 (TrackerPod)\n"
          "  ptu46:PATH         a PTU-D46 on a serial port, e.g. ptu46:/dev/ttyUSB0\n"
-         "  sim                the simulator (handled by the caller)";
+         "  sim                a simulated unit\n"
+         "  none               no pan/tilt: a fixed camera (heed live, heed record --camera)";
 }
 
 CameraDevice ParseCameraDevice(const std::string& device) {

@@ -61,6 +61,22 @@ T Optional(const nlohmann::json& j, const char* key, const T& fallback, const st
   return Require<T>(j, key, where);
 }
 
+std::vector<double> RequireNumbers(const nlohmann::json& j, const char* key, std::size_t count,
+                                   const std::string& where) {
+  if (!j.is_object()) throw std::invalid_argument(where + ": expected an object");
+  const auto it = j.find(key);
+  if (it == j.end()) throw std::invalid_argument(where + ": missing key '" + key + "'");
+  bool ok = it->is_array() && it->size() == count;
+  for (std::size_t i = 0; ok && i < count; ++i) ok = (*it)[i].is_number();
+  if (!ok) {
+    throw std::invalid_argument(where + "." + key + ": expected an array of " +
+                                std::to_string(count) + " numbers, got " + it->dump());
+  }
+  std::vector<double> values;
+  for (const auto& v : *it) values.push_back(v.get<double>());
+  return values;
+}
+
 template double Require<double>(const nlohmann::json&, const char*, const std::string&);
 template int Require<int>(const nlohmann::json&, const char*, const std::string&);
 template bool Require<bool>(const nlohmann::json&, const char*, const std::string&);
@@ -104,12 +120,8 @@ RigGeometry RigGeometryFromJson(const nlohmann::json& j, const std::string& wher
   RigGeometry rig;
   rig.base_height_mm = Require<double>(j, "base_height_mm", where);
   if (j.contains("p_NoL_N_mm")) {
-    const auto& p = j["p_NoL_N_mm"];
-    if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() ||
-        !p[2].is_number()) {
-      throw std::invalid_argument(where + ".p_NoL_N_mm: expected [x, y, z] in mm, got " + p.dump());
-    }
-    rig.p_NoL_N_mm = {p[0].get<double>(), p[1].get<double>(), p[2].get<double>()};
+    const std::vector<double> p = RequireNumbers(j, "p_NoL_N_mm", 3, where);
+    rig.p_NoL_N_mm = {p[0], p[1], p[2]};
   }
   return Validated(rig, where);
 }

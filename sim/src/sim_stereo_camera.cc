@@ -52,16 +52,33 @@ const SimStereoCameraConfig& Checked(const SimStereoCameraConfig& c) {
 }
 }  // namespace
 
+namespace {
+HeadPoseSource PoseOf(const std::shared_ptr<SimulatedPanTilt>& pantilt) {
+  if (!pantilt)
+    throw std::invalid_argument("SimStereoCamera: pantilt: expected a SimulatedPanTilt, got null");
+  SimulatedPanTilt* unit = pantilt.get();
+  return {[unit] { return unit->TimeS(); }, [unit] { return unit->TrueState(); },
+          [unit] { return unit->Read(); }};
+}
+}  // namespace
+
 SimStereoCamera::SimStereoCamera(const SimStereoCameraConfig& config,
                                  std::shared_ptr<const World> world,
                                  std::shared_ptr<SimulatedPanTilt> pantilt)
+    : SimStereoCamera(config, std::move(world), PoseOf(pantilt)) {
+  pantilt_ = std::move(pantilt);
+}
+
+SimStereoCamera::SimStereoCamera(const SimStereoCameraConfig& config,
+                                 std::shared_ptr<const World> world, HeadPoseSource pose)
     : config_(Checked(config)),
       world_(std::move(world)),
-      pantilt_(std::move(pantilt)),
+      pose_(std::move(pose)),
       head_(config_.head) {
   if (!world_) throw std::invalid_argument("SimStereoCamera: world: expected a World, got null");
-  if (!pantilt_)
-    throw std::invalid_argument("SimStereoCamera: pantilt: expected a SimulatedPanTilt, got null");
+  if (!pose_.time_s || !pose_.true_state || !pose_.reading)
+    throw std::invalid_argument(
+        "SimStereoCamera: pose: expected time_s, true_state and reading functions");
 }
 
 Eigen::Isometry3d SimStereoCamera::X_WP() const {
@@ -69,11 +86,14 @@ Eigen::Isometry3d SimStereoCamera::X_WP() const {
                     config_.base_yaw_rad);
 }
 
-Eigen::Isometry3d SimStereoCamera::X_WL() const { return X_WP() * pantilt_->X_PL(config_.rig); }
+Eigen::Isometry3d SimStereoCamera::X_WL() const {
+  const PanTiltState s = pose_.true_state();
+  return X_WP() * heed::X_PL(config_.rig, s.pan_rad, s.tilt_rad);
+}
 
 bool SimStereoCamera::Grab(StereoFrame* frame) {
   if (frame == nullptr) throw std::invalid_argument("SimStereoCamera::Grab: frame is null");
-  const double t = pantilt_->TimeS();
+  const double t = pose_.time_s();
   if (grabbed_ && !(t > last_t_s_)) {
     std::ostringstream os;
     os << "sim: Grab at t = " << t << " s, not after the previous frame's t = " << last_t_s_
@@ -89,7 +109,7 @@ bool SimStereoCamera::Grab(StereoFrame* frame) {
   req.ground_truth = true;
   FrameGroundTruth gt;
   last_images_ = head_.Render(*world_, t, X_WL(), req, &gt);
-  gt.pantilt_true = pantilt_->TrueState();
+  gt.pantilt_true = pose_.true_state();
   last_gt_ = gt;
   grabbed_ = true;
   last_t_s_ = t;
@@ -105,7 +125,7 @@ bool SimStereoCamera::Grab(StereoFrame* frame) {
       if (p.face_visible) faces.push_back(KnownFace{p.face_box_pixels});
     frame->known_faces = faces;
   }
-  frame->pantilt = pantilt_->Read();  // the run loop may overwrite it with its own reading
+  frame->pantilt = pose_.reading();  // the run loop may overwrite it with its own reading
   frame->camera = config_.head.camera;
   return true;
 }

@@ -3,26 +3,29 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
+#include <fstream>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include <CLI/CLI.hpp>
-
-#include <atomic>
-#include <csignal>
 
 #include "heed/cli/batch.h"
 #include "heed/cli/live.h"
 #include "heed/cli/progress.h"
+#include "heed/cli/replay.h"
 #include "heed/cli/run.h"
 #include "heed/cli/synthetic_sequence.h"
 #include "heed/cli/track.h"
 #include "heed/io/session.h"
+#include "heed/view/panel.h"
+#include "heed/view/stream.h"
 #ifdef HEED_HAVE_HARDWARE
 #include "heed/hardware/devices.h"
 #endif
@@ -36,27 +39,87 @@ constexpr int kExitInternal = 3;
 std::atomic<bool> g_stop{false};
 extern "C" void OnSignal(int) { g_stop.store(true); }
 
-int Track(const std::string& session_dir, const std::string& out_dir) {
-  heed::io::SessionReader reader(session_dir);
-  heed::TrackerParams params;
-  heed::cli::Progress progress("track " + session_dir);
-  const heed::cli::TrackSummary s = heed::cli::RunTrack(
-      reader, static_cast<std::int64_t>(reader.frame_count()), params, reader.info().rig, out_dir,
-      [&](std::int64_t done, std::int64_t total) { progress.Update(done, total); });
-  progress.Finish();
-  std::printf("%lld frames: heads seen in %lld, someone interested in %lld, %d head ids\n",
-              static_cast<long long>(s.frames), static_cast<long long>(s.frames_with_heads),
-              static_cast<long long>(s.frames_interested), s.distinct_ids);
-  std::printf("tracker step: %.2f ms median\n", s.median_step_ms);
-  std::printf("wrote %s/outputs.jsonl and %s/tracks.txt\n", out_dir.c_str(), out_dir.c_str());
-  return 0;
+constexpr int kExitInterrupted = 130;  // the shell's convention for SIGINT
+
+double MonotonicSeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+void SleepSeconds(double s) { std::this_thread::sleep_for(std::chrono::duration<double>(s)); }
+
+void CatchStopSignals() {
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
 }
 
-int Run(heed::cli::RunOptions options, bool quiet) {
-  heed::cli::Progress progress("run " + options.scenario_path);
-  if (!quiet) options.progress = [&](std::int64_t d, std::int64_t t) { progress.Update(d, t); };
-  const heed::cli::RunResult r = heed::cli::RunScenario(options);
+// --pantilt: "sim" (null: the caller's simulated unit), "none" (null), or a real device.
+std::shared_ptr<heed::PanTiltUnit> OpenPanTiltOption(const std::string& device) {
+  if (device == "sim" || device == "none") return nullptr;
+#ifdef HEED_HAVE_HARDWARE
+  return heed::hw::OpenPanTilt(device, heed::hw::PanTiltOptions{});
+#else
+  throw std::invalid_argument("--pantilt " + device + ": built without hardware support");
+#endif
+}
+
+// --view: the live view window, in the separate heed-view process (heed/view/stream.h).
+class LiveView {
+ public:
+  explicit LiveView(std::string source) : source_(std::move(source)) {
+    const std::string no_display = heed::view::NoDisplayReason();
+    if (!no_display.empty()) throw std::invalid_argument("--view: " + no_display);
+    const auto viewer = std::filesystem::read_symlink("/proc/self/exe").parent_path() / "heed-view";
+    if (!std::filesystem::exists(viewer)) {
+      throw std::invalid_argument("--view: " + viewer.string() +
+                                  " not found (it is built when OpenCV's highgui is installed)");
+    }
+    process_ = std::make_unique<heed::view::ViewerProcess>(
+        viewer.string(), std::vector<std::string>{"--title", "heed: " + source_});
+  }
+  void Show(const heed::StereoFrame& frame, const heed::TrackerOutput& output,
+            const heed::TrackerDebugImages& debug) {
+    if (!process_->open()) return;
+    const cv::Mat panel =
+        heed::view::ComposeViewPanel(frame.left_bgr, output, debug, frame.pantilt, source_);
+    if (!process_->Show(panel)) std::fprintf(stderr, "\nheed: view window closed; going on\n");
+  }
+  auto Callback() {
+    return [this](const heed::StereoFrame& f, const heed::TrackerOutput& o,
+                  const heed::TrackerDebugImages& d) { Show(f, o, d); };
+  }
+
+ private:
+  std::string source_;
+  std::unique_ptr<heed::view::ViewerProcess> process_;
+};
+
+int Replay(heed::cli::ReplayOptions options, bool view) {
+  heed::cli::Progress progress("replay " + options.session_dir);
+  options.progress = [&](std::int64_t done, std::int64_t total) { progress.Update(done, total); };
+  std::unique_ptr<LiveView> live_view;
+  if (view) {
+    live_view = std::make_unique<LiveView>("session:" + options.session_dir);
+    options.on_frame = live_view->Callback();
+  }
+  CatchStopSignals();
+  options.stop = &g_stop;
+  const heed::cli::ReplayResult r = heed::cli::ReplaySession(options);
   progress.Finish();
+  if (!r.scored) {
+    const heed::cli::TrackSummary& s = r.track;
+    std::printf("%lld frames: heads seen in %lld, someone interested in %lld, %d head ids\n",
+                static_cast<long long>(s.frames), static_cast<long long>(s.frames_with_heads),
+                static_cast<long long>(s.frames_interested), s.distinct_ids);
+    std::printf("tracker step: %.2f ms median\n", s.median_step_ms);
+    std::printf(
+        "no ground truth in the session (not recorded by heed run): wrote %s/outputs.jsonl "
+        "and %s/tracks.txt\n",
+        options.out_dir.c_str(), options.out_dir.c_str());
+    return 0;
+  }
+  return -1;  // scored: the caller prints it like a run
+}
+
+int PrintRun(const heed::cli::RunResult& r, const std::string& out_dir) {
   const auto& m = r.metrics;
   auto num = [&](const char* path) {
     const auto v = heed::cli::MetricAt(m, path);
@@ -78,9 +141,100 @@ int Run(heed::cli::RunOptions options, bool quiet) {
                 e.value("threshold", 0.0),
                 e["value"].is_number() ? std::to_string(e["value"].get<double>()).c_str() : "none");
   }
-  std::printf("report: %s/report.html\n", options.out_dir.c_str());
+  std::printf("report: %s/report.html\n", out_dir.c_str());
+  if (r.stopped) {
+    std::printf("stopped after %lld frames: the metrics cover those frames only\n",
+                static_cast<long long>(r.frames));
+    return kExitInterrupted;
+  }
   return r.expectations_hold ? 0 : kExitExpectationFailed;
 }
+
+// --pantilt names a real unit: hardware in the loop, paced to the wall clock.
+int Run(heed::cli::RunOptions options, bool quiet, const std::string& pantilt_device, bool view) {
+  heed::cli::Progress progress("run " + options.scenario_path);
+  if (!quiet) options.progress = [&](std::int64_t d, std::int64_t t) { progress.Update(d, t); };
+  options.pantilt = OpenPanTiltOption(pantilt_device);
+  if (options.pantilt) {
+    options.clock_s = MonotonicSeconds;
+    options.sleep_s = SleepSeconds;
+  }
+  std::unique_ptr<LiveView> live_view;
+  if (view) {
+    live_view = std::make_unique<LiveView>("sim:" + options.scenario_path);
+    options.on_frame = live_view->Callback();
+  }
+  CatchStopSignals();
+  options.stop = &g_stop;
+  const heed::cli::RunResult r = heed::cli::RunScenario(options);
+  progress.Finish();
+  if (!options.record_dir.empty()) {
+    std::printf("recorded %lld frames in %s (heed replay %s scores them again)\n",
+                static_cast<long long>(r.frames), options.record_dir.c_str(),
+                options.record_dir.c_str());
+  }
+  return PrintRun(r, options.out_dir);
+}
+
+// --camera for live and record: a real camera or a recorded session; sets the rig of a session.
+std::unique_ptr<heed::StereoCamera> OpenCameraOption(const std::string& device,
+                                                     const std::string& calibration,
+                                                     heed::RigGeometry* rig) {
+  if (device == "sim") {
+    throw std::invalid_argument(
+        "--camera sim: the simulated camera needs a scenario: use `heed run SCENARIO` (or "
+        "`heed record DIR --scenario SCENARIO`)");
+  }
+  if (device.rfind("session:", 0) == 0) {
+    auto reader = std::make_unique<heed::io::SessionReader>(device.substr(8));
+    *rig = reader->info().rig;
+    return reader;
+  }
+#ifdef HEED_HAVE_HARDWARE
+  heed::hw::StereoCameraOptions options;
+  options.calibration_path = calibration;
+  options.clock_s = MonotonicSeconds;
+  return heed::hw::OpenStereoCamera(device, options);
+#else
+  (void)calibration;
+  throw std::invalid_argument("--camera " + device + ": built without hardware support");
+#endif
+}
+
+// heed live (and heed record --camera): the tracker on a camera until the stream ends or Ctrl-C.
+int Live(heed::cli::LiveOptions live, const std::string& camera_device,
+         const std::string& calibration, const std::string& pantilt_device, bool view) {
+  std::unique_ptr<heed::StereoCamera> camera =
+      OpenCameraOption(camera_device, calibration, &live.rig);
+  std::shared_ptr<heed::PanTiltUnit> pantilt = OpenPanTiltOption(pantilt_device);
+  if (pantilt_device == "sim") pantilt = heed::cli::MakeClockedSimPanTilt(MonotonicSeconds);
+  std::unique_ptr<LiveView> live_view;
+  if (view) {
+    live_view = std::make_unique<LiveView>(camera->Describe());
+    live.on_frame = live_view->Callback();
+  }
+  CatchStopSignals();
+  heed::cli::Progress progress("live " + camera->Describe());
+  const auto summary = heed::cli::RunLive(*camera, pantilt.get(), live, g_stop,
+                                          [&](std::int64_t n) { progress.Update(n, 0); });
+  progress.Finish();
+  std::printf("%lld frames (%s); outputs in %s/outputs.jsonl",
+              static_cast<long long>(summary.frames), summary.ended_because.c_str(),
+              live.out_dir.c_str());
+  if (!live.record_dir.empty()) {
+    std::printf("; %lld frames recorded in %s", static_cast<long long>(summary.frames_recorded),
+                live.record_dir.c_str());
+  }
+  std::printf("\n");
+  const bool device_error = summary.ended_because != "end of stream" &&
+                            summary.ended_because != "stopped" &&
+                            summary.ended_because != "frame limit";
+  if (device_error) std::fprintf(stderr, "heed: %s\n", summary.ended_because.c_str());
+  return device_error ? kExitBadInput : 0;
+}
+
+const char* const kPerceptionModes = "full, oracle-depth, oracle-faces or oracle";
+const std::vector<std::string> kModeChoices = {"full", "oracle-depth", "oracle-faces", "oracle"};
 
 }  // namespace
 
@@ -88,21 +242,28 @@ int main(int argc, char** argv) {
   CLI::App app{"heed: notice people and tell who wants to interact with the robot"};
   app.set_version_flag("--version", std::string("heed ") + HEED_VERSION);
   app.require_subcommand(1);
+  const std::string pantilt_help =
+      "sim (the scenario's simulated unit), trackerpod, or ptu46:PORT (hardware in the loop)";
 
   // heed run
   heed::cli::RunOptions run;
   std::uint64_t run_seed = 0;
-  std::string run_mode;
-  bool quiet = false;
+  std::string run_mode, run_camera = "sim", run_pantilt = "sim";
+  bool quiet = false, run_view = false;
   auto* run_cmd =
       app.add_subcommand("run", "Run a scenario closed-loop in the simulator and score it");
   run_cmd->add_option("SCENARIO", run.scenario_path, "Scenario file (scenes/README.md)")
       ->required();
   run_cmd->add_option("--out", run.out_dir, "Output folder (default out/<scenario name>)");
   auto* seed_opt = run_cmd->add_option("--seed", run_seed, "Override the scenario's seed");
-  run_cmd->add_option("--mode", run_mode, "full, oracle-depth, oracle-faces or oracle")
-      ->check(CLI::IsMember({"full", "oracle-depth", "oracle-faces", "oracle"}));
+  run_cmd->add_option("--mode", run_mode, kPerceptionModes)->check(CLI::IsMember(kModeChoices));
+  run_cmd->add_option("--camera", run_camera, "sim (a scenario is scored on simulated images)")
+      ->capture_default_str();
+  run_cmd->add_option("--pantilt", run_pantilt, pantilt_help)->capture_default_str();
+  run_cmd->add_option("--record", run.record_dir,
+                      "Also record the session with ground truth (heed replay scores it)");
   run_cmd->add_flag("--video", run.video, "Also write an annotated run.mp4");
+  run_cmd->add_flag("--view", run_view, "Show the live view window (heed-view)");
   run_cmd->add_flag("--quiet", quiet, "No progress line");
 
   // heed batch
@@ -114,14 +275,22 @@ int main(int argc, char** argv) {
   batch_cmd->add_option("--shard", shard, "K/N: run only this machine's share of a sweep");
   batch_cmd->add_option("--seeds", batch.seeds, "Run each scenario with each of these seeds");
   batch_cmd->add_option("--mode", batch.mode, "Override every scenario's perception mode")
-      ->check(CLI::IsMember({"full", "oracle-depth", "oracle-faces", "oracle"}));
+      ->check(CLI::IsMember(kModeChoices));
   batch_cmd->add_option("--out", batch.out_dir, "Output folder")->capture_default_str();
 
-  // heed track
-  std::string session_dir, out_dir = "out/track";
-  auto* track = app.add_subcommand("track", "Run the tracker over a recorded session folder");
-  track->add_option("SESSION", session_dir, "Session folder (io/README.md)")->required();
-  track->add_option("--out", out_dir, "Output folder")->capture_default_str();
+  // heed replay (alias: track)
+  heed::cli::ReplayOptions replay;
+  replay.out_dir = "out/replay";
+  bool replay_view = false;
+  auto* replay_cmd = app.add_subcommand(
+      "replay", "Run the tracker over a recorded session (scored when heed run recorded it)");
+  replay_cmd->alias("track");
+  replay_cmd->add_option("SESSION", replay.session_dir, "Session folder (io/README.md)")
+      ->required();
+  replay_cmd->add_option("--out", replay.out_dir, "Output folder")->capture_default_str();
+  replay_cmd->add_flag("--video", replay.video,
+                       "Also write an annotated run.mp4 (scored sessions)");
+  replay_cmd->add_flag("--view", replay_view, "Show the live view window (heed-view)");
 
   // heed make-sequence
   std::string sequence_dir;
@@ -134,22 +303,46 @@ int main(int argc, char** argv) {
   make_seq->add_option("--fps", seq.frame_rate_hz, "Frame rate")->capture_default_str();
   make_seq->add_flag("--disparity", seq.write_disparity, "Also store exact disparity");
 
-  // heed live / heed devices
+  // heed live
   std::string camera_device, pantilt_device = "none", calibration;
   heed::cli::LiveOptions live;
+  bool live_view = false;
+  const std::string camera_help = "megadcs[:GUID], uvc:LEFT,RIGHT, uvc-sbs:N, or session:DIR";
+  const std::string live_pantilt_help =
+      "none (a fixed camera), sim (a simulated unit), trackerpod, or ptu46:PORT";
   auto* live_cmd = app.add_subcommand(
       "live", "Track with real devices or a recorded session until Ctrl-C (optionally recording)");
-  live_cmd
-      ->add_option("--camera", camera_device,
-                   "megadcs[:GUID], uvc:LEFT,RIGHT, uvc-sbs:N, or session:DIR")
-      ->required();
-  live_cmd->add_option("--pantilt", pantilt_device, "trackerpod, ptu46:PORT, or none")
-      ->capture_default_str();
+  live_cmd->add_option("--camera", camera_device, camera_help)->required();
+  live_cmd->add_option("--pantilt", pantilt_device, live_pantilt_help)->capture_default_str();
   live_cmd->add_option("--calibration", calibration,
                        "SVS .ini (megadcs) or OpenCV stereo file (uvc)");
   live_cmd->add_option("--record", live.record_dir, "Record the session into this folder");
   live_cmd->add_option("--frames", live.max_frames, "Stop after this many frames (0: no limit)");
   live_cmd->add_option("--out", live.out_dir, "Output folder")->capture_default_str();
+  live_cmd->add_flag("--view", live_view, "Show the live view window (heed-view)");
+
+  // heed record
+  std::string record_dir, record_scenario, record_camera, record_pantilt = "none",
+                                                          record_calibration;
+  std::string record_out = "out/record";
+  std::int64_t record_frames = 0;
+  bool record_view = false;
+  auto* record_cmd = app.add_subcommand(
+      "record", "Record a session: from devices (as heed live) or a scenario (as heed run)");
+  record_cmd->add_option("DIR", record_dir, "Session folder to write (io/README.md)")->required();
+  auto* record_scenario_opt = record_cmd->add_option(
+      "--scenario", record_scenario, "A scenario: simulated images with ground truth");
+  auto* record_camera_opt = record_cmd->add_option("--camera", record_camera, camera_help);
+  record_scenario_opt->excludes(record_camera_opt);
+  record_cmd->add_option("--pantilt", record_pantilt, live_pantilt_help + "; with --scenario: sim")
+      ->capture_default_str();
+  record_cmd->add_option("--calibration", record_calibration,
+                         "SVS .ini (megadcs) or OpenCV stereo file (uvc)");
+  record_cmd->add_option("--frames", record_frames, "Stop after this many frames (0: no limit)");
+  record_cmd->add_option("--out", record_out, "Folder for the tracker's outputs")
+      ->capture_default_str();
+  record_cmd->add_flag("--view", record_view, "Show the live view window (heed-view)");
+
   auto* devices = app.add_subcommand("devices", "List the cameras and pan/tilt units connected");
 
   // heed demo
@@ -166,12 +359,19 @@ int main(int argc, char** argv) {
 
   try {
     if (*run_cmd) {
+      if (run_camera != "sim") {
+        throw std::invalid_argument(
+            "--camera " + run_camera +
+            ": a scenario is scored on simulated images, so heed run takes --camera sim only; "
+            "to drive a simulated pan/tilt from a real camera use `heed live --camera " +
+            run_camera + " --pantilt sim`");
+      }
       if (*seed_opt) run.seed = run_seed;
       if (!run_mode.empty()) run.mode = run_mode;
       if (run.out_dir.empty()) {
         run.out_dir = "out/" + std::filesystem::path(run.scenario_path).stem().string();
       }
-      return Run(run, quiet);
+      return Run(run, quiet, run_pantilt, run_view);
     }
     if (*batch_cmd) {
       if (!shard.empty()) heed::cli::ParseShard(shard, &batch.shard_index, &batch.shard_count);
@@ -187,7 +387,17 @@ int main(int argc, char** argv) {
       if (bad > 0) return kExitBadInput;
       return failed > 0 ? kExitExpectationFailed : 0;
     }
-    if (*track) return Track(session_dir, out_dir);
+    if (*replay_cmd) {
+      const int code = Replay(replay, replay_view);
+      if (code >= 0) return code;
+      // A scored session: read back what Replay wrote and print it as a run.
+      heed::cli::RunResult r;
+      std::ifstream in(replay.out_dir + "/metrics.json");
+      r.metrics = nlohmann::json::parse(in);
+      r.frames = r.metrics.value("frames", 0);
+      r.expectations_hold = r.metrics.value("pass", false);
+      return PrintRun(r, replay.out_dir);
+    }
     if (*devices) {
 #ifdef HEED_HAVE_HARDWARE
       std::printf("%s", heed::hw::ListDevices().c_str());
@@ -197,54 +407,24 @@ int main(int argc, char** argv) {
           "this heed was built without hardware support (HEED_BUILD_HARDWARE=OFF)");
 #endif
     }
-    if (*live_cmd) {
-      std::unique_ptr<heed::StereoCamera> camera;
-      std::unique_ptr<heed::PanTiltUnit> pantilt;
-      if (camera_device.rfind("session:", 0) == 0) {
-        auto reader = std::make_unique<heed::io::SessionReader>(camera_device.substr(8));
-        live.rig = reader->info().rig;
-        camera = std::move(reader);
-      } else {
-#ifdef HEED_HAVE_HARDWARE
-        heed::hw::StereoCameraOptions copts;
-        copts.calibration_path = calibration;
-        copts.clock_s = [] {
-          return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-              .count();
-        };
-        camera = heed::hw::OpenStereoCamera(camera_device, copts);
-#else
-        throw std::invalid_argument("--camera " + camera_device +
-                                    ": built without hardware support");
-#endif
+    if (*live_cmd) return Live(live, camera_device, calibration, pantilt_device, live_view);
+    if (*record_cmd) {
+      if (record_scenario.empty() == record_camera.empty()) {
+        throw std::invalid_argument(
+            "record: give --scenario FILE (simulated) or --camera DEVICE (real)");
       }
-      if (pantilt_device != "none") {
-#ifdef HEED_HAVE_HARDWARE
-        pantilt = heed::hw::OpenPanTilt(pantilt_device, heed::hw::PanTiltOptions{});
-#else
-        throw std::invalid_argument("--pantilt " + pantilt_device +
-                                    ": built without hardware support");
-#endif
+      if (!record_scenario.empty()) {
+        heed::cli::RunOptions options;
+        options.scenario_path = record_scenario;
+        options.out_dir = record_out;
+        options.record_dir = record_dir;
+        return Run(options, false, record_pantilt == "none" ? "sim" : record_pantilt, record_view);
       }
-      std::signal(SIGINT, OnSignal);
-      std::signal(SIGTERM, OnSignal);
-      heed::cli::Progress progress("live " + camera->Describe());
-      const auto summary = heed::cli::RunLive(*camera, pantilt.get(), live, g_stop,
-                                              [&](std::int64_t n) { progress.Update(n, 0); });
-      progress.Finish();
-      std::printf("%lld frames (%s); outputs in %s/outputs.jsonl",
-                  static_cast<long long>(summary.frames), summary.ended_because.c_str(),
-                  live.out_dir.c_str());
-      if (!live.record_dir.empty()) {
-        std::printf("; %lld frames recorded in %s", static_cast<long long>(summary.frames_recorded),
-                    live.record_dir.c_str());
-      }
-      std::printf("\n");
-      const bool device_error = summary.ended_because != "end of stream" &&
-                                summary.ended_because != "stopped" &&
-                                summary.ended_because != "frame limit";
-      if (device_error) std::fprintf(stderr, "heed: %s\n", summary.ended_because.c_str());
-      return device_error ? kExitBadInput : 0;
+      heed::cli::LiveOptions options;
+      options.out_dir = record_out;
+      options.record_dir = record_dir;
+      options.max_frames = record_frames;
+      return Live(options, record_camera, record_calibration, record_pantilt, record_view);
     }
     if (*make_seq) {
       const int n = heed::cli::WriteSyntheticSequence(sequence_dir, seq);
@@ -255,7 +435,7 @@ int main(int argc, char** argv) {
       heed::cli::RunOptions options;
       options.scenario_path = std::string(HEED_SOURCE_DIR) + "/scenes/default.yaml";
       options.out_dir = demo_out;
-      return Run(options, false);
+      return Run(options, false, "sim", false);
     }
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "heed: %s\n", e.what());

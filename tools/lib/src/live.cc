@@ -1,5 +1,6 @@
 #include "heed/cli/live.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -7,6 +8,7 @@
 
 #include "heed/io/json.h"
 #include "heed/io/session.h"
+#include "heed/sim/pantilt.h"
 #include "heed/tracker/tracker.h"
 
 namespace heed::cli {
@@ -27,7 +29,35 @@ class PanTiltGuard final {
   PanTiltUnit* unit_;
 };
 
+// The simulated unit, advanced to the clock's time before each call.
+class ClockedSimPanTilt final : public PanTiltUnit {
+ public:
+  explicit ClockedSimPanTilt(std::function<double()> clock_s)
+      : clock_s_(std::move(clock_s)), start_s_(clock_s_()) {}
+  PanTiltLimits Limits() const override { return unit_.Limits(); }
+  PanTiltState Read() override {
+    Sync();
+    return unit_.Read();
+  }
+  MoveResult MoveTo(double pan_rad, double tilt_rad) override {
+    Sync();
+    return unit_.MoveTo(pan_rad, tilt_rad);
+  }
+  void Stop() noexcept override { unit_.Stop(); }
+  std::string Describe() const override { return "sim-pantilt (wall clock)"; }
+
+ private:
+  void Sync() { unit_.AdvanceTo(std::max(unit_.TimeS(), clock_s_() - start_s_)); }
+  std::function<double()> clock_s_;
+  double start_s_;
+  sim::SimulatedPanTilt unit_;
+};
+
 }  // namespace
+
+std::unique_ptr<PanTiltUnit> MakeClockedSimPanTilt(std::function<double()> clock_s) {
+  return std::make_unique<ClockedSimPanTilt>(std::move(clock_s));
+}
 
 LiveSummary RunLive(StereoCamera& camera, PanTiltUnit* pantilt, const LiveOptions& o,
                     const std::atomic<bool>& stop,
@@ -65,6 +95,7 @@ LiveSummary RunLive(StereoCamera& camera, PanTiltUnit* pantilt, const LiveOption
       }
       const TrackerOutput out = tracker.Step(frame);
       outputs << io::ToJson(out).dump() << "\n" << std::flush;
+      if (o.on_frame) o.on_frame(frame, out, tracker.LastDebugImages());
       if (pantilt != nullptr && out.command.move) {
         pantilt->MoveTo(out.command.pan_rad, out.command.tilt_rad);
       }

@@ -6,24 +6,13 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <set>
 #include <sstream>
 #include <stdexcept>
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/videoio.hpp>
-
-#include "heed/cli/overlay.h"
-#include "heed/cli/stats.h"
+#include "heed/cli/run_scoring.h"
 #include "heed/cli/tracker_params_io.h"
-#include "heed/io/json.h"
+#include "heed/io/session.h"
 #include "heed/scenes/scenario.h"
-#include "heed/scoring/centring.h"
-#include "heed/scoring/interest.h"
-#include "heed/scoring/json.h"
-#include "heed/scoring/mot_io.h"
-#include "heed/scoring/report.h"
-#include "heed/scoring/tracking.h"
 #include "heed/sim/humans/character.h"
 #include "heed/sim/humans/humanoid.h"
 #include "heed/sim/room.h"
@@ -39,11 +28,6 @@ namespace fs = std::filesystem;
 using scenes::Scenario;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-/// A ground-truth head counts as present for the tracking metrics when at least this fraction
-/// of it is visible in the left image.
-constexpr double kMinVisibleFraction = 0.25;
 
 Eigen::Isometry3d PoseOnFloor(const Eigen::Vector3d& p_W_mm, double yaw_rad) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
@@ -203,24 +187,46 @@ void PoseScene(const Scenario& s, double t_s, const Eigen::Vector3d& p_WoL_W_mm,
   }
 }
 
-scoring::Box2d ToBox(const cv::Rect2d& r) { return {r.x, r.y, r.width, r.height}; }
-scoring::Box2d ToBox(const cv::Rect& r) {
-  return {double(r.x), double(r.y), double(r.width), double(r.height)};
+// What scoring needs of the simulator's ground truth.
+FrameTruth TruthOf(const sim::FrameGroundTruth& gt) {
+  FrameTruth truth;
+  truth.t_s = gt.time_s;
+  truth.pantilt_true = gt.pantilt_true;
+  for (const sim::PersonGroundTruth& p : gt.people) {
+    truth.people.push_back({p.id, p.intent, p.in_front, p.visible_fraction, p.head_box_px,
+                            p.face_box_px, p.p_WoH_W_mm});
+  }
+  return truth;
 }
 
-std::vector<std::uint8_t> EncodePng(const cv::Mat& image) {
-  std::vector<std::uint8_t> bytes;
-  cv::imencode(".png", image, bytes);
-  return bytes;
+// Brings a real unit to the scenario's initial angles before the clock starts (at most 10 s).
+void MoveToStart(double pan_rad, double tilt_rad, const RunOptions& options) {
+  options.pantilt->MoveTo(pan_rad, tilt_rad);
+  const double give_up_s = options.clock_s() + 10.0;
+  options.sleep_s(0.05);
+  while (options.pantilt->Read().moving) {
+    if (options.clock_s() > give_up_s) {
+      throw std::runtime_error(options.pantilt->Describe() +
+                               ": still moving 10 s after the move to the start angles");
+    }
+    options.sleep_s(0.05);
+  }
 }
 
-// What the run keeps of each frame for scoring and the report.
-struct FrameRecord {
-  double t_s = 0.0;
-  TrackerOutput output;
-  std::vector<int> intent_gt_ids;
-  std::vector<scoring::FaceCentre> faces;
-  PanTiltState pantilt;
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  if (!in) throw std::runtime_error(path + ": cannot read");
+  return text.str();
+}
+
+// Stops and releases a real pan/tilt however the run ends (seed rig safety).
+struct StopOnExit {
+  PanTiltUnit* unit;
+  ~StopOnExit() {
+    if (unit != nullptr) unit->Stop();
+  }
 };
 
 }  // namespace
@@ -246,6 +252,11 @@ RunResult RunScenario(const RunOptions& options) {
   RigGeometry rig = s.rig.geometry;
   // Unknown mode strings are named here, before anything is rendered.
   const sim::PerceptionMode mode = sim::ParsePerceptionMode(s.mode);
+  const bool real_pantilt = options.pantilt != nullptr;
+  if (real_pantilt && (!options.clock_s || !options.sleep_s)) {
+    throw std::invalid_argument("RunOptions: a real pan/tilt needs clock_s and sleep_s");
+  }
+  StopOnExit stop_on_exit{options.pantilt.get()};
 
   const fs::path out(options.out_dir);
   fs::create_directories(out);
@@ -258,7 +269,7 @@ RunResult RunScenario(const RunOptions& options) {
   pt.step_rad = s.rig.pantilt.step_rad;
   pt.initial_pan_rad = s.rig.initial_pan_rad;
   pt.initial_tilt_rad = s.rig.initial_tilt_rad;
-  auto pantilt = std::make_shared<sim::SimulatedPanTilt>(pt);
+  auto sim_pantilt = std::make_shared<sim::SimulatedPanTilt>(pt);
 
   sim::SimStereoCameraConfig cam;
   cam.head.camera = s.rig.camera;
@@ -270,228 +281,95 @@ RunResult RunScenario(const RunOptions& options) {
   cam.base_y_mm = s.rig.position_W_mm.y();
   cam.base_yaw_rad = s.rig.yaw_rad;
   cam.mode = mode;
-  sim::SimStereoCamera camera(cam, scene.world, pantilt);
+  // A real unit: the head is rendered where the unit says it is, at the loop's time.
+  double t_s = 0.0;
+  PanTiltState reading;
+  std::unique_ptr<sim::SimStereoCamera> camera;
+  if (real_pantilt) {
+    camera = std::make_unique<sim::SimStereoCamera>(
+        cam, scene.world,
+        sim::HeadPoseSource{[&t_s] { return t_s; }, [&reading] { return reading; },
+                            [&reading] { return reading; }});
+  } else {
+    camera = std::make_unique<sim::SimStereoCamera>(cam, scene.world, sim_pantilt);
+  }
+  PanTiltUnit& pantilt = real_pantilt ? *options.pantilt : *sim_pantilt;
   Tracker tracker(params, rig);
 
   const double dt_s = 1.0 / s.frame_rate_hz;
   const auto frames = static_cast<std::int64_t>(std::floor(s.duration_s * s.frame_rate_hz));
-  const Eigen::Isometry3d X_WP = camera.X_WP();
+  ScorerOptions scorer_options;
+  scorer_options.out_dir = options.out_dir;
+  scorer_options.frames_total = frames;
+  scorer_options.key_frames = options.key_frames;
+  scorer_options.video = options.video;
+  RunScorer scorer(s, params, camera->X_WP(), scorer_options);
 
-  scoring::HeadSequence gt_seq, tracker_seq;
-  std::vector<FrameRecord> records;
-  std::vector<double> sim_ms, tracker_ms;
-  std::set<std::int64_t> key_frame_set;
-  for (int k = 0; k < options.key_frames; ++k) {
-    key_frame_set.insert((frames - 1) * (k + 1) / (options.key_frames + 1));
+  std::unique_ptr<io::SessionWriter> recorder;
+  if (!options.record_dir.empty()) {
+    recorder = std::make_unique<io::SessionWriter>(
+        options.record_dir, io::SessionInfo{camera->Model(), rig, "sim:" + s.path});
+    const fs::path run_json = fs::path(options.record_dir) / "run.json";
+    std::ofstream f(run_json);
+    f << nlohmann::json{{"scenario_path", s.path},
+                        {"scenario_yaml", ReadText(options.scenario_path)},
+                        {"seed", s.seed},
+                        {"mode", s.mode}}
+             .dump(2)
+      << "\n";
+    if (!f) throw std::runtime_error(run_json.string() + ": cannot write");
   }
-  std::vector<scoring::KeyFrame> key_frames;
-  cv::VideoWriter video;
-  const auto wall_start = std::chrono::steady_clock::now();
 
+  if (real_pantilt) MoveToStart(pt.initial_pan_rad, pt.initial_tilt_rad, options);
+
+  RunTiming timing;
+  timing.paced = real_pantilt;
+  const auto wall_start = std::chrono::steady_clock::now();
+  const double clock_start_s = real_pantilt ? options.clock_s() : 0.0;
+  bool stopped = false;
   for (std::int64_t i = 0; i < frames; ++i) {
-    const double t_s = static_cast<double>(i) * dt_s;
+    if (options.stop != nullptr && options.stop->load()) {
+      stopped = true;
+      break;
+    }
+    t_s = static_cast<double>(i) * dt_s;
+    if (real_pantilt) {
+      const double wait_s = clock_start_s + t_s - options.clock_s();
+      if (wait_s > 0) {
+        options.sleep_s(wait_s);
+      } else if (i > 0 && wait_s < -0.5 * dt_s) {
+        ++timing.late_frames;
+      }
+    }
     const auto t0 = std::chrono::steady_clock::now();
-    PoseScene(s, t_s, camera.X_WL().translation(), &scene);
-    pantilt->AdvanceTo(t_s);
+    PoseScene(s, t_s, camera->X_WL().translation(), &scene);
+    if (real_pantilt) {
+      reading = pantilt.Read();
+    } else {
+      sim_pantilt->AdvanceTo(t_s);
+    }
     StereoFrame frame;
-    camera.Grab(&frame);  // fills frame.pantilt from the simulated unit's reading too
+    camera->Grab(&frame);  // fills frame.pantilt from the unit's reading too
     const auto t1 = std::chrono::steady_clock::now();
     const TrackerOutput output = tracker.Step(frame);
     const auto t2 = std::chrono::steady_clock::now();
-    if (output.command.move) pantilt->MoveTo(output.command.pan_rad, output.command.tilt_rad);
-    sim_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-    tracker_ms.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
+    if (output.command.move) pantilt.MoveTo(output.command.pan_rad, output.command.tilt_rad);
+    timing.source_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    timing.tracker_ms.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
 
-    const sim::FrameGroundTruth& gt = camera.LastGroundTruth();
-    FrameRecord rec;
-    rec.t_s = t_s;
-    rec.output = output;
-    rec.pantilt = gt.pantilt_true;
-    std::vector<scoring::HeadObservation> gt_heads, tracker_heads;
-    for (const sim::PersonGroundTruth& p : gt.people) {
-      if (p.intent) rec.intent_gt_ids.push_back(p.id);
-      if (!p.in_front || p.visible_fraction < kMinVisibleFraction) continue;
-      gt_heads.push_back({p.id, ToBox(p.head_box_px), p.p_WoH_W_mm, 1.0});
-      if (p.face_box_px.area() > 0) {
-        rec.faces.push_back({p.id, p.face_box_px.x + p.face_box_px.width / 2,
-                             p.face_box_px.y + p.face_box_px.height / 2});
-      }
+    const FrameTruth truth = TruthOf(camera->LastGroundTruth());
+    if (recorder) {
+      const nlohmann::json line = ToJson(truth);
+      recorder->Append(frame, &line);
     }
-    // Scored heads: those the controlling process counts as persons, i.e. with a face seen
-    // within gamma_face (seed 2.2.4's first criterion). Head states on skin-coloured furniture
-    // that never showed a face stay out of tracks.txt (they are in outputs of `heed track`).
-    for (const HeadReport& h : output.heads) {
-      if (!(h.since_face_s < params.gamma_face_s)) continue;
-      tracker_heads.push_back({h.id, ToBox(h.face_rect_px), X_WP * h.p_PoH_P_mm, 1.0});
-    }
-    gt_seq.frames.push_back(std::move(gt_heads));
-    tracker_seq.frames.push_back(std::move(tracker_heads));
-    records.push_back(std::move(rec));
-
-    if (key_frame_set.count(i) || options.video) {
-      const cv::Mat view = DrawTrackerOverlay(frame.left_bgr, output);
-      if (key_frame_set.count(i)) {
-        std::ostringstream caption;
-        caption << "frame " << i + 1 << ", t = " << scoring::FormatFixed(t_s, 2) << " s";
-        key_frames.push_back({caption.str(), t_s, EncodePng(view)});
-      }
-      if (options.video) {
-        if (!video.isOpened()) {
-          const fs::path mp4 = out / "run.mp4";
-          video.open(mp4.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), s.frame_rate_hz,
-                     view.size());
-          if (!video.isOpened()) throw std::runtime_error(mp4.string() + ": cannot write video");
-        }
-        video.write(view);
-      }
-    }
+    scorer.Add(frame.left_bgr, output, truth);
+    if (options.on_frame) options.on_frame(frame, output, tracker.LastDebugImages());
     if (options.progress) options.progress(i + 1, frames);
   }
-  const double wall_s =
+  timing.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-
-  // --- Scoring (scoring/ knows neither the simulator nor the tracker) ---
-  // Interest and attention name a person through the 3D matches (head centres within 300 mm):
-  // they judge whom the tracker attends, not how well its box fits the head's silhouette.
-  std::vector<scoring::FrameMatches> matches;
-  const scoring::TrackingMetrics tracking = scoring::EvaluateBoxTracking(gt_seq, tracker_seq, {});
-  const scoring::TrackingMetrics tracking_3d =
-      scoring::EvaluateCentreTracking(gt_seq, tracker_seq, {}, &matches);
-  std::vector<scoring::AttentionFrame> attention;
-  std::vector<scoring::ReportSample> samples;
-  for (std::size_t i = 0; i < records.size(); ++i) {
-    const FrameRecord& r = records[i];
-    scoring::AttentionFrame a;
-    a.time_s = r.t_s;
-    a.intent_gt_ids = r.intent_gt_ids;
-    a.attending = r.output.interested_id.has_value();
-    if (a.attending) a.attended_gt_id = scoring::GtIdOfTracker(matches[i], *r.output.interested_id);
-    a.face_centres_px = r.faces;
-    attention.push_back(a);
-
-    scoring::ReportSample sample;
-    sample.time_s = r.t_s;
-    sample.intent_gt_ids = r.intent_gt_ids;
-    sample.interested_gt_id = a.attended_gt_id;
-    sample.interest_unmatched = a.attending && !a.attended_gt_id;
-    if (r.output.tracked_id) {
-      sample.attended_gt_id = scoring::GtIdOfTracker(matches[i], *r.output.tracked_id);
-      sample.attending_unmatched = !sample.attended_gt_id;
-    }
-    for (const scoring::Match& m : matches[i]) sample.tracked_gt_ids.push_back(m.gt_id);
-    sample.pan_deg = r.pantilt.pan_rad * 180.0 / kPi;
-    sample.tilt_deg = r.pantilt.tilt_rad * 180.0 / kPi;
-    samples.push_back(sample);
-  }
-  const scoring::InterestMetrics interest = scoring::ComputeInterestMetrics(attention);
-  scoring::CentringParams centring_params;
-  centring_params.image_width_px = s.rig.camera.width_px;
-  centring_params.image_height_px = s.rig.camera.height_px;
-  centring_params.cx_px = s.rig.camera.cx_px;
-  centring_params.cy_px = s.rig.camera.cy_px;
-  centring_params.band_fraction = params.centre_band_fraction;
-  const scoring::CentringMetrics centring =
-      scoring::ComputeCentringMetrics(attention, centring_params);
-
-  nlohmann::json metrics;
-  metrics["scenario"] = s.name;
-  metrics["file"] = s.path;
-  metrics["seed"] = s.seed;
-  metrics["mode"] = s.mode;
-  metrics["frames"] = frames;
-  metrics["duration_s"] = static_cast<double>(frames) * dt_s;
-  metrics["tracking"] = tracking;
-  metrics["tracking_3d"] = tracking_3d;
-  metrics["interest"] = interest;
-  metrics["centring"] = centring;
-  metrics["timing"] = {{"sim_ms_per_frame", Median(sim_ms)},
-                       {"tracker_ms_per_frame", Median(tracker_ms)},
-                       {"wall_s", wall_s},
-                       {"realtime_factor", wall_s > 0 ? frames * dt_s / wall_s : 0.0}};
-
-  RunResult result;
-  result.frames = frames;
-  std::vector<scoring::Expectation> checked;
-  nlohmann::json expectations = nlohmann::json::array();
-  for (const scenes::Expectation& e : s.expectations) {
-    const std::optional<double> value = MetricAt(metrics, e.metric);
-    const std::string where = s.path + ":" + std::to_string(e.source_line);
-    scoring::Expectation x = scoring::MakeExpectation(
-        e.known_failure.empty() ? where : where + " (known failure: " + e.known_failure + ")",
-        e.metric, e.op, e.value, value);
-    if (!x.pass && e.known_failure.empty()) ++result.expectations_failed;
-    checked.push_back(x);
-    nlohmann::json j = x;
-    j["known_failure"] = e.known_failure;
-    expectations.push_back(j);
-  }
-  metrics["expectations"] = expectations;
-  metrics["pass"] = result.expectations_failed == 0;
-  result.expectations_hold = result.expectations_failed == 0;
-
-  // --- Outputs ---
-  {
-    std::ofstream f(out / "metrics.json");
-    f << metrics.dump(2) << "\n";
-    if (!f) throw std::runtime_error((out / "metrics.json").string() + ": cannot write");
-  }
-  scoring::WriteMotFile(out / "gt.txt", scoring::ToMotRecords(gt_seq));
-  scoring::WriteMotFile(out / "tracks.txt", scoring::ToMotRecords(tracker_seq));
-  {
-    std::ofstream f(out / "timeline.jsonl");
-    for (std::size_t i = 0; i < records.size(); ++i) {
-      const FrameRecord& r = records[i];
-      nlohmann::json intent = nlohmann::json::object();
-      for (const scenes::PersonSpec& p : s.people) {
-        intent[std::to_string(p.id)] = p.IntendsAt(r.t_s);
-      }
-      nlohmann::json tracked = nlohmann::json::array();
-      for (const HeadReport& h : r.output.heads) tracked.push_back(h.id);
-      f << nlohmann::json{{"frame", i + 1},
-                          {"t_s", r.t_s},
-                          {"intent", intent},
-                          {"interested_id", r.output.interested_id
-                                                ? nlohmann::json(*r.output.interested_id)
-                                                : nlohmann::json()},
-                          {"interested_gt_id", samples[i].interested_gt_id
-                                                   ? nlohmann::json(*samples[i].interested_gt_id)
-                                                   : nlohmann::json()},
-                          {"tracked_id", r.output.tracked_id ? nlohmann::json(*r.output.tracked_id)
-                                                             : nlohmann::json()},
-                          {"tracked_reason", ToString(r.output.tracked_reason)},
-                          {"head_ids", tracked},
-                          {"pan_rad", r.pantilt.pan_rad},
-                          {"tilt_rad", r.pantilt.tilt_rad}}
-               .dump()
-        << "\n";
-    }
-  }
-  scoring::ReportInput report;
-  report.title = s.name;
-  report.summary = {
-      {"file", s.path},
-      {"seed", std::to_string(s.seed)},
-      {"mode", s.mode},
-      {"frames", std::to_string(frames)},
-      {"result", result.expectations_hold ? "PASS" : "FAIL"},
-      {"realtime factor", scoring::FormatFixed(metrics["timing"]["realtime_factor"], 2)}};
-  if (!s.description.empty())
-    report.summary.insert(report.summary.begin() + 1, {"about", s.description});
-  report.expectations = checked;
-  report.tables = {scoring::TrackingSummaryTable("Tracking (head boxes, IoU 0.5)", tracking),
-                   scoring::TrackingPerPersonTable("Tracking per person", tracking),
-                   scoring::TrackingSummaryTable("Tracking (head centres, 300 mm)", tracking_3d),
-                   scoring::InterestSummaryTable("Interest", interest),
-                   scoring::InterestPerPersonTable("Interest per person", interest),
-                   scoring::IntentIntervalTable("Intent intervals", interest),
-                   scoring::CentringSummaryTable("Pan/tilt centring", centring)};
-  for (const scenes::PersonSpec& p : s.people) {
-    report.persons.push_back({p.id, "person " + std::to_string(p.id)});
-  }
-  report.samples = std::move(samples);
-  report.key_frames = std::move(key_frames);
-  scoring::WriteHtmlReport(report, out / "report.html");
-  result.metrics = std::move(metrics);
+  RunResult result = scorer.Finish(timing);
+  result.stopped = stopped;
   return result;
 }
 

@@ -4,6 +4,7 @@
 // std::invalid_argument naming the field (and the file, where the caller passes one).
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -26,6 +27,9 @@ nlohmann::json ToJson(const TrackerOutput& output);
 /// Reads a required member of an object, with an error naming `where`.`key` and the expected type.
 template <typename T>
 T Require(const nlohmann::json& j, const char* key, const std::string& where);
+/// Reads a required member that must be an array of exactly `count` numbers ("[x, y, z]").
+std::vector<double> RequireNumbers(const nlohmann::json& j, const char* key, std::size_t count,
+                                   const std::string& where);
 /// Reads an optional member, returning `fallback` when absent (wrong type still throws).
 template <typename T>
 T Optional(const nlohmann::json& j, const char* key, const T& fallback, const std::string& where);

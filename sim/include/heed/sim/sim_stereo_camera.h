@@ -20,6 +20,7 @@
 //   kOracle       both.
 // Ground truth of the last frame is available from LastGroundTruth() for scoring only.
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -52,12 +53,24 @@ struct SimStereoCameraConfig {
   void Validate() const;  ///< throws std::invalid_argument naming the field
 };
 
+/// Where the simulated head points and what time it is at each Grab. A SimulatedPanTilt gives
+/// all three; a real pan/tilt unit in the loop (hardware in the loop) gives its reading as both
+/// the true state and the reading, and the run loop gives the time.
+struct HeadPoseSource {
+  std::function<double()> time_s;
+  std::function<PanTiltState()> true_state;  ///< the angles the head is rendered at
+  std::function<PanTiltState()> reading;     ///< what frame.pantilt reports
+};
+
 class SimStereoCamera final : public StereoCamera {
  public:
   /// Throws std::invalid_argument for a bad config or null world/pantilt, std::runtime_error
   /// if the renderer cannot start.
   SimStereoCamera(const SimStereoCameraConfig& config, std::shared_ptr<const World> world,
                   std::shared_ptr<SimulatedPanTilt> pantilt);
+  /// The same with any pose source; throws std::invalid_argument when a function is empty.
+  SimStereoCamera(const SimStereoCameraConfig& config, std::shared_ptr<const World> world,
+                  HeadPoseSource pose);
   SimStereoCamera(const SimStereoCamera&) = delete;
   SimStereoCamera& operator=(const SimStereoCamera&) = delete;
 
@@ -79,7 +92,8 @@ class SimStereoCamera final : public StereoCamera {
  private:
   SimStereoCameraConfig config_;
   std::shared_ptr<const World> world_;
-  std::shared_ptr<SimulatedPanTilt> pantilt_;
+  std::shared_ptr<SimulatedPanTilt> pantilt_;  ///< kept alive for `pose_` (may be null)
+  HeadPoseSource pose_;
   StereoHead head_;
   FrameGroundTruth last_gt_;
   StereoImages last_images_;

@@ -6,7 +6,10 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
+
+#include "heed/tracker/tracker.h"
 
 #include "heed/tracker/geometry.h"
 #include "heed/tracker/params.h"
@@ -20,6 +23,8 @@ struct LiveOptions {
   std::int64_t max_frames = 0;       ///< 0: until the stream ends or stop is set
   RigGeometry rig;
   TrackerParams params;
+  /// Called after each frame with what the tracker saw and decided (the live view).
+  std::function<void(const StereoFrame&, const TrackerOutput&, const TrackerDebugImages&)> on_frame;
 };
 
 struct LiveSummary {
@@ -35,5 +40,9 @@ struct LiveSummary {
 LiveSummary RunLive(StereoCamera& camera, PanTiltUnit* pantilt, const LiveOptions& options,
                     const std::atomic<bool>& stop,
                     const std::function<void(std::int64_t)>& progress = {});
+
+/// A simulated pan/tilt unit (sim/pantilt.h, default dynamics) whose time follows `clock_s`
+/// (seconds, monotonic): what `--pantilt sim` gives a real camera to drive.
+std::unique_ptr<PanTiltUnit> MakeClockedSimPanTilt(std::function<double()> clock_s);
 
 }  // namespace heed::cli

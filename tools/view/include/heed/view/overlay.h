@@ -7,9 +7,9 @@
 
 #include "heed/tracker/output.h"
 
-namespace heed::cli {
+namespace heed::view {
 
 /// Returns a copy of `left_bgr` scaled by `scale` with the tracker's state drawn on it.
 cv::Mat DrawTrackerOverlay(const cv::Mat& left_bgr, const TrackerOutput& output, int scale = 2);
 
-}  // namespace heed::cli
+}  // namespace heed::view

@@ -1,11 +1,11 @@
-#include "heed/cli/overlay.h"
+#include "heed/view/overlay.h"
 
 #include <cstdio>
 #include <string>
 
 #include <opencv2/imgproc.hpp>
 
-namespace heed::cli {
+namespace heed::view {
 
 cv::Mat DrawTrackerOverlay(const cv::Mat& left_bgr, const TrackerOutput& out, int scale) {
   cv::Mat view;
@@ -45,4 +45,4 @@ cv::Mat DrawTrackerOverlay(const cv::Mat& left_bgr, const TrackerOutput& out, in
   return view;
 }
 
-}  // namespace heed::cli
+}  // namespace heed::view

@@ -1,0 +1,250 @@
+// heed run's recording and heed replay: a recorded simulator session replays through the
+// identical tracker and scores the same as the live run; a real pan/tilt in the loop is steered
+// and paced; the ground-truth lines of a session round-trip and fail clearly when malformed.
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "heed/cli/live.h"
+#include "heed/cli/replay.h"
+#include "heed/cli/run.h"
+#include "heed/cli/run_scoring.h"
+#include "heed/sim/pantilt.h"
+
+namespace heed::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+fs::path TempDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("heed_replay_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string ReadFile(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Two seconds of a person standing 1.6 m in front of the robot, facing it, wanting to interact.
+fs::path WriteShortScenario(const fs::path& dir, const std::string& mode = "full") {
+  const fs::path path = dir / "short.yaml";
+  std::ofstream f(path);
+  f << "name: short\nduration_s: 2\nframe_rate_hz: 10\nseed: 3\nmode: " << mode << "\n"
+    << "room: {size_m: [6, 5, 2.8]}\n"
+    << "people:\n"
+    << "  - id: 1\n"
+    << "    character: {height_m: 1.7, face: photo}\n"
+    << "    start_m: [1.6, 0.2]\n"
+    << "    script:\n"
+    << "      - {at_s: 0, do: face_robot}\n"
+    << "    intent: [[0, 2]]\n"
+    << "expect:\n"
+    << "  - {metric: tracking_3d.clear.mota, op: \">=\", value: -10}\n";
+  return path;
+}
+
+nlohmann::json WithoutTiming(nlohmann::json metrics) {
+  metrics.erase("timing");
+  return metrics;
+}
+
+TEST(ReplayTest, ReplayedSimulatorSessionScoresTheSameAsTheRun) {
+  const fs::path dir = TempDir("same");
+  RunOptions run;
+  run.scenario_path = WriteShortScenario(dir).string();
+  run.out_dir = (dir / "run").string();
+  run.record_dir = (dir / "session").string();
+  run.key_frames = 2;
+  const RunResult live = RunScenario(run);
+  ASSERT_EQ(live.frames, 20);
+  EXPECT_TRUE(fs::exists(dir / "session" / "run.json"));
+  EXPECT_TRUE(fs::exists(dir / "session" / "ground_truth.jsonl"));
+
+  ReplayOptions replay;
+  replay.session_dir = run.record_dir;
+  replay.out_dir = (dir / "replay").string();
+  replay.key_frames = 2;
+  const ReplayResult again = ReplaySession(replay);
+  ASSERT_TRUE(again.scored);
+  EXPECT_EQ(again.run.frames, 20);
+  // The person was tracked at all (so the equalities below compare something).
+  EXPECT_GT(live.metrics["tracking_3d"]["clear"]["tp"].get<double>(), 0.0);
+  EXPECT_EQ(WithoutTiming(live.metrics), WithoutTiming(again.run.metrics));
+  for (const char* file : {"outputs.jsonl", "tracks.txt", "gt.txt", "timeline.jsonl"}) {
+    const std::string a = ReadFile(dir / "run" / file);
+    EXPECT_FALSE(a.empty()) << file;
+    EXPECT_EQ(a, ReadFile(dir / "replay" / file)) << file;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(ReplayTest, OracleModesReplayToo) {
+  const fs::path dir = TempDir("oracle");
+  RunOptions run;
+  run.scenario_path = WriteShortScenario(dir, "oracle").string();
+  run.out_dir = (dir / "run").string();
+  run.record_dir = (dir / "session").string();
+  run.key_frames = 0;
+  RunScenario(run);
+  ReplayOptions replay;
+  replay.session_dir = run.record_dir;
+  replay.out_dir = (dir / "replay").string();
+  replay.key_frames = 0;
+  ASSERT_TRUE(ReplaySession(replay).scored);
+  EXPECT_EQ(ReadFile(dir / "run" / "outputs.jsonl"), ReadFile(dir / "replay" / "outputs.jsonl"));
+  fs::remove_all(dir);
+}
+
+TEST(ReplayTest, MalformedGroundTruthLineNamesFileAndLine) {
+  const fs::path dir = TempDir("badgt");
+  RunOptions run;
+  run.scenario_path = WriteShortScenario(dir).string();
+  run.out_dir = (dir / "run").string();
+  run.record_dir = (dir / "session").string();
+  run.key_frames = 0;
+  RunScenario(run);
+  // Break the third line: a box with three numbers.
+  const fs::path gt = dir / "session" / "ground_truth.jsonl";
+  std::stringstream lines(ReadFile(gt));
+  std::string text, line;
+  for (int i = 1; std::getline(lines, line); ++i) {
+    if (i == 3) {
+      nlohmann::json j = nlohmann::json::parse(line);
+      j["people"][0]["head_box_px"] = {1, 2, 3};
+      line = j.dump();
+    }
+    text += line + "\n";
+  }
+  std::ofstream(gt) << text;
+  ReplayOptions replay;
+  replay.session_dir = run.record_dir;
+  replay.out_dir = (dir / "replay").string();
+  try {
+    ReplaySession(replay);
+    FAIL() << "expected an error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("ground_truth.jsonl:3.people[0].head_box_px"));
+    EXPECT_THAT(e.what(), HasSubstr("expected an array of 4 numbers"));
+  }
+  fs::remove_all(dir);
+}
+
+TEST(ReplayTest, FrameTruthRoundTrips) {
+  FrameTruth t;
+  t.t_s = 1.0 / 3.0;
+  t.pantilt_true = {0.1, -0.2, true};
+  t.people.push_back({7, true, true, 0.75, {10.25, 20.5, 30.125, 40.0}, {1, 2, 3, 4}, {1, 2, 3}});
+  const FrameTruth back = FrameTruthFromJson(nlohmann::json::parse(ToJson(t).dump()), "x");
+  EXPECT_EQ(back.t_s, t.t_s);  // exact: JSON numbers keep every bit of a double
+  EXPECT_EQ(back.pantilt_true.tilt_rad, -0.2);
+  EXPECT_TRUE(back.pantilt_true.moving);
+  ASSERT_EQ(back.people.size(), 1u);
+  EXPECT_EQ(back.people[0].id, 7);
+  EXPECT_EQ(back.people[0].head_box_px, cv::Rect2d(10.25, 20.5, 30.125, 40.0));
+  EXPECT_EQ(back.people[0].p_WoH_W_mm, Eigen::Vector3d(1, 2, 3));
+  nlohmann::json bad = ToJson(t);
+  bad["people"][0].erase("intent");
+  EXPECT_THROW(
+      {
+        try {
+          FrameTruthFromJson(bad, "f:9");
+        } catch (const std::invalid_argument& e) {
+          EXPECT_THAT(e.what(), HasSubstr("f:9.people[0]: missing key 'intent'"));
+          throw;
+        }
+      },
+      std::invalid_argument);
+}
+
+// A "real" pan/tilt unit for hardware-in-the-loop runs: simulated dynamics on a fake clock that
+// only the injected sleep advances, so the test runs at full speed and knows the time exactly.
+class FakeRealPanTilt final : public PanTiltUnit {
+ public:
+  explicit FakeRealPanTilt(double* clock_s) : clock_s_(clock_s) {}
+  PanTiltLimits Limits() const override { return unit_.Limits(); }
+  PanTiltState Read() override {
+    unit_.AdvanceTo(*clock_s_);
+    readings.push_back(unit_.Read());
+    return readings.back();
+  }
+  MoveResult MoveTo(double pan_rad, double tilt_rad) override {
+    unit_.AdvanceTo(*clock_s_);
+    ++moves;
+    return unit_.MoveTo(pan_rad, tilt_rad);
+  }
+  void Stop() noexcept override { ++stops; }
+  std::string Describe() const override { return "fake-real"; }
+  std::vector<PanTiltState> readings;
+  int moves = 0, stops = 0;
+
+ private:
+  double* clock_s_;
+  sim::SimulatedPanTilt unit_;
+};
+
+TEST(ReplayTest, RealPanTiltInTheLoopIsSteeredPacedAndStopped) {
+  const fs::path dir = TempDir("hil");
+  const fs::path scenario = dir / "offset.yaml";
+  // The person stands 12 degrees to the left (inside the 31-degree view, outside the centring
+  // band): the tracker must pan the unit towards them.
+  std::ofstream(scenario) << "name: offset\nduration_s: 3\nframe_rate_hz: 10\nseed: 2\n"
+                          << "mode: oracle\nroom: {size_m: [6, 5, 2.8]}\n"
+                          << "people:\n  - id: 1\n    character: {height_m: 1.7, face: photo}\n"
+                          << "    start_m: [1.7, 0.36]\n    script:\n"
+                          << "      - {at_s: 0, do: face_robot}\n    intent: [[0, 3]]\n";
+  double clock_s = 100.0;
+  double slept_s = 0.0;
+  auto unit = std::make_shared<FakeRealPanTilt>(&clock_s);
+  RunOptions run;
+  run.scenario_path = scenario.string();
+  run.out_dir = (dir / "run").string();
+  run.key_frames = 0;
+  run.pantilt = unit;
+  run.clock_s = [&] { return clock_s; };
+  run.sleep_s = [&](double s) {
+    clock_s += s;
+    slept_s += s;
+  };
+  const RunResult r = RunScenario(run);
+  EXPECT_EQ(r.frames, 30);
+  EXPECT_GT(unit->moves, 0);
+  EXPECT_EQ(unit->stops, 1);  // released when the run ends
+  // Paced: 30 frames at 0.1 s take 2.9 s of the clock after the start move (which waits 0.05 s).
+  EXPECT_NEAR(slept_s, 2.9 + 0.05, 1e-9);
+  EXPECT_TRUE(r.metrics["timing"]["paced"].get<bool>());
+  // The head was rendered where the unit said it was: the timeline's angles are its readings;
+  // and it turned left, towards the person (frame.h: pan > 0 turns right).
+  std::ifstream timeline(dir / "run" / "timeline.jsonl");
+  std::string line;
+  std::vector<double> pans;
+  while (std::getline(timeline, line)) pans.push_back(nlohmann::json::parse(line)["pan_rad"]);
+  ASSERT_EQ(pans.size(), 30u);
+  ASSERT_GE(unit->readings.size(), 30u);
+  const std::size_t first = unit->readings.size() - 30;  // after the start-move polls
+  for (std::size_t i = 0; i < 30; ++i) EXPECT_EQ(pans[i], unit->readings[first + i].pan_rad);
+  EXPECT_LT(pans.back(), -0.1);  // about 12 degrees (0.21 rad) towards +y, the rig's left
+  fs::remove_all(dir);
+}
+
+TEST(ReplayTest, ClockedSimPanTiltFollowsItsClock) {
+  double t = 5.0;
+  std::unique_ptr<PanTiltUnit> unit = MakeClockedSimPanTilt([&] { return t; });
+  unit->MoveTo(0.5, 0.0);
+  EXPECT_EQ(unit->Read().pan_rad, 0.0);  // no time has passed
+  t += 2.0;
+  EXPECT_NEAR(unit->Read().pan_rad, 0.5, 1e-3);
+  EXPECT_FALSE(unit->Read().moving);
+}
+
+}  // namespace
+}  // namespace heed::cli
