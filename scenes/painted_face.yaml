@@ -7,7 +7,6 @@ frame_rate_hz: 15
 seed: 7
 props:
   - {type: picture, image: photo, position_m: [2.0, 0.0, 1.4], size_m: [0.3, 0.35], yaw_deg: 180}
-# Thresholds are what the tracker achieves today (seed 1, full perception), tightened as it improves.
+# Thresholds are what the tracker achieves today (seed 7, full perception: 9.5 s), tightened as it improves.
 expect:
-  - {metric: interest.attention_unmatched_s, op: ">=", value: 1.0,
-     known_failure: "seed claim 5b: the portrait is not yet picked up as a face at 2 m"}
+  - {metric: interest.attention_unmatched_s, op: ">=", value: 8.0}

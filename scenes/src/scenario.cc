@@ -452,6 +452,7 @@ Scenario ParseScenario(const std::string& text, const std::string& name) {
         p.where().Fail(p.Node("type"), p.PathOf("file"), "a mesh needs a file");
       prop.scale = p.Positive("scale", 1.0);
     }
+    s.props.push_back(prop);
   });
   ForEach(m, "lights", [&](Map& l, int) {
     LightSpec light;

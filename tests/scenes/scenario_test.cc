@@ -32,6 +32,9 @@ people:
     intent: [[6, 12]]
 lights:
   - {type: point, position_m: [1, 0, 2.5], intensity: [[0, 1.0], [10, 0.5]]}
+props:
+  - {type: picture, image: cartoon, position_m: [2.2, 0.1, 1.4], size_m: [0.3, 0.35], yaw_deg: 180}
+  - {type: box, position_m: [3, -1, 0.4], size_m: [0.6, 0.5, 0.8], material: skin}
 expect:
   - {metric: interest.f1, op: ">=", value: 0.5}
 )";
@@ -61,6 +64,16 @@ TEST(ScenarioTest, ParsesEveryKeyWithUnits) {
   ASSERT_EQ(s.lights.size(), 1u);
   EXPECT_DOUBLE_EQ(s.lights[0].intensity.At(5), 0.75);
   EXPECT_DOUBLE_EQ(s.lights[0].intensity.At(20), 0.5);
+  ASSERT_EQ(s.props.size(), 2u);
+  EXPECT_EQ(s.props[0].type, "picture");
+  EXPECT_EQ(s.props[0].image, "cartoon");
+  EXPECT_EQ(s.props[0].position_W_mm, Eigen::Vector3d(2200, 100, 1400));
+  EXPECT_DOUBLE_EQ(s.props[0].size_mm.y(), 300);  // picture: (unused, width, height)
+  EXPECT_DOUBLE_EQ(s.props[0].size_mm.z(), 350);
+  EXPECT_NEAR(s.props[0].yaw_rad, M_PI, 1e-12);
+  EXPECT_EQ(s.props[1].type, "box");
+  EXPECT_EQ(s.props[1].material, "skin");
+  EXPECT_EQ(s.props[1].size_mm, Eigen::Vector3d(600, 500, 800));
   ASSERT_EQ(s.expectations.size(), 1u);
   EXPECT_TRUE(s.expectations[0].Holds(0.5));
   EXPECT_TRUE(s.expectations[0].known_failure.empty());
