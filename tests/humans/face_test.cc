@@ -33,7 +33,8 @@ cv::Mat DrawFlat(const cv::Mat& tex_rgb, int width_px) {
 class FaceTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!std::filesystem::exists(kCascade)) GTEST_SKIP() << kCascade << " missing (opencv-data)";
+    ASSERT_TRUE(std::filesystem::exists(kCascade))
+        << kCascade << " missing: tools/setup.sh installs opencv-data";
     ASSERT_TRUE(cascade_.load(kCascade));
   }
   // Faces found; each must overlap the drawn head (centre of the image).
@@ -55,9 +56,8 @@ class FaceTest : public ::testing::Test {
 };
 
 TEST_F(FaceTest, PhotoFaceIsDetectedAt60And30Px) {
-  if (!std::filesystem::exists(kGraceHopperPath)) {
-    GTEST_SKIP() << kGraceHopperPath << " missing (python-matplotlib-data)";
-  }
+  ASSERT_TRUE(std::filesystem::exists(kGraceHopperPath))
+      << kGraceHopperPath << " missing: tools/setup.sh installs python-matplotlib-data";
   const cv::Mat tex = MakeFaceTexture(FaceParams::GraceHopper());
   EXPECT_EQ(Detect(tex, 60), 1);
   EXPECT_EQ(Detect(tex, 30), 1);
@@ -115,7 +115,8 @@ TEST(FaceTextureTest, SizeLayoutAndDeterminism) {
 }
 
 TEST(FaceTextureTest, PhotoTextureIsDeterministicAndAlignedOnTheEyes) {
-  if (!std::filesystem::exists(kGraceHopperPath)) GTEST_SKIP() << "no grace_hopper.jpg";
+  ASSERT_TRUE(std::filesystem::exists(kGraceHopperPath))
+      << kGraceHopperPath << " missing: tools/setup.sh installs python-matplotlib-data";
   const FaceParams p = FaceParams::GraceHopper();
   const cv::Mat a = MakeFaceTexture(p), b = MakeFaceTexture(p);
   EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);

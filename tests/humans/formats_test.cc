@@ -20,6 +20,7 @@ namespace fs = std::filesystem;
 
 constexpr const char* kBcn = "/usr/share/assimp/models/X/BCN_Epileptic.X";
 constexpr const char* kFbx = "/usr/share/assimp/models/FBX/animation_with_skeleton.fbx";
+constexpr const char* kCollada = "/usr/share/assimp/models/Collada/box_nested_animation.dae";
 
 std::string TempPath(const std::string& name) {
   return (fs::path(::testing::TempDir()) /
@@ -51,7 +52,7 @@ double MaxDiff(const std::vector<Mesh>& a, const std::vector<Mesh>& b) {
 }
 
 TEST(FormatsTest, BcnEpilepticDirectXLoadsWithBonesAndClipAndPoses) {
-  if (!fs::exists(kBcn)) GTEST_SKIP() << kBcn << " missing (Debian package assimp-testmodels)";
+  ASSERT_TRUE(fs::exists(kBcn)) << kBcn << " missing: tools/setup.sh installs assimp-testmodels";
   CharacterLoadOptions o;
   o.target_height_mm = 1750;  // .X has no units
   const auto c = Character::Load(kBcn, o);
@@ -94,7 +95,7 @@ TEST(FormatsTest, BcnEpilepticDirectXLoadsWithBonesAndClipAndPoses) {
 }
 
 TEST(FormatsTest, FbxWithSkeletonLoadsAndPoses) {
-  if (!fs::exists(kFbx)) GTEST_SKIP() << kFbx << " missing (Debian package assimp-testmodels)";
+  ASSERT_TRUE(fs::exists(kFbx)) << kFbx << " missing: tools/setup.sh installs assimp-testmodels";
   const auto c = Character::Load(kFbx);
   EXPECT_TRUE(c->HasSkeleton());
   EXPECT_GE(c->JointNames().size(), 13u);
@@ -107,6 +108,29 @@ TEST(FormatsTest, FbxWithSkeletonLoadsAndPoses) {
   c->Pose(p, &m1, nullptr);
   EXPECT_GT(MaxDiff(m0, m1), 1.0);
   for (const auto& v : m1[0].positions_M_mm) ASSERT_TRUE(v.allFinite());
+}
+
+TEST(FormatsTest, ColladaWithBoneAndAnimationLoadsAndPoses) {
+  ASSERT_TRUE(fs::exists(kCollada))
+      << kCollada << " missing: tools/setup.sh installs assimp-testmodels";
+  const auto c = Character::Load(kCollada);
+  EXPECT_TRUE(c->HasSkeleton());
+  EXPECT_GE(c->JointNames().size(), 1u);
+  ASSERT_EQ(c->ClipNames().size(), 1u);
+  const std::string clip = c->ClipNames()[0];
+  EXPECT_GT(c->ClipDurationS(clip), 0.0);
+  std::vector<Mesh> m0;
+  c->Pose(CharacterPose{}, &m0, nullptr);
+  double moved = 0;
+  for (int k = 1; k <= 8; ++k) {
+    std::vector<Mesh> m1;
+    CharacterPose p;
+    p.clips = {{clip, k * c->ClipDurationS(clip) / 8, 1.0}};
+    c->Pose(p, &m1, nullptr);
+    for (const auto& v : m1[0].positions_M_mm) ASSERT_TRUE(v.allFinite());
+    moved = std::max(moved, MaxDiff(m0, m1));
+  }
+  EXPECT_GT(moved, 1.0);  // the animated bone carries the box
 }
 
 TEST(FormatsTest, StaticModelWithoutSkeletonIsAllowed) {

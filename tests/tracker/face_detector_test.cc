@@ -24,7 +24,8 @@ class FaceDetectorTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const std::string path = PhotoPath();
-    if (path.empty()) GTEST_SKIP() << "grace_hopper.jpg not installed (python-matplotlib-data)";
+    ASSERT_FALSE(path.empty())
+        << "grace_hopper.jpg missing: tools/setup.sh installs python-matplotlib-data";
     const cv::Mat bgr = cv::imread(path);
     ASSERT_FALSE(bgr.empty()) << path;
     cv::cvtColor(bgr, grey_, cv::COLOR_BGR2GRAY);
