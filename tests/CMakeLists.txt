@@ -37,6 +37,13 @@ if(TARGET heed_cli_lib)
   if(TARGET heed-view)
     target_compile_definitions(tools_view_test PRIVATE HEED_VIEWER="$<TARGET_FILE:heed-view>")
     add_dependencies(tools_view_test heed-view)
+    if(TARGET heed)
+      # The window itself, in a virtual X server (xvfb-run, installed by tools/setup.sh).
+      add_test(NAME tools.live_view_under_xvfb
+               COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/live_view_xvfb.sh $<TARGET_FILE:heed>
+                       ${CMAKE_CURRENT_BINARY_DIR}/live_view_xvfb)
+      set_tests_properties(tools.live_view_under_xvfb PROPERTIES TIMEOUT 120)
+    endif()
   endif()
 endif()
 if(TARGET heed AND TARGET heed_sim)

@@ -11,6 +11,7 @@ packages=(
   nlohmann-json3-dev libyaml-cpp-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python-matplotlib-data
+  xvfb xauth    # tests only: the live view window in a virtual X server
 )
 
 missing=()

@@ -38,12 +38,16 @@ int main(int argc, char** argv) {
   try {
     cv::namedWindow(title, cv::WINDOW_AUTOSIZE);
     cv::Mat frame;
-    while (heed::view::ReadViewFrame(STDIN_FILENO, &frame)) {
+    long shown = 0;
+    bool closed = false;
+    while (!closed && heed::view::ReadViewFrame(STDIN_FILENO, &frame)) {
       cv::imshow(title, frame);
+      ++shown;
       const int key = cv::waitKey(1);
-      if (key == 'q' || key == 27) return 0;
-      if (cv::getWindowProperty(title, cv::WND_PROP_VISIBLE) < 1) return 0;
+      closed = key == 'q' || key == 27 || cv::getWindowProperty(title, cv::WND_PROP_VISIBLE) < 1;
     }
+    std::fprintf(stderr, "heed-view: showed %ld frames%s\n", shown,
+                 closed ? ", window closed" : "");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "heed-view: %s\n", e.what());
     return 2;

@@ -48,7 +48,7 @@ ReplayResult ReplaySession(const ReplayOptions& options) {
   const fs::path run_json = fs::path(options.session_dir) / "run.json";
   if (!fs::exists(run_json)) {
     result.track = RunTrack(reader, total, TrackerParams{}, reader.info().rig, options.out_dir,
-                            options.progress);
+                            options.progress, options.on_frame);
     return result;
   }
   const scenes::Scenario s = ScenarioOf(run_json);

@@ -17,7 +17,9 @@ namespace heed::cli {
 
 TrackSummary RunTrack(StereoCamera& source, std::int64_t total_frames, const TrackerParams& params,
                       const RigGeometry& rig, const std::string& out_dir,
-                      const std::function<void(std::int64_t, std::int64_t)>& progress) {
+                      const std::function<void(std::int64_t, std::int64_t)>& progress,
+                      const std::function<void(const StereoFrame&, const TrackerOutput&,
+                                               const TrackerDebugImages&)>& on_frame) {
   std::filesystem::create_directories(out_dir);
   std::ofstream outputs(out_dir + "/outputs.jsonl");
   std::ofstream tracks(out_dir + "/tracks.txt");
@@ -39,13 +41,15 @@ TrackSummary RunTrack(StereoCamera& source, std::int64_t total_frames, const Tra
     std::vector<scoring::MotRecord> records;  // head boxes, MOTChallenge frames from 1
     for (const HeadReport& h : out.heads) {
       const cv::Rect& r = h.face_rect_px;
-      records.push_back({static_cast<int>(summary.frames), h.id,
+      records.push_back({static_cast<int>(summary.frames),
+                         h.id,
                          {double(r.x), double(r.y), double(r.width), double(r.height)}});
       ids.insert(h.id);
     }
     scoring::WriteMot(tracks, records);
     if (!out.heads.empty()) ++summary.frames_with_heads;
     if (out.interested_id) ++summary.frames_interested;
+    if (on_frame) on_frame(frame, out, tracker.LastDebugImages());
     if (progress) progress(summary.frames, total_frames);
   }
   summary.distinct_ids = static_cast<int>(ids.size());

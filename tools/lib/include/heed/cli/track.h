@@ -9,6 +9,7 @@
 #include "heed/tracker/geometry.h"
 #include "heed/tracker/params.h"
 #include "heed/tracker/ports.h"
+#include "heed/tracker/tracker.h"
 
 namespace heed::cli {
 
@@ -25,6 +26,8 @@ struct TrackSummary {
 /// `progress(done, total)` is called after each frame (total 0 when unknown).
 TrackSummary RunTrack(StereoCamera& source, std::int64_t total_frames, const TrackerParams& params,
                       const RigGeometry& rig, const std::string& out_dir,
-                      const std::function<void(std::int64_t, std::int64_t)>& progress);
+                      const std::function<void(std::int64_t, std::int64_t)>& progress,
+                      const std::function<void(const StereoFrame&, const TrackerOutput&,
+                                               const TrackerDebugImages&)>& on_frame = {});
 
 }  // namespace heed::cli
