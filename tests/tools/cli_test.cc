@@ -112,9 +112,12 @@ TEST(CliTest, RecordThenReplayGivesIdenticalOutputs) {
   LiveOptions live;
   live.out_dir = (dir / "live").string();
   live.record_dir = (dir / "recorded").string();
+  live.calibration_path = (dir / "stereo.yml").string();
+  std::ofstream(live.calibration_path) << "%YAML:1.0\nsize: [320, 240]\n";
   io::SessionReader source((dir / "seq").string());
   const LiveSummary s = RunLive(source, nullptr, live, stop);
   EXPECT_EQ(s.frames, 30);
+  EXPECT_EQ(ReadFile(dir / "recorded" / "calibration.yml"), "%YAML:1.0\nsize: [320, 240]\n");
   EXPECT_EQ(s.frames_recorded, 30);
   EXPECT_EQ(s.ended_because, "end of stream");
   io::SessionReader replay((dir / "recorded").string());

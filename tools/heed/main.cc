@@ -206,6 +206,7 @@ int Live(heed::cli::LiveOptions live, const std::string& camera_device,
          const std::string& calibration, const std::string& pantilt_device, bool view) {
   std::unique_ptr<heed::StereoCamera> camera =
       OpenCameraOption(camera_device, calibration, &live.rig);
+  live.calibration_path = calibration;
   std::shared_ptr<heed::PanTiltUnit> pantilt = OpenPanTiltOption(pantilt_device);
   if (pantilt_device == "sim") pantilt = heed::cli::MakeClockedSimPanTilt(MonotonicSeconds);
   std::unique_ptr<LiveView> live_view;

@@ -71,6 +71,19 @@ LiveSummary RunLive(StereoCamera& camera, PanTiltUnit* pantilt, const LiveOption
   if (!o.record_dir.empty()) {
     recorder = std::make_unique<io::SessionWriter>(
         o.record_dir, io::SessionInfo{camera.Model(), o.rig, camera.Describe()});
+    if (!o.calibration_path.empty()) {
+      // The recording keeps the calibration it was rectified with (io/README.md).
+      const std::filesystem::path from(o.calibration_path);
+      const std::filesystem::path to =
+          std::filesystem::path(o.record_dir) / ("calibration" + from.extension().string());
+      std::error_code error;
+      std::filesystem::copy_file(from, to, std::filesystem::copy_options::overwrite_existing,
+                                 error);
+      if (error) {
+        throw std::runtime_error(o.calibration_path + ": cannot copy into the recording as " +
+                                 to.string() + ": " + error.message());
+      }
+    }
   }
   LiveSummary summary;
   StereoFrame frame;

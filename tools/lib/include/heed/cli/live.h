@@ -20,7 +20,9 @@ namespace heed::cli {
 struct LiveOptions {
   std::string out_dir = "out/live";  ///< outputs.jsonl
   std::string record_dir;            ///< empty: do not record
-  std::int64_t max_frames = 0;       ///< 0: until the stream ends or stop is set
+  /// The camera's calibration file, copied into the recording as calibration.<ext> (empty: none).
+  std::string calibration_path;
+  std::int64_t max_frames = 0;  ///< 0: until the stream ends or stop is set
   RigGeometry rig;
   TrackerParams params;
   /// Called after each frame with what the tracker saw and decided (the live view).
