@@ -16,6 +16,7 @@
 #include "heed/cli/synthetic_sequence.h"
 #include "heed/cli/track.h"
 #include "heed/io/session.h"
+#include "temp_files.h"
 
 namespace heed::cli {
 namespace {
@@ -23,18 +24,8 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-fs::path TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("heed_cli_test_" + name);
-  fs::remove_all(dir);
-  return dir;
-}
-
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::ReadFile;
+using testing::TempDir;
 
 TEST(CliTest, ParseShard) {
   int k = -1, n = -1;

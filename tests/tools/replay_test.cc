@@ -14,6 +14,7 @@
 #include "heed/cli/run.h"
 #include "heed/cli/run_scoring.h"
 #include "heed/sim/pantilt.h"
+#include "temp_files.h"
 
 namespace heed::cli {
 namespace {
@@ -21,19 +22,8 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-fs::path TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("heed_replay_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::ReadFile;
+using testing::TempDir;
 
 // Two seconds of a person standing 1.6 m in front of the robot, facing it, wanting to interact.
 fs::path WriteShortScenario(const fs::path& dir, const std::string& mode = "full") {

@@ -92,16 +92,21 @@ class LiveView {
   std::unique_ptr<heed::view::ViewerProcess> process_;
 };
 
+// Ctrl-C ends the run after the current frame; --view opens the live view (null without it).
+template <typename Options>
+std::unique_ptr<LiveView> WireStopAndView(bool view, const std::string& source, Options* options) {
+  CatchStopSignals();
+  options->stop = &g_stop;
+  if (!view) return nullptr;
+  auto live_view = std::make_unique<LiveView>(source);
+  options->on_frame = live_view->Callback();
+  return live_view;
+}
+
 int Replay(heed::cli::ReplayOptions options, bool view) {
   heed::cli::Progress progress("replay " + options.session_dir);
   options.progress = [&](std::int64_t done, std::int64_t total) { progress.Update(done, total); };
-  std::unique_ptr<LiveView> live_view;
-  if (view) {
-    live_view = std::make_unique<LiveView>("session:" + options.session_dir);
-    options.on_frame = live_view->Callback();
-  }
-  CatchStopSignals();
-  options.stop = &g_stop;
+  const auto live_view = WireStopAndView(view, "session:" + options.session_dir, &options);
   const heed::cli::ReplayResult r = heed::cli::ReplaySession(options);
   progress.Finish();
   if (!r.scored) {
@@ -159,13 +164,7 @@ int Run(heed::cli::RunOptions options, bool quiet, const std::string& pantilt_de
     options.clock_s = MonotonicSeconds;
     options.sleep_s = SleepSeconds;
   }
-  std::unique_ptr<LiveView> live_view;
-  if (view) {
-    live_view = std::make_unique<LiveView>("sim:" + options.scenario_path);
-    options.on_frame = live_view->Callback();
-  }
-  CatchStopSignals();
-  options.stop = &g_stop;
+  const auto live_view = WireStopAndView(view, "sim:" + options.scenario_path, &options);
   const heed::cli::RunResult r = heed::cli::RunScenario(options);
   progress.Finish();
   if (!options.record_dir.empty()) {
