@@ -58,6 +58,24 @@ TEST(CliTest, ShardsPartitionTheScenarios) {
   EXPECT_THROW(ListScenarios(o), std::invalid_argument);
 }
 
+TEST(CliTest, SummaryTableShowsBoxAndCentreMetrics) {
+  BatchRow ok;
+  ok.scenario = "scenes/default.yaml";
+  ok.metrics = nlohmann::json::parse(R"({"tracking": {"clear": {"mota": -0.8214}},
+      "tracking_3d": {"clear": {"mota": 0.912}, "identity": {"idf1": 0.9404}},
+      "interest": {"f1": 0.6461}, "timing": {"realtime_factor": 5.33}})");
+  BatchRow bad;
+  bad.scenario = "scenes/broken.yaml";
+  bad.seed = "3";
+  bad.exit_code = 2;
+  const std::string md = SummaryMarkdown({ok, bad});
+  EXPECT_THAT(md,
+              HasSubstr("| scenario | seed | result | MOTA | IDF1 | HOTA | 3D MOTA | 3D IDF1 |"));
+  EXPECT_THAT(md, HasSubstr("| default | - | pass | -0.821 | - | - | 0.912 | 0.940 | 0.646 |"));
+  EXPECT_THAT(md, HasSubstr("| 5.3 |\n"));
+  EXPECT_THAT(md, HasSubstr("| broken | 3 | bad input | - |"));
+}
+
 TEST(CliTest, MetricAtFollowsDottedPaths) {
   const nlohmann::json m = {{"interest", {{"f1", 0.5}, {"latency", nullptr}}}, {"pass", true}};
   EXPECT_EQ(MetricAt(m, "interest.f1"), 0.5);

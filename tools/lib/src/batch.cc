@@ -106,14 +106,18 @@ std::string Verdict(int code) {
 
 std::string SummaryMarkdown(const std::vector<BatchRow>& rows) {
   std::ostringstream md;
-  md << "| scenario | seed | result | MOTA | IDF1 | HOTA | interest F1 | latency s | centred | "
-        "x realtime |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  // Boxes (2D, IoU 0.5) and head centres (3D, 300 mm); tracker/README.md says why they differ.
+  md << "| scenario | seed | result | MOTA | IDF1 | HOTA | 3D MOTA | 3D IDF1 | interest F1 | "
+        "latency s | centred | x realtime |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const BatchRow& r : rows) {
     md << "| " << fs::path(r.scenario).stem().string() << " | " << (r.seed.empty() ? "-" : r.seed)
        << " | " << Verdict(r.exit_code) << " | " << Cell(r.metrics, "tracking.clear.mota", 3)
        << " | " << Cell(r.metrics, "tracking.identity.idf1", 3) << " | "
-       << Cell(r.metrics, "tracking.hota.hota", 3) << " | " << Cell(r.metrics, "interest.f1", 3)
-       << " | " << Cell(r.metrics, "interest.mean_latency_s", 2) << " | "
+       << Cell(r.metrics, "tracking.hota.hota", 3) << " | "
+       << Cell(r.metrics, "tracking_3d.clear.mota", 3) << " | "
+       << Cell(r.metrics, "tracking_3d.identity.idf1", 3) << " | "
+       << Cell(r.metrics, "interest.f1", 3) << " | "
+       << Cell(r.metrics, "interest.mean_latency_s", 2) << " | "
        << Cell(r.metrics, "centring.centred_fraction", 2) << " | "
        << Cell(r.metrics, "timing.realtime_factor", 1) << " |\n";
   }
