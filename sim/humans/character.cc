@@ -524,6 +524,11 @@ std::unique_ptr<Character> Character::Load(const std::string& path,
           mat->Get(AI_MATKEY_COLOR_DIFFUSE, c) == AI_SUCCESS) {
         mesh.material.base_colour_rgb = Eigen::Vector3f(c.r, c.g, c.b);
       }
+      // glTF's doubleSided (assimp's TWOSIDED; false by glTF's default): cull back faces only
+      // when the file says so, as glTF asks. Formats without the key stay double-sided.
+      int two_sided = 1;
+      if (mat->Get(AI_MATKEY_TWOSIDED, two_sided) == AI_SUCCESS)
+        mesh.material.double_sided = two_sided != 0;
       aiString tex;
       if (mat->GetTexture(aiTextureType_BASE_COLOR, 0, &tex) == AI_SUCCESS ||
           mat->GetTexture(aiTextureType_DIFFUSE, 0, &tex) == AI_SUCCESS) {

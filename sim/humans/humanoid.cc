@@ -342,7 +342,13 @@ std::vector<MeshData> MakeMeshes(const HumanoidParams& hp, const Body& b) {
     return meshes.back();
   };
   const double blend = 0.035 * H;
-  const int segs = 16;
+  // Sides around the torso (12, was 16) and limbs (10, was 16) for 320x240: a limb 80 mm across
+  // is ~25 px at 2 m, and shading uses interpolated normals, so only silhouettes show the facets.
+  // Rings along the limbs (bending at joints), head, hair, neck and hands keep their grid: 6.9k
+  // triangles in all (9.2k before). Coarser variants (fewer rings, a 16 x 24 head, coarser skin)
+  // reached 197 pairs/s but lowered the dim_light scenario's interest F1 below its threshold for
+  // most seeds; this one passed it for 3 of 5 seeds, the original mesh for 3 to 4.
+  const int segs = 12, limb_segs = 10;
 
   // Head first (MeshPart kHead), textured over its front half: planar projection onto the
   // face image (face.h layout); the back half maps to the image's plain-skin corner.
@@ -387,7 +393,7 @@ std::vector<MeshData> MakeMeshes(const HumanoidParams& hp, const Body& b) {
   // Skin: neck and hands.
   MeshData& skin = mesh("skin", kMatSkin);
   AddCapsule(&skin, p[kNeck] + Vec3(0, 0, -0.02 * H), p[kHead] + Vec3(0.01 * H, 0, 0.01 * H),
-             0.032 * H * std::sqrt(g), 0.030 * H * std::sqrt(g), segs,
+             0.032 * H * std::sqrt(g), 0.030 * H * std::sqrt(g), 16,
              Segment(p[kNeck], p[kHead], kNeck, kChest, kHead, 0.02 * H));
   for (int hand : {kHandL, kHandR}) {
     const Vec3 c = p[hand] + b.palm_offset;
@@ -405,13 +411,14 @@ std::vector<MeshData> MakeMeshes(const HumanoidParams& hp, const Body& b) {
                segs, Segment(p[kSpine], p[kChest], kSpine, kHips, kChest, 0.05 * H));
   for (int s = 0; s < 2; ++s) {
     const int o = 4 * s;
-    AddCapsule(&shirt, p[kShoulderL + o], p[kUpperArmL + o], 0.028 * H * g, b.arm_r * 1.1, segs,
+    AddCapsule(&shirt, p[kShoulderL + o], p[kUpperArmL + o], 0.028 * H * g, b.arm_r * 1.1,
+               limb_segs,
                Segment(p[kShoulderL + o], p[kUpperArmL + o], kShoulderL + o, kChest, kUpperArmL + o,
                        0.02 * H));
-    AddCapsule(&shirt, p[kUpperArmL + o], p[kLowerArmL + o], b.arm_r, 0.85 * b.arm_r, segs,
+    AddCapsule(&shirt, p[kUpperArmL + o], p[kLowerArmL + o], b.arm_r, 0.85 * b.arm_r, limb_segs,
                Segment(p[kUpperArmL + o], p[kLowerArmL + o], kUpperArmL + o, kShoulderL + o,
                        kLowerArmL + o, blend));
-    AddCapsule(&shirt, p[kLowerArmL + o], p[kHandL + o], b.forearm_r, 0.75 * b.forearm_r, segs,
+    AddCapsule(&shirt, p[kLowerArmL + o], p[kHandL + o], b.forearm_r, 0.75 * b.forearm_r, limb_segs,
                Segment(p[kLowerArmL + o], p[kHandL + o], kLowerArmL + o, kUpperArmL + o, kHandL + o,
                        0.025 * H));
   }
@@ -422,11 +429,12 @@ std::vector<MeshData> MakeMeshes(const HumanoidParams& hp, const Body& b) {
                segs, [](const Vec3&) { return One(kHips); });
   for (int s = 0; s < 2; ++s) {
     const int o = 3 * s;
-    AddCapsule(&trousers, p[kUpperLegL + o], p[kLowerLegL + o], b.thigh_r, 0.70 * b.thigh_r, segs,
+    AddCapsule(&trousers, p[kUpperLegL + o], p[kLowerLegL + o], b.thigh_r, 0.70 * b.thigh_r,
+               limb_segs,
                Segment(p[kUpperLegL + o], p[kLowerLegL + o], kUpperLegL + o, kHips, kLowerLegL + o,
                        blend));
     AddCapsule(&trousers, p[kLowerLegL + o], p[kFootL + o] + Vec3(0, 0, 0.01 * H), b.shin_r,
-               0.72 * b.shin_r, segs,
+               0.72 * b.shin_r, limb_segs,
                Segment(p[kLowerLegL + o], p[kFootL + o], kLowerLegL + o, kUpperLegL + o, kFootL + o,
                        0.03 * H));
   }
@@ -443,7 +451,7 @@ std::vector<MeshData> MakeMeshes(const HumanoidParams& hp, const Body& b) {
   // The glass (MeshPart kProp), rigid on the right hand, its axis along the thumb (+x).
   MeshData& glass = mesh("glass", kMatGlass);
   AddCylinder(&glass, p[kHandR] + b.glass_local - Vec3(0.5 * b.glass_h, 0, 0), Vec3::UnitX(),
-              b.glass_r, b.glass_h, 20, [](const Vec3&) { return One(kHandR); });
+              b.glass_r, b.glass_h, 12, [](const Vec3&) { return One(kHandR); });
   return meshes;
 }
 
@@ -832,6 +840,9 @@ void WriteHumanoidGltf(const HumanoidParams& hp, const std::string& path) {
                    material("head", Eigen::Vector3f(1, 1, 1)), material("hair", hp.hair_rgb),
                    material("glass", hp.glass_rgb)});
   doc["materials"][kMatHead]["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}};
+  // Closed surfaces: back faces culled (glTF's default). The hair cap is open at its rim.
+  for (json& m : doc["materials"]) m["doubleSided"] = false;
+  doc["materials"][kMatHair]["doubleSided"] = true;
 
   // Meshes.
   json scene_nodes = json::array({0});

@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 namespace heed::sim {
 
@@ -47,9 +48,11 @@ void main() {
 }
 )";
 
-// Compiled per (TEXTURED, NUM_LIGHTS) on first use: llvmpipe runs both sides of a branch, so a
-// runtime texture switch would sample for every fragment, and a loop over a uniform light count
-// made the shader ten times slower than the unrolled constant loop (measured).
+// Compiled per (TEXTURED, LIGHTS) on first use. LIGHTS lists the frame's lights by kind, e.g.
+// "POINT(0) DIRECTIONAL(1)", so each light's code is straight-line: llvmpipe runs both sides of
+// a branch and every iteration of a loop over a uniform count (that loop made the shader ten
+// times slower than a constant one). The specular power is five squarings, not pow() (exp2 and
+// log2 in llvmpipe). With back-face culling, the empty furnished room went 1.7 -> 1.4 ms a view.
 const char* kShadeFragmentShader = R"(
 in vec3 v_pos_C;
 in vec3 v_nrm_C;
@@ -65,6 +68,26 @@ uniform uint u_id;
 layout(location = 0) out vec4 o_colour;
 layout(location = 1) out float o_z;
 layout(location = 2) out uint o_id;
+// Lambert + Blinn-Phong (exponent 32) of one light arriving along unit l.
+vec3 Shine(vec3 l, float att, vec3 rgb, vec3 n, vec3 view, vec3 albedo) {
+  float lambert = max(dot(n, l), 0.0);
+  float s = max(dot(n, normalize(l + view)), 0.0);
+  s *= s;
+  s *= s;
+  s *= s;
+  s *= s;
+  s *= s;
+  return rgb * att * (albedo * lambert + vec3(lambert > 0.0 ? u_specular * s : 0.0));
+}
+#define DIRECTIONAL(i) c += Shine(u_light_pos[i].xyz, 1.0, u_light_rgb[i], n, view, albedo);
+#define POINT(i) { \
+    vec3 d = u_light_pos[i].xyz - v_pos_C; \
+    c += Shine(d * inversesqrt(dot(d, d)), 1.0, u_light_rgb[i], n, view, albedo); }
+#define POINT_FALLOFF(i) { \
+    vec3 d = u_light_pos[i].xyz - v_pos_C; \
+    float dd = dot(d, d); \
+    c += Shine(d * inversesqrt(dd), 1.0 / (1.0 + dd * u_light_inv_range2[i]), u_light_rgb[i], \
+               n, view, albedo); }
 void main() {
   vec3 n = normalize(v_nrm_C);
   vec3 view = normalize(-v_pos_C);
@@ -74,22 +97,7 @@ void main() {
   albedo *= texture(u_tex, v_uv).rgb;
 #endif
   vec3 c = u_ambient * albedo;
-  for (int i = 0; i < NUM_LIGHTS; ++i) {
-    vec3 l;
-    float att = 1.0;
-    if (u_light_pos[i].w > 0.5) {
-      vec3 d = u_light_pos[i].xyz - v_pos_C;
-      float dd = dot(d, d);
-      l = d * inversesqrt(dd);
-      att = 1.0 / (1.0 + dd * u_light_inv_range2[i]);
-    } else {
-      l = u_light_pos[i].xyz;
-    }
-    float lambert = max(dot(n, l), 0.0);
-    float spec = 0.0;
-    if (lambert > 0.0) spec = u_specular * pow(max(dot(n, normalize(l + view)), 0.0), 32.0);
-    c += u_light_rgb[i] * att * (albedo * lambert + vec3(spec));
-  }
+  LIGHTS
   o_colour = vec4(c, 1.0);
   o_z = v_pos_C.z;
   o_id = u_id;
@@ -157,7 +165,7 @@ void ValidateMesh(const Mesh& mesh) {
 // Camera-frame projection from the pinhole model: pixel centres at integer (u, v), window
 // x = u + 0.5 and window y = v + 0.5. GL's window row 0 is then the image's top row, so
 // glReadPixels (bottom-up) returns the image top-down and no flip is needed. (The mirror this
-// makes in window space only swaps the facing of triangles; nothing is culled.)
+// makes in window space only swaps the facing of triangles: DrawQueue culls accordingly.)
 Eigen::Matrix4f Projection(const CameraModel& c, double near_mm, double far_mm) {
   const double W = c.width_px, H = c.height_px, n = near_mm, f = far_mm;
   Eigen::Matrix4d P = Eigen::Matrix4d::Zero();
@@ -188,6 +196,26 @@ Sphere Bound(const Mesh& mesh) {
   s.radius = 0.5 * (hi - lo).cast<double>().norm();
   return s;
 }
+
+// The view's frustum as planes through the camera centre (pixel edges u = -0.5, W - 0.5 and
+// v = -0.5, H - 0.5, as in Projection) plus near and far, in the camera frame.
+struct Frustum {
+  Eigen::Vector3d side[4];  // unit inward normals
+  double near_mm, far_mm;
+  Frustum(const CameraModel& c, double n, double f) : near_mm(n), far_mm(f) {
+    side[0] = Eigen::Vector3d(c.fx_px, 0, c.cx_px + 0.5).normalized();
+    side[1] = Eigen::Vector3d(-c.fx_px, 0, c.width_px - 0.5 - c.cx_px).normalized();
+    side[2] = Eigen::Vector3d(0, c.fy_px, c.cy_px + 0.5).normalized();
+    side[3] = Eigen::Vector3d(0, -c.fy_px, c.height_px - 0.5 - c.cy_px).normalized();
+  }
+  // True if a sphere (centre in the camera frame) lies wholly outside.
+  bool Outside(const Eigen::Vector3d& c_C, double r) const {
+    if (c_C.z() + r < near_mm || c_C.z() - r > far_mm) return true;
+    for (const Eigen::Vector3d& n : side)
+      if (n.dot(c_C) < -r) return true;
+    return false;
+  }
+};
 
 struct GpuMesh {
   GLuint vao = 0;
@@ -298,15 +326,27 @@ struct Renderer::Impl {
     GLuint prog = 0;
     GLint X_CM, proj, base, tex, specular, ambient, light_pos, light_rgb, light_inv_range2, id;
   };
-  std::map<int, ShadeProgram> shade;  // key: textured * 16 + number of lights
-  const ShadeProgram& Shade(bool textured, int num_lights) {
-    const int key = (textured ? 16 : 0) + num_lights;
+  // Key: "T" or "U" (textured or not) + the LIGHTS list.
+  std::map<std::string, ShadeProgram> shade;
+  static std::string LightsMacro(const Lighting& lighting) {
+    std::string m;
+    for (size_t i = 0; i < lighting.lights.size(); ++i) {
+      const Light& l = lighting.lights[i];
+      m += l.kind == Light::Kind::kDirectional ? "DIRECTIONAL("
+           : l.range_mm > 0                    ? "POINT_FALLOFF("
+                                               : "POINT(";
+      m += std::to_string(i) + ") ";
+    }
+    return m;
+  }
+  const ShadeProgram& Shade(bool textured, const std::string& lights) {
+    const std::string key = (textured ? "T" : "U") + lights;
     auto it = shade.find(key);
     if (it != shade.end()) return it->second;
     ShadeProgram sp;
     const std::string prefix = std::string("#version 330 core\n") +
-                               (textured ? "#define TEXTURED 1\n" : "") + "#define NUM_LIGHTS " +
-                               std::to_string(num_lights) + "\n";
+                               (textured ? "#define TEXTURED 1\n" : "") + "#define LIGHTS " +
+                               lights + "\n";
     sp.prog = Link(kVertexShader, kShadeFragmentShader, prefix.c_str());
     const GLuint p = sp.prog;
     sp.X_CM = glGetUniformLocation(p, "u_X_CM");
@@ -351,11 +391,15 @@ struct Renderer::Impl {
     std::uint32_t id;
     std::shared_ptr<const Mesh> keep;  // static meshes stay alive while queued
     Sphere bound;
+    bool cull;  // !material.double_sided: skip back faces
   };
-  std::vector<std::pair<double, size_t>> order;  // per view: draw order
+  std::vector<std::pair<double, size_t>> order;          // per view: draw order
+  int culled_draws = 0;                                  // per view: draws outside the frustum
+  const ShadeProgram* programs[2] = {nullptr, nullptr};  // per view: untextured, textured
   std::vector<Draw> draws;
   Lighting lighting;
   cv::Mat count_buffer;  // CountUnoccludedPixels' readback, reused
+  cv::Mat rgba_buffer;   // colour readback in the attachment's own layout, reused
 
   void MakeCurrent() {
     if (!OSMesaMakeCurrent(ctx, dummy_buffer.data(), GL_UNSIGNED_BYTE, 16, 16))
@@ -439,7 +483,10 @@ struct Renderer::Impl {
         }
         inv_r2[i] = l.range_mm > 0 ? static_cast<float>(1.0 / (l.range_mm * l.range_mm)) : 0.0f;
       }
-      for (const ShadeProgram* spp : {&Shade(false, nl), &Shade(true, nl)}) {
+      const std::string lights = LightsMacro(lighting);
+      programs[0] = &Shade(false, lights);
+      programs[1] = &Shade(true, lights);
+      for (const ShadeProgram* spp : programs) {
         const ShadeProgram& sp = *spp;
         glUseProgram(sp.prog);
         glUniformMatrix4fv(sp.proj, 1, GL_FALSE, P.data());
@@ -458,22 +505,42 @@ struct Renderer::Impl {
     // llvmpipe's cost): objects by the distance of their bounding sphere's centre, and the
     // room-sized shells (floor, walls: radius > 1.5 m), which rarely hide one another, last.
     // The order changes only the work, not the image (depth test GL_LESS).
+    // Draws whose bounding sphere lies wholly outside the view are skipped (they would add no
+    // pixel, only vertex work); the others keep their order.
     order.clear();
+    culled_draws = 0;
+    const Frustum frustum(camera, config.near_mm, config.far_mm);
     for (size_t i = 0; i < draws.size(); ++i) {
       const Draw& d = draws[i];
-      const double dist = (X_CW * (d.X_WM * d.bound.centre_M)).norm();
-      order.emplace_back((d.bound.radius > 1500.0 ? 1e9 : 0.0) + dist, i);
+      if (d.index_count == 0 || (!shading && d.id != only_id)) continue;
+      const Eigen::Vector3d c_C = X_CW * (d.X_WM * d.bound.centre_M);
+      if (frustum.Outside(c_C, d.bound.radius)) {
+        ++culled_draws;
+        continue;
+      }
+      order.emplace_back((d.bound.radius > 1500.0 ? 1e9 : 0.0) + c_C.norm(), i);
     }
     std::stable_sort(order.begin(), order.end(),
                      [](const auto& a, const auto& b) { return a.first < b.first; });
     GLuint current = shading ? 0 : id_prog;
+    int cull_state = -1;  // 0 = off, 1 = cull (outside CCW), 2 = cull (mirrored pose)
     for (const auto& [key, index] : order) {
       const Draw& d = draws[index];
-      if (d.index_count == 0) continue;
-      if (!shading && d.id != only_id) continue;
       const Eigen::Matrix4f X_CM = (X_CW * d.X_WM).matrix().cast<float>();
+      // Projection() mirrors window space, so counter-clockwise outside faces arrive clockwise;
+      // a mirroring pose (negative determinant) flips them back.
+      const int cull = !d.cull ? 0 : (X_CM.topLeftCorner<3, 3>().determinant() < 0 ? 2 : 1);
+      if (cull != cull_state) {
+        if (cull == 0) {
+          glDisable(GL_CULL_FACE);
+        } else {
+          glEnable(GL_CULL_FACE);
+          glFrontFace(cull == 1 ? GL_CW : GL_CCW);
+        }
+        cull_state = cull;
+      }
       if (shading) {
-        const ShadeProgram& sp = Shade(d.tex != 0, static_cast<int>(lighting.lights.size()));
+        const ShadeProgram& sp = *programs[d.tex != 0];
         if (current != sp.prog) glUseProgram(current = sp.prog);
         glUniformMatrix4fv(sp.X_CM, 1, GL_FALSE, X_CM.data());
         glUniform1ui(sp.id, d.id);
@@ -490,16 +557,17 @@ struct Renderer::Impl {
     glBindVertexArray(vao_empty);
   }
 
-  void Prepare(int w, int h, bool shade) {
+  // Binds and clears the attachments a view writes: colour (shade), and z + ids (shade_all or
+  // !shade); attachments nobody reads are not written (each costs a store per fragment).
+  void Prepare(int w, int h, bool shade, bool shade_all = true) {
     EnsureFbo(w, h);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    if (shade) {
-      const GLenum bufs[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
-      glDrawBuffers(3, bufs);
-    } else {
-      const GLenum bufs[3] = {GL_NONE, GL_NONE, GL_COLOR_ATTACHMENT2};
-      glDrawBuffers(3, bufs);
-    }
+    const bool z_ids = !shade || shade_all;
+    const GLenum none = GL_NONE;
+    const GLenum bufs[3] = {shade ? GLenum{GL_COLOR_ATTACHMENT0} : none,
+                            shade && z_ids ? GLenum{GL_COLOR_ATTACHMENT1} : none,
+                            z_ids ? GLenum{GL_COLOR_ATTACHMENT2} : none};
+    glDrawBuffers(3, bufs);
     glViewport(0, 0, w, h);
     glEnable(GL_SCISSOR_TEST);
     glScissor(0, 0, w, h);
@@ -508,11 +576,9 @@ struct Renderer::Impl {
     const float zero_f[4] = {0, 0, 0, 0};
     const GLuint zero_u[4] = {0, 0, 0, 0};
     const float one = 1.0f;
-    if (shade) {
-      glClearBufferfv(GL_COLOR, 0, bg);
-      glClearBufferfv(GL_COLOR, 1, zero_f);
-    }
-    glClearBufferuiv(GL_COLOR, 2, zero_u);
+    if (shade) glClearBufferfv(GL_COLOR, 0, bg);
+    if (shade && z_ids) glClearBufferfv(GL_COLOR, 1, zero_f);
+    if (z_ids) glClearBufferuiv(GL_COLOR, 2, zero_u);
     glClearBufferfv(GL_DEPTH, 0, &one);
   }
 
@@ -592,10 +658,11 @@ Renderer::Renderer(const RendererConfig& config) : impl_(std::make_unique<Impl>(
   glBindVertexArray(impl_->vao_empty);  // a core context needs a bound VAO
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
-  glDisable(GL_CULL_FACE);
+  glDisable(GL_CULL_FACE);  // per draw: Material::double_sided
+  glCullFace(GL_BACK);
   glDisable(GL_BLEND);
   glDisable(GL_DITHER);
-  impl_->Shade(false, 0);  // compiles now, so a broken shader fails at construction
+  impl_->Shade(false, "");  // compiles now, so a broken shader fails at construction
   impl_->id_prog = Link(kVertexShader, kIdFragmentShader);
   impl_->uid.X_CM = glGetUniformLocation(impl_->id_prog, "u_X_CM");
   impl_->uid.proj = glGetUniformLocation(impl_->id_prog, "u_proj");
@@ -683,7 +750,7 @@ void Renderer::DrawStatic(const std::shared_ptr<const Mesh>& mesh_M, const Eigen
   const Material& m = mesh_M->material;
   impl_->draws.push_back(Impl::Draw{it->second.gpu.vao, it->second.gpu.index_count,
                                     m.base_colour_rgb, m.specular, impl_->Texture(m.texture_rgb),
-                                    X_WM, instance_id, mesh_M, it->second.bound});
+                                    X_WM, instance_id, mesh_M, it->second.bound, !m.double_sided});
 }
 
 void Renderer::DrawDynamic(const Mesh& mesh_M, const Eigen::Isometry3d& X_WM,
@@ -700,7 +767,7 @@ void Renderer::DrawDynamic(const Mesh& mesh_M, const Eigen::Isometry3d& X_WM,
   const Material& m = mesh_M.material;
   impl_->draws.push_back(Impl::Draw{g.vao, g.index_count, m.base_colour_rgb, m.specular,
                                     impl_->Texture(m.texture_rgb), X_WM, instance_id, nullptr,
-                                    Bound(mesh_M)});
+                                    Bound(mesh_M), !m.double_sided});
 }
 
 RenderedView Renderer::Render(const CameraModel& camera, const Eigen::Isometry3d& X_WC,
@@ -708,11 +775,19 @@ RenderedView Renderer::Render(const CameraModel& camera, const Eigen::Isometry3d
   camera.Validate();
   impl_->MakeCurrent();
   const int w = camera.width_px, h = camera.height_px;
-  impl_->Prepare(w, h, true);
+  impl_->Prepare(w, h, true, outputs.depth || outputs.ids);
   impl_->DrawQueue(camera, X_WC, 0);
   RenderedView view;
-  if (outputs.colour)
-    view.bgr = impl_->Read(0, GL_COLOR_ATTACHMENT0, w, h, CV_8UC3, GL_BGR, GL_UNSIGNED_BYTE);
+  if (outputs.colour) {
+    // RGBA is the attachment's layout (a plain copy); Mesa's GL_BGR packing took five times as
+    // long as this read plus OpenCV's conversion (measured).
+    impl_->rgba_buffer.create(h, w, CV_8UC4);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, impl_->rgba_buffer.data);
+    view.bgr = impl_->Output(0, h, w, CV_8UC3);
+    cv::cvtColor(impl_->rgba_buffer, view.bgr, cv::COLOR_RGBA2BGR);
+  }
   if (outputs.depth)
     view.depth_mm = impl_->Read(1, GL_COLOR_ATTACHMENT1, w, h, CV_32F, GL_RED, GL_FLOAT);
   if (outputs.ids)
@@ -748,5 +823,6 @@ int Renderer::CountUnoccludedPixels(const CameraModel& camera, const Eigen::Isom
 int Renderer::CachedStaticMeshes() const { return static_cast<int>(impl_->statics.size()); }
 int Renderer::CachedTextures() const { return static_cast<int>(impl_->textures.size()); }
 std::int64_t Renderer::DynamicBytesUploaded() const { return impl_->dynamic_bytes; }
+int Renderer::LastViewCulledDraws() const { return impl_->culled_draws; }
 
 }  // namespace heed::sim

@@ -68,6 +68,7 @@ Mesh MakeBox(const Eigen::Vector3d& size_mm, const Material& material, double uv
   Require(uv_repeat_mm >= 0, "MakeBox", "uv_repeat_mm", uv_repeat_mm, ">= 0");
   Mesh m;
   m.material = material;
+  m.material.double_sided = false;  // closed (shapes.h)
   const Eigen::Vector3f h = (size_mm / 2).cast<float>();
   const Eigen::Vector3f X = Eigen::Vector3f::UnitX(), Y = Eigen::Vector3f::UnitY(),
                         Z = Eigen::Vector3f::UnitZ();
@@ -87,6 +88,7 @@ Mesh MakeEllipsoid(const Eigen::Vector3d& semi_axes_mm, int segments, const Mate
   Require(segments >= 6 && segments <= 1024, "MakeEllipsoid", "segments", segments, "6..1024");
   Mesh m;
   m.material = material;
+  m.material.double_sided = false;  // closed (shapes.h)
   const int stacks = segments / 2;
   const double a = semi_axes_mm.x(), b = semi_axes_mm.y(), c = semi_axes_mm.z();
   for (int i = 0; i <= stacks; ++i) {
@@ -121,6 +123,7 @@ Mesh MakeCylinder(double radius_mm, double height_mm, int segments, const Materi
   Require(segments >= 3 && segments <= 1024, "MakeCylinder", "segments", segments, "3..1024");
   Mesh m;
   m.material = material;
+  m.material.double_sided = false;  // closed (shapes.h)
   const float r = static_cast<float>(radius_mm), h = static_cast<float>(height_mm);
   for (int j = 0; j <= segments; ++j) {  // side
     const float phi = static_cast<float>(2.0 * M_PI * j / segments);

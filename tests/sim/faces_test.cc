@@ -75,7 +75,8 @@ std::vector<cv::Rect> PictureFaces(const Texture& picture, double w_mm, double h
 }
 
 TEST(Faces, GraceHopperPictureIsFoundAt1mAnd2m) {
-  if (!std::filesystem::exists(kGraceHopperPath)) GTEST_SKIP() << kGraceHopperPath << " missing";
+  ASSERT_TRUE(std::filesystem::exists(kGraceHopperPath))
+      << kGraceHopperPath << " missing: tools/setup.sh installs python-matplotlib-data";
   const Texture photo = LoadGraceHopperTexture();
   EXPECT_EQ(photo->size(), cv::Size(512, 600));
   for (double d : {1000.0, 2000.0}) {

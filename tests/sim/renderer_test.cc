@@ -11,6 +11,12 @@
 #include "heed/sim/stereo_head.h"
 #include "heed/sim/textures.h"
 #include "sim_test_util.h"
+#ifdef HEED_SIM_HAVE_HUMANS
+#include <filesystem>
+
+#include "heed/sim/humans/character.h"
+#include "heed/sim/humans/humanoid.h"
+#endif
 
 namespace heed::sim {
 namespace {
@@ -207,6 +213,183 @@ TEST(Renderer, SameDrawsGiveIdenticalBytes) {
   EXPECT_EQ(testing::Hash(va.depth_mm), testing::Hash(vb.depth_mm));
   EXPECT_GT(cv::countNonZero(va.ids), 1000);
 }
+
+// A point light at the camera with a range: at a pixel whose ray makes angle a with the plane's
+// normal, distance d: grey = I / (1 + (d / range)^2) * (albedo cos a + specular cos^32 a) (the
+// half vector is the light direction). Checks the specialised per-light shader code, together
+// with a directional light and an unattenuated point light in the same frame (light sums add).
+TEST(Renderer, PointLightFallsOffAndLightsAdd) {
+  Renderer& r = SharedRenderer();
+  const CameraModel cam = CameraModel::MegaDcs320x240();
+  const double z = 1500, range = 1500, albedo = 0.5, spec = 0.3, I = 0.6;
+  auto quad = std::make_shared<const Mesh>(MakeQuad(4000, 4000, Flat(0.5f, 0.5f, 0.5f, 0.3f)));
+  Light point;
+  point.position_W_mm = Eigen::Vector3d::Zero();
+  point.intensity = static_cast<float>(I);
+  point.range_mm = range;
+  Light sun;
+  sun.kind = Light::Kind::kDirectional;
+  sun.direction_W = Eigen::Vector3d(0.3, 0.2, 1.0);
+  sun.intensity = 0.3f;
+  Light bulb;
+  bulb.position_W_mm = Eigen::Vector3d(-400, 300, 200);
+  bulb.intensity = 0.25f;
+  auto render = [&](const std::vector<Light>& lights) {
+    Lighting l;
+    l.ambient_rgb = Eigen::Vector3f::Zero();
+    l.lights = lights;
+    r.BeginFrame(l);
+    r.DrawStatic(quad, QuadFacingCamera({0, 0, z}), 1);
+    cv::Mat grey;
+    r.Render(cam, Eigen::Isometry3d::Identity()).bgr.convertTo(grey, CV_32FC3);
+    return grey;
+  };
+  const cv::Mat p = render({point});
+  for (const auto& [u, v] : std::vector<std::pair<int, int>>{{160, 120}, {260, 120}, {60, 200}}) {
+    const Eigen::Vector3d ray = cam.BackProject(u, v, z);
+    const double c = z / ray.norm();
+    const double want =
+        255 * I / (1 + ray.squaredNorm() / (range * range)) * (albedo * c + spec * std::pow(c, 32));
+    EXPECT_NEAR(p.at<cv::Vec3f>(v, u)[1], want, 1.0) << "pixel " << u << "," << v;
+  }
+  const cv::Mat s = render({sun}), b = render({bulb}), all = render({point, sun, bulb});
+  double worst = 0;
+  for (int v = 0; v < cam.height_px; v += 9)
+    for (int u = 0; u < cam.width_px; u += 7) {
+      const float sum =
+          p.at<cv::Vec3f>(v, u)[1] + s.at<cv::Vec3f>(v, u)[1] + b.at<cv::Vec3f>(v, u)[1];
+      ASSERT_LT(sum, 250.0f);  // no saturation, so the sum is comparable
+      worst = std::max(worst, std::fabs(double{all.at<cv::Vec3f>(v, u)[1]} - sum));
+    }
+  EXPECT_LE(worst, 1.5);             // three roundings
+  EXPECT_GT(cv::norm(s, b), 100.0);  // the lights differ
+}
+
+// Closed shapes skip their back faces (Material::double_sided false, shapes.h), also under a
+// mirroring pose; the images equal those drawn double-sided. A single-sided quad is seen from
+// its front only.
+TEST(Renderer, BackFaceCullingLeavesClosedShapesUnchanged) {
+  Renderer& r = SharedRenderer();
+  const CameraModel cam = CameraModel::MegaDcs320x240();
+  Material m = Flat(0.7f, 0.6f, 0.5f, 0.2f);
+  m.texture_rgb = MakeWoodTexture(2, 64);
+  const std::vector<Mesh> shapes = {MakeBox({300, 200, 250}, m),
+                                    MakeEllipsoid({150, 100, 200}, 24, m),
+                                    MakeCylinder(120, 300, 16, m)};
+  Eigen::Isometry3d mirrored = Eigen::Isometry3d::Identity();
+  mirrored.linear() = Eigen::Vector3d(1, -1, 1).asDiagonal();
+  const Eigen::Isometry3d tilt(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 0.5).normalized()));
+  Lighting light;
+  light.lights.push_back(Light{});
+  auto render = [&](bool double_sided) {
+    r.BeginFrame(light);
+    for (size_t i = 0; i < shapes.size(); ++i) {
+      for (int k = 0; k < 2; ++k) {
+        Mesh mesh = shapes[i];
+        EXPECT_FALSE(mesh.material.double_sided);
+        mesh.material.double_sided = double_sided;
+        Eigen::Isometry3d X = tilt * (k == 1 ? mirrored : Eigen::Isometry3d::Identity());
+        X.translation() = Eigen::Vector3d(-500.0 + 500 * i, k == 0 ? -250 : 250, 2000);
+        r.DrawDynamic(mesh, X, static_cast<std::uint32_t>(1 + 2 * i + k));
+      }
+    }
+    return r.Render(cam, Eigen::Isometry3d::Identity());
+  };
+  const RenderedView culled = render(false), both = render(true);
+  EXPECT_GT(cv::countNonZero(culled.ids), 10000);
+  EXPECT_EQ(testing::Hash(culled.bgr), testing::Hash(both.bgr));
+  EXPECT_EQ(testing::Hash(culled.depth_mm), testing::Hash(both.depth_mm));
+  EXPECT_EQ(testing::Hash(culled.ids), testing::Hash(both.ids));
+
+  Material one_sided = Flat(1, 1, 1);
+  one_sided.double_sided = false;
+  const Mesh quad = MakeQuad(500, 500, one_sided);
+  auto ids_seen = [&](const Eigen::Isometry3d& X) {
+    r.BeginFrame(FlatLight());
+    r.DrawDynamic(quad, X, 7);
+    return cv::countNonZero(r.Render(cam, Eigen::Isometry3d::Identity()).ids);
+  };
+  Eigen::Isometry3d back = QuadFacingCamera({0, 0, 1500});
+  back.linear().col(0) *= -1;  // facing away
+  back.linear().col(1) *= -1;
+  EXPECT_GT(ids_seen(QuadFacingCamera({0, 0, 1500})), 10000);
+  EXPECT_EQ(ids_seen(back), 0);
+}
+
+// A draw whose bounding sphere is wholly outside the view is skipped; one reaching a pixel edge
+// is drawn (its pixels show). Near, far and the four sides.
+TEST(Renderer, DrawsOutsideTheViewAreSkipped) {
+  Renderer& r = SharedRenderer();
+  const CameraModel cam = CameraModel::MegaDcs320x240();
+  const Mesh ball = MakeEllipsoid({100, 100, 100}, 16, Flat(1, 1, 1));
+  const double z = 2000, half_w = (cam.width_px / 2.0) * z / cam.fx_px;  // ~555 mm at 2 m
+  auto render = [&](const Eigen::Vector3d& centre_C) {
+    r.BeginFrame(FlatLight());
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = centre_C;
+    r.DrawDynamic(ball, X, 5);
+    return cv::countNonZero(r.Render(cam, Eigen::Isometry3d::Identity()).ids);
+  };
+  for (const Eigen::Vector3d& c :
+       {Eigen::Vector3d(half_w + 250, 0, z), Eigen::Vector3d(-half_w - 250, 0, z),
+        Eigen::Vector3d(0, 700, z), Eigen::Vector3d(0, -700, z), Eigen::Vector3d(0, 0, -150),
+        Eigen::Vector3d(0, 0, 30200)}) {  // bounding sphere radius 173 mm (the box's corner)
+    EXPECT_EQ(render(c), 0) << c.transpose();
+    EXPECT_EQ(r.LastViewCulledDraws(), 1) << c.transpose();
+  }
+  // Its edge 40 mm inside the image's right edge: drawn.
+  EXPECT_GT(render(Eigen::Vector3d(half_w + 60, 0, z)), 0);
+  EXPECT_EQ(r.LastViewCulledDraws(), 0);
+  EXPECT_GT(render(Eigen::Vector3d(0, 0, z)), 1000);
+  EXPECT_EQ(r.LastViewCulledDraws(), 0);
+}
+
+#ifdef HEED_SIM_HAVE_HUMANS
+// The generated humanoid is single-sided (glTF doubleSided false) but for its open hair cap;
+// culling its back faces changes no pixel of it.
+TEST(Renderer, GeneratedHumanoidIsCulledWithoutChangingItsImage) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "heed_sim_renderer_test_humanoid.glb").string();
+  WriteHumanoidGltf(HumanoidParams{}, path);
+  const std::shared_ptr<const Character> c = Character::Load(path);
+  std::filesystem::remove(path);
+  std::vector<Mesh> meshes;
+  CharacterPose pose;
+  pose.clips = {{"walk", 0.3, 1.0}};
+  c->Pose(pose, &meshes, nullptr);
+  const std::vector<std::string>& names = c->MeshNames();
+  ASSERT_EQ(names.size(), meshes.size());
+  int single = 0;
+  for (size_t i = 0; i < meshes.size(); ++i) {
+    EXPECT_EQ(meshes[i].material.double_sided, names[i] == "hair") << names[i];
+    single += !meshes[i].material.double_sided;
+  }
+  EXPECT_GE(single, 5);
+  Renderer& r = SharedRenderer();
+  const CameraModel cam = CameraModel::MegaDcs320x240();
+  // Camera 1.5 m in front of the character (which faces +x_M), looking at its chest.
+  Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+  X_WC.linear().col(0) = Eigen::Vector3d::UnitY();  // x right, y down, z forward
+  X_WC.linear().col(1) = -Eigen::Vector3d::UnitZ();
+  X_WC.linear().col(2) = -Eigen::Vector3d::UnitX();
+  X_WC.translation() = Eigen::Vector3d(1500, 0, 1300);
+  Lighting light;
+  light.lights.push_back(Light{});
+  auto render = [&](bool force_double) {
+    r.BeginFrame(light);
+    for (size_t i = 0; i < meshes.size(); ++i) {
+      Mesh m = meshes[i];
+      if (force_double) m.material.double_sided = true;
+      r.DrawDynamic(m, Eigen::Isometry3d::Identity(), static_cast<std::uint32_t>(i + 1));
+    }
+    return r.Render(cam, X_WC);
+  };
+  const RenderedView culled = render(false), both = render(true);
+  EXPECT_GT(cv::countNonZero(culled.ids), 15000);
+  EXPECT_EQ(testing::Hash(culled.bgr), testing::Hash(both.bgr));
+  EXPECT_EQ(testing::Hash(culled.ids), testing::Hash(both.ids));
+}
+#endif
 
 TEST(Renderer, BadInputNamesTheField) {
   Renderer& r = SharedRenderer();

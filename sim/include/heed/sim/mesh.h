@@ -17,6 +17,11 @@ struct Material {
   /// CV_8UC3 in RGB order, row 0 is the top of the image (v = 0 at the top). May be null.
   std::shared_ptr<const cv::Mat> texture_rgb;
   float specular = 0.05f;
+  /// True: both sides of each triangle are drawn (pictures, walls, open surfaces). False: the
+  /// renderer skips triangles seen from behind (counter-clockwise = outside, as glTF's
+  /// doubleSided false); right for closed meshes seen from outside, whose back faces are always
+  /// hidden, and about half their raster work.
+  bool double_sided = true;
 };
 
 struct Mesh {

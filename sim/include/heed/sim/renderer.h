@@ -63,7 +63,8 @@ struct RenderedView {
   cv::Mat ids;       ///< CV_32S: instance id of the visible surface; 0 = background
 };
 
-/// Which images Render() reads back (each costs a glReadPixels and a flip).
+/// Which images Render() reads back (each costs a glReadPixels). With depth and ids both off the
+/// view does not write them either (cheaper shading; the right camera's case).
 struct ViewOutputs {
   bool colour = true;
   bool depth = true;
@@ -112,6 +113,9 @@ class Renderer final {
   int CachedTextures() const;
   /// Bytes uploaded by DrawDynamic since construction (tests check static meshes stay cached).
   std::int64_t DynamicBytesUploaded() const;
+  /// Queued draws the last Render/CountUnoccludedPixels skipped because their bounding sphere
+  /// lay wholly outside the view (tests check the frustum test).
+  int LastViewCulledDraws() const;
 
  private:
   struct Impl;

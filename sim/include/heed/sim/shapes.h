@@ -1,7 +1,9 @@
 #pragma once
 // Simple meshes for scenes and tests, and static props read with assimp. All in mm, in the
 // shape's own frame O; place them with a pose X_WO. Triangles are counter-clockwise seen from
-// outside; normals are unit length.
+// outside; normals are unit length. The closed shapes (box, ellipsoid, cylinder) set their
+// material's double_sided to false: the renderer skips their back faces, which are hidden from
+// any camera outside them (a camera inside one sees through it).
 
 #include <memory>
 #include <string>
