@@ -4,7 +4,7 @@ name: one person approaches
 description: A visitor walks in, faces the robot for 8 s, looks away and leaves.
 duration_s: 20
 frame_rate_hz: 15
-seed: 1
+seeds: [1, 2, 3, 4, 5]
 mode: full
 room: {size_m: [8, 6, 2.8], floor: carpet, walls: plaster}
 people:
@@ -17,9 +17,10 @@ people:
       - {at_s: 13, do: look_away, yaw_deg: 70}
       - {at_s: 15, do: leave, target_m: [3, -2.8], speed_m_s: 1.0}
     intent: [[4.5, 13]]
-# Thresholds are what the tracker achieves today (seed 1, full perception), tightened as it improves.
+# Thresholds: what the tracker achieves today, as the median over the five seeds (heed run
+# checks the medians), tightened as it improves.
 expect:
   - {metric: tracking_3d.identity.idf1, op: ">=", value: 0.9}
-  - {metric: interest.precision, op: ">=", value: 0.85}
+  - {metric: interest.precision, op: ">=", value: 0.8}
   - {metric: interest.f1, op: ">=", value: 0.6}
   - {metric: interest.attention_unmatched_s, op: "<=", value: 0.5}

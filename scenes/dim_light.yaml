@@ -3,7 +3,7 @@ name: lighting change
 description: A person faces the robot while the room light fades from full to 40 %.
 duration_s: 16
 frame_rate_hz: 15
-seed: 8
+seeds: [1, 2, 3, 4, 5]
 lights:
   - {type: point, position_m: [1.5, 0, 2.6], intensity: [[0, 1.0], [6, 1.0], [10, 0.4]]}
   - {type: directional, position_m: [0.3, -0.5, -1], intensity: 0.4}
@@ -14,7 +14,8 @@ people:
     script:
       - {at_s: 0, do: face_robot}
     intent: [[0.5, 16]]
-# Thresholds are what the tracker achieves today (seed 1, full perception), tightened as it improves.
+# Thresholds: what the tracker achieves today, as the median over the five seeds (heed run
+# checks the medians), tightened as it improves.
 expect:
   - {metric: tracking_3d.identity.idf1, op: ">=", value: 0.95}
   - {metric: interest.f1, op: ">=", value: 0.9}

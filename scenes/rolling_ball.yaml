@@ -5,7 +5,7 @@ name: moving objects
 description: A ball rolls across the floor, a door swings and a pet-sized box trots by; nobody is there.
 duration_s: 10
 frame_rate_hz: 15
-seed: 14
+seeds: [1, 2, 3, 4, 5]
 rig: {height_m: 1.0, tilt_deg: -10}
 distractors:
   - {type: ball, size_m: [0.3, 0.3, 0.3], colour: [0.9, 0.6, 0.4],
@@ -14,6 +14,7 @@ distractors:
      path: [[0, 3.4, 0.3, 0, 0], [4, 3.4, 0.3, 0, 80], [8, 3.4, 0.3, 0, 0]]}
   - {type: box, size_m: [0.5, 0.22, 0.3], colour: [0.8, 0.58, 0.42],
      path: [[0, 2.9, -1.2, 0.15, 90], [6, 2.9, 1.2, 0.15, 90], [10, 2.9, 1.2, 0.15, 90]]}
-# Thresholds are what the tracker achieves today (seed 14, full perception), tightened as it improves.
+# Thresholds: what the tracker achieves today, as the median over the five seeds (heed run
+# checks the medians), tightened as it improves.
 expect:
   - {metric: interest.attention_unmatched_s, op: "<=", value: 0.0}

@@ -3,7 +3,7 @@ name: skin-coloured floor
 description: The floor is skin-coloured; one person approaches and faces the robot.
 duration_s: 16
 frame_rate_hz: 15
-seed: 5
+seeds: [1, 2, 3, 4, 5]
 room: {floor: skin}
 rig: {tilt_deg: -5}
 people:
@@ -14,7 +14,8 @@ people:
       - {at_s: 0, do: walk_to, target_m: [1.9, 0.0], speed_m_s: 0.8}
       - {at_s: 3, do: face_robot}
     intent: [[4, 16]]
-# Thresholds are what the tracker achieves today (seed 1, full perception), tightened as it improves.
+# Thresholds: what the tracker achieves today, as the median over the five seeds (heed run
+# checks the medians), tightened as it improves.
 expect:
   - {metric: tracking_3d.identity.idf1, op: ">=", value: 0.93}
   - {metric: interest.precision, op: ">=", value: 0.95}

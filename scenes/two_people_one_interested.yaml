@@ -3,7 +3,7 @@ name: two people, one interested
 description: Person 1 comes to the robot and faces it; person 2 stands to the side, turned away.
 duration_s: 18
 frame_rate_hz: 15
-seed: 2
+seeds: [1, 2, 3, 4, 5]
 people:
   - id: 1
     character: {height_m: 1.78, face: photo, shirt: [0.2, 0.3, 0.6]}
@@ -20,7 +20,8 @@ people:
       - {at_s: 0, do: stand}
       - {at_s: 8, do: walk_to, target_m: [3.2, -1.4], speed_m_s: 0.5}
       - {at_s: 10, do: look_away, yaw_deg: 80}
-# Thresholds are what the tracker achieves today (seed 1, full perception), tightened as it improves.
+# Thresholds: what the tracker achieves today, as the median over the five seeds (heed run
+# checks the medians), tightened as it improves.
 expect:
   - {metric: tracking_3d.identity.idf1, op: ">=", value: 0.93}
   - {metric: interest.precision, op: ">=", value: 0.95}

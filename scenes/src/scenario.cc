@@ -417,10 +417,27 @@ Scenario ParseScenario(const std::string& text, const std::string& name) {
   s.frame_rate_hz = m.Positive("frame_rate_hz", 30.0);
   if (s.frame_rate_hz > 240)
     where.Fail(m.Node("frame_rate_hz"), "frame_rate_hz", "expected at most 240");
-  const double seed = m.Number("seed", 1);
-  if (seed < 0 || seed != std::floor(seed))
-    where.Fail(m.Node("seed"), "seed", "expected an integer >= 0");
-  s.seed = static_cast<std::uint64_t>(seed);
+  auto seed_of = [&](const YAML::Node& n, const std::string& path) {
+    const double seed = m.NumberOf(n, path);
+    if (seed < 0 || seed != std::floor(seed) || seed > 1e15)
+      where.Fail(n, path, "expected an integer >= 0");
+    return static_cast<std::uint64_t>(seed);
+  };
+  if (m.Has("seed") && m.Has("seeds"))
+    where.Fail(m.Node("seeds"), "seeds", "give seed or seeds, not both");
+  if (m.Has("seed")) s.seed = seed_of(m.Node("seed"), "seed");
+  if (m.Has("seeds")) {
+    const YAML::Node list = m.Node("seeds");
+    if (!list.IsSequence() || list.size() == 0)
+      where.Fail(list, "seeds", "expected a non-empty list of integers >= 0, got " + Show(list));
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::uint64_t k = seed_of(list[i], "seeds[" + std::to_string(i) + "]");
+      if (std::find(s.seeds.begin(), s.seeds.end(), k) != s.seeds.end())
+        where.Fail(list[i], "seeds[" + std::to_string(i) + "]", "seed listed twice");
+      s.seeds.push_back(k);
+    }
+    s.seed = s.seeds.front();
+  }
   s.mode = m.OneOf("mode", "full", {"full", "oracle-depth", "oracle-faces", "oracle"});
 
   if (m.Has("room")) {

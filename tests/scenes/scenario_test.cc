@@ -89,6 +89,18 @@ std::string ErrorOf(const std::string& text) {
   return "no error";
 }
 
+TEST(ScenarioTest, SeedsListsRunsAndIsChecked) {
+  const Scenario s = ParseScenario("seeds: [3, 1, 2]\n", "s.yaml");
+  EXPECT_EQ(s.seeds, (std::vector<std::uint64_t>{3, 1, 2}));
+  EXPECT_EQ(s.seed, 3u);
+  EXPECT_TRUE(ParseScenario("seed: 4\n", "s.yaml").seeds.empty());
+  EXPECT_THAT(ErrorOf("seed: 1\nseeds: [1, 2]\n"),
+              HasSubstr("seeds: give seed or seeds, not both"));
+  EXPECT_THAT(ErrorOf("seeds: []\n"), HasSubstr("seeds: expected a non-empty list"));
+  EXPECT_THAT(ErrorOf("seeds: [1, 1]\n"), HasSubstr("seeds[1]: seed listed twice"));
+  EXPECT_THAT(ErrorOf("seeds: [1, -2]\n"), HasSubstr("seeds[1]: expected an integer >= 0"));
+}
+
 TEST(ScenarioTest, UnknownKeyNamesFileLineAndKey) {
   EXPECT_THAT(ErrorOf("duration_s: 5\ndurration_s: 6\n"),
               HasSubstr("bad.yaml:2:1: durration_s: unknown key"));

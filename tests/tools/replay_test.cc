@@ -129,6 +129,55 @@ TEST(ReplayTest, MalformedGroundTruthLineNamesFileAndLine) {
   fs::remove_all(dir);
 }
 
+TEST(ReplayTest, MedianOfRunsTakesEachNumbersMedian) {
+  const auto run = [](double f1, double latency, const char* name, int n) {
+    return nlohmann::json{{"scenario", name},
+                          {"interest", {{"f1", f1}, {"latency_s", latency}}},
+                          {"per_person", nlohmann::json::array({{{"id", 1}, {"f1", f1}}})},
+                          {"lanes", std::vector<int>(n, 1)},
+                          {"pass", f1 > 0.5}};
+  };
+  const nlohmann::json m =
+      MedianOfRuns({run(0.9, 1.0, "a", 2), run(0.2, 3.0, "b", 2), run(0.6, 2.0, "c", 3)});
+  EXPECT_DOUBLE_EQ(m["interest"]["f1"].get<double>(), 0.6);
+  EXPECT_DOUBLE_EQ(m["interest"]["latency_s"].get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(m["per_person"][0]["f1"].get<double>(), 0.6);  // element by element
+  EXPECT_EQ(m["per_person"][0]["id"].get<double>(), 1.0);
+  EXPECT_EQ(m["lanes"].size(), 2u);  // lengths differ: the first run's
+  EXPECT_EQ(m["scenario"], "a");     // strings: the first run's
+  EXPECT_EQ(m["pass"], true);        // booleans: the first run's
+  nlohmann::json missing = run(0.1, 9.0, "d", 2);
+  missing["interest"]["latency_s"] = nullptr;  // a metric one run could not produce
+  EXPECT_DOUBLE_EQ(MedianOfRuns({run(0.9, 1.0, "a", 2), missing})["interest"]["latency_s"], 1.0);
+  EXPECT_THROW(MedianOfRuns({}), std::invalid_argument);
+}
+
+TEST(ReplayTest, ScenarioOverSeedsChecksTheMedian) {
+  const fs::path dir = TempDir("seeds");
+  const fs::path path = dir / "seeds.yaml";
+  std::ofstream(path) << "name: over seeds\nduration_s: 1\nframe_rate_hz: 10\nseeds: [4, 5, 6]\n"
+                      << "mode: oracle\nroom: {size_m: [6, 5, 2.8]}\n"
+                      << "expect:\n  - {metric: frames, op: \"==\", value: 10}\n";
+  RunOptions run;
+  run.scenario_path = path.string();
+  run.out_dir = (dir / "out").string();
+  run.key_frames = 0;
+  const RunResult r = RunScenarioOverSeeds(run);
+  EXPECT_EQ(r.frames, 30);
+  EXPECT_TRUE(r.expectations_hold);
+  EXPECT_EQ(r.metrics["seeds"], nlohmann::json::array({4, 5, 6}));
+  EXPECT_EQ(r.metrics["per_seed"].size(), 3u);
+  EXPECT_EQ(r.metrics["per_seed"][1]["seed"], 5);
+  for (const char* seed : {"seed_4", "seed_5", "seed_6"}) {
+    EXPECT_TRUE(fs::exists(dir / "out" / seed / "metrics.json")) << seed;
+  }
+  EXPECT_TRUE(fs::exists(dir / "out" / "report.html"));
+  EXPECT_EQ(nlohmann::json::parse(ReadFile(dir / "out" / "metrics.json"))["pass"], true);
+  run.seed = 9;  // --seed: one run of that seed, into OUT itself
+  EXPECT_EQ(RunScenarioOverSeeds(run).metrics["seed"], 9);
+  fs::remove_all(dir);
+}
+
 TEST(ReplayTest, FrameTruthRoundTrips) {
   FrameTruth t;
   t.t_s = 1.0 / 3.0;

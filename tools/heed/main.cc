@@ -135,6 +135,10 @@ int PrintRun(const heed::cli::RunResult& r, const std::string& out_dir) {
       m.value("scenario", "").c_str(), static_cast<long long>(r.frames), num("tracking.clear.mota"),
       num("tracking.identity.idf1"), num("tracking.hota.hota"), num("interest.f1"),
       num("timing.realtime_factor"));
+  if (m.contains("seeds")) {
+    std::printf("  (medians over seeds %s; each seed's outputs in %s/seed_N/)\n",
+                m["seeds"].dump().c_str(), out_dir.c_str());
+  }
   for (const auto& e : m["expectations"]) {
     const bool pass = e.value("pass", false);
     const bool known = !e.value("known_failure", "").empty();
@@ -165,7 +169,7 @@ int Run(heed::cli::RunOptions options, bool quiet, const std::string& pantilt_de
     options.sleep_s = SleepSeconds;
   }
   const auto live_view = WireStopAndView(view, "sim:" + options.scenario_path, &options);
-  const heed::cli::RunResult r = heed::cli::RunScenario(options);
+  const heed::cli::RunResult r = heed::cli::RunScenarioOverSeeds(options);
   progress.Finish();
   if (!options.record_dir.empty()) {
     std::printf("recorded %lld frames in %s (heed replay %s scores them again)\n",

@@ -13,6 +13,7 @@
 #include "heed/cli/tracker_params_io.h"
 #include "heed/io/session.h"
 #include "heed/scenes/scenario.h"
+#include "heed/scoring/report.h"
 #include "heed/sim/humans/character.h"
 #include "heed/sim/humans/humanoid.h"
 #include "heed/sim/room.h"
@@ -370,6 +371,80 @@ RunResult RunScenario(const RunOptions& options) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   RunResult result = scorer.Finish(timing);
   result.stopped = stopped;
+  return result;
+}
+
+RunResult RunScenarioOverSeeds(const RunOptions& options) {
+  const Scenario s = scenes::LoadScenario(options.scenario_path);
+  if (options.seed || s.seeds.size() <= 1) return RunScenario(options);
+  const fs::path out(options.out_dir);
+  const auto frames = static_cast<std::int64_t>(std::floor(s.duration_s * s.frame_rate_hz));
+  const auto n = static_cast<std::int64_t>(s.seeds.size());
+  std::vector<nlohmann::json> runs;
+  std::vector<std::vector<std::string>> rows;
+  RunResult result;
+  for (std::int64_t k = 0; k < n; ++k) {
+    const std::string name = "seed_" + std::to_string(s.seeds[k]);
+    RunOptions o = options;
+    o.seed = s.seeds[k];
+    o.out_dir = (out / name).string();
+    if (!options.record_dir.empty()) o.record_dir = (fs::path(options.record_dir) / name).string();
+    if (options.progress) {
+      o.progress = [&options, k, frames, n](std::int64_t done, std::int64_t) {
+        options.progress(k * frames + done, n * frames);
+      };
+    }
+    const RunResult r = RunScenario(o);
+    runs.push_back(r.metrics);
+    result.frames += r.frames;
+    rows.push_back({std::to_string(s.seeds[k]), r.expectations_hold ? "pass" : "fail"});
+    for (const scenes::Expectation& e : s.expectations) {
+      const std::optional<double> v = MetricAt(r.metrics, e.metric);
+      rows.back().push_back(v ? scoring::FormatFixed(*v, 3) : "-");
+    }
+    rows.back().push_back(name + "/report.html");
+    if (r.stopped) {
+      result.stopped = true;
+      break;
+    }
+  }
+
+  nlohmann::json metrics = MedianOfRuns(runs);
+  metrics.erase("seed");
+  metrics["seeds"] = nlohmann::json::array();
+  for (std::size_t k = 0; k < runs.size(); ++k) metrics["seeds"].push_back(s.seeds[k]);
+  metrics["aggregate"] = "median over seeds";
+  metrics["per_seed"] = runs;
+  for (nlohmann::json& r : metrics["per_seed"]) r.erase("expectations");
+  const std::vector<scoring::Expectation> checked =
+      CheckExpectations(s, &metrics, &result.expectations_failed);
+  result.expectations_hold = result.expectations_failed == 0;
+  {
+    std::ofstream f(out / "metrics.json");
+    f << metrics.dump(2) << "\n";
+    if (!f) throw std::runtime_error((out / "metrics.json").string() + ": cannot write");
+  }
+  scoring::ReportInput report;
+  report.title = s.name + " (median over " + std::to_string(runs.size()) + " seeds)";
+  report.summary = {{"file", s.path},
+                    {"mode", s.mode},
+                    {"result", result.expectations_hold ? "PASS" : "FAIL"},
+                    {"expectations", "checked on the median of each metric over the seeds"}};
+  report.expectations = checked;
+  scoring::ReportTable table;
+  table.title = "Per seed (each seed's own report has the timeline and key frames)";
+  table.header = {"seed", "alone"};
+  for (const scenes::Expectation& e : s.expectations) table.header.push_back(e.metric);
+  table.header.push_back("report");
+  table.rows = rows;
+  std::vector<std::string> median_row = {"median", result.expectations_hold ? "pass" : "fail"};
+  for (const scoring::Expectation& e : checked) {
+    median_row.push_back(e.value ? scoring::FormatFixed(*e.value, 3) : "-");
+  }
+  table.rows.push_back(median_row);
+  report.tables = {table};
+  scoring::WriteHtmlReport(report, out / "report.html");
+  result.metrics = std::move(metrics);
   return result;
 }
 

@@ -93,6 +93,73 @@ FrameTruth FrameTruthFromJson(const nlohmann::json& j, const std::string& where)
   return truth;
 }
 
+std::vector<scoring::Expectation> CheckExpectations(const scenes::Scenario& s,
+                                                    nlohmann::json* metrics, int* failed) {
+  *failed = 0;
+  std::vector<scoring::Expectation> checked;
+  nlohmann::json expectations = nlohmann::json::array();
+  for (const scenes::Expectation& e : s.expectations) {
+    const std::optional<double> value = MetricAt(*metrics, e.metric);
+    const std::string where = s.path + ":" + std::to_string(e.source_line);
+    scoring::Expectation x = scoring::MakeExpectation(
+        e.known_failure.empty() ? where : where + " (known failure: " + e.known_failure + ")",
+        e.metric, e.op, e.value, value);
+    if (!x.pass && e.known_failure.empty()) ++*failed;
+    checked.push_back(x);
+    nlohmann::json j = x;
+    j["known_failure"] = e.known_failure;
+    expectations.push_back(j);
+  }
+  (*metrics)["expectations"] = expectations;
+  (*metrics)["pass"] = *failed == 0;
+  return checked;
+}
+
+namespace {
+nlohmann::json MedianAt(const std::vector<const nlohmann::json*>& nodes) {
+  const nlohmann::json& first = *nodes.front();
+  if (first.is_object()) {
+    nlohmann::json out = nlohmann::json::object();
+    for (const auto& [key, value] : first.items()) {
+      std::vector<const nlohmann::json*> children;
+      for (const nlohmann::json* n : nodes) {
+        if (n->is_object() && n->contains(key)) children.push_back(&(*n)[key]);
+      }
+      out[key] = children.size() == nodes.size() ? MedianAt(children) : value;
+    }
+    return out;
+  }
+  if (first.is_array()) {
+    for (const nlohmann::json* n : nodes) {
+      if (!n->is_array() || n->size() != first.size()) return first;
+    }
+    nlohmann::json out = nlohmann::json::array();
+    for (std::size_t i = 0; i < first.size(); ++i) {
+      std::vector<const nlohmann::json*> children;
+      for (const nlohmann::json* n : nodes) children.push_back(&(*n)[i]);
+      out.push_back(MedianAt(children));
+    }
+    return out;
+  }
+  if (first.is_number()) {
+    std::vector<double> values;
+    for (const nlohmann::json* n : nodes) {
+      if (!n->is_number()) return first;
+      values.push_back(n->get<double>());
+    }
+    return Median(values);
+  }
+  return first;
+}
+}  // namespace
+
+nlohmann::json MedianOfRuns(const std::vector<nlohmann::json>& runs) {
+  if (runs.empty()) throw std::invalid_argument("MedianOfRuns: no runs");
+  std::vector<const nlohmann::json*> nodes;
+  for (const nlohmann::json& r : runs) nodes.push_back(&r);
+  return MedianAt(nodes);
+}
+
 RunScorer::RunScorer(const scenes::Scenario& scenario, const TrackerParams& params,
                      const Eigen::Isometry3d& X_WP, const ScorerOptions& options)
     : scenario_(scenario), params_(params), X_WP_(X_WP), options_(options) {
@@ -230,22 +297,8 @@ RunResult RunScorer::Finish(const RunTiming& timing) {
 
   RunResult result;
   result.frames = frames;
-  std::vector<scoring::Expectation> checked;
-  nlohmann::json expectations = nlohmann::json::array();
-  for (const scenes::Expectation& e : s.expectations) {
-    const std::optional<double> value = MetricAt(metrics, e.metric);
-    const std::string where = s.path + ":" + std::to_string(e.source_line);
-    scoring::Expectation x = scoring::MakeExpectation(
-        e.known_failure.empty() ? where : where + " (known failure: " + e.known_failure + ")",
-        e.metric, e.op, e.value, value);
-    if (!x.pass && e.known_failure.empty()) ++result.expectations_failed;
-    checked.push_back(x);
-    nlohmann::json j = x;
-    j["known_failure"] = e.known_failure;
-    expectations.push_back(j);
-  }
-  metrics["expectations"] = expectations;
-  metrics["pass"] = result.expectations_failed == 0;
+  const std::vector<scoring::Expectation> checked =
+      CheckExpectations(s, &metrics, &result.expectations_failed);
   result.expectations_hold = result.expectations_failed == 0;
 
   // --- Outputs ---

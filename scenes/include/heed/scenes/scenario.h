@@ -147,6 +147,9 @@ struct Scenario {
   double duration_s = 10.0;
   double frame_rate_hz = 30.0;
   std::uint64_t seed = 1;
+  /// `seeds:` in the file: `heed run` plays the scenario once per seed and checks the
+  /// expectations on the median of each metric over the runs. Empty: one run with `seed`.
+  std::vector<std::uint64_t> seeds;
   /// The perception mode (sim/include/heed/sim/sim_stereo_camera.h): "full", "oracle-depth",
   /// "oracle-faces" or "oracle".
   std::string mode = "full";

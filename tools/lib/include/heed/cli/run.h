@@ -68,6 +68,12 @@ struct RunResult {
 /// written or a renderer that cannot start.
 RunResult RunScenario(const RunOptions& options);
 
+/// The scenario over its `seeds:` (scenes/README.md): one RunScenario per seed into
+/// OUT/seed_N/ (and RECORD/seed_N/), then OUT/metrics.json with the median of every metric over
+/// the runs, the expectations checked on those medians, and OUT/report.html with a row per
+/// seed. A scenario without `seeds:`, or options.seed given, is one RunScenario into OUT.
+RunResult RunScenarioOverSeeds(const RunOptions& options);
+
 /// Looks up a dotted path ("interest.f1", "tracking.clear.mota") in a JSON object; empty when
 /// absent or not a number.
 std::optional<double> MetricAt(const nlohmann::json& metrics, const std::string& dotted_path);

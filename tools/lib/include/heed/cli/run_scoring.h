@@ -54,6 +54,17 @@ nlohmann::json ToJson(const FrameTruth& truth);
 /// `where` names the file and line in errors ("DIR/ground_truth.jsonl:12").
 FrameTruth FrameTruthFromJson(const nlohmann::json& j, const std::string& where);
 
+/// Checks the scenario's expectations against `metrics` (MetricAt paths) and stores them, with
+/// pass/fail and known failures, in metrics["expectations"] and metrics["pass"]. Returns the
+/// checked expectations (for the report) and sets `*failed` to how many failed that count.
+std::vector<scoring::Expectation> CheckExpectations(const scenes::Scenario& scenario,
+                                                    nlohmann::json* metrics, int* failed);
+
+/// The median over runs of every number in their metrics.json objects, key by key (arrays
+/// element by element when all runs have the same length); strings, booleans and anything the
+/// runs do not share are taken from the first run. Throws std::invalid_argument for no runs.
+nlohmann::json MedianOfRuns(const std::vector<nlohmann::json>& runs);
+
 struct RunTiming {
   std::vector<double> source_ms;   ///< per frame: render (run) or reading the session (replay)
   std::vector<double> tracker_ms;  ///< per frame: Tracker::Step

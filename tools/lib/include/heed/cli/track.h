@@ -23,8 +23,8 @@ struct TrackSummary {
 
 /// Writes OUT/outputs.jsonl (one JSON line per frame, io/json.h, every head state) and
 /// OUT/tracks.txt (the boxes of the heads heed run scores as persons -- a face seen within
-/// gamma_face -- in MOTChallenge text: frame,id,left,top,width,height,conf,-1,-1,-1, frames from 1).
-/// `progress(done, total)` is called after each frame (total 0 when unknown).
+/// gamma_face -- in MOTChallenge text: frame,id,left,top,width,height,conf,-1,-1,-1, frames from
+/// 1). `progress(done, total)` is called after each frame (total 0 when unknown).
 TrackSummary RunTrack(StereoCamera& source, std::int64_t total_frames, const TrackerParams& params,
                       const RigGeometry& rig, const std::string& out_dir,
                       const std::function<void(std::int64_t, std::int64_t)>& progress,
