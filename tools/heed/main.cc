@@ -351,7 +351,7 @@ int main(int argc, char** argv) {
 
   // heed demo
   std::string demo_out = "out/demo";
-  auto* demo = app.add_subcommand("demo", "Run the default scenario (scenes/default.yaml)");
+  auto* demo = app.add_subcommand("demo", "Run the default scenario (scenes/default.yaml, seed 1)");
   demo->add_option("--out", demo_out, "Output folder")->capture_default_str();
 
   try {
@@ -439,6 +439,7 @@ int main(int argc, char** argv) {
       heed::cli::RunOptions options;
       options.scenario_path = std::string(HEED_SOURCE_DIR) + "/scenes/default.yaml";
       options.out_dir = demo_out;
+      options.seed = 1;  // one run, so its report has the timeline and the key frames
       return Run(options, false, "sim", false);
     }
   } catch (const std::invalid_argument& e) {
