@@ -418,6 +418,13 @@ int main(int argc, char** argv) {
             "record: give --scenario FILE (simulated) or --camera DEVICE (real)");
       }
       if (!record_scenario.empty()) {
+        if (record_frames != 0)
+          throw std::invalid_argument(
+              "--frames: a scenario sets its own length (duration_s); --frames is for --camera");
+        if (!record_calibration.empty())
+          throw std::invalid_argument(
+              "--calibration: the simulated camera is calibrated by the scenario's rig.camera; "
+              "--calibration is for --camera");
         heed::cli::RunOptions options;
         options.scenario_path = record_scenario;
         options.out_dir = record_out;
