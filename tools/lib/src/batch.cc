@@ -17,6 +17,7 @@
 #include <stdexcept>
 
 #include "heed/cli/run.h"
+#include "heed/cli/run_scoring.h"
 
 extern char** environ;
 
@@ -183,9 +184,11 @@ std::vector<BatchRow> RunBatch(const BatchOptions& o) {
                        {"out_dir", r.out_dir},
                        {"metrics", r.metrics}});
   }
-  std::ofstream(o.out_dir + "/summary.json") << summary.dump(2) << "\n";
+  WriteJsonFile(o.out_dir + "/summary.json", summary);
   const std::string md = SummaryMarkdown(rows);
-  std::ofstream(o.out_dir + "/summary.md") << md;
+  std::ofstream md_file(o.out_dir + "/summary.md");
+  md_file << md;
+  if (!md_file) throw std::runtime_error(o.out_dir + "/summary.md: cannot write");
   std::printf("%s", md.c_str());
   return rows;
 }

@@ -310,15 +310,11 @@ RunResult RunScenario(const RunOptions& options) {
   if (!options.record_dir.empty()) {
     recorder = std::make_unique<io::SessionWriter>(
         options.record_dir, io::SessionInfo{camera->Model(), rig, "sim:" + s.path});
-    const fs::path run_json = fs::path(options.record_dir) / "run.json";
-    std::ofstream f(run_json);
-    f << nlohmann::json{{"scenario_path", s.path},
-                        {"scenario_yaml", ReadText(options.scenario_path)},
-                        {"seed", s.seed},
-                        {"mode", s.mode}}
-             .dump(2)
-      << "\n";
-    if (!f) throw std::runtime_error(run_json.string() + ": cannot write");
+    WriteJsonFile((fs::path(options.record_dir) / "run.json").string(),
+                  {{"scenario_path", s.path},
+                   {"scenario_yaml", ReadText(options.scenario_path)},
+                   {"seed", s.seed},
+                   {"mode", s.mode}});
   }
 
   if (real_pantilt) MoveToStart(pt.initial_pan_rad, pt.initial_tilt_rad, options);
@@ -419,11 +415,7 @@ RunResult RunScenarioOverSeeds(const RunOptions& options) {
   const std::vector<scoring::Expectation> checked =
       CheckExpectations(s, &metrics, &result.expectations_failed);
   result.expectations_hold = result.expectations_failed == 0;
-  {
-    std::ofstream f(out / "metrics.json");
-    f << metrics.dump(2) << "\n";
-    if (!f) throw std::runtime_error((out / "metrics.json").string() + ": cannot write");
-  }
+  WriteJsonFile((out / "metrics.json").string(), metrics);
   scoring::ReportInput report;
   report.title = s.name + " (median over " + std::to_string(runs.size()) + " seeds)";
   report.summary = {{"file", s.path},

@@ -115,6 +115,12 @@ std::vector<scoring::Expectation> CheckExpectations(const scenes::Scenario& s,
   return checked;
 }
 
+void WriteJsonFile(const std::string& path, const nlohmann::json& value) {
+  std::ofstream f(path);
+  f << value.dump(2) << "\n";
+  if (!f) throw std::runtime_error(path + ": cannot write");
+}
+
 namespace {
 nlohmann::json MedianAt(const std::vector<const nlohmann::json*>& nodes) {
   const nlohmann::json& first = *nodes.front();
@@ -302,11 +308,7 @@ RunResult RunScorer::Finish(const RunTiming& timing) {
   result.expectations_hold = result.expectations_failed == 0;
 
   // --- Outputs ---
-  {
-    std::ofstream f(out / "metrics.json");
-    f << metrics.dump(2) << "\n";
-    if (!f) throw std::runtime_error((out / "metrics.json").string() + ": cannot write");
-  }
+  WriteJsonFile((out / "metrics.json").string(), metrics);
   scoring::WriteMotFile(out / "gt.txt", scoring::ToMotRecords(gt_seq_));
   scoring::WriteMotFile(out / "tracks.txt", scoring::ToMotRecords(tracker_seq_));
   {

@@ -60,6 +60,9 @@ FrameTruth FrameTruthFromJson(const nlohmann::json& j, const std::string& where)
 std::vector<scoring::Expectation> CheckExpectations(const scenes::Scenario& scenario,
                                                     nlohmann::json* metrics, int* failed);
 
+/// Writes `value` as indented JSON; throws std::runtime_error naming the file on failure.
+void WriteJsonFile(const std::string& path, const nlohmann::json& value);
+
 /// The median over runs of every number in their metrics.json objects, key by key (arrays
 /// element by element when all runs have the same length); strings, booleans and anything the
 /// runs do not share are taken from the first run. Throws std::invalid_argument for no runs.
