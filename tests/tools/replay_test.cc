@@ -173,6 +173,19 @@ TEST(ReplayTest, ScenarioOverSeedsChecksTheMedian) {
   }
   EXPECT_TRUE(fs::exists(dir / "out" / "report.html"));
   EXPECT_EQ(nlohmann::json::parse(ReadFile(dir / "out" / "metrics.json"))["pass"], true);
+  run.record_dir = (dir / "rec").string();  // one session per seed
+  RunScenarioOverSeeds(run);
+  EXPECT_TRUE(fs::exists(dir / "rec" / "seed_6" / "session.json"));
+  ReplayOptions replay;
+  replay.session_dir = run.record_dir;
+  replay.out_dir = (dir / "replay").string();
+  try {
+    ReplaySession(replay);
+    FAIL() << "expected an error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("holds one session per seed; replay one of them"));
+  }
+  run.record_dir.clear();
   run.seed = 9;  // --seed: one run of that seed, into OUT itself
   EXPECT_EQ(RunScenarioOverSeeds(run).metrics["seed"], 9);
   fs::remove_all(dir);

@@ -42,6 +42,18 @@ scenes::Scenario ScenarioOf(const fs::path& run_json) {
 }  // namespace
 
 ReplayResult ReplaySession(const ReplayOptions& options) {
+  const fs::path dir(options.session_dir);
+  if (!fs::exists(dir / "session.json") && fs::is_directory(dir)) {
+    // `heed run --record` of a scenario with several seeds writes one session per seed.
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      if (entry.path().filename().string().rfind("seed_", 0) == 0 &&
+          fs::exists(entry.path() / "session.json")) {
+        throw std::invalid_argument(options.session_dir +
+                                    ": holds one session per seed; replay one of them, e.g. " +
+                                    entry.path().string());
+      }
+    }
+  }
   io::SessionReader reader(options.session_dir);
   const auto total = static_cast<std::int64_t>(reader.frame_count());
   ReplayResult result;
