@@ -43,6 +43,19 @@ fs::path WriteShortScenario(const fs::path& dir, const std::string& mode = "full
   return path;
 }
 
+// What ReplaySession fails with on bad input, or "no error".
+std::string ReplayError(const std::string& session_dir, const fs::path& out_dir) {
+  ReplayOptions replay;
+  replay.session_dir = session_dir;
+  replay.out_dir = out_dir.string();
+  try {
+    ReplaySession(replay);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 nlohmann::json WithoutTiming(nlohmann::json metrics) {
   metrics.erase("timing");
   return metrics;
@@ -116,16 +129,9 @@ TEST(ReplayTest, MalformedGroundTruthLineNamesFileAndLine) {
     text += line + "\n";
   }
   std::ofstream(gt) << text;
-  ReplayOptions replay;
-  replay.session_dir = run.record_dir;
-  replay.out_dir = (dir / "replay").string();
-  try {
-    ReplaySession(replay);
-    FAIL() << "expected an error";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_THAT(e.what(), HasSubstr("ground_truth.jsonl:3.people[0].head_box_px"));
-    EXPECT_THAT(e.what(), HasSubstr("expected an array of 4 numbers"));
-  }
+  const std::string error = ReplayError(run.record_dir, dir / "replay");
+  EXPECT_THAT(error, HasSubstr("ground_truth.jsonl:3.people[0].head_box_px"));
+  EXPECT_THAT(error, HasSubstr("expected an array of 4 numbers"));
   fs::remove_all(dir);
 }
 
@@ -176,15 +182,8 @@ TEST(ReplayTest, ScenarioOverSeedsChecksTheMedian) {
   run.record_dir = (dir / "rec").string();  // one session per seed
   RunScenarioOverSeeds(run);
   EXPECT_TRUE(fs::exists(dir / "rec" / "seed_6" / "session.json"));
-  ReplayOptions replay;
-  replay.session_dir = run.record_dir;
-  replay.out_dir = (dir / "replay").string();
-  try {
-    ReplaySession(replay);
-    FAIL() << "expected an error";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_THAT(e.what(), HasSubstr("holds one session per seed; replay one of them"));
-  }
+  EXPECT_THAT(ReplayError(run.record_dir, dir / "replay"),
+              HasSubstr("holds one session per seed; replay one of them"));
   run.record_dir.clear();
   run.seed = 9;  // --seed: one run of that seed, into OUT itself
   EXPECT_EQ(RunScenarioOverSeeds(run).metrics["seed"], 9);
