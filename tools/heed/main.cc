@@ -103,27 +103,6 @@ std::unique_ptr<LiveView> WireStopAndView(bool view, const std::string& source, 
   return live_view;
 }
 
-int Replay(heed::cli::ReplayOptions options, bool view) {
-  heed::cli::Progress progress("replay " + options.session_dir);
-  options.progress = [&](std::int64_t done, std::int64_t total) { progress.Update(done, total); };
-  const auto live_view = WireStopAndView(view, "session:" + options.session_dir, &options);
-  const heed::cli::ReplayResult r = heed::cli::ReplaySession(options);
-  progress.Finish();
-  if (!r.scored) {
-    const heed::cli::TrackSummary& s = r.track;
-    std::printf("%lld frames: heads seen in %lld, someone interested in %lld, %d head ids\n",
-                static_cast<long long>(s.frames), static_cast<long long>(s.frames_with_heads),
-                static_cast<long long>(s.frames_interested), s.distinct_ids);
-    std::printf("tracker step: %.2f ms median\n", s.median_step_ms);
-    std::printf(
-        "no ground truth in the session (not recorded by heed run): wrote %s/outputs.jsonl "
-        "and %s/tracks.txt\n",
-        options.out_dir.c_str(), options.out_dir.c_str());
-    return 0;
-  }
-  return -1;  // scored: the caller prints it like a run
-}
-
 int PrintRun(const heed::cli::RunResult& r, const std::string& out_dir) {
   const auto& m = r.metrics;
   auto num = [&](const char* path) {
@@ -157,6 +136,27 @@ int PrintRun(const heed::cli::RunResult& r, const std::string& out_dir) {
     return kExitInterrupted;
   }
   return r.expectations_hold ? 0 : kExitExpectationFailed;
+}
+
+int Replay(heed::cli::ReplayOptions options, bool view) {
+  heed::cli::Progress progress("replay " + options.session_dir);
+  options.progress = [&](std::int64_t done, std::int64_t total) { progress.Update(done, total); };
+  const auto live_view = WireStopAndView(view, "session:" + options.session_dir, &options);
+  const heed::cli::ReplayResult r = heed::cli::ReplaySession(options);
+  progress.Finish();
+  if (!r.scored) {
+    const heed::cli::TrackSummary& s = r.track;
+    std::printf("%lld frames: heads seen in %lld, someone interested in %lld, %d head ids\n",
+                static_cast<long long>(s.frames), static_cast<long long>(s.frames_with_heads),
+                static_cast<long long>(s.frames_interested), s.distinct_ids);
+    std::printf("tracker step: %.2f ms median\n", s.median_step_ms);
+    std::printf(
+        "no ground truth in the session (not recorded by heed run): wrote %s/outputs.jsonl "
+        "and %s/tracks.txt\n",
+        options.out_dir.c_str(), options.out_dir.c_str());
+    return 0;
+  }
+  return PrintRun(r.run, options.out_dir);
 }
 
 // --pantilt names a real unit: hardware in the loop, paced to the wall clock.
@@ -391,17 +391,7 @@ int main(int argc, char** argv) {
       if (bad > 0) return kExitBadInput;
       return failed > 0 ? kExitExpectationFailed : 0;
     }
-    if (*replay_cmd) {
-      const int code = Replay(replay, replay_view);
-      if (code >= 0) return code;
-      // A scored session: read back what Replay wrote and print it as a run.
-      heed::cli::RunResult r;
-      std::ifstream in(replay.out_dir + "/metrics.json");
-      r.metrics = nlohmann::json::parse(in);
-      r.frames = r.metrics.value("frames", 0);
-      r.expectations_hold = r.metrics.value("pass", false);
-      return PrintRun(r, replay.out_dir);
-    }
+    if (*replay_cmd) return Replay(replay, replay_view);
     if (*devices) {
 #ifdef HEED_HAVE_HARDWARE
       std::printf("%s", heed::hw::ListDevices().c_str());

@@ -15,20 +15,6 @@ namespace heed::cli {
 
 namespace {
 
-// Stops and releases the pan/tilt however the loop ends (seed rig safety).
-class PanTiltGuard final {
- public:
-  explicit PanTiltGuard(PanTiltUnit* unit) : unit_(unit) {}
-  ~PanTiltGuard() {
-    if (unit_ != nullptr) unit_->Stop();
-  }
-  PanTiltGuard(const PanTiltGuard&) = delete;
-  PanTiltGuard& operator=(const PanTiltGuard&) = delete;
-
- private:
-  PanTiltUnit* unit_;
-};
-
 // The simulated unit, advanced to the clock's time before each call.
 class ClockedSimPanTilt final : public PanTiltUnit {
  public:

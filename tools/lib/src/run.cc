@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "heed/cli/live.h"
 #include "heed/cli/run_scoring.h"
 #include "heed/cli/tracker_params_io.h"
 #include "heed/io/session.h"
@@ -222,14 +223,6 @@ std::string ReadText(const std::string& path) {
   return text.str();
 }
 
-// Stops and releases a real pan/tilt however the run ends (seed rig safety).
-struct StopOnExit {
-  PanTiltUnit* unit;
-  ~StopOnExit() {
-    if (unit != nullptr) unit->Stop();
-  }
-};
-
 }  // namespace
 
 std::optional<double> MetricAt(const nlohmann::json& metrics, const std::string& dotted_path) {
@@ -257,7 +250,7 @@ RunResult RunScenario(const RunOptions& options) {
   if (real_pantilt && (!options.clock_s || !options.sleep_s)) {
     throw std::invalid_argument("RunOptions: a real pan/tilt needs clock_s and sleep_s");
   }
-  StopOnExit stop_on_exit{options.pantilt.get()};
+  PanTiltGuard stop_on_exit(options.pantilt.get());
 
   const fs::path out(options.out_dir);
   fs::create_directories(out);

@@ -8,6 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "heed/cli/stats.h"
+#include "heed/cli/track.h"
 #include "heed/io/json.h"
 #include "heed/scoring/centring.h"
 #include "heed/scoring/json.h"
@@ -200,11 +201,8 @@ void RunScorer::Add(const cv::Mat& left_bgr, const TrackerOutput& output, const 
                            p.face_box_px.y + p.face_box_px.height / 2});
     }
   }
-  // Scored heads: those the controlling process counts as persons, i.e. with a face seen within
-  // gamma_face (seed 2.2.4's first criterion). Head states on skin-coloured furniture that never
-  // showed a face stay out of tracks.txt (they are in outputs.jsonl).
   for (const HeadReport& h : output.heads) {
-    if (!(h.since_face_s < params_.gamma_face_s)) continue;
+    if (!CountsAsPerson(h, params_)) continue;
     tracker_heads.push_back({h.id, ToBox(h.face_rect_px), X_WP_ * h.p_PoH_P_mm, 1.0});
   }
   gt_seq_.frames.push_back(std::move(gt_heads));

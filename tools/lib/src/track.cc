@@ -41,8 +41,7 @@ TrackSummary RunTrack(StereoCamera& source, std::int64_t total_frames, const Tra
     std::vector<scoring::MotRecord> records;  // head boxes, MOTChallenge frames from 1
     for (const HeadReport& h : out.heads) {
       ids.insert(h.id);
-      // The persons, as heed run scores them: a face seen within gamma_face (seed 2.2.4).
-      if (!(h.since_face_s < params.gamma_face_s)) continue;
+      if (!CountsAsPerson(h, params)) continue;
       const cv::Rect& r = h.face_rect_px;
       records.push_back({static_cast<int>(summary.frames),
                          h.id,

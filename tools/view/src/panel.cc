@@ -41,14 +41,8 @@ void FillTile(cv::Mat tile, const cv::Mat& image, const std::string& name,
 // Depth as colour: near (0.5 m) red through far (6 m) blue, no depth black.
 cv::Mat DepthImage(const cv::Mat& depth_mm) {
   if (depth_mm.empty()) return {};
-  cv::Mat scaled(depth_mm.size(), CV_8U);
-  for (int y = 0; y < depth_mm.rows; ++y) {
-    for (int x = 0; x < depth_mm.cols; ++x) {
-      const float z = depth_mm.at<float>(y, x);
-      const double u = std::clamp((z - 500.0) / 5500.0, 0.0, 1.0);
-      scaled.at<std::uint8_t>(y, x) = static_cast<std::uint8_t>(std::lround(255.0 * (1.0 - u)));
-    }
-  }
+  cv::Mat scaled;  // 255 at 500 mm down to 0 at 6000 mm, saturating outside
+  depth_mm.convertTo(scaled, CV_8U, -255.0 / 5500.0, 255.0 * 6000.0 / 5500.0);
   cv::Mat colour;
   cv::applyColorMap(scaled, colour, cv::COLORMAP_JET);
   colour.setTo(cv::Scalar(0, 0, 0), depth_mm <= 0.0f);

@@ -43,6 +43,21 @@ LiveSummary RunLive(StereoCamera& camera, PanTiltUnit* pantilt, const LiveOption
                     const std::atomic<bool>& stop,
                     const std::function<void(std::int64_t)>& progress = {});
 
+/// Stops and releases a pan/tilt unit (may be null) however the scope is left, errors included
+/// (seed rig safety): what `heed live` and `heed run` with a real unit hold for the whole loop.
+class PanTiltGuard final {
+ public:
+  explicit PanTiltGuard(PanTiltUnit* unit) : unit_(unit) {}
+  ~PanTiltGuard() {
+    if (unit_ != nullptr) unit_->Stop();
+  }
+  PanTiltGuard(const PanTiltGuard&) = delete;
+  PanTiltGuard& operator=(const PanTiltGuard&) = delete;
+
+ private:
+  PanTiltUnit* unit_;
+};
+
 /// A simulated pan/tilt unit (sim/pantilt.h, default dynamics) whose time follows `clock_s`
 /// (seconds, monotonic): what `--pantilt sim` gives a real camera to drive.
 std::unique_ptr<PanTiltUnit> MakeClockedSimPanTilt(std::function<double()> clock_s);

@@ -13,6 +13,13 @@
 
 namespace heed::cli {
 
+/// The heads heed scores as persons (tracks.txt, the tracking metrics): a face seen on them
+/// within gamma_face, the controlling process's first criterion (seed 2.2.4). Head states on
+/// skin-coloured furniture that never showed a face are left out (they are in outputs.jsonl).
+inline bool CountsAsPerson(const HeadReport& head, const TrackerParams& params) {
+  return head.since_face_s < params.gamma_face_s;
+}
+
 struct TrackSummary {
   std::int64_t frames = 0;
   std::int64_t frames_with_heads = 0;
