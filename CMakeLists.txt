@@ -27,6 +27,13 @@ option(HEED_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
 option(HEED_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HEED_WERROR "Treat warnings as errors" OFF)
 
+# ccache, when installed, makes rebuilds and builds of other checkouts of the same sources cheap.
+find_program(HEED_CCACHE ccache)
+if(HEED_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER "${HEED_CCACHE}")
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${HEED_CCACHE}")
+endif()
+
 add_compile_options(-Wall -Wextra)
 if(HEED_WERROR)
   add_compile_options(-Werror)

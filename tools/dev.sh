@@ -7,6 +7,7 @@
 # BUILD_DIR (default build/) and JOBS (default: all cores) may be set in the environment.
 set -euo pipefail
 cd "$(dirname "$(readlink -f "$0")")/.."
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"  # cache hits across checkouts of the tree
 
 cmd=${1:-}
 jobs=${JOBS:-$(nproc)}
