@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python-matplotlib-data
   xvfb xauth    # tests only: the live view window in a virtual X server
+  opencv-doc    # tests only: real chessboard stereo pairs (examples/data/left01.jpg ...)
 )
 
 missing=()

@@ -111,7 +111,8 @@ struct MegaDcsCamera::Impl {
   std::string name;
   StereoCameraOptions options;
   bool color = true;
-  std::unique_ptr<StereoRectifier> rectifier;
+  std::unique_ptr<StereoRectifier> rectifier;  ///< null when options.rectify is false
+  CameraModel raw_model;                       ///< placeholder for raw pairs
   double last_timestamp_s = -1.0;
 
   ~Impl() {
@@ -243,9 +244,15 @@ std::unique_ptr<MegaDcsCamera> MegaDcsCamera::Open(uint64_t guid,
   if (options.megadcs.gain >= 0)
     impl->SetFeature(DC1394_FEATURE_GAIN, options.megadcs.gain, "gain");
 
-  // Calibration: a file, or the SVS text stored in the camera.
+  // Calibration: a file, or the SVS text stored in the camera (none for raw pairs).
   StereoCalibration cal;
-  if (!options.calibration_path.empty()) {
+  if (!options.rectify) {
+    impl->raw_model.width_px = options.width_px;
+    impl->raw_model.height_px = options.height_px;
+    impl->raw_model.cx_px = (options.width_px - 1) / 2.0;
+    impl->raw_model.cy_px = (options.height_px - 1) / 2.0;
+    impl->raw_model.rectified = false;
+  } else if (!options.calibration_path.empty()) {
     cal = CalibrationFromSvs(LoadSvsParamsFile(options.calibration_path), options.calibration_path);
   } else {
     const std::string source = "camera " + name + " (SVS parameters at register 0xF0800)";
@@ -255,8 +262,9 @@ std::unique_ptr<MegaDcsCamera> MegaDcsCamera::Open(uint64_t guid,
                                ": empty; give an SVS .ini file with the calibration option");
     cal = CalibrationFromSvs(ParseSvsParams(text, source), source);
   }
-  impl->rectifier =
-      std::make_unique<StereoRectifier>(cal, cv::Size(options.width_px, options.height_px));
+  if (options.rectify)
+    impl->rectifier =
+        std::make_unique<StereoRectifier>(cal, cv::Size(options.width_px, options.height_px));
 
   // Capture ring.
   Check(dc1394_capture_setup(cam, static_cast<uint32_t>(options.megadcs.dma_buffers),
@@ -317,16 +325,23 @@ bool MegaDcsCamera::Grab(StereoFrame* frame) {
     cv::cvtColor(right_raw, right_bgr, cv::COLOR_GRAY2BGR);
   }
   *frame = StereoFrame{};
-  m.rectifier->Rectify(left_bgr, right_bgr, &frame->left_bgr, &frame->right_bgr);
+  if (m.rectifier) {
+    m.rectifier->Rectify(left_bgr, right_bgr, &frame->left_bgr, &frame->right_bgr);
+  } else {
+    frame->left_bgr = left_bgr;
+    frame->right_bgr = right_bgr;
+  }
   // Strictly increasing along the stream, as StereoFrame requires.
   frame->timestamp_s = stamp_s > m.last_timestamp_s ? stamp_s : m.last_timestamp_s + 1e-6;
   m.last_timestamp_s = frame->timestamp_s;
-  frame->camera = m.rectifier->Model();
+  frame->camera = m.rectifier ? m.rectifier->Model() : m.raw_model;
   // disparity_px16 stays empty: the tracker's own matcher runs, as on the simulator path.
   return true;
 }
 
-CameraModel MegaDcsCamera::Model() const { return impl_->rectifier->Model(); }
+CameraModel MegaDcsCamera::Model() const {
+  return impl_->rectifier ? impl_->rectifier->Model() : impl_->raw_model;
+}
 std::string MegaDcsCamera::Describe() const { return impl_->name; }
 
 void MegaDcsCamera::SetExposure(int value) {

@@ -275,3 +275,84 @@ std::string SvsTextFromQuadlets(const std::vector<uint32_t>& quadlets) {
 }
 
 }  // namespace heed::hw
+
+// ---- Writer (the inverse of ParseSvsParams) ----
+
+namespace heed::hw {
+
+namespace {
+
+// 17 significant digits: from_chars reads back the same double.
+std::string SvsNumber(double v) {
+  char buf[40];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17);
+  return std::string(buf, r.ptr);
+}
+
+// The `other` entries of one section, as "key value" lines.
+void WriteOtherKeys(const SvsParams& params, const std::string& section, std::ostringstream* os) {
+  const std::string prefix = section + "/";
+  for (const auto& [key, value] : params.other)
+    if (key.rfind(prefix, 0) == 0) *os << key.substr(prefix.size()) << " " << value << "\n";
+}
+
+void WriteSvsCamera(const SvsParams& params, const SvsCamera& c, const std::string& section,
+                    std::ostringstream* os) {
+  std::ostringstream& o = *os;
+  o << "\n[" << section << "]\n";
+  o << "pwidth " << c.pwidth_px << "\npheight " << c.pheight_px << "\n";
+  o << "dpx " << SvsNumber(c.dpx_mm) << "\ndpy " << SvsNumber(c.dpy_mm) << "\n";
+  o << "sx " << SvsNumber(c.sx) << "\n";
+  o << "Cx " << SvsNumber(c.cx_px) << "\nCy " << SvsNumber(c.cy_px) << "\n";
+  o << "f " << SvsNumber(c.f_px) << "\nfy " << SvsNumber(c.fy_px) << "\n";
+  o << "alpha " << SvsNumber(c.alpha) << "\n";
+  o << "kappa1 " << SvsNumber(c.kappa1) << "\nkappa2 " << SvsNumber(c.kappa2) << "\nkappa3 "
+    << SvsNumber(c.kappa3) << "\n";
+  o << "tau1 " << SvsNumber(c.tau1) << "\ntau2 " << SvsNumber(c.tau2) << "\n";
+  o << "proj\n";
+  for (int r = 0; r < 3; ++r)
+    o << "  " << SvsNumber(c.proj(r, 0)) << " " << SvsNumber(c.proj(r, 1)) << " "
+      << SvsNumber(c.proj(r, 2)) << " " << SvsNumber(c.proj(r, 3)) << "\n";
+  o << "rect\n";
+  for (int r = 0; r < 3; ++r)
+    o << "  " << SvsNumber(c.rect(r, 0)) << " " << SvsNumber(c.rect(r, 1)) << " "
+      << SvsNumber(c.rect(r, 2)) << "\n";
+  WriteOtherKeys(params, section, os);
+}
+
+}  // namespace
+
+std::string SvsParamsText(const SvsParams& params) {
+  std::ostringstream o;
+  o << "# SVS Engine v " << (params.version.empty() ? "4.4" : params.version)
+    << " Stereo Camera Parameter File\n";
+  o << "\n[image]\n";
+  WriteOtherKeys(params, "image", &o);
+  const SvsStereo& s = params.stereo;
+  o << "\n[stereo]\n";
+  o << "ndisp " << s.ndisp << "\ndpp " << s.dpp << "\noffx " << s.offx << "\ncorrxsize "
+    << s.corrxsize << "\ncorrysize " << s.corrysize << "\nthresh " << s.thresh << "\nunique "
+    << s.unique << "\nlr " << s.lr << "\n";
+  WriteOtherKeys(params, "stereo", &o);
+  const SvsExternal& e = params.external;
+  o << "\n[external]\n";
+  o << "Tx " << SvsNumber(e.tx_mm) << "\nTy " << SvsNumber(e.ty_mm) << "\nTz " << SvsNumber(e.tz_mm)
+    << "\nRx " << SvsNumber(e.rx_rad) << "\nRy " << SvsNumber(e.ry_rad) << "\nRz "
+    << SvsNumber(e.rz_rad) << "\n";
+  WriteOtherKeys(params, "external", &o);
+  WriteSvsCamera(params, params.left, "left camera", &o);
+  WriteSvsCamera(params, params.right, "right camera", &o);
+  o << "\n[global]\n";
+  WriteOtherKeys(params, "global", &o);
+  return o.str();
+}
+
+void SaveSvsParamsFile(const SvsParams& params, const std::string& path) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw std::invalid_argument("cannot write SVS parameter file '" + path + "'");
+  out << SvsParamsText(params);
+  out.flush();
+  if (!out) throw std::invalid_argument("cannot write SVS parameter file '" + path + "'");
+}
+
+}  // namespace heed::hw

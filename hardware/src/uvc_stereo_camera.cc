@@ -71,6 +71,21 @@ struct UvcStereoCamera::Impl {
   Source left, right;
   StereoCalibration calibration;
   std::unique_ptr<StereoRectifier> rectifier;  ///< built for the first frame's size
+  CameraModel raw_model;                       ///< options.rectify false: no rectifier
+
+  /// The rectifier, or (raw pairs) a placeholder model of the capture size.
+  void Prepare(cv::Size capture) {
+    if (!options.rectify) {
+      raw_model.width_px = capture.width;
+      raw_model.height_px = capture.height;
+      raw_model.cx_px = (capture.width - 1) / 2.0;
+      raw_model.cy_px = (capture.height - 1) / 2.0;
+      raw_model.rectified = false;
+      return;
+    }
+    rectifier = std::make_unique<StereoRectifier>(calibration, capture);
+  }
+  const CameraModel& CurrentModel() const { return rectifier ? rectifier->Model() : raw_model; }
   double last_timestamp_s = 0.0;
   bool have_timestamp = false;
 
@@ -80,6 +95,7 @@ struct UvcStereoCamera::Impl {
       throw std::invalid_argument(
           "StereoCameraOptions.clock_s is empty: " + name +
           " has no device clock; pass a function returning the capture time in seconds");
+    if (!options.rectify) return;  // raw pairs for calibration
     if (options.calibration_path.empty())
       throw std::invalid_argument("StereoCameraOptions.calibration_path is empty: " + name +
                                   " needs an OpenCV stereo calibration file (YAML/XML with M1 D1 "
@@ -139,9 +155,7 @@ std::unique_ptr<UvcStereoCamera> UvcStereoCamera::OpenPair(const std::string& le
   // The capture size is what the devices deliver; the calibration is scaled to it.
   const int w = static_cast<int>(impl->left.cap.get(cv::CAP_PROP_FRAME_WIDTH));
   const int h = static_cast<int>(impl->left.cap.get(cv::CAP_PROP_FRAME_HEIGHT));
-  impl->rectifier = std::make_unique<StereoRectifier>(
-      impl->calibration,
-      w > 0 && h > 0 ? cv::Size(w, h) : cv::Size(options.width_px, options.height_px));
+  impl->Prepare(w > 0 && h > 0 ? cv::Size(w, h) : cv::Size(options.width_px, options.height_px));
   return std::unique_ptr<UvcStereoCamera>(new UvcStereoCamera(std::move(impl)));
 }
 
@@ -156,9 +170,7 @@ std::unique_ptr<UvcStereoCamera> UvcStereoCamera::OpenSideBySide(
                   impl->name);
   const int w = static_cast<int>(impl->left.cap.get(cv::CAP_PROP_FRAME_WIDTH)) / 2;
   const int h = static_cast<int>(impl->left.cap.get(cv::CAP_PROP_FRAME_HEIGHT));
-  impl->rectifier = std::make_unique<StereoRectifier>(
-      impl->calibration,
-      w > 0 && h > 0 ? cv::Size(w, h) : cv::Size(options.width_px, options.height_px));
+  impl->Prepare(w > 0 && h > 0 ? cv::Size(w, h) : cv::Size(options.width_px, options.height_px));
   return std::unique_ptr<UvcStereoCamera>(new UvcStereoCamera(std::move(impl)));
 }
 
@@ -167,14 +179,19 @@ bool UvcStereoCamera::Grab(StereoFrame* frame) {
   cv::Mat l, r;
   if (!m.GrabRaw(&l, &r)) return false;
   const double t = m.options.clock_s();
-  const CameraModel& model = m.rectifier->Model();
+  const CameraModel& model = m.CurrentModel();
   if (l.cols != model.width_px || l.rows != model.height_px)
     throw std::runtime_error(m.name + ": frames are " + std::to_string(l.cols) + "x" +
                              std::to_string(l.rows) + " but the source announced " +
                              std::to_string(model.width_px) + "x" +
                              std::to_string(model.height_px));
   *frame = StereoFrame{};
-  m.rectifier->Rectify(l, r, &frame->left_bgr, &frame->right_bgr);
+  if (m.rectifier) {
+    m.rectifier->Rectify(l, r, &frame->left_bgr, &frame->right_bgr);
+  } else {
+    frame->left_bgr = l;
+    frame->right_bgr = r;
+  }
   // Strictly increasing along the stream, as StereoFrame requires.
   frame->timestamp_s =
       (!m.have_timestamp || t > m.last_timestamp_s) ? t : m.last_timestamp_s + 1e-6;
@@ -184,7 +201,7 @@ bool UvcStereoCamera::Grab(StereoFrame* frame) {
   return true;
 }
 
-CameraModel UvcStereoCamera::Model() const { return impl_->rectifier->Model(); }
+CameraModel UvcStereoCamera::Model() const { return impl_->CurrentModel(); }
 std::string UvcStereoCamera::Describe() const { return impl_->name; }
 
 }  // namespace heed::hw

@@ -36,6 +36,9 @@ struct StereoCameraOptions {
   /// per Grab after both images are grabbed. Required for those sources; megadcs uses
   /// libdc1394's frame timestamps and ignores it.
   std::function<double()> clock_s;
+  /// false: deliver the raw (unrectified) pairs and need no calibration (what `heed calibrate`
+  /// captures); Model() is then a placeholder of the capture size with `rectified` false.
+  bool rectify = true;
 
   void Validate() const;
 };

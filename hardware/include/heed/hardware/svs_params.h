@@ -81,4 +81,13 @@ SvsParams LoadSvsParamsFile(const std::string& path);
 /// byte first) into text; stops at the first quadlet that is 0 or 0xFFFFFFFF, or at a NUL byte.
 std::string SvsTextFromQuadlets(const std::vector<uint32_t>& quadlets);
 
+/// SVS parameter text of `params` in the layout above (header "# SVS Engine v VERSION ...",
+/// version "4.4" when empty; every number with 17 significant digits, so ParseSvsParams reads
+/// back the same values). Keys kept in `other` are written into their sections.
+std::string SvsParamsText(const SvsParams& params);
+
+/// Writes SvsParamsText(params) to `path`; throws std::invalid_argument naming the path when it
+/// cannot be written.
+void SaveSvsParamsFile(const SvsParams& params, const std::string& path);
+
 }  // namespace heed::hw
