@@ -30,6 +30,10 @@
 #include "heed/hardware/devices.h"
 #endif
 
+namespace heed::cli {
+void AddCalibrateCommand(CLI::App& app);  // tools/heed/calibrate_command.cc
+}
+
 namespace {
 
 constexpr int kExitExpectationFailed = 1;
@@ -348,6 +352,7 @@ int main(int argc, char** argv) {
   record_cmd->add_flag("--view", record_view, "Show the live view window (heed-view)");
 
   auto* devices = app.add_subcommand("devices", "List the cameras and pan/tilt units connected");
+  heed::cli::AddCalibrateCommand(app);  // heed calibrate: runs in its own callback
 
   // heed demo
   std::string demo_out = "out/demo";
