@@ -59,6 +59,7 @@ if(HEED_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
 
+add_subdirectory(common)
 add_subdirectory(tracker)
 add_subdirectory(io)
 add_subdirectory(scoring)

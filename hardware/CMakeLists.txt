@@ -11,3 +11,4 @@ target_include_directories(heed_hardware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 target_link_libraries(heed_hardware
   PUBLIC heed_tracker opencv_core opencv_imgproc opencv_calib3d
   PRIVATE opencv_videoio PkgConfig::DC1394 PkgConfig::LIBUSB)
+target_link_libraries(heed_hardware PUBLIC heed_common)

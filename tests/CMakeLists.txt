@@ -15,6 +15,7 @@ function(heed_add_tests module)
   endforeach()
 endfunction()
 
+heed_add_tests(common heed_common)
 heed_add_tests(tracker heed_tracker opencv_imgcodecs)  # tests read images; the library does not
 if(TARGET heed_io)
   heed_add_tests(io heed_io)

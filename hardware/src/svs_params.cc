@@ -3,18 +3,25 @@
 #include <charconv>
 #include <fstream>
 #include <functional>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
+
+#include "heed/common/checked_number.h"
 
 namespace heed::hw {
 
 namespace {
 
+// The white space both Trim() and Tokens() (operator>>, std::isspace in the C locale) split on:
+// a line Trim() keeps always has a first token.
+constexpr const char* kSpace = " \t\n\v\f\r";
+
 std::string Trim(const std::string& s) {
-  const size_t b = s.find_first_not_of(" \t\r\n");
+  const size_t b = s.find_first_not_of(kSpace);
   if (b == std::string::npos) return "";
-  const size_t e = s.find_last_not_of(" \t\r\n");
+  const size_t e = s.find_last_not_of(kSpace);
   return s.substr(b, e - b + 1);
 }
 
@@ -26,16 +33,17 @@ std::vector<std::string> Tokens(const std::string& s) {
   return out;
 }
 
+// Finite numbers and whole integers only (heed/common/checked_number.h).
 bool ToDouble(const std::string& s, double* value) {
-  const char* end = s.data() + s.size();
-  auto [ptr, ec] = std::from_chars(s.data(), end, *value);
-  return ec == std::errc() && ptr == end;
+  const std::optional<double> v = ParseFiniteIn(s);
+  if (v) *value = *v;
+  return v.has_value();
 }
 
 bool ToInt(const std::string& s, int* value) {
-  const char* end = s.data() + s.size();
-  auto [ptr, ec] = std::from_chars(s.data(), end, *value);
-  return ec == std::errc() && ptr == end;
+  const std::optional<int> v = ParseIntegerIn<int>(s);
+  if (v) *value = *v;
+  return v.has_value();
 }
 
 class Parser {

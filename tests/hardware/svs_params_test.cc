@@ -98,6 +98,47 @@ TEST(SvsParams, MalformedTextCases) {
               testing::ThrowsMessage<std::invalid_argument>(HasSubstr("t.ini: empty")));
 }
 
+// Found by fuzzing: a line of only \v or \f was kept by the trimming but had no token (segfault).
+TEST(SvsParams, LinesOfOtherWhiteSpaceAreBlank) {
+  const std::string path = kData + "/repro/svs-empty-token-line.ini";
+  EXPECT_THAT([&] { LoadSvsParamsFile(path); },
+              testing::ThrowsMessage<std::invalid_argument>(
+                  HasSubstr(path + ": [left camera] is missing key 'pwidth'")));
+  const std::string head = "# SVS Engine v 4.0\n";
+  for (const char* blank : {"\v", "\f", " \f\v\t ", "\f\r"}) {
+    EXPECT_THAT([&] { ParseSvsParams(head + "[stereo]\n" + blank + "\n", "t.ini"); },
+                testing::ThrowsMessage<std::invalid_argument>(
+                    HasSubstr("t.ini: [left camera] is missing key 'pwidth'")));
+  }
+  // \f between key and value separates them like a space.
+  std::string text = Read(kData + "/svs_sample_640x480.ini");
+  text.replace(text.find("[image]\n"), 8, "[image]\nq\f7\n");
+  const SvsParams p = ParseSvsParams(text, "t.ini");
+  EXPECT_EQ(p.other.at("image/q"), "7");
+}
+
+// Numbers must be finite, integers whole and within int: no wrap, no infinity.
+TEST(SvsParams, NumbersAreFiniteAndIntegersInRange) {
+  const std::string head = "# SVS Engine v 4.0\n";
+  for (const char* bad : {"99999999999", "-2147483649", "1e3", "0x10"}) {
+    EXPECT_THAT([&] { ParseSvsParams(head + "[stereo]\nndisp " + bad + "\n", "t.ini"); },
+                testing::ThrowsMessage<std::invalid_argument>(
+                    HasSubstr(std::string("t.ini:3: key 'ndisp' in [stereo]: expected an integer, "
+                                          "got '") +
+                              bad + "'")));
+  }
+  for (const char* bad : {"inf", "nan", "1e400", "-1e999"}) {
+    EXPECT_THAT([&] { ParseSvsParams(head + "[external]\nTx " + bad + "\n", "t.ini"); },
+                testing::ThrowsMessage<std::invalid_argument>(
+                    HasSubstr(std::string("t.ini:3: key 'Tx' in [external]: expected a number, "
+                                          "got '") +
+                              bad + "'")));
+  }
+  EXPECT_THAT([&] { ParseSvsParams(head + "[left camera]\nproj 1 2 nan\n", "t.ini"); },
+              testing::ThrowsMessage<std::invalid_argument>(HasSubstr(
+                  "key 'proj' in [left camera]: expected 12 numbers, got 'nan' after 2")));
+}
+
 // The camera stores the same text 4 bytes per register, most significant byte first.
 std::vector<uint32_t> ToQuadlets(const std::string& text) {
   std::vector<uint32_t> q;
