@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
 
 #include <yaml-cpp/yaml.h>
+
+#include "heed/common/checked_number.h"
 
 namespace heed::scenes {
 
@@ -68,6 +71,35 @@ class Map {
       where_.Fail(node_, path_.empty() ? "(top level)" : path_,
                   std::string("missing key '") + key + "'");
     return NumberOf(Node(key), PathOf(key));
+  }
+  /// An integer in [lo, hi] (heed/common/checked_number.h): never cast out of range.
+  template <typename Int>
+  Int Integer(const char* key, Int fallback, Int lo, Int hi) {
+    if (!Has(key)) return fallback;
+    return IntegerOf<Int>(Node(key), PathOf(key), lo, hi);
+  }
+  template <typename Int>
+  Int RequiredInteger(const char* key, Int lo, Int hi) {
+    if (!Has(key))
+      where_.Fail(node_, path_.empty() ? "(top level)" : path_,
+                  std::string("missing key '") + key + "'");
+    return IntegerOf<Int>(Node(key), PathOf(key), lo, hi);
+  }
+  template <typename Int>
+  Int IntegerOf(const YAML::Node& n, const std::string& path, Int lo, Int hi) const {
+    const double v = NumberOf(n, path);
+    if (const std::optional<Int> i = IntegerIn<Int>(v, lo, hi)) return *i;
+    where_.Fail(n, path, "expected " + IntegerRangeText(lo, hi) + ", got " + Show(n));
+  }
+  /// A list of `size` numbers, each > 0.
+  Eigen::VectorXd PositiveVector(const char* key, int size, const Eigen::VectorXd& fallback) {
+    const Eigen::VectorXd v = Vector(key, size, fallback);
+    for (int i = 0; i < size; ++i) {
+      if (!(v[i] > 0))
+        where_.Fail(node_[key][i], PathOf(key) + "[" + std::to_string(i) + "]",
+                    "expected a positive size, got " + Show(node_[key][i]));
+    }
+    return v;
   }
   double Positive(const char* key, double fallback) {
     const double v = Number(key, fallback);
@@ -228,8 +260,8 @@ void ParseRig(Map& m, RigSpec* rig) {
   if (m.Has("camera")) {
     Map c(m.Node("camera"), m.PathOf("camera"), m.where());
     CameraModel& cam = rig->camera;
-    cam.width_px = static_cast<int>(c.Number("width_px", cam.width_px));
-    cam.height_px = static_cast<int>(c.Number("height_px", cam.height_px));
+    cam.width_px = c.Integer("width_px", cam.width_px, 1, 1 << 16);
+    cam.height_px = c.Integer("height_px", cam.height_px, 1, 1 << 16);
     const double scale = cam.width_px / 320.0;
     cam.fx_px = c.Number("fx_px", 577.0 * scale);
     cam.fy_px = c.Number("fy_px", cam.fx_px * 1.0);
@@ -282,12 +314,11 @@ void ParseCharacter(Map& m, CharacterSpec* c) {
   c->shirt_rgb = Colour(m, "shirt", c->shirt_rgb);
   c->trousers_rgb = Colour(m, "trousers", c->trousers_rgb);
   c->face = m.OneOf("face", "photo", {"photo", "procedural"});
-  c->face_seed = static_cast<std::uint32_t>(m.Number("face_seed", 1));
+  c->face_seed = m.Integer<std::uint32_t>("face_seed", 1, 0, UINT32_MAX);
 }
 
 void ParsePerson(Map& m, PersonSpec* p) {
-  p->id = static_cast<int>(m.RequiredNumber("id"));
-  if (p->id < 1) m.where().Fail(m.Node("id"), m.PathOf("id"), "expected an integer >= 1");
+  p->id = m.RequiredInteger("id", 1, std::numeric_limits<int>::max());
   if (m.Has("character")) {
     Map c(m.Node("character"), m.PathOf("character"), m.where());
     ParseCharacter(c, &p->character);
@@ -457,10 +488,10 @@ Scenario ParseScenario(const std::string& text, const std::string& name) {
     prop.position_W_mm = 1000.0 * Vec3(p.Vector("position_m", 3, X({0, 0, 0})));
     prop.yaw_rad = Deg(p.Number("yaw_deg", 0));
     if (prop.type == "box") {
-      prop.size_mm = 1000.0 * Vec3(p.Vector("size_m", 3, X({0.5, 0.5, 0.5})));
+      prop.size_mm = 1000.0 * Vec3(p.PositiveVector("size_m", 3, X({0.5, 0.5, 0.5})));
       prop.material = p.OneOf("material", "wood", {"carpet", "wood", "tiles", "plaster", "skin"});
     } else if (prop.type == "picture") {
-      const Eigen::Vector2d wh = 1000.0 * Vec2(p.Vector("size_m", 2, X({0.3, 0.4})));
+      const Eigen::Vector2d wh = 1000.0 * Vec2(p.PositiveVector("size_m", 2, X({0.3, 0.4})));
       prop.size_mm = {0, wh.x(), wh.y()};
       prop.image = p.String("image", "photo");
     } else {
@@ -501,7 +532,7 @@ Scenario ParseScenario(const std::string& text, const std::string& name) {
   ForEach(m, "distractors", [&](Map& d, int) {
     DistractorSpec dis;
     dis.type = d.OneOf("type", "ball", {"ball", "box", "door"});
-    dis.size_mm = 1000.0 * Vec3(d.Vector("size_m", 3, X({0.3, 0.3, 0.3})));
+    dis.size_mm = 1000.0 * Vec3(d.PositiveVector("size_m", 3, X({0.3, 0.3, 0.3})));
     dis.colour_rgb = Colour(d, "colour", dis.colour_rgb);
     if (!d.Has("path"))
       d.where().Fail(d.Node("type"), d.PathOf("path"),

@@ -10,7 +10,9 @@
 namespace heed::scenes {
 namespace {
 
+using ::testing::AllOf;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 constexpr const char* kValid = R"(name: two people
 duration_s: 12
@@ -122,6 +124,49 @@ TEST(ScenarioTest, WrongTypesAndRangesAreNamed) {
               HasSubstr("people[0].start_m: expected a list of 2 numbers"));
   EXPECT_THAT(ErrorOf("room: {floor: lava}\n"), HasSubstr("room.floor: expected one of"));
   EXPECT_THAT(ErrorOf("key: [unclosed\n"), HasSubstr("not valid YAML"));
+}
+
+// Found by fuzzing: integers that do not fit were cast anyway (undefined behaviour; messages
+// quoted INT_MIN), a negative face_seed wrapped, and negative sizes failed only in the simulator.
+std::string ErrorOfFile(const std::string& name) {
+  try {
+    LoadScenario(std::string(HEED_TEST_DATA_DIR) + "/repro/" + name);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(ScenarioTest, IntegersAreWholeAndInRangeQuotingTheFile) {
+  EXPECT_THAT(ErrorOfFile("scenario-ub-width.yaml"),
+              AllOf(HasSubstr("scenario-ub-width.yaml:1:26: rig.camera.width_px: expected an "
+                              "integer in [1, 65536], got '1e300'"),
+                    Not(HasSubstr("2147483648"))));
+  EXPECT_THAT(ErrorOfFile("scenario-ub-id.yaml"),
+              HasSubstr("scenario-ub-id.yaml:2:10: people[0].id: expected an integer >= 1, "
+                        "got '1e10'"));
+  EXPECT_THAT(ErrorOfFile("scenario-ub-faceseed.yaml"),
+              HasSubstr("scenario-ub-faceseed.yaml:2:36: people[0].character.face_seed: expected "
+                        "an integer in [0, 4294967295], got '-5'"));
+  EXPECT_THAT(ErrorOf("people:\n  - {id: 0}\n"), HasSubstr("people[0].id: expected an integer"));
+  EXPECT_THAT(ErrorOf("people:\n  - {id: 1.5}\n"), HasSubstr("got '1.5'"));
+  EXPECT_THAT(ErrorOf("rig: {camera: {height_px: -480}}\n"),
+              HasSubstr("rig.camera.height_px: expected an integer in [1, 65536], got '-480'"));
+  const Scenario s =
+      ParseScenario("people:\n  - {id: 7, character: {face_seed: 4294967295}}\n", "s.yaml");
+  EXPECT_EQ(s.people.at(0).id, 7);
+  EXPECT_EQ(s.people.at(0).character.face_seed, 4294967295u);
+}
+
+TEST(ScenarioTest, SizesArePositiveAtParseTime) {
+  EXPECT_THAT(ErrorOfFile("scenario-late-error-negative-box.yaml"),
+              HasSubstr("scenario-late-error-negative-box.yaml:26:52: props[0].size_m[0]: "
+                        "expected a positive size, got '-100000'"));
+  EXPECT_THAT(ErrorOfFile("scenario-late-error-negative-ball.yaml"),
+              HasSubstr("scenario-late-error-negative-ball.yaml:29:27: distractors[0].size_m[0]: "
+                        "expected a positive size, got '-1'"));
+  EXPECT_THAT(ErrorOf("props:\n  - {type: picture, size_m: [0.3, 0]}\n"),
+              HasSubstr("props[0].size_m[1]: expected a positive size, got '0'"));
 }
 
 TEST(ScenarioTest, ScriptMistakesAreNamed) {
