@@ -1,5 +1,8 @@
 #include "heed/io/json.h"
 
+#include <cstdint>
+#include <limits>
+#include <optional>
 #include <stdexcept>
 
 namespace heed::io {
@@ -15,10 +18,29 @@ const char* Expected() {
   return "a value";
 }
 
+// Numbers as integers of T: whole, and within T (never a wrapped or truncated cast).
+template <typename T>
+std::optional<T> IntegerOf(const nlohmann::json& v) {
+  if (v.is_number_unsigned()) {
+    const std::uint64_t u = v.get<std::uint64_t>();
+    if (u > static_cast<std::uint64_t>(std::numeric_limits<T>::max())) return std::nullopt;
+    return static_cast<T>(u);
+  }
+  if (v.is_number_integer()) {
+    const std::int64_t i = v.get<std::int64_t>();
+    if (i < static_cast<std::int64_t>(std::numeric_limits<T>::min()) ||
+        (i > 0 &&
+         static_cast<std::uint64_t>(i) > static_cast<std::uint64_t>(std::numeric_limits<T>::max())))
+      return std::nullopt;
+    return static_cast<T>(i);
+  }
+  return std::nullopt;
+}
+
 template <typename T>
 bool HasType(const nlohmann::json& v) {
   if constexpr (std::is_same_v<T, bool>) return v.is_boolean();
-  if constexpr (std::is_integral_v<T>) return v.is_number_integer();
+  if constexpr (std::is_integral_v<T>) return IntegerOf<T>(v).has_value();
   if constexpr (std::is_floating_point_v<T>) return v.is_number();
   if constexpr (std::is_same_v<T, std::string>) return v.is_string();
   return true;
@@ -50,9 +72,13 @@ T Require(const nlohmann::json& j, const char* key, const std::string& where) {
   if (it == j.end()) throw std::invalid_argument(where + ": missing key '" + key + "'");
   if (!HasType<T>(*it)) {
     throw std::invalid_argument(where + "." + key + ": expected " + Expected<T>() + ", got " +
-                                it->dump());
+                                Show(*it));
   }
-  return it->template get<T>();
+  if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+    return *IntegerOf<T>(*it);
+  } else {
+    return it->template get<T>();
+  }
 }
 
 template <typename T>
@@ -70,11 +96,38 @@ std::vector<double> RequireNumbers(const nlohmann::json& j, const char* key, std
   for (std::size_t i = 0; ok && i < count; ++i) ok = (*it)[i].is_number();
   if (!ok) {
     throw std::invalid_argument(where + "." + key + ": expected an array of " +
-                                std::to_string(count) + " numbers, got " + it->dump());
+                                std::to_string(count) + " numbers, got " + Show(*it));
   }
   std::vector<double> values;
   for (const auto& v : *it) values.push_back(v.get<double>());
   return values;
+}
+
+std::string Show(const nlohmann::json& v) {
+  // Never dump() a container: it recurses, and a value nested 200,000 deep overflows the stack.
+  if (v.is_array()) return "an array of " + std::to_string(v.size());
+  if (v.is_object()) return "an object";
+  std::string text = v.dump();
+  if (text.size() > 80) text = text.substr(0, 80) + "...";
+  return text;
+}
+
+nlohmann::json ParseJson(std::string_view text, const std::string& where) {
+  // Deeper than this is no file heed writes; the limit keeps every later walk shallow.
+  constexpr int kMaxDepth = 64;
+  const auto depth_guard = [&](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+    if (depth > kMaxDepth) {
+      throw std::runtime_error(where + ": not valid JSON here: nested deeper than " +
+                               std::to_string(kMaxDepth) + " levels");
+    }
+    return true;
+  };
+  try {
+    return nlohmann::json::parse(text, depth_guard);
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error, and out_of_range for numbers such as 1e400 that no double holds.
+    throw std::runtime_error(where + ": not valid JSON: " + e.what());
+  }
 }
 
 template double Require<double>(const nlohmann::json&, const char*, const std::string&);
@@ -83,6 +136,7 @@ template bool Require<bool>(const nlohmann::json&, const char*, const std::strin
 template std::string Require<std::string>(const nlohmann::json&, const char*, const std::string&);
 template double Optional<double>(const nlohmann::json&, const char*, const double&,
                                  const std::string&);
+template std::int64_t Require<std::int64_t>(const nlohmann::json&, const char*, const std::string&);
 template int Optional<int>(const nlohmann::json&, const char*, const int&, const std::string&);
 template bool Optional<bool>(const nlohmann::json&, const char*, const bool&, const std::string&);
 template std::string Optional<std::string>(const nlohmann::json&, const char*, const std::string&,

@@ -1,12 +1,16 @@
 #include "heed/io/session.h"
 
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
+#include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "heed/common/checked_number.h"
 #include "heed/io/json.h"
 
 namespace heed::io {
@@ -31,13 +35,55 @@ void WritePng(const fs::path& path, const cv::Mat& image) {
 }
 
 nlohmann::json ReadJsonFile(const fs::path& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path.string() + ": cannot open");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw std::runtime_error(path.string() + ": not valid JSON: " + e.what());
+  std::ostringstream text;
+  text << in.rdbuf();
+  return ParseJson(text.str(), path.string());
+}
+
+// One coordinate of a known face box: a whole number of pixels within any image.
+int BoxCoordinate(const nlohmann::json& v, int lo, const std::string& at) {
+  constexpr int kMaxPx = 1 << 20;
+  if (v.is_number()) {
+    if (const std::optional<int> i = IntegerIn<int>(v.get<double>(), lo, kMaxPx)) return *i;
   }
+  throw std::invalid_argument(at + ": expected an integer in [" + std::to_string(lo) + ", " +
+                              std::to_string(kMaxPx) + "], got " + Show(v));
+}
+
+bool EndsWith(const std::string& s, const char* suffix) {
+  const std::string t(suffix);
+  return s.size() >= t.size() && s.compare(s.size() - t.size(), t.size(), t) == 0;
+}
+
+// Ground truth is scored after a whole replay: check here, at open, that every number is one
+// the scorer can use, by the unit its key names (_rad, _mm, _px, _s, fraction, id).
+void CheckTruthValue(const nlohmann::json& v, const std::string& key, const std::string& path,
+                     const std::string& at) {
+  if (v.is_object()) {
+    for (const auto& [k, child] : v.items())
+      CheckTruthValue(child, k, path.empty() ? k : path + "." + k, at);
+    return;
+  }
+  if (v.is_array()) {
+    for (std::size_t i = 0; i < v.size(); ++i)
+      CheckTruthValue(v[i], key, path + "[" + std::to_string(i) + "]", at);
+    return;
+  }
+  if (!v.is_number()) return;
+  const double x = v.get<double>();
+  auto fail = [&](const std::string& expected) {
+    throw std::invalid_argument(at + ": " + path + ": expected " + expected + ", got " + Show(v));
+  };
+  if (EndsWith(key, "_rad") && !(std::abs(x) <= 2 * 3.14159265358979323846))
+    fail("an angle within [-2 pi, 2 pi] rad");
+  if (EndsWith(key, "_mm") && !(std::abs(x) <= 1e9)) fail("a distance within 1e9 mm");
+  if (EndsWith(key, "_px") && !(std::abs(x) <= 1e9)) fail("a pixel coordinate within 1e9 px");
+  if (key == "t_s" && !(x >= 0 && x <= 1e7)) fail("a time in [0, 1e7] s");
+  if (EndsWith(key, "fraction") && !(x >= 0 && x <= 1)) fail("a fraction in [0, 1]");
+  if (key == "id" && !IntegerIn<int>(x, 0, std::numeric_limits<int>::max()))
+    fail("an integer id >= 0");
 }
 
 }  // namespace
@@ -113,7 +159,7 @@ SessionReader::SessionReader(const std::string& dir) : dir_(dir) {
     throw std::runtime_error(where + ": format is not \"" + std::string(kFormat) + "\"");
   }
   if (Require<int>(header, "version", where) != kVersion) {
-    throw std::runtime_error(where + ": unsupported version " + header["version"].dump() +
+    throw std::runtime_error(where + ": unsupported version " + Show(header["version"]) +
                              " (this heed reads version " + std::to_string(kVersion) + ")");
   }
   if (!header.contains("camera")) throw std::runtime_error(where + ": missing key 'camera'");
@@ -131,12 +177,7 @@ SessionReader::SessionReader(const std::string& dir) : dir_(dir) {
     ++line_no;
     if (text.empty()) continue;
     const std::string at = index_path.string() + ":" + std::to_string(line_no);
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-      throw std::runtime_error(at + ": not valid JSON: " + e.what());
-    }
+    const nlohmann::json j = ParseJson(text, at);
     Entry e;
     e.t_s = Require<double>(j, "t_s", at);
     if (!(e.t_s > last_t)) {
@@ -159,13 +200,22 @@ SessionReader::SessionReader(const std::string& dir) : dir_(dir) {
     e.pantilt.tilt_rad = Optional<double>(j, "tilt_rad", 0.0, at);
     e.pantilt.moving = Optional<bool>(j, "moving", false, at);
     if (j.contains("known_faces")) {
+      const nlohmann::json& list = j["known_faces"];
+      if (!list.is_array())
+        throw std::invalid_argument(
+            at + ".known_faces: expected an array of [x, y, w, h] boxes, got " + Show(list));
       std::vector<KnownFace> faces;
-      for (const auto& f : j["known_faces"]) {
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        const nlohmann::json& f = list[i];
+        const std::string box_at = at + ".known_faces[" + std::to_string(i) + "]";
         if (!f.is_array() || f.size() != 4) {
-          throw std::runtime_error(at + ": known_faces: expected [x, y, w, h] boxes");
+          throw std::invalid_argument(box_at + ": expected an [x, y, w, h] box, got " + Show(f));
         }
-        faces.push_back(
-            {cv::Rect(f[0].get<int>(), f[1].get<int>(), f[2].get<int>(), f[3].get<int>())});
+        constexpr int kAnyPx = -(1 << 20);
+        faces.push_back({cv::Rect(BoxCoordinate(f[0], kAnyPx, box_at + "[0]"),
+                                  BoxCoordinate(f[1], kAnyPx, box_at + "[1]"),
+                                  BoxCoordinate(f[2], 0, box_at + "[2]"),
+                                  BoxCoordinate(f[3], 0, box_at + "[3]"))});
       }
       e.known_faces = std::move(faces);
     }
@@ -180,12 +230,12 @@ SessionReader::SessionReader(const std::string& dir) : dir_(dir) {
     while (std::getline(gt, text)) {
       ++gt_line;
       if (text.empty()) continue;
-      try {
-        ground_truth_.push_back(nlohmann::json::parse(text));
-      } catch (const nlohmann::json::parse_error& e) {
-        throw std::runtime_error(gt_path.string() + ":" + std::to_string(gt_line) +
-                                 ": not valid JSON: " + e.what());
-      }
+      const std::string at = gt_path.string() + ":" + std::to_string(gt_line);
+      nlohmann::json line = ParseJson(text, at);
+      if (!line.is_object())
+        throw std::invalid_argument(at + ": expected an object, got " + Show(line));
+      CheckTruthValue(line, "", "", at);
+      ground_truth_.push_back(std::move(line));
     }
     if (ground_truth_.size() != entries_.size()) {
       throw std::runtime_error(gt_path.string() + ": has " + std::to_string(ground_truth_.size()) +

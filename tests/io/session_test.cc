@@ -12,6 +12,7 @@ namespace heed::io {
 namespace {
 
 namespace fs = std::filesystem;
+using ::testing::AllOf;
 using ::testing::HasSubstr;
 
 class SessionTest : public ::testing::Test {
@@ -156,6 +157,104 @@ TEST_F(SessionTest, BadCameraInHeaderNamesTheField) {
   } catch (const std::invalid_argument& e) {
     EXPECT_THAT(e.what(), HasSubstr("camera: CameraModel.fx_px = -5"));
   }
+}
+
+// What a session reader throws for bad input, and that it is one of the two kinds heed turns
+// into exit 2 (std::invalid_argument, std::runtime_error); anything else is an exit-3 bug.
+std::string OpenError(const fs::path& dir) {
+  try {
+    SessionReader r(dir.string());
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    return std::string("wrong exception type: ") + e.what();
+  }
+  return "no error";
+}
+
+// Found by fuzzing: 1e400 threw nlohmann's out_of_range (exit 3), wrong known_faces types threw
+// type_error, and an error message dump()ed a value nested 200,000 deep (stack overflow).
+TEST_F(SessionTest, NumbersNoDoubleHoldsNameFileAndLine) {
+  WriteTwoFrames();
+  RewriteIndexLine(1, R"({"t_s": 1e400, "left": "left/000001.png", "right": "right/000001.png"})");
+  EXPECT_THAT(OpenError(dir_), AllOf(HasSubstr("frames.jsonl:2: not valid JSON"),
+                                     HasSubstr("number overflow parsing '1e400'")));
+  std::ofstream(dir_ / "session.json") << R"({"format": "heed-session", "version": 1e400})";
+  EXPECT_THAT(OpenError(dir_), AllOf(HasSubstr("session.json: not valid JSON"),
+                                     HasSubstr("number overflow parsing '1e400'")));
+}
+
+TEST_F(SessionTest, DeepNestingIsRefusedWithoutRecursion) {
+  WriteTwoFrames();
+  const std::string deep = std::string(200000, '[') + std::string(200000, ']');
+  RewriteIndexLine(0, R"({"t_s": )" + deep + R"(, "left": "left/000000.png"})");
+  EXPECT_THAT(OpenError(dir_),
+              HasSubstr("frames.jsonl:1: not valid JSON here: nested deeper than 64 levels"));
+  // Shallow enough to parse, a container in a message is named by kind, never printed.
+  RewriteIndexLine(0, R"({"t_s": [[[[1]]]], "left": "left/000000.png"})");
+  EXPECT_THAT(OpenError(dir_),
+              HasSubstr("frames.jsonl:1.t_s: expected a number, got an array of 1"));
+}
+
+TEST_F(SessionTest, KnownFacesAreBoxesOfIntegersInRange) {
+  WriteTwoFrames();
+  const std::string head = R"({"t_s": 0, "left": "left/000000.png", "right": "right/000000.png", )";
+  RewriteIndexLine(0, head + R"("known_faces": "none"})");
+  EXPECT_THAT(OpenError(dir_),
+              HasSubstr("frames.jsonl:1.known_faces: expected an array of [x, y, w, h] boxes, "
+                        "got \"none\""));
+  RewriteIndexLine(0, head + R"("known_faces": [[1e300, 0, 10, 10]]})");
+  EXPECT_THAT(OpenError(dir_), HasSubstr("frames.jsonl:1.known_faces[0][0]: expected an integer "
+                                         "in [-1048576, 1048576], got 1e+300"));
+  RewriteIndexLine(0, head + R"("known_faces": [[0, 0, "w", 10]]})");
+  EXPECT_THAT(OpenError(dir_), HasSubstr("known_faces[0][2]: expected an integer"));
+  RewriteIndexLine(0, head + R"("known_faces": [[0, 0, -4, 10]]})");
+  EXPECT_THAT(OpenError(dir_), HasSubstr("known_faces[0][2]: expected an integer in [0, "));
+  RewriteIndexLine(0, head + R"("known_faces": [[1, 2]]})");
+  EXPECT_THAT(OpenError(dir_),
+              HasSubstr("known_faces[0]: expected an [x, y, w, h] box, got an array of 2"));
+}
+
+TEST_F(SessionTest, IntegersMustFit) {
+  WriteTwoFrames();
+  std::ofstream(dir_ / "session.json")
+      << R"({"format": "heed-session", "version": 4294967297, "camera": {}})";
+  EXPECT_THAT(OpenError(dir_),
+              HasSubstr("session.json.version: expected an integer, got 4294967297"));
+}
+
+// Ground truth is checked when the session opens, not after the whole replay.
+TEST_F(SessionTest, GroundTruthMagnitudesAreCheckedAtOpen) {
+  SessionInfo info;
+  info.camera.fx_px = 500;
+  {
+    SessionWriter w(dir_.string(), info);
+    for (int i = 0; i < 12; ++i) w.Append(MakeFrame(i / 15.0, 10 * i));
+  }
+  fs::copy_file(
+      fs::path(HEED_TEST_DATA_DIR) / "repro" / "session-late-error-gt-1e308.ground_truth.jsonl",
+      dir_ / "ground_truth.jsonl");
+  EXPECT_THAT(
+      OpenError(dir_),
+      HasSubstr("ground_truth.jsonl:8: pan_true_rad: expected an angle within [-2 pi, 2 pi] "
+                "rad, got 1e+308"));
+  std::ofstream(dir_ / "ground_truth.jsonl")
+      << R"({"t_s": 0, "people": [{"id": 1, "head_box_px": [0, 0, 1e300, 1]}]})"
+         "\n";
+  EXPECT_THAT(OpenError(dir_), HasSubstr("ground_truth.jsonl:1: people[0].head_box_px[2]: expected "
+                                         "a pixel coordinate within 1e9 px, got 1e+300"));
+  std::ofstream(dir_ / "ground_truth.jsonl") << R"({"people": [{"id": -3}]})"
+                                                "\n";
+  EXPECT_THAT(OpenError(dir_),
+              HasSubstr("ground_truth.jsonl:1: people[0].id: expected an integer id"));
+  std::ofstream(dir_ / "ground_truth.jsonl") << "[1, 2]\n";
+  EXPECT_THAT(OpenError(dir_),
+              HasSubstr("ground_truth.jsonl:1: expected an object, got an array of 2"));
+  std::ofstream(dir_ / "ground_truth.jsonl") << R"({"t_s": 1e400})"
+                                                "\n";
+  EXPECT_THAT(OpenError(dir_), HasSubstr("ground_truth.jsonl:1: not valid JSON"));
 }
 
 TEST_F(SessionTest, NotASessionFolder) {

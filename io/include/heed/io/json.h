@@ -4,6 +4,7 @@
 // std::invalid_argument naming the field (and the file, where the caller passes one).
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -24,7 +25,16 @@ RigGeometry RigGeometryFromJson(const nlohmann::json& j, const std::string& wher
 /// One line of `outputs.jsonl`: everything the tracker decided in a step.
 nlohmann::json ToJson(const TrackerOutput& output);
 
+/// Parses JSON text; throws std::runtime_error "WHERE: not valid JSON: ..." for a syntax error, a
+/// number no double holds (1e400) or nesting deeper than 64 levels.
+nlohmann::json ParseJson(std::string_view text, const std::string& where);
+
+/// A value for a message: scalars as JSON text (cut at 80 characters), containers by kind and
+/// size (never dump()ed: that recurses).
+std::string Show(const nlohmann::json& value);
+
 /// Reads a required member of an object, with an error naming `where`.`key` and the expected type.
+/// Integers must be whole JSON numbers within T.
 template <typename T>
 T Require(const nlohmann::json& j, const char* key, const std::string& where);
 /// Reads a required member that must be an array of exactly `count` numbers ("[x, y, z]").
