@@ -3,6 +3,8 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(DC1394 REQUIRED IMPORTED_TARGET libdc1394-2)
 pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)
+pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
+find_package(yaml-cpp REQUIRED)
 
 file(GLOB HEED_HARDWARE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
 add_library(heed_hardware ${HEED_HARDWARE_SOURCES})
@@ -12,3 +14,5 @@ target_link_libraries(heed_hardware
   PUBLIC heed_tracker opencv_core opencv_imgproc opencv_calib3d
   PRIVATE opencv_videoio PkgConfig::DC1394 PkgConfig::LIBUSB)
 target_link_libraries(heed_hardware PUBLIC heed_common)
+# Stereo calibration files are read with yaml-cpp and tinyxml2, not cv::FileStorage.
+target_link_libraries(heed_hardware PRIVATE yaml-cpp PkgConfig::TINYXML2)

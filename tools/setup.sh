@@ -9,6 +9,7 @@ packages=(
   libosmesa6-dev libassimp-dev assimp-utils assimp-testmodels libglm-dev
   libusb-1.0-0-dev libdc1394-dev umockdev libumockdev-dev
   nlohmann-json3-dev libyaml-cpp-dev libcli11-dev
+  libtinyxml2-dev  # OpenCV stereo calibration files in XML (hardware/)
   libgtest-dev libgmock-dev libbenchmark-dev
   python-matplotlib-data
   xvfb xauth    # tests only: the live view window in a virtual X server

@@ -1,11 +1,19 @@
 #include "heed/hardware/stereo_calibration.h"
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
+#include <tinyxml2.h>
+#include <yaml-cpp/yaml.h>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include "heed/common/checked_number.h"
 
 namespace heed::hw {
 
@@ -21,42 +29,214 @@ std::string Num(double v) {
   return os.str();
 }
 
-cv::Mat ReadMat(const cv::FileStorage& fs, const std::string& path,
-                std::initializer_list<const char*> names, int rows, int cols, bool required) {
-  for (const char* name : names) {
-    cv::FileNode node = fs[name];
-    if (node.empty()) continue;
-    cv::Mat m;
-    try {
-      node >> m;
-    } catch (const cv::Exception& e) {
-      Fail(path, std::string("key '") + name + "' is not a matrix (" + e.what() + ")");
+// --- The OpenCV calibration file, read with yaml-cpp or tinyxml2 -------------------------------
+// OpenCV 4.6's own cv::FileStorage parser crashes or hangs on some damaged files (a 9-byte XML
+// header segfaults it, a NUL after "---" loops forever, matrix headers allocate before the data
+// is checked), so heed reads the few keys it needs itself, from the two formats' own parsers.
+
+constexpr std::size_t kMaxFileBytes = 1 << 20;  // a calibration is a few kB
+constexpr int kMaxMatrixSide = 16;              // the largest heed reads is 3x4 (or 1x14)
+
+/// One top-level value: a scalar, a list of scalars, or an opencv-matrix.
+struct CvValue {
+  int line = 0;
+  bool is_matrix = false;
+  std::vector<std::string> scalars;  ///< one for a scalar, several for a list
+  bool is_list = false;
+  cv::Mat matrix;  ///< CV_64F rows x cols
+};
+
+struct CvFile {
+  std::string path;
+  std::map<std::string, CvValue> keys;
+
+  const CvValue* Find(const char* key) const {
+    const auto it = keys.find(key);
+    return it == keys.end() ? nullptr : &it->second;
+  }
+  std::string At(const CvValue& v, const std::string& key) const {
+    return path + ":" + std::to_string(v.line) + ": key '" + key + "'";
+  }
+};
+
+// rows, cols and data of a matrix, checked before anything is allocated.
+cv::Mat MatrixFrom(const std::string& rows_text, const std::string& cols_text,
+                   const std::string& dt, const std::vector<std::string>& data,
+                   const std::string& where) {
+  const int rows = ParseInteger<int>(rows_text, where + ": rows", 1, kMaxMatrixSide);
+  const int cols = ParseInteger<int>(cols_text, where + ": cols", 1, kMaxMatrixSide);
+  if (dt != "d" && dt != "f" && dt != "i" && dt != "u" && dt != "s" && dt != "w" && dt != "c")
+    Fail(where, "dt '" + dt.substr(0, 16) + "' is not a single-channel number type (d, f, i, ...)");
+  if (data.size() != static_cast<std::size_t>(rows * cols))
+    Fail(where, "data has " + std::to_string(data.size()) + " numbers for " + std::to_string(rows) +
+                    "x" + std::to_string(cols));
+  cv::Mat m(rows, cols, CV_64F);
+  for (int i = 0; i < rows * cols; ++i)
+    m.at<double>(i / cols, i % cols) =
+        ParseFinite(data[i], where + ": data[" + std::to_string(i) + "]");
+  return m;
+}
+
+CvFile ReadYaml(const std::string& text, const std::string& path) {
+  // OpenCV's first line "%YAML:1.0" is not a directive yaml-cpp knows.
+  std::string body = text;
+  if (body.rfind("%YAML", 0) == 0) {
+    const std::size_t nl = body.find('\n');
+    body = nl == std::string::npos ? "" : "#" + body.substr(1);  // keep the line numbers
+  }
+  YAML::Node root;
+  try {
+    root = YAML::Load(body);
+  } catch (const YAML::Exception& e) {
+    Fail(path + ":" + std::to_string(e.mark.line + 1), "not valid YAML: " + e.msg);
+  }
+  if (!root.IsMap())
+    Fail(path, std::string("the top level must be a map of keys (M1: ..., D1: ...), got ") +
+                   (root.IsSequence() ? "a list"
+                    : root.IsScalar() ? "a scalar"
+                                      : "nothing"));
+  CvFile f;
+  f.path = path;
+  for (const auto& kv : root) {
+    if (!kv.first.IsScalar()) continue;
+    const std::string key = kv.first.Scalar();
+    const YAML::Node& n = kv.second;
+    CvValue v;
+    v.line = n.Mark().line + 1;
+    const std::string where = path + ":" + std::to_string(v.line) + ": key '" + key + "'";
+    if (n.IsScalar()) {
+      v.scalars = {n.Scalar()};
+    } else if (n.IsSequence()) {
+      v.is_list = true;
+      for (const auto& item : n) {
+        if (!item.IsScalar()) Fail(where, "expected a list of numbers");
+        v.scalars.push_back(item.Scalar());
+      }
+    } else if (n.IsMap()) {
+      auto scalar = [&](const char* field) {
+        const YAML::Node x = n[field];
+        if (!x || !x.IsScalar()) Fail(where, std::string("opencv-matrix needs '") + field + "'");
+        return x.Scalar();
+      };
+      const YAML::Node data = n["data"];
+      if (!data || !data.IsSequence()) Fail(where, "opencv-matrix needs 'data: [...]'");
+      // rows and cols first: nothing is read or allocated for an impossible size.
+      const std::string rows = scalar("rows"), cols = scalar("cols"), dt = scalar("dt");
+      ParseInteger<int>(rows, where + ": rows", 1, kMaxMatrixSide);
+      ParseInteger<int>(cols, where + ": cols", 1, kMaxMatrixSide);
+      std::vector<std::string> values;
+      for (const auto& item : data) {
+        if (!item.IsScalar() || values.size() > kMaxMatrixSide * kMaxMatrixSide)
+          Fail(where, "data must be a list of at most " +
+                          std::to_string(kMaxMatrixSide * kMaxMatrixSide) + " numbers");
+        values.push_back(item.Scalar());
+      }
+      v.is_matrix = true;
+      v.matrix = MatrixFrom(rows, cols, dt, values, where);
     }
-    if (m.empty()) Fail(path, std::string("key '") + name + "' is not a matrix");
-    m.convertTo(m, CV_64F);
+    f.keys[key] = std::move(v);
+  }
+  return f;
+}
+
+std::vector<std::string> Words(const char* text) {
+  std::vector<std::string> out;
+  std::istringstream is(text == nullptr ? "" : text);
+  for (std::string w; is >> w;) {
+    if (out.size() > kMaxMatrixSide * kMaxMatrixSide) break;  // MatrixFrom names the count
+    out.push_back(w);
+  }
+  return out;
+}
+
+CvFile ReadXml(const std::string& text, const std::string& path) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS)
+    Fail(path + ":" + std::to_string(doc.ErrorLineNum()),
+         std::string("not valid XML: ") + doc.ErrorName());
+  const tinyxml2::XMLElement* root = doc.RootElement();
+  if (root == nullptr || std::string(root->Name()) != "opencv_storage")
+    Fail(path, "the top level must be <opencv_storage>");
+  CvFile f;
+  f.path = path;
+  for (const tinyxml2::XMLElement* e = root->FirstChildElement(); e != nullptr;
+       e = e->NextSiblingElement()) {
+    const std::string key = e->Name();
+    CvValue v;
+    v.line = e->GetLineNum();
+    const std::string where = path + ":" + std::to_string(v.line) + ": key '" + key + "'";
+    const char* type = e->Attribute("type_id");
+    if (type != nullptr && std::string(type) == "opencv-matrix") {
+      auto child = [&](const char* field) {
+        const tinyxml2::XMLElement* c = e->FirstChildElement(field);
+        if (c == nullptr) Fail(where, std::string("opencv-matrix needs <") + field + ">");
+        return c;
+      };
+      const std::vector<std::string> rows = Words(child("rows")->GetText());
+      const std::vector<std::string> cols = Words(child("cols")->GetText());
+      const std::vector<std::string> dt = Words(child("dt")->GetText());
+      if (rows.size() != 1 || cols.size() != 1 || dt.size() != 1)
+        Fail(where, "opencv-matrix needs one value in each of <rows>, <cols>, <dt>");
+      ParseInteger<int>(rows[0], where + ": rows", 1, kMaxMatrixSide);
+      ParseInteger<int>(cols[0], where + ": cols", 1, kMaxMatrixSide);
+      v.is_matrix = true;
+      v.matrix = MatrixFrom(rows[0], cols[0], dt[0], Words(child("data")->GetText()), where);
+    } else {
+      v.scalars = Words(e->GetText());
+      v.is_list = v.scalars.size() != 1;
+    }
+    f.keys[key] = std::move(v);
+  }
+  return f;
+}
+
+CvFile ReadCvFile(const std::string& text, const std::string& path) {
+  if (text.size() > kMaxFileBytes)
+    Fail(path, "is " + std::to_string(text.size()) + " bytes; a stereo calibration is at most " +
+                   std::to_string(kMaxFileBytes));
+  if (const std::size_t nul = text.find('\0'); nul != std::string::npos)
+    Fail(path + ":" + std::to_string(1 + std::count(text.begin(), text.begin() + nul, '\n')),
+         "a NUL byte (offset " + std::to_string(nul) + "): not a text file");
+  const std::size_t first = text.find_first_not_of(" \t\r\n");
+  if (first != std::string::npos && text[first] == '<') return ReadXml(text, path);
+  return ReadYaml(text, path);
+}
+
+cv::Mat ReadMat(const CvFile& file, std::initializer_list<const char*> names, int rows, int cols,
+                bool required) {
+  for (const char* name : names) {
+    const CvValue* v = file.Find(name);
+    if (v == nullptr) continue;
+    if (!v->is_matrix) Fail(file.At(*v, name), "is not an opencv-matrix");
+    const cv::Mat& m = v->matrix;
     if (rows > 0 && cols > 0 && (m.rows != rows || m.cols != cols) &&
         !(cols == 1 && m.total() == static_cast<size_t>(rows)))
-      Fail(path, std::string("key '") + name + "' is " + std::to_string(m.rows) + "x" +
-                     std::to_string(m.cols) + ", expected " + std::to_string(rows) + "x" +
-                     std::to_string(cols));
-    return m;
+      Fail(file.At(*v, name), "is " + std::to_string(m.rows) + "x" + std::to_string(m.cols) +
+                                  ", expected " + std::to_string(rows) + "x" +
+                                  std::to_string(cols));
+    return m.clone();
   }
   if (required) {
     std::string list;
     for (const char* n : names) list += std::string(list.empty() ? "'" : " or '") + n + "'";
-    Fail(path, "missing key " + list);
+    Fail(file.path, "missing key " + list);
   }
   return {};
 }
 
-cv::Mat ReadDistortion(const cv::FileStorage& fs, const std::string& path, const char* name) {
-  cv::Mat d = ReadMat(fs, path, {name}, 0, 0, true);
+cv::Mat ReadDistortion(const CvFile& file, const char* name) {
+  cv::Mat d = ReadMat(file, {name}, 0, 0, true);
   d = d.reshape(1, 1);
   const int n = d.cols;
   if (n != 4 && n != 5 && n != 8 && n != 12 && n != 14)
-    Fail(path, std::string("key '") + name + "' has " + std::to_string(n) +
-                   " coefficients, expected 4, 5, 8, 12 or 14");
+    Fail(file.At(*file.Find(name), name),
+         "has " + std::to_string(n) + " coefficients, expected 4, 5, 8, 12 or 14");
   return d;
+}
+
+int ReadSide(const CvFile& file, const CvValue& v, const std::string& key,
+             const std::string& text) {
+  return ParseInteger<int>(text, file.At(v, key), 1, 1 << 16);
 }
 
 void ScaleProjectionRows(double sx, double sy, double* row0, double* row1) {
@@ -136,49 +316,57 @@ StereoCalibration CalibrationFromSvs(const SvsParams& params, const std::string&
   return cal;
 }
 
-StereoCalibration LoadOpenCvStereoCalibration(const std::string& path) {
-  cv::FileStorage fs;
-  try {
-    if (!fs.open(path, cv::FileStorage::READ))
-      Fail(path, "cannot open OpenCV stereo calibration file");
-  } catch (const cv::Exception& e) {
-    Fail(path, std::string("not a valid OpenCV YAML/XML file: ") + e.what());
-  }
+StereoCalibration ParseOpenCvStereoCalibration(const std::string& text, const std::string& path) {
+  const CvFile file = ReadCvFile(text, path);
   StereoCalibration cal;
   cal.source = path;
-  if (!fs["image_width"].empty() || !fs["image_height"].empty()) {
-    if (!fs["image_width"].isInt() || !fs["image_height"].isInt())
+  const CvValue* w = file.Find("image_width");
+  const CvValue* h = file.Find("image_height");
+  const CvValue* size = file.Find("image_size");
+  if (w != nullptr || h != nullptr) {
+    if (w == nullptr || h == nullptr || w->is_matrix || h->is_matrix || w->scalars.size() != 1 ||
+        h->scalars.size() != 1)
       Fail(path, "keys 'image_width' and 'image_height' must both be integers");
-    cal.size_px = {static_cast<int>(fs["image_width"]), static_cast<int>(fs["image_height"])};
-  } else if (!fs["image_size"].empty()) {
-    cv::FileNode n = fs["image_size"];
-    if (!n.isSeq() || n.size() != 2 || !n[0].isInt() || !n[1].isInt())
-      Fail(path, "key 'image_size' must be [width, height]");
-    cal.size_px = {static_cast<int>(n[0]), static_cast<int>(n[1])};
+    cal.size_px = {ReadSide(file, *w, "image_width", w->scalars[0]),
+                   ReadSide(file, *h, "image_height", h->scalars[0])};
+  } else if (size != nullptr) {
+    if (size->is_matrix || size->scalars.size() != 2)
+      Fail(file.At(*size, "image_size"), "must be [width, height]");
+    cal.size_px = {ReadSide(file, *size, "image_size", size->scalars[0]),
+                   ReadSide(file, *size, "image_size", size->scalars[1])};
   } else {
     Fail(path,
          "missing key 'image_width'/'image_height' (or 'image_size'): the size the "
          "calibration refers to");
   }
-  cal.K1 = cv::Matx33d(ReadMat(fs, path, {"M1", "K1"}, 3, 3, true));
-  cal.K2 = cv::Matx33d(ReadMat(fs, path, {"M2", "K2"}, 3, 3, true));
-  cal.D1 = ReadDistortion(fs, path, "D1");
-  cal.D2 = ReadDistortion(fs, path, "D2");
-  const cv::Mat r1 = ReadMat(fs, path, {"R1"}, 3, 3, false);
-  const cv::Mat r2 = ReadMat(fs, path, {"R2"}, 3, 3, false);
-  const cv::Mat p1 = ReadMat(fs, path, {"P1"}, 3, 4, false);
-  const cv::Mat p2 = ReadMat(fs, path, {"P2"}, 3, 4, false);
+  cal.K1 = cv::Matx33d(ReadMat(file, {"M1", "K1"}, 3, 3, true));
+  cal.K2 = cv::Matx33d(ReadMat(file, {"M2", "K2"}, 3, 3, true));
+  cal.D1 = ReadDistortion(file, "D1");
+  cal.D2 = ReadDistortion(file, "D2");
+  const cv::Mat r1 = ReadMat(file, {"R1"}, 3, 3, false);
+  const cv::Mat r2 = ReadMat(file, {"R2"}, 3, 3, false);
+  const cv::Mat p1 = ReadMat(file, {"P1"}, 3, 4, false);
+  const cv::Mat p2 = ReadMat(file, {"P2"}, 3, 4, false);
   if (!r1.empty() && !r2.empty() && !p1.empty() && !p2.empty()) {
     cal.R1 = cv::Matx33d(r1);
     cal.R2 = cv::Matx33d(r2);
     cal.P1 = cv::Matx34d(p1);
     cal.P2 = cv::Matx34d(p2);
   } else {
-    const cv::Mat r = ReadMat(fs, path, {"R"}, 3, 3, true);
-    const cv::Mat t = ReadMat(fs, path, {"T"}, 3, 1, true).reshape(1, 3);
+    const cv::Mat r = ReadMat(file, {"R"}, 3, 3, true);
+    const cv::Mat t = ReadMat(file, {"T"}, 3, 1, true).reshape(1, 3);
+    // Intrinsics are checked first: stereoRectify divides by them.
+    for (const auto& [name, k] :
+         {std::pair<const char*, const cv::Matx33d*>{"M1", &cal.K1}, {"M2", &cal.K2}})
+      if (!((*k)(0, 0) > 0) || !((*k)(1, 1) > 0))
+        Fail(path, std::string(name) + " has no positive focal length");
     cv::Mat R1, R2, P1, P2, Q;
-    cv::stereoRectify(cv::Mat(cal.K1), cal.D1, cv::Mat(cal.K2), cal.D2, cal.size_px, r, t, R1, R2,
-                      P1, P2, Q, cv::CALIB_ZERO_DISPARITY, 0.0, cal.size_px);
+    try {
+      cv::stereoRectify(cv::Mat(cal.K1), cal.D1, cv::Mat(cal.K2), cal.D2, cal.size_px, r, t, R1, R2,
+                        P1, P2, Q, cv::CALIB_ZERO_DISPARITY, 0.0, cal.size_px);
+    } catch (const cv::Exception& e) {
+      Fail(path, std::string("R and T give no rectification: ") + e.what());
+    }
     cal.R1 = cv::Matx33d(R1);
     cal.R2 = cv::Matx33d(R2);
     cal.P1 = cv::Matx34d(P1);
@@ -186,6 +374,18 @@ StereoCalibration LoadOpenCvStereoCalibration(const std::string& path) {
   }
   cal.Validate();
   return cal;
+}
+
+StereoCalibration LoadOpenCvStereoCalibration(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) Fail(path, "cannot open OpenCV stereo calibration file");
+  std::string text;
+  char buf[4096];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    text.append(buf, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxFileBytes) break;  // ReadCvFile names the size
+  }
+  return ParseOpenCvStereoCalibration(text, path);
 }
 
 StereoCalibration ScaleCalibration(const StereoCalibration& calibration, cv::Size target) {

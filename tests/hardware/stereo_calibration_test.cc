@@ -3,8 +3,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include <opencv2/calib3d.hpp>
@@ -31,6 +34,15 @@ struct Rig {
     return r;
   }
 };
+
+std::string ParseOpenCvStereoCalibrationError(const std::string& text) {
+  try {
+    ParseOpenCvStereoCalibration(text, "c.yml");
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no error";
+}
 
 std::string TempPath(const std::string& name) {
   return (std::filesystem::temp_directory_path() /
@@ -219,9 +231,9 @@ TEST(OpenCvStereoCalibration, ErrorsNameFileAndKey) {
     cv::FileStorage fs(path, cv::FileStorage::WRITE);
     fs << "image_size" << cv::Size(640, 480) << "M1" << cv::Mat(cv::Matx22d::eye());
   }
-  EXPECT_THAT(
-      [&] { LoadOpenCvStereoCalibration(path); },
-      testing::ThrowsMessage<std::invalid_argument>(HasSubstr("key 'M1' is 2x2, expected 3x3")));
+  EXPECT_THAT([&] { LoadOpenCvStereoCalibration(path); },
+              testing::ThrowsMessage<std::invalid_argument>(
+                  HasSubstr(":4: key 'M1': is 2x2, expected 3x3")));
   {
     cv::FileStorage fs(path, cv::FileStorage::WRITE);
     Rig swapped = rig;
@@ -235,6 +247,79 @@ TEST(OpenCvStereoCalibration, ErrorsNameFileAndKey) {
   std::filesystem::remove(path);
   EXPECT_THAT([&] { LoadOpenCvStereoCalibration(path); },
               testing::ThrowsMessage<std::invalid_argument>(HasSubstr("cannot open")));
+}
+
+// Found by fuzzing cv::FileStorage: each crashed, hung, allocated 80 GB or threw an exception
+// heed reported as an internal error. Read without it, each is a message naming file and line.
+TEST(OpenCvStereoCalibration, DamagedFilesAreClearErrors) {
+  const std::string dir = std::string(HEED_TEST_DATA_DIR) + "/repro/";
+  const std::pair<const char*, const char*> cases[] = {
+      {"stereo-opencv-xml-segv.xml", "stereo-opencv-xml-segv.xml:1: not valid XML"},
+      {"stereo-opencv-yaml-hang-1.yml",
+       "stereo-opencv-yaml-hang-1.yml:2: a NUL byte (offset 13): not a text file"},
+      {"stereo-opencv-yaml-hang-2.yml",
+       "stereo-opencv-yaml-hang-2.yml:4: a NUL byte (offset 26): not a text file"},
+      {"stereo-yaml-huge-matrix.yml",
+       "stereo-yaml-huge-matrix.yml:5: key 'M1': rows: expected an integer in [1, 16], got "
+       "'100000'"},
+      {"stereo-yaml-length-error.yml", "stereo-yaml-length-error.yml:9: a NUL byte"},
+      {"stereo-yaml-root-is-a-list.yml",
+       "stereo-yaml-root-is-a-list.yml: the top level must be a map of keys"},
+  };
+  for (const auto& [file, message] : cases) {
+    EXPECT_THAT([&] { LoadOpenCvStereoCalibration(dir + file); },
+                testing::ThrowsMessage<std::invalid_argument>(HasSubstr(message)))
+        << file;
+  }
+}
+
+// The same damaged files without their NUL bytes reach the YAML parser: still clear errors.
+TEST(OpenCvStereoCalibration, DamagedFilesWithoutNulAreClearErrorsToo) {
+  const std::string dir = std::string(HEED_TEST_DATA_DIR) + "/repro/";
+  for (const char* file : {"stereo-opencv-yaml-hang-1.yml", "stereo-opencv-yaml-hang-2.yml",
+                           "stereo-yaml-length-error.yml"}) {
+    std::ifstream in(dir + file, std::ios::binary);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::replace(text.begin(), text.end(), '\0', ' ');
+    EXPECT_THAT([&] { ParseOpenCvStereoCalibration(text, file); },
+                testing::ThrowsMessage<std::invalid_argument>(HasSubstr(std::string(file) + ":")))
+        << file;
+  }
+}
+
+TEST(OpenCvStereoCalibration, MatricesAreCheckedBeforeUse) {
+  const std::string head = "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n";
+  auto error = [&](const std::string& body) {
+    try {
+      ParseOpenCvStereoCalibration(head + body, "c.yml");
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string m = "M1: !!opencv-matrix\n  rows: 3\n  cols: 3\n  dt: d\n  data: ";
+  EXPECT_THAT(error(m + "[1, 2, 3]\n"), HasSubstr("c.yml:5: key 'M1': data has 3 numbers for 3x3"));
+  EXPECT_THAT(error(m + "[1, 0, 0, 0, 1, 0, 0, 0, .Nan]\n"),
+              HasSubstr("key 'M1': data[8]: expected a finite number, got '.Nan'"));
+  EXPECT_THAT(error(m + "[1, 0, 0, 0, 1, 0, 0, 0, 1e999]\n"), HasSubstr("got '1e999'"));
+  EXPECT_THAT(error("M1: !!opencv-matrix\n  rows: -3\n  cols: 3\n  dt: d\n  data: []\n"),
+              HasSubstr("key 'M1': rows: expected an integer in [1, 16], got '-3'"));
+  EXPECT_THAT(error("M1: !!opencv-matrix\n  rows: 1\n  cols: 1\n  dt: 3d\n  data: [1]\n"),
+              HasSubstr("key 'M1': dt '3d' is not a single-channel number type"));
+  EXPECT_THAT(error("M1: [1, 2]\n"), HasSubstr("key 'M1': is not an opencv-matrix"));
+  EXPECT_THAT(ParseOpenCvStereoCalibrationError("image_width: 1e300\nimage_height: 480\n"),
+              HasSubstr("c.yml:1: key 'image_width': expected an integer in [1, 65536], got "
+                        "'1e300'"));
+  EXPECT_THAT(ParseOpenCvStereoCalibrationError("image_size: [640]\n"),
+              HasSubstr("c.yml:1: key 'image_size': must be [width, height]"));
+  EXPECT_THAT(ParseOpenCvStereoCalibrationError("a: [unclosed\n"),
+              HasSubstr("c.yml:2: not valid YAML"));
+  EXPECT_THAT(ParseOpenCvStereoCalibrationError("<opencv_storage><M1>"),
+              HasSubstr("c.yml:1: not valid XML"));
+  EXPECT_THAT(ParseOpenCvStereoCalibrationError("<other/>"),
+              HasSubstr("c.yml: the top level must be <opencv_storage>"));
+  EXPECT_THAT(ParseOpenCvStereoCalibrationError(std::string(2 << 20, '#')),
+              HasSubstr("is 2097152 bytes; a stereo calibration is at most 1048576"));
 }
 
 }  // namespace

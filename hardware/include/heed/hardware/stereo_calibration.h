@@ -42,8 +42,13 @@ struct StereoCalibration {
 StereoCalibration CalibrationFromSvs(const SvsParams& params, const std::string& source);
 
 /// Reads an OpenCV stereo calibration file (keys above). Throws std::invalid_argument naming the
-/// file and the missing or malformed key.
+/// file, the line and the missing or malformed key. The file is read with yaml-cpp (YAML) or
+/// tinyxml2 (XML, when it starts with '<'), never with cv::FileStorage, whose parser crashes or
+/// hangs on some damaged files; matrices are at most 16x16 of finite numbers, files at most 1 MB.
 StereoCalibration LoadOpenCvStereoCalibration(const std::string& path);
+
+/// The same from the text of such a file; `path` names it in messages.
+StereoCalibration ParseOpenCvStereoCalibration(const std::string& text, const std::string& path);
 
 /// The calibration for images of `target` size (decimated or binned capture of the calibrated
 /// imager): focal lengths scale by the size ratio, principal points as (c + 0.5) s - 0.5 (pixel
