@@ -1,10 +1,10 @@
 #include "heed/hardware/ptu46.h"
 
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <numbers>
-#include <regex>
 #include <sstream>
 #include <stdexcept>
 
@@ -13,7 +13,9 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include "heed/common/checked_number.h"
 #include "heed/hardware/pantilt_limits.h"
+#include "ptu46_reply.h"
 
 namespace heed::hw {
 
@@ -32,17 +34,12 @@ speed_t BaudConstant(int baud) {
   }
 }
 
-/// The last number in a reply ("* 185.1428", "* Current Pan position is 100").
-bool LastNumber(const std::string& text, double* value) {
-  static const std::regex kNumber(R"([-+]?[0-9]+(\.[0-9]*)?([eE][-+]?[0-9]+)?)");
-  bool found = false;
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), kNumber);
-       it != std::sregex_iterator(); ++it) {
-    *value = std::stod(it->str());
-    found = true;
-  }
-  return found;
-}
+// Positions a PTU-D46 reports are within a few thousand steps; a reply beyond this is wrong.
+constexpr int kMaxSteps = 100000;
+// Resolution in seconds of arc per step: the PTU-D46 models range from about 3 to 185.
+constexpr double kMaxArcSecondsPerStep = 3600.0;
+
+using Clock = std::chrono::steady_clock;
 
 }  // namespace
 
@@ -50,7 +47,8 @@ struct Ptu46::Impl {
   std::string port;
   PanTiltOptions options;
   int fd = -1;
-  std::string pending;  ///< bytes read past the last reply line
+  std::string pending;       ///< bytes read past the last reply line
+  bool out_of_sync = false;  ///< a reply may still be on its way (timeout, garbled reply)
   double pan_rad_per_step = 0.0;
   double tilt_rad_per_step = 0.0;
   bool have_target = false;
@@ -80,28 +78,18 @@ struct Ptu46::Impl {
     }
   }
 
-  /// The next line holding '*' or '!' (echoed text before it is skipped). Times out when the
-  /// port stays silent for timeout_ms.
-  std::string ReadReply(const std::string& command) {
+  /// Reads what the port holds into `pending`, waiting at most until `deadline`. Returns false
+  /// when nothing came before the deadline.
+  bool ReadSome(Clock::time_point deadline, const std::string& command) {
     for (;;) {
-      size_t nl;
-      while ((nl = pending.find('\n')) != std::string::npos) {
-        std::string line = pending.substr(0, nl);
-        pending.erase(0, nl + 1);
-        const size_t mark = line.find_first_of("*!");
-        if (mark == std::string::npos) continue;  // echo or blank line
-        line = line.substr(mark);
-        while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
-        return line;
-      }
+      const auto now = Clock::now();
+      if (now >= deadline) return false;
+      // Rounded up, so a poll that returns 0 means the deadline has passed.
+      const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - now);
       pollfd p{fd, POLLIN, 0};
-      const int r = poll(&p, 1, options.timeout_ms);
+      const int r = poll(&p, 1, static_cast<int>(left.count()));
       if (r < 0 && errno == EINTR) continue;
-      if (r == 0)
-        throw std::runtime_error(Name() + ": no answer to '" + command + "' within " +
-                                 std::to_string(options.timeout_ms) +
-                                 " ms (is the PTU powered, on this port, at " +
-                                 std::to_string(options.ptu46.baud) + " baud?)");
+      if (r == 0) continue;
       if (r < 0 || (p.revents & (POLLERR | POLLNVAL)))
         throw std::runtime_error(Name() + ": port failed while waiting for '" + command + "'");
       char buf[256];
@@ -111,20 +99,71 @@ struct Ptu46::Impl {
         throw std::runtime_error(Name() + ": port closed while waiting for '" + command +
                                  "' (device unplugged?)");
       pending.append(buf, static_cast<size_t>(n));
+      return true;
     }
   }
 
-  /// Drops bytes left over from an earlier command (e.g. a reply that came after a timeout).
-  void Drain() {
+  /// The reply line to `command`: the next line holding '*' or '!' (echoed text before it is
+  /// skipped), within ONE deadline of timeout_ms for the whole reply, however the unit trickles
+  /// bytes, and at most ptu46::kMaxLineBytes long.
+  std::string ReadReply(const std::string& command) {
+    const auto deadline = Clock::now() + std::chrono::milliseconds(options.timeout_ms);
+    bool got_bytes = false;
+    for (;;) {
+      std::optional<std::string> line;
+      try {
+        line = ptu46::TakeReplyLine(&pending);
+      } catch (const std::runtime_error& e) {
+        out_of_sync = true;
+        throw std::runtime_error(Name() + ": " + e.what() + ", waiting for '" + command + "'");
+      }
+      if (line) return *line;
+      if (ReadSome(deadline, command)) {
+        got_bytes = true;
+        continue;
+      }
+      out_of_sync = true;  // the answer may still come, after the next command is sent
+      if (got_bytes)
+        throw std::runtime_error(Name() + ": no complete reply to '" + command + "' within " +
+                                 std::to_string(options.timeout_ms) + " ms (it sent " +
+                                 std::to_string(pending.size()) + " bytes without '*' or '!')");
+      throw std::runtime_error(Name() + ": no answer to '" + command + "' within " +
+                               std::to_string(options.timeout_ms) +
+                               " ms (is the PTU powered, on this port, at " +
+                               std::to_string(options.ptu46.baud) + " baud?)");
+    }
+  }
+
+  /// Drops bytes left over from an earlier command. After a timeout or a bad reply the unit may
+  /// still be answering that command: then the port must first stay quiet for timeout_ms, so a
+  /// late reply is discarded instead of being taken as the answer to the next command.
+  void Drain(const std::string& command) {
     pending.clear();
     char buf[256];
-    while (read(fd, buf, sizeof buf) > 0) {
+    for (std::size_t total = 0; total < (1u << 16);) {  // bounded: a babbling unit never ends
+      const ssize_t n = read(fd, buf, sizeof buf);
+      if (n <= 0) break;
+      total += static_cast<std::size_t>(n);
     }
+    if (!out_of_sync) return;
+    const auto give_up = Clock::now() + std::chrono::milliseconds(4 * options.timeout_ms);
+    for (;;) {
+      pending.clear();
+      const auto quiet_until = Clock::now() + std::chrono::milliseconds(options.timeout_ms);
+      if (!ReadSome(std::min(quiet_until, give_up), command)) {
+        if (give_up < quiet_until) break;  // bytes kept coming until give_up
+        out_of_sync = false;               // quiet for a whole timeout
+        return;
+      }
+    }
+    pending.clear();
+    throw std::runtime_error(Name() + ": keeps sending without being asked; not sending '" +
+                             command + "' (check the baud rate and the cable)");
   }
 
   std::string Command(const std::string& command) {
     if (fd < 0) throw std::runtime_error(Name() + " is closed");
-    Drain();
+    Drain(command);
     WriteAll(command + " ", command);
     const std::string reply = ReadReply(command);
     if (reply[0] == '!') throw std::runtime_error(Name() + " rejected '" + command + "': " + reply);
@@ -135,14 +174,32 @@ struct Ptu46::Impl {
 
   double Number(const std::string& command) {
     const std::string reply = Command(command);
-    double v = 0;
-    if (!LastNumber(reply, &v))
+    const std::optional<double> v = ptu46::ReplyNumber(reply);
+    if (!v) {
+      out_of_sync = true;  // garbled: whatever follows may belong to it
       throw std::runtime_error(Name() + ": reply '* " + reply + "' to '" + command +
-                               "' holds no number");
-    return v;
+                               "' is not one finite number");
+    }
+    return *v;
   }
 
-  int Steps(const std::string& command) { return static_cast<int>(std::lround(Number(command))); }
+  int Steps(const std::string& command) {
+    const double v = Number(command);
+    const std::optional<int> steps = IntegerIn<int>(v, -kMaxSteps, kMaxSteps);
+    if (!steps)
+      throw std::runtime_error(Name() + ": reply to '" + command + "' is not a position in [" +
+                               std::to_string(-kMaxSteps) + ", " + std::to_string(kMaxSteps) +
+                               "] steps");
+    return *steps;
+  }
+
+  double ArcSecondsPerStep(const std::string& command) {
+    const double v = Number(command);
+    if (!(v > 0 && v <= kMaxArcSecondsPerStep))
+      throw std::runtime_error(Name() + ": resolution " + std::to_string(v) + " from '" + command +
+                               "' is not in (0, 3600] seconds of arc per step");
+    return v;
+  }
 
   double PanAngle(int steps) const { return options.pan_sign * steps * pan_rad_per_step; }
   double TiltAngle(int steps) const { return options.tilt_sign * steps * tilt_rad_per_step; }
@@ -193,8 +250,8 @@ std::unique_ptr<Ptu46> Ptu46::Open(const std::string& port, const PanTiltOptions
 
   impl->Command("ED");  // echo off
   impl->Command("FT");  // terse feedback
-  impl->pan_rad_per_step = impl->Number("PR") * kRadPerArcSecond;
-  impl->tilt_rad_per_step = impl->Number("TR") * kRadPerArcSecond;
+  impl->pan_rad_per_step = impl->ArcSecondsPerStep("PR") * kRadPerArcSecond;
+  impl->tilt_rad_per_step = impl->ArcSecondsPerStep("TR") * kRadPerArcSecond;
   if (!(impl->pan_rad_per_step > 0) || !(impl->tilt_rad_per_step > 0))
     throw std::runtime_error(impl->Name() + ": resolution PR/TR is not positive");
   if (options.ptu46.query_device_range) {

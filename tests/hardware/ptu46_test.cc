@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -17,11 +18,13 @@
 #include <unistd.h>
 
 #include "heed/hardware/devices.h"
+#include "ptu46_reply.h"
 
 namespace heed::hw {
 namespace {
 
 using ::testing::AllOf;
+using ::testing::AnyOf;
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 
@@ -62,6 +65,18 @@ class FakePtu {
     std::lock_guard<std::mutex> lock(mutex_);
     return pan_;
   }
+  /// Answers `cmd` with these raw bytes instead (each time).
+  void SetRawReply(const std::string& cmd, const std::string& bytes) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    raw_[cmd] = bytes;
+  }
+  /// Answers the next `cmd` only after `ms` milliseconds.
+  void DelayOnce(const std::string& cmd, int ms) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    delay_[cmd] = ms;
+  }
+  /// From now on sends bytes without a line end, unasked, every 10 ms.
+  void Babble(bool on) { babble_ = on; }
 
  private:
   void Loop() {
@@ -69,6 +84,7 @@ class FakePtu {
     while (!stop_) {
       pollfd p{master_, POLLIN, 0};
       const int r = poll(&p, 1, 10);
+      if (babble_ && write(master_, "7777777777777777", 16) < 0) continue;
       if (r <= 0) continue;
       if (!(p.revents & POLLIN)) {  // slave not open (yet or any more)
         usleep(2000);
@@ -87,12 +103,19 @@ class FakePtu {
         buffer.erase(0, end + 1);
         if (cmd.empty()) continue;
         std::string reply;
+        int delay_ms = 0;
         {
           std::lock_guard<std::mutex> lock(mutex_);
           commands_.push_back(cmd);
           reply = (echo_ ? cmd + " " : std::string()) + Handle(cmd) + "\r\n";
+          if (raw_.count(cmd)) reply = raw_[cmd];
+          if (delay_.count(cmd)) {
+            delay_ms = delay_[cmd];
+            delay_.erase(cmd);
+          }
         }
         if (mode_ == Mode::kSilent) continue;
+        if (delay_ms > 0) std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
         if (write(master_, reply.data(), reply.size()) < 0) continue;
       }
     }
@@ -152,6 +175,9 @@ class FakePtu {
   std::mutex mutex_;
   std::vector<std::string> commands_;
   std::string fail_;
+  std::map<std::string, std::string> raw_;
+  std::map<std::string, int> delay_;
+  std::atomic<bool> babble_{false};
   bool echo_ = true, terse_ = false;
   int pan_ = 0, tilt_ = 0;
 };
@@ -295,6 +321,101 @@ TEST(Ptu46, MissingPortAndFactory) {
   auto unit = OpenPanTilt("ptu46:" + fake.Path(), Options());
   EXPECT_EQ(unit->Describe(), "ptu46:" + fake.Path());
   EXPECT_DOUBLE_EQ(unit->Limits().tilt_max_rad, 0.5);
+}
+
+// --- Faulty units (found by fuzzing the reply decoder and a faulty unit on a pty) ---
+
+TEST(Ptu46Reply, DecodesOneNumberAndRejectsGarbledReplies) {
+  EXPECT_EQ(ptu46::ReplyNumber("185.1428"), std::optional<double>(185.1428));
+  EXPECT_EQ(ptu46::ReplyNumber("Current Pan position is -100"), std::optional<double>(-100));
+  EXPECT_EQ(ptu46::ReplyNumber("185.1428 seconds arc per position"),
+            std::optional<double>(185.1428));
+  for (const char* bad :
+       {"", "Current", "1e999", "12#4", "3 4", "1.2.3", "0x10", "nan", "inf", "12abc", "-"})
+    EXPECT_EQ(ptu46::ReplyNumber(bad), std::nullopt) << bad;
+  // A line of 100,000 digits is refused by length before anything parses it.
+  std::string pending = "* " + std::string(100000, '9') + "\r\n";
+  EXPECT_THAT([&] { ptu46::TakeReplyLine(&pending); },
+              testing::ThrowsMessage<std::runtime_error>(HasSubstr("longer than 256")));
+  pending = "PP echo\r\n\r\n* 12 \r\n! Illegal\r\npartial";
+  EXPECT_EQ(ptu46::TakeReplyLine(&pending), std::optional<std::string>("* 12"));
+  EXPECT_EQ(ptu46::TakeReplyLine(&pending), std::optional<std::string>("! Illegal"));
+  EXPECT_EQ(ptu46::TakeReplyLine(&pending), std::nullopt);
+  EXPECT_EQ(pending, "partial");
+}
+
+TEST(Ptu46, ALongReplyLineIsRefusedNotParsed) {
+  FakePtu fake;
+  auto ptu = Ptu46::Open(fake.Path(), Options());
+  fake.SetRawReply("PP", "* " + std::string(100000, '9') + "\r\n");
+  EXPECT_THAT([&] { ptu->Read(); },
+              testing::ThrowsMessage<std::runtime_error>(AllOf(HasSubstr("ptu46:" + fake.Path()),
+                                                               HasSubstr("longer than 256"),
+                                                               HasSubstr("waiting for 'PP'"))));
+  // Once the unit behaves again, so does the port.
+  fake.SetRawReply("PP", "* 5\r\n");
+  EXPECT_EQ(ptu->Command("PP"), "5");
+}
+
+TEST(Ptu46, ABabblingUnitEndsWithinTheTimeout) {
+  FakePtu fake;
+  PanTiltOptions o = Options();
+  o.timeout_ms = 100;
+  auto ptu = Ptu46::Open(fake.Path(), o);
+  fake.SetRawReply("PP", "");  // no reply line at all, only the babble
+  fake.Babble(true);
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_THAT([&] { ptu->Read(); }, testing::ThrowsMessage<std::runtime_error>(
+                                        AnyOf(HasSubstr("no complete reply to 'PP' within 100 ms"),
+                                              HasSubstr("keeps sending"))));
+  // And the next command refuses to talk over it, instead of hanging.
+  EXPECT_THAT([&] { ptu->Command("TP"); },
+              testing::ThrowsMessage<std::runtime_error>(HasSubstr("keeps sending")));
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_LT(s, 5.0);  // bounded (a hang would never return), not a speed target
+  fake.Babble(false);
+}
+
+TEST(Ptu46, AReplyAfterATimeoutIsNotTakenAsTheNextAnswer) {
+  FakePtu fake;
+  PanTiltOptions o = Options();
+  o.timeout_ms = 100;
+  auto ptu = Ptu46::Open(fake.Path(), o);
+  ptu->MoveTo(0.5, 0.2);  // pan 557, tilt 223 steps
+  fake.DelayOnce("PP", 150);
+  EXPECT_THAT([&] { ptu->Read(); }, testing::ThrowsMessage<std::runtime_error>(
+                                        HasSubstr("no answer to 'PP' within 100 ms")));
+  // The late "* 557" arrives while heed waits for quiet; the tilt query gets its own answer.
+  EXPECT_EQ(ptu->Command("TP"), "223");
+  const PanTiltState s = ptu->Read();
+  EXPECT_NEAR(s.pan_rad, 557 * kRadPerStep, 1e-12);
+  EXPECT_NEAR(s.tilt_rad, 223 * kRadPerStep, 1e-12);
+}
+
+TEST(Ptu46, GarbledAndImpossibleRepliesAreRejected) {
+  FakePtu fake;
+  auto ptu = Ptu46::Open(fake.Path(), Options());
+  const std::pair<const char*, const char*> cases[] = {
+      {"* 1e999\r\n", "reply '* 1e999' to 'PP' is not one finite number"},
+      {"* 3#1@4 5\r\n", "reply '* 3#1@4 5' to 'PP' is not one finite number"},
+      {"* 12 34\r\n", "is not one finite number"},
+      {"* 99999999999\r\n", "reply to 'PP' is not a position in [-100000, 100000] steps"},
+      {"* 12.5\r\n", "is not a position"},
+  };
+  for (const auto& [reply, message] : cases) {
+    fake.SetRawReply("PP", reply);
+    EXPECT_THAT([&] { ptu->Read(); },
+                testing::ThrowsMessage<std::runtime_error>(HasSubstr(message)))
+        << reply;
+  }
+}
+
+TEST(Ptu46, AnImpossibleResolutionFailsTheOpen) {
+  FakePtu fake;
+  fake.SetRawReply("PR", "* 0\r\n");
+  EXPECT_THAT([&] { Ptu46::Open(fake.Path(), Options()); },
+              testing::ThrowsMessage<std::runtime_error>(
+                  HasSubstr("resolution 0.000000 from 'PR' is not in (0, 3600]")));
 }
 
 }  // namespace
