@@ -137,7 +137,7 @@ struct Ptu46::Impl {
   /// Drops bytes left over from an earlier command. After a timeout or a bad reply the unit may
   /// still be answering that command: then the port must first stay quiet for timeout_ms, so a
   /// late reply is discarded instead of being taken as the answer to the next command.
-  void Drain(const std::string& command) {
+  void Drain(const std::string& command, bool resync) {
     pending.clear();
     char buf[256];
     for (std::size_t total = 0; total < (1u << 16);) {  // bounded: a babbling unit never ends
@@ -145,7 +145,7 @@ struct Ptu46::Impl {
       if (n <= 0) break;
       total += static_cast<std::size_t>(n);
     }
-    if (!out_of_sync) return;
+    if (!out_of_sync || !resync) return;
     const auto give_up = Clock::now() + std::chrono::milliseconds(4 * options.timeout_ms);
     for (;;) {
       pending.clear();
@@ -161,9 +161,10 @@ struct Ptu46::Impl {
                              command + "' (check the baud rate and the cable)");
   }
 
-  std::string Command(const std::string& command) {
+  /// `resync` false: send at once even when a late reply may be due (the halt of Stop()).
+  std::string Command(const std::string& command, bool resync = true) {
     if (fd < 0) throw std::runtime_error(Name() + " is closed");
-    Drain(command);
+    Drain(command, resync);
     WriteAll(command + " ", command);
     const std::string reply = ReadReply(command);
     if (reply[0] == '!') throw std::runtime_error(Name() + " rejected '" + command + "': " + reply);
@@ -330,7 +331,7 @@ void Ptu46::Stop() noexcept {
   }
   // Each command on its own: a failing halt must not keep the hold power from being set.
   try {
-    impl_->Command("H");
+    impl_->Command("H", /*resync=*/false);  // halt first, whatever state the line is in
   } catch (...) {
   }
   if (hold != nullptr) {

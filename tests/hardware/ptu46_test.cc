@@ -373,6 +373,11 @@ TEST(Ptu46, ABabblingUnitEndsWithinTheTimeout) {
               testing::ThrowsMessage<std::runtime_error>(HasSubstr("keeps sending")));
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_LT(s, 5.0);  // bounded (a hang would never return), not a speed target
+  // Stop sends the halt at once, without waiting for the line to go quiet.
+  fake.ClearCommands();
+  ptu->Stop();
+  ASSERT_FALSE(fake.Commands().empty());
+  EXPECT_EQ(fake.Commands().front(), "H");
   fake.Babble(false);
 }
 
