@@ -1,6 +1,7 @@
 #include "heed/hardware/trackerpod.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -83,6 +84,9 @@ struct TrackerPod::Impl {
         case LIBUSB_ERROR_TIMEOUT:
           os << "no answer within " << options.timeout_ms << " ms";
           break;
+        case LIBUSB_ERROR_IO:
+          os << "I/O error (a cable fault, or the device being unplugged)";
+          break;
         case LIBUSB_ERROR_PIPE:
           os << "the device stalled (rejected the request); the TrackerPod USB encoding is "
                 "UNVERIFIED, see hardware/README.md";
@@ -98,11 +102,21 @@ struct TrackerPod::Impl {
 
   tp::Position ReadSteps() {
     const std::vector<uint8_t> reply = Transfer(tp::EncodeGetPosition());
+    tp::Position p;
     try {
-      return tp::DecodePosition(reply.data(), reply.size());
+      p = tp::DecodePosition(reply.data(), reply.size());
     } catch (const std::runtime_error& e) {
       throw std::runtime_error(Name() + ": " + e.what());
     }
+    // A reply of the right length can still be impossible: beyond the mechanical range.
+    const TrackerPodSettings& s = options.trackerpod;
+    if (std::abs(p.pan_steps) > s.pan_range_steps || std::abs(p.tilt_steps) > s.tilt_range_steps)
+      throw std::runtime_error(Name() + ": position reply pan " + std::to_string(p.pan_steps) +
+                               ", tilt " + std::to_string(p.tilt_steps) +
+                               " steps is outside the device's range (+-" +
+                               std::to_string(s.pan_range_steps) + ", +-" +
+                               std::to_string(s.tilt_range_steps) + "): a garbled reply");
+    return p;
   }
 
   double PanAngle(int steps) const {

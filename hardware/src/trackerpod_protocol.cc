@@ -75,13 +75,19 @@ ControlTransfer EncodeSetLed(bool on) { return Out(Request::kSetLed, on ? 1 : 0,
 ControlTransfer EncodeMotorsOff() { return Out(Request::kMotorsOff, 0, 0); }
 
 Position DecodePosition(const uint8_t* data, size_t size) {
-  if (data == nullptr || size < kPositionReplyBytes)
+  if (data == nullptr || size != kPositionReplyBytes)
     throw std::runtime_error("TrackerPod position reply has " + std::to_string(size) +
                              " bytes, expected " + std::to_string(kPositionReplyBytes));
+  if ((data[4] & ~kFlagMoving) != 0) {
+    std::ostringstream os;
+    os << "TrackerPod position reply has flags 0x" << std::hex << static_cast<int>(data[4])
+       << ", expected only bit 0 (moving): not a position reply";
+    throw std::runtime_error(os.str());
+  }
   Position p;
   p.pan_steps = static_cast<int16_t>(static_cast<uint16_t>(data[0] | (data[1] << 8)));
   p.tilt_steps = static_cast<int16_t>(static_cast<uint16_t>(data[2] | (data[3] << 8)));
-  p.moving = (data[4] & 0x01) != 0;
+  p.moving = (data[4] & kFlagMoving) != 0;
   return p;
 }
 

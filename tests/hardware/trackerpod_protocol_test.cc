@@ -43,6 +43,11 @@ TEST(TrackerPodProtocol, DecodesPositionReplies) {
   EXPECT_TRUE(p.moving);
   EXPECT_THAT([&] { DecodePosition(reply, 3); },
               testing::ThrowsMessage<std::runtime_error>(HasSubstr("has 3 bytes, expected 5")));
+  const uint8_t flagged[5] = {0, 0, 0, 0, 0x03};
+  EXPECT_THAT([&] { DecodePosition(flagged, 5); },
+              testing::ThrowsMessage<std::runtime_error>(HasSubstr("has flags 0x3")));
+  EXPECT_THAT([&] { DecodePosition(reply, 6); },
+              testing::ThrowsMessage<std::runtime_error>(HasSubstr("has 6 bytes, expected 5")));
   EXPECT_EQ(RequestName(0x06), "motors_off");
   EXPECT_EQ(RequestName(0x42), "unknown(0x42)");
 }

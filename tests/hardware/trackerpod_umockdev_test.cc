@@ -41,7 +41,7 @@ constexpr const char* kDescriptors =
 
 class FakeTrackerPod {
  public:
-  enum class Fault { kNone, kStall, kTimeout };
+  enum class Fault { kNone, kStall, kTimeout, kIoError };
 
   struct Urb {
     UMockdevIoctlData* data = nullptr;  // our reference
@@ -92,6 +92,16 @@ class FakeTrackerPod {
   void Unplug() {
     std::lock_guard<std::mutex> lock(mutex_);
     unplugged_ = true;
+  }
+  /// Unplugs itself when the n-th control transfer (from 1) is submitted.
+  void UnplugAtTransfer(int n) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    unplug_at_ = n;
+  }
+  /// Answers position reads with these bytes instead of the position.
+  void SetPositionReply(std::vector<uint8_t> bytes) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    position_reply_ = std::move(bytes);
   }
   void SetMoving(bool moving) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -188,6 +198,7 @@ class FakeTrackerPod {
   }
 
   gboolean Submit(UMockdevIoctlClient* client, UMockdevIoctlData* arg) {
+    if (unplug_at_ > 0 && ++submitted_ >= unplug_at_) unplugged_ = true;
     if (unplugged_) {
       umockdev_ioctl_client_complete(client, -1, ENODEV);
       return TRUE;
@@ -213,6 +224,7 @@ class FakeTrackerPod {
     if (fault_ != Fault::kNone && request == fault_request_) {
       if (fault_ == Fault::kStall) u.status = -EPIPE;
       if (fault_ == Fault::kTimeout) u.complete = false;
+      if (fault_ == Fault::kIoError) u.status = -EPROTO;  // what a failing cable gives
     } else if (setup[0] == tp::kRequestTypeOut) {
       switch (static_cast<tp::Request>(request)) {
         case tp::Request::kMoveAbsolute:
@@ -242,6 +254,7 @@ class FakeTrackerPod {
       u.reply = {static_cast<uint8_t>(pan_ & 0xFF), static_cast<uint8_t>((pan_ >> 8) & 0xFF),
                  static_cast<uint8_t>(tilt_ & 0xFF), static_cast<uint8_t>((tilt_ >> 8) & 0xFF),
                  static_cast<uint8_t>(moving_ ? 1 : 0)};
+      if (!position_reply_.empty()) u.reply = position_reply_;
       u.actual_length = static_cast<int>(u.reply.size());
     } else {
       u.status = -EPIPE;
@@ -281,6 +294,8 @@ class FakeTrackerPod {
   Fault fault_ = Fault::kNone;
   uint8_t fault_request_ = 0;
   bool unplugged_ = false;
+  int unplug_at_ = 0, submitted_ = 0;
+  std::vector<uint8_t> position_reply_;
   bool moving_ = false;
   int pan_ = 0, tilt_ = 0, step_size_ = 0;
   bool motors_on_ = false, led_ = false;
@@ -477,6 +492,56 @@ TEST_F(TrackerPodTest, PermissionDeniedMessageExplainsTheUdevRule) {
   EXPECT_THAT(
       m, AllOf(HasSubstr("USB bus 1 device 7, 0c35:0001"), HasSubstr("Permission denied"),
                HasSubstr("60-heed-trackerpod.rules"), HasSubstr("udevadm control --reload-rules")));
+}
+
+TEST_F(TrackerPodTest, UnpluggedDuringOpen) {
+  FakeTrackerPod fake;
+  fake.UnplugAtTransfer(2);  // set_step_size goes through, the first position read does not
+  EXPECT_THAT([] { TrackerPod::Open(TrackerPodTest::Options()); },
+              testing::ThrowsMessage<std::runtime_error>(
+                  AllOf(HasSubstr("trackerpod (USB bus 1 device 1, 0c35:0001)"),
+                        HasSubstr("get_position"), HasSubstr("the device disappeared"))));
+  // The read never reached the device, and nothing more is tried on a device that is gone
+  // (no motors_off on the way out).
+  EXPECT_THAT(fake.Requests(), ElementsAre("set_step_size"));
+}
+
+TEST_F(TrackerPodTest, AnIoErrorIsReportedAsSuch) {
+  FakeTrackerPod fake;
+  auto pod = TrackerPod::Open(Options());
+  fake.SetFault(FakeTrackerPod::Fault::kIoError, tp::Request::kGetPosition);
+  EXPECT_THAT([&] { pod->Read(); },
+              testing::ThrowsMessage<std::runtime_error>(
+                  AllOf(HasSubstr("get_position"),
+                        HasSubstr("I/O error (a cable fault, or the device being unplugged)"))));
+  // An I/O error is not taken as "gone": once the cable holds, the device works again.
+  fake.SetFault(FakeTrackerPod::Fault::kNone, tp::Request::kGetPosition);
+  EXPECT_NO_THROW(pod->Read());
+}
+
+TEST_F(TrackerPodTest, ImpossibleReadingsOfTheRightLengthAreRejected) {
+  FakeTrackerPod fake;
+  auto pod = TrackerPod::Open(Options());
+  // pan 30000 steps: 5 bytes, but far outside the +-70 steps of the device.
+  fake.SetPositionReply({0x30, 0x75, 0x00, 0x00, 0x00});
+  EXPECT_THAT([&] { pod->Read(); },
+              testing::ThrowsMessage<std::runtime_error>(
+                  AllOf(HasSubstr("position reply pan 30000, tilt 0 steps is outside the "
+                                  "device's range (+-70, +-50)"),
+                        HasSubstr("trackerpod (USB bus 1 device 1"))));
+  fake.SetPositionReply({0x00, 0x00, 0x00, 0x00, 0x80});  // a flag bit that does not exist
+  EXPECT_THAT([&] { pod->Read(); }, testing::ThrowsMessage<std::runtime_error>(
+                                        HasSubstr("has flags 0x80, expected only bit 0")));
+  fake.SetPositionReply({0x00, 0x00, 0x00, 0x00, 0x00, 0x00});  // one byte too many
+  EXPECT_THAT([&] { pod->Read(); },
+              testing::ThrowsMessage<std::runtime_error>(HasSubstr("has 6 bytes, expected 5")));
+  fake.SetPositionReply({});
+  EXPECT_NO_THROW(pod->Read());
+  // Relative moves start from a read-back: an impossible one moves nothing.
+  fake.SetPositionReply({0x00, 0x00, 0xff, 0x7f, 0x00});  // tilt 32767
+  fake.Clear();
+  EXPECT_THROW(pod->MoveBy(0.01, 0.0), std::runtime_error);
+  EXPECT_THAT(fake.Requests(), ElementsAre("get_position"));
 }
 
 }  // namespace

@@ -37,6 +37,7 @@ enum class Request : uint8_t {
 constexpr uint8_t kRequestTypeOut = 0x40;  ///< vendor, host-to-device, device
 constexpr uint8_t kRequestTypeIn = 0xC0;   ///< vendor, device-to-host, device
 constexpr uint16_t kPositionReplyBytes = 5;
+constexpr uint8_t kFlagMoving = 0x01;  ///< the one flag bit; the others are 0
 constexpr int kMinStepSize = 1;
 constexpr int kMaxStepSize = 5;
 
@@ -69,7 +70,8 @@ ControlTransfer EncodeSetStepSize(int step_size);  ///< 1..5, else std::out_of_r
 ControlTransfer EncodeSetLed(bool on);
 ControlTransfer EncodeMotorsOff();
 
-/// Decodes the position reply; throws std::runtime_error naming the length when it is short.
+/// Decodes the position reply; throws std::runtime_error naming the length when it is not
+/// exactly kPositionReplyBytes, or the flags when a bit other than kFlagMoving is set.
 Position DecodePosition(const uint8_t* data, size_t size);
 
 /// Inverse of the encoders, for fake devices in tests and for reading captures: the request
