@@ -26,6 +26,7 @@ option(HEED_BUILD_TESTS "Build the unit tests" ON)
 option(HEED_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
 option(HEED_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HEED_WERROR "Treat warnings as errors" OFF)
+option(HEED_BUILD_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; instruments everything)" OFF)
 
 # ccache, when installed, makes rebuilds and builds of other checkouts of the same sources cheap.
 find_program(HEED_CCACHE ccache)
@@ -40,6 +41,16 @@ if(HEED_WERROR)
 endif()
 if(HEED_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(HEED_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HEED_BUILD_FUZZ needs clang (CC=clang CXX=clang++): libFuzzer, and UBSan's "
+                        "float-cast-overflow check, which gcc lacks")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -73,4 +84,7 @@ endif()
 add_subdirectory(tools)
 if(HEED_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(HEED_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -10,6 +10,8 @@ packages=(
   libusb-1.0-0-dev libdc1394-dev umockdev libumockdev-dev
   nlohmann-json3-dev libyaml-cpp-dev libcli11-dev
   libtinyxml2-dev  # OpenCV stereo calibration files in XML (hardware/)
+  clang            # tools/dev.sh fuzz: libFuzzer targets (tests/fuzz)
+  libclang-rt-dev  # tools/dev.sh fuzz: the fuzzer and sanitizer runtimes
   libgtest-dev libgmock-dev libbenchmark-dev
   python-matplotlib-data
   xvfb xauth    # tests only: the live view window in a virtual X server

@@ -1,0 +1,18 @@
+# A fast walker (2 m/s) crosses close to the robot: never interested.
+name: fast walker
+description: A person hurries past at 1.8 m, 2 m/s.
+duration_s: 8
+frame_rate_hz: 15
+seeds: [1, 2, 3, 4, 5]
+people:
+  - id: 1
+    character: {face: procedural, face_seed: 10}
+    start_m: [1.8, 2.6]
+    start_yaw_deg: -90
+    script:
+      - {at_s: 0.5, do: leave, target_m: [1.8, -2.8], speed_m_s: 2.0}
+# Thresholds: what the tracker achieves today, as the median over the five seeds (heed run
+# checks the medians), tightened as it improves.
+expect:
+  - {metric: interest.attention_without_intent_s, op: "<=", value: 0.0}
+  - {metric: interest.attention_unmatched_s, op: "<=", value: 0.0}

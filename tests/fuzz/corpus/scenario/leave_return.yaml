@@ -1,0 +1,22 @@
+# A person who leaves and returns: attention is lost, then regained.
+name: leaves and returns
+description: Faces the robot, walks out of view, comes back and faces it again.
+duration_s: 24
+frame_rate_hz: 15
+seeds: [1, 2, 3, 4, 5]
+people:
+  - id: 1
+    character: {face: photo}
+    start_m: [2.0, 0.0]
+    script:
+      - {at_s: 0, do: face_robot}
+      - {at_s: 7, do: walk_to, target_m: [2.5, 2.6], speed_m_s: 1.0}
+      - {at_s: 11, do: walk_to, target_m: [2.0, 0.1], speed_m_s: 1.0}
+      - {at_s: 14, do: face_robot}
+    intent: [[0.5, 7], [14.5, 24]]
+# Thresholds: what the tracker achieves today, as the median over the five seeds (heed run
+# checks the medians), tightened as it improves.
+expect:
+  - {metric: interest.intervals_attended, op: ">=", value: 2}
+  - {metric: interest.f1, op: ">=", value: 0.93}
+  - {metric: interest.precision, op: ">=", value: 0.95}

@@ -1,0 +1,29 @@
+# Seed 2.3, claim 1: several people are tracked; attention stays on one.
+name: two people, one interested
+description: Person 1 comes to the robot and faces it; person 2 stands to the side, turned away.
+duration_s: 18
+frame_rate_hz: 15
+seeds: [1, 2, 3, 4, 5]
+people:
+  - id: 1
+    character: {height_m: 1.78, face: photo, shirt: [0.2, 0.3, 0.6]}
+    start_m: [4.5, 1.0]
+    script:
+      - {at_s: 0, do: walk_to, target_m: [2.0, 0.2], speed_m_s: 0.8}
+      - {at_s: 4, do: face_robot}
+    intent: [[4.5, 18]]
+  - id: 2
+    character: {height_m: 1.65, face: procedural, face_seed: 5, shirt: [0.6, 0.2, 0.2], hair: long}
+    start_m: [2.8, -1.0]
+    start_yaw_deg: 90
+    script:
+      - {at_s: 0, do: stand}
+      - {at_s: 8, do: walk_to, target_m: [3.2, -1.4], speed_m_s: 0.5}
+      - {at_s: 10, do: look_away, yaw_deg: 80}
+# Thresholds: what the tracker achieves today, as the median over the five seeds (heed run
+# checks the medians), tightened as it improves.
+expect:
+  - {metric: tracking_3d.identity.idf1, op: ">=", value: 0.93}
+  - {metric: interest.precision, op: ">=", value: 0.95}
+  - {metric: interest.attention_switches, op: "<=", value: 0}
+  - {metric: interest.attention_without_intent_s, op: "<=", value: 0.5}

@@ -1,0 +1,19 @@
+# Seed 2.3, claim 2: people walking by, not interested, are not picked up as interested.
+name: walker passes by
+description: A person crosses the room at 2.5 m without looking at the robot.
+duration_s: 12
+frame_rate_hz: 15
+seeds: [1, 2, 3, 4, 5]
+people:
+  - id: 1
+    character: {face: procedural, face_seed: 3}
+    start_m: [2.5, 2.6]
+    start_yaw_deg: -90
+    script:
+      - {at_s: 0, do: walk_to, target_m: [2.5, -2.6], speed_m_s: 1.0}
+      - {at_s: 6, do: leave, target_m: [3.5, -2.8], speed_m_s: 1.0}
+# Thresholds: what the tracker achieves today, as the median over the five seeds (heed run
+# checks the medians), tightened as it improves.
+expect:
+  - {metric: interest.attention_without_intent_s, op: "<=", value: 0.0}
+  - {metric: interest.attention_unmatched_s, op: "<=", value: 0.0}
