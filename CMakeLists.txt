@@ -61,6 +61,7 @@ endif()
 
 add_subdirectory(tracker)
 add_subdirectory(io)
+add_subdirectory(mcap)
 add_subdirectory(scoring)
 add_subdirectory(scenes)
 if(HEED_BUILD_SIM)

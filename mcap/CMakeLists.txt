@@ -1,0 +1,11 @@
+# MCAP files for Foxglove and the ROS tools: the format (writer.h, from the public specification)
+# and heed's content in it (run_writer.h). zstd and zlib (CRC-32) from Debian; base64 from OpenSSL.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HEED_ZSTD REQUIRED IMPORTED_TARGET libzstd)
+find_package(ZLIB REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+add_library(heed_mcap src/writer.cc src/run_writer.cc src/foxglove_schemas.cc)
+target_include_directories(heed_mcap PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(heed_mcap PUBLIC heed_tracker heed_io nlohmann_json::nlohmann_json
+                                PRIVATE PkgConfig::HEED_ZSTD ZLIB::ZLIB OpenSSL::Crypto
+                                        opencv_imgcodecs)
