@@ -25,6 +25,8 @@ if(TARGET heed_hardware)
 endif()
 
 add_executable(heed heed/main.cc)
+target_sources(heed PRIVATE heed/export_mcap.cc)  # heed export-mcap
+target_link_libraries(heed PRIVATE heed_mcap)
 target_link_libraries(heed PRIVATE heed_cli_lib CLI11::CLI11)
 target_compile_definitions(heed PRIVATE HEED_VERSION="${PROJECT_VERSION}"
                                         HEED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -16,6 +16,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "export_mcap.h"
 #include "heed/cli/batch.h"
 #include "heed/cli/live.h"
 #include "heed/cli/progress.h"
@@ -346,6 +347,8 @@ int main(int argc, char** argv) {
   record_cmd->add_option("--out", record_out, "Folder for the tracker's outputs")
       ->capture_default_str();
   record_cmd->add_flag("--view", record_view, "Show the live view window (heed-view)");
+
+  heed::cli::AddExportMcapCommand(app);
 
   auto* devices = app.add_subcommand("devices", "List the cameras and pan/tilt units connected");
 

@@ -1,0 +1,171 @@
+// heed export-mcap (export_mcap.h): reads the session frame by frame through the same
+// SessionReader as heed replay, pairs each frame with its outputs.jsonl line and ground truth,
+// and hands it to the MCAP run writer.
+#include "export_mcap.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <stdexcept>
+
+#include <opencv2/imgproc.hpp>
+
+#include "heed/cli/tracker_params_io.h"
+#include "heed/io/json.h"
+#include "heed/io/session.h"
+#include "heed/io/tracker_output_json.h"
+#include "heed/mcap/run_writer.h"
+#include "heed/scenes/scenario.h"
+#include "heed/tracker/stereo_matcher.h"
+
+namespace heed::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// What a simulator session's run.json tells: where the rig stood, the tracker parameters, and
+// the seed and mode (io/README.md).
+void ApplyRunJson(const fs::path& run_json, const io::SessionInfo& session, mcap::RunInfo* info) {
+  std::ifstream in(run_json);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(run_json.string() + ": not JSON: " + e.what());
+  }
+  const std::string where = run_json.string();
+  const std::string path = io::Require<std::string>(j, "scenario_path", where);
+  const scenes::Scenario s =
+      scenes::ParseScenario(io::Require<std::string>(j, "scenario_yaml", where), path);
+  ApplyTrackerOverrides(s.tracker_params, path, &info->params);
+  info->X_WP = heed::X_WP(s.rig.position_W_mm.x(), s.rig.position_W_mm.y(),
+                          session.rig.base_height_mm, s.rig.yaw_rad);
+  info->metadata["scenario_path"] = path;
+  info->metadata["mode"] = io::Require<std::string>(j, "mode", where);
+  if (j.contains("seed")) info->metadata["seed"] = j["seed"].dump();
+}
+
+}  // namespace
+
+namespace {
+
+ExportMcapSummary Export(const ExportMcapOptions& options) {
+  io::SessionReader reader(options.session_dir);  // checks every line and image first
+  const fs::path dir(options.session_dir);
+  ExportMcapSummary summary;
+
+  // The tracker's decisions, one line per session frame.
+  fs::path outputs_path;
+  if (!options.run_dir.empty()) {
+    outputs_path = fs::path(options.run_dir) / "outputs.jsonl";
+    if (!fs::exists(outputs_path)) {
+      throw std::invalid_argument("--run " + options.run_dir +
+                                  ": no outputs.jsonl there (the --out folder of heed run or "
+                                  "heed replay)");
+    }
+  } else if (fs::exists(dir / "outputs.jsonl")) {
+    outputs_path = dir / "outputs.jsonl";
+  }
+  std::vector<TrackerOutput> outputs;
+  if (!outputs_path.empty()) {
+    outputs = io::ReadTrackerOutputs(outputs_path.string());
+    if (outputs.size() != reader.frame_count()) {
+      throw std::invalid_argument(outputs_path.string() + ": " + std::to_string(outputs.size()) +
+                                  " lines, but the session " + options.session_dir + " has " +
+                                  std::to_string(reader.frame_count()) +
+                                  " frames: not a run of this session");
+    }
+    summary.outputs = outputs_path.string();
+  }
+
+  mcap::RunInfo info;
+  info.camera = reader.info().camera;
+  info.rig = reader.info().rig;
+  info.X_WP = heed::X_WP(0.0, 0.0, info.rig.base_height_mm, 0.0);
+  info.metadata["source"] = reader.info().source;
+  info.metadata["session"] = options.session_dir;
+  if (!summary.outputs.empty()) info.metadata["outputs"] = summary.outputs;
+  if (fs::exists(dir / "run.json")) ApplyRunJson(dir / "run.json", reader.info(), &info);
+
+  mcap::RunWriter writer;
+  writer.Open(options.file, info);
+  // Depth for sessions without a stored disparity: the tracker's matcher at the tracker's offset.
+  StereoMatcher matcher{StereoMatcherConfig{}};
+  StereoFrame frame;
+  cv::Mat left_grey, right_grey;
+  for (std::size_t i = 0; reader.Grab(&frame); ++i) {
+    mcap::RunFrame f;
+    f.frame = &frame;
+    if (!outputs.empty()) {
+      const TrackerOutput& o = outputs[i];
+      if (std::abs(o.timestamp_s - frame.timestamp_s) > 1e-6) {
+        throw std::invalid_argument(summary.outputs + ":" + std::to_string(i + 1) +
+                                    ".t_s: " + std::to_string(o.timestamp_s) +
+                                    " s, but the session's frame " + std::to_string(i) + " is at " +
+                                    std::to_string(frame.timestamp_s) + " s");
+      }
+      f.output = &o;
+    }
+    if (frame.disparity_px16.empty() && !frame.right_bgr.empty()) {
+      cv::cvtColor(frame.left_bgr, left_grey, cv::COLOR_BGR2GRAY);
+      cv::cvtColor(frame.right_bgr, right_grey, cv::COLOR_BGR2GRAY);
+      matcher.Compute(left_grey, right_grey, f.output ? f.output->horopter_offset_px : 0,
+                      &frame.disparity_px16);
+    }
+    f.ground_truth = reader.LastGroundTruth();
+    if (f.ground_truth) {
+      summary.ground_truth = true;
+      f.ground_truth_where = (dir / "ground_truth.jsonl").string() + ":" + std::to_string(i + 1);
+    }
+    writer.WriteFrame(f);
+    frame.disparity_px16.release();  // the next Grab sets it only when the session has one
+  }
+  writer.Close();
+  summary.frames = writer.frames_written();
+  summary.messages = writer.statistics().message_count;
+  summary.channels = writer.statistics().channel_count;
+  summary.chunks = writer.statistics().chunk_count;
+  return summary;
+}
+
+}  // namespace
+
+ExportMcapSummary ExportMcap(const ExportMcapOptions& options) {
+  try {
+    return Export(options);
+  } catch (...) {
+    std::error_code ec;  // leave no half-written file behind
+    if (fs::exists(options.file, ec)) fs::remove(options.file, ec);
+    throw;
+  }
+}
+
+void AddExportMcapCommand(CLI::App& app) {
+  auto options = std::make_shared<ExportMcapOptions>();
+  auto* cmd = app.add_subcommand(
+      "export-mcap", "Write a session (and a run's outputs) as an MCAP file for Foxglove");
+  cmd->add_option("SESSION", options->session_dir, "Session folder (io/README.md)")->required();
+  cmd->add_option("FILE", options->file, "MCAP file to write")->required();
+  cmd->add_option("--run", options->run_dir,
+                  "A run's --out folder whose outputs.jsonl to include (default: SESSION's own "
+                  "outputs.jsonl, if any)");
+  cmd->callback([options] {
+    try {
+      const ExportMcapSummary s = ExportMcap(*options);
+      std::printf(
+          "wrote %s: %lld frames, %llu messages on %u channels in %u chunks; tracker outputs: "
+          "%s; ground truth: %s\n",
+          options->file.c_str(), static_cast<long long>(s.frames),
+          static_cast<unsigned long long>(s.messages), s.channels, s.chunks,
+          s.outputs.empty() ? "none" : s.outputs.c_str(), s.ground_truth ? "yes" : "none");
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "heed: %s\n", e.what());
+      throw CLI::RuntimeError(2);  // bad input
+    }
+  });
+}
+
+}  // namespace heed::cli
