@@ -12,7 +12,20 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python-matplotlib-data
   xvfb xauth    # tests only: the live view window in a virtual X server
+  libzstd-dev zlib1g-dev libssl-dev  # MCAP files: zstd chunks, CRC-32, base64
+  nodejs        # tests only: the MCAP read-back (tests/mcap/reader)
 )
+# npm ships inside some nodejs builds; Debian's own package only when it is missing.
+command -v npm >/dev/null || packages+=(npm)
+
+# Tests only: @mcap/core reads heed's MCAP files back (versions pinned in package-lock.json).
+npm_test_tools() {
+  local dir
+  dir="$(dirname "$(readlink -f "$0")")/../tests/mcap/reader"
+  [ -f "$dir/node_modules/@mcap/core/package.json" ] && return 0
+  echo "setup: npm ci in tests/mcap/reader"
+  (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error)
+}
 
 missing=()
 for p in "${packages[@]}"; do
@@ -23,6 +36,7 @@ done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: all ${#packages[@]} packages are installed"
+  npm_test_tools
   exit 0
 fi
 
@@ -38,3 +52,4 @@ echo "setup: installing ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
 "${sudo_cmd[@]}" apt-get update -qq
 "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+npm_test_tools

@@ -180,6 +180,20 @@ void RunWriter::Publish(const std::string& topic, const std::string& schema, std
   writer_.Write(channel, t_ns, t_ns, message.dump());
 }
 
+void RunWriter::PublishBytes(const std::string& topic, const std::string& schema,
+                             std::uint64_t t_ns, const json& fields, const std::string& base64) {
+  // {"data":"<base64>", <fields>}: base64 needs no JSON escaping, so the long string is spliced
+  // in rather than scanned by the serialiser (the bulk of an export's time otherwise).
+  const std::string rest = fields.dump();  // "{...}", never empty: fields has a timestamp
+  std::string text;
+  text.reserve(base64.size() + rest.size() + 12);
+  text += "{\"data\":\"";
+  text += base64;
+  text += "\",";
+  text.append(rest, 1, std::string::npos);
+  writer_.Write(Channel(topic, schema), t_ns, t_ns, text);
+}
+
 void RunWriter::WriteFrame(const RunFrame& f) {
   if (!f.frame) throw std::invalid_argument("MCAP: RunFrame without a frame");
   const std::uint64_t t_ns = ToNanoseconds(f.frame->timestamp_s);
@@ -206,17 +220,13 @@ void RunWriter::WriteFrame(const RunFrame& f) {
 void RunWriter::WriteImages(const RunFrame& f, std::uint64_t t_ns) {
   const StereoFrame& s = *f.frame;
   const std::string left = !f.left_png.empty() ? f.left_png : EncodePng(s.left_bgr, "left");
-  Publish(
-      "/stereo/left/image/compressed", "foxglove.CompressedImage", t_ns,
-      {{"timestamp", Stamp(t_ns)}, {"frame_id", "L"}, {"data", Base64(left)}, {"format", "png"}});
+  PublishBytes("/stereo/left/image/compressed", "foxglove.CompressedImage", t_ns,
+               {{"timestamp", Stamp(t_ns)}, {"frame_id", "L"}, {"format", "png"}}, Base64(left));
   std::string right = f.right_png;
   if (right.empty() && !s.right_bgr.empty()) right = EncodePng(s.right_bgr, "right");
   if (!right.empty()) {
-    Publish("/stereo/right/image/compressed", "foxglove.CompressedImage", t_ns,
-            {{"timestamp", Stamp(t_ns)},
-             {"frame_id", "R"},
-             {"data", Base64(right)},
-             {"format", "png"}});
+    PublishBytes("/stereo/right/image/compressed", "foxglove.CompressedImage", t_ns,
+                 {{"timestamp", Stamp(t_ns)}, {"frame_id", "R"}, {"format", "png"}}, Base64(right));
   }
   const CameraModel& c = info_.camera;
   Publish("/stereo/left/camera_info", "foxglove.CameraCalibration", t_ns,
@@ -227,14 +237,14 @@ void RunWriter::WriteImages(const RunFrame& f, std::uint64_t t_ns) {
   if (!depth.empty()) {
     static_assert(std::endian::native == std::endian::little, "16UC1 data is little-endian");
     const cv::Mat packed = depth.isContinuous() ? depth : depth.clone();
-    Publish("/stereo/depth/image", "foxglove.RawImage", t_ns,
-            {{"timestamp", Stamp(t_ns)},
-             {"frame_id", "L"},
-             {"width", packed.cols},
-             {"height", packed.rows},
-             {"encoding", "16UC1"},
-             {"step", packed.cols * 2},
-             {"data", Base64(packed.data, packed.total() * 2)}});
+    PublishBytes("/stereo/depth/image", "foxglove.RawImage", t_ns,
+                 {{"timestamp", Stamp(t_ns)},
+                  {"frame_id", "L"},
+                  {"width", packed.cols},
+                  {"height", packed.rows},
+                  {"encoding", "16UC1"},
+                  {"step", packed.cols * 2}},
+                 Base64(packed.data, packed.total() * 2));
   }
 }
 

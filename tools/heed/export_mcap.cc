@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <memory>
 #include <stdexcept>
 
@@ -48,9 +49,31 @@ void ApplyRunJson(const fs::path& run_json, const io::SessionInfo& session, mcap
   if (j.contains("seed")) info->metadata["seed"] = j["seed"].dump();
 }
 
-}  // namespace
+// The stored PNG files of every frame (frames.jsonl, already checked by SessionReader), so the
+// images go into the MCAP file as they are instead of being decoded and encoded again.
+struct StoredImages {
+  std::string left, right;
+};
+std::vector<StoredImages> StoredImageFiles(const fs::path& dir) {
+  std::ifstream in(dir / "frames.jsonl");
+  std::vector<StoredImages> files;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    const nlohmann::json j = nlohmann::json::parse(line);
+    StoredImages f;
+    f.left = (dir / j.value("left", "")).string();
+    if (j.contains("right")) f.right = (dir / j.value("right", "")).string();
+    files.push_back(f);
+  }
+  return files;
+}
 
-namespace {
+std::string ReadBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot read");
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
 
 ExportMcapSummary Export(const ExportMcapOptions& options) {
   io::SessionReader reader(options.session_dir);  // checks every line and image first
@@ -90,6 +113,11 @@ ExportMcapSummary Export(const ExportMcapOptions& options) {
   if (!summary.outputs.empty()) info.metadata["outputs"] = summary.outputs;
   if (fs::exists(dir / "run.json")) ApplyRunJson(dir / "run.json", reader.info(), &info);
 
+  const std::vector<StoredImages> images = StoredImageFiles(dir);
+  if (images.size() != reader.frame_count()) {
+    throw std::runtime_error((dir / "frames.jsonl").string() + ": changed while being read");
+  }
+
   mcap::RunWriter writer;
   writer.Open(options.file, info);
   // Depth for sessions without a stored disparity: the tracker's matcher at the tracker's offset.
@@ -99,6 +127,8 @@ ExportMcapSummary Export(const ExportMcapOptions& options) {
   for (std::size_t i = 0; reader.Grab(&frame); ++i) {
     mcap::RunFrame f;
     f.frame = &frame;
+    f.left_png = ReadBytes(images[i].left);
+    if (!images[i].right.empty()) f.right_png = ReadBytes(images[i].right);
     if (!outputs.empty()) {
       const TrackerOutput& o = outputs[i];
       if (std::abs(o.timestamp_s - frame.timestamp_s) > 1e-6) {

@@ -74,6 +74,8 @@ class RunWriter final {
   std::uint16_t Channel(const std::string& topic, const std::string& schema);
   void Publish(const std::string& topic, const std::string& schema, std::uint64_t t_ns,
                const nlohmann::json& message);
+  void PublishBytes(const std::string& topic, const std::string& schema, std::uint64_t t_ns,
+                    const nlohmann::json& fields, const std::string& base64);
   void WriteImages(const RunFrame& f, std::uint64_t t_ns);
   void WriteTransforms(const RunFrame& f, std::uint64_t t_ns);
   void WriteTracker(const RunFrame& f, std::uint64_t t_ns);
