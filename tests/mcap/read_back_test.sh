@@ -34,7 +34,7 @@ echo "== a synthetic session with the tracker's outputs (depth from the stereo m
 "$heed" replay "$work/seq" --out "$work/seq_track" >/dev/null
 "$heed" export-mcap "$work/seq" "$work/seq.mcap" --run "$work/seq_track"
 read_back "$work/seq.mcap" \
-  "{\"frames\": $(frames "$work/seq"), \"right\": true, \"depth\": true, \"outputs\": true, \"ground_truth\": true}"
+  "{\"frames\": $(frames "$work/seq"), \"right\": true, \"depth\": true, \"outputs\": true, \"ground_truth\": true, \"engaged\": true}"
 
 echo "== a simulator run with ground truth (scenes/default.yaml, seed 1, its first 6 s)"
 sed 's/^duration_s: 20$/duration_s: 6/' "$2/scenes/default.yaml" > "$work/default_6s.yaml"
@@ -49,7 +49,7 @@ if [ $rc -ne 0 ] && [ $rc -ne 1 ]; then echo "FAIL: heed run exited $rc" >&2; ex
 cmp "$work/run.mcap" "$work/run_again.mcap"
 echo "ok   the same export twice gives the same bytes"
 read_back "$work/run.mcap" "{\"frames\": $(frames "$work/rec"), \"right\": true, \"depth\": true, \
-\"outputs\": true, \"ground_truth\": true, \"engaged\": true}"
+\"outputs\": true, \"ground_truth\": true}"
 
 echo "== bad input exits 2 and says why"
 set +e
