@@ -61,3 +61,12 @@ if [ $rc -ne 2 ] || [[ "$msg" != *"not a run of this session"* ]]; then
   exit 1
 fi
 echo "ok   a run of another session: exit 2 ($msg)"
+set +e
+msg=$("$heed" export-mcap "$work/run" "$work/bad.mcap" 2>&1)
+rc=$?
+set -e
+if [ $rc -ne 2 ] || [[ "$msg" != *"without a session"* ]] || [ -e "$work/bad.mcap" ]; then
+  echo "FAIL: a run folder given as the session: exit $rc, '$msg'" >&2
+  exit 1
+fi
+echo "ok   a run folder given as the session: exit 2 ($msg)"

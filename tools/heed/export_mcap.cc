@@ -75,9 +75,31 @@ std::string ReadBytes(const std::string& path) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
+// A folder that is not a session but a run's outputs, or one session per seed: say what to give.
+void CheckIsSession(const fs::path& dir) {
+  if (!fs::is_directory(dir) || fs::exists(dir / "session.json")) return;
+  if (fs::exists(dir / "outputs.jsonl")) {
+    throw std::invalid_argument(dir.string() +
+                                ": a run's outputs without a session (no session.json); give the "
+                                "session folder the run recorded (heed run --record DIR) and this "
+                                "folder as --run " +
+                                dir.string());
+  }
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().filename().string().rfind("seed_", 0) == 0 &&
+        fs::exists(entry.path() / "session.json")) {
+      throw std::invalid_argument(dir.string() +
+                                  ": holds one session per seed; export one of "
+                                  "them, e.g. " +
+                                  entry.path().string());
+    }
+  }
+}
+
 ExportMcapSummary Export(const ExportMcapOptions& options) {
-  io::SessionReader reader(options.session_dir);  // checks every line and image first
   const fs::path dir(options.session_dir);
+  CheckIsSession(dir);
+  io::SessionReader reader(options.session_dir);  // checks every line and image first
   ExportMcapSummary summary;
 
   // The tracker's decisions, one line per session frame.
