@@ -108,6 +108,11 @@ std::vector<cv::Point2f> RectifyPoints(const std::vector<cv::Point2f>& points, c
   return out;
 }
 
+// k3 stays 0 (D still holds 5 coefficients): a free k3 fits the board's extent and blows up
+// beyond it, and stereoRectify's crop (alpha 0) then zooms into a small valid centre (with 8 of
+// opencv-doc's pairs: f 1062 px instead of 520, the principal point outside the image).
+constexpr int kIntrinsicFlags = cv::CALIB_FIX_K3;
+
 // One calibration run on `pairs`; per-pair errors filled.
 StereoCalibrateResult RunCalibration(const std::vector<DetectedPair>& pairs,
                                      const ChessboardSpec& board, cv::Size size) {
@@ -120,12 +125,12 @@ StereoCalibrateResult RunCalibration(const std::vector<DetectedPair>& pairs,
   }
   // Each camera alone first (a good start), then both together refining everything.
   cv::Mat K1, D1, K2, D2, rvecs, tvecs;
-  cv::calibrateCamera(object, left, size, K1, D1, rvecs, tvecs);
-  cv::calibrateCamera(object, right, size, K2, D2, rvecs, tvecs);
+  cv::calibrateCamera(object, left, size, K1, D1, rvecs, tvecs, kIntrinsicFlags);
+  cv::calibrateCamera(object, right, size, K2, D2, rvecs, tvecs, kIntrinsicFlags);
   cv::Mat R, T, E, F, per_view;
   const double rms = cv::stereoCalibrate(
       object, left, right, K1, D1, K2, D2, size, R, T, E, F, per_view,
-      cv::CALIB_USE_INTRINSIC_GUESS,
+      cv::CALIB_USE_INTRINSIC_GUESS | kIntrinsicFlags,
       cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-6));
   cv::Mat R1, R2, P1, P2, Q;
   cv::stereoRectify(K1, D1, K2, D2, size, R, T, R1, R2, P1, P2, Q, cv::CALIB_ZERO_DISPARITY, 0.0,
@@ -199,8 +204,8 @@ std::vector<std::pair<size_t, std::string>> PoseOutliers(const std::vector<Detec
   }
   cv::Mat K1, D1, K2, D2;
   std::vector<cv::Mat> rl, tl, rr, tr;
-  cv::calibrateCamera(object, left, size, K1, D1, rl, tl);
-  cv::calibrateCamera(object, right, size, K2, D2, rr, tr);
+  cv::calibrateCamera(object, left, size, K1, D1, rl, tl, kIntrinsicFlags);
+  cv::calibrateCamera(object, right, size, K2, D2, rr, tr, kIntrinsicFlags);
   std::vector<cv::Vec3d> t(pairs.size()), r(pairs.size());
   for (size_t i = 0; i < pairs.size(); ++i) {
     cv::Matx33d Rl, Rr;
@@ -445,6 +450,13 @@ StereoCalibrateResult CalibrateStereo(const std::vector<DetectedPair>& pairs,
   result.rejected = std::move(rejected);
   result.calibration.Validate();
   result.baseline_mm = result.calibration.BaselineMm();
+  // The rectified camera must be one heed can use (a principal point inside the image ...).
+  try {
+    StereoRectifier check(result.calibration, image_size);
+  } catch (const std::invalid_argument& e) {
+    Fail(std::string("the calibration does not rectify to a usable camera (") + e.what() +
+         "): add pairs with the board near the corners and edges of both images");
+  }
   return result;
 }
 

@@ -33,3 +33,10 @@ foreach(source ${sources})
                          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   endif()
 endforeach()
+
+# heed calibrate's command-line test runs the heed binary and writes a session with heed_io.
+if(TARGET heed AND TARGET heed_io AND TARGET hardware_calibrate_cli_test)
+  target_compile_definitions(hardware_calibrate_cli_test PRIVATE HEED_BINARY="$<TARGET_FILE:heed>")
+  target_link_libraries(hardware_calibrate_cli_test PRIVATE heed_io)
+  add_dependencies(hardware_calibrate_cli_test heed)
+endif()

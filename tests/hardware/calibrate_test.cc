@@ -52,15 +52,8 @@ const ChessboardSpec kBoard{{9, 6}, 25.0};
 
 class CalibrateOnOpenCvPairs : public ::testing::Test {
  protected:
-  // Detection is the slow part (the sector-based detector): done once for the suite.
-  static void SetUpTestSuite() {
-    if (DataDir().empty()) return;
-    pairs_ = new std::vector<CalibrationPair>(ReadImagePairs(Files("left"), Files("right")));
-    std::vector<std::string> rejected;
-    cv::Size size;
-    detected_ = new std::vector<DetectedPair>(DetectPairs(*pairs_, kBoard, &size, &rejected));
-    result_ = new StereoCalibrateResult(CalibrateStereo(*detected_, kBoard, size, {}, rejected));
-  }
+  // Detection is the slow part (the sector-based detector): done at most once per process, and
+  // only by the tests that need it (ctest runs each test in its own process).
   static void TearDownTestSuite() {
     delete pairs_;
     delete detected_;
@@ -68,6 +61,24 @@ class CalibrateOnOpenCvPairs : public ::testing::Test {
     pairs_ = nullptr;
     detected_ = nullptr;
     result_ = nullptr;
+  }
+  static const std::vector<CalibrationPair>& Pairs() {
+    if (!pairs_)
+      pairs_ = new std::vector<CalibrationPair>(ReadImagePairs(Files("left"), Files("right")));
+    return *pairs_;
+  }
+  static const std::vector<DetectedPair>& Detected() {
+    if (!detected_) {
+      std::vector<std::string> rejected;
+      cv::Size size;
+      detected_ = new std::vector<DetectedPair>(DetectPairs(Pairs(), kBoard, &size, &rejected));
+      result_ = new StereoCalibrateResult(CalibrateStereo(*detected_, kBoard, size, {}, rejected));
+    }
+    return *detected_;
+  }
+  static const StereoCalibrateResult& Result() {
+    Detected();
+    return *result_;
   }
   void SetUp() override {
     ASSERT_FALSE(DataDir().empty())
@@ -105,8 +116,8 @@ double RectifiedRowError(const StereoRectifier& rectifier, const CalibrationPair
 }
 
 TEST_F(CalibrateOnOpenCvPairs, ErrorsStayBelowOnePixel) {
-  const StereoCalibrateResult& r = *result_;
-  EXPECT_EQ(pairs_->size(), 13u);
+  const StereoCalibrateResult& r = Result();
+  EXPECT_EQ(Pairs().size(), 13u);
   EXPECT_GE(r.pairs.size(), 12u) << CalibrationSummary(r);
   EXPECT_LT(r.rms_px, 1.0) << CalibrationSummary(r);
   EXPECT_LT(r.epipolar_mean_px, 1.0) << CalibrationSummary(r);
@@ -126,9 +137,9 @@ TEST_F(CalibrateOnOpenCvPairs, ErrorsStayBelowOnePixel) {
 
 TEST_F(CalibrateOnOpenCvPairs, WrittenFileLoadsToTheSameCameraModel) {
   const std::string path = (dir_ / "stereo.yml").string();
-  WriteOpenCvStereoCalibration(*result_, path);
+  WriteOpenCvStereoCalibration(Result(), path);
   const StereoCalibration loaded = LoadOpenCvStereoCalibration(path);
-  const StereoCalibration& c = result_->calibration;
+  const StereoCalibration& c = Result().calibration;
   EXPECT_EQ(loaded.size_px, c.size_px);
   EXPECT_LT(cv::norm(loaded.K1, c.K1, cv::NORM_INF), 1e-9);
   EXPECT_LT(cv::norm(loaded.K2, c.K2, cv::NORM_INF), 1e-9);
@@ -147,20 +158,20 @@ TEST_F(CalibrateOnOpenCvPairs, WrittenFileLoadsToTheSameCameraModel) {
   EXPECT_DOUBLE_EQ(a.cx_px, b.cx_px);
   EXPECT_DOUBLE_EQ(a.cy_px, b.cy_px);
   EXPECT_NEAR(a.baseline_mm, b.baseline_mm, 1e-9);
-  EXPECT_NEAR(b.baseline_mm, result_->baseline_mm, 1e-9);
+  EXPECT_NEAR(b.baseline_mm, Result().baseline_mm, 1e-9);
   EXPECT_TRUE(b.rectified);
 
   // The loader also accepts the file without R1..P2 (it rectifies from R, T itself): same rows.
   const StereoRectifier rectifier(loaded, loaded.size_px);
   for (size_t i : {size_t{6}})
-    EXPECT_LT(RectifiedRowError(rectifier, (*pairs_)[i]), 1.0) << (*pairs_)[i].left_name;
+    EXPECT_LT(RectifiedRowError(rectifier, Pairs()[i]), 1.0) << Pairs()[i].left_name;
 }
 
 TEST_F(CalibrateOnOpenCvPairs, SvsFileReadsBackToTheSameCameraModel) {
   const std::string path = (dir_ / "stereo.ini").string();
-  SaveSvsParamsFile(SvsParamsFromCalibration(*result_), path);
+  SaveSvsParamsFile(SvsParamsFromCalibration(Result()), path);
   const StereoCalibration svs = CalibrationFromSvs(LoadSvsParamsFile(path), path);
-  const StereoCalibration& c = result_->calibration;
+  const StereoCalibration& c = Result().calibration;
   EXPECT_EQ(svs.size_px, c.size_px);
   // %.17g text: the doubles come back exactly.
   EXPECT_EQ(cv::norm(svs.K1, c.K1, cv::NORM_INF), 0.0);
@@ -179,25 +190,25 @@ TEST_F(CalibrateOnOpenCvPairs, SvsFileReadsBackToTheSameCameraModel) {
   EXPECT_DOUBLE_EQ(a.baseline_mm, b.baseline_mm);
   // [external] holds R and T.
   const SvsParams p = LoadSvsParamsFile(path);
-  EXPECT_EQ(p.external.tx_mm, result_->T_mm[0]);
+  EXPECT_EQ(p.external.tx_mm, Result().T_mm[0]);
   cv::Mat R;
   cv::Rodrigues(cv::Vec3d(p.external.rx_rad, p.external.ry_rad, p.external.rz_rad), R);
-  EXPECT_LT(cv::norm(cv::Matx33d(R), result_->R, cv::NORM_INF), 1e-12);
-  EXPECT_LT(RectifiedRowError(StereoRectifier(svs, svs.size_px), (*pairs_)[3]), 1.0);
+  EXPECT_LT(cv::norm(cv::Matx33d(R), Result().R, cv::NORM_INF), 1e-12);
+  EXPECT_LT(RectifiedRowError(StereoRectifier(svs, svs.size_px), Pairs()[3]), 1.0);
 }
 
 TEST_F(CalibrateOnOpenCvPairs, ReportHasThePageAndOneImagePerPair) {
-  WriteCalibrationReport(*result_, *pairs_, kBoard, (dir_ / "report").string());
+  WriteCalibrationReport(Result(), Pairs(), kBoard, (dir_ / "report").string());
   std::ifstream in(dir_ / "report" / "index.html");
   const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(html.find("RMS reprojection error"), std::string::npos);
   EXPECT_NE(html.find("left01.jpg"), std::string::npos);
-  for (size_t i = 1; i <= result_->pairs.size(); ++i) {
+  for (size_t i = 1; i <= Result().pairs.size(); ++i) {
     char name[32];
     std::snprintf(name, sizeof name, "rectified_%02zu.png", i);
     const cv::Mat img = cv::imread((dir_ / "report" / name).string());
     ASSERT_FALSE(img.empty()) << name;
-    EXPECT_EQ(img.cols, 2 * result_->calibration.size_px.width);
+    EXPECT_EQ(img.cols, 2 * Result().calibration.size_px.width);
     EXPECT_NE(html.find(name), std::string::npos);
   }
   EXPECT_FALSE(cv::imread((dir_ / "report" / "coverage.png").string()).empty());
@@ -243,12 +254,15 @@ TEST_F(CalibrateOnOpenCvPairs, NoBoardNamesTheFiles) {
   EXPECT_NE(e.find("0 usable pairs"), std::string::npos) << e;
   EXPECT_NE(e.find("aloeL.png and aloeR.png: no 9x6 board found"), std::string::npos) << e;
   // A wrong board size finds nothing either, and says which size it looked for.
-  const std::string e2 = ErrorOf([&] { Calibrate({(*pairs_)[0]}, ChessboardSpec{{10, 7}, 25.0}); });
+  const std::string e2 = ErrorOf([&] { Calibrate({Pairs()[0]}, ChessboardSpec{{10, 7}, 25.0}); });
   EXPECT_NE(e2.find("left01.jpg and right01.jpg: no 10x7 board found"), std::string::npos) << e2;
 }
 
 TEST_F(CalibrateOnOpenCvPairs, TooFewPairs) {
-  const std::vector<DetectedPair> three(detected_->begin(), detected_->begin() + 3);
+  const std::vector<CalibrationPair> pairs(Pairs().begin(), Pairs().begin() + 3);
+  cv::Size size;
+  const std::vector<DetectedPair> three = DetectPairs(pairs, kBoard, &size, nullptr);
+  ASSERT_EQ(three.size(), 3u);
   const std::string e = ErrorOf([&] {
     CalibrateStereo(three, kBoard, {640, 480}, {}, {"left10.jpg: no 9x6 board found"});
   });
@@ -259,7 +273,7 @@ TEST_F(CalibrateOnOpenCvPairs, TooFewPairs) {
 }
 
 TEST_F(CalibrateOnOpenCvPairs, MismatchedSizesNameTheFiles) {
-  std::vector<CalibrationPair> pairs = *pairs_;
+  std::vector<CalibrationPair> pairs = Pairs();
   cv::resize(pairs[4].right, pairs[4].right, cv::Size(320, 240));
   const std::string e = ErrorOf([&] { Calibrate(pairs); });
   EXPECT_NE(e.find("image sizes differ"), std::string::npos) << e;
@@ -282,9 +296,9 @@ TEST_F(CalibrateOnOpenCvPairs, PairsOutOfOrderByNameNameTheFiles) {
 
 TEST_F(CalibrateOnOpenCvPairs, PairsOutOfOrderByContentAreCaught) {
   // Names agree but the right images are one shot late: no single rig explains the pairs.
-  std::vector<DetectedPair> shifted = *detected_;
+  std::vector<DetectedPair> shifted = Detected();
   for (size_t i = 0; i + 1 < shifted.size(); ++i)
-    shifted[i].right_corners = (*detected_)[i + 1].right_corners;
+    shifted[i].right_corners = Detected()[i + 1].right_corners;
   shifted.pop_back();
   const std::string e = ErrorOf([&] { CalibrateStereo(shifted, kBoard, {640, 480}, {}); });
   EXPECT_NE(e.find("do not agree with the others on one stereo rig"), std::string::npos) << e;
@@ -292,7 +306,7 @@ TEST_F(CalibrateOnOpenCvPairs, PairsOutOfOrderByContentAreCaught) {
   EXPECT_NE(e.find(".jpg / right"), std::string::npos) << e;  // names pairs
 
   // One swapped pair among good ones is named as the outlier ...
-  std::vector<DetectedPair> one = *detected_;
+  std::vector<DetectedPair> one = Detected();
   std::swap(one[5].right_corners, one[6].right_corners);
   const std::string e1 = ErrorOf([&] { CalibrateStereo(one, kBoard, {640, 480}, {}); });
   EXPECT_NE(e1.find("left06.jpg / right06.jpg"), std::string::npos) << e1;
@@ -419,8 +433,8 @@ TEST_F(CalibrateOnOpenCvPairs, CaptureFromARawVideoPairTakesPairsThatAddCoverage
     ASSERT_TRUE(wl.isOpened() && wr.isOpened());
     for (size_t i = 0; i < 8; ++i) {
       cv::Mat l, r;
-      cv::resize((*pairs_)[i].left, l, small, 0, 0, cv::INTER_AREA);
-      cv::resize((*pairs_)[i].right, r, small, 0, 0, cv::INTER_AREA);
+      cv::resize(Pairs()[i].left, l, small, 0, 0, cv::INTER_AREA);
+      cv::resize(Pairs()[i].right, r, small, 0, 0, cv::INTER_AREA);
       for (int k = 0; k < 2; ++k) {
         wl.write(l);
         wr.write(r);

@@ -73,7 +73,9 @@ int RunCalibrate(const CalibrateArgs& a) {
           "--images takes two patterns, left then right, each in quotes so the shell does not "
           "expand them: --images 'left*.jpg' 'right*.jpg' (got " +
           std::to_string(a.images.size()) + " arguments)");
-    pairs = hw::ReadImagePairs(hw::GlobFiles(a.images[0]), hw::GlobFiles(a.images[1]));
+    const std::vector<std::string> left = hw::GlobFiles(a.images[0]);
+    const std::vector<std::string> right = hw::GlobFiles(a.images[1]);
+    pairs = hw::ReadImagePairs(left, right);
     std::printf("calibrate: %zu pairs, looking for a %s board\n", pairs.size(), a.board.c_str());
     detected = hw::DetectPairs(pairs, board, &size, &rejected);
   } else {
@@ -122,11 +124,11 @@ int RunCalibrate(const CalibrateArgs& a) {
 
   const hw::StereoCalibrateResult result =
       hw::CalibrateStereo(detected, board, size, options, rejected);
+  std::printf("%s", hw::CalibrationSummary(result).c_str());
   hw::WriteOpenCvStereoCalibration(result, a.out);
   // What heed live will read: the written file must load (and rectify) as it is.
   const hw::StereoCalibration reloaded = hw::LoadOpenCvStereoCalibration(a.out);
   const hw::StereoRectifier check(reloaded, reloaded.size_px);
-  std::printf("%s", hw::CalibrationSummary(result).c_str());
   std::printf("wrote %s (rectified: f %.1f px, baseline %.2f mm)\n", a.out.c_str(),
               check.Model().fx_px, check.Model().baseline_mm);
   if (!a.svs.empty()) {
