@@ -7,6 +7,10 @@ function(heed_add_fuzzer name)
   target_link_libraries(${name} PRIVATE ${ARGN})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   set_property(GLOBAL APPEND PROPERTY HEED_FUZZERS ${name})
+  # The committed corpus (seeds and the inputs found so far) replayed once: a regression test.
+  string(REGEX REPLACE "^fuzz_" "" corpus ${name})
+  add_test(NAME fuzz.${corpus}
+           COMMAND ${name} -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${corpus})
 endfunction()
 
 heed_add_fuzzer(fuzz_scenario heed_scenes)

@@ -25,9 +25,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (std::size_t i = 0; i < records.size(); ++i) {
     const auto& a = records[i];
     const auto& b = again[i];
-    if (a.frame != b.frame || a.id != b.id || a.box_px.x != b.box_px.x ||
-        a.box_px.y != b.box_px.y || a.box_px.width != b.box_px.width ||
-        a.box_px.height != b.box_px.height || a.confidence != b.confidence ||
+    if (a.frame != b.frame || a.id != b.id || a.box_px.left_px != b.box_px.left_px ||
+        a.box_px.top_px != b.box_px.top_px || a.box_px.width_px != b.box_px.width_px ||
+        a.box_px.height_px != b.box_px.height_px || a.confidence != b.confidence ||
         a.p_WoH_W_mm != b.p_WoH_W_mm)
       std::abort();  // read-back must be identical
   }
