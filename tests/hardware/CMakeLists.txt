@@ -1,6 +1,7 @@
 # Hardware backend tests, all without the devices. One GoogleTest executable per *_test.cc.
 # *_umockdev_test.cc run under umockdev-wrapper (LD_PRELOAD) as ONE ctest entry each; they fail
 # (never skip) when the preload is missing, and any "[  SKIPPED ]" in their output fails them.
+# calibrate_test is one ctest entry too (it shares one calibration across its cases).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HEED_HW_TEST_USB REQUIRED IMPORTED_TARGET libusb-1.0)
 pkg_check_modules(HEED_HW_TEST_UMOCKDEV REQUIRED IMPORTED_TARGET umockdev-1.0)
@@ -28,6 +29,12 @@ foreach(source ${sources})
         ENVIRONMENT "ASAN_OPTIONS=verify_asan_link_order=0:detect_leaks=0"
         FAIL_REGULAR_EXPRESSION "\\[  SKIPPED \\];not running under umockdev"
         TIMEOUT 120)
+  elseif(name STREQUAL "calibrate_test")
+    # One process for all its cases: the fixture detects the chessboards of the 13 real pairs
+    # once (seconds of CPU) and every case reads that result.
+    add_test(NAME hardware.${name} COMMAND ${target}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(hardware.${name} PROPERTIES FAIL_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
   else()
     gtest_discover_tests(${target} TEST_PREFIX "hardware." DISCOVERY_TIMEOUT 60
                          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
