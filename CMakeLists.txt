@@ -10,6 +10,7 @@ project(heed VERSION 0.1.0 LANGUAGES C CXX)
 #   scoring/   tracking and interest metrics (knows neither the simulator nor tracker internals)
 #   sim/       OSMesa renderer, animated humans (assimp), simulated pan/tilt, ground truth
 #   hardware/  MEGA-DCS (libdc1394), UVC stereo, TrackerPod (libusb), PTU-D46 (serial)
+#   loop/      the one loop (camera -> tracker -> pan/tilt) and its sinks, the run scorer
 #   tools/     the `heed` command line: wiring only
 
 set(CMAKE_CXX_STANDARD 20)
@@ -69,6 +70,7 @@ endif()
 if(HEED_BUILD_HARDWARE)
   add_subdirectory(hardware)
 endif()
+add_subdirectory(loop)
 add_subdirectory(tools)
 if(HEED_BUILD_TESTS)
   add_subdirectory(tests)

@@ -2,7 +2,7 @@
 #   heed_sim_humans  characters: glTF humanoid generator, assimp loading, skeletal animation,
 #                    skinning, faces (no OpenGL)
 #   heed_sim         OSMesa renderer, virtual stereo head, simulated pan/tilt, scenes, ground truth
-# Never link libGL here (facts.md): GL calls would silently go to libGL and images turn black.
+# Never link libGL here (docs/notes.md): GL calls would silently go to libGL and images turn black.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(assimp REQUIRED)
@@ -29,4 +29,12 @@ if(HEED_SIM_SOURCES)
     # world.h's MakeCharacterModel / AddPerson(Character) exist only with the humans library.
     target_compile_definitions(heed_sim PUBLIC HEED_SIM_HAVE_HUMANS=1)
   endif()
+endif()
+
+# The scenario compiler: a parsed scenario (scenes/) as a world, posed at time t, and as a
+# camera port for the loop.
+if(TARGET heed_sim AND TARGET heed_sim_humans)
+  add_library(heed_sim_scenario scenario/src/scenario_world.cc)
+  target_include_directories(heed_sim_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/scenario/include)
+  target_link_libraries(heed_sim_scenario PUBLIC heed_sim heed_scenes heed_io)
 endif()

@@ -3,7 +3,7 @@
 find_package(CLI11 REQUIRED)
 
 # The live view: the panel and its wire format (no highgui, no OSMesa), and heed-view, the one
-# binary that opens a window (highgui pulls in libGL, which must never meet OSMesa; facts.md).
+# binary that opens a window (highgui pulls in libGL, which must never meet OSMesa; docs/notes.md).
 add_library(heed_view view/src/overlay.cc view/src/panel.cc view/src/stream.cc)
 target_include_directories(heed_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/view/include)
 target_link_libraries(heed_view PUBLIC heed_tracker opencv_core opencv_imgproc)
@@ -18,13 +18,16 @@ file(GLOB HEED_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/src
 add_library(heed_cli_lib ${HEED_CLI_SOURCES})
 target_include_directories(heed_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib/include)
 target_link_libraries(heed_cli_lib PUBLIC heed_tracker heed_view heed_io heed_scenes heed_scoring heed_sim
+                                           heed_sim_scenario heed_loop
                                            opencv_imgcodecs opencv_objdetect opencv_videoio)
 if(TARGET heed_hardware)
   target_link_libraries(heed_cli_lib PUBLIC heed_hardware)
   target_compile_definitions(heed_cli_lib PUBLIC HEED_HAVE_HARDWARE)
 endif()
 
-add_executable(heed heed/main.cc)
+# One file per subcommand (or a few related ones); main.cc registers each with one line.
+file(GLOB HEED_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/heed/*.cc)
+add_executable(heed ${HEED_COMMAND_SOURCES})
 target_link_libraries(heed PRIVATE heed_cli_lib CLI11::CLI11)
 target_compile_definitions(heed PRIVATE HEED_VERSION="${PROJECT_VERSION}"
                                         HEED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

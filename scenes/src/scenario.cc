@@ -43,6 +43,64 @@ std::string Show(const YAML::Node& n) {
   return "nothing";
 }
 
+// The names of each vocabulary, in the order messages list them.
+template <typename E>
+const std::vector<std::pair<std::string, E>>& Names();
+template <>
+const std::vector<std::pair<std::string, Material>>& Names() {
+  static const std::vector<std::pair<std::string, Material>> names = {
+      {"carpet", Material::kCarpet},
+      {"wood", Material::kWood},
+      {"tiles", Material::kTiles},
+      {"plaster", Material::kPlaster},
+      {"skin", Material::kSkin}};
+  return names;
+}
+template <>
+const std::vector<std::pair<std::string, PropSpec::Kind>>& Names() {
+  static const std::vector<std::pair<std::string, PropSpec::Kind>> names = {
+      {"box", PropSpec::Kind::kBox},
+      {"picture", PropSpec::Kind::kPicture},
+      {"mesh", PropSpec::Kind::kMesh}};
+  return names;
+}
+template <>
+const std::vector<std::pair<std::string, LightSpec::Kind>>& Names() {
+  static const std::vector<std::pair<std::string, LightSpec::Kind>> names = {
+      {"point", LightSpec::Kind::kPoint}, {"directional", LightSpec::Kind::kDirectional}};
+  return names;
+}
+template <>
+const std::vector<std::pair<std::string, CharacterSpec::Hair>>& Names() {
+  static const std::vector<std::pair<std::string, CharacterSpec::Hair>> names = {
+      {"none", CharacterSpec::Hair::kNone},
+      {"short", CharacterSpec::Hair::kShort},
+      {"long", CharacterSpec::Hair::kLong}};
+  return names;
+}
+template <>
+const std::vector<std::pair<std::string, CharacterSpec::Face>>& Names() {
+  static const std::vector<std::pair<std::string, CharacterSpec::Face>> names = {
+      {"photo", CharacterSpec::Face::kPhoto}, {"procedural", CharacterSpec::Face::kProcedural}};
+  return names;
+}
+template <>
+const std::vector<std::pair<std::string, DistractorSpec::Kind>>& Names() {
+  static const std::vector<std::pair<std::string, DistractorSpec::Kind>> names = {
+      {"ball", DistractorSpec::Kind::kBall},
+      {"box", DistractorSpec::Kind::kBox},
+      {"door", DistractorSpec::Kind::kDoor}};
+  return names;
+}
+
+template <typename E>
+const char* NameOf(E value) {
+  for (const auto& [name, v] : Names<E>()) {
+    if (v == value) return name.c_str();
+  }
+  return "?";
+}
+
 class Map {
  public:
   Map(const YAML::Node& node, std::string path, const Where& where)
@@ -89,6 +147,17 @@ class Map {
       where_.Fail(node_[key], PathOf(key), "expected one of " + list + ", got '" + v + "'");
     }
     return v;
+  }
+  /// One of the names of an enum's table (Names<E>()), decided here once.
+  template <typename E>
+  E Enum(const char* key, E fallback) {
+    std::vector<std::string> names;
+    for (const auto& [name, value] : Names<E>()) names.push_back(name);
+    const std::string v = OneOf(key, ToString(fallback), names);
+    for (const auto& [name, value] : Names<E>()) {
+      if (v == name) return value;
+    }
+    return fallback;  // not reached: OneOf named the valid names
   }
   bool Bool(const char* key, bool fallback) {
     if (!Has(key)) return fallback;
@@ -277,11 +346,11 @@ void ParseCharacter(Map& m, CharacterSpec* c) {
   }
   c->build = m.Positive("build", 1.0);
   c->skin_rgb = Colour(m, "skin", c->skin_rgb);
-  c->hair = m.OneOf("hair", "short", {"none", "short", "long"});
+  c->hair = m.Enum("hair", CharacterSpec::Hair::kShort);
   c->hair_rgb = Colour(m, "hair_colour", c->hair_rgb);
   c->shirt_rgb = Colour(m, "shirt", c->shirt_rgb);
   c->trousers_rgb = Colour(m, "trousers", c->trousers_rgb);
-  c->face = m.OneOf("face", "photo", {"photo", "procedural"});
+  c->face = m.Enum("face", CharacterSpec::Face::kPhoto);
   c->face_seed = static_cast<std::uint32_t>(m.Number("face_seed", 1));
 }
 
@@ -357,6 +426,13 @@ T Keyframes<T>::At(double t_s) const {
 template struct Keyframes<double>;
 template struct Keyframes<Eigen::Vector3d>;
 
+const char* ToString(Material material) { return NameOf(material); }
+const char* ToString(PropSpec::Kind kind) { return NameOf(kind); }
+const char* ToString(LightSpec::Kind kind) { return NameOf(kind); }
+const char* ToString(CharacterSpec::Hair hair) { return NameOf(hair); }
+const char* ToString(CharacterSpec::Face face) { return NameOf(face); }
+const char* ToString(DistractorSpec::Kind kind) { return NameOf(kind); }
+
 const char* ToString(ActionSpec::Kind kind) {
   using K = ActionSpec::Kind;
   switch (kind) {
@@ -397,19 +473,14 @@ bool Expectation::Holds(double v) const {
   return v == value;
 }
 
-Scenario ParseScenario(const std::string& text, const std::string& name) {
-  Where where{name};
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw std::invalid_argument(name + ":" + std::to_string(e.mark.line + 1) + ":" +
-                                std::to_string(e.mark.column + 1) + ": not valid YAML: " + e.msg);
-  }
-  Scenario s;
-  s.path = name;
-  Map m(root, "", where);
-  s.name = m.String("name", name);
+namespace {
+
+// --- The sections of a scenario file, in the order they are read ---
+
+// name, description, duration, frame rate, seeds, perception mode
+void ParseHeader(Map& m, const Where& where, Scenario* out) {
+  Scenario& s = *out;
+  s.name = m.String("name", s.path);
   s.description = m.String("description", "");
   s.duration_s = m.Positive("duration_s", 10.0);
   if (s.duration_s > 3600)
@@ -439,27 +510,35 @@ Scenario ParseScenario(const std::string& text, const std::string& name) {
     s.seed = s.seeds.front();
   }
   s.mode = m.OneOf("mode", "full", {"full", "oracle-depth", "oracle-faces", "oracle"});
+}
 
+// room: size and materials
+void ParseRoom(Map& m, const Where& where, Scenario* out) {
+  Scenario& s = *out;
   if (m.Has("room")) {
     Map r(m.Node("room"), "room", where);
     s.room.size_mm = 1000.0 * Vec3(r.Vector("size_m", 3, X({8, 6, 3})));
     if ((s.room.size_mm.array() < 1000).any()) {
       where.Fail(r.Node("size_m"), "room.size_m", "expected each side at least 1 m");
     }
-    const std::vector<std::string> materials = {"carpet", "wood", "tiles", "plaster", "skin"};
-    s.room.floor_material = r.OneOf("floor", "carpet", materials);
-    s.room.wall_material = r.OneOf("walls", "plaster", materials);
+    s.room.floor_material = r.Enum("floor", Material::kCarpet);
+    s.room.wall_material = r.Enum("walls", Material::kPlaster);
     r.RejectUnknownKeys();
   }
+}
+
+// props: boxes, pictures, meshes
+void ParseProps(Map& m, const Where& /*where*/, Scenario* out) {
+  Scenario& s = *out;
   ForEach(m, "props", [&](Map& p, int) {
     PropSpec prop;
-    prop.type = p.OneOf("type", "box", {"box", "picture", "mesh"});
+    prop.kind = p.Enum("type", PropSpec::Kind::kBox);
     prop.position_W_mm = 1000.0 * Vec3(p.Vector("position_m", 3, X({0, 0, 0})));
     prop.yaw_rad = Deg(p.Number("yaw_deg", 0));
-    if (prop.type == "box") {
+    if (prop.kind == PropSpec::Kind::kBox) {
       prop.size_mm = 1000.0 * Vec3(p.Vector("size_m", 3, X({0.5, 0.5, 0.5})));
-      prop.material = p.OneOf("material", "wood", {"carpet", "wood", "tiles", "plaster", "skin"});
-    } else if (prop.type == "picture") {
+      prop.material = p.Enum("material", Material::kWood);
+    } else if (prop.kind == PropSpec::Kind::kPicture) {
       const Eigen::Vector2d wh = 1000.0 * Vec2(p.Vector("size_m", 2, X({0.3, 0.4})));
       prop.size_mm = {0, wh.x(), wh.y()};
       prop.image = p.String("image", "photo");
@@ -471,19 +550,24 @@ Scenario ParseScenario(const std::string& text, const std::string& name) {
     }
     s.props.push_back(prop);
   });
+}
+
+// lights: point or directional, intensity over time
+void ParseLights(Map& m, const Where& /*where*/, Scenario* out) {
+  Scenario& s = *out;
   ForEach(m, "lights", [&](Map& l, int) {
     LightSpec light;
-    light.type = l.OneOf("type", "point", {"point", "directional"});
+    light.kind = l.Enum("type", LightSpec::Kind::kPoint);
     light.position_W_mm = 1000.0 * Vec3(l.Vector("position_m", 3, X({0, 0, 2.8})));
     light.intensity = ScalarKeys(l, "intensity", 1.0);
     light.colour_rgb = Colour(l, "colour", light.colour_rgb);
     s.lights.push_back(light);
   });
-  if (m.Has("rig")) {
-    Map r(m.Node("rig"), "rig", where);
-    ParseRig(r, &s.rig);
-    r.RejectUnknownKeys();
-  }
+}
+
+// people: characters, scripts, intent (after the rig: face_robot needs it)
+void ParsePeople(Map& m, const Where& /*where*/, Scenario* out) {
+  Scenario& s = *out;
   std::set<int> ids;
   ForEach(m, "people", [&](Map& p, int) {
     PersonSpec person;
@@ -498,9 +582,14 @@ Scenario ParseScenario(const std::string& text, const std::string& name) {
     }
     s.people.push_back(person);
   });
+}
+
+// distractors: moving objects that are not people
+void ParseDistractors(Map& m, const Where& /*where*/, Scenario* out) {
+  Scenario& s = *out;
   ForEach(m, "distractors", [&](Map& d, int) {
     DistractorSpec dis;
-    dis.type = d.OneOf("type", "ball", {"ball", "box", "door"});
+    dis.kind = d.Enum("type", DistractorSpec::Kind::kBall);
     dis.size_mm = 1000.0 * Vec3(d.Vector("size_m", 3, X({0.3, 0.3, 0.3})));
     dis.colour_rgb = Colour(d, "colour", dis.colour_rgb);
     if (!d.Has("path"))
@@ -521,6 +610,11 @@ Scenario ParseScenario(const std::string& text, const std::string& name) {
     }
     s.distractors.push_back(dis);
   });
+}
+
+// expect: thresholds on metrics
+void ParseExpectations(Map& m, const Where& /*where*/, Scenario* out) {
+  Scenario& s = *out;
   ForEach(m, "expect", [&](Map& e, int line) {
     Expectation x;
     x.metric = e.String("metric", "");
@@ -532,6 +626,11 @@ Scenario ParseScenario(const std::string& text, const std::string& name) {
     x.source_line = line;
     s.expectations.push_back(x);
   });
+}
+
+// tracker: overrides of TrackerParams by field name
+void ParseTrackerOverrides(Map& m, const Where& where, Scenario* out) {
+  Scenario& s = *out;
   if (m.Has("tracker")) {
     YAML::Node t = m.Node("tracker");
     if (!t.IsMap()) where.Fail(t, "tracker", "expected a mapping of TrackerParams fields");
@@ -541,6 +640,35 @@ Scenario ParseScenario(const std::string& text, const std::string& name) {
       s.tracker_params[key] = fields.NumberOf(kv.second, "tracker." + key);
     }
   }
+}
+
+}  // namespace
+
+Scenario ParseScenario(const std::string& text, const std::string& name) {
+  Where where{name};
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw std::invalid_argument(name + ":" + std::to_string(e.mark.line + 1) + ":" +
+                                std::to_string(e.mark.column + 1) + ": not valid YAML: " + e.msg);
+  }
+  Scenario s;
+  s.path = name;
+  Map m(root, "", where);
+  ParseHeader(m, where, &s);
+  ParseRoom(m, where, &s);
+  ParseProps(m, where, &s);
+  ParseLights(m, where, &s);
+  if (m.Has("rig")) {
+    Map r(m.Node("rig"), "rig", where);
+    ParseRig(r, &s.rig);
+    r.RejectUnknownKeys();
+  }
+  ParsePeople(m, where, &s);
+  ParseDistractors(m, where, &s);
+  ParseExpectations(m, where, &s);
+  ParseTrackerOverrides(m, where, &s);
   m.RejectUnknownKeys();
   return s;
 }

@@ -46,7 +46,8 @@ TEST(ScenarioTest, ParsesEveryKeyWithUnits) {
   EXPECT_DOUBLE_EQ(s.frame_rate_hz, 25);
   EXPECT_EQ(s.seed, 7u);
   EXPECT_EQ(s.mode, "oracle-depth");
-  EXPECT_EQ(s.room.floor_material, "skin");
+  EXPECT_EQ(s.room.floor_material, Material::kSkin);
+  EXPECT_EQ(s.room.wall_material, Material::kPlaster);  // the default
   EXPECT_DOUBLE_EQ(s.room.size_mm.y(), 5000);
   EXPECT_DOUBLE_EQ(s.rig.geometry.base_height_mm, 1300);
   EXPECT_DOUBLE_EQ(ParseScenario("seed: 1\n", "d.yaml").rig.geometry.base_height_mm, 1450);
@@ -65,14 +66,14 @@ TEST(ScenarioTest, ParsesEveryKeyWithUnits) {
   EXPECT_DOUBLE_EQ(s.lights[0].intensity.At(5), 0.75);
   EXPECT_DOUBLE_EQ(s.lights[0].intensity.At(20), 0.5);
   ASSERT_EQ(s.props.size(), 2u);
-  EXPECT_EQ(s.props[0].type, "picture");
+  EXPECT_EQ(s.props[0].kind, PropSpec::Kind::kPicture);
   EXPECT_EQ(s.props[0].image, "cartoon");
   EXPECT_EQ(s.props[0].position_W_mm, Eigen::Vector3d(2200, 100, 1400));
   EXPECT_DOUBLE_EQ(s.props[0].size_mm.y(), 300);  // picture: (unused, width, height)
   EXPECT_DOUBLE_EQ(s.props[0].size_mm.z(), 350);
   EXPECT_NEAR(s.props[0].yaw_rad, M_PI, 1e-12);
-  EXPECT_EQ(s.props[1].type, "box");
-  EXPECT_EQ(s.props[1].material, "skin");
+  EXPECT_EQ(s.props[1].kind, PropSpec::Kind::kBox);
+  EXPECT_EQ(s.props[1].material, Material::kSkin);
   EXPECT_EQ(s.props[1].size_mm, Eigen::Vector3d(600, 500, 800));
   ASSERT_EQ(s.expectations.size(), 1u);
   EXPECT_TRUE(s.expectations[0].Holds(0.5));
@@ -122,6 +123,45 @@ TEST(ScenarioTest, WrongTypesAndRangesAreNamed) {
               HasSubstr("people[0].start_m: expected a list of 2 numbers"));
   EXPECT_THAT(ErrorOf("room: {floor: lava}\n"), HasSubstr("room.floor: expected one of"));
   EXPECT_THAT(ErrorOf("key: [unclosed\n"), HasSubstr("not valid YAML"));
+}
+
+// Every vocabulary is decided when the file is read: an unknown name is an error naming the file,
+// line, key and the valid names (never a silent fallback).
+TEST(ScenarioTest, UnknownNamesOfEveryVocabularyAreNamed) {
+  EXPECT_THAT(ErrorOf("room: {floor: lava}\n"),
+              HasSubstr("bad.yaml:1:15: room.floor: expected one of carpet, wood, tiles, plaster, "
+                        "skin, got 'lava'"));
+  EXPECT_THAT(ErrorOf("room: {walls: glass}\n"), HasSubstr("room.walls: expected one of carpet"));
+  EXPECT_THAT(ErrorOf("props:\n  - {type: box, material: steel}\n"),
+              HasSubstr("bad.yaml:2:27: props[0].material: expected one of carpet, wood"));
+  EXPECT_THAT(ErrorOf("props:\n  - {type: sofa}\n"),
+              HasSubstr("props[0].type: expected one of box, picture, mesh, got 'sofa'"));
+  EXPECT_THAT(ErrorOf("lights:\n  - {type: spot}\n"),
+              HasSubstr("lights[0].type: expected one of point, directional, got 'spot'"));
+  EXPECT_THAT(ErrorOf("distractors:\n  - {type: cat, path: [[0, 1, 1, 0, 0]]}\n"),
+              HasSubstr("distractors[0].type: expected one of ball, box, door, got 'cat'"));
+  EXPECT_THAT(ErrorOf("people:\n  - {id: 1, character: {hair: blue}}\n"),
+              HasSubstr("people[0].character.hair: expected one of none, short, long"));
+  EXPECT_THAT(ErrorOf("people:\n  - {id: 1, character: {face: mask}}\n"),
+              HasSubstr("people[0].character.face: expected one of photo, procedural"));
+}
+
+TEST(ScenarioTest, VocabularyNamesRoundTrip) {
+  const Scenario s = ParseScenario(
+      "room: {floor: tiles, walls: wood}\n"
+      "lights:\n  - {type: directional}\n"
+      "distractors:\n  - {type: door, path: [[0, 1, 1, 0, 0]]}\n"
+      "people:\n  - {id: 1, character: {hair: long, face: procedural}}\n",
+      "names.yaml");
+  EXPECT_STREQ(ToString(s.room.floor_material), "tiles");
+  EXPECT_STREQ(ToString(s.room.wall_material), "wood");
+  EXPECT_EQ(s.lights[0].kind, LightSpec::Kind::kDirectional);
+  EXPECT_STREQ(ToString(s.lights[0].kind), "directional");
+  EXPECT_EQ(s.distractors[0].kind, DistractorSpec::Kind::kDoor);
+  EXPECT_STREQ(ToString(s.distractors[0].kind), "door");
+  EXPECT_EQ(s.people[0].character.hair, CharacterSpec::Hair::kLong);
+  EXPECT_EQ(s.people[0].character.face, CharacterSpec::Face::kProcedural);
+  EXPECT_STREQ(ToString(PropSpec::Kind::kMesh), "mesh");
 }
 
 TEST(ScenarioTest, ScriptMistakesAreNamed) {

@@ -1,5 +1,5 @@
-// The heed command line's pieces: shards, metric look-up, the synthetic sequence through
-// `heed track`, and live-with-recording then replay giving the identical tracker outputs.
+// The heed command line's pieces: shards, the synthetic sequence through the tracker, and
+// live-with-recording then replay giving the identical tracker outputs.
 
 #include <atomic>
 #include <filesystem>
@@ -12,9 +12,9 @@
 
 #include "heed/cli/batch.h"
 #include "heed/cli/live.h"
+#include "heed/cli/replay.h"
 #include "heed/cli/run.h"
 #include "heed/cli/synthetic_sequence.h"
-#include "heed/cli/track.h"
 #include "heed/io/session.h"
 #include "temp_files.h"
 
@@ -76,15 +76,6 @@ TEST(CliTest, SummaryTableShowsBoxAndCentreMetrics) {
   EXPECT_THAT(md, HasSubstr("| broken | 3 | bad input | - |"));
 }
 
-TEST(CliTest, MetricAtFollowsDottedPaths) {
-  const nlohmann::json m = {{"interest", {{"f1", 0.5}, {"latency", nullptr}}}, {"pass", true}};
-  EXPECT_EQ(MetricAt(m, "interest.f1"), 0.5);
-  EXPECT_EQ(MetricAt(m, "pass"), 1.0);
-  EXPECT_FALSE(MetricAt(m, "interest.latency").has_value());
-  EXPECT_FALSE(MetricAt(m, "interest.f2").has_value());
-  EXPECT_FALSE(MetricAt(m, "interest").has_value());
-}
-
 // The synthetic visitor (a face photo on a head at 1.8 m) is found and judged interested once
 // they stand still, and two runs give the same bytes.
 TEST(CliTest, SyntheticSequenceIsTrackedDeterministically) {
@@ -93,7 +84,7 @@ TEST(CliTest, SyntheticSequenceIsTrackedDeterministically) {
   o.duration_s = 6.0;
   o.frame_rate_hz = 15.0;
   ASSERT_EQ(WriteSyntheticSequence((dir / "seq").string(), o), 90);
-  TrackSummary first, second;
+  TrackResult first, second;
   {
     io::SessionReader reader((dir / "seq").string());
     first = RunTrack(reader, 90, TrackerParams{}, reader.info().rig, (dir / "a").string(), {});
@@ -102,15 +93,16 @@ TEST(CliTest, SyntheticSequenceIsTrackedDeterministically) {
     io::SessionReader reader((dir / "seq").string());
     second = RunTrack(reader, 90, TrackerParams{}, reader.info().rig, (dir / "b").string(), {});
   }
-  EXPECT_EQ(first.frames, 90);
-  EXPECT_GT(first.frames_with_heads, 45);
-  EXPECT_GT(first.frames_interested, 0);
+  EXPECT_EQ(first.summary.frames, 90);
+  EXPECT_GT(first.summary.frames_with_heads, 45);
+  EXPECT_GT(first.summary.frames_interested, 0);
+  EXPECT_EQ(first.summary.distinct_ids, second.summary.distinct_ids);
   EXPECT_EQ(ReadFile(dir / "a" / "outputs.jsonl"), ReadFile(dir / "b" / "outputs.jsonl"));
   EXPECT_EQ(ReadFile(dir / "a" / "tracks.txt"), ReadFile(dir / "b" / "tracks.txt"));
   fs::remove_all(dir);
 }
 
-// heed live with --record, then heed track on the recording: the identical tracker outputs.
+// heed live with --record, then heed replay on the recording: the identical tracker outputs.
 TEST(CliTest, RecordThenReplayGivesIdenticalOutputs) {
   const fs::path dir = TempDir("record");
   SyntheticSequenceOptions o;
@@ -128,7 +120,8 @@ TEST(CliTest, RecordThenReplayGivesIdenticalOutputs) {
   EXPECT_EQ(s.frames, 30);
   EXPECT_EQ(ReadFile(dir / "recorded" / "calibration.yml"), "%YAML:1.0\nsize: [320, 240]\n");
   EXPECT_EQ(s.frames_recorded, 30);
-  EXPECT_EQ(s.ended_because, "end of stream");
+  EXPECT_EQ(s.ended_because, loop::EndReason::kEndOfStream);
+  EXPECT_EQ(s.message, "end of stream");
   io::SessionReader replay((dir / "recorded").string());
   RunTrack(replay, 30, TrackerParams{}, replay.info().rig, (dir / "replay").string(), {});
   const std::string a = ReadFile(dir / "live" / "outputs.jsonl");
@@ -179,7 +172,8 @@ TEST(CliTest, DeviceErrorEndsRunKeepsRecordingAndStopsPanTilt) {
   live.record_dir = (dir / "recorded").string();
   const LiveSummary s = RunLive(camera, &pantilt, live, stop);
   EXPECT_EQ(s.frames, 5);
-  EXPECT_THAT(s.ended_because, HasSubstr("camera disappeared"));
+  EXPECT_EQ(s.ended_because, loop::EndReason::kDeviceError);
+  EXPECT_THAT(s.message, HasSubstr("camera disappeared"));
   EXPECT_EQ(pantilt.stops, 1);
   EXPECT_EQ(io::SessionReader((dir / "recorded").string()).frame_count(), 5u);
   fs::remove_all(dir);

@@ -1,6 +1,6 @@
 // heed run's recording and heed replay: a recorded simulator session replays through the
 // identical tracker and scores the same as the live run; a real pan/tilt in the loop is steered
-// and paced; the ground-truth lines of a session round-trip and fail clearly when malformed.
+// and paced; a malformed ground-truth line of a session fails clearly.
 
 #include <filesystem>
 #include <fstream>
@@ -12,7 +12,6 @@
 #include "heed/cli/live.h"
 #include "heed/cli/replay.h"
 #include "heed/cli/run.h"
-#include "heed/cli/run_scoring.h"
 #include "heed/sim/pantilt.h"
 #include "temp_files.h"
 
@@ -135,29 +134,6 @@ TEST(ReplayTest, MalformedGroundTruthLineNamesFileAndLine) {
   fs::remove_all(dir);
 }
 
-TEST(ReplayTest, MedianOfRunsTakesEachNumbersMedian) {
-  const auto run = [](double f1, double latency, const char* name, int n) {
-    return nlohmann::json{{"scenario", name},
-                          {"interest", {{"f1", f1}, {"latency_s", latency}}},
-                          {"per_person", nlohmann::json::array({{{"id", 1}, {"f1", f1}}})},
-                          {"lanes", std::vector<int>(n, 1)},
-                          {"pass", f1 > 0.5}};
-  };
-  const nlohmann::json m =
-      MedianOfRuns({run(0.9, 1.0, "a", 2), run(0.2, 3.0, "b", 2), run(0.6, 2.0, "c", 3)});
-  EXPECT_DOUBLE_EQ(m["interest"]["f1"].get<double>(), 0.6);
-  EXPECT_DOUBLE_EQ(m["interest"]["latency_s"].get<double>(), 2.0);
-  EXPECT_DOUBLE_EQ(m["per_person"][0]["f1"].get<double>(), 0.6);  // element by element
-  EXPECT_EQ(m["per_person"][0]["id"].get<double>(), 1.0);
-  EXPECT_EQ(m["lanes"].size(), 2u);  // lengths differ: the first run's
-  EXPECT_EQ(m["scenario"], "a");     // strings: the first run's
-  EXPECT_EQ(m["pass"], true);        // booleans: the first run's
-  nlohmann::json missing = run(0.1, 9.0, "d", 2);
-  missing["interest"]["latency_s"] = nullptr;  // a metric one run could not produce
-  EXPECT_DOUBLE_EQ(MedianOfRuns({run(0.9, 1.0, "a", 2), missing})["interest"]["latency_s"], 1.0);
-  EXPECT_THROW(MedianOfRuns({}), std::invalid_argument);
-}
-
 TEST(ReplayTest, ScenarioOverSeedsChecksTheMedian) {
   const fs::path dir = TempDir("seeds");
   const fs::path path = dir / "seeds.yaml";
@@ -188,33 +164,6 @@ TEST(ReplayTest, ScenarioOverSeedsChecksTheMedian) {
   run.seed = 9;  // --seed: one run of that seed, into OUT itself
   EXPECT_EQ(RunScenarioOverSeeds(run).metrics["seed"], 9);
   fs::remove_all(dir);
-}
-
-TEST(ReplayTest, FrameTruthRoundTrips) {
-  FrameTruth t;
-  t.t_s = 1.0 / 3.0;
-  t.pantilt_true = {0.1, -0.2, true};
-  t.people.push_back({7, true, true, 0.75, {10.25, 20.5, 30.125, 40.0}, {1, 2, 3, 4}, {1, 2, 3}});
-  const FrameTruth back = FrameTruthFromJson(nlohmann::json::parse(ToJson(t).dump()), "x");
-  EXPECT_EQ(back.t_s, t.t_s);  // exact: JSON numbers keep every bit of a double
-  EXPECT_EQ(back.pantilt_true.tilt_rad, -0.2);
-  EXPECT_TRUE(back.pantilt_true.moving);
-  ASSERT_EQ(back.people.size(), 1u);
-  EXPECT_EQ(back.people[0].id, 7);
-  EXPECT_EQ(back.people[0].head_box_px, cv::Rect2d(10.25, 20.5, 30.125, 40.0));
-  EXPECT_EQ(back.people[0].p_WoH_W_mm, Eigen::Vector3d(1, 2, 3));
-  nlohmann::json bad = ToJson(t);
-  bad["people"][0].erase("intent");
-  EXPECT_THROW(
-      {
-        try {
-          FrameTruthFromJson(bad, "f:9");
-        } catch (const std::invalid_argument& e) {
-          EXPECT_THAT(e.what(), HasSubstr("f:9.people[0]: missing key 'intent'"));
-          throw;
-        }
-      },
-      std::invalid_argument);
 }
 
 // A "real" pan/tilt unit for hardware-in-the-loop runs: simulated dynamics on a fake clock that

@@ -17,7 +17,8 @@
 #include <stdexcept>
 
 #include "heed/cli/run.h"
-#include "heed/cli/run_scoring.h"
+#include "heed/loop/scorer.h"
+#include "heed/scoring/policy.h"
 
 extern char** environ;
 
@@ -92,7 +93,7 @@ pid_t Spawn(const std::string& binary, const Job& job, const std::string& mode) 
 }
 
 std::string Cell(const nlohmann::json& m, const char* path, int decimals) {
-  const auto v = MetricAt(m, path);
+  const auto v = scoring::MetricAt(m, path);
   if (!v) return "-";
   char buf[32];
   std::snprintf(buf, sizeof(buf), "%.*f", decimals, *v);
@@ -184,7 +185,7 @@ std::vector<BatchRow> RunBatch(const BatchOptions& o) {
                        {"out_dir", r.out_dir},
                        {"metrics", r.metrics}});
   }
-  WriteJsonFile(o.out_dir + "/summary.json", summary);
+  loop::WriteJsonFile(o.out_dir + "/summary.json", summary);
   const std::string md = SummaryMarkdown(rows);
   std::ofstream md_file(o.out_dir + "/summary.md");
   md_file << md;

@@ -2,16 +2,17 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <stdexcept>
 
-#include "heed/io/json.h"
 #include "heed/io/session.h"
+#include "heed/loop/sinks.h"
 #include "heed/sim/pantilt.h"
 #include "heed/tracker/tracker.h"
 
 namespace heed::cli {
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -39,6 +40,18 @@ class ClockedSimPanTilt final : public PanTiltUnit {
   sim::SimulatedPanTilt unit_;
 };
 
+// The recording keeps the calibration it was rectified with (io/README.md).
+void CopyCalibration(const std::string& calibration_path, const std::string& record_dir) {
+  const fs::path from(calibration_path);
+  const fs::path to = fs::path(record_dir) / ("calibration" + from.extension().string());
+  std::error_code error;
+  fs::copy_file(from, to, fs::copy_options::overwrite_existing, error);
+  if (error) {
+    throw std::runtime_error(calibration_path + ": cannot copy into the recording as " +
+                             to.string() + ": " + error.message());
+  }
+}
+
 }  // namespace
 
 std::unique_ptr<PanTiltUnit> MakeClockedSimPanTilt(std::function<double()> clock_s) {
@@ -49,64 +62,30 @@ LiveSummary RunLive(StereoCamera& camera, PanTiltUnit* pantilt, const LiveOption
                     const std::atomic<bool>& stop,
                     const std::function<void(std::int64_t)>& progress) {
   PanTiltGuard guard(pantilt);
-  std::filesystem::create_directories(o.out_dir);
-  std::ofstream outputs(o.out_dir + "/outputs.jsonl");
-  if (!outputs) throw std::runtime_error(o.out_dir + "/outputs.jsonl: cannot write");
   Tracker tracker(o.params, o.rig);
-  std::unique_ptr<io::SessionWriter> recorder;
+  loop::Config config;
+  config.max_frames = o.max_frames;
+  config.stop = &stop;
+  config.read_pantilt = true;
+  config.device_errors_end_run = true;
+  loop::Loop live(camera, pantilt, tracker, config);
+  loop::OutputsSink outputs((fs::path(o.out_dir) / "outputs.jsonl").string(), true);
+  std::unique_ptr<loop::RecorderSink> recorder;
   if (!o.record_dir.empty()) {
-    recorder = std::make_unique<io::SessionWriter>(
+    recorder = std::make_unique<loop::RecorderSink>(
         o.record_dir, io::SessionInfo{camera.Model(), o.rig, camera.Describe()});
-    if (!o.calibration_path.empty()) {
-      // The recording keeps the calibration it was rectified with (io/README.md).
-      const std::filesystem::path from(o.calibration_path);
-      const std::filesystem::path to =
-          std::filesystem::path(o.record_dir) / ("calibration" + from.extension().string());
-      std::error_code error;
-      std::filesystem::copy_file(from, to, std::filesystem::copy_options::overwrite_existing,
-                                 error);
-      if (error) {
-        throw std::runtime_error(o.calibration_path + ": cannot copy into the recording as " +
-                                 to.string() + ": " + error.message());
-      }
-    }
+    if (!o.calibration_path.empty()) CopyCalibration(o.calibration_path, o.record_dir);
+    live.AddSink(recorder.get());
   }
-  LiveSummary summary;
-  StereoFrame frame;
-  while (true) {
-    if (stop.load()) {
-      summary.ended_because = "stopped";
-      break;
-    }
-    if (o.max_frames > 0 && summary.frames >= o.max_frames) {
-      summary.ended_because = "frame limit";
-      break;
-    }
-    try {
-      if (!camera.Grab(&frame)) {
-        summary.ended_because = "end of stream";
-        break;
-      }
-      if (pantilt != nullptr) frame.pantilt = pantilt->Read();
-      if (recorder) {
-        recorder->Append(frame);
-        ++summary.frames_recorded;
-      }
-      const TrackerOutput out = tracker.Step(frame);
-      outputs << io::ToJson(out).dump() << "\n" << std::flush;
-      if (o.on_frame) o.on_frame(frame, out, tracker.LastDebugImages());
-      if (pantilt != nullptr && out.command.move) {
-        pantilt->MoveTo(out.command.pan_rad, out.command.tilt_rad);
-      }
-    } catch (const std::runtime_error& e) {
-      // A camera that disappears or a pan/tilt that fails ends the run, keeping what was saved.
-      summary.ended_because = e.what();
-      break;
-    }
-    ++summary.frames;
-    if (progress) progress(summary.frames);
-  }
-  return summary;
+  live.AddSink(&outputs);
+  loop::CallbackSink view(o.on_frame);
+  live.AddSink(&view);
+  loop::CallbackSink progress_sink([&progress](const loop::FrameEvent& e) {
+    if (progress) progress(e.index + 1);
+  });
+  live.AddSink(&progress_sink);
+  const loop::Result ran = live.Run();
+  return {ran.frames, recorder ? recorder->frames() : 0, ran.reason, ran.message};
 }
 
 }  // namespace heed::cli

@@ -1,15 +1,16 @@
 #include "heed/cli/replay.h"
 
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
-#include "heed/cli/run_scoring.h"
 #include "heed/cli/tracker_params_io.h"
+#include "heed/io/frame_truth.h"
 #include "heed/io/json.h"
 #include "heed/io/session.h"
+#include "heed/loop/scorer.h"
 #include "heed/scenes/scenario.h"
+#include "heed/scoring/policy.h"
 #include "heed/tracker/geometry.h"
 #include "heed/tracker/tracker.h"
 
@@ -39,28 +40,59 @@ scenes::Scenario ScenarioOf(const fs::path& run_json) {
   return s;
 }
 
-}  // namespace
-
-ReplayResult ReplaySession(const ReplayOptions& options) {
-  const fs::path dir(options.session_dir);
-  if (!fs::exists(dir / "session.json") && fs::is_directory(dir)) {
-    // `heed run --record` of a scenario with several seeds writes one session per seed.
-    for (const auto& entry : fs::directory_iterator(dir)) {
-      if (entry.path().filename().string().rfind("seed_", 0) == 0 &&
-          fs::exists(entry.path() / "session.json")) {
-        throw std::invalid_argument(options.session_dir +
-                                    ": holds one session per seed; replay one of them, e.g. " +
-                                    entry.path().string());
-      }
+// `heed run --record` of a scenario with several seeds writes one session per seed.
+void RejectSessionOfSeeds(const std::string& session_dir) {
+  const fs::path dir(session_dir);
+  if (fs::exists(dir / "session.json") || !fs::is_directory(dir)) return;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().filename().string().rfind("seed_", 0) == 0 &&
+        fs::exists(entry.path() / "session.json")) {
+      throw std::invalid_argument(session_dir +
+                                  ": holds one session per seed; replay one of them, e.g. " +
+                                  entry.path().string());
     }
   }
+}
+
+loop::CallbackSink ProgressSink(const std::function<void(std::int64_t, std::int64_t)>& progress,
+                                std::int64_t total) {
+  return loop::CallbackSink([progress, total](const loop::FrameEvent& e) {
+    if (progress) progress(e.index + 1, total);
+  });
+}
+
+}  // namespace
+
+TrackResult RunTrack(StereoCamera& source, std::int64_t total_frames, const TrackerParams& params,
+                     const RigGeometry& rig, const std::string& out_dir,
+                     const std::function<void(std::int64_t, std::int64_t)>& progress,
+                     const std::function<void(const loop::FrameEvent&)>& on_frame,
+                     const std::atomic<bool>* stop) {
+  Tracker tracker(params, rig);
+  loop::Config config;
+  config.stop = stop;
+  loop::Loop track(source, nullptr, tracker, config);
+  loop::OutputsSink outputs((fs::path(out_dir) / "outputs.jsonl").string());
+  loop::TracksSink tracks((fs::path(out_dir) / "tracks.txt").string(), params);
+  loop::CallbackSink view(on_frame);
+  loop::CallbackSink progress_sink = ProgressSink(progress, total_frames);
+  for (loop::Sink* sink :
+       std::initializer_list<loop::Sink*>{&outputs, &tracks, &view, &progress_sink}) {
+    track.AddSink(sink);
+  }
+  const loop::Result ran = track.Run();
+  return {tracks.Summary(), scoring::UpperMedian(ran.timing.tracker_ms)};
+}
+
+ReplayResult ReplaySession(const ReplayOptions& options) {
+  RejectSessionOfSeeds(options.session_dir);
   io::SessionReader reader(options.session_dir);
   const auto total = static_cast<std::int64_t>(reader.frame_count());
   ReplayResult result;
   const fs::path run_json = fs::path(options.session_dir) / "run.json";
   if (!fs::exists(run_json)) {
     result.track = RunTrack(reader, total, TrackerParams{}, reader.info().rig, options.out_dir,
-                            options.progress, options.on_frame);
+                            options.progress, options.on_frame, options.stop);
     return result;
   }
   const scenes::Scenario s = ScenarioOf(run_json);
@@ -68,43 +100,28 @@ ReplayResult ReplaySession(const ReplayOptions& options) {
   ApplyTrackerOverrides(s.tracker_params, s.path, &params);
   const Eigen::Isometry3d X_WP = heed::X_WP(s.rig.position_W_mm.x(), s.rig.position_W_mm.y(),
                                             reader.info().rig.base_height_mm, s.rig.yaw_rad);
-  ScorerOptions scorer_options;
-  scorer_options.out_dir = options.out_dir;
-  scorer_options.frames_total = total;
-  scorer_options.key_frames = options.key_frames;
-  scorer_options.video = options.video;
-  RunScorer scorer(s, params, X_WP, scorer_options);
   Tracker tracker(params, reader.info().rig);
-
-  RunTiming timing;
-  const auto wall_start = std::chrono::steady_clock::now();
+  loop::Config config;
+  config.stop = options.stop;
   const std::string gt_file = (fs::path(options.session_dir) / "ground_truth.jsonl").string();
-  StereoFrame frame;
-  bool stopped = false;
-  for (std::int64_t i = 0;; ++i) {
-    if (options.stop != nullptr && options.stop->load()) {
-      stopped = true;
-      break;
-    }
-    const auto t0 = std::chrono::steady_clock::now();
-    if (!reader.Grab(&frame)) break;
+  config.truth = [&reader, &gt_file](std::int64_t i) {
     const nlohmann::json* gt = reader.LastGroundTruth();
     if (gt == nullptr) throw std::invalid_argument(gt_file + ": missing (run.json needs it)");
-    const FrameTruth truth = FrameTruthFromJson(*gt, gt_file + ":" + std::to_string(i + 1));
-    const auto t1 = std::chrono::steady_clock::now();
-    const TrackerOutput output = tracker.Step(frame);
-    const auto t2 = std::chrono::steady_clock::now();
-    timing.source_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-    timing.tracker_ms.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
-    scorer.Add(frame.left_bgr, output, truth);
-    if (options.on_frame) options.on_frame(frame, output, tracker.LastDebugImages());
-    if (options.progress) options.progress(i + 1, total);
+    return io::FrameTruthFromJson(*gt, gt_file + ":" + std::to_string(i + 1));
+  };
+  loop::Loop replay(reader, nullptr, tracker, config);
+  loop::OutputsSink outputs((fs::path(options.out_dir) / "outputs.jsonl").string());
+  loop::ScorerSink scorer(s, params, X_WP,
+                          {options.out_dir, total, options.key_frames, options.video});
+  loop::CallbackSink view(options.on_frame);
+  loop::CallbackSink progress = ProgressSink(options.progress, total);
+  for (loop::Sink* sink : std::initializer_list<loop::Sink*>{&outputs, &scorer, &view, &progress}) {
+    replay.AddSink(sink);
   }
-  timing.wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const loop::Result ran = replay.Run();
   result.scored = true;
-  result.run = scorer.Finish(timing);
-  result.run.stopped = stopped;
+  result.run = scorer.Finish(ran.timing);
+  result.run.stopped = ran.reason == loop::EndReason::kStopped;
   return result;
 }
 

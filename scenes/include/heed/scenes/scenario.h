@@ -24,28 +24,37 @@ struct Keyframes {
   T At(double t_s) const;
 };
 
+// The scenario's vocabularies are enums, decided once when the file is read: a name the parser
+// does not know is an error naming the file, line, key and the valid names. ToString gives the
+// name as the file writes it.
+
+/// A surface's look: carpet, wood, tiles, plaster, skin (skin-coloured, to test the tracker).
+enum class Material { kCarpet, kWood, kTiles, kPlaster, kSkin };
+const char* ToString(Material material);
+
 struct RoomSpec {
   Eigen::Vector3d size_mm{8000, 6000, 3000};  ///< x (depth), y (width), z (height); the rig
                                               ///< stands at the origin, the room spans
                                               ///< x in [-1000, size.x - 1000], y centred
-  std::string floor_material = "carpet";      ///< carpet, wood, tiles, plaster, skin
-  std::string wall_material = "plaster";
-  Eigen::Vector3d floor_colour_rgb{-1, -1, -1};  ///< optional tint, 0..1; negative: material's own
+  Material floor_material = Material::kCarpet;
+  Material wall_material = Material::kPlaster;
 };
 
 struct PropSpec {
-  std::string type;                                         ///< box, picture, mesh
+  enum class Kind { kBox, kPicture, kMesh };
+  Kind kind = Kind::kBox;
   Eigen::Vector3d position_W_mm = Eigen::Vector3d::Zero();  ///< centre (box, picture) or origin
   Eigen::Vector3d size_mm{500, 500, 500};  ///< box extent; picture: (unused, width, height)
-  double yaw_rad = 0.0;           ///< about +z_W; a picture's normal faces +x rotated by yaw
-  std::string material = "wood";  ///< box material
-  std::string image;              ///< picture: "cartoon", "photo", or a file path
-  std::string file;               ///< mesh: a file assimp reads
-  double scale = 1.0;             ///< mesh: metres-to-mm factor is applied on top (file units m)
+  double yaw_rad = 0.0;                 ///< about +z_W; a picture's normal faces +x rotated by yaw
+  Material material = Material::kWood;  ///< box material
+  std::string image;                    ///< picture: "cartoon", "photo", or a file path
+  std::string file;                     ///< mesh: a file assimp reads
+  double scale = 1.0;  ///< mesh: metres-to-mm factor is applied on top (file units m)
 };
 
 struct LightSpec {
-  std::string type = "point";                 ///< point, directional
+  enum class Kind { kPoint, kDirectional };
+  Kind kind = Kind::kPoint;
   Eigen::Vector3d position_W_mm{0, 0, 2800};  ///< point: position; directional: direction *to*
   Keyframes<double> intensity;                ///< 0.. (1 = nominal)
   Eigen::Vector3d colour_rgb{1, 1, 1};
@@ -77,11 +86,13 @@ struct CharacterSpec {
   double height_mm = 1750.0;
   double build = 1.0;  ///< girth and shoulder width factor
   Eigen::Vector3d skin_rgb{0.87, 0.68, 0.55};
-  std::string hair = "short";  ///< none, short, long
+  enum class Hair { kNone, kShort, kLong };
+  Hair hair = Hair::kShort;
   Eigen::Vector3d hair_rgb{0.15, 0.1, 0.07};
   Eigen::Vector3d shirt_rgb{0.2, 0.3, 0.6};
   Eigen::Vector3d trousers_rgb{0.15, 0.15, 0.2};
-  std::string face = "photo";  ///< "photo" (public-domain photo) or "procedural"
+  enum class Face { kPhoto, kProcedural };  ///< a public-domain photo, or drawn procedurally
+  Face face = Face::kPhoto;
   std::uint32_t face_seed = 1;
 };
 
@@ -121,13 +132,20 @@ struct PersonSpec {
 
 /// A moving object that is not a person (a rolling ball, a swinging door, a pet-sized box).
 struct DistractorSpec {
-  std::string type;  ///< ball, box, door
+  enum class Kind { kBall, kBox, kDoor };
+  Kind kind = Kind::kBall;
   Eigen::Vector3d size_mm{300, 300,
                           300};  ///< ball: diameter in x; door: (thickness, width, height)
   Eigen::Vector3d colour_rgb{0.8, 0.2, 0.2};
   Keyframes<Eigen::Vector3d> position_W_mm;  ///< door: hinge position
   Keyframes<double> yaw_rad;
 };
+
+const char* ToString(PropSpec::Kind kind);
+const char* ToString(LightSpec::Kind kind);
+const char* ToString(CharacterSpec::Hair hair);
+const char* ToString(CharacterSpec::Face face);
+const char* ToString(DistractorSpec::Kind kind);
 
 struct Expectation {
   std::string metric;  ///< dotted path into metrics.json, e.g. "interest.f1"

@@ -1,7 +1,7 @@
 #pragma once
 // `heed live`: the tracker on real (or recorded) devices, unscripted, until the stream ends or
-// the user presses Ctrl-C. The loop is the same as `heed run`'s: grab, read the pan/tilt state,
-// step, command. Optionally records the session (io/session.h) as it goes.
+// the user presses Ctrl-C. A composition of the one loop (heed/loop/loop.h): the camera, the
+// pan/tilt read into each frame, the outputs sink, optionally the recorder.
 
 #include <atomic>
 #include <cstdint>
@@ -9,8 +9,7 @@
 #include <memory>
 #include <string>
 
-#include "heed/tracker/tracker.h"
-
+#include "heed/loop/loop.h"
 #include "heed/tracker/geometry.h"
 #include "heed/tracker/params.h"
 #include "heed/tracker/ports.h"
@@ -26,19 +25,20 @@ struct LiveOptions {
   RigGeometry rig;
   TrackerParams params;
   /// Called after each frame with what the tracker saw and decided (the live view).
-  std::function<void(const StereoFrame&, const TrackerOutput&, const TrackerDebugImages&)> on_frame;
+  std::function<void(const loop::FrameEvent&)> on_frame;
 };
 
 struct LiveSummary {
   std::int64_t frames = 0;
   std::int64_t frames_recorded = 0;
-  std::string ended_because;  ///< "end of stream", "stopped", "frame limit", or the device error
+  loop::EndReason ended_because = loop::EndReason::kEndOfStream;
+  std::string message;  ///< the reason in words, or the device's error
 };
 
 /// Runs until the camera's stream ends, `stop` becomes true or max_frames. `pantilt` may be
 /// null (a fixed camera; the frame's own pan/tilt state is then kept). The pan/tilt is stopped
-/// and released on every way out, errors included. A device error ends the run with its message
-/// in ended_because; every frame recorded before it is kept.
+/// and released on every way out, errors included. A device error ends the run with kDeviceError
+/// and its message; every frame recorded before it is kept.
 LiveSummary RunLive(StereoCamera& camera, PanTiltUnit* pantilt, const LiveOptions& options,
                     const std::atomic<bool>& stop,
                     const std::function<void(std::int64_t)>& progress = {});

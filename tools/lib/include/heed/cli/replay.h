@@ -1,19 +1,22 @@
 #pragma once
 // `heed replay`: a recorded session through the identical tracker, open loop (the recorded
-// pan/tilt states are used as they are).
+// pan/tilt states are used as they are). A composition of the one loop (heed/loop/loop.h).
 //
 // A session that `heed run --record` wrote from the simulator carries its scenario (run.json)
-// and ground truth (ground_truth.jsonl): it is scored by the same code as the run, into the same
+// and ground truth (ground_truth.jsonl): it is scored by the same sink as the run, into the same
 // files (metrics.json, gt.txt, tracks.txt, outputs.jsonl, timeline.jsonl, report.html), and the
 // tracker outputs and metrics equal the run's (timing aside). Any other session (a real camera,
-// `heed make-sequence`) gives outputs.jsonl and tracks.txt, as `heed track` does.
+// `heed make-sequence`) gives outputs.jsonl and tracks.txt (RunTrack).
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
 
 #include "heed/cli/run.h"
-#include "heed/cli/track.h"
+#include "heed/loop/sinks.h"
+#include "heed/tracker/geometry.h"
+#include "heed/tracker/params.h"
 
 namespace heed::cli {
 
@@ -24,17 +27,31 @@ struct ReplayOptions {
   int key_frames = 8;
   std::function<void(std::int64_t, std::int64_t)> progress;
   const std::atomic<bool>* stop = nullptr;
-  std::function<void(const StereoFrame&, const TrackerOutput&, const TrackerDebugImages&)> on_frame;
+  std::function<void(const loop::FrameEvent&)> on_frame;
+};
+
+struct TrackResult {
+  loop::TrackSummary summary;
+  double median_step_ms = 0.0;  ///< tracker Step only, wall time
 };
 
 struct ReplayResult {
   bool scored = false;  ///< the session carried a scenario and ground truth
   RunResult run;        ///< when scored
-  TrackSummary track;   ///< when not scored
+  TrackResult track;    ///< when not scored
 };
 
 /// Throws std::invalid_argument or std::runtime_error naming the session file and line that is
 /// missing or malformed (io/README.md), before the tracker runs.
 ReplayResult ReplaySession(const ReplayOptions& options);
+
+/// The tracker over any camera until its stream ends (or `stop`): OUT/outputs.jsonl (every head
+/// state) and OUT/tracks.txt (heads that count as persons, MOTChallenge text).
+/// `progress(done, total)` is called after each frame (total 0 when unknown).
+TrackResult RunTrack(StereoCamera& source, std::int64_t total_frames, const TrackerParams& params,
+                     const RigGeometry& rig, const std::string& out_dir,
+                     const std::function<void(std::int64_t, std::int64_t)>& progress,
+                     const std::function<void(const loop::FrameEvent&)>& on_frame = {},
+                     const std::atomic<bool>* stop = nullptr);
 
 }  // namespace heed::cli

@@ -1,11 +1,8 @@
 #pragma once
-// `heed run`: one scenario closed-loop in the simulator, scored against ground truth.
-//
-// The loop, at a fixed time step dt = 1 / frame_rate_hz (design.md "One loop"):
-//   t = i dt: people, distractors and lights are set from the scenario for time t
-//   -> pan/tilt dynamics advance to t -> the simulated stereo head renders at the pan/tilt's
-//   true pose -> the tracker steps -> its pan/tilt command goes to the simulated unit.
-// Ground truth goes to scoring beside the tracker's outputs, never into the tracker.
+// `heed run`: one scenario closed-loop in the simulator, scored against ground truth. A
+// composition of the one loop (heed/loop/loop.h): the scenario as a camera port
+// (heed/sim/scenario_world.h), its simulated pan/tilt (or a real unit), and the outputs,
+// recorder, scorer, view and progress sinks.
 //
 // Hardware in the loop: with `pantilt` set, a real pan/tilt unit replaces the simulated one. The
 // simulated head is rendered at the angles the unit reports, its commands go to the unit, and the
@@ -19,15 +16,13 @@
 #include <optional>
 #include <string>
 
-#include <nlohmann/json.hpp>
-#include <opencv2/core.hpp>
-
-#include "heed/tracker/frame.h"
-#include "heed/tracker/output.h"
+#include "heed/loop/loop.h"
+#include "heed/loop/scorer.h"
 #include "heed/tracker/ports.h"
-#include "heed/tracker/tracker.h"
 
 namespace heed::cli {
+
+using loop::RunResult;
 
 struct RunOptions {
   std::string scenario_path;
@@ -52,15 +47,7 @@ struct RunOptions {
   /// and scores the frames run so far.
   const std::atomic<bool>* stop = nullptr;
   /// Called after each frame with what the tracker saw and decided (the live view).
-  std::function<void(const StereoFrame&, const TrackerOutput&, const TrackerDebugImages&)> on_frame;
-};
-
-struct RunResult {
-  bool expectations_hold = false;
-  int expectations_failed = 0;
-  std::int64_t frames = 0;
-  bool stopped = false;    ///< `stop` ended the run early
-  nlohmann::json metrics;  ///< what metrics.json holds
+  std::function<void(const loop::FrameEvent&)> on_frame;
 };
 
 /// Runs the scenario and writes its outputs. Throws std::invalid_argument for a bad scenario
@@ -73,9 +60,5 @@ RunResult RunScenario(const RunOptions& options);
 /// the runs, the expectations checked on those medians, and OUT/report.html with a row per
 /// seed. A scenario without `seeds:`, or options.seed given, is one RunScenario into OUT.
 RunResult RunScenarioOverSeeds(const RunOptions& options);
-
-/// Looks up a dotted path ("interest.f1", "tracking.clear.mota") in a JSON object; empty when
-/// absent or not a number.
-std::optional<double> MetricAt(const nlohmann::json& metrics, const std::string& dotted_path);
 
 }  // namespace heed::cli

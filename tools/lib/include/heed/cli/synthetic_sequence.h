@@ -2,7 +2,7 @@
 // A small stereo sequence that heed generates without the simulator: fronto-parallel planar
 // layers (a textured wall, a person's body, a head carrying a public-domain face photo) rendered
 // exactly by ray casting for both cameras, so the disparity of every pixel is known. It lets the
-// tracker and `heed track` run on real image data before, or without, the OSMesa simulator.
+// tracker (`heed replay`) run on real image data before, or without, the OSMesa simulator.
 
 #include <cstdint>
 #include <string>

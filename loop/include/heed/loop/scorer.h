@@ -1,0 +1,112 @@
+#pragma once
+// The scorer sink: scores a run against its ground truth, the same code for `heed run` and
+// `heed replay` of a recorded simulator session, so both give the same metrics.
+//
+// It keeps a few small numbers per frame (memory stays small on long runs), writes the video as
+// it goes, and at the end scores the run (scoring/) and writes metrics.json, gt.txt, tracks.txt,
+// timeline.jsonl and report.html (the layout of metrics.json is written down in README.md).
+// A scenario played over several seeds is summarised by WriteOverSeeds.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "heed/loop/loop.h"
+#include "heed/scenes/scenario.h"
+#include "heed/scoring/interest.h"
+#include "heed/scoring/policy.h"
+#include "heed/scoring/report.h"
+#include "heed/scoring/sequence.h"
+#include "heed/tracker/params.h"
+
+namespace heed::loop {
+
+/// What a scored run (or a scenario over its seeds) came to.
+struct RunResult {
+  bool expectations_hold = false;
+  int expectations_failed = 0;
+  std::int64_t frames = 0;
+  bool stopped = false;    ///< the stop flag ended the run early
+  nlohmann::json metrics;  ///< what metrics.json holds
+};
+
+struct ScorerOptions {
+  std::string out_dir;
+  std::int64_t frames_total = 0;  ///< frames the run will have (places the key frames)
+  int key_frames = 8;
+  bool video = false;
+};
+
+/// The scenario's expectations in scoring's terms ("FILE:LINE" as where).
+std::vector<scoring::ExpectationSpec> ExpectationsOf(const scenes::Scenario& scenario);
+
+class ScorerSink final : public Sink {
+ public:
+  /// Creates out_dir. `X_WP` places the pan/tilt base in the world, so tracker heads (in P)
+  /// and ground truth (in W) meet in one frame. The scenario must outlive the sink.
+  ScorerSink(const scenes::Scenario& scenario, const TrackerParams& params,
+             const Eigen::Isometry3d& X_WP, const ScorerOptions& options);
+
+  /// Frame i (from 0, in order); throws std::invalid_argument when the event has no truth.
+  void OnFrame(const FrameEvent& event) override;
+  void OnEnd(const Result& result) override;
+  std::int64_t frames() const { return static_cast<std::int64_t>(records_.size()); }
+
+  /// Scores the frames seen, checks the scenario's expectations and writes every output.
+  /// Call after the loop ended; throws std::runtime_error naming a file that cannot be written.
+  RunResult Finish(const Timing& timing);
+
+ private:
+  // What the run keeps of each frame: a few ids and numbers.
+  struct FrameRecord {
+    double t_s = 0.0;
+    std::optional<int> interested_id, tracked_id;
+    TrackReason tracked_reason = TrackReason::kNone;
+    std::vector<int> head_ids;
+    std::vector<int> intent_gt_ids;
+    std::vector<scoring::FaceCentre> faces;
+    PanTiltState pantilt;
+  };
+  struct Scores;  // the metrics of the run and the per-frame samples of the report
+
+  void AddKeyFrameAndVideo(std::int64_t index, const FrameEvent& event);
+  Scores Score() const;
+  nlohmann::json MetricsJson(const Scores& scores, const Timing& timing) const;
+  void WriteTimeline(const Scores& scores) const;
+  void WriteReport(const Scores& scores, const nlohmann::json& metrics,
+                   const std::vector<scoring::Expectation>& checked, bool pass);
+
+  const scenes::Scenario& scenario_;
+  TrackerParams params_;
+  scoring::ScoringPolicy policy_;
+  Eigen::Isometry3d X_WP_;
+  ScorerOptions options_;
+  std::vector<std::int64_t> key_frame_indices_;
+  cv::VideoWriter video_;
+  scoring::HeadSequence gt_seq_, tracker_seq_;
+  std::vector<FrameRecord> records_;
+  std::vector<scoring::KeyFrame> key_frames_;
+};
+
+/// One seed's run of a scenario over several seeds.
+struct SeedRun {
+  std::uint64_t seed = 0;
+  std::string name;  ///< its folder, "seed_N"
+  RunResult result;
+};
+
+/// OUT/metrics.json with the median of every metric over the runs (the expectations checked on
+/// those medians) and OUT/report.html with a row per seed. Throws std::invalid_argument for no
+/// runs.
+RunResult WriteOverSeeds(const scenes::Scenario& scenario, const std::vector<SeedRun>& runs,
+                         const std::string& out_dir);
+
+/// Writes `value` as indented JSON; throws std::runtime_error naming the file on failure.
+void WriteJsonFile(const std::string& path, const nlohmann::json& value);
+
+}  // namespace heed::loop

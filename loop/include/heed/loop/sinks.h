@@ -1,0 +1,86 @@
+#pragma once
+// The loop's ordinary sinks (heed/loop/loop.h). Each is one small class; the scorer is in
+// heed/loop/scorer.h.
+//
+//   OutputsSink   outputs.jsonl: one JSON line per frame, everything the tracker decided
+//   RecorderSink  a session folder (io/session.h), with each frame's ground truth when known
+//   TracksSink    tracks.txt (MOTChallenge) of the heads scored as persons, and a summary
+//   CallbackSink  a function per frame: the live view, a progress line
+
+#include <cstdint>
+#include <fstream>
+#include <functional>
+#include <memory>
+#include <set>
+#include <string>
+
+#include "heed/io/session.h"
+#include "heed/loop/loop.h"
+#include "heed/tracker/params.h"
+
+namespace heed::loop {
+
+class OutputsSink final : public Sink {
+ public:
+  /// Creates the folder of `path`; `flush_each_frame` keeps the file whole if the process dies
+  /// (live runs). Throws std::runtime_error naming the file when it cannot be written.
+  explicit OutputsSink(const std::string& path, bool flush_each_frame = false);
+  void OnFrame(const FrameEvent& event) override;
+  void OnEnd(const Result& result) override;
+
+ private:
+  std::string path_;
+  bool flush_each_frame_;
+  std::ofstream out_;
+};
+
+class RecorderSink final : public Sink {
+ public:
+  /// Opens the session folder (io::SessionWriter; it must not hold a session yet).
+  RecorderSink(const std::string& dir, const io::SessionInfo& info);
+  void OnFrame(const FrameEvent& event) override;
+  std::int64_t frames() const { return frames_; }
+
+ private:
+  io::SessionWriter writer_;
+  std::int64_t frames_ = 0;
+};
+
+/// What TracksSink saw.
+struct TrackSummary {
+  std::int64_t frames = 0;
+  std::int64_t frames_with_heads = 0;
+  std::int64_t frames_interested = 0;
+  int distinct_ids = 0;
+};
+
+class TracksSink final : public Sink {
+ public:
+  /// tracks.txt: frame,id,left,top,width,height,conf,-1,-1,-1 with frames from 1, of the heads
+  /// that count as persons under `params` (scoring/policy.h). Throws std::runtime_error naming
+  /// the file when it cannot be written.
+  TracksSink(const std::string& path, const TrackerParams& params);
+  void OnFrame(const FrameEvent& event) override;
+  TrackSummary Summary() const;
+
+ private:
+  std::string path_;
+  TrackerParams params_;
+  std::ofstream out_;
+  TrackSummary summary_;
+  std::set<int> ids_;
+};
+
+class CallbackSink final : public Sink {
+ public:
+  explicit CallbackSink(std::function<void(const FrameEvent&)> on_frame)
+      : on_frame_(std::move(on_frame)) {}
+  void OnFrame(const FrameEvent& event) override {
+    if (on_frame_) on_frame_(event);
+  }
+
+ private:
+  std::function<void(const FrameEvent&)> on_frame_;
+};
+
+}  // namespace heed::loop

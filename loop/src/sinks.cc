@@ -1,0 +1,79 @@
+#include "heed/loop/sinks.h"
+
+#include <filesystem>
+#include <stdexcept>
+#include <vector>
+
+#include "heed/io/json.h"
+#include "heed/scoring/mot_io.h"
+#include "heed/scoring/policy.h"
+
+namespace heed::loop {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::ofstream OpenForWriting(const std::string& path) {
+  const fs::path parent = fs::path(path).parent_path();
+  if (!parent.empty()) fs::create_directories(parent);
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot write");
+  return out;
+}
+
+}  // namespace
+
+OutputsSink::OutputsSink(const std::string& path, bool flush_each_frame)
+    : path_(path), flush_each_frame_(flush_each_frame), out_(OpenForWriting(path)) {}
+
+void OutputsSink::OnFrame(const FrameEvent& event) {
+  out_ << io::ToJson(event.output).dump() << "\n";
+  if (flush_each_frame_) out_ << std::flush;
+}
+
+void OutputsSink::OnEnd(const Result&) {
+  out_.flush();
+  if (!out_) throw std::runtime_error(path_ + ": cannot write");
+}
+
+RecorderSink::RecorderSink(const std::string& dir, const io::SessionInfo& info)
+    : writer_(dir, info) {}
+
+void RecorderSink::OnFrame(const FrameEvent& event) {
+  if (event.truth != nullptr) {
+    const nlohmann::json line = io::ToJson(*event.truth);
+    writer_.Append(event.frame, &line);
+  } else {
+    writer_.Append(event.frame);
+  }
+  ++frames_;
+}
+
+TracksSink::TracksSink(const std::string& path, const TrackerParams& params)
+    : path_(path), params_(params), out_(OpenForWriting(path)) {}
+
+void TracksSink::OnFrame(const FrameEvent& event) {
+  ++summary_.frames;
+  const scoring::ScoringPolicy policy = scoring::PolicyFor(params_.gamma_face_s);
+  std::vector<scoring::MotRecord> records;  // head boxes, MOTChallenge frames from 1
+  for (const HeadReport& h : event.output.heads) {
+    ids_.insert(h.id);
+    if (!scoring::CountsAsPerson(policy, h.since_face_s)) continue;
+    const cv::Rect& r = h.face_rect_px;
+    records.push_back({static_cast<int>(summary_.frames),
+                       h.id,
+                       {double(r.x), double(r.y), double(r.width), double(r.height)}});
+  }
+  scoring::WriteMot(out_, records);
+  if (!event.output.heads.empty()) ++summary_.frames_with_heads;
+  if (event.output.interested_id) ++summary_.frames_interested;
+}
+
+TrackSummary TracksSink::Summary() const {
+  TrackSummary s = summary_;
+  s.distinct_ids = static_cast<int>(ids_.size());
+  return s;
+}
+
+}  // namespace heed::loop

@@ -1,0 +1,283 @@
+#include "heed/sim/scenario_world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "heed/sim/humans/character.h"
+#include "heed/sim/humans/humanoid.h"
+#include "heed/sim/room.h"
+#include "heed/sim/shapes.h"
+#include "heed/sim/textures.h"
+
+namespace heed::sim {
+
+namespace fs = std::filesystem;
+using scenes::Scenario;
+
+namespace {
+
+Eigen::Isometry3d PoseOnFloor(const Eigen::Vector3d& p_W_mm, double yaw_rad) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  X.translation() = p_W_mm;
+  return X;
+}
+
+SurfaceTexture Surface(scenes::Material material) {
+  switch (material) {
+    case scenes::Material::kCarpet:
+      return SurfaceTexture::kCarpet;
+    case scenes::Material::kWood:
+      return SurfaceTexture::kWood;
+    case scenes::Material::kTiles:
+      return SurfaceTexture::kTiles;
+    case scenes::Material::kPlaster:
+      return SurfaceTexture::kPlaster;
+    case scenes::Material::kSkin:
+      return SurfaceTexture::kSkin;
+  }
+  throw std::invalid_argument("scenario: unknown material");
+}
+
+HairStyle HairOf(scenes::CharacterSpec::Hair hair) {
+  switch (hair) {
+    case scenes::CharacterSpec::Hair::kNone:
+      return HairStyle::kNone;
+    case scenes::CharacterSpec::Hair::kShort:
+      return HairStyle::kShort;
+    case scenes::CharacterSpec::Hair::kLong:
+      return HairStyle::kLong;
+  }
+  throw std::invalid_argument("scenario: unknown hair style");
+}
+
+Texture PictureTexture(const scenes::PropSpec& prop) {
+  if (prop.image == "cartoon") return MakeCartoonFaceTexture();
+  if (prop.image == "photo") return LoadGraceHopperTexture();
+  return LoadImageTexture(prop.image);
+}
+
+// One generated humanoid per person, written beside the outputs so a user can inspect it.
+std::shared_ptr<const Character> MakeCharacter(const scenes::PersonSpec& person,
+                                               const fs::path& dir) {
+  const scenes::CharacterSpec& c = person.character;
+  if (!c.file.empty()) return Character::Load(c.file);
+  HumanoidParams p;
+  p.height_mm = c.height_mm;
+  p.girth = c.build;
+  p.skin_rgb = c.skin_rgb.cast<float>();
+  p.hair_rgb = c.hair_rgb.cast<float>();
+  p.hair = HairOf(c.hair);
+  p.shirt_rgb = c.shirt_rgb.cast<float>();
+  p.trousers_rgb = c.trousers_rgb.cast<float>();
+  if (c.face == scenes::CharacterSpec::Face::kPhoto) {
+    p.face = FaceParams::GraceHopper();
+  } else {
+    p.face.source = FaceSource::kProcedural;
+    p.face.seed = c.face_seed;
+    p.face.skin_rgb = p.skin_rgb;
+  }
+  fs::create_directories(dir);
+  const fs::path path = dir / ("person_" + std::to_string(person.id) + ".glb");
+  WriteHumanoidGltf(p, path.string());
+  return Character::Load(path.string());
+}
+
+void AddRoomOf(const Scenario& s, World* world) {
+  RoomConfig room;
+  room.size_x_mm = s.room.size_mm.x();
+  room.size_y_mm = s.room.size_mm.y();
+  room.height_mm = s.room.size_mm.z();
+  room.centre_W_mm = {s.room.size_mm.x() / 2.0 - 1000.0, 0.0};
+  room.floor = Surface(s.room.floor_material);
+  room.walls = Surface(s.room.wall_material);
+  room.seed = s.seed;
+  room.lights = s.lights.empty();
+  AddRoom(room, world);
+}
+
+void AddProps(const Scenario& s, World* world) {
+  int index = 0;
+  for (const scenes::PropSpec& prop : s.props) {
+    const std::string name = std::string(ToString(prop.kind)) + "_" + std::to_string(index++);
+    if (prop.kind == scenes::PropSpec::Kind::kBox) {
+      Material m;
+      m.texture_rgb = MakeSurfaceTexture(Surface(prop.material), s.seed + index);
+      world->AddBox(name, ObjectKind::kProp, prop.size_mm, m,
+                    PoseOnFloor(prop.position_W_mm, prop.yaw_rad), 500.0);
+    } else if (prop.kind == scenes::PropSpec::Kind::kPicture) {
+      const Eigen::Vector3d normal(std::cos(prop.yaw_rad), std::sin(prop.yaw_rad), 0.0);
+      world->AddPicture(name, PictureTexture(prop), prop.size_mm.y(), prop.size_mm.z(),
+                        PictureFacing(prop.position_W_mm, normal));
+    } else {
+      ModelLoadOptions options;
+      options.scale_to_mm = 1000.0 * prop.scale;
+      world->AddModel(name, prop.file, PoseOnFloor(prop.position_W_mm, prop.yaw_rad), options);
+    }
+  }
+}
+
+void AddLights(const Scenario& s, World* world) {
+  for (const scenes::LightSpec& spec : s.lights) {
+    world->AddLight([spec](double t_s) {
+      Light light;
+      light.kind = spec.kind == scenes::LightSpec::Kind::kDirectional ? Light::Kind::kDirectional
+                                                                      : Light::Kind::kPoint;
+      light.position_W_mm = spec.position_W_mm;
+      light.direction_W = spec.position_W_mm.normalized();
+      light.colour_rgb = spec.colour_rgb.cast<float>();
+      light.intensity = static_cast<float>(std::max(0.0, spec.intensity.At(t_s)));
+      return light;
+    });
+  }
+}
+
+void AddDistractors(const Scenario& s, ScenarioWorld* scene) {
+  for (std::size_t i = 0; i < s.distractors.size(); ++i) {
+    const scenes::DistractorSpec& d = s.distractors[i];
+    Material m;
+    m.base_colour_rgb = d.colour_rgb.cast<float>();
+    std::vector<Mesh> meshes;
+    if (d.kind == scenes::DistractorSpec::Kind::kBall) {
+      meshes.push_back(MakeEllipsoid(Eigen::Vector3d::Constant(d.size_mm.x() / 2), 24, m));
+    } else if (d.kind == scenes::DistractorSpec::Kind::kDoor) {
+      // The door's frame O sits on its hinge; the leaf extends along +y_O.
+      Mesh leaf = MakeBox(d.size_mm, m);
+      for (auto& p : leaf.positions_M_mm) {
+        p += Eigen::Vector3f(0, static_cast<float>(d.size_mm.y() / 2),
+                             static_cast<float>(d.size_mm.z() / 2));
+      }
+      meshes.push_back(std::move(leaf));
+    } else {
+      meshes.push_back(MakeBox(d.size_mm, m));
+    }
+    scene->distractor_object[static_cast<int>(i)] = scene->world->AddObject(
+        std::string(ToString(d.kind)) + "_" + std::to_string(i), ObjectKind::kDistractor,
+        std::move(meshes), PoseOnFloor(d.position_W_mm.At(0), d.yaw_rad.At(0)));
+  }
+}
+
+PersonState PersonStateAt(const scenes::PersonSpec& person, double t_s,
+                          const Eigen::Vector3d& p_WoL_W_mm) {
+  const scenes::PersonPoseAt at = scenes::EvaluatePerson(person, t_s);
+  PersonState state;
+  state.present = at.present;
+  state.intent = at.intends;
+  state.X_WM = PoseOnFloor({at.position_W_mm.x(), at.position_W_mm.y(), 0.0}, at.yaw_rad);
+  state.pose.clips = {{at.clip, at.clip_time_s, 1.0, at.clip != "drink"}};
+  state.pose.show_glass = at.show_glass;
+  if (at.look_at_robot) {
+    // Head turned to the camera, in the body's axes (yaw > 0 to the left, pitch > 0 down).
+    const double eye_height_mm = 0.93 * person.character.height_mm;
+    const Eigen::Vector3d to_cam_W =
+        p_WoL_W_mm - Eigen::Vector3d(at.position_W_mm.x(), at.position_W_mm.y(), eye_height_mm);
+    const Eigen::Vector3d to_cam_M = state.X_WM.linear().transpose() * to_cam_W;
+    state.pose.look.yaw_rad = std::atan2(to_cam_M.y(), to_cam_M.x());
+    state.pose.look.pitch_rad = -std::atan2(to_cam_M.z(), to_cam_M.head<2>().norm());
+    state.pose.look.weight = 1.0;
+  } else if (at.head_yaw_rad != 0.0) {
+    state.pose.look.yaw_rad = at.head_yaw_rad;
+    state.pose.look.weight = 1.0;
+  }
+  return state;
+}
+
+SimStereoCameraConfig CameraConfigOf(const Scenario& s, PerceptionMode mode) {
+  SimStereoCameraConfig cam;
+  cam.head.camera = s.rig.camera;
+  cam.head.sensor.noise_sigma = s.rig.noise_sigma;
+  cam.head.sensor.exposure = s.rig.exposure;
+  cam.head.seed = s.seed;
+  cam.rig = s.rig.geometry;
+  cam.base_x_mm = s.rig.position_W_mm.x();
+  cam.base_y_mm = s.rig.position_W_mm.y();
+  cam.base_yaw_rad = s.rig.yaw_rad;
+  cam.mode = mode;
+  return cam;
+}
+
+}  // namespace
+
+ScenarioWorld BuildWorld(const Scenario& s, const fs::path& characters_dir) {
+  ScenarioWorld scene;
+  AddRoomOf(s, scene.world.get());
+  AddProps(s, scene.world.get());
+  AddLights(s, scene.world.get());
+  AddDistractors(s, &scene);
+  for (const scenes::PersonSpec& person : s.people) {
+    scene.world->AddPerson(person.id, MakeCharacter(person, characters_dir));
+  }
+  return scene;
+}
+
+void PoseWorld(const Scenario& s, double t_s, const Eigen::Vector3d& p_WoL_W_mm,
+               ScenarioWorld* scene) {
+  for (const scenes::PersonSpec& person : s.people) {
+    scene->world->SetPersonState(person.id, PersonStateAt(person, t_s, p_WoL_W_mm));
+  }
+  for (const auto& [index, object_id] : scene->distractor_object) {
+    const scenes::DistractorSpec& d = s.distractors[index];
+    scene->world->SetObjectPose(object_id, PoseOnFloor(d.position_W_mm.At(t_s), d.yaw_rad.At(t_s)));
+  }
+}
+
+io::FrameTruth TruthOf(const FrameGroundTruth& gt) {
+  io::FrameTruth truth;
+  truth.t_s = gt.time_s;
+  truth.pantilt_true = gt.pantilt_true;
+  for (const PersonGroundTruth& p : gt.people) {
+    truth.people.push_back({p.id, p.intent, p.in_front, p.visible_fraction, p.head_box_px,
+                            p.face_box_px, p.p_WoH_W_mm});
+  }
+  return truth;
+}
+
+SimulatedPanTiltConfig PanTiltConfigOf(const Scenario& s) {
+  SimulatedPanTiltConfig pt;
+  pt.limits = s.rig.pantilt.limits;
+  pt.max_accel_rad_s2 = s.rig.pantilt.max_accel_rad_s2;
+  pt.latency_s = s.rig.pantilt.latency_s;
+  pt.step_rad = s.rig.pantilt.step_rad;
+  pt.initial_pan_rad = s.rig.initial_pan_rad;
+  pt.initial_tilt_rad = s.rig.initial_tilt_rad;
+  return pt;
+}
+
+ScenarioCamera::ScenarioCamera(const Scenario& s, const fs::path& characters_dir,
+                               std::shared_ptr<PanTiltUnit> real_pantilt)
+    : scenario_(s), real_pantilt_(std::move(real_pantilt)) {
+  // An unknown mode string is named here, before anything is rendered.
+  const PerceptionMode mode = ParsePerceptionMode(s.mode);
+  world_ = BuildWorld(s, characters_dir);
+  sim_pantilt_ = std::make_shared<SimulatedPanTilt>(PanTiltConfigOf(s));
+  const SimStereoCameraConfig cam = CameraConfigOf(s, mode);
+  if (real_pantilt_) {
+    // A real unit: the head is rendered where the unit says it is, at the loop's time.
+    camera_ = std::make_unique<SimStereoCamera>(
+        cam, world_.world,
+        HeadPoseSource{[this] { return t_s_; }, [this] { return reading_; },
+                       [this] { return reading_; }});
+  } else {
+    camera_ = std::make_unique<SimStereoCamera>(cam, world_.world, sim_pantilt_);
+  }
+  frames_ = static_cast<std::int64_t>(std::floor(s.duration_s * s.frame_rate_hz));
+}
+
+bool ScenarioCamera::Grab(StereoFrame* frame) {
+  if (next_ >= frames_) return false;
+  t_s_ = static_cast<double>(next_) * frame_period_s();  // i * dt, as every run before
+  PoseWorld(scenario_, t_s_, camera_->X_WL().translation(), &world_);
+  if (real_pantilt_) {
+    reading_ = real_pantilt_->Read();
+  } else {
+    sim_pantilt_->AdvanceTo(t_s_);
+  }
+  camera_->Grab(frame);  // fills frame.pantilt from the unit's reading too
+  ++next_;
+  return true;
+}
+
+}  // namespace heed::sim

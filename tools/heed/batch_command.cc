@@ -1,0 +1,42 @@
+// heed batch PATH...: many scenarios, each in its own heed process, and a summary.
+
+#include <cstdio>
+#include <filesystem>
+
+#include "commands.h"
+#include "heed/cli/batch.h"
+
+namespace heed::cmd {
+
+void AddBatchCommand(CLI::App& app, Commands& commands) {
+  struct Args {
+    cli::BatchOptions batch;
+    std::string shard;
+  };
+  auto a = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand("batch", "Run many scenarios and summarise them");
+  cmd->add_option("PATH", a->batch.paths, "Scenario files or folders")->required();
+  cmd->add_option("--jobs,-j", a->batch.jobs, "Scenarios at once")->capture_default_str();
+  cmd->add_option("--shard", a->shard, "K/N: run only this machine's share of a sweep");
+  cmd->add_option("--seeds", a->batch.seeds, "Run each scenario with each of these seeds");
+  cmd->add_option("--mode", a->batch.mode, "Override every scenario's perception mode")
+      ->check(CLI::IsMember(kModeChoices));
+  cmd->add_option("--out", a->batch.out_dir, "Output folder")->capture_default_str();
+  commands.Add(cmd, [a] {
+    cli::BatchOptions& batch = a->batch;
+    if (!a->shard.empty()) cli::ParseShard(a->shard, &batch.shard_index, &batch.shard_count);
+    batch.heed_binary = std::filesystem::read_symlink("/proc/self/exe").string();
+    const auto rows = cli::RunBatch(batch);
+    int failed = 0, bad = 0;
+    for (const auto& r : rows) {
+      failed += r.exit_code == 1;
+      bad += r.exit_code != 0 && r.exit_code != 1;
+    }
+    std::printf("%zu scenarios: %zu passed, %d failed, %d errors; summary in %s/summary.md\n",
+                rows.size(), rows.size() - failed - bad, failed, bad, batch.out_dir.c_str());
+    if (bad > 0) return kExitBadInput;
+    return failed > 0 ? kExitExpectationFailed : 0;
+  });
+}
+
+}  // namespace heed::cmd

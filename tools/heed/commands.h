@@ -1,0 +1,97 @@
+#pragma once
+// The heed command line: one Add...Command(app, commands) per subcommand, each in its own file,
+// registered by one line in main.cc. A subcommand's action runs after parsing and returns heed's
+// exit code; bad input is thrown (std::invalid_argument, std::runtime_error) and main turns it
+// into exit code 2 with the message.
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "heed/cli/run.h"
+#include "heed/loop/loop.h"
+#include "heed/tracker/ports.h"
+
+namespace heed::cmd {
+
+constexpr int kExitExpectationFailed = 1;
+constexpr int kExitBadInput = 2;
+constexpr int kExitInternal = 3;
+constexpr int kExitInterrupted = 130;  // the shell's convention for SIGINT
+
+/// The subcommands and what each does once the command line is parsed.
+class Commands {
+ public:
+  void Add(CLI::App* subcommand, std::function<int()> action) {
+    actions_.emplace_back(subcommand, std::move(action));
+  }
+  /// Runs the action of the subcommand given (0 when none was).
+  int RunParsed() const {
+    for (const auto& [subcommand, action] : actions_) {
+      if (*subcommand) return action();
+    }
+    return 0;
+  }
+
+ private:
+  std::vector<std::pair<CLI::App*, std::function<int()>>> actions_;
+};
+
+void AddRunCommand(CLI::App& app, Commands& commands);
+void AddDemoCommand(CLI::App& app, Commands& commands);
+void AddBatchCommand(CLI::App& app, Commands& commands);
+void AddReplayCommand(CLI::App& app, Commands& commands);
+void AddMakeSequenceCommand(CLI::App& app, Commands& commands);
+void AddLiveCommand(CLI::App& app, Commands& commands);
+void AddRecordCommand(CLI::App& app, Commands& commands);
+void AddDevicesCommand(CLI::App& app, Commands& commands);
+
+// What several subcommands share (common.cc).
+
+/// Ctrl-C and SIGTERM set this flag: the loop ends after the current frame.
+const std::atomic<bool>& CatchStopSignals();
+double MonotonicSeconds();
+void SleepSeconds(double s);
+
+/// --pantilt: "sim" (null: the caller's simulated unit), "none" (null), or a real device.
+std::shared_ptr<PanTiltUnit> OpenPanTiltOption(const std::string& device);
+/// --camera for live and record: a real camera or a recorded session (which sets *rig).
+std::unique_ptr<StereoCamera> OpenCameraOption(const std::string& device,
+                                               const std::string& calibration, RigGeometry* rig);
+
+/// --view: the live view window, in the separate heed-view process (heed/view/stream.h).
+/// Throws std::invalid_argument when there is no display or no heed-view.
+class LiveView {
+ public:
+  explicit LiveView(std::string source);
+  ~LiveView();
+  void Show(const loop::FrameEvent& event);
+  std::function<void(const loop::FrameEvent&)> Callback() {
+    return [this](const loop::FrameEvent& e) { Show(e); };
+  }
+
+ private:
+  struct Process;
+  std::string source_;
+  std::unique_ptr<Process> process_;
+};
+/// With `view`, a LiveView wired into *on_frame; else null.
+std::unique_ptr<LiveView> MaybeView(bool view, const std::string& source,
+                                    std::function<void(const loop::FrameEvent&)>* on_frame);
+
+/// Prints a scored run (metrics, expectations, where the report is) and returns its exit code.
+int PrintRun(const cli::RunResult& r, const std::string& out_dir);
+/// `heed run` of a scenario with a pan/tilt option (shared by run, record and demo).
+int RunScenarioCommand(cli::RunOptions options, bool quiet, const std::string& pantilt_device,
+                       bool view);
+
+extern const char* const kPerceptionModes;
+extern const std::vector<std::string> kModeChoices;
+extern const char* const kCameraHelp;
+extern const char* const kLivePanTiltHelp;
+
+}  // namespace heed::cmd

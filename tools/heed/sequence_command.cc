@@ -1,0 +1,48 @@
+// heed make-sequence DIR, heed devices.
+
+#include <cstdio>
+#include <stdexcept>
+
+#include "commands.h"
+#include "heed/cli/synthetic_sequence.h"
+#ifdef HEED_HAVE_HARDWARE
+#include "heed/hardware/devices.h"
+#endif
+
+namespace heed::cmd {
+
+void AddMakeSequenceCommand(CLI::App& app, Commands& commands) {
+  struct Args {
+    std::string dir;
+    cli::SyntheticSequenceOptions seq;
+  };
+  auto a = std::make_shared<Args>();
+  auto* cmd =
+      app.add_subcommand("make-sequence", "Write a synthetic stereo session (no renderer needed)");
+  cmd->add_option("DIR", a->dir, "Output session folder (must not exist)")->required();
+  cmd->add_option("--seed", a->seq.seed, "Texture seed")->capture_default_str();
+  cmd->add_option("--duration", a->seq.duration_s, "Seconds")->capture_default_str();
+  cmd->add_option("--fps", a->seq.frame_rate_hz, "Frame rate")->capture_default_str();
+  cmd->add_flag("--disparity", a->seq.write_disparity, "Also store exact disparity");
+  commands.Add(cmd, [a] {
+    const int n = cli::WriteSyntheticSequence(a->dir, a->seq);
+    std::printf("wrote %d frames to %s\n", n, a->dir.c_str());
+    return 0;
+  });
+}
+
+void AddDevicesCommand(CLI::App& app, Commands& commands) {
+  auto* cmd = app.add_subcommand("devices", "List the cameras and pan/tilt units connected");
+  commands.Add(cmd, [] {
+#ifdef HEED_HAVE_HARDWARE
+    std::printf("%s", hw::ListDevices().c_str());
+    return 0;
+#else
+    throw std::invalid_argument(
+        "this heed was built without hardware support (HEED_BUILD_HARDWARE=OFF)");
+    return 0;
+#endif
+  });
+}
+
+}  // namespace heed::cmd
