@@ -1,4 +1,4 @@
-// Static props read with assimp (assimp headers stay here; conventions.md 7).
+// Static props read with assimp (assimp headers stay here; docs/notes.md, "Design rules").
 #include <assimp/cimport.h>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>

@@ -1,5 +1,5 @@
 // OSMesa renderer (see renderer.h). GL calls go to libOSMesa, which exports the GL 4.5 core
-// functions (facts.md: GL_GLEXT_PROTOTYPES + -lOSMesa, never libGL).
+// functions (docs/notes.md: GL_GLEXT_PROTOTYPES + -lOSMesa, never libGL).
 #include "heed/sim/renderer.h"
 
 #include <GL/gl.h>
@@ -613,7 +613,7 @@ struct Renderer::Impl {
 Renderer::Renderer(const RendererConfig& config) : impl_(std::make_unique<Impl>()) {
   config.Validate();
   impl_->config = config;
-  // Determinism and a writable shader cache (facts.md); the user's settings win.
+  // Determinism and a writable shader cache (docs/notes.md); the user's settings win.
   setenv("LP_NUM_THREADS", "0", 0);
   if (std::getenv("MESA_SHADER_CACHE_DIR") == nullptr) {
     std::string dir = config.shader_cache_dir;

@@ -1,6 +1,6 @@
 #pragma once
 // Ground truth of one simulated frame: what scoring compares the tracker's outputs with. It
-// never flows into the tracker (design.md).
+// never flows into the tracker (docs/notes.md).
 //
 // Definitions (all from the left camera L of the frame, at the frame's time):
 //   Head centre     HeadKeypoints.head_centre (the centre of the head ellipsoid), in W and in L.
@@ -43,7 +43,7 @@ namespace heed::sim {
 
 struct GroundTruthConfig {
   double face_min_visible_fraction = 0.5;
-  double face_max_abs_yaw_deg = 30.0;  ///< facts.md: the frontal cascades fail beyond ~30 deg
+  double face_max_abs_yaw_deg = 30.0;  ///< frontal cascades fail beyond ~30 deg (docs/notes.md)
   double face_max_abs_pitch_deg = 30.0;
   double face_min_in_image_fraction = 0.5;
   void Validate() const;  ///< throws std::invalid_argument naming the field

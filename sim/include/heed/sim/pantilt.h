@@ -1,6 +1,6 @@
 #pragma once
 // A simulated pan/tilt unit (the PanTiltUnit port of heed/tracker/ports.h). Time advances only
-// through AdvanceTo()/Advance(): nothing reads a clock (conventions.md 5).
+// through AdvanceTo()/Advance(): nothing reads a clock (docs/notes.md, "Design rules").
 //
 // Model, per axis and independently:
 //   - MoveTo(pan, tilt) at simulated time t clamps the request to the limits (MoveResult.clamped

@@ -1,6 +1,6 @@
 #pragma once
 // Sensor effects applied to rendered colour images (both cameras alike: the MEGA-DCS shares
-// exposure and gain between its imagers, facts.md). All off by default.
+// exposure and gain between its imagers, docs/notes.md). All off by default.
 
 #include <cstdint>
 #include <random>

@@ -10,7 +10,7 @@
 // Camera pose: X_WL = X_WP(base) * X_PL(rig, pan, tilt) from heed/tracker/geometry.h, with the
 // pan/tilt's true (unquantised) angles; the right camera is L moved by the baseline along +x_L.
 //
-// Perception modes (the oracle lives here, not in the tracker; design.md):
+// Perception modes (the oracle lives here, not in the tracker; docs/notes.md):
 //   kFull         rendered left and right images; the tracker does stereo matching and Haar.
 //   kOracleDepth  + frame.disparity_px16 from ground truth (the right image is not rendered
 //                 unless render_right_in_oracle_depth).

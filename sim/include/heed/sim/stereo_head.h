@@ -1,5 +1,5 @@
 #pragma once
-// The virtual stereo head, modelled on the MEGA-DCS (facts.md): two identical rectified pinhole
+// The virtual stereo head, modelled on the MEGA-DCS (docs/notes.md): two identical rectified
 // cameras with a horizontal baseline (default 90 mm, 320x240, f = 577 px from
 // heed::CameraModel::MegaDcs320x240()). The right camera R is L translated by the baseline along
 // +x_L (geometry.h). It renders a World at a time and a left-camera pose and computes the frame's

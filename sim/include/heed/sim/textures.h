@@ -37,7 +37,7 @@ Texture LoadImageTexture(const std::string& path);
 /// (naming the path and the package) if absent.
 Texture LoadGraceHopperTexture();
 
-/// The seed's skin test (2.1.2) on one RGB colour, using the usual HSV (seed-reading.md):
+/// The seed's skin test (2.1.2) on one RGB colour, using the usual HSV (docs/notes.md):
 /// H in [8, 48[ deg, S in [65, 205], V in [89, 256].
 bool IsSeedSkin(std::uint8_t r, std::uint8_t g, std::uint8_t b);
 
