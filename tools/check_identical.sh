@@ -47,10 +47,6 @@ run() {
 export -f run
 export work heed
 
-# Every scenario, every seed (a scenario with seeds: writes OUT/seed_N/ per seed).
-ls scenes/*.yaml | xargs -P "$jobs" -I{} bash -c \
-  'n=$(basename {} .yaml); run "scene_$n" "$heed" run {} --out "$work/out/scene_$n" --quiet'
-
 # A recording with ground truth, and its replay (scored like the run).
 run record_run "$heed" run scenes/default.yaml --seed 1 --quiet --out "$work/out/record_run" \
   --record "$work/out/rec"
@@ -62,6 +58,10 @@ run replay_seq "$heed" replay "$work/out/seq" --out "$work/out/replay_seq"
 run live_seq "$heed" live --camera "session:$work/out/seq" --frames 40 --out "$work/out/live_seq"
 run record_seq "$heed" record "$work/out/rec_seq" --camera "session:$work/out/seq" --frames 30 \
   --out "$work/out/record_seq"
+
+# Every scenario, every seed (a scenario with seeds: writes OUT/seed_N/ per seed).
+ls scenes/*.yaml | xargs -P "$jobs" -I{} bash -c \
+  'n=$(basename {} .yaml); run "scene_$n" "$heed" run {} --out "$work/out/scene_$n" --quiet'
 
 # The compared tree: the files above, metrics without timing.
 (
@@ -78,6 +78,8 @@ run record_seq "$heed" record "$work/out/rec_seq" --camera "session:$work/out/se
       >"$work/cmp/$f"
   done
 )
+# A session recorded from a session camera names its source folder: compare it without the path.
+grep -rlZF "$work" "$work/cmp" | xargs -0 -r sed -i "s#$work#WORK#g"
 echo "check_identical: $(find "$work/cmp" -type f | wc -l) files in $work/cmp"
 
 if [[ -n "$baseline" ]]; then
