@@ -65,6 +65,7 @@ TEST(ScenarioWorldTest, PosesDistractorsAndPeopleAtTimeT) {
   EXPECT_NEAR(w.world->GetObject(ball).X_WO.translation().y(), 0.0, 1e-6);  // half way
   PoseWorld(s, 1.0, Eigen::Vector3d(0, 0, 1450), &w);
   EXPECT_NEAR(w.world->GetObject(ball).X_WO.translation().y(), -1000.0, 1e-6);
+  PoseWorld(s, 0.75, Eigen::Vector3d(0, 0, 1450), &w);  // inside the intent [0.5, 1)
   const PersonState& p = w.world->GetPersonState(3);
   EXPECT_TRUE(p.present);
   EXPECT_TRUE(p.intent);
