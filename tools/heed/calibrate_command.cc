@@ -1,7 +1,6 @@
 // heed calibrate: stereo calibration with heed itself (hardware/README.md, "heed calibrate").
 // Wiring only: the work is heed::hw's stereo_calibrate.h. Registered from main.cc with one line;
-// the subcommand runs in its CLI11 callback and reports failure as CLI::RuntimeError(exit code),
-// which main turns into exit 2 (bad input).
+// bad input is thrown, and main turns it into exit 2 with the message.
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -12,6 +11,8 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+
+#include "commands.h"
 
 #include "heed/io/session.h"
 
@@ -145,8 +146,13 @@ int RunCalibrate(const CalibrateArgs& a) {
 #endif
 
 }  // namespace
+}  // namespace heed::cli
 
-void AddCalibrateCommand(CLI::App& app) {
+namespace heed::cmd {
+
+using cli::CalibrateArgs;
+
+void AddCalibrateCommand(CLI::App& app, Commands& commands) {
   auto args = std::make_shared<CalibrateArgs>();
   CLI::App* cmd =
       app.add_subcommand("calibrate", "Calibrate a stereo pair from chessboard images or a camera");
@@ -170,26 +176,14 @@ void AddCalibrateCommand(CLI::App& app) {
   cmd->add_option("--every", args->every, "Camera: look at one frame in N")->capture_default_str();
   cmd->add_option("--min-pairs", args->min_pairs, "Fewer usable pairs is an error")
       ->capture_default_str();
-  cmd->callback([args] {
-    int code = 0;
-    try {
+  commands.Add(cmd, [args] {
 #ifdef HEED_HAVE_HARDWARE
-      code = RunCalibrate(*args);
+    return cli::RunCalibrate(*args);
 #else
-      throw std::invalid_argument("calibrate: this heed was built without hardware support");
+    throw std::invalid_argument("calibrate: this heed was built without hardware support");
+    return kExitBadInput;
 #endif
-    } catch (const std::invalid_argument& e) {
-      std::fprintf(stderr, "heed: %s\n", e.what());
-      code = 2;
-    } catch (const std::runtime_error& e) {
-      std::fprintf(stderr, "heed: %s\n", e.what());
-      code = 2;
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "heed: internal error: %s\n", e.what());
-      code = 3;
-    }
-    if (code != 0) throw CLI::RuntimeError(code);
   });
 }
 
-}  // namespace heed::cli
+}  // namespace heed::cmd

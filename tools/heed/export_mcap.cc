@@ -195,7 +195,7 @@ ExportMcapSummary ExportMcap(const ExportMcapOptions& options) {
   }
 }
 
-void AddExportMcapCommand(CLI::App& app) {
+void AddExportMcapCommand(CLI::App& app, cmd::Commands& commands) {
   auto options = std::make_shared<ExportMcapOptions>();
   auto* cmd = app.add_subcommand(
       "export-mcap", "Write a session (and a run's outputs) as an MCAP file for Foxglove");
@@ -204,19 +204,15 @@ void AddExportMcapCommand(CLI::App& app) {
   cmd->add_option("--run", options->run_dir,
                   "A run's --out folder whose outputs.jsonl to include (default: SESSION's own "
                   "outputs.jsonl, if any)");
-  cmd->callback([options] {
-    try {
-      const ExportMcapSummary s = ExportMcap(*options);
-      std::printf(
-          "wrote %s: %lld frames, %llu messages on %u channels in %u chunks; tracker outputs: "
-          "%s; ground truth: %s\n",
-          options->file.c_str(), static_cast<long long>(s.frames),
-          static_cast<unsigned long long>(s.messages), s.channels, s.chunks,
-          s.outputs.empty() ? "none" : s.outputs.c_str(), s.ground_truth ? "yes" : "none");
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "heed: %s\n", e.what());
-      throw CLI::RuntimeError(2);  // bad input
-    }
+  commands.Add(cmd, [options] {
+    const ExportMcapSummary s = ExportMcap(*options);
+    std::printf(
+        "wrote %s: %lld frames, %llu messages on %u channels in %u chunks; tracker outputs: "
+        "%s; ground truth: %s\n",
+        options->file.c_str(), static_cast<long long>(s.frames),
+        static_cast<unsigned long long>(s.messages), s.channels, s.chunks,
+        s.outputs.empty() ? "none" : s.outputs.c_str(), s.ground_truth ? "yes" : "none");
+    return 0;
   });
 }
 

@@ -7,6 +7,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "commands.h"
+
 namespace heed::cli {
 
 struct ExportMcapOptions {
@@ -28,8 +30,7 @@ struct ExportMcapSummary {
 /// Throws std::invalid_argument / std::runtime_error naming the file, line and key for bad input.
 ExportMcapSummary ExportMcap(const ExportMcapOptions& options);
 
-/// Adds the subcommand to `app`; it runs from its callback and ends the program with exit code 2
-/// on bad input (through CLI::RuntimeError, which app.exit turns into the exit code).
-void AddExportMcapCommand(CLI::App& app);
+/// Adds the subcommand to `app` (commands.h); bad input is thrown and main turns it into exit 2.
+void AddExportMcapCommand(CLI::App& app, cmd::Commands& commands);
 
 }  // namespace heed::cli
