@@ -12,7 +12,7 @@ people:
       - {at_s: 0, do: face_robot}
     intent: [[0.5, 16]]
   - id: 2
-    character: {face: procedural, face_seed: 12, height_m: 1.68, shirt: [0.6, 0.5, 0.2]}
+    character: {face: procedural, face_seed: 12, height_m: 1.68, shirt: [0.2, 0.3, 0.6]}
     start_m: [2.1, -0.4]
     script:
       - {at_s: 0, do: face_robot}

@@ -535,10 +535,15 @@ Scenario ParseScenario(const std::string& text, const std::string& name) {
   if (m.Has("tracker")) {
     YAML::Node t = m.Node("tracker");
     if (!t.IsMap()) where.Fail(t, "tracker", "expected a mapping of TrackerParams fields");
-    const Map fields(t, "tracker", where);
+    // Kept as text: the tracker's field list (heed/tracker/params_fields.h) parses and checks
+    // each value by its field's kind.
     for (const auto& kv : t) {
       const std::string key = kv.first.Scalar();
-      s.tracker_params[key] = fields.NumberOf(kv.second, "tracker." + key);
+      if (!kv.second.IsScalar())
+        where.Fail(kv.second, "tracker." + key, "expected a number, true/false or a name");
+      std::ostringstream at;
+      at << s.path << ":" << kv.second.Mark().line + 1 << ":" << kv.second.Mark().column + 1;
+      s.tracker_params.push_back({key, kv.second.Scalar(), at.str()});
     }
   }
   m.RejectUnknownKeys();

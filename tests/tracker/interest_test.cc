@@ -17,8 +17,11 @@ HeadState Head(int id, Eigen::Vector3d v_hat, double f_hat, double m_hat = 0.0) 
   return h;
 }
 
+// The seed's criteria (the seed profile: heed's interest_evidence also asks for a minimum age).
+const TrackerParams kSeed = TrackerParams::ForProfile(TrackerProfile::kSeed);
+
 TEST(Interest, StrictAndRelaxedCriteria) {
-  const TrackerParams p;
+  const TrackerParams p = kSeed;
   EXPECT_TRUE(MeetsInterest(Head(1, {30, 30, 10}, 0.6), p, false));   // lateral 42 < 50
   EXPECT_FALSE(MeetsInterest(Head(1, {40, 40, 10}, 0.6), p, false));  // lateral 56.6
   EXPECT_TRUE(MeetsInterest(Head(1, {40, 40, 10}, 0.6), p, true));    // < 100 relaxed
@@ -39,7 +42,7 @@ TEST(Interest, StrictAndRelaxedCriteria) {
 }
 
 TEST(Interest, GainedKeptUnderRelaxedBoundsAndLost) {
-  const TrackerParams p;
+  const TrackerParams p = kSeed;
   HeadState a = Head(1, {0, 0, 0}, 0.6);
   HeadState b = Head(2, {0, 0, 0}, 0.7);
   // Both qualify: the first in the order gets the status.
@@ -75,6 +78,17 @@ TEST(Interest, GainedKeptUnderRelaxedBoundsAndLost) {
   s = SelectHeads({}, 1, p);
   EXPECT_FALSE(s.tracked_id);
   EXPECT_EQ(s.reason, TrackReason::kNone);
+}
+
+TEST(Interest, HeedAsksForAMinimumAgeToGainButNotToKeep) {
+  const TrackerParams p;  // heed
+  HeadState h = Head(1, {0, 0, 0}, 0.9);
+  h.age_s = p.interest_min_age_s - 0.01;
+  EXPECT_FALSE(MeetsInterest(h, p, false));
+  EXPECT_TRUE(MeetsInterest(h, p, true));  // a holder keeps it (the relaxed test)
+  EXPECT_TRUE(MeetsInterest(h, kSeed, false));
+  h.age_s = p.interest_min_age_s;
+  EXPECT_TRUE(MeetsInterest(h, p, false));
 }
 
 TEST(Horopter, OffsetKeepsTheTargetInsideWithMargin) {

@@ -1,8 +1,10 @@
 #pragma once
 // Synthetic stereo frames with known answers for the tracker's tests and benchmark: a textured
 // grey background plane, optional skin-coloured floor, and skin-coloured elliptical "heads" (flat
-// discs facing the camera) at known 3D positions in the left camera frame. Both views are
-// ray-cast from the same surfaces, so a right image makes StereoBM find the true disparities.
+// discs facing the camera) at known 3D positions in the left camera frame, each optionally on a
+// body: a skin-coloured neck and a torso (a shirt of any colour, skin-coloured included) as flat
+// rectangles just behind the head, as a person stands. Both views are ray-cast from the same
+// surfaces, so a right image makes StereoBM find the true disparities.
 
 #include <cmath>
 #include <cstdint>
@@ -22,6 +24,10 @@ struct SceneHead {
   double semi_x_mm = 70.0;                      ///< half of W = 140
   double semi_y_mm = 84.0;                      ///< half of H = 168
   cv::Vec3b bgr{100, 140, 200};                 ///< H 24 deg, S 127, V 200: skin
+  bool body = false;                            ///< a neck and a torso below the head
+  double neck_width_mm = 110.0;                 ///< the neck: from the chin 100 mm down
+  double torso_width_mm = 440.0;                ///< the torso (shoulders): 600 mm high
+  cv::Vec3b torso_bgr{150, 70, 40};             ///< a blue shirt; the skin colour for a skin shirt
 };
 
 /// A horizontal skin-coloured floor (plane y = y_mm in the camera frame, below the camera).
@@ -89,6 +95,30 @@ inline void RenderView(const CameraModel& cam, const Scene& scene, double camera
           c = cv::Vec3b(cv::saturate_cast<uchar>(f.bgr[0] * k),
                         cv::saturate_cast<uchar>(f.bgr[1] * k),
                         cv::saturate_cast<uchar>(f.bgr[2] * k));
+        }
+      }
+      for (std::size_t i = 0; i < scene.heads.size(); ++i) {
+        const SceneHead& h = scene.heads[i];
+        if (!h.body) continue;
+        // Neck (skin, 20 mm behind the face) and torso (40 mm behind), flat, facing the camera.
+        const double chin = h.centre_mm.y() + 0.8 * h.semi_y_mm;
+        const double shoulders = chin + 100.0;
+        struct Part {
+          double z, y0, y1, half_w;
+          cv::Vec3b bgr;
+        };
+        const Part parts[] = {
+            {h.centre_mm.z() + 20, chin, shoulders, h.neck_width_mm / 2, h.bgr},
+            {h.centre_mm.z() + 40, shoulders, shoulders + 600, h.torso_width_mm / 2, h.torso_bgr}};
+        for (const Part& part : parts) {
+          if (part.z >= z) continue;
+          const double X = camera_x_mm + dx * part.z, Y = dy * part.z;
+          if (Y < part.y0 || Y > part.y1 || std::abs(X - h.centre_mm.x()) > part.half_w) continue;
+          z = part.z;
+          const double k = 0.75 + 0.3 * Noise(X, Y, 7.0, scene.seed + 20 + i);
+          c = cv::Vec3b(cv::saturate_cast<uchar>(part.bgr[0] * k),
+                        cv::saturate_cast<uchar>(part.bgr[1] * k),
+                        cv::saturate_cast<uchar>(part.bgr[2] * k));
         }
       }
       for (std::size_t i = 0; i < scene.heads.size(); ++i) {

@@ -1,6 +1,7 @@
 // The updating process (seed 2.2.2) end to end on synthetic frames: a skin-coloured head moving
 // at a known velocity in front of a textured plane; depth supplied, disparity supplied, and a
 // right image so StereoBM runs. Removal after delta_inv invisible; dropped frames; known faces.
+#include <cmath>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -157,7 +158,9 @@ TEST(Update, KnownFacesFeedTheFaceRate) {
   ASSERT_EQ(out.heads.size(), 1u);
   EXPECT_GE(tried, 5);  // every 0.2 s
   EXPECT_EQ(found, tried);
-  EXPECT_GT(out.heads[0].f_hat, 0.9);
+  // f-hat after `found` successes: 1 - 0.7^found from heed's f-hat_0 = 0 (interest_evidence).
+  EXPECT_NEAR(out.heads[0].f_hat, 1 - std::pow(0.7, found), 1e-9);
+  EXPECT_GT(out.heads[0].f_hat, 0.8);
   EXPECT_LT(out.heads[0].since_face_s, 0.21);
   // Still, looking at the camera, showing a face: interested and tracked.
   ASSERT_TRUE(out.interested_id);

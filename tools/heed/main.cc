@@ -24,6 +24,7 @@
 #include "heed/cli/synthetic_sequence.h"
 #include "heed/cli/track.h"
 #include "heed/io/session.h"
+#include "heed/tracker/params_fields.h"
 #include "heed/view/panel.h"
 #include "heed/view/stream.h"
 #ifdef HEED_HAVE_HARDWARE
@@ -269,6 +270,12 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--video", run.video, "Also write an annotated run.mp4");
   run_cmd->add_flag("--view", run_view, "Show the live view window (heed-view)");
   run_cmd->add_flag("--quiet", quiet, "No progress line");
+  // --tracker seed|heed (tracker/README.md, "Profiles"), on run, batch, replay and live.
+  const std::vector<std::string> kProfiles = {"seed", "heed"};
+  const char* const kProfileHelp =
+      "Tracker profile: heed (default) or seed (the seed's process as written)";
+  std::string run_profile, batch_profile, replay_profile, live_profile;
+  run_cmd->add_option("--tracker", run_profile, kProfileHelp)->check(CLI::IsMember(kProfiles));
 
   // heed batch
   heed::cli::BatchOptions batch;
@@ -281,6 +288,10 @@ int main(int argc, char** argv) {
   batch_cmd->add_option("--mode", batch.mode, "Override every scenario's perception mode")
       ->check(CLI::IsMember(kModeChoices));
   batch_cmd->add_option("--out", batch.out_dir, "Output folder")->capture_default_str();
+  batch_cmd->add_option("--tracker", batch.tracker_profile, kProfileHelp)
+      ->check(CLI::IsMember(kProfiles));
+  batch_cmd->add_flag("--compare-profiles", batch.compare_profiles,
+                      "Run under both profiles (OUT/seed, OUT/heed); OUT/compare.md side by side");
 
   // heed replay (alias: track)
   heed::cli::ReplayOptions replay;
@@ -295,6 +306,8 @@ int main(int argc, char** argv) {
   replay_cmd->add_flag("--video", replay.video,
                        "Also write an annotated run.mp4 (scored sessions)");
   replay_cmd->add_flag("--view", replay_view, "Show the live view window (heed-view)");
+  replay_cmd->add_option("--tracker", replay_profile, kProfileHelp)
+      ->check(CLI::IsMember(kProfiles));
 
   // heed make-sequence
   std::string sequence_dir;
@@ -324,6 +337,7 @@ int main(int argc, char** argv) {
   live_cmd->add_option("--frames", live.max_frames, "Stop after this many frames (0: no limit)");
   live_cmd->add_option("--out", live.out_dir, "Output folder")->capture_default_str();
   live_cmd->add_flag("--view", live_view, "Show the live view window (heed-view)");
+  live_cmd->add_option("--tracker", live_profile, kProfileHelp)->check(CLI::IsMember(kProfiles));
 
   // heed record
   std::string record_dir, record_scenario, record_camera, record_pantilt = "none",
@@ -362,6 +376,10 @@ int main(int argc, char** argv) {
   }
 
   try {
+    run.tracker_profile = heed::ParseTrackerProfile(run_profile);
+    replay.tracker_profile = heed::ParseTrackerProfile(replay_profile);
+    if (!live_profile.empty())
+      live.params = heed::TrackerParams::ForProfile(*heed::ParseTrackerProfile(live_profile));
     if (*run_cmd) {
       if (run_camera != "sim") {
         throw std::invalid_argument(

@@ -95,6 +95,38 @@ std::vector<ExploreMatch> FindHeadMatches(const cv::Mat& mask_j, const ExploreTe
   return kept;
 }
 
+std::optional<ExploreMatch> BestHeadShape(const cv::Mat& mask, const cv::Rect& within,
+                                          const ExploreTemplate& t,
+                                          const cv::Point2d& prefer_centre) {
+  CV_Assert(mask.type() == CV_8U);
+  const cv::Rect r = within & cv::Rect(0, 0, mask.cols, mask.rows);
+  if (r.width <= 0 || r.height <= 0) return std::nullopt;
+  ExploreTemplate tt = t;
+  tt.inner_w_px = std::min(t.inner_w_px, r.width);
+  tt.inner_h_px = std::min(t.inner_h_px, r.height);
+  if (tt.inner_w_px <= 0 || tt.inner_h_px <= 0) return std::nullopt;
+  cv::Mat ones, integral;
+  cv::min(mask, 1, ones);
+  cv::integral(ones, integral, CV_32S);
+  const int w = tt.inner_w_px, h = tt.inner_h_px;
+  std::optional<ExploreMatch> best;
+  double best_dist = 0.0;
+  for (int y = r.y; y + h <= r.y + r.height; ++y) {
+    for (int x = r.x; x + w <= r.x + r.width; ++x) {
+      if (IntegralSum(integral, x, y, w, h) == 0) continue;
+      const double score = ExploreScore(integral, mask.cols, mask.rows, x, y, tt);
+      const double dx = x + (w - 1) / 2.0 - prefer_centre.x;
+      const double dy = y + (h - 1) / 2.0 - prefer_centre.y;
+      const double dist = dx * dx + dy * dy;
+      if (!best || score > best->score || (score == best->score && dist < best_dist)) {
+        best = ExploreMatch{cv::Rect(x, y, w, h), score};
+        best_dist = dist;
+      }
+    }
+  }
+  return best;
+}
+
 std::vector<double> ExploreDepths(const TrackerParams& params) {
   std::vector<double> depths;
   for (int i = 0;; ++i) {

@@ -80,6 +80,11 @@ CameraModel HalfResolution(const CameraModel& c) {
   return h;
 }
 
+Eigen::Vector3d ClampNorm(const Eigen::Vector3d& v, double max_norm) {
+  const double n = v.norm();
+  return n > max_norm ? Eigen::Vector3d(v * (max_norm / n)) : v;
+}
+
 }  // namespace
 
 struct Tracker::Impl {
@@ -123,6 +128,11 @@ struct Tracker::Impl {
   bool matched = false;  // D came from our matcher (not supplied)
   TrackerDebugImages debug;
 
+  // forgetting_per_second: alpha = 1 - exp(-Delta / tau); else the seed's per-frame alpha.
+  double Alpha(double per_frame, double tau_s, double dt_s) const {
+    if (!params.forgetting_per_second) return per_frame;
+    return std::clamp(1.0 - std::exp(-std::max(dt_s, 0.0) / tau_s), 1e-6, 1.0);
+  }
   void ValidateFrame(const StereoFrame& f) const;
   void ComputeChannels(const StereoFrame& f);
   void UpdateHead(HeadState* h, double dt_s);
@@ -207,17 +217,31 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   const bool moving = frame->pantilt.moving;
   const double b = moving ? 2.0 * p.search_border_mm : p.search_border_mm;
   // seed 2.2.2: T' = T + Delta V, B_rect = faceRect(T'), S_rect = searchRect(T').
-  const Eigen::Vector3d T1 = h->T_mm + dt_meas * h->V_mm_s;
+  // robust_prediction: |V| and Delta' bounded, so one frame cannot push S_rect off the head.
+  const Eigen::Vector3d T1 =
+      p.robust_prediction
+          ? Eigen::Vector3d(h->T_mm + std::min(dt_meas, p.max_prediction_s) *
+                                          ClampNorm(h->V_mm_s, p.max_head_speed_mm_s))
+          : Eigen::Vector3d(h->T_mm + dt_meas * h->V_mm_s);
   const auto B = FaceRect(camera, T1, p.head_width_mm, p.head_height_mm);
   const auto S = SearchRect(camera, T1, p.head_width_mm, p.head_height_mm, b);
   h->search_rect_px = S ? ClipRect(*S, camera.width_px, camera.height_px) : cv::Rect();
   if (!B || !InsideImage(*B, camera.width_px, camera.height_px)) return invisible();
   const cv::Rect S_rect = h->search_rect_px;
 
-  // seed 2.2.2: J = C_m AND filter(D, T'_z - d, T'_z + d) over S_rect.
+  // seed 2.2.2: J = C_m AND filter(D, T'_z - d, T'_z + d) over S_rect. head_shape_score: also
+  // over the template's strips beside and above S_rect (J_rect), which the shape score measures.
+  const ExploreTemplate shape = MakeExploreTemplate(camera, p, T1.z());
+  const cv::Rect J_rect =
+      p.head_shape_score
+          ? ClipRect(cv::Rect(S_rect.x - shape.side_margin_px, S_rect.y - shape.top_margin_px,
+                              S_rect.width + 2 * shape.side_margin_px,
+                              S_rect.height + shape.top_margin_px),
+                     camera.width_px, camera.height_px)
+          : S_rect;
   cv::Mat J =
-      FilterDepth(depth, S_rect, T1.z() - p.skin_depth_band_mm, T1.z() + p.skin_depth_band_mm);
-  cv::bitwise_and(J, skin_mask(S_rect), J);
+      FilterDepth(depth, J_rect, T1.z() - p.skin_depth_band_mm, T1.z() + p.skin_depth_band_mm);
+  cv::bitwise_and(J, skin_mask(J_rect), J);
 
   std::optional<cv::Rect> F;
   if (h->since_face_try_s >= p.face_try_interval_s) {
@@ -234,18 +258,29 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
       F = face;
     }
   }
+  const bool relocated = F.has_value();  // a face detection placed F_rect
   if (!F) {
     // Not tried, or tried and failed: F_rect = maxRect(J, S_rect, width(B_rect), height(B_rect)).
-    const cv::Point2d centre(B->x + (B->width - 1) / 2.0 - S_rect.x,
-                             B->y + (B->height - 1) / 2.0 - S_rect.y);
-    const auto best =
-        MaxRect(J, cv::Rect(0, 0, S_rect.width, S_rect.height), B->width, B->height, centre);
-    if (!best) return invisible();
-    F = best->rect + S_rect.tl();
+    const cv::Point2d centre(B->x + (B->width - 1) / 2.0 - J_rect.x,
+                             B->y + (B->height - 1) / 2.0 - J_rect.y);
+    const cv::Rect within(S_rect.x - J_rect.x, S_rect.y - J_rect.y, S_rect.width, S_rect.height);
+    if (p.head_shape_score) {
+      // heed: the rectangle of the best head shape, not the most pixels (neck, shirt).
+      ExploreTemplate t = shape;
+      t.inner_w_px = B->width;
+      t.inner_h_px = B->height;
+      const auto best = BestHeadShape(J, within, t, centre);
+      if (!best) return invisible();
+      F = best->inner_px + J_rect.tl();
+    } else {
+      const auto best = MaxRect(J, within, B->width, B->height, centre);
+      if (!best) return invisible();
+      F = best->rect + J_rect.tl();
+    }
   }
   // seed 2.2.2: T'' = calc3DPos(D, F_rect), over J's pixels (params.t2_skin_depth_mask).
   const auto T2 = p.t2_skin_depth_mask
-                      ? Calc3DPos(depth, camera, *F, &J, p.min_depth_pixels, S_rect.tl())
+                      ? Calc3DPos(depth, camera, *F, &J, p.min_depth_pixels, J_rect.tl())
                       : Calc3DPos(depth, camera, *F, nullptr, p.min_depth_pixels);
   if (!T2) return invisible();
   // K = filter(D, T''_z - d_closer, T''_z + d_further); T(t+1) = calc3DPos(D, searchRect(T''), K).
@@ -255,8 +290,14 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
                                      T2->z() + p.depth_further_mm, p.min_depth_pixels);
   if (!T_new) return invisible();
   // V(t+1) = (T(t+1) - T(t)) / Delta, Delta in seconds from the timestamps.
-  if (dt_meas > 0) h->V_mm_s = (*T_new - h->T_mm) / dt_meas;
-  h->V_hat_mm_s.Add(h->V_mm_s, p.alpha_v);
+  // V(t+1) = (T(t+1) - T(t)) / Delta'. robust_prediction: |V| bounded, and a relocation by a
+  // face detection is not motion, so the V that predicts is kept; V-hat still averages every
+  // displacement (the drift between face detections and the correction by the next one cancel).
+  Eigen::Vector3d V_meas = h->V_mm_s;
+  if (dt_meas > 0) V_meas = (*T_new - h->T_mm) / dt_meas;
+  if (p.robust_prediction) V_meas = ClampNorm(V_meas, p.max_head_speed_mm_s);
+  if (!(p.robust_prediction && relocated)) h->V_mm_s = V_meas;
+  h->V_hat_mm_s.Add(V_meas, Alpha(p.alpha_v, p.tau_v_s, dt_meas));
   h->T_mm = *T_new;
   h->invisible_s = 0.0;
   h->updated = true;
@@ -264,7 +305,7 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   if (motion_valid) {
     const auto fr = FaceRect(camera, h->T_mm, p.head_width_mm, p.head_height_mm);
     const bool m = fr && CountInRect(motion_mask, *fr) > p.motion_pixels_min;
-    h->m_hat.Add(m ? 1.0 : 0.0, p.alpha_m);
+    h->m_hat.Add(m ? 1.0 : 0.0, Alpha(p.alpha_m, p.tau_m_s, dt_s));
     if (m) h->since_motion_s = 0.0;
   }
 }
@@ -331,6 +372,7 @@ int Tracker::Impl::Explore(double r) {
     h.id = next_id++;
     h.T_mm = *T;
     h.V_hat_mm_s.Add(Eigen::Vector3d::Zero(), p.alpha_v);  // V-hat_0 = V_0 = 0 at creation
+    if (p.interest_evidence) h.f_hat.Add(0.0, p.alpha_f);  // f-hat_0 = 0: faces must accumulate
     h.since_face_try_s = kNever;                           // never tried: the first update tries
     heads.push_back(h);
     ++created;

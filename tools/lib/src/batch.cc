@@ -67,12 +67,13 @@ std::vector<std::string> ListScenarios(const BatchOptions& o) {
 namespace {
 
 struct Job {
-  std::string scenario, seed, out_dir;
+  std::string scenario, seed, profile, out_dir;
 };
 
 pid_t Spawn(const std::string& binary, const Job& job, const std::string& mode) {
   std::vector<std::string> args = {binary, "run", job.scenario, "--out", job.out_dir, "--quiet"};
   if (!job.seed.empty()) args.insert(args.end(), {"--seed", job.seed});
+  if (!job.profile.empty()) args.insert(args.end(), {"--tracker", job.profile});
   if (!mode.empty()) args.insert(args.end(), {"--mode", mode});
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
@@ -125,19 +126,62 @@ std::string SummaryMarkdown(const std::vector<BatchRow>& rows) {
   return md.str();
 }
 
+std::string CompareMarkdown(const std::vector<BatchRow>& rows) {
+  static const struct {
+    const char* label;
+    const char* path;
+    int decimals;
+  } kMetrics[] = {
+      {"MOTA", "tracking.clear.mota", 3},          {"IDF1", "tracking.identity.idf1", 3},
+      {"HOTA", "tracking.hota.hota", 3},           {"3D MOTA", "tracking_3d.clear.mota", 3},
+      {"3D IDF1", "tracking_3d.identity.idf1", 3}, {"interest F1", "interest.f1", 3},
+      {"latency s", "interest.mean_latency_s", 2}, {"centred", "centring.centred_fraction", 2}};
+  // (scenario, seed) in first-seen order, each with its seed and heed row.
+  std::vector<std::pair<std::string, std::string>> keys;
+  std::map<std::pair<std::string, std::string>, std::map<std::string, const BatchRow*>> by_key;
+  for (const BatchRow& r : rows) {
+    const auto key = std::make_pair(r.scenario, r.seed);
+    if (!by_key.count(key)) keys.push_back(key);
+    by_key[key][r.profile] = &r;
+  }
+  std::ostringstream md;
+  for (const auto& key : keys) {
+    const auto& p = by_key[key];
+    const BatchRow* seed = p.count("seed") ? p.at("seed") : nullptr;
+    const BatchRow* heed = p.count("heed") ? p.at("heed") : nullptr;
+    md << "### " << fs::path(key.first).stem().string()
+       << (key.second.empty() ? "" : " seed " + key.second) << "\n\n"
+       << "| metric | seed | heed |\n|---|---|---|\n";
+    md << "| result | " << (seed ? Verdict(seed->exit_code) : "-") << " | "
+       << (heed ? Verdict(heed->exit_code) : "-") << " |\n";
+    for (const auto& m : kMetrics) {
+      md << "| " << m.label << " | " << (seed ? Cell(seed->metrics, m.path, m.decimals) : "-")
+         << " | " << (heed ? Cell(heed->metrics, m.path, m.decimals) : "-") << " |\n";
+    }
+    md << "\n";
+  }
+  return md.str();
+}
+
 std::vector<BatchRow> RunBatch(const BatchOptions& o) {
   if (o.jobs < 1)
     throw std::invalid_argument("--jobs " + std::to_string(o.jobs) + ": expected >= 1");
   const std::vector<std::string> scenarios = ListScenarios(o);
   std::vector<Job> jobs;
-  for (const std::string& s : scenarios) {
-    const std::string stem = fs::path(s).stem().string();
-    if (o.seeds.empty()) {
-      jobs.push_back({s, "", o.out_dir + "/" + stem});
-    } else {
-      for (unsigned long long seed : o.seeds) {
-        jobs.push_back(
-            {s, std::to_string(seed), o.out_dir + "/" + stem + "_seed" + std::to_string(seed)});
+  const std::vector<std::string> profiles = o.compare_profiles
+                                                ? std::vector<std::string>{"seed", "heed"}
+                                                : std::vector<std::string>{o.tracker_profile};
+  for (const std::string& profile : profiles) {
+    const std::string dir = o.compare_profiles ? o.out_dir + "/" + profile : o.out_dir;
+    for (const std::string& s : scenarios) {
+      const std::string stem = fs::path(s).stem().string();
+      if (o.seeds.empty()) {
+        jobs.push_back({s, "", profile, dir + "/" + stem});
+      } else {
+        for (unsigned long long seed : o.seeds) {
+          jobs.push_back({s, std::to_string(seed), profile,
+                          dir + "/" + stem + "_seed" + std::to_string(seed)});
+        }
       }
     }
   }
@@ -159,6 +203,7 @@ std::vector<BatchRow> RunBatch(const BatchOptions& o) {
     BatchRow& row = rows[index];
     row.scenario = jobs[index].scenario;
     row.seed = jobs[index].seed;
+    row.profile = jobs[index].profile;
     row.out_dir = jobs[index].out_dir;
     row.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     row.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -178,6 +223,7 @@ std::vector<BatchRow> RunBatch(const BatchOptions& o) {
   for (const BatchRow& r : rows) {
     summary.push_back({{"scenario", r.scenario},
                        {"seed", r.seed},
+                       {"profile", r.profile},
                        {"exit_code", r.exit_code},
                        {"result", Verdict(r.exit_code)},
                        {"wall_s", r.wall_s},
@@ -190,6 +236,13 @@ std::vector<BatchRow> RunBatch(const BatchOptions& o) {
   md_file << md;
   if (!md_file) throw std::runtime_error(o.out_dir + "/summary.md: cannot write");
   std::printf("%s", md.c_str());
+  if (o.compare_profiles) {
+    const std::string cmp = CompareMarkdown(rows);
+    std::ofstream cmp_file(o.out_dir + "/compare.md");
+    cmp_file << cmp;
+    if (!cmp_file) throw std::runtime_error(o.out_dir + "/compare.md: cannot write");
+    std::printf("\n%s", cmp.c_str());
+  }
   return rows;
 }
 

@@ -6,6 +6,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "heed/cli/track.h"
 #include "heed/io/json.h"
 #include "heed/io/session.h"
 #include "heed/sim/pantilt.h"
@@ -53,6 +54,7 @@ LiveSummary RunLive(StereoCamera& camera, PanTiltUnit* pantilt, const LiveOption
   std::ofstream outputs(o.out_dir + "/outputs.jsonl");
   if (!outputs) throw std::runtime_error(o.out_dir + "/outputs.jsonl: cannot write");
   Tracker tracker(o.params, o.rig);
+  outputs << OutputsHeaderLine(o.params) << "\n";
   std::unique_ptr<io::SessionWriter> recorder;
   if (!o.record_dir.empty()) {
     recorder = std::make_unique<io::SessionWriter>(

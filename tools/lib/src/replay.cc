@@ -1,4 +1,5 @@
 #include "heed/cli/replay.h"
+#include "heed/tracker/params_fields.h"
 
 #include <chrono>
 #include <filesystem>
@@ -6,7 +7,6 @@
 #include <stdexcept>
 
 #include "heed/cli/run_scoring.h"
-#include "heed/cli/tracker_params_io.h"
 #include "heed/io/json.h"
 #include "heed/io/session.h"
 #include "heed/scenes/scenario.h"
@@ -59,13 +59,14 @@ ReplayResult ReplaySession(const ReplayOptions& options) {
   ReplayResult result;
   const fs::path run_json = fs::path(options.session_dir) / "run.json";
   if (!fs::exists(run_json)) {
-    result.track = RunTrack(reader, total, TrackerParams{}, reader.info().rig, options.out_dir,
-                            options.progress, options.on_frame);
+    result.track =
+        RunTrack(reader, total,
+                 TrackerParams::ForProfile(options.tracker_profile.value_or(TrackerProfile::kHeed)),
+                 reader.info().rig, options.out_dir, options.progress, options.on_frame);
     return result;
   }
   const scenes::Scenario s = ScenarioOf(run_json);
-  TrackerParams params;
-  ApplyTrackerOverrides(s.tracker_params, s.path, &params);
+  const TrackerParams params = MakeTrackerParams(s.tracker_params, options.tracker_profile);
   const Eigen::Isometry3d X_WP = heed::X_WP(s.rig.position_W_mm.x(), s.rig.position_W_mm.y(),
                                             reader.info().rig.base_height_mm, s.rig.yaw_rad);
   ScorerOptions scorer_options;

@@ -1,4 +1,5 @@
 #include "heed/cli/run.h"
+#include "heed/tracker/params_fields.h"
 
 #include <algorithm>
 #include <chrono>
@@ -11,7 +12,6 @@
 
 #include "heed/cli/live.h"
 #include "heed/cli/run_scoring.h"
-#include "heed/cli/tracker_params_io.h"
 #include "heed/io/session.h"
 #include "heed/scenes/scenario.h"
 #include "heed/scoring/report.h"
@@ -241,8 +241,7 @@ RunResult RunScenario(const RunOptions& options) {
   Scenario s = scenes::LoadScenario(options.scenario_path);
   if (options.seed) s.seed = *options.seed;
   if (options.mode) s.mode = *options.mode;
-  TrackerParams params;
-  ApplyTrackerOverrides(s.tracker_params, s.path, &params);
+  const TrackerParams params = MakeTrackerParams(s.tracker_params, options.tracker_profile);
   RigGeometry rig = s.rig.geometry;
   // Unknown mode strings are named here, before anything is rendered.
   const sim::PerceptionMode mode = sim::ParsePerceptionMode(s.mode);
@@ -413,6 +412,7 @@ RunResult RunScenarioOverSeeds(const RunOptions& options) {
   report.title = s.name + " (median over " + std::to_string(runs.size()) + " seeds)";
   report.summary = {{"file", s.path},
                     {"mode", s.mode},
+                    {"tracker profile", metrics["tracker"].value("profile", "")},
                     {"result", result.expectations_hold ? "PASS" : "FAIL"},
                     {"expectations", "checked on the median of each metric over the seeds"}};
   report.expectations = checked;

@@ -174,6 +174,7 @@ RunScorer::RunScorer(const scenes::Scenario& scenario, const TrackerParams& para
   fs::create_directories(out);
   outputs_.open(out / "outputs.jsonl");
   if (!outputs_) throw std::runtime_error((out / "outputs.jsonl").string() + ": cannot write");
+  outputs_ << OutputsHeaderLine(params_) << "\n";
   const std::int64_t n = options_.frames_total;
   for (int k = 0; k < options_.key_frames && n > 0; ++k) {
     key_frame_indices_.push_back((n - 1) * (k + 1) / (options_.key_frames + 1));
@@ -286,6 +287,7 @@ RunResult RunScorer::Finish(const RunTiming& timing) {
   metrics["file"] = s.path;
   metrics["seed"] = s.seed;
   metrics["mode"] = s.mode;
+  metrics["tracker"] = TrackerParamsJson(params_);
   metrics["frames"] = frames;
   metrics["duration_s"] = static_cast<double>(frames) * dt_s;
   metrics["tracking"] = tracking;
@@ -338,6 +340,7 @@ RunResult RunScorer::Finish(const RunTiming& timing) {
       {"file", s.path},
       {"seed", std::to_string(s.seed)},
       {"mode", s.mode},
+      {"tracker profile", ToString(params_.profile)},
       {"frames", std::to_string(frames)},
       {"result", result.expectations_hold ? "PASS" : "FAIL"},
       {"realtime factor", scoring::FormatFixed(metrics["timing"]["realtime_factor"], 2)}};

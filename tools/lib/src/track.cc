@@ -6,14 +6,37 @@
 #include <fstream>
 #include <set>
 #include <stdexcept>
+#include <type_traits>
+#include <variant>
 #include <vector>
 
 #include "heed/cli/stats.h"
 #include "heed/io/json.h"
 #include "heed/scoring/mot_io.h"
+#include "heed/tracker/params_fields.h"
 #include "heed/tracker/tracker.h"
 
 namespace heed::cli {
+
+nlohmann::json TrackerParamsJson(const TrackerParams& params) {
+  nlohmann::json fields = nlohmann::json::object();
+  for (const TrackerParamField& f : TrackerParamFields()) {
+    std::visit(
+        [&](auto member) {
+          using T = std::decay_t<decltype(params.*member)>;
+          if constexpr (std::is_same_v<T, TrackerProfile>)
+            fields[f.name] = ToString(params.*member);
+          else
+            fields[f.name] = params.*member;
+        },
+        f.member);
+  }
+  return {{"profile", ToString(params.profile)}, {"params", fields}};
+}
+
+std::string OutputsHeaderLine(const TrackerParams& params) {
+  return nlohmann::json{{"header", {{"tracker", TrackerParamsJson(params)}}}}.dump();
+}
 
 TrackSummary RunTrack(StereoCamera& source, std::int64_t total_frames, const TrackerParams& params,
                       const RigGeometry& rig, const std::string& out_dir,
@@ -26,6 +49,7 @@ TrackSummary RunTrack(StereoCamera& source, std::int64_t total_frames, const Tra
   if (!outputs || !tracks) throw std::runtime_error(out_dir + ": cannot write outputs");
 
   Tracker tracker(params, rig);
+  outputs << OutputsHeaderLine(params) << "\n";
   TrackSummary summary;
   std::set<int> ids;
   std::vector<double> step_ms;

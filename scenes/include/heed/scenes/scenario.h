@@ -13,6 +13,7 @@
 
 #include "heed/tracker/camera_model.h"
 #include "heed/tracker/geometry.h"
+#include "heed/tracker/params_fields.h"
 #include "heed/tracker/ports.h"
 
 namespace heed::scenes {
@@ -160,7 +161,8 @@ struct Scenario {
   std::vector<PersonSpec> people;
   std::vector<DistractorSpec> distractors;
   std::vector<Expectation> expectations;
-  std::map<std::string, double> tracker_params;  ///< overrides of TrackerParams by field name
+  /// `tracker:` overrides of TrackerParams fields by name, in file order (params_fields.h).
+  std::vector<TrackerParamOverride> tracker_params;
 };
 
 /// Reads and checks a scenario file. Throws std::invalid_argument with "FILE:LINE:COL: KEY: what

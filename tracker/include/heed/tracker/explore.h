@@ -45,6 +45,7 @@
 //   - When the frame supplies disparity or depth, no matcher runs and every depth is explored on
 //     the supplied map.
 
+#include <optional>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -83,5 +84,15 @@ std::vector<ExploreMatch> FindHeadMatches(const cv::Mat& mask_j, const ExploreTe
 
 /// The depths explored cyclically: min, min + step, ... <= max (400..9900 mm: 39 depths).
 std::vector<double> ExploreDepths(const TrackerParams& params);
+
+/// The updating process's head-shaped F_rect (heed profile, `head_shape_score`): among the
+/// t.inner_w_px x t.inner_h_px rectangles inside `within` (mask coordinates; the size shrinks to
+/// `within`'s when larger), the one with the best ExploreScore on the CV_8U mask (strips beside
+/// and above measured on the whole mask, so give it a margin around `within`). Ties go to the
+/// rectangle whose centre is nearest `prefer_centre`, then raster order. nullopt when no
+/// rectangle holds a mask pixel.
+std::optional<ExploreMatch> BestHeadShape(const cv::Mat& mask, const cv::Rect& within,
+                                          const ExploreTemplate& t,
+                                          const cv::Point2d& prefer_centre);
 
 }  // namespace heed

@@ -1,12 +1,24 @@
 #pragma once
-// Every number of the seed's section 2 in one struct, defaults from the seed (Cogniron D3.3.1).
-// Values the seed leaves open carry documented defaults and say so. Units are in the names.
+// Every number of the seed's section 2 in one struct (Cogniron D3.3.1), plus the switches of the
+// heed profile. Values the seed leaves open carry documented defaults and say so. Units are in
+// the names. A default-constructed TrackerParams is the `heed` profile;
+// TrackerParams::ForProfile(TrackerProfile::kSeed) is the seed's process as written (every
+// documented reading as in tracker/README.md). params_fields.h lists every field by name.
 
 #include <string>
 
 namespace heed {
 
+/// The named parameter sets (tracker/README.md, "Profiles").
+enum class TrackerProfile {
+  kSeed,  ///< the seed's process as written (with the documented readings)
+  kHeed,  ///< the seed plus heed's improvements, each its own switch below (the default)
+};
+
 struct TrackerParams {
+  /// The profile these values started from (informational; ForProfile sets it).
+  TrackerProfile profile = TrackerProfile::kHeed;
+
   // --- 2.1.1 motion ---
   int motion_threshold_grey = 20;  ///< delta_m: |I(t) - I(t-1)| > this marks motion
 
@@ -66,8 +78,8 @@ struct TrackerParams {
   /// delta_faceTry: not given in the seed; 0.2 s (every 6th frame at 30 Hz).
   double face_try_interval_s = 0.2;
   double skin_depth_band_mm = 300.0;  ///< d: J = C_m and filter(D, T'_z - d, T'_z + d)
-  double depth_further_mm =
-      70.0;  ///< d_further: K = filter(D, T''_z - d_closer, T''_z + d_further)
+  /// d_further: K = filter(D, T''_z - d_closer, T''_z + d_further)
+  double depth_further_mm = 70.0;
   double depth_closer_mm = 200.0;  ///< d_closer
   int motion_pixels_min = 20;      ///< delta_m of 2.2.2: count(M_m, faceRect) > this means motion
   /// Not in the seed: calc3DPos fails with fewer valid depth pixels than this.
@@ -116,6 +128,34 @@ struct TrackerParams {
   double mu_motion = 0.5;
   double mu_face = 0.1;
   double centre_band_fraction = 0.10;  ///< the pan/tilt moves when project(T) leaves this band
+
+  // --- heed profile: each improvement is its own switch (tracker/README.md, "Profiles"); the
+  // seed profile turns every one off ---
+  /// F_rect, when no face is found, is the candidate rectangle of the best head shape (the
+  /// exploration template's score: denser than the strips beside and above it) instead of the
+  /// one covering most pixels of J (seed maxRect), which settles on the neck or a skin-coloured
+  /// shirt.
+  bool head_shape_score = true;
+  /// The prediction T' = T + Delta' V is robust: a face detection that moves the head state is a
+  /// relocation, not motion (V is kept); |V| is bounded by max_head_speed_mm_s and Delta' by
+  /// max_prediction_s, so one frame cannot push the search rectangle off the head.
+  bool robust_prediction = true;
+  double max_head_speed_mm_s = 1500.0;
+  double max_prediction_s = 0.25;
+  /// Interest rests on accumulated evidence: f-hat starts at 0 instead of the first try's
+  /// outcome, and a head state younger than interest_min_age_s is never interested.
+  bool interest_evidence = true;
+  double interest_min_age_s = 0.5;
+  /// V-hat and m-hat forget at rates per second: alpha = 1 - exp(-Delta / tau) with the time
+  /// constants below, so the same scene behaves alike at 15 and 30 Hz. false: the seed's
+  /// per-frame alpha_v and alpha_m. (f-hat is updated per face try, every face_try_interval_s,
+  /// so alpha_f is already a rate in time.)
+  bool forgetting_per_second = true;
+  double tau_v_s = 0.3;   ///< V-hat's time constant
+  double tau_m_s = 2.19;  ///< m-hat's: the seed's alpha_m = 0.03 at 15 Hz
+
+  /// The parameters of a profile (the seed's values, or heed's defaults).
+  static TrackerParams ForProfile(TrackerProfile profile);
 
   /// Throws std::invalid_argument naming the first bad field and its value.
   void Validate() const;

@@ -21,6 +21,8 @@ struct ReplayOptions {
   std::string session_dir;
   std::string out_dir;
   bool video = false;  ///< scored sessions: also write run.mp4
+  /// `--tracker seed|heed`, as heed run's (unscored sessions: this profile, default heed).
+  std::optional<TrackerProfile> tracker_profile;
   int key_frames = 8;
   std::function<void(std::int64_t, std::int64_t)> progress;
   const std::atomic<bool>* stop = nullptr;

@@ -34,8 +34,11 @@ struct RunOptions {
   std::string out_dir;                ///< created; outputs listed in README.md
   std::optional<std::uint64_t> seed;  ///< overrides the scenario's seed
   std::optional<std::string> mode;    ///< overrides the perception mode
-  bool video = false;                 ///< also write run.mp4 with the tracker's state drawn
-  int key_frames = 8;                 ///< annotated frames in the report
+  /// `--tracker seed|heed`: the profile, instead of the scenario's `tracker: {profile: ...}`
+  /// (its other `tracker:` overrides still apply).
+  std::optional<TrackerProfile> tracker_profile;
+  bool video = false;  ///< also write run.mp4 with the tracker's state drawn
+  int key_frames = 8;  ///< annotated frames in the report
   /// Called after each frame with (frames done, frames in all).
   std::function<void(std::int64_t, std::int64_t)> progress;
 

@@ -6,6 +6,8 @@
 #include <functional>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "heed/tracker/geometry.h"
 #include "heed/tracker/params.h"
 #include "heed/tracker/ports.h"
@@ -19,6 +21,13 @@ namespace heed::cli {
 inline bool CountsAsPerson(const HeadReport& head, const TrackerParams& params) {
   return head.since_face_s < params.gamma_face_s;
 }
+
+/// {"profile": "heed", "params": {every TrackerParams field by name}} (params_fields.h): what
+/// metrics.json's "tracker" holds and the first line of outputs.jsonl ({"header": {"tracker":
+/// ...}}).
+nlohmann::json TrackerParamsJson(const TrackerParams& params);
+/// The first line of outputs.jsonl.
+std::string OutputsHeaderLine(const TrackerParams& params);
 
 struct TrackSummary {
   std::int64_t frames = 0;

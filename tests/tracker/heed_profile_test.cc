@@ -1,0 +1,186 @@
+// The heed profile's switches (params.h, tracker/README.md "Profiles"), each against the seed
+// profile on synthetic scenes whose heads stand on a neck and a torso.
+#include <cmath>
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include "heed/tracker/head_state.h"
+#include "heed/tracker/tracker.h"
+#include "synthetic_scene.h"
+
+namespace heed {
+namespace {
+
+using testing::DepthSource;
+
+TrackerParams Seed() { return TrackerParams::ForProfile(TrackerProfile::kSeed); }
+TrackerParams Heed() { return TrackerParams::ForProfile(TrackerProfile::kHeed); }
+
+testing::Scene StandingPerson(const Eigen::Vector3d& head_mm, bool skin_shirt) {
+  testing::Scene scene;
+  scene.background_z_mm = 3500;
+  testing::SceneHead h;
+  h.centre_mm = head_mm;
+  h.body = true;
+  if (skin_shirt) h.torso_bgr = cv::Vec3b(90, 135, 195);  // H 23 deg, S 138, V 195: skin
+  scene.heads.push_back(h);
+  return scene;
+}
+
+// Frames of a still scene; no face is ever found (the synthetic discs are not faces), so every
+// F_rect comes from J. Returns the median vertical error (T_y - true y, mm; > 0: below) of the
+// head state over the last half of the frames, and whether one head was followed throughout.
+struct StillRun {
+  double median_dy_mm = 0.0;
+  int heads_at_end = 0;
+};
+StillRun RunStill(const TrackerParams& p, const testing::Scene& scene, int frames, double dt) {
+  Tracker tracker(p, RigGeometry());
+  const CameraModel cam;
+  std::vector<double> dy;
+  StillRun r;
+  for (int i = 0; i < frames; ++i) {
+    StereoFrame f = testing::MakeFrame(cam, scene, i * dt, DepthSource::kDepth);
+    f.known_faces = std::vector<KnownFace>{};
+    const TrackerOutput out = tracker.Step(f);
+    r.heads_at_end = static_cast<int>(out.heads.size());
+    if (i >= frames / 2 && !out.heads.empty())
+      dy.push_back(out.heads[0].p_LoH_L_mm.y() - scene.heads[0].centre_mm.y());
+  }
+  if (!dy.empty()) {
+    std::nth_element(dy.begin(), dy.begin() + dy.size() / 2, dy.end());
+    r.median_dy_mm = dy[dy.size() / 2];
+  }
+  return r;
+}
+
+// head_shape_score: the seed's maxRect counts pixels of J, so on a person in a skin-coloured
+// shirt its F_rect slides down onto the chest; the shape score keeps it on the head.
+TEST(HeedProfile, HeadShapeScoreKeepsTheHeadStateOnASkinShirtedHead) {
+  const testing::Scene scene = StandingPerson({0, -150, 1600}, /*skin_shirt=*/true);
+  const StillRun seed = RunStill(Seed(), scene, 60, 1 / 15.0);
+  const StillRun heed = RunStill(Heed(), scene, 60, 1 / 15.0);
+  ASSERT_GE(heed.heads_at_end, 1);
+  std::printf("skin shirt: seed %.1f mm, heed %.1f mm\n", seed.median_dy_mm, heed.median_dy_mm);
+  // Measured: seed 58 mm low, heed 37 mm (the rest comes from the final searchRect/K average,
+  // which still holds the neck).
+  EXPECT_LT(std::abs(heed.median_dy_mm), 45.0) << "heed";
+  EXPECT_GT(seed.median_dy_mm, heed.median_dy_mm + 15.0) << "seed";
+  // Only the switch differs.
+  TrackerParams seed_with_shape = Seed();
+  seed_with_shape.head_shape_score = true;
+  EXPECT_LT(std::abs(RunStill(seed_with_shape, scene, 60, 1 / 15.0).median_dy_mm), 45.0);
+}
+
+TEST(HeedProfile, HeadShapeScoreOnABlueShirt) {
+  const testing::Scene scene = StandingPerson({100, -150, 1800}, /*skin_shirt=*/false);
+  const StillRun seed = RunStill(Seed(), scene, 60, 1 / 15.0);
+  const StillRun heed = RunStill(Heed(), scene, 60, 1 / 15.0);
+  ASSERT_GE(heed.heads_at_end, 1);
+  std::printf("blue shirt: seed %.1f mm, heed %.1f mm\n", seed.median_dy_mm, heed.median_dy_mm);
+  // Measured: seed 52 mm low, heed 36 mm.
+  EXPECT_LT(std::abs(heed.median_dy_mm), std::abs(seed.median_dy_mm) - 10.0);
+  EXPECT_LT(std::abs(heed.median_dy_mm), 45.0);
+}
+
+// Known faces at the head, then one detection 80 mm above it: the seed turns the jump into a
+// velocity of about 80 mm / dt; heed treats it as a relocation and keeps V bounded.
+struct RelocationRun {
+  double v_after_jump_mm_s = 0.0;
+  bool followed_after = false;
+};
+RelocationRun RunRelocation(const TrackerParams& p) {
+  Tracker tracker(p, RigGeometry());
+  const CameraModel cam;
+  const Eigen::Vector3d head(0, -100, 1800);
+  const testing::Scene scene = StandingPerson(head, false);
+  const double dt = 1 / 15.0;
+  RelocationRun r;
+  std::optional<int> id;
+  for (int i = 0; i < 45; ++i) {
+    StereoFrame f = testing::MakeFrame(cam, scene, i * dt, DepthSource::kDepth);
+    // The face box 80 mm above the head on frames 20-22 (one face try falls in them), else at
+    // the head.
+    const bool jump = i >= 20 && i <= 22;
+    const Eigen::Vector3d face = jump ? Eigen::Vector3d(head + Eigen::Vector3d(0, -80, 0)) : head;
+    const auto box = FaceRect(cam, face, 140, 168);
+    f.known_faces = std::vector<KnownFace>{{*box}};
+    const TrackerOutput out = tracker.Step(f);
+    if (out.heads.empty()) continue;
+    if (!id) id = out.heads[0].id;
+    for (const HeadReport& h : out.heads) {
+      if (h.id != *id) continue;
+      if (h.face_found && jump) r.v_after_jump_mm_s = h.v_L_mm_s.norm();
+      if (i == 44) r.followed_after = (h.p_LoH_L_mm - head).norm() < 100.0;
+    }
+  }
+  return r;
+}
+
+TEST(HeedProfile, RobustPredictionTreatsARelocationAsNoMotion) {
+  const RelocationRun seed = RunRelocation(Seed());
+  const RelocationRun heed = RunRelocation(Heed());
+  EXPECT_GT(seed.v_after_jump_mm_s, 400.0);
+  EXPECT_LT(heed.v_after_jump_mm_s, 200.0);
+  EXPECT_TRUE(heed.followed_after);
+}
+
+// A person who has faced the robot from the start: the seed grants interest at the first update
+// (f-hat = 1 after one face, V-hat_0 = 0); heed waits for evidence (interest_min_age_s, f-hat
+// from 0) and grants it within 1 s.
+double InterestOnset(const TrackerParams& p, double dt) {
+  Tracker tracker(p, RigGeometry());
+  const CameraModel cam;
+  const Eigen::Vector3d head(0, -100, 1800);
+  const testing::Scene scene = StandingPerson(head, false);
+  double created = -1;
+  for (int i = 0; i * dt < 3.0; ++i) {
+    StereoFrame f = testing::MakeFrame(cam, scene, i * dt, DepthSource::kDepth);
+    f.known_faces = std::vector<KnownFace>{{*FaceRect(cam, head, 140, 168)}};
+    const TrackerOutput out = tracker.Step(f);
+    if (created < 0 && !out.heads.empty()) created = i * dt;
+    if (out.interested_id) return i * dt - created;
+  }
+  return 99;
+}
+
+TEST(HeedProfile, InterestRestsOnAccumulatedEvidence) {
+  const double seed = InterestOnset(Seed(), 1 / 15.0);
+  const double heed = InterestOnset(Heed(), 1 / 15.0);
+  EXPECT_LT(seed, 0.15);
+  EXPECT_GE(heed, Heed().interest_min_age_s - 1e-9);
+  EXPECT_LE(heed, 1.0);
+}
+
+// A head approaching at 600 mm/s stops at 1.8 m and faces the robot: the time until it is
+// interested. Per-second forgetting gives about the same latency at 15 and 30 Hz (measured 1.03 s
+// at both with tau_v_s = 0.3 s); the seed's per-frame alpha_v needs far longer at 15 Hz.
+double StopLatency(const TrackerParams& p, double dt) {
+  Tracker tracker(p, RigGeometry());
+  const CameraModel cam;
+  const double stop_s = 1.5;
+  for (int i = 0; i * dt < 6.0; ++i) {
+    const double t = i * dt;
+    const Eigen::Vector3d head(0, -100, 1800 + 600 * std::max(0.0, stop_s - t));
+    const testing::Scene scene = StandingPerson(head, false);
+    StereoFrame f = testing::MakeFrame(cam, scene, t, DepthSource::kDepth);
+    f.known_faces = std::vector<KnownFace>{{*FaceRect(cam, head, 140, 168)}};
+    const TrackerOutput out = tracker.Step(f);
+    if (t > stop_s && out.interested_id) return t - stop_s;
+  }
+  return 99;
+}
+
+TEST(HeedProfile, ForgettingPerSecondIsTheSameAt15And30Hz) {
+  const double heed15 = StopLatency(Heed(), 1 / 15.0);
+  const double heed30 = StopLatency(Heed(), 1 / 30.0);
+  EXPECT_LE(heed15, 1.1);
+  EXPECT_LE(heed30, 1.1);
+  EXPECT_NEAR(heed15, heed30, 0.2);
+  const double seed15 = StopLatency(Seed(), 1 / 15.0);
+  EXPECT_GT(seed15, heed15);
+}
+
+}  // namespace
+}  // namespace heed

@@ -1,0 +1,120 @@
+// The field list of TrackerParams (params_fields.h): overrides by name, profiles, and coverage
+// of every field declared in params.h.
+#include "heed/tracker/params_fields.h"
+
+#include <algorithm>
+#include <fstream>
+#include <regex>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace heed {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string Error(const std::vector<TrackerParamOverride>& o,
+                  std::optional<TrackerProfile> profile = std::nullopt) {
+  try {
+    MakeTrackerParams(o, profile);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(TrackerParamFields, SetsEveryKindByName) {
+  const TrackerParams p = MakeTrackerParams({{"alpha_f", "0.4", "s.yaml:3:5"},
+                                             {"max_heads", "3", "s.yaml:4:5"},
+                                             {"stereo_pad_left", "false", "s.yaml:5:5"},
+                                             {"face_cascade_path", "/x.xml", "s.yaml:6:5"}});
+  EXPECT_EQ(p.alpha_f, 0.4);
+  EXPECT_EQ(p.max_heads, 3);
+  EXPECT_FALSE(p.stereo_pad_left);
+  EXPECT_EQ(p.face_cascade_path, "/x.xml");
+  EXPECT_EQ(p.profile, TrackerProfile::kHeed);  // the default
+}
+
+TEST(TrackerParamFields, ProfileFirstThenOverridesWhateverTheOrder) {
+  // `profile` resets every field, so it applies first even when written last.
+  const TrackerParams p = MakeTrackerParams(
+      {{"head_shape_score", "true", "s.yaml:3:5"}, {"profile", "seed", "s.yaml:4:5"}});
+  EXPECT_EQ(p.profile, TrackerProfile::kSeed);
+  EXPECT_TRUE(p.head_shape_score);
+  EXPECT_FALSE(p.robust_prediction);
+  // A profile given by the caller (--tracker) wins over the scenario's.
+  const TrackerParams q =
+      MakeTrackerParams({{"profile", "seed", "s.yaml:4:5"}}, TrackerProfile::kHeed);
+  EXPECT_EQ(q.profile, TrackerProfile::kHeed);
+  EXPECT_TRUE(q.robust_prediction);
+}
+
+TEST(TrackerParamFields, SeedProfileTurnsEverySwitchOff) {
+  const TrackerParams s = TrackerParams::ForProfile(TrackerProfile::kSeed);
+  const TrackerParams h = TrackerParams::ForProfile(TrackerProfile::kHeed);
+  EXPECT_FALSE(s.head_shape_score || s.robust_prediction || s.interest_evidence ||
+               s.forgetting_per_second);
+  EXPECT_TRUE(h.head_shape_score && h.robust_prediction && h.interest_evidence &&
+              h.forgetting_per_second);
+  EXPECT_NO_THROW(s.Validate());
+  EXPECT_NO_THROW(h.Validate());
+  // The seed's numbers are shared: only the switches differ.
+  EXPECT_EQ(s.alpha_v, 0.05);
+  EXPECT_EQ(h.alpha_v, 0.05);
+  EXPECT_EQ(s.search_border_mm, h.search_border_mm);
+}
+
+TEST(TrackerParamFields, ErrorsNameTheFileLineAndKey) {
+  EXPECT_THAT(Error({{"alpha_z", "0.4", "s.yaml:7:3"}}),
+              HasSubstr("s.yaml:7:3: tracker.alpha_z: not a TrackerParams field"));
+  EXPECT_THAT(Error({{"max_heads", "2.5", "s.yaml:8:3"}}),
+              HasSubstr("s.yaml:8:3: tracker.max_heads: expected an integer, got \"2.5\""));
+  EXPECT_THAT(Error({{"alpha_v", "fast", "s.yaml:9:3"}}),
+              HasSubstr("s.yaml:9:3: tracker.alpha_v: expected a number, got \"fast\""));
+  EXPECT_THAT(Error({{"stereo_pad_left", "yes", "s.yaml:9:3"}}),
+              HasSubstr("s.yaml:9:3: tracker.stereo_pad_left: expected true or false"));
+  EXPECT_THAT(Error({{"profile", "fancy", "s.yaml:2:3"}}),
+              HasSubstr("s.yaml:2:3: tracker.profile: expected seed or heed"));
+  // A value Validate rejects names the override that set it.
+  EXPECT_THAT(Error({{"max_heads", "3", "s.yaml:4:3"}, {"alpha_v", "7", "s.yaml:5:3"}}),
+              HasSubstr("s.yaml:5:3: tracker: TrackerParams.alpha_v = 7"));
+}
+
+TEST(TrackerParamFields, PrintedValuesRoundTrip) {
+  TrackerParams p = TrackerParams::ForProfile(TrackerProfile::kSeed);
+  p.alpha_v = 0.125;
+  p.max_heads = 4;
+  std::vector<TrackerParamOverride> all;
+  for (const auto& [name, value] : TrackerParamsToStrings(p)) all.push_back({name, value, "x"});
+  const TrackerParams q = MakeTrackerParams(all);
+  EXPECT_EQ(TrackerParamsToStrings(q), TrackerParamsToStrings(p));
+  EXPECT_EQ(q.profile, TrackerProfile::kSeed);
+  EXPECT_EQ(q.alpha_v, 0.125);
+}
+
+// Every field declared in params.h is in the list, once, with its kind: it cannot fall behind.
+TEST(TrackerParamFields, CoversEveryFieldOfParamsHeader) {
+  std::ifstream header(HEED_SOURCE_DIR "/tracker/include/heed/tracker/params.h");
+  ASSERT_TRUE(header.good());
+  const std::regex field(R"(^\s+(int|double|bool|std::string|TrackerProfile)\s+([a-z_0-9]+)\s*=)");
+  const auto& fields = TrackerParamFields();
+  int checked = 0;
+  for (std::string line; std::getline(header, line);) {
+    std::smatch m;
+    if (!std::regex_search(line, m, field)) continue;
+    ++checked;
+    const auto it = std::find_if(fields.begin(), fields.end(),
+                                 [&](const TrackerParamField& f) { return f.name == m[2].str(); });
+    ASSERT_NE(it, fields.end()) << "TrackerParams." << m[2] << " is missing from params_fields.cc";
+    const std::string kind = m[1] == "std::string"      ? "string"
+                             : m[1] == "TrackerProfile" ? "enum"
+                                                        : m[1].str();
+    EXPECT_EQ(it->Kind(), kind) << m[2];
+  }
+  EXPECT_GT(checked, 60);
+  EXPECT_EQ(static_cast<int>(fields.size()), checked);
+}
+
+}  // namespace
+}  // namespace heed

@@ -1,0 +1,233 @@
+// The one list of TrackerParams fields (params_fields.h), and the profiles.
+#include "heed/tracker/params_fields.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace heed {
+
+namespace {
+
+constexpr double kBig = 1e9;
+
+}  // namespace
+
+const std::vector<TrackerParamField>& TrackerParamFields() {
+  using P = TrackerParams;
+  using C = FieldCheck;
+  static const std::vector<TrackerParamField> fields = {
+#define F(name, ...) {#name, &P::name, __VA_ARGS__}
+      F(profile, C::kNone),
+      F(motion_threshold_grey, C::kRange, 0, 254),
+      F(skin_hue_low_deg, C::kRange, 0, 360),
+      F(skin_hue_high_deg, C::kRange, 0, 360),
+      F(skin_sat_low, C::kRange, 0, 255),
+      F(skin_sat_high, C::kNone),
+      F(skin_val_low, C::kRange, 0, 255),
+      F(skin_val_high, C::kNone),
+      F(stereo_window_px, C::kNone),
+      F(stereo_disparities, C::kRange, 16, 256),
+      F(stereo_texture_threshold, C::kRange, 0, 10000),
+      F(stereo_uniqueness_ratio, C::kRange, 0, 100),
+      F(horopter_margin_px, C::kNone),
+      F(horopter_default_offset_px, C::kRange, 0, 1000),
+      F(coarse_stereo_window_px, C::kNone),
+      F(stereo_pad_left, C::kNone),
+      F(face_cascade_path, C::kNone),
+      F(face_min_size_px, C::kRange, 1, 1000),
+      F(face_min_relative_size, C::kPositive),
+      F(face_max_relative_size, C::kNone),
+      F(face_max_upscale, C::kRange, 1, 16),
+      F(alpha_v, C::kRate),
+      F(alpha_m, C::kRate),
+      F(alpha_f, C::kRate),
+      F(head_width_mm, C::kPositive),
+      F(head_height_mm, C::kPositive),
+      F(search_border_mm, C::kNonNegative),
+      F(invisible_timeout_s, C::kPositive),
+      F(face_try_interval_s, C::kNonNegative),
+      F(skin_depth_band_mm, C::kPositive),
+      F(depth_further_mm, C::kNonNegative),
+      F(depth_closer_mm, C::kNonNegative),
+      F(motion_pixels_min, C::kRange, 0, kBig),
+      F(min_depth_pixels, C::kRange, 1, kBig),
+      F(t2_skin_depth_mask, C::kNone),
+      F(explore_band_mm, C::kPositive),
+      F(explore_match_threshold, C::kRange, -1, 1),
+      F(explore_min_depth_mm, C::kPositive),
+      F(explore_max_depth_mm, C::kNone),
+      F(explore_step_mm, C::kPositive),
+      F(explore_depths_per_step, C::kRange, 0, 1000),
+      F(explore_side_margin_fraction, C::kRange, 0.01, 10),
+      F(explore_top_margin_fraction, C::kRange, 0.01, 10),
+      F(gamma_face_s, C::kPositive),
+      F(gamma_motion_s, C::kPositive),
+      F(beta_face_s, C::kNonNegative),
+      F(beta_motion_s, C::kNonNegative),
+      F(beta_z_mm, C::kNonNegative),
+      F(beta_v_mm_s, C::kNonNegative),
+      F(merge_distance_mm, C::kNonNegative),
+      F(min_head_height_mm, C::kRange, -1e6, 1e6),
+      F(max_head_height_mm, C::kNone),
+      F(max_heads, C::kRange, 1, 1000),
+      F(eta_lat_mm_s, C::kPositive),
+      F(eta_front_mm_s, C::kPositive),
+      F(theta_face, C::kRange, 0, 1),
+      F(interest_front_abs, C::kNone),
+      F(interest_hysteresis, C::kRange, 1, 100),
+      F(mu_motion, C::kRange, 0, 1),
+      F(mu_face, C::kRange, 0, 1),
+      F(centre_band_fraction, C::kRange, 0, 0.5),
+      F(head_shape_score, C::kNone),
+      F(robust_prediction, C::kNone),
+      F(max_head_speed_mm_s, C::kPositive),
+      F(max_prediction_s, C::kPositive),
+      F(interest_evidence, C::kNone),
+      F(interest_min_age_s, C::kNonNegative),
+      F(forgetting_per_second, C::kNone),
+      F(tau_v_s, C::kPositive),
+      F(tau_m_s, C::kPositive),
+#undef F
+  };
+  return fields;
+}
+
+const char* TrackerParamField::Kind() const {
+  switch (member.index()) {
+    case 0:
+      return "double";
+    case 1:
+      return "int";
+    case 2:
+      return "bool";
+    case 3:
+      return "string";
+    default:
+      return "enum";
+  }
+}
+
+const char* ToString(TrackerProfile profile) {
+  return profile == TrackerProfile::kSeed ? "seed" : "heed";
+}
+
+std::optional<TrackerProfile> ParseTrackerProfile(const std::string& text) {
+  if (text == "seed") return TrackerProfile::kSeed;
+  if (text == "heed") return TrackerProfile::kHeed;
+  return std::nullopt;
+}
+
+TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
+  TrackerParams p;  // heed
+  if (profile == TrackerProfile::kSeed) {
+    p.profile = TrackerProfile::kSeed;
+    p.head_shape_score = false;
+    p.robust_prediction = false;
+    p.interest_evidence = false;
+    p.forgetting_per_second = false;
+  }
+  return p;
+}
+
+namespace {
+
+[[noreturn]] void Bad(const TrackerParamOverride& o, const std::string& expected) {
+  throw std::invalid_argument(o.where + ": tracker." + o.name + ": expected " + expected +
+                              ", got \"" + o.value + "\"");
+}
+
+double ParseNumber(const TrackerParamOverride& o) {
+  const char* begin = o.value.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(begin, &end);
+  if (o.value.empty() || end != begin + o.value.size() || errno == ERANGE || !std::isfinite(v))
+    Bad(o, "a number");
+  return v;
+}
+
+}  // namespace
+
+void SetTrackerParam(const TrackerParamOverride& o, TrackerParams* params) {
+  for (const TrackerParamField& f : TrackerParamFields()) {
+    if (o.name != f.name) continue;
+    if (auto m = std::get_if<double TrackerParams::*>(&f.member)) {
+      params->** m = ParseNumber(o);
+    } else if (auto mi = std::get_if<int TrackerParams::*>(&f.member)) {
+      const double v = ParseNumber(o);
+      if (v != std::floor(v) || std::abs(v) > std::numeric_limits<int>::max()) Bad(o, "an integer");
+      params->** mi = static_cast<int>(v);
+    } else if (auto mb = std::get_if<bool TrackerParams::*>(&f.member)) {
+      if (o.value == "true")
+        params->** mb = true;
+      else if (o.value == "false")
+        params->** mb = false;
+      else
+        Bad(o, "true or false");
+    } else if (auto ms = std::get_if<std::string TrackerParams::*>(&f.member)) {
+      params->** ms = o.value;
+    } else {
+      const auto profile = ParseTrackerProfile(o.value);
+      if (!profile) Bad(o, "seed or heed");
+      *params = TrackerParams::ForProfile(*profile);
+    }
+    return;
+  }
+  throw std::invalid_argument(o.where + ": tracker." + o.name +
+                              ": not a TrackerParams field (see "
+                              "tracker/include/heed/tracker/params.h)");
+}
+
+TrackerParams MakeTrackerParams(const std::vector<TrackerParamOverride>& overrides,
+                                std::optional<TrackerProfile> profile) {
+  TrackerParams p;
+  // The profile first (it resets every field), then the fields in order.
+  if (profile) {
+    p = TrackerParams::ForProfile(*profile);
+  } else {
+    for (const TrackerParamOverride& o : overrides)
+      if (o.name == "profile") SetTrackerParam(o, &p);
+  }
+  std::string last_where = "tracker";
+  for (const TrackerParamOverride& o : overrides) {
+    last_where = o.where;
+    if (o.name != "profile") SetTrackerParam(o, &p);
+  }
+  try {
+    p.Validate();
+  } catch (const std::invalid_argument& e) {
+    // Name the override that set the field Validate rejects, else the last one.
+    std::string where = last_where;
+    const std::string what = e.what();
+    for (const TrackerParamOverride& o : overrides)
+      if (what.rfind("TrackerParams." + o.name + " ", 0) == 0) where = o.where;
+    throw std::invalid_argument(where + ": tracker: " + what);
+  }
+  return p;
+}
+
+std::vector<std::pair<std::string, std::string>> TrackerParamsToStrings(const TrackerParams& p) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const TrackerParamField& f : TrackerParamFields()) {
+    std::ostringstream v;
+    v.precision(17);
+    if (auto m = std::get_if<double TrackerParams::*>(&f.member))
+      v << p.**m;
+    else if (auto mi = std::get_if<int TrackerParams::*>(&f.member))
+      v << p.**mi;
+    else if (auto mb = std::get_if<bool TrackerParams::*>(&f.member))
+      v << (p.**mb ? "true" : "false");
+    else if (auto ms = std::get_if<std::string TrackerParams::*>(&f.member))
+      v << p.**ms;
+    else
+      v << ToString(p.*std::get<TrackerProfile TrackerParams::*>(f.member));
+    out.emplace_back(f.name, v.str());
+  }
+  return out;
+}
+
+}  // namespace heed
