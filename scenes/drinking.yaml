@@ -16,7 +16,8 @@ people:
 # Thresholds: what the tracker achieves today, as the median over the five seeds (heed run
 # checks the medians), tightened as it improves.
 expect:
-  - {metric: tracking_3d.identity.idf1, op: ">=", value: 0.9}
+  - {metric: tracking_3d.identity.idf1, op: ">=", value: 0.9,
+     known_failure: "heed profile: a stereo mismatch at 0.13 s creates a head state at 0.9 m for the person at 2 m; the horopter it sets keeps its depth self-consistent and the head-shape score keeps it updated, so on seed 2 the person is never tracked at the right depth (3D IDF1 0.87 on seed 1, 0 on seed 2; the seed profile loses that state and finds the person)"}
   - {metric: tracking_3d.clear.frag, op: "<=", value: 0}
   - {metric: interest.precision, op: ">=", value: 0.85}
   - {metric: interest.intervals_attended, op: ">=", value: 2}

@@ -47,10 +47,14 @@ const std::vector<heed::StereoFrame>& Frames() {
   return frames;
 }
 
+// Arg 0: the seed profile, 1: heed (side by side in one run).
 void BM_TrackerStep(benchmark::State& state) {
   cv::setNumThreads(1);
   const auto& frames = Frames();
-  heed::Tracker tracker{heed::TrackerParams(), heed::RigGeometry()};
+  const heed::TrackerProfile profile =
+      state.range(0) == 0 ? heed::TrackerProfile::kSeed : heed::TrackerProfile::kHeed;
+  state.SetLabel(state.range(0) == 0 ? "seed" : "heed");
+  heed::Tracker tracker{heed::TrackerParams::ForProfile(profile), heed::RigGeometry()};
   // Warm up: one exploration cycle so the three heads exist.
   double t = 0;
   std::size_t i = 0;
@@ -83,7 +87,7 @@ void BM_TrackerStep(benchmark::State& state) {
   }
   state.counters["heads"] = static_cast<double>(heads);
 }
-BENCHMARK(BM_TrackerStep)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TrackerStep)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_WholeFrameHaar(benchmark::State& state) {
   cv::setNumThreads(1);
