@@ -1,11 +1,36 @@
 #include "heed/io/json.h"
 
+#include <type_traits>
+#include <variant>
+
+#include "heed/tracker/params_fields.h"
+
 #include <cstdint>
 #include <limits>
 #include <optional>
 #include <stdexcept>
 
 namespace heed::io {
+
+nlohmann::json ToJson(const TrackerParams& params) {
+  nlohmann::json fields = nlohmann::json::object();
+  for (const TrackerParamField& f : TrackerParamFields()) {
+    std::visit(
+        [&](auto member) {
+          using T = std::decay_t<decltype(params.*member)>;
+          if constexpr (std::is_same_v<T, TrackerProfile>)
+            fields[f.name] = ToString(params.*member);
+          else
+            fields[f.name] = params.*member;
+        },
+        f.member);
+  }
+  return {{"profile", ToString(params.profile)}, {"params", fields}};
+}
+
+std::string OutputsHeaderLine(const TrackerParams& params) {
+  return nlohmann::json{{"header", {{"tracker", ToJson(params)}}}}.dump();
+}
 
 namespace {
 

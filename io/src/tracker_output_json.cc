@@ -105,6 +105,7 @@ std::vector<TrackerOutput> ReadTrackerOutputs(const std::string& path) {
     } catch (const nlohmann::json::parse_error& e) {
       throw std::invalid_argument(where + ": not JSON (" + e.what() + ")");
     }
+    if (n == 1 && j.is_object() && j.contains("header")) continue;  // the tracker's parameters
     outputs.push_back(TrackerOutputFromJson(j, where));
   }
   return outputs;

@@ -8,10 +8,12 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "heed/io/json.h"
 #include "heed/scoring/centring.h"
 #include "heed/scoring/json.h"
 #include "heed/scoring/mot_io.h"
 #include "heed/scoring/tracking.h"
+#include "heed/tracker/params_fields.h"
 #include "heed/view/overlay.h"
 
 namespace heed::loop {
@@ -190,6 +192,7 @@ nlohmann::json ScorerSink::MetricsJson(const Scores& scores, const Timing& timin
   metrics["file"] = s.path;
   metrics["seed"] = s.seed;
   metrics["mode"] = s.mode;
+  metrics["tracker"] = io::ToJson(params_);
   metrics["frames"] = frames;
   metrics["duration_s"] = static_cast<double>(frames) * dt_s;
   metrics["tracking"] = scores.tracking;
@@ -239,6 +242,7 @@ void ScorerSink::WriteReport(const Scores& scores, const nlohmann::json& metrics
       {"file", s.path},
       {"seed", std::to_string(s.seed)},
       {"mode", s.mode},
+      {"tracker profile", ToString(params_.profile)},
       {"frames", std::to_string(records_.size())},
       {"result", pass ? "PASS" : "FAIL"},
       {"realtime factor", scoring::FormatFixed(metrics["timing"]["realtime_factor"], 2)}};

@@ -24,8 +24,11 @@ std::ofstream OpenForWriting(const std::string& path) {
 
 }  // namespace
 
-OutputsSink::OutputsSink(const std::string& path, bool flush_each_frame)
-    : path_(path), flush_each_frame_(flush_each_frame), out_(OpenForWriting(path)) {}
+OutputsSink::OutputsSink(const std::string& path, const TrackerParams& params,
+                         bool flush_each_frame)
+    : path_(path), flush_each_frame_(flush_each_frame), out_(OpenForWriting(path)) {
+  out_ << io::OutputsHeaderLine(params) << "\n";
+}
 
 void OutputsSink::OnFrame(const FrameEvent& event) {
   out_ << io::ToJson(event.output).dump() << "\n";

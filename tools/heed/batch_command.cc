@@ -22,6 +22,9 @@ void AddBatchCommand(CLI::App& app, Commands& commands) {
   cmd->add_option("--mode", a->batch.mode, "Override every scenario's perception mode")
       ->check(CLI::IsMember(kModeChoices));
   cmd->add_option("--out", a->batch.out_dir, "Output folder")->capture_default_str();
+  AddTrackerOption(cmd, &a->batch.tracker_profile);
+  cmd->add_flag("--compare-profiles", a->batch.compare_profiles,
+                "Run under both profiles (OUT/seed, OUT/heed); OUT/compare.md side by side");
   commands.Add(cmd, [a] {
     cli::BatchOptions& batch = a->batch;
     if (!a->shard.empty()) cli::ParseShard(a->shard, &batch.shard_index, &batch.shard_count);

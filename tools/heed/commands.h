@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -14,6 +15,7 @@
 
 #include "heed/cli/run.h"
 #include "heed/loop/loop.h"
+#include "heed/tracker/params.h"
 #include "heed/tracker/ports.h"
 
 namespace heed::cmd {
@@ -52,6 +54,11 @@ void AddDevicesCommand(CLI::App& app, Commands& commands);
 void AddCalibrateCommand(CLI::App& app, Commands& commands);  // calibrate_command.cc
 
 // What several subcommands share (common.cc).
+
+/// --tracker seed|heed (tracker/README.md, "Profiles") on `cmd`, into `*profile` ("": not given).
+void AddTrackerOption(CLI::App* cmd, std::string* profile);
+/// The profile named by --tracker; nullopt when it was not given.
+std::optional<TrackerProfile> TrackerProfileOption(const std::string& profile);
 
 /// Ctrl-C and SIGTERM set this flag: the loop ends after the current frame.
 const std::atomic<bool>& CatchStopSignals();

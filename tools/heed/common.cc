@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "commands.h"
+#include "heed/tracker/params_fields.h"
 #include "heed/cli/progress.h"
 #include "heed/io/session.h"
 #include "heed/scoring/policy.h"
@@ -21,6 +22,17 @@
 #endif
 
 namespace heed::cmd {
+
+void AddTrackerOption(CLI::App* cmd, std::string* profile) {
+  cmd->add_option("--tracker", *profile,
+                  "Tracker profile: heed (the default) or seed (the seed's process as written)")
+      ->check(CLI::IsMember({"seed", "heed"}));
+}
+
+std::optional<TrackerProfile> TrackerProfileOption(const std::string& profile) {
+  if (profile.empty()) return std::nullopt;
+  return ParseTrackerProfile(profile);
+}
 
 namespace {
 std::atomic<bool> g_stop{false};

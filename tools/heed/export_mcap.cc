@@ -13,7 +13,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "heed/cli/tracker_params_io.h"
+#include "heed/tracker/params_fields.h"
 #include "heed/io/json.h"
 #include "heed/io/session.h"
 #include "heed/io/tracker_output_json.h"
@@ -41,7 +41,14 @@ void ApplyRunJson(const fs::path& run_json, const io::SessionInfo& session, mcap
   const std::string path = io::Require<std::string>(j, "scenario_path", where);
   const scenes::Scenario s =
       scenes::ParseScenario(io::Require<std::string>(j, "scenario_yaml", where), path);
-  ApplyTrackerOverrides(s.tracker_params, path, &info->params);
+  std::optional<TrackerProfile> profile;  // the run's (run.json), else the scenario's
+  if (j.contains("tracker_profile")) {
+    profile = j["tracker_profile"].is_string()
+                  ? ParseTrackerProfile(j["tracker_profile"].get<std::string>())
+                  : std::nullopt;
+    if (!profile) throw std::invalid_argument(where + ": tracker_profile: expected seed or heed");
+  }
+  info->params = MakeTrackerParams(s.tracker_params, profile);
   info->X_WP = heed::X_WP(s.rig.position_W_mm.x(), s.rig.position_W_mm.y(),
                           session.rig.base_height_mm, s.rig.yaw_rad);
   info->metadata["scenario_path"] = path;

@@ -41,7 +41,7 @@ int Live(cli::LiveOptions live, const std::string& camera_device, const std::str
 void AddLiveCommand(CLI::App& app, Commands& commands) {
   struct Args {
     cli::LiveOptions live;
-    std::string camera, pantilt = "none", calibration;
+    std::string camera, pantilt = "none", calibration, tracker;
     bool view = false;
   };
   auto a = std::make_shared<Args>();
@@ -55,7 +55,12 @@ void AddLiveCommand(CLI::App& app, Commands& commands) {
   cmd->add_option("--frames", a->live.max_frames, "Stop after this many frames (0: no limit)");
   cmd->add_option("--out", a->live.out_dir, "Output folder")->capture_default_str();
   cmd->add_flag("--view", a->view, "Show the live view window (heed-view)");
-  commands.Add(cmd, [a] { return Live(a->live, a->camera, a->calibration, a->pantilt, a->view); });
+  AddTrackerOption(cmd, &a->tracker);
+  commands.Add(cmd, [a] {
+    if (const auto profile = TrackerProfileOption(a->tracker))
+      a->live.params = TrackerParams::ForProfile(*profile);
+    return Live(a->live, a->camera, a->calibration, a->pantilt, a->view);
+  });
 }
 
 void AddRecordCommand(CLI::App& app, Commands& commands) {

@@ -35,6 +35,7 @@ int Replay(cli::ReplayOptions options, bool view) {
 void AddReplayCommand(CLI::App& app, Commands& commands) {
   struct Args {
     cli::ReplayOptions replay;
+    std::string tracker;
     bool view = false;
   };
   auto a = std::make_shared<Args>();
@@ -46,7 +47,11 @@ void AddReplayCommand(CLI::App& app, Commands& commands) {
   cmd->add_option("--out", a->replay.out_dir, "Output folder")->capture_default_str();
   cmd->add_flag("--video", a->replay.video, "Also write an annotated run.mp4 (scored sessions)");
   cmd->add_flag("--view", a->view, "Show the live view window (heed-view)");
-  commands.Add(cmd, [a] { return Replay(a->replay, a->view); });
+  AddTrackerOption(cmd, &a->tracker);
+  commands.Add(cmd, [a] {
+    a->replay.tracker_profile = TrackerProfileOption(a->tracker);
+    return Replay(a->replay, a->view);
+  });
 }
 
 }  // namespace heed::cmd

@@ -11,7 +11,7 @@ void AddRunCommand(CLI::App& app, Commands& commands) {
   struct Args {
     cli::RunOptions run;
     std::uint64_t seed = 0;
-    std::string mode, camera = "sim", pantilt = "sim";
+    std::string mode, camera = "sim", pantilt = "sim", tracker;
     bool quiet = false, view = false;
   };
   auto a = std::make_shared<Args>();
@@ -31,6 +31,7 @@ void AddRunCommand(CLI::App& app, Commands& commands) {
   cmd->add_flag("--video", a->run.video, "Also write an annotated run.mp4");
   cmd->add_flag("--view", a->view, "Show the live view window (heed-view)");
   cmd->add_flag("--quiet", a->quiet, "No progress line");
+  AddTrackerOption(cmd, &a->tracker);
   commands.Add(cmd, [a, seed] {
     if (a->camera != "sim") {
       throw std::invalid_argument(
@@ -41,6 +42,7 @@ void AddRunCommand(CLI::App& app, Commands& commands) {
     }
     if (*seed) a->run.seed = a->seed;
     if (!a->mode.empty()) a->run.mode = a->mode;
+    a->run.tracker_profile = TrackerProfileOption(a->tracker);
     if (a->run.out_dir.empty()) {
       a->run.out_dir = "out/" + std::filesystem::path(a->run.scenario_path).stem().string();
     }

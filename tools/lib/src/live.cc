@@ -69,7 +69,7 @@ LiveSummary RunLive(StereoCamera& camera, PanTiltUnit* pantilt, const LiveOption
   config.read_pantilt = true;
   config.device_errors_end_run = true;
   loop::Loop live(camera, pantilt, tracker, config);
-  loop::OutputsSink outputs((fs::path(o.out_dir) / "outputs.jsonl").string(), true);
+  loop::OutputsSink outputs((fs::path(o.out_dir) / "outputs.jsonl").string(), o.params, true);
   std::unique_ptr<loop::RecorderSink> recorder;
   if (!o.record_dir.empty()) {
     recorder = std::make_unique<loop::RecorderSink>(

@@ -2,9 +2,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 
-#include "heed/cli/tracker_params_io.h"
+#include "heed/tracker/params_fields.h"
 #include "heed/io/frame_truth.h"
 #include "heed/io/json.h"
 #include "heed/io/session.h"
@@ -40,6 +41,22 @@ scenes::Scenario ScenarioOf(const fs::path& run_json) {
   return s;
 }
 
+// The tracker profile the run used (run.json's "tracker_profile"; absent: the scenario's own).
+std::optional<TrackerProfile> RunProfileOf(const fs::path& run_json) {
+  std::ifstream in(run_json);
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (!j.is_object() || !j.contains("tracker_profile")) return std::nullopt;
+  const auto profile = j["tracker_profile"].is_string()
+                           ? ParseTrackerProfile(j["tracker_profile"].get<std::string>())
+                           : std::nullopt;
+  if (!profile) {
+    throw std::invalid_argument(run_json.string() +
+                                ": tracker_profile: expected \"seed\" or \"heed\", got " +
+                                io::Show(j["tracker_profile"]));
+  }
+  return profile;
+}
+
 // `heed run --record` of a scenario with several seeds writes one session per seed.
 void RejectSessionOfSeeds(const std::string& session_dir) {
   const fs::path dir(session_dir);
@@ -72,7 +89,7 @@ TrackResult RunTrack(StereoCamera& source, std::int64_t total_frames, const Trac
   loop::Config config;
   config.stop = stop;
   loop::Loop track(source, nullptr, tracker, config);
-  loop::OutputsSink outputs((fs::path(out_dir) / "outputs.jsonl").string());
+  loop::OutputsSink outputs((fs::path(out_dir) / "outputs.jsonl").string(), params);
   loop::TracksSink tracks((fs::path(out_dir) / "tracks.txt").string(), params);
   loop::CallbackSink view(on_frame);
   loop::CallbackSink progress_sink = ProgressSink(progress, total_frames);
@@ -91,13 +108,16 @@ ReplayResult ReplaySession(const ReplayOptions& options) {
   ReplayResult result;
   const fs::path run_json = fs::path(options.session_dir) / "run.json";
   if (!fs::exists(run_json)) {
-    result.track = RunTrack(reader, total, TrackerParams{}, reader.info().rig, options.out_dir,
+    const TrackerParams params =
+        TrackerParams::ForProfile(options.tracker_profile.value_or(TrackerProfile::kHeed));
+    result.track = RunTrack(reader, total, params, reader.info().rig, options.out_dir,
                             options.progress, options.on_frame, options.stop);
     return result;
   }
   const scenes::Scenario s = ScenarioOf(run_json);
-  TrackerParams params;
-  ApplyTrackerOverrides(s.tracker_params, s.path, &params);
+  // The profile: --tracker, else the one the run used (run.json), else the scenario's.
+  const TrackerParams params = MakeTrackerParams(
+      s.tracker_params, options.tracker_profile ? options.tracker_profile : RunProfileOf(run_json));
   const Eigen::Isometry3d X_WP = heed::X_WP(s.rig.position_W_mm.x(), s.rig.position_W_mm.y(),
                                             reader.info().rig.base_height_mm, s.rig.yaw_rad);
   Tracker tracker(params, reader.info().rig);
@@ -110,7 +130,7 @@ ReplayResult ReplaySession(const ReplayOptions& options) {
     return io::FrameTruthFromJson(*gt, gt_file + ":" + std::to_string(i + 1));
   };
   loop::Loop replay(reader, nullptr, tracker, config);
-  loop::OutputsSink outputs((fs::path(options.out_dir) / "outputs.jsonl").string());
+  loop::OutputsSink outputs((fs::path(options.out_dir) / "outputs.jsonl").string(), params);
   loop::ScorerSink scorer(s, params, X_WP,
                           {options.out_dir, total, options.key_frames, options.video});
   loop::CallbackSink view(options.on_frame);

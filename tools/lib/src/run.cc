@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "heed/cli/live.h"
-#include "heed/cli/tracker_params_io.h"
+#include "heed/tracker/params_fields.h"
 #include "heed/loop/sinks.h"
 #include "heed/scenes/scenario.h"
 #include "heed/sim/scenario_world.h"
@@ -46,8 +46,7 @@ RunResult RunScenario(const RunOptions& options) {
   scenes::Scenario s = scenes::LoadScenario(options.scenario_path);
   if (options.seed) s.seed = *options.seed;
   if (options.mode) s.mode = *options.mode;
-  TrackerParams params;
-  ApplyTrackerOverrides(s.tracker_params, s.path, &params);
+  const TrackerParams params = MakeTrackerParams(s.tracker_params, options.tracker_profile);
   const bool real_pantilt = options.pantilt != nullptr;
   if (real_pantilt && (!options.clock_s || !options.sleep_s)) {
     throw std::invalid_argument("RunOptions: a real pan/tilt needs clock_s and sleep_s");
@@ -67,7 +66,7 @@ RunResult RunScenario(const RunOptions& options) {
     config.sleep_s = options.sleep_s;
   }
   loop::Loop run(camera, &camera.PanTilt(), tracker, config);
-  loop::OutputsSink outputs((out / "outputs.jsonl").string());
+  loop::OutputsSink outputs((out / "outputs.jsonl").string(), params);
   run.AddSink(&outputs);
   std::unique_ptr<loop::RecorderSink> recorder;
   if (!options.record_dir.empty()) {
@@ -77,7 +76,8 @@ RunResult RunScenario(const RunOptions& options) {
                         {{"scenario_path", s.path},
                          {"scenario_yaml", ReadText(options.scenario_path)},
                          {"seed", s.seed},
-                         {"mode", s.mode}});
+                         {"mode", s.mode},
+                         {"tracker_profile", ToString(params.profile)}});
     run.AddSink(recorder.get());
   }
   loop::ScorerSink scorer(s, params, camera.X_WP(),

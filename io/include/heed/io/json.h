@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "heed/tracker/params.h"
+
 #include "heed/tracker/camera_model.h"
 #include "heed/tracker/geometry.h"
 #include "heed/tracker/output.h"
@@ -24,6 +26,11 @@ RigGeometry RigGeometryFromJson(const nlohmann::json& j, const std::string& wher
 
 /// One line of `outputs.jsonl`: everything the tracker decided in a step.
 nlohmann::json ToJson(const TrackerOutput& output);
+/// {"profile": "heed", "params": {every TrackerParams field by name}} (heed/tracker/params_fields.h):
+/// metrics.json's "tracker" and the header line of outputs.jsonl.
+nlohmann::json ToJson(const TrackerParams& params);
+/// The first line of outputs.jsonl: {"header": {"tracker": ToJson(params)}}.
+std::string OutputsHeaderLine(const TrackerParams& params);
 
 /// Parses JSON text; throws std::runtime_error "WHERE: not valid JSON: ..." for a syntax error, a
 /// number no double holds (1e400) or nesting deeper than 64 levels.

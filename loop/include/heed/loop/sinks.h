@@ -24,7 +24,9 @@ class OutputsSink final : public Sink {
  public:
   /// Creates the folder of `path`; `flush_each_frame` keeps the file whole if the process dies
   /// (live runs). Throws std::runtime_error naming the file when it cannot be written.
-  explicit OutputsSink(const std::string& path, bool flush_each_frame = false);
+  /// The first line is the header naming the tracker's profile and parameters
+  /// (io::OutputsHeaderLine).
+  OutputsSink(const std::string& path, const TrackerParams& params, bool flush_each_frame = false);
   void OnFrame(const FrameEvent& event) override;
   void OnEnd(const Result& result) override;
 
