@@ -30,7 +30,7 @@ read_back "$work/seq_disp.mcap" \
   "{\"frames\": $(frames "$work/seq_disp"), \"right\": true, \"depth\": true, \"ground_truth\": true}"
 
 echo "== a synthetic session with the tracker's outputs (depth from the stereo matcher)"
-"$heed" make-sequence "$work/seq" --duration 2
+"$heed" make-sequence "$work/seq" --duration 4  # the heed profile grants interest after 0.5 s of evidence
 "$heed" replay "$work/seq" --out "$work/seq_track" >/dev/null
 "$heed" export-mcap "$work/seq" "$work/seq.mcap" --run "$work/seq_track"
 read_back "$work/seq.mcap" \

@@ -74,9 +74,10 @@ TEST(Engagement, SteadyEvidenceSettles) {
   }
 }
 
-HeadReport Head(int id, double v_lat_mm_s, double f_hat) {
+HeadReport Head(int id, double v_lat_mm_s, double f_hat, double age_s = 10.0) {
   HeadReport h;
   h.id = id;
+  h.age_s = age_s;
   h.v_hat_L_mm_s = Eigen::Vector3d(v_lat_mm_s, 0.0, 0.0);
   h.f_hat = f_hat;
   return h;
@@ -92,6 +93,12 @@ TEST(Engagement, EvidenceFollowsTheInterestCriterionAndItsHysteresis) {
   EXPECT_EQ(EvidenceFor(Head(1, 70.0, 0.9), std::nullopt, p), E::kNear);
   EXPECT_EQ(EvidenceFor(Head(1, 150.0, 0.9), std::nullopt, p), E::kNone);
   EXPECT_EQ(EvidenceFor(Head(1, 10.0, 0.1), std::nullopt, p), E::kNone);
+  // The heed profile's interest_evidence: a head younger than interest_min_age_s never meets
+  // the strict criterion, so holding the status it is only held by the hysteresis.
+  EXPECT_EQ(EvidenceFor(Head(1, 10.0, 0.9, 0.1), 1, p), E::kHeldByHysteresis);
+  EXPECT_EQ(
+      EvidenceFor(Head(1, 10.0, 0.9, 0.1), 1, TrackerParams::ForProfile(TrackerProfile::kSeed)),
+      E::kHeld);
 }
 
 TrackerOutput Output(std::vector<HeadReport> heads, std::optional<int> interested) {

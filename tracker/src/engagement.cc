@@ -82,9 +82,10 @@ EngagementLevel NextEngagement(EngagementLevel current, InterestEvidence evidenc
 
 InterestEvidence EvidenceFor(const HeadReport& head, std::optional<int> interested_id,
                              const TrackerParams& params) {
-  // The criterion reads V-hat and f-hat only; a report carries both.
+  // The criterion reads V-hat, f-hat and the age (interest_evidence); a report carries them.
   HeadState state;
   state.id = head.id;
+  state.age_s = head.age_s;
   state.V_hat_mm_s.value = head.v_hat_L_mm_s;
   state.V_hat_mm_s.initialised = true;
   state.f_hat.value = head.f_hat;
