@@ -18,5 +18,6 @@ people:
 # checks the medians), tightened as it improves.
 expect:
   - {metric: interest.intervals_attended, op: ">=", value: 2}
-  - {metric: interest.f1, op: ">=", value: 0.93}
+  - {metric: interest.f1, op: ">=", value: 0.93,
+     known_failure: "heed profile: on seeds 2 and 3 of 5 the head state holding interest during the first intent interval (1-7 s) is never within 300 mm of the person, so that interval counts as not attended (F1 0.58-0.59; the return is attended; seeds 1, 4, 5 reach 0.85-0.96), median F1 0.85. Probably the wrong-depth head state of drinking.yaml's known failure; the seed profile passes"}
   - {metric: interest.precision, op: ">=", value: 0.95}

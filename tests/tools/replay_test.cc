@@ -90,6 +90,39 @@ TEST(ReplayTest, ReplayedSimulatorSessionScoresTheSameAsTheRun) {
   fs::remove_all(dir);
 }
 
+// --tracker seed is kept in run.json, so the replay uses the run's profile without being told;
+// the profile is named in metrics.json and in outputs.jsonl's header line.
+TEST(ReplayTest, TheRunsTrackerProfileIsReplayedAndNamed) {
+  const fs::path dir = TempDir("profile");
+  RunOptions run;
+  run.scenario_path = WriteShortScenario(dir).string();
+  run.out_dir = (dir / "run").string();
+  run.record_dir = (dir / "session").string();
+  run.key_frames = 0;
+  run.tracker_profile = TrackerProfile::kSeed;
+  const RunResult seed_run = RunScenario(run);
+  EXPECT_EQ(seed_run.metrics["tracker"]["profile"], "seed");
+  EXPECT_EQ(seed_run.metrics["tracker"]["params"]["head_shape_score"], false);
+  const std::string outputs = ReadFile(dir / "run" / "outputs.jsonl");
+  const auto header = nlohmann::json::parse(outputs.substr(0, outputs.find('\n')));
+  EXPECT_EQ(header["header"]["tracker"]["profile"], "seed");
+
+  ReplayOptions replay;
+  replay.session_dir = run.record_dir;
+  replay.out_dir = (dir / "replay").string();
+  replay.key_frames = 0;
+  ASSERT_TRUE(ReplaySession(replay).scored);
+  EXPECT_EQ(outputs, ReadFile(dir / "replay" / "outputs.jsonl"));
+
+  // Told otherwise, the replay runs the other profile, and its decisions differ.
+  replay.out_dir = (dir / "replay_heed").string();
+  replay.tracker_profile = TrackerProfile::kHeed;
+  const ReplayResult heed = ReplaySession(replay);
+  EXPECT_EQ(heed.run.metrics["tracker"]["profile"], "heed");
+  EXPECT_NE(outputs, ReadFile(dir / "replay_heed" / "outputs.jsonl"));
+  fs::remove_all(dir);
+}
+
 TEST(ReplayTest, OracleModesReplayToo) {
   const fs::path dir = TempDir("oracle");
   RunOptions run;

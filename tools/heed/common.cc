@@ -11,10 +11,10 @@
 #include <thread>
 
 #include "commands.h"
-#include "heed/tracker/params_fields.h"
 #include "heed/cli/progress.h"
 #include "heed/io/session.h"
 #include "heed/scoring/policy.h"
+#include "heed/tracker/params_fields.h"
 #include "heed/view/panel.h"
 #include "heed/view/stream.h"
 #ifdef HEED_HAVE_HARDWARE

@@ -13,12 +13,12 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "heed/tracker/params_fields.h"
 #include "heed/io/json.h"
 #include "heed/io/session.h"
 #include "heed/io/tracker_output_json.h"
 #include "heed/mcap/run_writer.h"
 #include "heed/scenes/scenario.h"
+#include "heed/tracker/params_fields.h"
 #include "heed/tracker/stereo_matcher.h"
 
 namespace heed::cli {

@@ -5,7 +5,6 @@
 #include <optional>
 #include <stdexcept>
 
-#include "heed/tracker/params_fields.h"
 #include "heed/io/frame_truth.h"
 #include "heed/io/json.h"
 #include "heed/io/session.h"
@@ -13,6 +12,7 @@
 #include "heed/scenes/scenario.h"
 #include "heed/scoring/policy.h"
 #include "heed/tracker/geometry.h"
+#include "heed/tracker/params_fields.h"
 #include "heed/tracker/tracker.h"
 
 namespace heed::cli {

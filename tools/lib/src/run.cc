@@ -7,10 +7,10 @@
 #include <stdexcept>
 
 #include "heed/cli/live.h"
-#include "heed/tracker/params_fields.h"
 #include "heed/loop/sinks.h"
 #include "heed/scenes/scenario.h"
 #include "heed/sim/scenario_world.h"
+#include "heed/tracker/params_fields.h"
 
 namespace heed::cli {
 

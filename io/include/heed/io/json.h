@@ -26,8 +26,8 @@ RigGeometry RigGeometryFromJson(const nlohmann::json& j, const std::string& wher
 
 /// One line of `outputs.jsonl`: everything the tracker decided in a step.
 nlohmann::json ToJson(const TrackerOutput& output);
-/// {"profile": "heed", "params": {every TrackerParams field by name}} (heed/tracker/params_fields.h):
-/// metrics.json's "tracker" and the header line of outputs.jsonl.
+/// {"profile": "heed", "params": {every TrackerParams field by name}}
+/// (heed/tracker/params_fields.h): metrics.json's "tracker" and the header line of outputs.jsonl.
 nlohmann::json ToJson(const TrackerParams& params);
 /// The first line of outputs.jsonl: {"header": {"tracker": ToJson(params)}}.
 std::string OutputsHeaderLine(const TrackerParams& params);
