@@ -3,6 +3,8 @@
 // and hands it to the MCAP run writer.
 #include "export_mcap.h"
 
+#include "heed/cli/replay.h"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -30,30 +32,14 @@ namespace {
 // What a simulator session's run.json tells: where the rig stood, the tracker parameters, and
 // the seed and mode (io/README.md).
 void ApplyRunJson(const fs::path& run_json, const io::SessionInfo& session, mcap::RunInfo* info) {
-  std::ifstream in(run_json);
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(run_json.string() + ": not JSON: " + e.what());
-  }
-  const std::string where = run_json.string();
-  const std::string path = io::Require<std::string>(j, "scenario_path", where);
-  const scenes::Scenario s =
-      scenes::ParseScenario(io::Require<std::string>(j, "scenario_yaml", where), path);
-  std::optional<TrackerProfile> profile;  // the run's (run.json), else the scenario's
-  if (j.contains("tracker_profile")) {
-    profile = j["tracker_profile"].is_string()
-                  ? ParseTrackerProfile(j["tracker_profile"].get<std::string>())
-                  : std::nullopt;
-    if (!profile) throw std::invalid_argument(where + ": tracker_profile: expected seed or heed");
-  }
-  info->params = MakeTrackerParams(s.tracker_params, profile);
+  const cli::RunRecord record = cli::ReadRunRecord(run_json.string());
+  const scenes::Scenario& s = record.scenario;
+  info->params = MakeTrackerParams(s.tracker_params, record.tracker_profile);
   info->X_WP = heed::X_WP(s.rig.position_W_mm.x(), s.rig.position_W_mm.y(),
                           session.rig.base_height_mm, s.rig.yaw_rad);
-  info->metadata["scenario_path"] = path;
-  info->metadata["mode"] = io::Require<std::string>(j, "mode", where);
-  if (j.contains("seed")) info->metadata["seed"] = j["seed"].dump();
+  info->metadata["scenario_path"] = s.path;
+  info->metadata["mode"] = s.mode;
+  info->metadata["seed"] = std::to_string(s.seed);
 }
 
 // The stored PNG files of every frame (frames.jsonl, already checked by SessionReader), so the

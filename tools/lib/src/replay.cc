@@ -21,42 +21,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The scenario the run used, from the session's run.json (with the run's seed and mode).
-scenes::Scenario ScenarioOf(const fs::path& run_json) {
-  std::ifstream in(run_json);
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(run_json.string() + ": not JSON: " + e.what());
-  }
-  const std::string where = run_json.string();
-  scenes::Scenario s = scenes::ParseScenario(io::Require<std::string>(j, "scenario_yaml", where),
-                                             io::Require<std::string>(j, "scenario_path", where));
-  if (!j.contains("seed") || !j["seed"].is_number_unsigned()) {
-    throw std::invalid_argument(where + ".seed: expected an unsigned integer");
-  }
-  s.seed = j["seed"].get<std::uint64_t>();
-  s.mode = io::Require<std::string>(j, "mode", where);
-  return s;
-}
-
-// The tracker profile the run used (run.json's "tracker_profile"; absent: the scenario's own).
-std::optional<TrackerProfile> RunProfileOf(const fs::path& run_json) {
-  std::ifstream in(run_json);
-  const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
-  if (!j.is_object() || !j.contains("tracker_profile")) return std::nullopt;
-  const auto profile = j["tracker_profile"].is_string()
-                           ? ParseTrackerProfile(j["tracker_profile"].get<std::string>())
-                           : std::nullopt;
-  if (!profile) {
-    throw std::invalid_argument(run_json.string() +
-                                ": tracker_profile: expected \"seed\" or \"heed\", got " +
-                                io::Show(j["tracker_profile"]));
-  }
-  return profile;
-}
-
 // `heed run --record` of a scenario with several seeds writes one session per seed.
 void RejectSessionOfSeeds(const std::string& session_dir) {
   const fs::path dir(session_dir);
@@ -79,6 +43,36 @@ loop::CallbackSink ProgressSink(const std::function<void(std::int64_t, std::int6
 }
 
 }  // namespace
+
+RunRecord ReadRunRecord(const std::string& run_json) {
+  std::ifstream in(run_json);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(run_json + ": not JSON: " + e.what());
+  }
+  const std::string& where = run_json;
+  RunRecord record;
+  scenes::Scenario& s = record.scenario;
+  s = scenes::ParseScenario(io::Require<std::string>(j, "scenario_yaml", where),
+                            io::Require<std::string>(j, "scenario_path", where));
+  if (!j.contains("seed") || !j["seed"].is_number_unsigned()) {
+    throw std::invalid_argument(where + ".seed: expected an unsigned integer");
+  }
+  s.seed = j["seed"].get<std::uint64_t>();
+  s.mode = io::Require<std::string>(j, "mode", where);
+  if (j.contains("tracker_profile")) {
+    record.tracker_profile = j["tracker_profile"].is_string()
+                                 ? ParseTrackerProfile(j["tracker_profile"].get<std::string>())
+                                 : std::nullopt;
+    if (!record.tracker_profile) {
+      throw std::invalid_argument(where + ".tracker_profile: expected \"seed\" or \"heed\", got " +
+                                  io::Show(j["tracker_profile"]));
+    }
+  }
+  return record;
+}
 
 TrackResult RunTrack(StereoCamera& source, std::int64_t total_frames, const TrackerParams& params,
                      const RigGeometry& rig, const std::string& out_dir,
@@ -114,10 +108,11 @@ ReplayResult ReplaySession(const ReplayOptions& options) {
                             options.progress, options.on_frame, options.stop);
     return result;
   }
-  const scenes::Scenario s = ScenarioOf(run_json);
+  const RunRecord record = ReadRunRecord(run_json.string());
+  const scenes::Scenario& s = record.scenario;
   // The profile: --tracker, else the one the run used (run.json), else the scenario's.
   const TrackerParams params = MakeTrackerParams(
-      s.tracker_params, options.tracker_profile ? options.tracker_profile : RunProfileOf(run_json));
+      s.tracker_params, options.tracker_profile ? options.tracker_profile : record.tracker_profile);
   const Eigen::Isometry3d X_WP = heed::X_WP(s.rig.position_W_mm.x(), s.rig.position_W_mm.y(),
                                             reader.info().rig.base_height_mm, s.rig.yaw_rad);
   Tracker tracker(params, reader.info().rig);

@@ -11,14 +11,26 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "heed/cli/run.h"
 #include "heed/loop/sinks.h"
+#include "heed/scenes/scenario.h"
 #include "heed/tracker/geometry.h"
 #include "heed/tracker/params.h"
 
 namespace heed::cli {
+
+/// What a simulator session's run.json holds (io/README.md): the scenario as the run read it,
+/// with the run's seed and mode, and the tracker profile the run used (absent in sessions
+/// recorded before profiles existed: then the scenario's own).
+struct RunRecord {
+  scenes::Scenario scenario;
+  std::optional<TrackerProfile> tracker_profile;
+};
+/// Throws std::invalid_argument naming the file and the key for a malformed run.json.
+RunRecord ReadRunRecord(const std::string& run_json);
 
 struct ReplayOptions {
   std::string session_dir;
