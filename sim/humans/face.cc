@@ -1,5 +1,5 @@
 // Face textures: a photo aligned on its eye centres, or a procedurally drawn face
-// (facts.md, "Faces and humans to render").
+// (docs/notes.md, "People to render").
 
 #include "heed/sim/humans/face.h"
 

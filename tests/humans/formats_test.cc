@@ -57,7 +57,7 @@ TEST(FormatsTest, BcnEpilepticDirectXLoadsWithBonesAndClipAndPoses) {
   o.target_height_mm = 1750;  // .X has no units
   const auto c = Character::Load(kBcn, o);
   EXPECT_TRUE(c->HasSkeleton());
-  EXPECT_EQ(c->JointNames().size(), 54u);  // facts.md
+  EXPECT_EQ(c->JointNames().size(), 54u);  // docs/notes.md, "People to render"
   ASSERT_EQ(c->ClipNames().size(), 1u);
   const std::string clip = c->ClipNames()[0];
   const double duration = c->ClipDurationS(clip);

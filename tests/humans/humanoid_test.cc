@@ -60,7 +60,7 @@ TEST(HumanoidTest, LoadsBackThroughAssimpWithBonesClipsAndTexture) {
   }
   EXPECT_THAT(clips, ElementsAre("idle", "walk", "turn_head", "nod", "drink", "crouch"));
   EXPECT_EQ(HumanoidClipNames(), clips);
-  // glTF keys come at 1000 ticks/s in assimp 5.2.5 (facts.md).
+  // glTF keys come at 1000 ticks/s in assimp 5.2.5 (docs/notes.md).
   EXPECT_DOUBLE_EQ(sc->mAnimations[3]->mTicksPerSecond, 1000.0);
   EXPECT_NEAR(sc->mAnimations[3]->mDuration / 1000.0, HumanoidClipFacts::kNodDurationS, 1e-6);
 

@@ -23,7 +23,7 @@ namespace heed {
 
 /// Usual HSV of an 8-bit colour: V = max(R,G,B), S = 255 (V - min) / V (0 when V = 0),
 /// H in degrees [0, 360) from the sector of the maximum (R first, then G, then B); H = 0 when
-/// max = min. (The seed's formulas divide by S; seed-reading.md reads them as the usual HSV.)
+/// max = min. (The seed's formulas divide by S; tracker/README.md reads them as the usual HSV.)
 struct Hsv {
   double h_deg = 0.0;
   double s = 0.0;

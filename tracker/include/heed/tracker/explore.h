@@ -3,7 +3,7 @@
 // 250 mm steps), J = C_m AND filter(D, r - delta_r, r + delta_r) is searched for regions matching
 // a head-shaped binary template whose inner rectangle has the size of a head (W x H mm) at depth r.
 //
-// Template (the seed's figure is missing; seed-reading.md): the inner rectangle I, w x h pixels
+// Template (the seed's figure is missing; tracker/README.md): the inner rectangle I, w x h pixels
 // with w = f W / r, h = f H / r, should be all ones; three margin strips should be all zeros:
 //   left  L: m_x wide, h high, directly left of I      (m_x = side_margin_fraction * w, >= 1 px)
 //   right R: m_x wide, h high, directly right of I

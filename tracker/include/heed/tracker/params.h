@@ -52,7 +52,7 @@ struct TrackerParams {
 
   // --- 2.1.4 face detection ---
   /// Haar cascade file; the alt cascade gave no false positives on a poster wall where
-  /// _default gave two (facts.md).
+  /// _default gave two (docs/notes.md).
   std::string face_cascade_path = "/usr/share/opencv4/haarcascades/haarcascade_frontalface_alt.xml";
   /// A search region whose expected face is smaller than this is upscaled before detection.
   int face_min_size_px = 24;
@@ -120,7 +120,7 @@ struct TrackerParams {
   int max_heads = 5;
   double eta_lat_mm_s = 50.0;
   double eta_front_mm_s = 20.0;
-  double theta_face = 0.5;  ///< on f-hat; the seed prints "<", read as ">" (seed-reading.md)
+  double theta_face = 0.5;  ///< on f-hat; the seed prints "<", read as ">" (tracker/README.md)
   /// The seed prints "V-hat_z < eta_front". true (default): read as |V-hat_z| < eta_front (a head
   /// approaching fast is not "still"); false: the literal signed test.
   bool interest_front_abs = true;

@@ -12,7 +12,7 @@
 // id for visibility ground truth). A hidden prop (the glass when show_glass is false) comes out
 // with its vertices but zero indices: nothing to draw, indices stay stable for caching.
 //
-// assimp headers never appear here (conventions.md 7).
+// assimp headers never appear here (docs/notes.md, "Design rules").
 
 #include <memory>
 #include <string>

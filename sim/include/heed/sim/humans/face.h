@@ -1,6 +1,6 @@
 #pragma once
 // Face textures for the simulated heads: a public-domain photo aligned on its eye centres, or a
-// procedurally drawn face (facts.md, "Faces and humans to render": a dark band across the eyes
+// procedurally drawn face (docs/notes.md, "People to render": a dark band across the eyes
 // against brighter cheeks and forehead, a bright nose bridge, a darker outline), so that the
 // Haar frontal-face cascade finds them when rendered.
 //

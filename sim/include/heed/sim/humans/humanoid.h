@@ -1,5 +1,5 @@
 #pragma once
-// A generated glTF 2.0 humanoid (no package ships animated people, facts.md): a skinned mesh of
+// A generated glTF 2.0 humanoid (none is packaged; docs/notes.md): a skinned mesh of
 // capsules and ellipsoids on a 20-joint skeleton, a textured head, a hair cap, a glass prop on
 // the right hand, and clips idle, walk, turn_head, nod, drink and crouch. Written as .glb
 // (binary) or .gltf (JSON with the buffer embedded as base64), chosen by the file extension.

@@ -2,7 +2,7 @@
 // The live view's wire format and the viewer process.
 //
 // heed renders with OSMesa; a window needs OpenCV's highgui, which pulls in libGL, and the two
-// must never share a binary (facts.md). So `heed run|live|replay --view` draws the view panel
+// must never share a binary (docs/notes.md). So `heed run|live|replay --view` draws the view panel
 // itself and sends it over a local socket to a separate program, heed-view, which only shows it.
 //
 // One frame on the wire: the 4 bytes "HVF1", then width and height as 32-bit unsigned integers
