@@ -47,15 +47,25 @@ bool EllipsoidBox(const CameraModel& cam, const Eigen::Vector3d& c, const Eigen:
   return true;
 }
 
-// The pixels whose centres lie in a continuous box, clipped to the image.
+// A pixel coordinate as int, clamped to +-2^20 px first: a head far to the side projects beyond
+// int's range (undefined behaviour to cast); that far out of any image it has no visible pixels
+// either way, so the clamp changes no visible fraction (a head in front of the near plane, 50 mm
+// by default, projects to a few thousand pixels at most).
+int PixelIndex(double v) {
+  constexpr double kFar = 1 << 20;
+  return std::isnan(v) ? 0 : static_cast<int>(std::clamp(v, -kFar, kFar));
+}
+
+// The pixels whose centres lie in a continuous box, clipped to the image (in double before any
+// cast: a box projected from far away may lie far outside int's range).
 cv::Rect PixelsInside(const cv::Rect2d& b, int w, int h) {
-  if (b.width <= 0 || b.height <= 0) return {};
-  const int x0 = std::max(0, static_cast<int>(std::ceil(b.x))),
-            y0 = std::max(0, static_cast<int>(std::ceil(b.y)));
-  const int x1 = std::min(w - 1, static_cast<int>(std::floor(b.x + b.width))),
-            y1 = std::min(h - 1, static_cast<int>(std::floor(b.y + b.height)));
-  if (x1 < x0 || y1 < y0) return {};
-  return {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+  if (!(b.width > 0) || !(b.height > 0) || !std::isfinite(b.x) || !std::isfinite(b.y)) return {};
+  const double x0 = std::max(0.0, std::ceil(b.x)), y0 = std::max(0.0, std::ceil(b.y));
+  const double x1 = std::min(w - 1.0, std::floor(b.x + b.width)),
+               y1 = std::min(h - 1.0, std::floor(b.y + b.height));
+  if (!(x1 >= x0) || !(y1 >= y0)) return {};
+  return {static_cast<int>(x0), static_cast<int>(y0), static_cast<int>(x1 - x0) + 1,
+          static_cast<int>(y1 - y0) + 1};
 }
 
 double InImageFraction(const cv::Rect2d& b, int w, int h) {
@@ -316,10 +326,9 @@ FrameGroundTruth StereoHead::ComputeGroundTruth(const StereoImages& images) {
       // Unoccluded head pixels: the head meshes alone, with a camera covering the head box
       // (scaled down if the box is large; the count is scaled back).
       const cv::Rect2d& hb = pg.head_box_px;
-      const int i0 = static_cast<int>(std::floor(hb.x)) - 1,
-                j0 = static_cast<int>(std::floor(hb.y)) - 1;
-      const int i1 = static_cast<int>(std::ceil(hb.x + hb.width)) + 1,
-                j1 = static_cast<int>(std::ceil(hb.y + hb.height)) + 1;
+      const int i0 = PixelIndex(std::floor(hb.x)) - 1, j0 = PixelIndex(std::floor(hb.y)) - 1;
+      const int i1 = PixelIndex(std::ceil(hb.x + hb.width)) + 1,
+                j1 = PixelIndex(std::ceil(hb.y + hb.height)) + 1;
       const double scale = std::min(1.0, 1024.0 / std::max(i1 - i0 + 1, j1 - j0 + 1));
       CameraModel sub = cam;
       sub.width_px = std::max(1, static_cast<int>(std::ceil((i1 - i0 + 1) * scale)));

@@ -7,6 +7,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "heed/tracker/params_fields.h"
+
 namespace heed::scenes {
 namespace {
 
@@ -157,6 +159,28 @@ TEST(ScenarioTest, IntegersAreWholeAndInRangeQuotingTheFile) {
       ParseScenario("people:\n  - {id: 7, character: {face_seed: 4294967295}}\n", "s.yaml");
   EXPECT_EQ(s.people.at(0).id, 7);
   EXPECT_EQ(s.people.at(0).character.face_seed, 4294967295u);
+}
+
+// tracker: values are text until the tracker's field list converts them, through the same checked
+// conversion: 1e300 for an int field was cast to INT_MIN.
+TEST(ScenarioTest, TrackerIntegersAreCheckedNamingFileLineAndKey) {
+  const Scenario s =
+      LoadScenario(std::string(HEED_TEST_DATA_DIR) + "/repro/scenario-ub-maxheads.yaml");
+  try {
+    MakeTrackerParams(s.tracker_params);
+    ADD_FAILURE() << "max_heads: 1e300 accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), AllOf(HasSubstr("scenario-ub-maxheads.yaml:1:22: tracker.max_heads: "
+                                          "expected an integer, got \"1e300\""),
+                                Not(HasSubstr("2.14748e+09"))));
+  }
+  for (const char* bad : {"2147483648", "-1e19", "nan", "inf", "1e400", "0x10"}) {
+    const Scenario t = ParseScenario(std::string("tracker: {max_heads: ") + bad + "}\n", "t.yaml");
+    EXPECT_THROW(MakeTrackerParams(t.tracker_params), std::invalid_argument) << bad;
+  }
+  const Scenario ok = ParseScenario("tracker: {max_heads: 7, alpha_v: .5}\n", "t.yaml");
+  EXPECT_EQ(MakeTrackerParams(ok.tracker_params).max_heads, 7);
+  EXPECT_EQ(MakeTrackerParams(ok.tracker_params).alpha_v, 0.5);
 }
 
 TEST(ScenarioTest, SizesArePositiveAtParseTime) {

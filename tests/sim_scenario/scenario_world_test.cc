@@ -94,6 +94,27 @@ TEST(ScenarioWorldTest, CameraPlaysTheScenarioFrameByFrame) {
   fs::remove_all(dir);
 }
 
+// Found by fuzzing: a person 10^15 m to the side projects to a head box beyond int's range, which
+// the ground truth cast to int (undefined behaviour; the sanitizer build of this test catches
+// it). Such a person is simply not visible.
+TEST(ScenarioWorldTest, PersonFarToTheSideIsNotVisible) {
+  const scenes::Scenario s = scenes::LoadScenario(std::string(HEED_TEST_DATA_DIR) +
+                                                  "/repro/scenario-ub-sim-far-person.yaml");
+  const fs::path dir = TempDir("far");
+  ScenarioCamera camera(s, dir);
+  StereoFrame frame;
+  int frames = 0;
+  while (camera.Grab(&frame)) {
+    ++frames;
+    const io::FrameTruth truth = camera.LastTruth();
+    ASSERT_EQ(truth.people.size(), 2u);
+    EXPECT_EQ(truth.people[0].id, 1);
+    EXPECT_EQ(truth.people[0].visible_fraction, 0.0) << "frame " << frames;
+  }
+  EXPECT_EQ(frames, 6);  // floor(0.4 s * 15 Hz)
+  fs::remove_all(dir);
+}
+
 TEST(ScenarioWorldTest, UnknownModeIsNamedBeforeRendering) {
   scenes::Scenario s = scenes::ParseScenario(kScenario, "test.yaml");
   s.mode = "psychic";

@@ -1,12 +1,10 @@
 // The one list of TrackerParams fields (params_fields.h), and the profiles.
 #include "heed/tracker/params_fields.h"
 
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
-#include <limits>
 #include <sstream>
 #include <stdexcept>
+
+#include "heed/common/checked_number.h"
 
 namespace heed {
 
@@ -140,14 +138,12 @@ namespace {
                               ", got \"" + o.value + "\"");
 }
 
+// The project's one checked conversion (heed/common/checked_number.h): finite, and for int
+// fields whole and in int's range, so no value is ever cast out of range.
 double ParseNumber(const TrackerParamOverride& o) {
-  const char* begin = o.value.c_str();
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(begin, &end);
-  if (o.value.empty() || end != begin + o.value.size() || errno == ERANGE || !std::isfinite(v))
-    Bad(o, "a number");
-  return v;
+  const std::optional<double> v = ParseFiniteIn(o.value);
+  if (!v) Bad(o, "a number");
+  return *v;
 }
 
 }  // namespace
@@ -158,9 +154,9 @@ void SetTrackerParam(const TrackerParamOverride& o, TrackerParams* params) {
     if (auto m = std::get_if<double TrackerParams::*>(&f.member)) {
       params->** m = ParseNumber(o);
     } else if (auto mi = std::get_if<int TrackerParams::*>(&f.member)) {
-      const double v = ParseNumber(o);
-      if (v != std::floor(v) || std::abs(v) > std::numeric_limits<int>::max()) Bad(o, "an integer");
-      params->** mi = static_cast<int>(v);
+      const std::optional<int> v = IntegerIn<int>(ParseNumber(o));
+      if (!v) Bad(o, "an integer");
+      params->** mi = *v;
     } else if (auto mb = std::get_if<bool TrackerParams::*>(&f.member)) {
       if (o.value == "true")
         params->** mb = true;
