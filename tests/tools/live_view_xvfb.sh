@@ -1,6 +1,7 @@
 #!/bin/sh
 # The live view in a real X server (Xvfb): `heed replay --view` streams every frame to heed-view,
-# which opens its window with OpenCV's highgui and shows them all, then both exit cleanly.
+# which opens its window with OpenCV's highgui and shows every frame heed sent (heed drops the
+# frames the viewer has not taken yet, never waiting for it), then both exit cleanly.
 # Usage: live_view_xvfb.sh HEED_BINARY WORK_DIR
 set -eu
 heed=$1
@@ -17,9 +18,19 @@ if ! xvfb-run -a "$heed" replay "$dir/seq" --view --out "$dir/out" >"$dir/log" 2
   echo "heed replay --view failed under Xvfb"
   exit 1
 fi
-if ! grep -q "heed-view: showed 20 frames" "$dir/log"; then
+# heed never waits for the viewer: frames it has not taken yet are dropped. Every frame is
+# either sent or dropped, and heed-view shows every frame sent.
+counts=$(sed -n 's/^heed: view: \([0-9]*\) frames sent, \([0-9]*\) dropped.*/\1 \2/p' "$dir/log")
+sent=${counts% *}
+dropped=${counts#* }
+if [ -z "$counts" ] || [ $((sent + dropped)) -ne 20 ] || [ "$sent" -lt 1 ]; then
   cat "$dir/log"
-  echo "expected heed-view to report 20 frames shown"
+  echo "expected heed to report 20 frames sent or dropped, at least one sent"
+  exit 1
+fi
+if ! grep -q "heed-view: showed $sent frames" "$dir/log"; then
+  cat "$dir/log"
+  echo "expected heed-view to show the $sent frames heed sent"
   exit 1
 fi
 if grep -q "view window closed" "$dir/log"; then
@@ -27,4 +38,4 @@ if grep -q "view window closed" "$dir/log"; then
   echo "the viewer went away before the end of the stream"
   exit 1
 fi
-echo "heed-view showed all 20 frames under Xvfb"
+echo "heed-view showed the $sent frames heed sent under Xvfb ($dropped of 20 dropped)"

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <thread>
@@ -80,10 +81,46 @@ TEST(ViewTest, AViewerThatGoesAwayDoesNotKillTheSender) {
   ViewerProcess viewer("/bin/sh", {"-c", "head -c 100 >/dev/null"});
   const cv::Mat frame = Pattern(320, 240);
   bool gone = false;
-  for (int i = 0; i < 200 && !gone; ++i) gone = !viewer.Show(frame);
+  for (int i = 0; i < 500 && !gone; ++i) {
+    gone = !viewer.Show(frame);
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
   EXPECT_TRUE(gone);
   EXPECT_FALSE(viewer.open());
   EXPECT_FALSE(viewer.Show(frame));
+}
+
+// A viewer that never reads (stopped with SIGSTOP, a frozen window) must not block the sender:
+// every Show returns at once and the frames it cannot take are dropped, and closing does not
+// wait for it forever. (With a blocking write the first frame larger than the socket's buffer
+// would hang here; the test then fails on ctest's timeout instead of passing.)
+TEST(ViewTest, AStoppedViewerNeverBlocksTheSender) {
+  const cv::Mat frame = Pattern(640, 480);  // 921,612 bytes: more than the socket buffers hold
+  ViewerProcess viewer("/bin/sh", {"-c", "kill -STOP $$; cat >/dev/null"});
+  for (int i = 0; i < 100; ++i) ASSERT_TRUE(viewer.Show(frame)) << i;
+  EXPECT_TRUE(viewer.open());
+  EXPECT_EQ(viewer.sent(), 0);
+  EXPECT_GE(viewer.dropped(), 98);  // all but the one being written and the one queued
+  viewer.Close();                   // gives up on the stopped viewer after 1 s and kills it
+  EXPECT_FALSE(viewer.open());
+  EXPECT_FALSE(viewer.Show(frame));
+  EXPECT_EQ(viewer.sent(), 0);
+  EXPECT_EQ(viewer.dropped(), 100);
+}
+
+// A viewer that reads gets every frame when the sender is no faster than it.
+TEST(ViewTest, AViewerThatKeepsUpGetsEveryFrame) {
+  ViewerProcess viewer("/bin/sh", {"-c", "cat >/dev/null"});
+  const cv::Mat frame = Pattern(64, 48);
+  for (int i = 0; i < 20; ++i) {
+    ASSERT_TRUE(viewer.Show(frame));
+    // Wait until the sender has written it before the next (at most 5 s).
+    for (int k = 0; k < 500 && viewer.sent() + viewer.dropped() <= i; ++k)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  viewer.Close();
+  EXPECT_EQ(viewer.sent(), 20);
+  EXPECT_EQ(viewer.dropped(), 0);
 }
 
 TEST(ViewTest, AMissingViewerIsNamed) {

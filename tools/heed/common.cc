@@ -105,7 +105,12 @@ LiveView::LiveView(std::string source) : source_(std::move(source)) {
       viewer.string(), std::vector<std::string>{"--title", "heed: " + source_});
 }
 
-LiveView::~LiveView() = default;
+LiveView::~LiveView() {
+  process_->viewer->Close();
+  std::fprintf(stderr, "heed: view: %lld frames sent, %lld dropped while the viewer lagged\n",
+               static_cast<long long>(process_->viewer->sent()),
+               static_cast<long long>(process_->viewer->dropped()));
+}
 
 void LiveView::Show(const loop::FrameEvent& e) {
   if (!process_->viewer->open()) return;
