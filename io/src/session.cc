@@ -11,6 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "heed/common/checked_number.h"
+#include "heed/io/atomic_file.h"
 #include "heed/io/json.h"
 
 namespace heed::io {
@@ -101,9 +102,7 @@ SessionWriter::SessionWriter(const std::string& dir, const SessionInfo& info) : 
                                  {"camera", ToJson(info.camera)},
                                  {"rig", ToJson(info.rig)},
                                  {"source", info.source}};
-  std::ofstream out(root / "session.json");
-  out << header.dump(2) << "\n";
-  if (!out) throw std::runtime_error(dir + "/session.json: cannot write");
+  WriteFileAtomically((root / "session.json").string(), header.dump(2) + "\n");
   index_.open(root / "frames.jsonl");
   if (!index_) throw std::runtime_error(dir + "/frames.jsonl: cannot write");
 }

@@ -8,6 +8,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "heed/io/atomic_file.h"
 #include "heed/io/json.h"
 #include "heed/scoring/centring.h"
 #include "heed/scoring/json.h"
@@ -49,9 +50,7 @@ struct ScorerSink::Scores {
 };
 
 void WriteJsonFile(const std::string& path, const nlohmann::json& value) {
-  std::ofstream f(path);
-  f << value.dump(2) << "\n";
-  if (!f) throw std::runtime_error(path + ": cannot write");
+  io::WriteFileAtomically(path, value.dump(2) + "\n");  // never half a file (io/atomic_file.h)
 }
 
 std::vector<scoring::ExpectationSpec> ExpectationsOf(const scenes::Scenario& s) {

@@ -106,7 +106,8 @@ struct SeedRun {
 RunResult WriteOverSeeds(const scenes::Scenario& scenario, const std::vector<SeedRun>& runs,
                          const std::string& out_dir);
 
-/// Writes `value` as indented JSON; throws std::runtime_error naming the file on failure.
+/// Writes `value` as indented JSON, atomically (io/atomic_file.h: a reader never sees half a
+/// file); throws std::runtime_error naming the file on failure.
 void WriteJsonFile(const std::string& path, const nlohmann::json& value);
 
 }  // namespace heed::loop
