@@ -1,6 +1,7 @@
 #include "heed/io/session.h"
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <iomanip>
 #include <limits>
@@ -56,6 +57,67 @@ int BoxCoordinate(const nlohmann::json& v, int lo, const std::string& at) {
 bool EndsWith(const std::string& s, const char* suffix) {
   const std::string t(suffix);
   return s.size() >= t.size() && s.compare(s.size() - t.size(), t.size(), t) == 0;
+}
+
+// The lines of a JSON-lines file; `*cut` is set when the last one has no newline (a writer
+// interrupted in the middle of it, or a file written without a final newline).
+std::vector<std::string> ReadLines(const fs::path& path, bool* cut) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path.string() + ": cannot open");
+  std::ostringstream all;
+  all << in.rdbuf();
+  const std::string text = all.str();
+  std::vector<std::string> lines;
+  std::size_t start = 0;
+  for (std::size_t nl; (nl = text.find('\n', start)) != std::string::npos; start = nl + 1)
+    lines.push_back(text.substr(start, nl - start));
+  *cut = start < text.size();
+  if (*cut) lines.push_back(text.substr(start));
+  return lines;
+}
+
+std::uint32_t BigEndian32(const unsigned char* p) {
+  return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) |
+         std::uint32_t{p[3]};
+}
+
+// A frame's PNG, checked when the session is opened without decoding it: the signature, the
+// header's size (the session's camera) and depth (16-bit grey for disparity, 8-bit otherwise), and
+// the end chunk in the file's last 12 bytes, which a file cut short lacks.
+void CheckPng(const fs::path& file, const std::string& at, const CameraModel& camera,
+              bool disparity) {
+  static constexpr unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  static constexpr unsigned char kEnd[12] = {0,   0,   0,    0,    'I',  'E',
+                                             'N', 'D', 0xae, 0x42, 0x60, 0x82};
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::runtime_error(at + ": missing frame file " + file.string());
+  unsigned char head[26] = {};
+  in.read(reinterpret_cast<char*>(head), sizeof(head));
+  if (in.gcount() != sizeof(head) || std::memcmp(head, kSignature, 8) != 0 ||
+      std::memcmp(head + 12, "IHDR", 4) != 0) {
+    throw std::runtime_error(at + ": " + file.string() + " is not a PNG image");
+  }
+  unsigned char tail[12] = {};
+  in.seekg(-12, std::ios::end);
+  in.read(reinterpret_cast<char*>(tail), sizeof(tail));
+  if (!in || std::memcmp(tail, kEnd, sizeof(tail)) != 0) {
+    throw std::runtime_error(at + ": " + file.string() +
+                             " is cut short (no PNG end chunk: the recording was interrupted "
+                             "while writing it)");
+  }
+  const std::uint32_t w = BigEndian32(head + 16), h = BigEndian32(head + 20);
+  if (w != static_cast<std::uint32_t>(camera.width_px) ||
+      h != static_cast<std::uint32_t>(camera.height_px)) {
+    throw std::runtime_error(at + ": " + file.string() + " is " + std::to_string(w) + "x" +
+                             std::to_string(h) + ", expected the session camera's " +
+                             std::to_string(camera.width_px) + "x" +
+                             std::to_string(camera.height_px));
+  }
+  const int depth = head[24], colour = head[25];
+  if (disparity && (depth != 16 || colour != 0))
+    throw std::runtime_error(at + ": " + file.string() + ": expected a 16-bit grey PNG");
+  if (!disparity && depth != 8)
+    throw std::runtime_error(at + ": " + file.string() + ": expected an 8-bit PNG");
 }
 
 // Ground truth is scored after a whole replay: check here, at open, that every number is one
@@ -136,12 +198,16 @@ void SessionWriter::Append(const StereoFrame& frame, const nlohmann::json* groun
     }
     line["known_faces"] = faces;
   }
-  index_ << line.dump() << "\n" << std::flush;
-  if (!index_) throw std::runtime_error(dir_ + "/frames.jsonl: cannot write");
+  // The index line last: it is what makes the frame part of the session, so a recording that
+  // stops anywhere in here (killed, disk full) holds whole frames only (at most a cut last line
+  // or one ground-truth line more, which the reader accepts).
   if (ground_truth != nullptr) {
     if (!ground_truth_.is_open()) ground_truth_.open(root / "ground_truth.jsonl");
     ground_truth_ << ground_truth->dump() << "\n" << std::flush;
+    if (!ground_truth_) throw std::runtime_error(dir_ + "/ground_truth.jsonl: cannot write");
   }
+  index_ << line.dump() << "\n" << std::flush;
+  if (!index_) throw std::runtime_error(dir_ + "/frames.jsonl: cannot write");
   ++frames_written_;
 }
 
@@ -167,15 +233,20 @@ SessionReader::SessionReader(const std::string& dir) : dir_(dir) {
   info_.source = Optional<std::string>(header, "source", "", where);
 
   const fs::path index_path = root / "frames.jsonl";
-  std::ifstream index(index_path);
-  if (!index) throw std::runtime_error(index_path.string() + ": cannot open");
-  std::string text;
-  int line_no = 0;
+  bool index_cut = false;
+  const std::vector<std::string> index_lines = ReadLines(index_path, &index_cut);
   double last_t = -std::numeric_limits<double>::infinity();
-  while (std::getline(index, text)) {
-    ++line_no;
+  for (std::size_t k = 0; k < index_lines.size(); ++k) {
+    const std::string& text = index_lines[k];
+    const int line_no = static_cast<int>(k) + 1;
     if (text.empty()) continue;
     const std::string at = index_path.string() + ":" + std::to_string(line_no);
+    if (index_cut && k + 1 == index_lines.size() && !nlohmann::json::accept(text)) {
+      warnings_.push_back(at +
+                          ": the last line is cut short (the recording was interrupted); "
+                          "its frame is left out");
+      break;
+    }
     const nlohmann::json j = ParseJson(text, at);
     Entry e;
     e.t_s = Require<double>(j, "t_s", at);
@@ -191,9 +262,7 @@ SessionReader::SessionReader(const std::string& dir) : dir_(dir) {
       throw std::runtime_error(at + ": a frame needs 'right' or 'disparity'");
     }
     for (const std::string* file : {&e.left, &e.right, &e.disparity}) {
-      if (!file->empty() && !fs::exists(root / *file)) {
-        throw std::runtime_error(at + ": missing frame file " + (root / *file).string());
-      }
+      if (!file->empty()) CheckPng(root / *file, at, info_.camera, file == &e.disparity);
     }
     e.pantilt.pan_rad = Optional<double>(j, "pan_rad", 0.0, at);
     e.pantilt.tilt_rad = Optional<double>(j, "tilt_rad", 0.0, at);
@@ -224,21 +293,47 @@ SessionReader::SessionReader(const std::string& dir) : dir_(dir) {
 
   const fs::path gt_path = root / "ground_truth.jsonl";
   if (fs::exists(gt_path)) {
-    std::ifstream gt(gt_path);
-    int gt_line = 0;
-    while (std::getline(gt, text)) {
-      ++gt_line;
+    bool gt_cut = false;
+    const std::vector<std::string> gt_lines = ReadLines(gt_path, &gt_cut);
+    for (std::size_t k = 0; k < gt_lines.size(); ++k) {
+      const std::string& text = gt_lines[k];
       if (text.empty()) continue;
-      const std::string at = gt_path.string() + ":" + std::to_string(gt_line);
+      const std::string at = gt_path.string() + ":" + std::to_string(k + 1);
+      if (gt_cut && k + 1 == gt_lines.size() && !nlohmann::json::accept(text)) {
+        warnings_.push_back(at + ": the last line is cut short (the recording was interrupted)");
+        break;
+      }
       nlohmann::json line = ParseJson(text, at);
       if (!line.is_object())
         throw std::invalid_argument(at + ": expected an object, got " + Show(line));
       CheckTruthValue(line, "", "", at);
       ground_truth_.push_back(std::move(line));
     }
-    if (ground_truth_.size() != entries_.size()) {
-      throw std::runtime_error(gt_path.string() + ": has " + std::to_string(ground_truth_.size()) +
-                               " lines for " + std::to_string(entries_.size()) + " frames");
+    // One line more or less than frames: a recording interrupted between the two files. The
+    // frames both hold are kept when each truth line's t_s is its frame's.
+    const std::size_t truths = ground_truth_.size(), frames = entries_.size();
+    const std::string counts =
+        std::to_string(truths) + " lines for " + std::to_string(frames) + " frames";
+    auto aligned = [&] {
+      for (std::size_t k = 0; k < std::min(truths, frames); ++k) {
+        const nlohmann::json& t = ground_truth_[k];
+        if (!t.contains("t_s") || !t["t_s"].is_number() ||
+            t["t_s"].get<double>() != entries_[k].t_s)
+          return false;
+      }
+      return true;
+    };
+    if (truths + 1 == frames && frames > 1 && aligned()) {
+      entries_.pop_back();
+      warnings_.push_back(gt_path.string() + ": has " + counts +
+                          " (the recording was interrupted): the last frame, without its ground "
+                          "truth, is left out");
+    } else if (truths == frames + 1 && aligned()) {
+      ground_truth_.pop_back();
+      warnings_.push_back(gt_path.string() + ": has " + counts +
+                          " (the recording was interrupted): its last line is left out");
+    } else if (truths != frames) {
+      throw std::runtime_error(gt_path.string() + ": has " + counts);
     }
   }
 }
@@ -258,12 +353,27 @@ bool SessionReader::Grab(StereoFrame* frame) {
   frame->pantilt = e.pantilt;
   frame->known_faces = e.known_faces;
   frame->left_bgr = load(e.left, cv::IMREAD_COLOR);
-  if (!e.right.empty()) frame->right_bgr = load(e.right, cv::IMREAD_COLOR);
+  // Checked at open; a file changed since, or damaged inside, is named here.
+  auto check_size = [&](const cv::Mat& m, const std::string& name) {
+    if (m.cols != info_.camera.width_px || m.rows != info_.camera.height_px) {
+      throw std::runtime_error((root / name).string() + ": frame " + std::to_string(next_) +
+                               " is " + std::to_string(m.cols) + "x" + std::to_string(m.rows) +
+                               ", expected the session camera's " +
+                               std::to_string(info_.camera.width_px) + "x" +
+                               std::to_string(info_.camera.height_px));
+    }
+  };
+  check_size(frame->left_bgr, e.left);
+  if (!e.right.empty()) {
+    frame->right_bgr = load(e.right, cv::IMREAD_COLOR);
+    check_size(frame->right_bgr, e.right);
+  }
   if (!e.disparity.empty()) {
     cv::Mat stored = load(e.disparity, cv::IMREAD_UNCHANGED);
     if (stored.type() != CV_16U) {
       throw std::runtime_error((root / e.disparity).string() + ": expected a 16-bit PNG");
     }
+    check_size(stored, e.disparity);
     stored.convertTo(frame->disparity_px16, CV_16S);
   }
   ++next_;

@@ -41,14 +41,29 @@ void OutputsSink::OnEnd(const Result&) {
 }
 
 RecorderSink::RecorderSink(const std::string& dir, const io::SessionInfo& info)
-    : writer_(dir, info) {}
+    : writer_(std::make_unique<io::SessionWriter>(dir, info)) {
+  append_ = [w = writer_.get()](const StereoFrame& frame, const nlohmann::json* truth) {
+    w->Append(frame, truth);
+  };
+}
+
+RecorderSink::RecorderSink(Append append) : append_(std::move(append)) {}
 
 void RecorderSink::OnFrame(const FrameEvent& event) {
-  if (event.truth != nullptr) {
-    const nlohmann::json line = io::ToJson(*event.truth);
-    writer_.Append(event.frame, &line);
-  } else {
-    writer_.Append(event.frame);
+  if (!error_.empty()) return;  // stopped recording; the run goes on
+  try {
+    if (event.truth != nullptr) {
+      const nlohmann::json line = io::ToJson(*event.truth);
+      append_(event.frame, &line);
+    } else {
+      append_(event.frame, nullptr);
+    }
+  } catch (const std::exception& e) {
+    // A full disk, a folder gone: the session keeps the frames before (io/session.h), and the
+    // run's other outputs and metrics are still written.
+    error_ = e.what();
+    error_ += " (recording stopped after " + std::to_string(frames_) + " frames)";
+    return;
   }
   ++frames_;
 }

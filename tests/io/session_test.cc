@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -121,6 +123,127 @@ TEST_F(SessionTest, MissingFrameFileNamesLineAndFile) {
     EXPECT_THAT(e.what(), HasSubstr("frames.jsonl:2: missing frame file"));
     EXPECT_THAT(e.what(), HasSubstr("000001.png"));
   }
+}
+
+// What an interrupted or damaged recording leaves. `frames` frames with ground truth (t_s).
+class DamagedSessionTest : public SessionTest {
+ protected:
+  void WriteFrames(int frames) {
+    SessionInfo info;
+    SessionWriter w(dir_.string(), info);
+    for (int i = 0; i < frames; ++i) {
+      const nlohmann::json gt = {{"t_s", 0.1 * i}, {"people", nlohmann::json::array()}};
+      w.Append(MakeFrame(0.1 * i, 10 * i), &gt);
+    }
+  }
+  std::string Error() {
+    try {
+      SessionReader r(dir_.string());
+    } catch (const std::runtime_error& e) {
+      return e.what();
+    }
+    return "no error";
+  }
+  // Cuts `bytes` bytes off the end of a file.
+  void Cut(const fs::path& file, std::uintmax_t bytes) {
+    fs::resize_file(file, fs::file_size(file) - bytes);
+  }
+  void DropLastLine(const fs::path& file) {
+    std::ifstream in(file);
+    std::vector<std::string> lines;
+    for (std::string s; std::getline(in, s);) lines.push_back(s);
+    lines.pop_back();
+    std::ofstream out(file);
+    for (const auto& s : lines) out << s << "\n";
+  }
+};
+
+TEST_F(DamagedSessionTest, AnImageCutShortIsFoundWhenTheSessionIsOpened) {
+  WriteFrames(4);
+  Cut(dir_ / "right" / "000002.png", 100);
+  EXPECT_THAT(Error(),
+              AllOf(HasSubstr("frames.jsonl:3: "), HasSubstr("right/000002.png is cut short")));
+}
+
+TEST_F(DamagedSessionTest, AnImageOfTheWrongSizeNamesTheFileAndLine) {
+  WriteFrames(3);
+  cv::imwrite((dir_ / "left" / "000001.png").string(), cv::Mat(480, 640, CV_8UC3));
+  EXPECT_THAT(Error(), AllOf(HasSubstr("frames.jsonl:2: "),
+                             HasSubstr("left/000001.png is 640x480, expected the session "
+                                       "camera's 320x240")));
+  cv::imwrite((dir_ / "left" / "000001.png").string(), cv::Mat(240, 320, CV_8UC3));
+  cv::imwrite((dir_ / "disparity" / "000002.png").string(), cv::Mat(240, 320, CV_8UC3));
+  EXPECT_THAT(Error(), AllOf(HasSubstr("frames.jsonl:3: "),
+                             HasSubstr("disparity/000002.png: expected a 16-bit grey PNG")));
+  std::ofstream(dir_ / "left" / "000000.png") << "not a png at all, but long enough to read";
+  EXPECT_THAT(Error(), AllOf(HasSubstr("frames.jsonl:1: "), HasSubstr("is not a PNG image")));
+}
+
+TEST_F(DamagedSessionTest, ALastIndexLineCutShortIsLeftOutWithAWarning) {
+  WriteFrames(3);
+  Cut(dir_ / "frames.jsonl", 30);  // the newline and the end of the third line
+  SessionReader r(dir_.string());
+  EXPECT_EQ(r.frame_count(), 2u);
+  ASSERT_EQ(r.warnings().size(), 2u);
+  EXPECT_THAT(r.warnings()[0],
+              HasSubstr("frames.jsonl:3: the last line is cut short (the recording was "
+                        "interrupted); its frame is left out"));
+  // The ground truth of the frame left out is one line more than the frames: left out too.
+  EXPECT_THAT(r.warnings()[1], HasSubstr("ground_truth.jsonl: has 3 lines for 2 frames"));
+  StereoFrame f;
+  int grabbed = 0;
+  while (r.Grab(&f)) {
+    ASSERT_NE(r.LastGroundTruth(), nullptr);
+    EXPECT_EQ((*r.LastGroundTruth())["t_s"].get<double>(), f.timestamp_s);
+    ++grabbed;
+  }
+  EXPECT_EQ(grabbed, 2);
+}
+
+TEST_F(DamagedSessionTest, ALineCutShortElsewhereIsStillAnError) {
+  WriteFrames(3);
+  RewriteIndexLine(1, R"({"index": 1, "t_s": 0.1, "left": "left/00)");
+  EXPECT_THAT(Error(), HasSubstr("frames.jsonl:2: not valid JSON"));
+}
+
+TEST_F(DamagedSessionTest, AFinalLineWithoutNewlineButWholeIsKept) {
+  WriteFrames(2);
+  Cut(dir_ / "frames.jsonl", 1);
+  SessionReader r(dir_.string());
+  EXPECT_EQ(r.frame_count(), 2u);
+  EXPECT_TRUE(r.warnings().empty());
+}
+
+TEST_F(DamagedSessionTest, GroundTruthOneLineShortLeavesOutTheLastFrame) {
+  WriteFrames(3);
+  DropLastLine(dir_ / "ground_truth.jsonl");
+  SessionReader r(dir_.string());
+  EXPECT_EQ(r.frame_count(), 2u);
+  ASSERT_EQ(r.warnings().size(), 1u);
+  EXPECT_THAT(r.warnings()[0], HasSubstr("ground_truth.jsonl: has 2 lines for 3 frames (the "
+                                         "recording was interrupted): the last frame"));
+  // A cut last truth line is the same case.
+  fs::remove_all(dir_);
+  WriteFrames(3);
+  Cut(dir_ / "ground_truth.jsonl", 10);
+  SessionReader cut(dir_.string());
+  EXPECT_EQ(cut.frame_count(), 2u);
+  EXPECT_EQ(cut.warnings().size(), 2u);
+}
+
+TEST_F(DamagedSessionTest, GroundTruthOfOtherFramesIsStillAnError) {
+  WriteFrames(3);
+  // Two lines short, or one short but not the last frame's: no guessing.
+  DropLastLine(dir_ / "ground_truth.jsonl");
+  DropLastLine(dir_ / "ground_truth.jsonl");
+  EXPECT_THAT(Error(), HasSubstr("ground_truth.jsonl: has 1 lines for 3 frames"));
+  fs::remove_all(dir_);
+  WriteFrames(3);
+  std::ofstream(dir_ / "ground_truth.jsonl") << R"({"t_s": 0.0, "people": []})"
+                                             << "\n"
+                                             << R"({"t_s": 0.2, "people": []})"
+                                             << "\n";
+  EXPECT_THAT(Error(), HasSubstr("ground_truth.jsonl: has 2 lines for 3 frames"));
 }
 
 TEST_F(SessionTest, TimestampsMustIncrease) {

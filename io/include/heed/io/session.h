@@ -56,8 +56,11 @@ class SessionWriter final {
 };
 
 /// Reads a session folder as a StereoCamera. Every frame's index line and image files are checked
-/// when the session is opened, so a broken session fails before a run starts, naming the file
-/// and line.
+/// when the session is opened (each PNG's header, size and end, without decoding it), so a broken
+/// session fails before a run starts, naming the file and line. What an interrupted recording
+/// leaves is accepted with a warning (warnings()): a last line of frames.jsonl or
+/// ground_truth.jsonl cut short, ground truth one line short (the last frame is left out) or
+/// one line long.
 class SessionReader final : public StereoCamera {
  public:
   explicit SessionReader(const std::string& dir);
@@ -68,6 +71,8 @@ class SessionReader final : public StereoCamera {
   std::string Describe() const override { return "session:" + dir_; }
 
   const SessionInfo& info() const { return info_; }
+  /// What was accepted from an interrupted recording, one message each, naming file and line.
+  const std::vector<std::string>& warnings() const { return warnings_; }
   std::size_t frame_count() const { return entries_.size(); }
   /// The ground-truth line of the frame last grabbed, if the session has ground truth.
   const nlohmann::json* LastGroundTruth() const;
@@ -83,6 +88,7 @@ class SessionReader final : public StereoCamera {
   SessionInfo info_;
   std::vector<Entry> entries_;
   std::vector<nlohmann::json> ground_truth_;
+  std::vector<std::string> warnings_;
   std::size_t next_ = 0;
 };
 

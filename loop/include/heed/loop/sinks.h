@@ -36,16 +36,28 @@ class OutputsSink final : public Sink {
   std::ofstream out_;
 };
 
+/// Records each frame (and its ground truth when known) as a session folder. A frame that
+/// cannot be written (a full disk, the folder gone) stops the recording, never the run: the
+/// session keeps every frame before it, error() says what happened, and the other sinks (the
+/// scorer's metrics) go on to the end.
 class RecorderSink final : public Sink {
  public:
   /// Opens the session folder (io::SessionWriter; it must not hold a session yet).
   RecorderSink(const std::string& dir, const io::SessionInfo& info);
+  /// Records through `append` instead (tests: one that fails as a full disk does).
+  using Append = std::function<void(const StereoFrame& frame, const nlohmann::json* truth)>;
+  explicit RecorderSink(Append append);
   void OnFrame(const FrameEvent& event) override;
+  /// Frames recorded whole.
   std::int64_t frames() const { return frames_; }
+  /// Why the recording stopped, naming the file; empty while it records.
+  const std::string& error() const { return error_; }
 
  private:
-  io::SessionWriter writer_;
+  std::unique_ptr<io::SessionWriter> writer_;
+  Append append_;
   std::int64_t frames_ = 0;
+  std::string error_;
 };
 
 /// What TracksSink saw.
