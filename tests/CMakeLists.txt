@@ -62,4 +62,7 @@ if(TARGET heed AND TARGET heed_sim)
 endif()
 if(HEED_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+  if(TARGET heed_sim_scenario)
+    add_subdirectory(soak)  # heed_soak: a benchmark, not a CTest test
+  endif()
 endif()

@@ -4,8 +4,11 @@
 #   tools/dev.sh test    install what is missing, build, run the whole test suite
 #   tools/dev.sh asan    build with AddressSanitizer + UBSan in build-asan/ and run the unit tests
 #   tools/dev.sh bench   build and run the benchmarks
-#   tools/dev.sh fuzz [SECONDS]  build the libFuzzer targets with clang in build-fuzz/ and run
-#                        each for SECONDS (default 60) on its seed corpus, under nice
+#   tools/dev.sh sanitize [SECONDS]  the unit tests under clang ASan + UBSan, then each fuzz
+#                        target SECONDS (default 5) on its corpus (build-sanitize/; CI runs it)
+#   tools/dev.sh fuzz [SECONDS]  the libFuzzer targets (build-sanitize/), each for SECONDS
+#                        (default 60) on its seed corpus, under nice
+#   tools/dev.sh soak [MINUTES] [RUNS]  the soak benchmark (README.md, "Soak")
 # BUILD_DIR (default build/) and JOBS (default: all cores) may be set in the environment.
 set -euo pipefail
 cd "$(dirname "$(readlink -f "$0")")/.."
@@ -20,6 +23,45 @@ configure_and_build() {  # $1 build dir, rest: extra cmake flags
   shift
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
   cmake --build "$dir" -j "$jobs"
+}
+
+# clang with ASan + UBSan (float-cast-overflow included: gcc's UBSan lacks it) and libFuzzer's
+# coverage instrumentation over the whole build, in build-sanitize/: one build for the sanitized
+# unit tests and the fuzz targets. The simulator (OSMesa) is left out: its tests run in the
+# ordinary build, and its renderer would dominate the build time.
+configure_sanitize() {
+  CC=clang CXX=clang++ cmake -S . -B build-sanitize -DHEED_BUILD_FUZZ=ON -DHEED_BUILD_TESTS=ON \
+      -DHEED_BUILD_BENCHMARKS=OFF -DHEED_BUILD_SIM=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+}
+
+# Runs each fuzz target for $1 seconds at nice $2 on its committed seeds (tests/fuzz/corpus/NAME,
+# never written) and a working corpus (build-sanitize/fuzz-corpus/NAME) that grows from run to
+# run; findings land in build-sanitize/fuzz-findings/NAME. One line per target at the end.
+run_fuzzers() {
+  local seconds=$1 niceness=$2 summary=() failed=0 bin name work findings log result runs
+  for bin in build-sanitize/tests/fuzz/fuzz_*; do
+    name=$(basename "$bin")
+    name=${name#fuzz_}
+    work=build-sanitize/fuzz-corpus/$name
+    findings=build-sanitize/fuzz-findings/$name
+    mkdir -p "$work" "$findings"
+    log=build-sanitize/fuzz-$name.log
+    echo "fuzz: $name for ${seconds}s"
+    if ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0 \
+       UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+       nice -n "$niceness" "$bin" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+           -dict="tests/fuzz/dict/$name.dict" -artifact_prefix="$findings/" -print_final_stats=1 \
+           "$work" "tests/fuzz/corpus/$name" >"$log" 2>&1; then
+      result=ok
+    else
+      result="FINDING (see $log, $findings/)"
+      failed=1
+    fi
+    runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
+    summary+=("$(printf '%-20s %10s executions in %4ss  %s' "$name" "$runs" "$seconds" "$result")")
+  done
+  printf '%s\n' "${summary[@]}"
+  return $failed
 }
 
 case "$cmd" in
@@ -52,39 +94,31 @@ case "$cmd" in
   fuzz)
     seconds=${2:-60}
     tools/setup.sh
-    CC=clang CXX=clang++ cmake -S . -B build-fuzz -DHEED_BUILD_FUZZ=ON -DHEED_BUILD_TESTS=OFF \
-        -DHEED_BUILD_BENCHMARKS=OFF -DHEED_BUILD_SIM=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-    cmake --build build-fuzz -j "$jobs" --target heed_fuzzers
-    # Each target grows its own working corpus from the committed seeds (tests/fuzz/corpus/NAME,
-    # never written); findings land in build-fuzz/fuzz-findings/. One line per target at the end.
-    summary=()
-    failed=0
-    for bin in build-fuzz/tests/fuzz/fuzz_*; do
-      name=$(basename "$bin")
-      name=${name#fuzz_}
-      work=build-fuzz/fuzz-corpus/$name
-      findings=build-fuzz/fuzz-findings/$name
-      mkdir -p "$work" "$findings"
-      log=build-fuzz/fuzz-$name.log
-      echo "fuzz: $name for ${seconds}s"
-      if ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0 \
-         UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-         nice -n 10 "$bin" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-             -dict="tests/fuzz/dict/$name.dict" -artifact_prefix="$findings/" -print_final_stats=1 \
-             "$work" "tests/fuzz/corpus/$name" >"$log" 2>&1; then
-        result=ok
-      else
-        result="FINDING (see $log, $findings/)"
-        failed=1
-      fi
-      runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
-      summary+=("$(printf '%-20s %10s executions in %4ss  %s' "$name" "$runs" "$seconds" "$result")")
-    done
-    printf '%s\n' "${summary[@]}"
-    exit $failed
+    configure_sanitize
+    cmake --build build-sanitize -j "$jobs" --target heed_fuzzers
+    run_fuzzers "$seconds" 10
+    ;;
+  sanitize)
+    # What CI runs after the ordinary tests (README.md, "Hardening"): the unit tests built with
+    # clang ASan + UBSan, then each fuzz target for SECONDS (default 5) on its committed corpus.
+    seconds=${2:-5}
+    tools/setup.sh
+    configure_sanitize
+    # The unit-test executables only (every *_test target), not heed, heed-view or the scenarios:
+    # not the command line's tests (tools_*, calibrate_cli), which need the simulator.
+    mapfile -t tests < <(cmake --build build-sanitize --target help |
+                         sed -n 's/^\.\.\. \([a-z0-9_]*_test\)$/\1/p' |
+                         grep -v -e '^tools_' -e '^hardware_calibrate_cli_test$')
+    cmake --build build-sanitize -j "$jobs" --target "${tests[@]}" heed_fuzzers
+    (cd build-sanitize &&
+     ASAN_OPTIONS=halt_on_error=1:detect_leaks=0 \
+     UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+     ctest --output-on-failure -j "$jobs" --timeout 600 \
+         -E '_NOT_BUILT|^tools\.|^hardware\.CalibrateCli|read_back|^scenario\.')
+    run_fuzzers "$seconds" 0
     ;;
   *)
-    echo "usage: tools/dev.sh demo|test|asan|bench|fuzz [SECONDS]" >&2
+    echo "usage: tools/dev.sh demo|test|asan|bench|sanitize [SECONDS]|fuzz [SECONDS]|soak [MINUTES] [RUNS]" >&2
     exit 2
     ;;
 esac
