@@ -9,3 +9,8 @@ target_include_directories(heed_mcap PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(heed_mcap PUBLIC heed_tracker heed_io nlohmann_json::nlohmann_json
                                 PRIVATE PkgConfig::HEED_ZSTD ZLIB::ZLIB OpenSSL::Crypto
                                         opencv_imgcodecs)
+
+# The loop's sink (mcap_sink.h): `heed run/replay/live --mcap FILE`. Apart from heed_mcap so
+# that the file format does not depend on the loop.
+add_library(heed_mcap_sink src/mcap_sink.cc)
+target_link_libraries(heed_mcap_sink PUBLIC heed_mcap heed_loop)
