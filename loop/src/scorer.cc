@@ -1,6 +1,7 @@
 #include "heed/loop/scorer.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -116,7 +117,14 @@ void ScorerSink::AddKeyFrameAndVideo(std::int64_t i, const FrameEvent& event) {
   const bool key = std::find(key_frame_indices_.begin(), key_frame_indices_.end(), i) !=
                    key_frame_indices_.end();
   if (!key && !options_.video) return;
-  const cv::Mat view = view::DrawTrackerOverlay(event.frame.left_bgr, event.output);
+  // The tracker's state, the ground truth's heads and a legend: a key frame reads on its own.
+  cv::Mat view = view::DrawTrackerOverlay(event.frame.left_bgr, event.output);
+  std::vector<view::TruthHead> truth_heads;
+  for (const io::PersonTruth& p : event.truth->people) {
+    if (p.in_front) truth_heads.push_back({p.id, p.head_box_px, p.intent});
+  }
+  view::DrawTruthHeads(truth_heads, 2, &view);
+  view = view::WithLegend(view, /*with_truth=*/true);
   if (key) {
     const double t_s = event.truth->t_s;
     std::ostringstream caption;
@@ -126,8 +134,18 @@ void ScorerSink::AddKeyFrameAndVideo(std::int64_t i, const FrameEvent& event) {
   if (options_.video) {
     if (!video_.isOpened()) {
       const fs::path mp4 = fs::path(options_.out_dir) / "run.mp4";
-      video_.open(mp4.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
+      // H.264, which browsers play in the report; FFmpeg's MPEG-4 Part 2 where the FFmpeg
+      // build has no H.264 encoder (said on stderr, as browsers will not play it).
+      video_.open(mp4.string(), cv::VideoWriter::fourcc('a', 'v', 'c', '1'),
                   scenario_.frame_rate_hz, view.size());
+      if (!video_.isOpened()) {
+        std::fprintf(stderr,
+                     "heed: %s: no H.264 encoder in this FFmpeg; writing MPEG-4 Part 2, which "
+                     "browsers do not play\n",
+                     mp4.string().c_str());
+        video_.open(mp4.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
+                    scenario_.frame_rate_hz, view.size());
+      }
       if (!video_.isOpened()) throw std::runtime_error(mp4.string() + ": cannot write video");
     }
     video_.write(view);

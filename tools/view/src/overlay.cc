@@ -45,4 +45,47 @@ cv::Mat DrawTrackerOverlay(const cv::Mat& left_bgr, const TrackerOutput& out, in
   return view;
 }
 
+void DrawTruthHeads(const std::vector<TruthHead>& heads, int scale, cv::Mat* view) {
+  const cv::Scalar white(255, 255, 255);
+  for (const TruthHead& h : heads) {
+    if (h.head_box_px.area() <= 0.0) continue;
+    const cv::Rect box(cvRound(h.head_box_px.x * scale), cvRound(h.head_box_px.y * scale),
+                       cvRound(h.head_box_px.width * scale), cvRound(h.head_box_px.height * scale));
+    cv::rectangle(*view, box, white, 1);
+    char label[24];
+    std::snprintf(label, sizeof(label), "P%d%s", h.id, h.intent ? "*" : "");
+    const cv::Point at(box.x + 2, std::min(view->rows - 4, box.y + box.height + 12));
+    cv::putText(*view, label, at, cv::FONT_HERSHEY_SIMPLEX, 0.4, white, 1, cv::LINE_AA);
+  }
+}
+
+cv::Mat WithLegend(const cv::Mat& view, bool with_truth) {
+  struct Key {
+    const char* text;
+    cv::Scalar colour;
+  };
+  std::vector<Key> keys = {{"interested", {60, 220, 60}},
+                           {"tracked", {0, 220, 255}},
+                           {"other head", {40, 40, 230}},
+                           {"search rect", {160, 160, 160}},
+                           {"centring band", {255, 200, 0}}};
+  if (with_truth) keys.push_back({"truth (P*: intent)", {255, 255, 255}});
+  const int strip_px = 18;
+  cv::Mat out(view.rows + strip_px, view.cols, view.type(), cv::Scalar::all(0));
+  view.copyTo(out(cv::Rect(0, 0, view.cols, view.rows)));
+  int x = 4;
+  const int y = view.rows + strip_px / 2;
+  for (const Key& k : keys) {
+    int baseline = 0;
+    const cv::Size size = cv::getTextSize(k.text, cv::FONT_HERSHEY_SIMPLEX, 0.35, 1, &baseline);
+    if (x + 13 + size.width > out.cols) break;  // a narrow view shows the first keys only
+    cv::rectangle(out, cv::Rect(x, y - 4, 10, 8), k.colour, cv::FILLED);
+    x += 13;
+    cv::putText(out, k.text, cv::Point(x, y + 4), cv::FONT_HERSHEY_SIMPLEX, 0.35,
+                cv::Scalar(230, 230, 230), 1, cv::LINE_AA);
+    x += size.width + 10;
+  }
+  return out;
+}
+
 }  // namespace heed::view
