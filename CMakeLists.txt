@@ -11,7 +11,8 @@ project(heed VERSION 0.1.0 LANGUAGES C CXX)
 #   sim/       OSMesa renderer, animated humans (assimp), simulated pan/tilt, ground truth
 #   hardware/  MEGA-DCS (libdc1394), UVC stereo, TrackerPod (libusb), PTU-D46 (serial)
 #   loop/      the one loop (camera -> tracker -> pan/tilt) and its sinks, the run scorer
-#   tools/     the `heed` command line: wiring only
+#   app/       the application: run, replay, live, batch, ... as compositions of the loop
+#   tools/     the `heed` command line (wiring only: options, then one app/ call) and the viewer
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -85,6 +86,7 @@ if(HEED_BUILD_HARDWARE)
 endif()
 add_subdirectory(loop)
 add_subdirectory(tools)
+add_subdirectory(app)
 if(HEED_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -4,7 +4,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(HEED_ZSTD REQUIRED IMPORTED_TARGET libzstd)
 find_package(ZLIB REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
-add_library(heed_mcap src/writer.cc src/run_writer.cc src/foxglove_schemas.cc)
+add_library(heed_mcap src/writer.cc src/run_writer.cc src/foxglove_schemas.cc src/export_session.cc)
 target_include_directories(heed_mcap PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(heed_mcap PUBLIC heed_tracker heed_io nlohmann_json::nlohmann_json
                                 PRIVATE PkgConfig::HEED_ZSTD ZLIB::ZLIB OpenSSL::Crypto

@@ -1,5 +1,6 @@
-# The heed command line. Wiring only: adapters and sinks are chosen here; no algorithm lives in
-# tools/. heed_cli_lib holds the subcommands so tests can call them without a process.
+# The heed command line: wiring only. Each subcommand declares its options and calls a library
+# function (the application is heed_app in app/, tested there without a process); no file here
+# builds a world, scores, or loops over frames.
 find_package(CLI11 REQUIRED)
 
 # The live view: the panel and its wire format (no highgui, no OSMesa), and heed-view, the one
@@ -14,21 +15,9 @@ else()
   message(STATUS "heed: OpenCV highgui not found, heed-view (the live view window) is not built")
 endif()
 
-file(GLOB HEED_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/src/*.cc)
-add_library(heed_cli_lib ${HEED_CLI_SOURCES})
-target_include_directories(heed_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib/include)
-target_link_libraries(heed_cli_lib PUBLIC heed_tracker heed_view heed_io heed_scenes heed_scoring heed_sim
-                                           heed_sim_scenario heed_loop
-                                           opencv_imgcodecs opencv_objdetect opencv_videoio)
-if(TARGET heed_hardware)
-  target_link_libraries(heed_cli_lib PUBLIC heed_hardware)
-  target_compile_definitions(heed_cli_lib PUBLIC HEED_HAVE_HARDWARE)
-endif()
-
 # One file per subcommand (or a few related ones); main.cc registers each with one line.
 file(GLOB HEED_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/heed/*.cc)
 add_executable(heed ${HEED_COMMAND_SOURCES})
-target_link_libraries(heed PRIVATE heed_mcap)  # heed export-mcap
-target_link_libraries(heed PRIVATE heed_cli_lib CLI11::CLI11)
+target_link_libraries(heed PRIVATE heed_app CLI11::CLI11)
 target_compile_definitions(heed PRIVATE HEED_VERSION="${PROJECT_VERSION}"
                                         HEED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

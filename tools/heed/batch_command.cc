@@ -4,13 +4,14 @@
 #include <filesystem>
 
 #include "commands.h"
-#include "heed/cli/batch.h"
+#include "heed/app/batch.h"
+#include "heed/app/run_summary.h"
 
 namespace heed::cmd {
 
 void AddBatchCommand(CLI::App& app, Commands& commands) {
   struct Args {
-    cli::BatchOptions batch;
+    app::BatchOptions batch;
     std::string shard;
   };
   auto a = std::make_shared<Args>();
@@ -26,19 +27,15 @@ void AddBatchCommand(CLI::App& app, Commands& commands) {
   cmd->add_flag("--compare-profiles", a->batch.compare_profiles,
                 "Run under both profiles (OUT/seed, OUT/heed); OUT/compare.md side by side");
   commands.Add(cmd, [a] {
-    cli::BatchOptions& batch = a->batch;
-    if (!a->shard.empty()) cli::ParseShard(a->shard, &batch.shard_index, &batch.shard_count);
+    app::BatchOptions& batch = a->batch;
+    if (!a->shard.empty()) app::ParseShard(a->shard, &batch.shard_index, &batch.shard_count);
     batch.heed_binary = std::filesystem::read_symlink("/proc/self/exe").string();
-    const auto rows = cli::RunBatch(batch);
-    int failed = 0, bad = 0;
-    for (const auto& r : rows) {
-      failed += r.exit_code == 1;
-      bad += r.exit_code != 0 && r.exit_code != 1;
-    }
-    std::printf("%zu scenarios: %zu passed, %d failed, %d errors; summary in %s/summary.md\n",
-                rows.size(), rows.size() - failed - bad, failed, bad, batch.out_dir.c_str());
-    if (bad > 0) return kExitBadInput;
-    return failed > 0 ? kExitExpectationFailed : 0;
+    const auto rows = app::RunBatch(batch);
+    const app::BatchCounts c = app::CountBatch(rows);
+    std::printf("%zu scenarios: %d passed, %d failed, %d errors; summary in %s/summary.md\n",
+                rows.size(), c.passed, c.failed, c.errors, batch.out_dir.c_str());
+    if (c.errors > 0) return kExitBadInput;
+    return c.failed > 0 ? kExitExpectationFailed : 0;
   });
 }
 

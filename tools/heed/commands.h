@@ -13,7 +13,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "heed/cli/run.h"
+#include "heed/app/run.h"
 #include "heed/loop/loop.h"
 #include "heed/tracker/params.h"
 #include "heed/tracker/ports.h"
@@ -51,7 +51,8 @@ void AddMakeSequenceCommand(CLI::App& app, Commands& commands);
 void AddLiveCommand(CLI::App& app, Commands& commands);
 void AddRecordCommand(CLI::App& app, Commands& commands);
 void AddDevicesCommand(CLI::App& app, Commands& commands);
-void AddCalibrateCommand(CLI::App& app, Commands& commands);  // calibrate_command.cc
+void AddCalibrateCommand(CLI::App& app, Commands& commands);
+void AddExportMcapCommand(CLI::App& app, Commands& commands);
 
 // What several subcommands share (common.cc).
 
@@ -65,36 +66,10 @@ const std::atomic<bool>& CatchStopSignals();
 double MonotonicSeconds();
 void SleepSeconds(double s);
 
-/// --pantilt: "sim" (null: the caller's simulated unit), "none" (null), or a real device.
-std::shared_ptr<PanTiltUnit> OpenPanTiltOption(const std::string& device);
-/// --camera for live and record: a real camera or a recorded session (which sets *rig).
-std::unique_ptr<StereoCamera> OpenCameraOption(const std::string& device,
-                                               const std::string& calibration, RigGeometry* rig);
-
-/// --view: the live view window, in the separate heed-view process (heed/view/stream.h).
-/// Throws std::invalid_argument when there is no display or no heed-view.
-class LiveView {
- public:
-  explicit LiveView(std::string source);
-  ~LiveView();
-  void Show(const loop::FrameEvent& event);
-  std::function<void(const loop::FrameEvent&)> Callback() {
-    return [this](const loop::FrameEvent& e) { Show(e); };
-  }
-
- private:
-  struct Process;
-  std::string source_;
-  std::unique_ptr<Process> process_;
-};
-/// With `view`, a LiveView wired into *on_frame; else null.
-std::unique_ptr<LiveView> MaybeView(bool view, const std::string& source,
-                                    std::function<void(const loop::FrameEvent&)>* on_frame);
-
-/// Prints a scored run (metrics, expectations, where the report is) and returns its exit code.
-int PrintRun(const cli::RunResult& r, const std::string& out_dir);
+/// Prints a scored run (app::RunSummaryText) and returns its exit code.
+int PrintRun(const app::RunResult& r, const std::string& out_dir);
 /// `heed run` of a scenario with a pan/tilt option (shared by run, record and demo).
-int RunScenarioCommand(cli::RunOptions options, bool quiet, const std::string& pantilt_device,
+int RunScenarioCommand(app::RunOptions options, bool quiet, const std::string& pantilt_device,
                        bool view);
 
 extern const char* const kPerceptionModes;

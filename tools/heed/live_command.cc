@@ -4,43 +4,39 @@
 #include <stdexcept>
 
 #include "commands.h"
-#include "heed/cli/live.h"
-#include "heed/cli/progress.h"
+#include "heed/app/devices.h"
+#include "heed/app/live.h"
+#include "heed/app/live_view.h"
+#include "heed/app/progress.h"
+#include "heed/app/run_summary.h"
 
 namespace heed::cmd {
 
 namespace {
 
-int Live(cli::LiveOptions live, const std::string& camera_device, const std::string& calibration,
+int Live(app::LiveOptions live, const std::string& camera_device, const std::string& calibration,
          const std::string& pantilt_device, bool view) {
-  std::unique_ptr<StereoCamera> camera = OpenCameraOption(camera_device, calibration, &live.rig);
+  const auto camera =
+      app::OpenCameraOption(camera_device, calibration, MonotonicSeconds, &live.rig);
   live.calibration_path = calibration;
-  std::shared_ptr<PanTiltUnit> pantilt = OpenPanTiltOption(pantilt_device);
-  if (pantilt_device == "sim") pantilt = cli::MakeClockedSimPanTilt(MonotonicSeconds);
-  const auto live_view = MaybeView(view, camera->Describe(), &live.on_frame);
+  const auto pantilt = app::OpenLivePanTiltOption(pantilt_device, MonotonicSeconds);
+  const auto live_view = app::MaybeView(view, camera->Describe(), &live.on_frame);
   const std::atomic<bool>& stop = CatchStopSignals();
-  cli::Progress progress("live " + camera->Describe());
-  const cli::LiveSummary summary = cli::RunLive(*camera, pantilt.get(), live, stop,
+  app::Progress progress("live " + camera->Describe());
+  const app::LiveSummary summary = app::RunLive(*camera, pantilt.get(), live, stop,
                                                 [&](std::int64_t n) { progress.Update(n, 0); });
   progress.Finish();
-  const bool device_error = summary.ended_because == loop::EndReason::kDeviceError;
-  std::printf("%lld frames (%s); outputs in %s/outputs.jsonl",
-              static_cast<long long>(summary.frames), summary.message.c_str(),
-              live.out_dir.c_str());
-  if (!live.record_dir.empty()) {
-    std::printf("; %lld frames recorded in %s", static_cast<long long>(summary.frames_recorded),
-                live.record_dir.c_str());
-  }
-  std::printf("\n");
-  if (device_error) std::fprintf(stderr, "heed: %s\n", summary.message.c_str());
-  return device_error ? kExitBadInput : 0;
+  std::fputs(app::LiveSummaryText(summary, live).c_str(), stdout);
+  if (summary.ended_because != loop::EndReason::kDeviceError) return 0;
+  std::fprintf(stderr, "heed: %s\n", summary.message.c_str());
+  return kExitBadInput;
 }
 
 }  // namespace
 
 void AddLiveCommand(CLI::App& app, Commands& commands) {
   struct Args {
-    cli::LiveOptions live;
+    app::LiveOptions live;
     std::string camera, pantilt = "none", calibration, tracker;
     bool view = false;
   };
@@ -99,13 +95,13 @@ void AddRecordCommand(CLI::App& app, Commands& commands) {
             "--calibration: the simulated camera is calibrated by the scenario's rig.camera; "
             "--calibration is for --camera");
       }
-      cli::RunOptions options;
+      app::RunOptions options;
       options.scenario_path = a->scenario;
       options.out_dir = a->out;
       options.record_dir = a->dir;
       return RunScenarioCommand(options, false, a->pantilt == "none" ? "sim" : a->pantilt, a->view);
     }
-    cli::LiveOptions options;
+    app::LiveOptions options;
     options.out_dir = a->out;
     options.record_dir = a->dir;
     options.max_frames = a->frames;

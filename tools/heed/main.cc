@@ -9,7 +9,6 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
-#include "export_mcap.h"
 
 int main(int argc, char** argv) {
   using namespace heed::cmd;
@@ -26,7 +25,7 @@ int main(int argc, char** argv) {
   AddDevicesCommand(app, commands);
   AddDemoCommand(app, commands);
   AddCalibrateCommand(app, commands);
-  heed::cli::AddExportMcapCommand(app, commands);
+  AddExportMcapCommand(app, commands);
 
   try {
     app.parse(argc, argv);

@@ -3,30 +3,24 @@
 #include <cstdio>
 
 #include "commands.h"
-#include "heed/cli/progress.h"
-#include "heed/cli/replay.h"
+#include "heed/app/live_view.h"
+#include "heed/app/progress.h"
+#include "heed/app/replay.h"
+#include "heed/app/run_summary.h"
 
 namespace heed::cmd {
 
 namespace {
 
-int Replay(cli::ReplayOptions options, bool view) {
-  cli::Progress progress("replay " + options.session_dir);
+int Replay(app::ReplayOptions options, bool view) {
+  app::Progress progress("replay " + options.session_dir);
   options.progress = [&](std::int64_t done, std::int64_t total) { progress.Update(done, total); };
   options.stop = &CatchStopSignals();
-  const auto live_view = MaybeView(view, "session:" + options.session_dir, &options.on_frame);
-  const cli::ReplayResult r = cli::ReplaySession(options);
+  const auto live_view = app::MaybeView(view, "session:" + options.session_dir, &options.on_frame);
+  const app::ReplayResult r = app::ReplaySession(options);
   progress.Finish();
   if (r.scored) return PrintRun(r.run, options.out_dir);
-  const loop::TrackSummary& s = r.track.summary;
-  std::printf("%lld frames: heads seen in %lld, someone interested in %lld, %d head ids\n",
-              static_cast<long long>(s.frames), static_cast<long long>(s.frames_with_heads),
-              static_cast<long long>(s.frames_interested), s.distinct_ids);
-  std::printf("tracker step: %.2f ms median\n", r.track.median_step_ms);
-  std::printf(
-      "no ground truth in the session (not recorded by heed run): wrote %s/outputs.jsonl "
-      "and %s/tracks.txt\n",
-      options.out_dir.c_str(), options.out_dir.c_str());
+  std::fputs(app::TrackSummaryText(r.track, options.out_dir).c_str(), stdout);
   return 0;
 }
 
@@ -34,7 +28,7 @@ int Replay(cli::ReplayOptions options, bool view) {
 
 void AddReplayCommand(CLI::App& app, Commands& commands) {
   struct Args {
-    cli::ReplayOptions replay;
+    app::ReplayOptions replay;
     std::string tracker;
     bool view = false;
   };

@@ -9,7 +9,7 @@ namespace heed::cmd {
 
 void AddRunCommand(CLI::App& app, Commands& commands) {
   struct Args {
-    cli::RunOptions run;
+    app::RunOptions run;
     std::uint64_t seed = 0;
     std::string mode, camera = "sim", pantilt = "sim", tracker;
     bool quiet = false, view = false;
@@ -55,7 +55,7 @@ void AddDemoCommand(CLI::App& app, Commands& commands) {
   auto* cmd = app.add_subcommand("demo", "Run the default scenario (scenes/default.yaml, seed 1)");
   cmd->add_option("--out", *out, "Output folder")->capture_default_str();
   commands.Add(cmd, [out] {
-    cli::RunOptions options;
+    app::RunOptions options;
     options.scenario_path = std::string(HEED_SOURCE_DIR) + "/scenes/default.yaml";
     options.out_dir = *out;
     options.seed = 1;  // one run, so its report has the timeline and the key frames

@@ -4,17 +4,15 @@
 #include <stdexcept>
 
 #include "commands.h"
-#include "heed/cli/synthetic_sequence.h"
-#ifdef HEED_HAVE_HARDWARE
-#include "heed/hardware/devices.h"
-#endif
+#include "heed/app/devices.h"
+#include "heed/app/synthetic_sequence.h"
 
 namespace heed::cmd {
 
 void AddMakeSequenceCommand(CLI::App& app, Commands& commands) {
   struct Args {
     std::string dir;
-    cli::SyntheticSequenceOptions seq;
+    app::SyntheticSequenceOptions seq;
   };
   auto a = std::make_shared<Args>();
   auto* cmd =
@@ -25,7 +23,7 @@ void AddMakeSequenceCommand(CLI::App& app, Commands& commands) {
   cmd->add_option("--fps", a->seq.frame_rate_hz, "Frame rate")->capture_default_str();
   cmd->add_flag("--disparity", a->seq.write_disparity, "Also store exact disparity");
   commands.Add(cmd, [a] {
-    const int n = cli::WriteSyntheticSequence(a->dir, a->seq);
+    const int n = app::WriteSyntheticSequence(a->dir, a->seq);
     std::printf("wrote %d frames to %s\n", n, a->dir.c_str());
     return 0;
   });
@@ -34,14 +32,8 @@ void AddMakeSequenceCommand(CLI::App& app, Commands& commands) {
 void AddDevicesCommand(CLI::App& app, Commands& commands) {
   auto* cmd = app.add_subcommand("devices", "List the cameras and pan/tilt units connected");
   commands.Add(cmd, [] {
-#ifdef HEED_HAVE_HARDWARE
-    std::printf("%s", hw::ListDevices().c_str());
+    std::printf("%s", app::ListDevices().c_str());
     return 0;
-#else
-    throw std::invalid_argument(
-        "this heed was built without hardware support (HEED_BUILD_HARDWARE=OFF)");
-    return 0;
-#endif
   });
 }
 

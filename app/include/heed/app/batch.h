@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace heed::cli {
+namespace heed::app {
 
 struct BatchOptions {
   std::vector<std::string> paths;  ///< scenario files, or folders holding *.yaml
@@ -52,4 +52,4 @@ std::string SummaryMarkdown(const std::vector<BatchRow>& rows);
 /// heed profiles side by side (rows of the same scenario and seed paired by profile).
 std::string CompareMarkdown(const std::vector<BatchRow>& rows);
 
-}  // namespace heed::cli
+}  // namespace heed::app

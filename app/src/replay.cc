@@ -1,4 +1,4 @@
-#include "heed/cli/replay.h"
+#include "heed/app/replay.h"
 
 #include <filesystem>
 #include <fstream>
@@ -15,7 +15,7 @@
 #include "heed/tracker/params_fields.h"
 #include "heed/tracker/tracker.h"
 
-namespace heed::cli {
+namespace heed::app {
 
 namespace fs = std::filesystem;
 
@@ -140,4 +140,4 @@ ReplayResult ReplaySession(const ReplayOptions& options) {
   return result;
 }
 
-}  // namespace heed::cli
+}  // namespace heed::app

@@ -1,4 +1,4 @@
-#include "heed/cli/live.h"
+#include "heed/app/live.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -7,38 +7,13 @@
 
 #include "heed/io/session.h"
 #include "heed/loop/sinks.h"
-#include "heed/sim/pantilt.h"
 #include "heed/tracker/tracker.h"
 
-namespace heed::cli {
+namespace heed::app {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-// The simulated unit, advanced to the clock's time before each call.
-class ClockedSimPanTilt final : public PanTiltUnit {
- public:
-  explicit ClockedSimPanTilt(std::function<double()> clock_s)
-      : clock_s_(std::move(clock_s)), start_s_(clock_s_()) {}
-  PanTiltLimits Limits() const override { return unit_.Limits(); }
-  PanTiltState Read() override {
-    Sync();
-    return unit_.Read();
-  }
-  MoveResult MoveTo(double pan_rad, double tilt_rad) override {
-    Sync();
-    return unit_.MoveTo(pan_rad, tilt_rad);
-  }
-  void Stop() noexcept override { unit_.Stop(); }
-  std::string Describe() const override { return "sim-pantilt (wall clock)"; }
-
- private:
-  void Sync() { unit_.AdvanceTo(std::max(unit_.TimeS(), clock_s_() - start_s_)); }
-  std::function<double()> clock_s_;
-  double start_s_;
-  sim::SimulatedPanTilt unit_;
-};
 
 // The recording keeps the calibration it was rectified with (io/README.md).
 void CopyCalibration(const std::string& calibration_path, const std::string& record_dir) {
@@ -53,10 +28,6 @@ void CopyCalibration(const std::string& calibration_path, const std::string& rec
 }
 
 }  // namespace
-
-std::unique_ptr<PanTiltUnit> MakeClockedSimPanTilt(std::function<double()> clock_s) {
-  return std::make_unique<ClockedSimPanTilt>(std::move(clock_s));
-}
 
 LiveSummary RunLive(StereoCamera& camera, PanTiltUnit* pantilt, const LiveOptions& o,
                     const std::atomic<bool>& stop,
@@ -88,4 +59,4 @@ LiveSummary RunLive(StereoCamera& camera, PanTiltUnit* pantilt, const LiveOption
   return {ran.frames, recorder ? recorder->frames() : 0, ran.reason, ran.message};
 }
 
-}  // namespace heed::cli
+}  // namespace heed::app

@@ -14,13 +14,13 @@
 #include <optional>
 #include <string>
 
-#include "heed/cli/run.h"
+#include "heed/app/run.h"
 #include "heed/loop/sinks.h"
 #include "heed/scenes/scenario.h"
 #include "heed/tracker/geometry.h"
 #include "heed/tracker/params.h"
 
-namespace heed::cli {
+namespace heed::app {
 
 /// What a simulator session's run.json holds (io/README.md): the scenario as the run read it,
 /// with the run's seed and mode, and the tracker profile the run used (absent in sessions
@@ -68,4 +68,4 @@ TrackResult RunTrack(StereoCamera& source, std::int64_t total_frames, const Trac
                      const std::function<void(const loop::FrameEvent&)>& on_frame = {},
                      const std::atomic<bool>* stop = nullptr);
 
-}  // namespace heed::cli
+}  // namespace heed::app

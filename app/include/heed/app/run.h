@@ -20,7 +20,7 @@
 #include "heed/loop/scorer.h"
 #include "heed/tracker/ports.h"
 
-namespace heed::cli {
+namespace heed::app {
 
 using loop::RunResult;
 
@@ -64,4 +64,4 @@ RunResult RunScenario(const RunOptions& options);
 /// seed. A scenario without `seeds:`, or options.seed given, is one RunScenario into OUT.
 RunResult RunScenarioOverSeeds(const RunOptions& options);
 
-}  // namespace heed::cli
+}  // namespace heed::app

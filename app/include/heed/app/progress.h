@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-namespace heed::cli {
+namespace heed::app {
 
 class Progress final {
  public:
@@ -20,4 +20,4 @@ class Progress final {
   double last_shown_s_ = -1.0;
 };
 
-}  // namespace heed::cli
+}  // namespace heed::app

@@ -1,46 +1,27 @@
-// heed export-mcap (export_mcap.h): reads the session frame by frame through the same
+// mcap::ExportSession (export_session.h): reads the session frame by frame through the same
 // SessionReader as heed replay, pairs each frame with its outputs.jsonl line and ground truth,
-// and hands it to the MCAP run writer.
-#include "export_mcap.h"
-
-#include "heed/cli/replay.h"
+// and hands it to the run writer.
+#include "heed/mcap/export_session.h"
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <memory>
 #include <stdexcept>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
-#include "heed/io/json.h"
 #include "heed/io/session.h"
 #include "heed/io/tracker_output_json.h"
 #include "heed/mcap/run_writer.h"
-#include "heed/scenes/scenario.h"
-#include "heed/tracker/params_fields.h"
 #include "heed/tracker/stereo_matcher.h"
 
-namespace heed::cli {
+namespace heed::mcap {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-// What a simulator session's run.json tells: where the rig stood, the tracker parameters, and
-// the seed and mode (io/README.md).
-void ApplyRunJson(const fs::path& run_json, const io::SessionInfo& session, mcap::RunInfo* info) {
-  const cli::RunRecord record = cli::ReadRunRecord(run_json.string());
-  const scenes::Scenario& s = record.scenario;
-  info->params = MakeTrackerParams(s.tracker_params, record.tracker_profile);
-  info->X_WP = heed::X_WP(s.rig.position_W_mm.x(), s.rig.position_W_mm.y(),
-                          session.rig.base_height_mm, s.rig.yaw_rad);
-  info->metadata["scenario_path"] = s.path;
-  info->metadata["mode"] = s.mode;
-  info->metadata["seed"] = std::to_string(s.seed);
-}
 
 // The stored PNG files of every frame (frames.jsonl, already checked by SessionReader), so the
 // images go into the MCAP file as they are instead of being decoded and encoded again.
@@ -89,11 +70,11 @@ void CheckIsSession(const fs::path& dir) {
   }
 }
 
-ExportMcapSummary Export(const ExportMcapOptions& options) {
+ExportSummary Export(const ExportOptions& options) {
   const fs::path dir(options.session_dir);
   CheckIsSession(dir);
   io::SessionReader reader(options.session_dir);  // checks every line and image first
-  ExportMcapSummary summary;
+  ExportSummary summary;
 
   // The tracker's decisions, one line per session frame.
   fs::path outputs_path;
@@ -119,28 +100,33 @@ ExportMcapSummary Export(const ExportMcapOptions& options) {
     summary.outputs = outputs_path.string();
   }
 
-  mcap::RunInfo info;
+  RunInfo info;
   info.camera = reader.info().camera;
   info.rig = reader.info().rig;
   info.X_WP = heed::X_WP(0.0, 0.0, info.rig.base_height_mm, 0.0);
   info.metadata["source"] = reader.info().source;
   info.metadata["session"] = options.session_dir;
   if (!summary.outputs.empty()) info.metadata["outputs"] = summary.outputs;
-  if (fs::exists(dir / "run.json")) ApplyRunJson(dir / "run.json", reader.info(), &info);
+  if (options.run) {
+    const SessionRun& run = *options.run;
+    info.params = run.params;
+    info.X_WP = heed::X_WP(run.rig_x_mm, run.rig_y_mm, info.rig.base_height_mm, run.rig_yaw_rad);
+    for (const auto& [key, value] : run.metadata) info.metadata[key] = value;
+  }
 
   const std::vector<StoredImages> images = StoredImageFiles(dir);
   if (images.size() != reader.frame_count()) {
     throw std::runtime_error((dir / "frames.jsonl").string() + ": changed while being read");
   }
 
-  mcap::RunWriter writer;
+  RunWriter writer;
   writer.Open(options.file, info);
   // Depth for sessions without a stored disparity: the tracker's matcher at the tracker's offset.
   StereoMatcher matcher{StereoMatcherConfig{}};
   StereoFrame frame;
   cv::Mat left_grey, right_grey;
   for (std::size_t i = 0; reader.Grab(&frame); ++i) {
-    mcap::RunFrame f;
+    RunFrame f;
     f.frame = &frame;
     f.left_png = ReadBytes(images[i].left);
     if (!images[i].right.empty()) f.right_png = ReadBytes(images[i].right);
@@ -178,7 +164,7 @@ ExportMcapSummary Export(const ExportMcapOptions& options) {
 
 }  // namespace
 
-ExportMcapSummary ExportMcap(const ExportMcapOptions& options) {
+ExportSummary ExportSession(const ExportOptions& options) {
   try {
     return Export(options);
   } catch (...) {
@@ -188,25 +174,4 @@ ExportMcapSummary ExportMcap(const ExportMcapOptions& options) {
   }
 }
 
-void AddExportMcapCommand(CLI::App& app, cmd::Commands& commands) {
-  auto options = std::make_shared<ExportMcapOptions>();
-  auto* cmd = app.add_subcommand(
-      "export-mcap", "Write a session (and a run's outputs) as an MCAP file for Foxglove");
-  cmd->add_option("SESSION", options->session_dir, "Session folder (io/README.md)")->required();
-  cmd->add_option("FILE", options->file, "MCAP file to write")->required();
-  cmd->add_option("--run", options->run_dir,
-                  "A run's --out folder whose outputs.jsonl to include (default: SESSION's own "
-                  "outputs.jsonl, if any)");
-  commands.Add(cmd, [options] {
-    const ExportMcapSummary s = ExportMcap(*options);
-    std::printf(
-        "wrote %s: %lld frames, %llu messages on %u channels in %u chunks; tracker outputs: "
-        "%s; ground truth: %s\n",
-        options->file.c_str(), static_cast<long long>(s.frames),
-        static_cast<unsigned long long>(s.messages), s.channels, s.chunks,
-        s.outputs.empty() ? "none" : s.outputs.c_str(), s.ground_truth ? "yes" : "none");
-    return 0;
-  });
-}
-
-}  // namespace heed::cli
+}  // namespace heed::mcap

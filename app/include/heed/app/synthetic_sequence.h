@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string>
 
-namespace heed::cli {
+namespace heed::app {
 
 struct SyntheticSequenceOptions {
   double duration_s = 8.0;
@@ -27,4 +27,4 @@ struct SyntheticSequenceOptions {
 /// Throws std::runtime_error naming the file when an input cannot be read.
 int WriteSyntheticSequence(const std::string& dir, const SyntheticSequenceOptions& options);
 
-}  // namespace heed::cli
+}  // namespace heed::app

@@ -1,4 +1,4 @@
-#include "heed/cli/run.h"
+#include "heed/app/run.h"
 
 #include <cmath>
 #include <filesystem>
@@ -6,13 +6,13 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "heed/cli/live.h"
+#include "heed/app/live.h"
 #include "heed/loop/sinks.h"
 #include "heed/scenes/scenario.h"
 #include "heed/sim/scenario_world.h"
 #include "heed/tracker/params_fields.h"
 
-namespace heed::cli {
+namespace heed::app {
 
 namespace fs = std::filesystem;
 
@@ -122,4 +122,4 @@ RunResult RunScenarioOverSeeds(const RunOptions& options) {
   return loop::WriteOverSeeds(s, runs, options.out_dir);
 }
 
-}  // namespace heed::cli
+}  // namespace heed::app

@@ -9,13 +9,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "heed/cli/live.h"
-#include "heed/cli/replay.h"
-#include "heed/cli/run.h"
+#include "heed/app/live.h"
+#include "heed/app/replay.h"
+#include "heed/app/run.h"
 #include "heed/sim/pantilt.h"
-#include "temp_files.h"
+#include "../app/temp_files.h"
 
-namespace heed::cli {
+namespace heed::app {
 namespace {
 
 namespace fs = std::filesystem;
@@ -280,4 +280,4 @@ TEST(ReplayTest, ClockedSimPanTiltFollowsItsClock) {
 }
 
 }  // namespace
-}  // namespace heed::cli
+}  // namespace heed::app

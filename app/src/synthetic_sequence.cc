@@ -1,4 +1,4 @@
-#include "heed/cli/synthetic_sequence.h"
+#include "heed/app/synthetic_sequence.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +12,7 @@
 
 #include "heed/io/session.h"
 
-namespace heed::cli {
+namespace heed::app {
 
 namespace {
 
@@ -141,8 +141,8 @@ int WriteSyntheticSequence(const std::string& dir, const SyntheticSequenceOption
   const double walk_speed_mm_s = 250.0, start_x_mm = -500.0, stop_x_mm = 0.0;
   const double head_z_mm = 1800.0, head_y_mm = -150.0;
   for (int i = 0; i < frames; ++i) {
-    const double t = i / o.frame_rate_hz;
-    const double head_x_mm = std::min(stop_x_mm, start_x_mm + walk_speed_mm_s * t);
+    const double t_s = i / o.frame_rate_hz;
+    const double head_x_mm = std::min(stop_x_mm, start_x_mm + walk_speed_mm_s * t_s);
     // Layers: wall at 3.5 m covering the view, body below the head, the head.
     std::vector<Layer> layers = {
         {3500.0, -2500, -2000, 2500, 2000, false, &wall, {}},
@@ -164,7 +164,7 @@ int WriteSyntheticSequence(const std::string& dir, const SyntheticSequenceOption
          {}},
     };
     StereoFrame frame;
-    frame.timestamp_s = t;
+    frame.timestamp_s = t_s;
     frame.camera = cam;
     cv::Mat disparity;
     Render(cam, layers, 0.0, &frame.left_bgr, &disparity);
@@ -176,7 +176,7 @@ int WriteSyntheticSequence(const std::string& dir, const SyntheticSequenceOption
     const Eigen::Vector2d tl = cam.Project(p_LoH_L + Eigen::Vector3d(-70, -84, 0));
     const Eigen::Vector2d br = cam.Project(p_LoH_L + Eigen::Vector3d(70, 84, 0));
     const nlohmann::json gt = {
-        {"t_s", t},
+        {"t_s", t_s},
         {"people",
          {{{"id", 1},
            {"intent", head_x_mm >= stop_x_mm},
@@ -187,4 +187,4 @@ int WriteSyntheticSequence(const std::string& dir, const SyntheticSequenceOption
   return frames;
 }
 
-}  // namespace heed::cli
+}  // namespace heed::app

@@ -14,7 +14,7 @@
 #include "heed/tracker/params.h"
 #include "heed/tracker/ports.h"
 
-namespace heed::cli {
+namespace heed::app {
 
 struct LiveOptions {
   std::string out_dir = "out/live";  ///< outputs.jsonl
@@ -62,4 +62,4 @@ class PanTiltGuard final {
 /// (seconds, monotonic): what `--pantilt sim` gives a real camera to drive.
 std::unique_ptr<PanTiltUnit> MakeClockedSimPanTilt(std::function<double()> clock_s);
 
-}  // namespace heed::cli
+}  // namespace heed::app

@@ -1,4 +1,4 @@
-#include "heed/cli/batch.h"
+#include "heed/app/batch.h"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -16,13 +16,13 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "heed/cli/run.h"
+#include "heed/app/run.h"
 #include "heed/loop/scorer.h"
 #include "heed/scoring/policy.h"
 
 extern char** environ;
 
-namespace heed::cli {
+namespace heed::app {
 
 namespace fs = std::filesystem;
 
@@ -247,4 +247,4 @@ std::vector<BatchRow> RunBatch(const BatchOptions& o) {
   return rows;
 }
 
-}  // namespace heed::cli
+}  // namespace heed::app

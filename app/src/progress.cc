@@ -1,11 +1,11 @@
-#include "heed/cli/progress.h"
+#include "heed/app/progress.h"
 
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
 
-namespace heed::cli {
+namespace heed::app {
 
 Progress::Progress(std::string label)
     : label_(std::move(label)), enabled_(isatty(STDERR_FILENO) == 1) {}
@@ -31,4 +31,4 @@ void Progress::Finish() {
   if (enabled_ && last_shown_s_ >= 0) std::fprintf(stderr, "\n");
 }
 
-}  // namespace heed::cli
+}  // namespace heed::app
