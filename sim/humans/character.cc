@@ -373,10 +373,15 @@ cv::Mat DecodeEmbedded(const aiTexture* t, const std::string& model, const std::
 
 }  // namespace
 
-std::unique_ptr<Character> Character::Load(const std::string& path,
-                                           const CharacterLoadOptions& opt) {
-  opt.Validate();
-  namespace fs = std::filesystem;
+namespace {
+
+namespace fs = std::filesystem;
+using NodeIndex = std::map<std::string, int>;             // first node of a name
+using Instances = std::vector<std::pair<int, unsigned>>;  // (node, mesh)
+
+// The file, read by assimp; every way it can fail names the path and what is wrong.
+const aiScene* ReadScene(Assimp::Importer& importer, const std::string& path,
+                         const std::string& ext) {
   std::error_code ec;
   if (!fs::exists(path, ec)) {
     throw std::runtime_error("Character::Load: cannot open '" + path + "': no such file");
@@ -387,8 +392,6 @@ std::unique_ptr<Character> Character::Load(const std::string& path,
   if (!std::ifstream(path, std::ios::binary)) {
     throw std::runtime_error("Character::Load: cannot read '" + path + "' (permission denied?)");
   }
-  const std::string ext = Lower(fs::path(path).extension().string());
-  Assimp::Importer importer;
   if (ext.empty() || !importer.IsExtensionSupported(ext)) {
     std::string list;
     importer.GetExtensionList(list);
@@ -404,34 +407,31 @@ std::unique_ptr<Character> Character::Load(const std::string& path,
     throw std::runtime_error("Character::Load: assimp could not read '" + path +
                              "': " + importer.GetErrorString());
   }
-  auto impl = std::make_unique<Impl>();
-  Impl& m = *impl;
-  m.path = path;
+  return sc;
+}
 
-  // Nodes, depth first; remember which meshes each instantiates.
-  std::vector<std::pair<int, unsigned>> instances;  // (node, mesh)
-  std::map<std::string, int> node_by_name;          // first node of a name
-  {
-    std::vector<std::pair<const aiNode*, int>> stack = {{sc->mRootNode, -1}};
-    while (!stack.empty()) {
-      auto [n, parent] = stack.back();
-      stack.pop_back();
-      Impl::Node node;
-      node.name = n->mName.C_Str();
-      node.parent = parent;
-      node.bind_local = ToEigen(n->mTransformation);
-      aiVector3D s, p;
-      aiQuaternion r;
-      n->mTransformation.Decompose(s, r, p);
-      node.t = Vec3(p.x, p.y, p.z);
-      node.s = Vec3(s.x, s.y, s.z);
-      node.r = Quat(r.w, r.x, r.y, r.z).normalized();
-      const int index = static_cast<int>(m.nodes.size());
-      m.nodes.push_back(node);
-      node_by_name.emplace(node.name, index);
-      for (unsigned i = 0; i < n->mNumMeshes; ++i) instances.push_back({index, n->mMeshes[i]});
-      for (unsigned c = n->mNumChildren; c-- > 0;) stack.push_back({n->mChildren[c], index});
-    }
+// Nodes, depth first; returns which meshes each instantiates.
+Instances ReadNodes(const aiScene* sc, Character::Impl& m, NodeIndex* node_by_name) {
+  Instances instances;
+  std::vector<std::pair<const aiNode*, int>> stack = {{sc->mRootNode, -1}};
+  while (!stack.empty()) {
+    auto [n, parent] = stack.back();
+    stack.pop_back();
+    Character::Impl::Node node;
+    node.name = n->mName.C_Str();
+    node.parent = parent;
+    node.bind_local = ToEigen(n->mTransformation);
+    aiVector3D s, p;
+    aiQuaternion r;
+    n->mTransformation.Decompose(s, r, p);
+    node.t = Vec3(p.x, p.y, p.z);
+    node.s = Vec3(s.x, s.y, s.z);
+    node.r = Quat(r.w, r.x, r.y, r.z).normalized();
+    const int index = static_cast<int>(m.nodes.size());
+    m.nodes.push_back(node);
+    node_by_name->emplace(node.name, index);
+    for (unsigned i = 0; i < n->mNumMeshes; ++i) instances.push_back({index, n->mMeshes[i]});
+    for (unsigned c = n->mNumChildren; c-- > 0;) stack.push_back({n->mChildren[c], index});
   }
   m.bind_global.resize(m.nodes.size());
   m.is_bone.assign(m.nodes.size(), false);
@@ -440,118 +440,148 @@ std::unique_ptr<Character> Character::Load(const std::string& path,
                            ? m.nodes[i].bind_local
                            : m.bind_global[m.nodes[i].parent] * m.nodes[i].bind_local;
   }
+  return instances;
+}
 
-  // Meshes: vertices in the scene frame via skinning influences (bones, or the mesh's node).
-  std::map<std::pair<int, std::string>, int> influence_index;  // (node, offset key) -> index
-  auto influence = [&](int node, const Affine& offset) {
+// Skinning influences (a node and its offset matrix), shared by every mesh that uses one.
+class InfluenceTable {
+ public:
+  explicit InfluenceTable(Character::Impl& m) : m_(m) {}
+  int Get(int node, const Affine& offset) {
     std::ostringstream key;
     key.precision(9);
     key << offset.matrix();
     const auto k = std::make_pair(node, key.str());
-    const auto it = influence_index.find(k);
-    if (it != influence_index.end()) return it->second;
-    m.influences.push_back({node, offset});
-    const int i = static_cast<int>(m.influences.size() - 1);
-    influence_index.emplace(k, i);
+    const auto it = index_.find(k);
+    if (it != index_.end()) return it->second;
+    m_.influences.push_back({node, offset});
+    const int i = static_cast<int>(m_.influences.size() - 1);
+    index_.emplace(k, i);
     return i;
-  };
+  }
+
+ private:
+  Character::Impl& m_;
+  std::map<std::pair<int, std::string>, int> index_;  // (node, offset key) -> index
+};
+
+// One mesh's vertices in the scene frame, its uvs and triangles, and its skinning weights
+// (bones, or the mesh's node).
+Character::Impl::Skin ReadSkin(const aiMesh* am, int node, const NodeIndex& node_by_name,
+                               const std::string& path, Character::Impl& m,
+                               InfluenceTable& influences, Mesh* mesh) {
+  Character::Impl::Skin skin;
+  skin.pos.resize(am->mNumVertices);
+  skin.nrm.resize(am->mNumVertices);
+  for (unsigned v = 0; v < am->mNumVertices; ++v) {
+    skin.pos[v] = Eigen::Vector3f(am->mVertices[v].x, am->mVertices[v].y, am->mVertices[v].z);
+    skin.nrm[v] = am->mNormals
+                      ? Eigen::Vector3f(am->mNormals[v].x, am->mNormals[v].y, am->mNormals[v].z)
+                      : Eigen::Vector3f::UnitZ();
+  }
+  if (am->mTextureCoords[0]) {
+    mesh->uvs.resize(am->mNumVertices);
+    for (unsigned v = 0; v < am->mNumVertices; ++v) {
+      mesh->uvs[v] = Eigen::Vector2f(am->mTextureCoords[0][v].x, am->mTextureCoords[0][v].y);
+    }
+  }
+  for (unsigned f = 0; f < am->mNumFaces; ++f) {
+    const aiFace& face = am->mFaces[f];
+    if (face.mNumIndices != 3) continue;
+    mesh->indices.insert(mesh->indices.end(), face.mIndices, face.mIndices + 3);
+  }
+  // Weights per vertex (any number), normalised; unweighted vertices follow the mesh's node.
+  std::vector<std::vector<std::pair<int, float>>> per_vertex(am->mNumVertices);
+  for (unsigned b = 0; b < am->mNumBones; ++b) {
+    const aiBone* bone = am->mBones[b];
+    const auto it = node_by_name.find(bone->mName.C_Str());
+    if (it == node_by_name.end()) {
+      throw std::runtime_error("Character::Load: '" + path + "': bone '" + bone->mName.C_Str() +
+                               "' of mesh '" + am->mName.C_Str() + "' has no node");
+    }
+    m.has_skeleton = true;
+    m.is_bone[it->second] = true;
+    const int inf = influences.Get(it->second, ToEigen(bone->mOffsetMatrix));
+    for (unsigned k = 0; k < bone->mNumWeights; ++k) {
+      const aiVertexWeight& vw = bone->mWeights[k];
+      if (vw.mWeight > 0 && vw.mVertexId < am->mNumVertices) {
+        per_vertex[vw.mVertexId].push_back({inf, vw.mWeight});
+      }
+    }
+  }
+  int rigid = -1;  // created only if some vertex needs it
+  skin.start.push_back(0);
+  for (auto& list : per_vertex) {
+    float total = 0;
+    for (const auto& [i, w] : list) total += w;
+    if (total <= 0) {
+      if (rigid < 0) rigid = influences.Get(node, Affine::Identity());
+      list = {{rigid, 1.0f}};
+      total = 1;
+    }
+    for (const auto& [i, w] : list) {
+      skin.inf.push_back(static_cast<std::uint32_t>(i));
+      skin.w.push_back(w / total);
+    }
+    skin.start.push_back(static_cast<std::uint32_t>(skin.inf.size()));
+  }
+  return skin;
+}
+
+// Material: base colour and texture (decoded once per material).
+void ReadMaterial(const aiScene* sc, const aiMesh* am, const std::string& path,
+                  std::map<unsigned, std::shared_ptr<const cv::Mat>>* textures, Mesh* mesh) {
+  if (am->mMaterialIndex >= sc->mNumMaterials) return;
+  const aiMaterial* mat = sc->mMaterials[am->mMaterialIndex];
+  aiColor4D c;
+  if (mat->Get(AI_MATKEY_BASE_COLOR, c) == AI_SUCCESS ||
+      mat->Get(AI_MATKEY_COLOR_DIFFUSE, c) == AI_SUCCESS) {
+    mesh->material.base_colour_rgb = Eigen::Vector3f(c.r, c.g, c.b);
+  }
+  // glTF's doubleSided (assimp's TWOSIDED; false by glTF's default): cull back faces only
+  // when the file says so, as glTF asks. Formats without the key stay double-sided.
+  int two_sided = 1;
+  if (mat->Get(AI_MATKEY_TWOSIDED, two_sided) == AI_SUCCESS)
+    mesh->material.double_sided = two_sided != 0;
+  aiString tex;
+  if (mat->GetTexture(aiTextureType_BASE_COLOR, 0, &tex) != AI_SUCCESS &&
+      mat->GetTexture(aiTextureType_DIFFUSE, 0, &tex) != AI_SUCCESS) {
+    return;
+  }
+  auto& cached = (*textures)[am->mMaterialIndex];
+  if (!cached) {
+    const std::string name = tex.C_Str();
+    if (const aiTexture* et = sc->GetEmbeddedTexture(tex.C_Str())) {
+      cached = std::make_shared<const cv::Mat>(DecodeEmbedded(et, path, name));
+    } else {
+      const fs::path file = fs::path(path).parent_path() / name;
+      const cv::Mat bgr = cv::imread(file.string(), cv::IMREAD_COLOR);
+      if (bgr.empty()) {
+        throw std::runtime_error("Character::Load: '" + path + "': cannot read texture '" +
+                                 file.string() + "' (missing or not an image)");
+      }
+      cv::Mat rgb;
+      cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+      cached = std::make_shared<const cv::Mat>(std::move(rgb));
+    }
+  }
+  mesh->material.texture_rgb = cached;
+}
+
+// Meshes: every triangle mesh a node instantiates, as a skin and a bind mesh. Returns the
+// source mesh of each.
+std::vector<const aiMesh*> ReadMeshes(const aiScene* sc, const Instances& instances,
+                                      const NodeIndex& node_by_name, const std::string& path,
+                                      Character::Impl& m) {
+  InfluenceTable influences(m);
   std::map<unsigned, std::shared_ptr<const cv::Mat>> textures;  // by material index
   std::vector<const aiMesh*> src_meshes;
   for (const auto& [node, mi] : instances) {
     const aiMesh* am = sc->mMeshes[mi];
     if (!(am->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) || am->mNumVertices == 0) continue;
-    Impl::Skin skin;
     Mesh mesh;
-    skin.pos.resize(am->mNumVertices);
-    skin.nrm.resize(am->mNumVertices);
-    for (unsigned v = 0; v < am->mNumVertices; ++v) {
-      skin.pos[v] = Eigen::Vector3f(am->mVertices[v].x, am->mVertices[v].y, am->mVertices[v].z);
-      skin.nrm[v] = am->mNormals
-                        ? Eigen::Vector3f(am->mNormals[v].x, am->mNormals[v].y, am->mNormals[v].z)
-                        : Eigen::Vector3f::UnitZ();
-    }
-    if (am->mTextureCoords[0]) {
-      mesh.uvs.resize(am->mNumVertices);
-      for (unsigned v = 0; v < am->mNumVertices; ++v) {
-        mesh.uvs[v] = Eigen::Vector2f(am->mTextureCoords[0][v].x, am->mTextureCoords[0][v].y);
-      }
-    }
-    for (unsigned f = 0; f < am->mNumFaces; ++f) {
-      const aiFace& face = am->mFaces[f];
-      if (face.mNumIndices != 3) continue;
-      mesh.indices.insert(mesh.indices.end(), face.mIndices, face.mIndices + 3);
-    }
-    // Weights per vertex (any number), normalised; unweighted vertices follow the mesh's node.
-    std::vector<std::vector<std::pair<int, float>>> per_vertex(am->mNumVertices);
-    for (unsigned b = 0; b < am->mNumBones; ++b) {
-      const aiBone* bone = am->mBones[b];
-      const auto it = node_by_name.find(bone->mName.C_Str());
-      if (it == node_by_name.end()) {
-        throw std::runtime_error("Character::Load: '" + path + "': bone '" + bone->mName.C_Str() +
-                                 "' of mesh '" + am->mName.C_Str() + "' has no node");
-      }
-      m.has_skeleton = true;
-      m.is_bone[it->second] = true;
-      const int inf = influence(it->second, ToEigen(bone->mOffsetMatrix));
-      for (unsigned k = 0; k < bone->mNumWeights; ++k) {
-        const aiVertexWeight& vw = bone->mWeights[k];
-        if (vw.mWeight > 0 && vw.mVertexId < am->mNumVertices) {
-          per_vertex[vw.mVertexId].push_back({inf, vw.mWeight});
-        }
-      }
-    }
-    int rigid = -1;  // created only if some vertex needs it
-    skin.start.push_back(0);
-    for (auto& list : per_vertex) {
-      float total = 0;
-      for (const auto& [i, w] : list) total += w;
-      if (total <= 0) {
-        if (rigid < 0) rigid = influence(node, Affine::Identity());
-        list = {{rigid, 1.0f}};
-        total = 1;
-      }
-      for (const auto& [i, w] : list) {
-        skin.inf.push_back(static_cast<std::uint32_t>(i));
-        skin.w.push_back(w / total);
-      }
-      skin.start.push_back(static_cast<std::uint32_t>(skin.inf.size()));
-    }
-    // Material: base colour and texture.
-    if (am->mMaterialIndex < sc->mNumMaterials) {
-      const aiMaterial* mat = sc->mMaterials[am->mMaterialIndex];
-      aiColor4D c;
-      if (mat->Get(AI_MATKEY_BASE_COLOR, c) == AI_SUCCESS ||
-          mat->Get(AI_MATKEY_COLOR_DIFFUSE, c) == AI_SUCCESS) {
-        mesh.material.base_colour_rgb = Eigen::Vector3f(c.r, c.g, c.b);
-      }
-      // glTF's doubleSided (assimp's TWOSIDED; false by glTF's default): cull back faces only
-      // when the file says so, as glTF asks. Formats without the key stay double-sided.
-      int two_sided = 1;
-      if (mat->Get(AI_MATKEY_TWOSIDED, two_sided) == AI_SUCCESS)
-        mesh.material.double_sided = two_sided != 0;
-      aiString tex;
-      if (mat->GetTexture(aiTextureType_BASE_COLOR, 0, &tex) == AI_SUCCESS ||
-          mat->GetTexture(aiTextureType_DIFFUSE, 0, &tex) == AI_SUCCESS) {
-        auto& cached = textures[am->mMaterialIndex];
-        if (!cached) {
-          const std::string name = tex.C_Str();
-          if (const aiTexture* et = sc->GetEmbeddedTexture(tex.C_Str())) {
-            cached = std::make_shared<const cv::Mat>(DecodeEmbedded(et, path, name));
-          } else {
-            const fs::path file = fs::path(path).parent_path() / name;
-            const cv::Mat bgr = cv::imread(file.string(), cv::IMREAD_COLOR);
-            if (bgr.empty()) {
-              throw std::runtime_error("Character::Load: '" + path + "': cannot read texture '" +
-                                       file.string() + "' (missing or not an image)");
-            }
-            cv::Mat rgb;
-            cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
-            cached = std::make_shared<const cv::Mat>(std::move(rgb));
-          }
-        }
-        mesh.material.texture_rgb = cached;
-      }
-    }
+    Character::Impl::Skin skin = ReadSkin(am, node, node_by_name, path, m, influences, &mesh);
+    ReadMaterial(sc, am, path, &textures, &mesh);
     m.skins.push_back(std::move(skin));
     m.bind_M.push_back(std::move(mesh));
     src_meshes.push_back(am);
@@ -559,8 +589,12 @@ std::unique_ptr<Character> Character::Load(const std::string& path,
   if (m.skins.empty()) {
     throw std::runtime_error("Character::Load: '" + path + "' has no triangle meshes");
   }
+  return src_meshes;
+}
 
-  // Special joints.
+// Special joints: head, right hand, torso.
+void FindJoints(const CharacterLoadOptions& opt, const NodeIndex& node_by_name,
+                const std::string& path, Character::Impl& m) {
   const std::vector<bool>& bone_used = m.is_bone;
   auto find = [&](const std::string& explicit_name, const char* what,
                   const std::function<bool(const std::string&)>& match) {
@@ -601,10 +635,15 @@ std::unique_ptr<Character> Character::Load(const std::string& path,
       m.torso = m.nodes[m.torso].parent;
     }
   }
+}
 
-  // File axes -> M: x forward, y left (= up x forward), z up.
+bool IsGltf(const std::string& ext) { return ext == ".gltf" || ext == ".glb" || ext == ".vrm"; }
+
+// File axes -> M: x forward, y left (= up x forward), z up. Sets m.R_MS.
+void OrientFileAxes(const aiScene* sc, const std::string& ext, const CharacterLoadOptions& opt,
+                    const std::string& path, Character::Impl& m) {
   Vec3 up = AxisVector(opt.up_axis), fwd = AxisVector(opt.forward_axis);
-  const bool gltf = ext == ".gltf" || ext == ".glb" || ext == ".vrm";
+  const bool gltf = IsGltf(ext);
   double axis = 0, sign = 1;
   if (up.isZero()) {
     up = Vec3::UnitY();
@@ -630,10 +669,14 @@ std::unique_ptr<Character> Character::Load(const std::string& path,
   m.R_MS.row(0) = fwd.transpose();
   m.R_MS.row(1) = up.cross(fwd).transpose();
   m.R_MS.row(2) = up.transpose();
+}
+
+// File units -> mm: the option, else what the format says.
+double FileScaleToMm(const aiScene* sc, const std::string& ext, const CharacterLoadOptions& opt) {
   double scale = opt.scale_to_mm;
   if (scale <= 0) {
     double unit = 0;
-    if (gltf || ext == ".dae" || ext == ".zae") {
+    if (IsGltf(ext) || ext == ".dae" || ext == ".zae") {
       scale = 1000.0;  // metres (assimp applies COLLADA's <unit>)
     } else if (ext == ".fbx") {
       scale = Meta(sc, "UnitScaleFactor", &unit) && unit > 0 ? 10.0 * unit : 10.0;  // cm
@@ -641,27 +684,40 @@ std::unique_ptr<Character> Character::Load(const std::string& path,
       scale = 1.0;
     }
   }
+  return scale;
+}
 
-  // Rest-pose vertices in the scene frame: skinned with the nodes' own transforms (what Pose()
-  // gives for an empty pose; for consistent files this is the bind pose).
+// Rest-pose vertices in the scene frame: skinned with the nodes' own transforms (what Pose()
+// gives for an empty pose; for consistent files this is the bind pose).
+std::vector<std::vector<Vec3>> RestVerticesS(const Character::Impl& m) {
   std::vector<std::vector<Vec3>> rest_S(m.skins.size());
-  {
-    std::vector<Affine> K(m.influences.size());
-    for (std::size_t i = 0; i < K.size(); ++i) {
-      K[i] = m.bind_global[m.influences[i].node] * m.influences[i].offset;
-    }
-    for (std::size_t k = 0; k < m.skins.size(); ++k) {
-      const Impl::Skin& s = m.skins[k];
-      rest_S[k].resize(s.pos.size());
-      for (std::size_t v = 0; v < s.pos.size(); ++v) {
-        Vec3 p = Vec3::Zero();
-        for (std::uint32_t i = s.start[v]; i < s.start[v + 1]; ++i) {
-          p += s.w[i] * (K[s.inf[i]] * s.pos[v].cast<double>());
-        }
-        rest_S[k][v] = p;
+  std::vector<Affine> K(m.influences.size());
+  for (std::size_t i = 0; i < K.size(); ++i) {
+    K[i] = m.bind_global[m.influences[i].node] * m.influences[i].offset;
+  }
+  for (std::size_t k = 0; k < m.skins.size(); ++k) {
+    const Character::Impl::Skin& s = m.skins[k];
+    rest_S[k].resize(s.pos.size());
+    for (std::size_t v = 0; v < s.pos.size(); ++v) {
+      Vec3 p = Vec3::Zero();
+      for (std::uint32_t i = s.start[v]; i < s.start[v + 1]; ++i) {
+        p += s.w[i] * (K[s.inf[i]] * s.pos[v].cast<double>());
       }
+      rest_S[k][v] = p;
     }
   }
+  return rest_S;
+}
+
+// Where the model stands in M: scaled (to target_height_mm when asked) and put on the floor
+// between its feet. Sets m.X_MS and m.bind_height_mm.
+struct Placement {
+  Eigen::AlignedBox3d box;  // the rest pose, scaled and rotated into M, before the offset
+  Vec3 offset = Vec3::Zero();
+};
+Placement Place(const CharacterLoadOptions& opt, const std::string& path, double scale,
+                Character::Impl& m) {
+  const std::vector<std::vector<Vec3>> rest_S = RestVerticesS(m);
   auto bind_vertices = [&](double s) {
     Eigen::AlignedBox3d box;
     const Eigen::Matrix3d R = s * m.R_MS;
@@ -670,7 +726,9 @@ std::unique_ptr<Character> Character::Load(const std::string& path,
     }
     return box;
   };
-  Eigen::AlignedBox3d box = bind_vertices(scale);
+  Placement place;
+  Eigen::AlignedBox3d& box = place.box;
+  box = bind_vertices(scale);
   if (opt.target_height_mm > 0) {
     const double h = box.sizes().z();
     if (!(h > 0)) {
@@ -680,7 +738,6 @@ std::unique_ptr<Character> Character::Load(const std::string& path,
     scale *= opt.target_height_mm / h;
     box = bind_vertices(scale);
   }
-  Vec3 offset = Vec3::Zero();
   if (opt.place_on_floor) {
     int foot_l = -1, foot_r = -1;
     for (std::size_t i = 0; i < m.nodes.size(); ++i) {
@@ -694,12 +751,16 @@ std::unique_ptr<Character> Character::Load(const std::string& path,
       const Affine X = Affine(Eigen::Scaling(scale) * m.R_MS);
       c = 0.5 * (X * m.bind_global[foot_l].translation() + X * m.bind_global[foot_r].translation());
     }
-    offset = Vec3(-c.x(), -c.y(), -box.min().z());
+    place.offset = Vec3(-c.x(), -c.y(), -box.min().z());
   }
-  m.X_MS = Eigen::Translation3d(offset) * Affine(Eigen::Scaling(scale) * m.R_MS);
-  m.bind_height_mm = box.max().z() + offset.z();
+  m.X_MS = Eigen::Translation3d(place.offset) * Affine(Eigen::Scaling(scale) * m.R_MS);
+  m.bind_height_mm = box.max().z() + place.offset.z();
+  return place;
+}
 
-  // Parts: props by name; head if >= 90 % of the weight is on the head's subtree.
+// Parts: props by name; head if >= 90 % of the weight is on the head's subtree. Returns the
+// mesh that is the head (-1: none).
+int AssignParts(const std::vector<const aiMesh*>& src_meshes, Character::Impl& m) {
   std::vector<bool> in_head(m.nodes.size(), false);
   for (std::size_t i = 0; i < m.nodes.size(); ++i) {
     in_head[i] =
@@ -727,21 +788,13 @@ std::unique_ptr<Character> Character::Load(const std::string& path,
     m.parts.push_back(part);
     m.mesh_names.push_back(src_meshes[k]->mName.C_Str());
   }
+  return head_mesh;
+}
 
-  // Bind meshes: the rest pose in M.
-  {
-    std::vector<Mesh> rest;
-    Impl& mi = m;
-    Character probe(std::move(impl));
-    probe.Pose(CharacterPose{}, &rest, nullptr);
-    impl = std::move(probe.impl_);
-    for (std::size_t k = 0; k < rest.size(); ++k) {
-      mi.bind_M[k].positions_M_mm = std::move(rest[k].positions_M_mm);
-      mi.bind_M[k].normals_M = std::move(rest[k].normals_M);
-    }
-  }
-
-  // Head keypoints: "kp_*" nodes (the generator writes them), else from the head's bind box.
+// Head keypoints: "kp_*" nodes (the generator writes them), else from the head's bind box; the
+// palm likewise.
+void FindKeypoints(const NodeIndex& node_by_name, int head_mesh, const Placement& place,
+                   Character::Impl& m) {
   const Affine X_MH = m.head >= 0 ? Affine(m.X_MS * m.bind_global[m.head]) : Affine::Identity();
   if (m.head >= 0) {
     m.Rb_head_M = m.R_MS * RotationOf(m.bind_global[m.head].linear());
@@ -787,18 +840,21 @@ std::unique_ptr<Character> Character::Load(const std::string& path,
   m.kp_chin = X_HM * chin;
   m.kp_crown = X_HM * crown;
   Vec3 palm;
+  const Eigen::AlignedBox3d& box = place.box;
   if (m.hand_r >= 0 && kp("kp_hand_r_palm", &palm)) {
     m.kp_palm = Affine(m.X_MS * m.bind_global[m.hand_r]).inverse() * palm;
     m.palm_in_hand_frame = true;
   } else if (m.hand_r < 0) {
     m.kp_palm =
-        Vec3(box.center().x() + offset.x(), -0.25 * box.sizes().y(), 0.45 * m.bind_height_mm);
+        Vec3(box.center().x() + place.offset.x(), -0.25 * box.sizes().y(), 0.45 * m.bind_height_mm);
   }
+}
 
-  // Clips.
+// Clips: every animation's channels on the nodes it names, under unique names.
+void ReadClips(const aiScene* sc, const NodeIndex& node_by_name, Character::Impl& m) {
   for (unsigned a = 0; a < sc->mNumAnimations; ++a) {
     const aiAnimation* an = sc->mAnimations[a];
-    Impl::Clip clip;
+    Character::Impl::Clip clip;
     clip.name = an->mName.length ? an->mName.C_Str() : "clip" + std::to_string(a);
     clip.ticks_per_s = an->mTicksPerSecond > 0 ? an->mTicksPerSecond : 25.0;
     clip.duration_s = an->mDuration / clip.ticks_per_s;
@@ -806,7 +862,7 @@ std::unique_ptr<Character> Character::Load(const std::string& path,
       const aiNodeAnim* na = an->mChannels[c2];
       const auto it = node_by_name.find(na->mNodeName.C_Str());
       if (it == node_by_name.end()) continue;  // animates nothing we have
-      Impl::Channel ch;
+      Character::Impl::Channel ch;
       for (unsigned k = 0; k < na->mNumPositionKeys; ++k) {
         const auto& key = na->mPositionKeys[k];
         ch.tp.push_back(key.mTime);
@@ -826,13 +882,54 @@ std::unique_ptr<Character> Character::Load(const std::string& path,
     }
     // Unique names (a file may repeat one).
     std::string base = clip.name;
-    for (int n = 2; std::any_of(m.clips.begin(), m.clips.end(),
-                                [&](const Impl::Clip& c3) { return c3.name == clip.name; });
+    for (int n = 2;
+         std::any_of(m.clips.begin(), m.clips.end(),
+                     [&](const Character::Impl::Clip& c3) { return c3.name == clip.name; });
          ++n) {
       clip.name = base + "#" + std::to_string(n);
     }
     m.clips.push_back(std::move(clip));
   }
+}
+
+}  // namespace
+
+// Loading is a pipeline of stages over the assimp scene, each filling part of Impl: the scene,
+// nodes, meshes (skins, materials), special joints, file axes and scale, placement in M, parts,
+// the bind meshes (the rest pose posed once), keypoints, clips.
+std::unique_ptr<Character> Character::Load(const std::string& path,
+                                           const CharacterLoadOptions& opt) {
+  opt.Validate();
+  const std::string ext = Lower(fs::path(path).extension().string());
+  Assimp::Importer importer;
+  const aiScene* sc = ReadScene(importer, path, ext);
+  auto impl = std::make_unique<Impl>();
+  Impl& m = *impl;
+  m.path = path;
+
+  NodeIndex node_by_name;
+  const Instances instances = ReadNodes(sc, m, &node_by_name);
+  const std::vector<const aiMesh*> src_meshes = ReadMeshes(sc, instances, node_by_name, path, m);
+  FindJoints(opt, node_by_name, path, m);
+  OrientFileAxes(sc, ext, opt, path, m);
+  const Placement place = Place(opt, path, FileScaleToMm(sc, ext, opt), m);
+  const int head_mesh = AssignParts(src_meshes, m);
+
+  // Bind meshes: the rest pose in M.
+  {
+    std::vector<Mesh> rest;
+    Impl& mi = m;
+    Character probe(std::move(impl));
+    probe.Pose(CharacterPose{}, &rest, nullptr);
+    impl = std::move(probe.impl_);
+    for (std::size_t k = 0; k < rest.size(); ++k) {
+      mi.bind_M[k].positions_M_mm = std::move(rest[k].positions_M_mm);
+      mi.bind_M[k].normals_M = std::move(rest[k].normals_M);
+    }
+  }
+
+  FindKeypoints(node_by_name, head_mesh, place, m);
+  ReadClips(sc, node_by_name, m);
   return std::unique_ptr<Character>(new Character(std::move(impl)));
 }
 

@@ -206,6 +206,134 @@ StereoImages StereoHead::RenderPosed(const Eigen::Isometry3d& X_WL, const Render
   return out;
 }
 
+namespace {
+
+// One pass over the id image: pixel counts and boxes per object (by id, from 1) and head pixel
+// counts per person.
+struct IdCounts {
+  std::vector<int> obj_count, head_count;
+  std::vector<cv::Rect> obj_box;
+};
+IdCounts CountIds(const cv::Mat& id_image, int W, int H, std::size_t objects, std::size_t people) {
+  IdCounts c;
+  c.obj_count.assign(objects + 1, 0);
+  c.head_count.assign(people, 0);
+  c.obj_box.resize(objects + 1);
+  for (int v = 0; v < H; ++v) {
+    const std::int32_t* ids = id_image.ptr<std::int32_t>(v);
+    for (int u = 0; u < W; ++u) {
+      const auto id = static_cast<std::uint32_t>(ids[u]);
+      if (id == 0) continue;
+      if (id < kPersonInstanceBase) {
+        if (id <= objects) {
+          if (c.obj_count[id]++ == 0)
+            c.obj_box[id] = cv::Rect(u, v, 1, 1);
+          else
+            c.obj_box[id] |= cv::Rect(u, v, 1, 1);
+        }
+      } else if ((id - kPersonInstanceBase) % 2 == 1) {
+        const std::uint32_t k = (id - kPersonInstanceBase) / 2;
+        if (k < people) ++c.head_count[k];
+      }
+    }
+  }
+  return c;
+}
+
+// Every object but the props, where it is and how much of it the left camera sees.
+void AddObjects(const std::vector<World::Object>& objects, const IdCounts& counts,
+                const Eigen::Isometry3d& X_LW, FrameGroundTruth* gt) {
+  for (const World::Object& o : objects) {
+    if (o.kind == ObjectKind::kProp) continue;
+    ObjectGroundTruth og;
+    og.id = o.id;
+    og.name = o.name;
+    og.kind = o.kind;
+    og.p_WoO_W_mm = o.X_WO.translation();
+    og.p_LoO_L_mm = X_LW * og.p_WoO_W_mm;
+    og.pixels_visible = o.visible ? counts.obj_count[o.id] : 0;
+    if (og.pixels_visible > 0) og.visible_box_pixels = counts.obj_box[o.id];
+    gt->objects.push_back(og);
+  }
+}
+
+// The head as an ellipsoid in L: forward, across (to the character's left), up, and the axes.
+struct HeadAxes {
+  Eigen::Vector3d f, up, left;
+  Eigen::Matrix3d A;
+};
+HeadAxes HeadAxesInL(const HeadKeypoints& hk, const Eigen::Isometry3d& X_LM) {
+  HeadAxes h;
+  h.f = X_LM.linear() * hk.face_forward_M;
+  h.up = X_LM.linear() * hk.face_up_M;
+  h.f.normalize();
+  h.up = (h.up - h.up.dot(h.f) * h.f).normalized();
+  h.left = h.up.cross(h.f);
+  h.A.col(0) = h.f * (hk.head_depth_mm / 2);
+  h.A.col(1) = h.left * (hk.head_width_mm / 2);
+  h.A.col(2) = h.up * (hk.head_height_mm / 2);
+  return h;
+}
+
+// Face orientation relative to the line of sight (head -> camera).
+void SetFaceAngles(const HeadAxes& h, PersonGroundTruth* pg) {
+  const Eigen::Vector3d& f = h.f;
+  const Eigen::Vector3d d = (-pg->p_LoH_L_mm).normalized();
+  Eigen::Vector3d right = Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitX().dot(d) * d;
+  right.normalize();
+  const Eigen::Vector3d img_up = d.cross(right);
+  pg->face_yaw_deg = std::atan2(f.dot(right), f.dot(d)) * 180.0 / M_PI;
+  pg->face_pitch_deg = std::atan2(f.dot(img_up), std::hypot(f.dot(right), f.dot(d))) * 180.0 / M_PI;
+}
+
+// Face square in the face plane from the eyes (fallback: from the head's size). False when a
+// corner is not in front of the near plane.
+bool FaceBox(const CameraModel& cam, const HeadKeypoints& hk, const Eigen::Isometry3d& X_LM,
+             const HeadAxes& h, const Eigen::Vector3d& p_LoH_L_mm, double near_mm,
+             cv::Rect2d* box) {
+  Eigen::Vector3d eyes_L = X_LM * (0.5 * (hk.left_eye_M_mm + hk.right_eye_M_mm));
+  double iod = (hk.left_eye_M_mm - hk.right_eye_M_mm).norm();
+  if (iod < 1.0) {
+    iod = 0.42 * hk.head_width_mm;
+    eyes_L = p_LoH_L_mm + h.f * (hk.head_depth_mm / 2) + h.up * (0.05 * hk.head_height_mm);
+  }
+  const double s = 2.2 * iod;
+  double u0 = 1e9, v0 = 1e9, u1 = -1e9, v1 = -1e9;
+  bool ok = true;
+  for (double a : {-0.5, 0.5})
+    for (double b : {0.4, -0.6}) {
+      const Eigen::Vector3d q = eyes_L + h.left * (a * s) + h.up * (b * s);
+      if (q.z() <= near_mm) ok = false;
+      const Eigen::Vector2d px = cam.Project(q);
+      u0 = std::min(u0, px.x()), u1 = std::max(u1, px.x());
+      v0 = std::min(v0, px.y()), v1 = std::max(v1, px.y());
+    }
+  if (ok) *box = cv::Rect2d(u0, v0, u1 - u0, v1 - v0);
+  return ok;
+}
+
+// A camera covering the head box (scaled down by *scale if the box is large), for counting the
+// head's unoccluded pixels.
+CameraModel HeadBoxCamera(const CameraModel& cam, const cv::Rect2d& hb, double* scale) {
+  const int i0 = static_cast<int>(std::floor(hb.x)) - 1,
+            j0 = static_cast<int>(std::floor(hb.y)) - 1;
+  const int i1 = static_cast<int>(std::ceil(hb.x + hb.width)) + 1,
+            j1 = static_cast<int>(std::ceil(hb.y + hb.height)) + 1;
+  *scale = std::min(1.0, 1024.0 / std::max(i1 - i0 + 1, j1 - j0 + 1));
+  CameraModel sub = cam;
+  sub.width_px = std::max(1, static_cast<int>(std::ceil((i1 - i0 + 1) * *scale)));
+  sub.height_px = std::max(1, static_cast<int>(std::ceil((j1 - j0 + 1) * *scale)));
+  sub.fx_px = cam.fx_px * *scale;
+  sub.fy_px = cam.fy_px * *scale;
+  sub.cx_px = (cam.cx_px - i0 + 0.5) * *scale - 0.5;
+  sub.cy_px = (cam.cy_px - j0 + 0.5) * *scale - 0.5;
+  return sub;
+}
+
+}  // namespace
+
+// Ground truth of a rendered frame: pixel counts from the id image, then per person the head's
+// ellipsoid, face angles and boxes, and its visible fraction (the head rendered alone).
 FrameGroundTruth StereoHead::ComputeGroundTruth(const StereoImages& images) {
   const World& world = *world_;
   const CameraModel& cam = config_.camera;
@@ -216,41 +344,10 @@ FrameGroundTruth StereoHead::ComputeGroundTruth(const StereoImages& images) {
   gt.X_WL = images.X_WL;
   const Eigen::Isometry3d X_LW = images.X_WL.inverse();
 
-  // One pass over the id image: pixel counts and boxes per instance.
   const auto& objects = world.Objects();
   const auto& people = world.People();
-  std::vector<int> obj_count(objects.size() + 1, 0), head_count(people.size(), 0);
-  std::vector<cv::Rect> obj_box(objects.size() + 1);
-  for (int v = 0; v < H; ++v) {
-    const std::int32_t* ids = images.ids.ptr<std::int32_t>(v);
-    for (int u = 0; u < W; ++u) {
-      const auto id = static_cast<std::uint32_t>(ids[u]);
-      if (id == 0) continue;
-      if (id < kPersonInstanceBase) {
-        if (id <= objects.size()) {
-          if (obj_count[id]++ == 0)
-            obj_box[id] = cv::Rect(u, v, 1, 1);
-          else
-            obj_box[id] |= cv::Rect(u, v, 1, 1);
-        }
-      } else if ((id - kPersonInstanceBase) % 2 == 1) {
-        const std::uint32_t k = (id - kPersonInstanceBase) / 2;
-        if (k < people.size()) ++head_count[k];
-      }
-    }
-  }
-  for (const World::Object& o : objects) {
-    if (o.kind == ObjectKind::kProp) continue;
-    ObjectGroundTruth og;
-    og.id = o.id;
-    og.name = o.name;
-    og.kind = o.kind;
-    og.p_WoO_W_mm = o.X_WO.translation();
-    og.p_LoO_L_mm = X_LW * og.p_WoO_W_mm;
-    og.pixels_visible = o.visible ? obj_count[o.id] : 0;
-    if (og.pixels_visible > 0) og.visible_box_pixels = obj_box[o.id];
-    gt.objects.push_back(og);
-  }
+  const IdCounts counts = CountIds(images.ids, W, H, objects.size(), people.size());
+  AddObjects(objects, counts, X_LW, &gt);
 
   const double near_mm = config_.renderer.near_mm;
   for (size_t k = 0; k < people.size(); ++k) {
@@ -265,69 +362,21 @@ FrameGroundTruth StereoHead::ComputeGroundTruth(const StereoImages& images) {
     pg.intent = p.state.intent;
     pg.p_WoH_W_mm = p.state.X_WM * hk.head_centre_M_mm;
     pg.p_LoH_L_mm = X_LM * hk.head_centre_M_mm;
-    pg.head_pixels_visible = head_count[k];
+    pg.head_pixels_visible = counts.head_count[k];
 
-    // Head ellipsoid axes in L: forward, across (to the character's left), up.
-    Eigen::Vector3d f = X_LM.linear() * hk.face_forward_M, up = X_LM.linear() * hk.face_up_M;
-    f.normalize();
-    up = (up - up.dot(f) * f).normalized();
-    const Eigen::Vector3d left = up.cross(f);
-    Eigen::Matrix3d A;
-    A.col(0) = f * (hk.head_depth_mm / 2);
-    A.col(1) = left * (hk.head_width_mm / 2);
-    A.col(2) = up * (hk.head_height_mm / 2);
+    const HeadAxes axes = HeadAxesInL(hk, X_LM);
     const double r_max = std::max({hk.head_depth_mm, hk.head_width_mm, hk.head_height_mm}) / 2;
     pg.in_front = pg.p_LoH_L_mm.z() - r_max > near_mm && r_max > 0;
+    SetFaceAngles(axes, &pg);
 
-    // Face orientation relative to the line of sight (head -> camera).
-    const Eigen::Vector3d d = (-pg.p_LoH_L_mm).normalized();
-    Eigen::Vector3d right = Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitX().dot(d) * d;
-    right.normalize();
-    const Eigen::Vector3d img_up = d.cross(right);
-    pg.face_yaw_deg = std::atan2(f.dot(right), f.dot(d)) * 180.0 / M_PI;
-    pg.face_pitch_deg =
-        std::atan2(f.dot(img_up), std::hypot(f.dot(right), f.dot(d))) * 180.0 / M_PI;
-
-    if (pg.in_front && EllipsoidBox(cam, pg.p_LoH_L_mm, A, &pg.head_box_px)) {
+    if (pg.in_front && EllipsoidBox(cam, pg.p_LoH_L_mm, axes.A, &pg.head_box_px)) {
       pg.head_box_pixels = PixelsInside(pg.head_box_px, W, H);
-      // Face square in the face plane from the eyes (fallback: from the head's size).
-      Eigen::Vector3d eyes_L = X_LM * (0.5 * (hk.left_eye_M_mm + hk.right_eye_M_mm));
-      double iod = (hk.left_eye_M_mm - hk.right_eye_M_mm).norm();
-      if (iod < 1.0) {
-        iod = 0.42 * hk.head_width_mm;
-        eyes_L = pg.p_LoH_L_mm + f * (hk.head_depth_mm / 2) + up * (0.05 * hk.head_height_mm);
-      }
-      const double s = 2.2 * iod;
-      double u0 = 1e9, v0 = 1e9, u1 = -1e9, v1 = -1e9;
-      bool ok = true;
-      for (double a : {-0.5, 0.5})
-        for (double b : {0.4, -0.6}) {
-          const Eigen::Vector3d q = eyes_L + left * (a * s) + up * (b * s);
-          if (q.z() <= near_mm) ok = false;
-          const Eigen::Vector2d px = cam.Project(q);
-          u0 = std::min(u0, px.x()), u1 = std::max(u1, px.x());
-          v0 = std::min(v0, px.y()), v1 = std::max(v1, px.y());
-        }
-      if (ok) {
-        pg.face_box_px = cv::Rect2d(u0, v0, u1 - u0, v1 - v0);
-        pg.face_box_pixels = PixelsInside(pg.face_box_px, W, H);
-      }
+      const bool ok = FaceBox(cam, hk, X_LM, axes, pg.p_LoH_L_mm, near_mm, &pg.face_box_px);
+      if (ok) pg.face_box_pixels = PixelsInside(pg.face_box_px, W, H);
 
-      // Unoccluded head pixels: the head meshes alone, with a camera covering the head box
-      // (scaled down if the box is large; the count is scaled back).
-      const cv::Rect2d& hb = pg.head_box_px;
-      const int i0 = static_cast<int>(std::floor(hb.x)) - 1,
-                j0 = static_cast<int>(std::floor(hb.y)) - 1;
-      const int i1 = static_cast<int>(std::ceil(hb.x + hb.width)) + 1,
-                j1 = static_cast<int>(std::ceil(hb.y + hb.height)) + 1;
-      const double scale = std::min(1.0, 1024.0 / std::max(i1 - i0 + 1, j1 - j0 + 1));
-      CameraModel sub = cam;
-      sub.width_px = std::max(1, static_cast<int>(std::ceil((i1 - i0 + 1) * scale)));
-      sub.height_px = std::max(1, static_cast<int>(std::ceil((j1 - j0 + 1) * scale)));
-      sub.fx_px = cam.fx_px * scale;
-      sub.fy_px = cam.fy_px * scale;
-      sub.cx_px = (cam.cx_px - i0 + 0.5) * scale - 0.5;
-      sub.cy_px = (cam.cy_px - j0 + 0.5) * scale - 0.5;
+      // Unoccluded head pixels: the head meshes alone (the count is scaled back).
+      double scale = 1.0;
+      const CameraModel sub = HeadBoxCamera(cam, pg.head_box_px, &scale);
       const int n = renderer_->CountUnoccludedPixels(sub, images.X_WL, p.head_instance_id);
       pg.head_pixels_unoccluded = n / (scale * scale);
       pg.visible_fraction = pg.head_pixels_unoccluded > 0
