@@ -1,5 +1,5 @@
 #pragma once
-// JSON forms of the tracker's types, shared by session folders, `heed track` and `heed run`.
+// JSON forms of the tracker's types, shared by session folders, `heed replay` and `heed run`.
 // Field names carry their units; a value that is missing or of the wrong type throws
 // std::invalid_argument naming the field (and the file, where the caller passes one).
 

@@ -1,5 +1,5 @@
 #pragma once
-// Session folders: what `heed record` writes, and what `heed track` and `heed replay` read.
+// Session folders: what `heed record` writes, and what `heed replay` (alias `track`) reads.
 // The format (documented in io/README.md):
 //
 //   DIR/session.json       {"format": "heed-session", "version": 1, "camera": {...},

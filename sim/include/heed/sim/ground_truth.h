@@ -36,7 +36,7 @@
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 
-#include "heed/sim/world.h"
+#include "heed/sim/object_kind.h"
 #include "heed/tracker/frame.h"
 
 namespace heed::sim {

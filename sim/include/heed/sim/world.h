@@ -25,6 +25,7 @@
 
 #include "heed/sim/humans/character.h"
 #include "heed/sim/mesh.h"
+#include "heed/sim/object_kind.h"
 #include "heed/sim/renderer.h"
 #include "heed/sim/shapes.h"
 #include "heed/sim/textures.h"
@@ -32,13 +33,6 @@
 namespace heed::sim {
 
 inline constexpr std::uint32_t kPersonInstanceBase = 1u << 20;
-
-/// What kind of thing an object is, for ground truth and scoring.
-enum class ObjectKind {
-  kProp,        ///< room, furniture, static models
-  kPicture,     ///< a flat picture (cartoon face, photo), on a wall or held
-  kDistractor,  ///< something that moves and is not a person (ball, door, pet-sized box)
-};
 
 /// What the World needs of a person's body: posed meshes in M, which of them form the head, and
 /// the head's keypoints. heed::sim::Character provides it (MakeCharacterModel); tests and
