@@ -3,7 +3,7 @@
 # a scenario run (with the simulator), a replay, live/record on devices, a batch of runs, the
 # synthetic sequence, the MCAP export of a session, and the device options. tools/heed only
 # declares the options and calls these functions.
-set(HEED_APP_SOURCES src/batch.cc src/devices.cc src/export_mcap.cc src/live.cc src/live_view.cc
+set(HEED_APP_SOURCES src/batch.cc src/devices.cc src/export_mcap.cc src/live.cc src/live_view.cc src/mcap_output.cc
                      src/progress.cc src/replay.cc src/run_summary.cc src/synthetic_sequence.cc)
 if(TARGET heed_sim_scenario)
   # A scenario run, and --pantilt sim for a real camera, need the simulator.
@@ -14,7 +14,7 @@ endif()
 add_library(heed_app ${HEED_APP_SOURCES})
 target_include_directories(heed_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(heed_app PUBLIC heed_tracker heed_view heed_io heed_scenes heed_scoring
-                                      heed_loop heed_mcap
+                                      heed_loop heed_mcap heed_mcap_sink
                                PRIVATE opencv_imgcodecs opencv_objdetect opencv_imgproc)
 if(TARGET heed_sim_scenario)
   target_link_libraries(heed_app PUBLIC heed_sim heed_sim_scenario)

@@ -1,5 +1,7 @@
 #include "heed/app/live.h"
 
+#include "heed/app/mcap_output.h"
+
 #include <algorithm>
 #include <filesystem>
 #include <memory>
@@ -49,6 +51,10 @@ LiveSummary RunLive(StereoCamera& camera, PanTiltUnit* pantilt, const LiveOption
     live.AddSink(recorder.get());
   }
   live.AddSink(&outputs);
+  const std::unique_ptr<mcap::McapSink> mcap = MaybeMcapSink(
+      o.mcap_path, camera.Model(), o.rig, heed::X_WP(0.0, 0.0, o.rig.base_height_mm, 0.0), o.params,
+      {{"source", camera.Describe()}});
+  if (mcap) live.AddSink(mcap.get());
   loop::CallbackSink view(o.on_frame);
   live.AddSink(&view);
   loop::CallbackSink progress_sink([&progress](const loop::FrameEvent& e) {

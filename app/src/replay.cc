@@ -1,5 +1,7 @@
 #include "heed/app/replay.h"
 
+#include "heed/app/mcap_output.h"
+
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -78,18 +80,22 @@ TrackResult RunTrack(StereoCamera& source, std::int64_t total_frames, const Trac
                      const RigGeometry& rig, const std::string& out_dir,
                      const std::function<void(std::int64_t, std::int64_t)>& progress,
                      const std::function<void(const loop::FrameEvent&)>& on_frame,
-                     const std::atomic<bool>* stop) {
+                     const std::atomic<bool>* stop, const std::string& mcap_path) {
   Tracker tracker(params, rig);
   loop::Config config;
   config.stop = stop;
   loop::Loop track(source, nullptr, tracker, config);
   loop::OutputsSink outputs((fs::path(out_dir) / "outputs.jsonl").string(), params);
   loop::TracksSink tracks((fs::path(out_dir) / "tracks.txt").string(), params);
+  // A session without a scenario: the rig on the world's origin (mcap::RunInfo).
+  const std::unique_ptr<mcap::McapSink> mcap =
+      MaybeMcapSink(mcap_path, source.Model(), rig, heed::X_WP(0.0, 0.0, rig.base_height_mm, 0.0),
+                    params, {{"source", source.Describe()}});
   loop::CallbackSink view(on_frame);
   loop::CallbackSink progress_sink = ProgressSink(progress, total_frames);
   for (loop::Sink* sink :
-       std::initializer_list<loop::Sink*>{&outputs, &tracks, &view, &progress_sink}) {
-    track.AddSink(sink);
+       std::initializer_list<loop::Sink*>{&outputs, &tracks, mcap.get(), &view, &progress_sink}) {
+    if (sink) track.AddSink(sink);
   }
   const loop::Result ran = track.Run();
   return {tracks.Summary(), scoring::UpperMedian(ran.timing.tracker_ms)};
@@ -105,7 +111,7 @@ ReplayResult ReplaySession(const ReplayOptions& options) {
     const TrackerParams params =
         TrackerParams::ForProfile(options.tracker_profile.value_or(TrackerProfile::kHeed));
     result.track = RunTrack(reader, total, params, reader.info().rig, options.out_dir,
-                            options.progress, options.on_frame, options.stop);
+                            options.progress, options.on_frame, options.stop, options.mcap_path);
     return result;
   }
   const RunRecord record = ReadRunRecord(run_json.string());
@@ -128,10 +134,19 @@ ReplayResult ReplaySession(const ReplayOptions& options) {
   loop::OutputsSink outputs((fs::path(options.out_dir) / "outputs.jsonl").string(), params);
   loop::ScorerSink scorer(s, params, X_WP,
                           {options.out_dir, total, options.key_frames, options.video});
+  const std::unique_ptr<mcap::McapSink> mcap =
+      MaybeMcapSink(options.mcap_path, reader.Model(), reader.info().rig, X_WP, params,
+                    {{"source", reader.info().source},
+                     {"session", options.session_dir},
+                     {"scenario_path", s.path},
+                     {"seed", std::to_string(s.seed)},
+                     {"mode", s.mode},
+                     {"tracker_profile", ToString(params.profile)}});
   loop::CallbackSink view(options.on_frame);
   loop::CallbackSink progress = ProgressSink(options.progress, total);
-  for (loop::Sink* sink : std::initializer_list<loop::Sink*>{&outputs, &scorer, &view, &progress}) {
-    replay.AddSink(sink);
+  for (loop::Sink* sink :
+       std::initializer_list<loop::Sink*>{&outputs, &scorer, mcap.get(), &view, &progress}) {
+    if (sink) replay.AddSink(sink);
   }
   const loop::Result ran = replay.Run();
   result.scored = true;

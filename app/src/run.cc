@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "heed/app/live.h"
+#include "heed/app/mcap_output.h"
 #include "heed/loop/sinks.h"
 #include "heed/scenes/scenario.h"
 #include "heed/sim/scenario_world.h"
@@ -83,6 +84,14 @@ RunResult RunScenario(const RunOptions& options) {
   loop::ScorerSink scorer(s, params, camera.X_WP(),
                           {options.out_dir, camera.frames(), options.key_frames, options.video});
   run.AddSink(&scorer);
+  const std::unique_ptr<mcap::McapSink> mcap =
+      MaybeMcapSink(options.mcap_path, camera.Model(), s.rig.geometry, camera.X_WP(), params,
+                    {{"source", "sim:" + s.path},
+                     {"scenario_path", s.path},
+                     {"seed", std::to_string(s.seed)},
+                     {"mode", s.mode},
+                     {"tracker_profile", ToString(params.profile)}});
+  if (mcap) run.AddSink(mcap.get());
   loop::CallbackSink view(options.on_frame);
   run.AddSink(&view);
   const std::int64_t frames = camera.frames();
@@ -111,6 +120,7 @@ RunResult RunScenarioOverSeeds(const RunOptions& options) {
     o.seed = s.seeds[k];
     o.out_dir = (out / name).string();
     if (!options.record_dir.empty()) o.record_dir = (fs::path(options.record_dir) / name).string();
+    o.mcap_path = McapPathForSeed(options.mcap_path, s.seeds[k]);
     if (options.progress) {
       o.progress = [&options, k, frames, n](std::int64_t done, std::int64_t) {
         options.progress(k * frames + done, n * frames);

@@ -40,7 +40,8 @@ echo "== a simulator run with ground truth (scenes/default.yaml, seed 1, its fir
 sed 's/^duration_s: 20$/duration_s: 6/' "$2/scenes/default.yaml" > "$work/default_6s.yaml"
 grep -q '^duration_s: 6$' "$work/default_6s.yaml"
 set +e
-"$heed" run "$work/default_6s.yaml" --seed 1 --quiet --record "$work/rec" --out "$work/run" >/dev/null
+"$heed" run "$work/default_6s.yaml" --seed 1 --quiet --record "$work/rec" --out "$work/run" \
+  --mcap "$work/run_live.mcap" >/dev/null
 rc=$?
 set -e
 if [ $rc -ne 0 ] && [ $rc -ne 1 ]; then echo "FAIL: heed run exited $rc" >&2; exit 1; fi
@@ -50,6 +51,14 @@ cmp "$work/run.mcap" "$work/run_again.mcap"
 echo "ok   the same export twice gives the same bytes"
 read_back "$work/run.mcap" "{\"frames\": $(frames "$work/rec"), \"right\": true, \"depth\": true, \
 \"outputs\": true, \"ground_truth\": true}"
+
+echo "== the same run written while it ran (heed run --mcap)"
+read_back "$work/run_live.mcap" "{\"frames\": $(frames "$work/rec"), \"right\": true, \"depth\": true, \
+\"outputs\": true, \"ground_truth\": true}"
+echo "== a replay written while it ran (heed replay --mcap)"
+"$heed" replay "$work/seq" --out "$work/seq_track2" --mcap "$work/seq_replay.mcap" >/dev/null
+read_back "$work/seq_replay.mcap" \
+  "{\"frames\": $(frames "$work/seq"), \"right\": true, \"depth\": true, \"outputs\": true, \"ground_truth\": false, \"engaged\": true}"
 
 echo "== bad input exits 2 and says why"
 set +e

@@ -48,6 +48,8 @@ void AddLiveCommand(CLI::App& app, Commands& commands) {
   cmd->add_option("--calibration", a->calibration,
                   "SVS .ini (megadcs) or OpenCV stereo file (uvc)");
   cmd->add_option("--record", a->live.record_dir, "Record the session into this folder");
+  cmd->add_option("--mcap", a->live.mcap_path,
+                  "Also write the run as an MCAP file for Foxglove (mcap/README.md)");
   cmd->add_option("--frames", a->live.max_frames, "Stop after this many frames (0: no limit)");
   cmd->add_option("--out", a->live.out_dir, "Output folder")->capture_default_str();
   cmd->add_flag("--view", a->view, "Show the live view window (heed-view)");

@@ -39,6 +39,8 @@ void AddReplayCommand(CLI::App& app, Commands& commands) {
   cmd->alias("track");
   cmd->add_option("SESSION", a->replay.session_dir, "Session folder (io/README.md)")->required();
   cmd->add_option("--out", a->replay.out_dir, "Output folder")->capture_default_str();
+  cmd->add_option("--mcap", a->replay.mcap_path,
+                  "Also write the run as an MCAP file for Foxglove (mcap/README.md)");
   cmd->add_flag("--video", a->replay.video, "Also write an annotated run.mp4 (scored sessions)");
   cmd->add_flag("--view", a->view, "Show the live view window (heed-view)");
   AddTrackerOption(cmd, &a->tracker);

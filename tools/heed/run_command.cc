@@ -28,6 +28,9 @@ void AddRunCommand(CLI::App& app, Commands& commands) {
       ->capture_default_str();
   cmd->add_option("--record", a->run.record_dir,
                   "Also record the session with ground truth (heed replay scores it)");
+  cmd->add_option("--mcap", a->run.mcap_path,
+                  "Also write the run as an MCAP file for Foxglove (mcap/README.md); several "
+                  "seeds: FILE_seed_N.mcap each");
   cmd->add_flag("--video", a->run.video, "Also write an annotated run.mp4");
   cmd->add_flag("--view", a->view, "Show the live view window (heed-view)");
   cmd->add_flag("--quiet", a->quiet, "No progress line");

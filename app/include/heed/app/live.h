@@ -19,6 +19,7 @@ namespace heed::app {
 struct LiveOptions {
   std::string out_dir = "out/live";  ///< outputs.jsonl
   std::string record_dir;            ///< empty: do not record
+  std::string mcap_path;             ///< empty: no MCAP file (mcap/README.md)
   /// The camera's calibration file, copied into the recording as calibration.<ext> (empty: none).
   std::string calibration_path;
   std::int64_t max_frames = 0;  ///< 0: until the stream ends or stop is set

@@ -39,6 +39,7 @@ struct ReplayOptions {
   /// `--tracker seed|heed`, as heed run's (unscored sessions: this profile, default heed).
   std::optional<TrackerProfile> tracker_profile;
   int key_frames = 8;
+  std::string mcap_path;  ///< also write the replay as an MCAP file (mcap/README.md)
   std::function<void(std::int64_t, std::int64_t)> progress;
   const std::atomic<bool>* stop = nullptr;
   std::function<void(const loop::FrameEvent&)> on_frame;
@@ -66,6 +67,7 @@ TrackResult RunTrack(StereoCamera& source, std::int64_t total_frames, const Trac
                      const RigGeometry& rig, const std::string& out_dir,
                      const std::function<void(std::int64_t, std::int64_t)>& progress,
                      const std::function<void(const loop::FrameEvent&)>& on_frame = {},
-                     const std::atomic<bool>* stop = nullptr);
+                     const std::atomic<bool>* stop = nullptr,
+                     const std::string& mcap_path = {});
 
 }  // namespace heed::app

@@ -46,6 +46,9 @@ struct RunOptions {
   /// Also record the session, with ground truth and the scenario, into this folder (io/README.md);
   /// `heed replay` scores it exactly as this run is scored.
   std::string record_dir;
+  /// Also write the run as an MCAP file for Foxglove (mcap/README.md); with several seeds, one
+  /// file per seed (McapPathForSeed).
+  std::string mcap_path;
   /// Set from another thread or a signal handler (Ctrl-C): the run ends after the current frame
   /// and scores the frames run so far.
   const std::atomic<bool>* stop = nullptr;
