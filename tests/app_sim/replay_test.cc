@@ -9,11 +9,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "../app/temp_files.h"
 #include "heed/app/live.h"
 #include "heed/app/replay.h"
 #include "heed/app/run.h"
 #include "heed/sim/pantilt.h"
-#include "../app/temp_files.h"
 
 namespace heed::app {
 namespace {
