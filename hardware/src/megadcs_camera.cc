@@ -149,6 +149,47 @@ struct MegaDcsCamera::Impl {
   }
 };
 
+namespace {
+
+// Video mode and frame rate: the stereo pair travels as YUV422 of the per-image size.
+void SetVideoModeAndRate(dc1394camera_t* cam, const StereoCameraOptions& options,
+                         const std::string& name) {
+  dc1394video_modes_t modes;
+  Check(dc1394_video_get_supported_modes(cam, &modes), name, "listing video modes");
+  std::vector<VideoModeInfo> infos;
+  for (uint32_t i = 0; i < modes.num; ++i) {
+    const dc1394video_mode_t m = modes.modes[i];
+    if (dc1394_is_video_mode_scalable(m)) continue;
+    VideoModeInfo info;
+    info.id = static_cast<int>(m);
+    uint32_t w = 0, h = 0;
+    dc1394color_coding_t coding{};
+    if (dc1394_get_image_size_from_video_mode(cam, m, &w, &h) != DC1394_SUCCESS) continue;
+    if (dc1394_get_color_coding_from_video_mode(cam, m, &coding) != DC1394_SUCCESS) continue;
+    info.width_px = static_cast<int>(w);
+    info.height_px = static_cast<int>(h);
+    info.yuv422 = coding == DC1394_COLOR_CODING_YUV422;
+    infos.push_back(info);
+  }
+  const auto mode = static_cast<dc1394video_mode_t>(
+      PickStereoVideoMode(infos, options.width_px, options.height_px, name));
+  Check(dc1394_video_set_iso_speed(cam, DC1394_ISO_SPEED_400), name, "setting ISO speed 400");
+  Check(dc1394_video_set_mode(cam, mode), name, "setting the video mode");
+  dc1394framerates_t rates;
+  Check(dc1394_video_get_supported_framerates(cam, mode, &rates), name, "listing frame rates");
+  std::vector<std::pair<int, double>> rate_list;
+  for (uint32_t i = 0; i < rates.num; ++i) {
+    float hz = 0;
+    if (dc1394_framerate_as_float(rates.framerates[i], &hz) == DC1394_SUCCESS)
+      rate_list.emplace_back(static_cast<int>(rates.framerates[i]), hz);
+  }
+  Check(dc1394_video_set_framerate(cam, static_cast<dc1394framerate_t>(
+                                            PickFramerate(rate_list, options.framerate_hz, name))),
+        name, "setting the frame rate");
+}
+
+}  // namespace
+
 MegaDcsCamera::MegaDcsCamera(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 MegaDcsCamera::~MegaDcsCamera() = default;
 
@@ -187,39 +228,7 @@ std::unique_ptr<MegaDcsCamera> MegaDcsCamera::Open(uint64_t guid,
   dc1394camera_t* cam = impl->camera;
   const std::string& name = impl->name;
 
-  // Video mode: the stereo pair travels as YUV422 of the per-image size.
-  dc1394video_modes_t modes;
-  Check(dc1394_video_get_supported_modes(cam, &modes), name, "listing video modes");
-  std::vector<VideoModeInfo> infos;
-  for (uint32_t i = 0; i < modes.num; ++i) {
-    const dc1394video_mode_t m = modes.modes[i];
-    if (dc1394_is_video_mode_scalable(m)) continue;
-    VideoModeInfo info;
-    info.id = static_cast<int>(m);
-    uint32_t w = 0, h = 0;
-    dc1394color_coding_t coding{};
-    if (dc1394_get_image_size_from_video_mode(cam, m, &w, &h) != DC1394_SUCCESS) continue;
-    if (dc1394_get_color_coding_from_video_mode(cam, m, &coding) != DC1394_SUCCESS) continue;
-    info.width_px = static_cast<int>(w);
-    info.height_px = static_cast<int>(h);
-    info.yuv422 = coding == DC1394_COLOR_CODING_YUV422;
-    infos.push_back(info);
-  }
-  const auto mode = static_cast<dc1394video_mode_t>(
-      PickStereoVideoMode(infos, options.width_px, options.height_px, name));
-  Check(dc1394_video_set_iso_speed(cam, DC1394_ISO_SPEED_400), name, "setting ISO speed 400");
-  Check(dc1394_video_set_mode(cam, mode), name, "setting the video mode");
-  dc1394framerates_t rates;
-  Check(dc1394_video_get_supported_framerates(cam, mode, &rates), name, "listing frame rates");
-  std::vector<std::pair<int, double>> rate_list;
-  for (uint32_t i = 0; i < rates.num; ++i) {
-    float hz = 0;
-    if (dc1394_framerate_as_float(rates.framerates[i], &hz) == DC1394_SUCCESS)
-      rate_list.emplace_back(static_cast<int>(rates.framerates[i]), hz);
-  }
-  Check(dc1394_video_set_framerate(cam, static_cast<dc1394framerate_t>(
-                                            PickFramerate(rate_list, options.framerate_hz, name))),
-        name, "setting the frame rate");
+  SetVideoModeAndRate(cam, options, name);
 
   // Colour or monochrome head.
   switch (options.megadcs.color) {
