@@ -66,8 +66,9 @@ void CalibrateFromImages(const std::vector<std::string>& patterns, const Calibra
         "expand them: --images 'left*.jpg' 'right*.jpg' (got " +
         std::to_string(patterns.size()) + " arguments)");
   }
-  const std::vector<CalibrationPair> pairs =
-      ReadImagePairs(GlobFiles(patterns[0]), GlobFiles(patterns[1]));
+  const std::vector<std::string> left = GlobFiles(patterns[0]);  // left first: its error first
+  const std::vector<std::string> right = GlobFiles(patterns[1]);
+  const std::vector<CalibrationPair> pairs = ReadImagePairs(left, right);
   Say(log, "calibrate: %zu pairs, looking for a %s board\n", pairs.size(), o.board.c_str());
   std::vector<std::string> rejected;
   cv::Size size;

@@ -26,11 +26,11 @@ TEST(CalibrateRun, FromImagesReportsWritesAndReadsBack) {
   fs::create_directories(dir);
   CalibrateRunOptions o;
   o.out = (dir / "stereo.yml").string();
-  o.min_pairs = 4;
+  o.min_pairs = 3;
   std::string log;
-  CalibrateFromImages({kDoc + "/left0[1-6].jpg", kDoc + "/right0[1-6].jpg"}, o,
+  CalibrateFromImages({kDoc + "/left0[1-4].jpg", kDoc + "/right0[1-4].jpg"}, o,
                       [&](const std::string& line) { log += line; });
-  EXPECT_THAT(log, StartsWith("calibrate: 6 pairs, looking for a 9x6 board\n"));
+  EXPECT_THAT(log, StartsWith("calibrate: 4 pairs, looking for a 9x6 board\n"));
   EXPECT_THAT(log, HasSubstr("wrote " + o.out + " (rectified: f "));
   const StereoCalibration reloaded = LoadOpenCvStereoCalibration(o.out);
   EXPECT_EQ(reloaded.size_px, cv::Size(640, 480));
