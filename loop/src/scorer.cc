@@ -1,6 +1,7 @@
 #include "heed/loop/scorer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -39,12 +40,23 @@ nlohmann::json OptionalId(const std::optional<int>& id) {
   return id ? nlohmann::json(*id) : nlohmann::json();
 }
 
+// The bearing of a head from the pan/tilt base P (geometry.h: x right, y down, z forward; pan
+// > 0 right, tilt > 0 up): the angles that point the axes' origin at the head centre.
+scoring::Bearing BearingOf(int gt_id, const Eigen::Vector3d& p_PoH_P) {
+  return {gt_id, std::atan2(p_PoH_P.x(), p_PoH_P.z()),
+          std::atan2(-p_PoH_P.y(), std::hypot(p_PoH_P.x(), p_PoH_P.z()))};
+}
+
+template <typename T>
+std::vector<T> Slice(const std::vector<T>& v, std::size_t begin, std::size_t end) {
+  return std::vector<T>(v.begin() + static_cast<std::ptrdiff_t>(begin),
+                        v.begin() + static_cast<std::ptrdiff_t>(end));
+}
+
 }  // namespace
 
 struct ScorerSink::Scores {
-  scoring::TrackingMetrics tracking, tracking_3d;
-  scoring::InterestMetrics interest;
-  scoring::CentringMetrics centring;
+  scoring::RunScores run;
   std::vector<scoring::ReportSample> samples;
 };
 
@@ -57,10 +69,42 @@ void WriteJsonFile(const std::string& path, const nlohmann::json& value) {
 std::vector<scoring::ExpectationSpec> ExpectationsOf(const scenes::Scenario& s) {
   std::vector<scoring::ExpectationSpec> specs;
   for (const scenes::Expectation& e : s.expectations) {
-    specs.push_back(
-        {s.path + ":" + std::to_string(e.source_line), e.metric, e.op, e.value, e.known_failure});
+    scoring::ExpectationSpec spec;
+    spec.where = s.path + ":" + std::to_string(e.source_line);
+    spec.metric = e.metric;
+    spec.comparison = e.op;
+    spec.threshold = e.value;
+    spec.known_failure = e.known_failure;
+    spec.report_only = e.report_only;
+    spec.person = e.person;
+    spec.interval = e.interval;
+    spec.during_s = e.during_s;
+    specs.push_back(spec);
   }
   return specs;
+}
+
+std::optional<double> LookUpScoped(const nlohmann::json& metrics,
+                                   const scoring::ExpectationSpec& e) {
+  if (e.interval) {
+    const nlohmann::json* list = nullptr;
+    if (metrics.contains("attention") && metrics["attention"].contains("intervals")) {
+      list = &metrics["attention"]["intervals"];
+    }
+    if (list == nullptr || !list->is_array()) return std::nullopt;
+    int k = 0;
+    for (const nlohmann::json& iv : *list) {
+      if (e.person && iv.value("gt_id", 0) != *e.person) continue;
+      if (++k == *e.interval) return scoring::MetricAt(iv, e.metric);
+    }
+    return std::nullopt;
+  }
+  if (e.person) {
+    const std::string id = std::to_string(*e.person);
+    if (!metrics.contains("persons") || !metrics["persons"].contains(id)) return std::nullopt;
+    return scoring::MetricAt(metrics["persons"][id], e.metric);
+  }
+  return scoring::MetricAt(metrics, e.metric);
 }
 
 ScorerSink::ScorerSink(const scenes::Scenario& scenario, const TrackerParams& params,
@@ -69,7 +113,8 @@ ScorerSink::ScorerSink(const scenes::Scenario& scenario, const TrackerParams& pa
       params_(params),
       policy_(scoring::PolicyFor(params.gamma_face_s)),
       X_WP_(X_WP),
-      options_(options) {
+      options_(options),
+      engagement_(params) {
   fs::create_directories(options_.out_dir);
   const std::int64_t n = options_.frames_total;
   for (int k = 0; k < options_.key_frames && n > 0; ++k) {
@@ -92,11 +137,16 @@ void ScorerSink::OnFrame(const FrameEvent& event) {
   rec.tracked_reason = output.tracked_reason;
   rec.pantilt = truth.pantilt_true;
   for (const HeadReport& h : output.heads) rec.head_ids.push_back(h.id);
+  for (const PersonEngagement& e : engagement_.Update(output)) {
+    if (e.level == EngagementLevel::kEngaged) rec.engaged_head_ids.push_back(e.id);
+  }
   std::vector<scoring::HeadObservation> gt_heads, tracker_heads;
+  const Eigen::Isometry3d X_PW = X_WP_.inverse();
   for (const io::PersonTruth& p : truth.people) {
     if (p.intent) rec.intent_gt_ids.push_back(p.id);
     if (!scoring::GroundTruthHeadCounts(policy_, p.in_front, p.visible_fraction)) continue;
     gt_heads.push_back({p.id, ToBox(p.head_box_px), p.p_WoH_W_mm, 1.0});
+    rec.bearings.push_back(BearingOf(p.id, X_PW * p.p_WoH_W_mm));
     if (p.face_box_px.area() > 0) {
       rec.faces.push_back({p.id, p.face_box_px.x + p.face_box_px.width / 2,
                            p.face_box_px.y + p.face_box_px.height / 2});
@@ -141,20 +191,40 @@ void ScorerSink::OnEnd(const Result&) {
 // Scoring (scoring/ knows neither the simulator nor the tracker). Interest and attention name
 // a person through the 3D matches (head centres within 300 mm): they judge whom the tracker
 // attends, not how well its box fits the head's silhouette.
-ScorerSink::Scores ScorerSink::Score() const {
+ScorerSink::Scores ScorerSink::Score(std::size_t begin, std::size_t end) const {
   Scores s;
+  const scoring::HeadSequence gt{Slice(gt_seq_.frames, begin, end)};
+  const scoring::HeadSequence tracker{Slice(tracker_seq_.frames, begin, end)};
   std::vector<scoring::FrameMatches> matches;
-  s.tracking = scoring::EvaluateBoxTracking(gt_seq_, tracker_seq_, {});
-  s.tracking_3d = scoring::EvaluateCentreTracking(gt_seq_, tracker_seq_, {}, &matches);
+  s.run.tracking = scoring::EvaluateBoxTracking(gt, tracker, {});
+  s.run.tracking_3d = scoring::EvaluateCentreTracking(gt, tracker, {}, &matches);
   std::vector<scoring::AttentionFrame> attention;
-  for (std::size_t i = 0; i < records_.size(); ++i) {
+  for (std::size_t i = begin; i < end; ++i) {
     const FrameRecord& r = records_[i];
+    const scoring::FrameMatches& m = matches[i - begin];
     scoring::AttentionFrame a;
     a.time_s = r.t_s;
     a.intent_gt_ids = r.intent_gt_ids;
     a.attending = r.interested_id.has_value();
-    if (a.attending) a.attended_gt_id = scoring::GtIdOfTracker(matches[i], *r.interested_id);
+    if (a.attending) {
+      a.attended_gt_id = scoring::GtIdOfTracker(m, *r.interested_id);
+      a.attended_tracker_id = r.interested_id;
+    }
+    if (r.tracked_id) a.followed_gt_id = scoring::GtIdOfTracker(m, *r.tracked_id);
     a.face_centres_px = r.faces;
+    for (const scoring::HeadObservation& h : gt.frames[i - begin]) a.visible_gt_ids.push_back(h.id);
+    for (const scoring::Match& x : m) a.tracked_gt_ids.push_back(x.gt_id);
+    a.pan_rad = r.pantilt.pan_rad;
+    a.tilt_rad = r.pantilt.tilt_rad;
+    a.bearings = r.bearings;
+    for (int head : r.engaged_head_ids) {
+      const std::optional<int> gt_id = scoring::GtIdOfTracker(m, head);
+      if (gt_id) {
+        a.engaged_gt_ids.push_back(*gt_id);
+      } else {
+        ++a.engaged_unmatched;
+      }
+    }
     attention.push_back(a);
 
     scoring::ReportSample sample;
@@ -163,26 +233,50 @@ ScorerSink::Scores ScorerSink::Score() const {
     sample.interested_gt_id = a.attended_gt_id;
     sample.interest_unmatched = a.attending && !a.attended_gt_id;
     if (r.tracked_id) {
-      sample.attended_gt_id = scoring::GtIdOfTracker(matches[i], *r.tracked_id);
-      sample.attending_unmatched = !sample.attended_gt_id;
+      sample.attended_gt_id = a.followed_gt_id;
+      sample.attending_unmatched = !a.followed_gt_id;
     }
-    for (const scoring::Match& m : matches[i]) sample.tracked_gt_ids.push_back(m.gt_id);
+    sample.tracked_gt_ids = a.tracked_gt_ids;
     sample.pan_deg = r.pantilt.pan_rad * 180.0 / kPi;
     sample.tilt_deg = r.pantilt.tilt_rad * 180.0 / kPi;
     s.samples.push_back(sample);
   }
-  s.interest = scoring::ComputeInterestMetrics(attention);
   scoring::CentringParams centring;
   centring.image_width_px = scenario_.rig.camera.width_px;
   centring.image_height_px = scenario_.rig.camera.height_px;
   centring.cx_px = scenario_.rig.camera.cx_px;
   centring.cy_px = scenario_.rig.camera.cy_px;
   centring.band_fraction = params_.centre_band_fraction;
-  s.centring = scoring::ComputeCentringMetrics(attention, centring);
+  std::vector<int> ids;
+  for (const scenes::PersonSpec& p : scenario_.people) ids.push_back(p.id);
+  scoring::ScoreAttention(attention, centring, ids, &s.run);
   return s;
 }
 
-// The layout of metrics.json (README.md lists the sections).
+std::vector<scoring::Measured> ScorerSink::Measure(const nlohmann::json& metrics) const {
+  std::vector<scoring::Measured> measured;
+  for (const scoring::ExpectationSpec& e : ExpectationsOf(scenario_)) {
+    if (!e.during_s) {
+      measured.push_back(scoring::Summarise({LookUpScoped(metrics, e)}));
+      continue;
+    }
+    // A window: the frames with from <= t < to, scored on their own.
+    std::size_t begin = 0;
+    while (begin < records_.size() && records_[begin].t_s < e.during_s->first) ++begin;
+    std::size_t end = begin;
+    while (end < records_.size() && records_[end].t_s < e.during_s->second) ++end;
+    std::optional<double> value;
+    if (end > begin) {
+      nlohmann::json window = Score(begin, end).run;
+      window["frames"] = end - begin;
+      value = LookUpScoped(window, e);
+    }
+    measured.push_back(scoring::Summarise({value}));
+  }
+  return measured;
+}
+
+// The layout of metrics.json (docs/metrics.md defines every key).
 nlohmann::json ScorerSink::MetricsJson(const Scores& scores, const Timing& timing) const {
   const scenes::Scenario& s = scenario_;
   const auto frames = static_cast<std::int64_t>(records_.size());
@@ -195,10 +289,7 @@ nlohmann::json ScorerSink::MetricsJson(const Scores& scores, const Timing& timin
   metrics["tracker"] = io::ToJson(params_);
   metrics["frames"] = frames;
   metrics["duration_s"] = static_cast<double>(frames) * dt_s;
-  metrics["tracking"] = scores.tracking;
-  metrics["tracking_3d"] = scores.tracking_3d;
-  metrics["interest"] = scores.interest;
-  metrics["centring"] = scores.centring;
+  metrics.update(nlohmann::json(scores.run));
   metrics["timing"] = {{"sim_ms_per_frame", scoring::UpperMedian(timing.source_ms)},
                        {"tracker_ms_per_frame", scoring::UpperMedian(timing.tracker_ms)},
                        {"wall_s", timing.wall_s},
@@ -244,20 +335,23 @@ void ScorerSink::WriteReport(const Scores& scores, const nlohmann::json& metrics
       {"mode", s.mode},
       {"tracker profile", ToString(params_.profile)},
       {"frames", std::to_string(records_.size())},
-      {"result", pass ? "PASS" : "FAIL"},
+      {"result", scoring::VerdictOf(checked).text},
       {"realtime factor", scoring::FormatFixed(metrics["timing"]["realtime_factor"], 2)}};
   if (!s.description.empty()) {
     report.summary.insert(report.summary.begin() + 1, {"about", s.description});
   }
+  (void)pass;
+  report.headline = HeadlineOf(metrics);
   report.expectations = checked;
+  const scoring::RunScores& run = scores.run;
   report.tables = {
-      scoring::TrackingSummaryTable("Tracking (head boxes, IoU 0.5)", scores.tracking),
-      scoring::TrackingPerPersonTable("Tracking per person", scores.tracking),
-      scoring::TrackingSummaryTable("Tracking (head centres, 300 mm)", scores.tracking_3d),
-      scoring::InterestSummaryTable("Interest", scores.interest),
-      scoring::InterestPerPersonTable("Interest per person", scores.interest),
-      scoring::IntentIntervalTable("Intent intervals", scores.interest),
-      scoring::CentringSummaryTable("Pan/tilt centring", scores.centring)};
+      scoring::TrackingSummaryTable("Tracking (head boxes, IoU 0.5)", run.tracking),
+      scoring::TrackingPerPersonTable("Tracking per person", run.tracking),
+      scoring::TrackingSummaryTable("Tracking (head centres, 300 mm)", run.tracking_3d),
+      scoring::InterestSummaryTable("Interest", run.interest),
+      scoring::InterestPerPersonTable("Interest per person", run.interest),
+      scoring::IntentIntervalTable("Intent intervals", run.interest),
+      scoring::CentringSummaryTable("Pan/tilt centring", run.centring)};
   for (const scenes::PersonSpec& p : s.people) {
     report.persons.push_back({p.id, "person " + std::to_string(p.id)});
   }
@@ -269,12 +363,12 @@ void ScorerSink::WriteReport(const Scores& scores, const nlohmann::json& metrics
 RunResult ScorerSink::Finish(const Timing& timing) {
   if (video_.isOpened()) video_.release();
   const fs::path out(options_.out_dir);
-  const Scores scores = Score();
+  const Scores scores = Score(0, records_.size());
   nlohmann::json metrics = MetricsJson(scores, timing);
   RunResult result;
   result.frames = frames();
-  const std::vector<scoring::Expectation> checked =
-      scoring::CheckExpectations(ExpectationsOf(scenario_), &metrics, &result.expectations_failed);
+  const std::vector<scoring::Expectation> checked = scoring::CheckExpectations(
+      ExpectationsOf(scenario_), Measure(metrics), &metrics, &result.expectations_failed);
   result.expectations_hold = result.expectations_failed == 0;
   WriteJsonFile((out / "metrics.json").string(), metrics);
   scoring::WriteMotFile(out / "gt.txt", scoring::ToMotRecords(gt_seq_));
@@ -282,8 +376,125 @@ RunResult ScorerSink::Finish(const Timing& timing) {
   WriteTimeline(scores);
   WriteReport(scores, metrics, checked, result.expectations_hold);
   result.metrics = std::move(metrics);
+  result.samples = scores.samples;
   return result;
 }
+
+namespace {
+
+struct Figure {
+  const char* group;
+  const char* label;
+  const char* path;
+  int decimals;
+  const char* meaning;
+};
+
+// The headline's figures, in the order shown: the 3D and interest groups first.
+constexpr Figure kHeadline[] = {
+    {"3D head centres (300 mm)", "IDF1", "tracking_3d.identity.idf1", 3,
+     "share of true head positions carried by the one tracker id matched to each person"},
+    {"3D head centres (300 mm)", "MOTA", "tracking_3d.clear.mota", 3,
+     "1 - (misses + false heads + id switches) / true heads; head centre within 300 mm"},
+    {"3D head centres (300 mm)", "HOTA", "tracking_3d.hota.hota", 3,
+     "detection and association accuracy together, over distance thresholds"},
+    {"interest", "F1", "interest.f1", 3,
+     "frames the tracker attends the person who intends to interact, against the script"},
+    {"interest", "precision", "interest.precision", 3,
+     "of the frames with attention, the share on a person who intends"},
+    {"interest", "median onset latency (s)", "interest.median_latency_s", 2,
+     "intent onset to the first frame attending that person"},
+    {"pan/tilt", "centred while followed", "centring.followed_centred_fraction", 3,
+     "frames the followed face is inside the centre band"},
+    {"pan/tilt", "pan lag, median (deg)", "following.pan_lag_median_deg", 1,
+     "measured pan behind the followed head's bearing"},
+    {"2D head boxes (IoU 0.5)", "MOTA", "tracking.clear.mota", 3,
+     "the tracker's face box against the true head box: scores box fit more than tracking "
+     "(a face box rarely reaches IoU 0.5 with the whole head)"},
+    {"2D head boxes (IoU 0.5)", "IDF1", "tracking.identity.idf1", 3,
+     "the same boxes, identity-matched"},
+};
+
+}  // namespace
+
+std::vector<scoring::HeadlineFigure> HeadlineOf(const nlohmann::json& metrics,
+                                                const nlohmann::json* over_seeds) {
+  std::vector<scoring::HeadlineFigure> out;
+  for (const Figure& f : kHeadline) {
+    const std::optional<double> v = scoring::MetricAt(metrics, f.path);
+    std::string text = v ? scoring::FormatFixed(*v, f.decimals) : "n/a";
+    if (over_seeds != nullptr && over_seeds->contains(f.path)) {
+      const nlohmann::json& o = (*over_seeds)[f.path];
+      if (o["min"].is_number()) {
+        text += " (" + scoring::FormatFixed(o["min"].get<double>(), f.decimals) + " to " +
+                scoring::FormatFixed(o["max"].get<double>(), f.decimals) + ", " +
+                std::to_string(o["present"].get<int>()) + " of " +
+                std::to_string(o["runs"].get<int>()) + " seeds)";
+      }
+    }
+    out.push_back({f.group, f.label, text, f.meaning});
+  }
+  return out;
+}
+
+namespace {
+
+// Each expectation over the seeds: the median of the seeds that measured it, with the count.
+std::vector<scoring::Measured> MeasureOverSeeds(const scenes::Scenario& s,
+                                                const std::vector<SeedRun>& seed_runs) {
+  std::vector<scoring::Measured> measured;
+  for (std::size_t i = 0; i < s.expectations.size(); ++i) {
+    std::vector<std::optional<double>> values;
+    for (const SeedRun& r : seed_runs) {
+      const nlohmann::json& list = r.result.metrics["expectations"];
+      values.push_back(i < list.size() ? scoring::MetricAt(list[i], "value") : std::nullopt);
+    }
+    measured.push_back(scoring::Summarise(values));
+  }
+  return measured;
+}
+
+// The spread table: each headline and expectation metric's min, median and max over the seeds,
+// and each seed's value (columns: one per seed, so the table stays narrow).
+scoring::ReportTable SpreadTable(const std::vector<SeedRun>& seed_runs,
+                                 const nlohmann::json& spread,
+                                 const std::vector<scoring::Expectation>& checked,
+                                 const std::vector<scoring::Measured>& measured) {
+  scoring::ReportTable t;
+  t.title = "Spread over seeds";
+  t.note = "min, median and max over the seeds that produced the value; then each seed's";
+  t.header = {"metric", "min", "median", "max", "seeds"};
+  for (const SeedRun& r : seed_runs) t.header.push_back("seed " + std::to_string(r.seed));
+  const auto fmt = [](const std::optional<double>& v) {
+    return v ? scoring::FormatFixed(*v, 3) : std::string("n/a");
+  };
+  const auto add = [&](const std::string& name, const scoring::Measured& m,
+                       const std::vector<std::optional<double>>& per_seed) {
+    std::vector<std::string> row = {name, fmt(m.min), fmt(m.median), fmt(m.max),
+                                    std::to_string(m.present) + "/" + std::to_string(m.runs)};
+    for (const std::optional<double>& v : per_seed) row.push_back(fmt(v));
+    t.rows.push_back(row);
+  };
+  for (const Figure& f : kHeadline) {
+    if (!spread.contains(f.path)) continue;
+    std::vector<std::optional<double>> per_seed;
+    for (const SeedRun& r : seed_runs)
+      per_seed.push_back(scoring::MetricAt(r.result.metrics, f.path));
+    add(f.path, scoring::Summarise(per_seed), per_seed);
+  }
+  for (std::size_t i = 0; i < checked.size(); ++i) {
+    std::vector<std::optional<double>> per_seed;
+    for (const SeedRun& r : seed_runs) {
+      const nlohmann::json& list = r.result.metrics["expectations"];
+      per_seed.push_back(i < list.size() ? scoring::MetricAt(list[i], "value") : std::nullopt);
+    }
+    const std::string scope = checked[i].scope.empty() ? "" : " (" + checked[i].scope + ")";
+    add("expect: " + checked[i].metric + scope, measured[i], per_seed);
+  }
+  return t;
+}
+
+}  // namespace
 
 RunResult WriteOverSeeds(const scenes::Scenario& s, const std::vector<SeedRun>& seed_runs,
                          const std::string& out_dir) {
@@ -292,33 +503,31 @@ RunResult WriteOverSeeds(const scenes::Scenario& s, const std::vector<SeedRun>& 
   std::vector<nlohmann::json> runs;
   RunResult result;
   scoring::ReportTable table;
-  table.title = "Per seed (each seed's own report has the timeline and key frames)";
-  table.header = {"seed", "alone"};
-  for (const scenes::Expectation& e : s.expectations) table.header.push_back(e.metric);
-  table.header.push_back("report");
+  table.title = "Seeds";
+  table.note = "each seed's own report has its key frames and tables";
+  table.header = {"seed", "its expectations", "frames", "report"};
+  table.link_column = 3;
   for (const SeedRun& r : seed_runs) {
     runs.push_back(r.result.metrics);
+    runs.back().erase("expectations");
+    runs.back().erase("tracker");
     result.frames += r.result.frames;
     result.stopped = result.stopped || r.result.stopped;
-    std::vector<std::string> row = {std::to_string(r.seed),
-                                    r.result.expectations_hold ? "pass" : "fail"};
-    for (const scenes::Expectation& e : s.expectations) {
-      const std::optional<double> v = scoring::MetricAt(r.result.metrics, e.metric);
-      row.push_back(v ? scoring::FormatFixed(*v, 3) : "-");
-    }
-    row.push_back(r.name + "/report.html");
-    table.rows.push_back(row);
+    table.rows.push_back({std::to_string(r.seed), r.result.expectations_hold ? "hold" : "fail",
+                          std::to_string(r.result.frames), r.name + "/report.html"});
   }
 
   nlohmann::json metrics = scoring::MedianOfRuns(runs);
   metrics.erase("seed");
+  metrics["tracker"] = seed_runs.front().result.metrics.value("tracker", nlohmann::json());
   metrics["seeds"] = nlohmann::json::array();
   for (const SeedRun& r : seed_runs) metrics["seeds"].push_back(r.seed);
   metrics["aggregate"] = "median over seeds";
+  metrics["over_seeds"] = scoring::SpreadOfRuns(runs);
   metrics["per_seed"] = runs;
-  for (nlohmann::json& r : metrics["per_seed"]) r.erase("expectations");
-  const std::vector<scoring::Expectation> checked =
-      scoring::CheckExpectations(ExpectationsOf(s), &metrics, &result.expectations_failed);
+  const std::vector<scoring::Measured> measured = MeasureOverSeeds(s, seed_runs);
+  const std::vector<scoring::Expectation> checked = scoring::CheckExpectations(
+      ExpectationsOf(s), measured, &metrics, &result.expectations_failed);
   result.expectations_hold = result.expectations_failed == 0;
   WriteJsonFile((out / "metrics.json").string(), metrics);
 
@@ -326,15 +535,18 @@ RunResult WriteOverSeeds(const scenes::Scenario& s, const std::vector<SeedRun>& 
   report.title = s.name + " (median over " + std::to_string(runs.size()) + " seeds)";
   report.summary = {{"file", s.path},
                     {"mode", s.mode},
-                    {"result", result.expectations_hold ? "PASS" : "FAIL"},
-                    {"expectations", "checked on the median of each metric over the seeds"}};
+                    {"result", scoring::VerdictOf(checked).text},
+                    {"expectations", "checked on the median over the seeds of each value"}};
+  report.headline = HeadlineOf(metrics, &metrics["over_seeds"]);
   report.expectations = checked;
-  std::vector<std::string> median_row = {"median", result.expectations_hold ? "pass" : "fail"};
-  for (const scoring::Expectation& e : checked) {
-    median_row.push_back(e.value ? scoring::FormatFixed(*e.value, 3) : "-");
+  for (const scenes::PersonSpec& p : s.people) {
+    report.persons.push_back({p.id, "person " + std::to_string(p.id)});
   }
-  table.rows.push_back(median_row);
-  report.tables = {table};
+  for (const SeedRun& r : seed_runs) {
+    report.run_plots.push_back(
+        {"seed " + std::to_string(r.seed), r.name + "/report.html", r.result.samples});
+  }
+  report.tables = {SpreadTable(seed_runs, metrics["over_seeds"], checked, measured), table};
   scoring::WriteHtmlReport(report, out / "report.html");
   result.metrics = std::move(metrics);
   return result;

@@ -12,6 +12,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "heed/common/checked_number.h"
+#include "heed/scoring/run_metrics.h"
 
 namespace heed::scenes {
 
@@ -643,7 +644,64 @@ void ParseDistractors(Map& m, const Where& /*where*/, Scenario* out) {
   });
 }
 
-// expect: thresholds on metrics
+// expect: a metric's scope (person, interval, time window)
+void ParseExpectationScope(Map& e, const Scenario& s, Expectation* x) {
+  if (e.Has("person")) {
+    x->person = e.Integer<int>("person", 1, 1, 1000000);
+    const bool known = std::any_of(s.people.begin(), s.people.end(),
+                                   [&](const PersonSpec& p) { return p.id == *x->person; });
+    if (!known) {
+      std::string ids;
+      for (const PersonSpec& p : s.people) ids += (ids.empty() ? "" : ", ") + std::to_string(p.id);
+      e.where().Fail(e.Node("person"), e.PathOf("person"),
+                     "no person " + std::to_string(*x->person) +
+                         " in this scenario (ids: " + (ids.empty() ? "none" : ids) + ")");
+    }
+  }
+  if (e.Has("interval")) {
+    std::size_t count = 0;
+    for (const PersonSpec& p : s.people) {
+      if (!x->person || p.id == *x->person) count += p.intent_s.size();
+    }
+    x->interval = e.Integer<int>("interval", 1, 1, 1000000);
+    if (static_cast<std::size_t>(*x->interval) > count) {
+      e.where().Fail(e.Node("interval"), e.PathOf("interval"),
+                     "interval " + std::to_string(*x->interval) + ", but " +
+                         (x->person ? "person " + std::to_string(*x->person) : "the scenario") +
+                         " has " + std::to_string(count) + " intent interval(s)");
+    }
+  }
+  if (e.Has("during_s")) {
+    const Eigen::VectorXd w = e.Vector("during_s", 2, X({0, 0}));
+    if (!(w[0] >= 0 && w[0] < w[1] && w[1] <= s.duration_s)) {
+      e.where().Fail(e.Node("during_s"), e.PathOf("during_s"),
+                     "expected [from, to] with 0 <= from < to <= duration_s (" +
+                         std::to_string(s.duration_s) + ")");
+    }
+    x->during_s = std::make_pair(w[0], w[1]);
+  }
+}
+
+// expect: the metric path, in its scope's metrics (scoring/run_metrics.h)
+void CheckMetricPath(Map& e, const Expectation& x) {
+  const scoring::MetricScope scope = x.interval ? scoring::MetricScope::kInterval
+                                     : x.person ? scoring::MetricScope::kPerson
+                                                : scoring::MetricScope::kRun;
+  const std::vector<std::string>& valid = scoring::MetricPaths(scope);
+  if (std::find(valid.begin(), valid.end(), x.metric) != valid.end()) return;
+  std::string nearest;
+  for (const std::string& n : scoring::NearestMetricPaths(x.metric, scope)) {
+    nearest += (nearest.empty() ? "" : ", ") + n;
+  }
+  const char* where = x.interval ? " of an intent interval"
+                      : x.person ? " of a person"
+                                 : " in metrics.json";
+  e.where().Fail(e.Node("metric"), e.PathOf("metric"),
+                 "no metric '" + x.metric + "'" + where + "; nearest: " + nearest +
+                     " (docs/metrics.md lists them all)");
+}
+
+// expect: thresholds on metrics (after people: person and interval name them)
 void ParseExpectations(Map& m, const Where& /*where*/, Scenario* out) {
   Scenario& s = *out;
   ForEach(m, "expect", [&](Map& e, int line) {
@@ -651,9 +709,19 @@ void ParseExpectations(Map& m, const Where& /*where*/, Scenario* out) {
     x.metric = e.String("metric", "");
     if (x.metric.empty())
       e.where().Fail(e.Node("metric"), e.PathOf("metric"), "expected a metric name");
-    x.op = e.OneOf("op", ">=", {">=", "<=", ">", "<", "=="});
-    x.value = e.RequiredNumber("value");
+    x.report_only = e.OneOf("check", "pass", {"pass", "report"}) == "report";
+    if (x.report_only && !e.Has("op") && !e.Has("value")) {
+      x.op.clear();  // measured and shown only
+    } else {
+      x.op = e.OneOf("op", ">=", {">=", "<=", ">", "<", "=="});
+      x.value = e.RequiredNumber("value");
+    }
     x.known_failure = e.String("known_failure", "");
+    if (x.report_only && !x.known_failure.empty())
+      e.where().Fail(e.Node("known_failure"), e.PathOf("known_failure"),
+                     "a report-only check never fails: give check: report or known_failure");
+    ParseExpectationScope(e, s, &x);
+    CheckMetricPath(e, x);
     x.source_line = line;
     s.expectations.push_back(x);
   });

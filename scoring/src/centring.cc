@@ -61,8 +61,21 @@ CentringMetrics ComputeCentringMetrics(const std::vector<AttentionFrame>& frames
   double sum_du = 0.0;
   double sum_dv = 0.0;
   int with_face = 0;
+  const auto centred_in = [&params](const FaceCentre& face) {
+    return std::abs(face.u_px - params.cx_px) <= params.band_fraction * params.image_width_px &&
+           std::abs(face.v_px - params.cy_px) <= params.band_fraction * params.image_height_px;
+  };
   for (const AttentionFrame& f : frames) {
     if (!r.first_intent_s.has_value() && !f.intent_gt_ids.empty()) r.first_intent_s = f.time_s;
+    if (f.followed_gt_id.has_value()) {
+      ++r.followed_frames;
+      const FaceCentre* face = FindFace(f, *f.followed_gt_id);
+      if (face == nullptr) {
+        ++r.followed_no_face_frames;
+      } else if (centred_in(*face)) {
+        ++r.followed_centred_frames;
+      }
+    }
     if (!f.attended_gt_id.has_value()) continue;
     const int id = *f.attended_gt_id;
     CentringPerPerson& p = person[id];
@@ -80,9 +93,7 @@ CentringMetrics ComputeCentringMetrics(const std::vector<AttentionFrame>& frames
     sum_du += du / params.image_width_px;
     sum_dv += dv / params.image_height_px;
     ++with_face;
-    const bool centred = du <= params.band_fraction * params.image_width_px &&
-                         dv <= params.band_fraction * params.image_height_px;
-    if (!centred) continue;
+    if (!centred_in(*face)) continue;
     ++p.centred_frames;
     ++r.centred_frames;
     if (r.first_intent_s.has_value() && !r.acquired_s.has_value() &&
@@ -93,6 +104,8 @@ CentringMetrics ComputeCentringMetrics(const std::vector<AttentionFrame>& frames
     }
   }
   r.centred_fraction = r.centred_frames / std::max(1.0, static_cast<double>(r.attended_frames));
+  r.followed_centred_fraction =
+      r.followed_centred_frames / std::max(1.0, static_cast<double>(r.followed_frames));
   if (with_face > 0) {
     r.mean_abs_du_fraction = sum_du / with_face;
     r.mean_abs_dv_fraction = sum_dv / with_face;

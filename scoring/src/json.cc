@@ -148,12 +148,24 @@ void to_json(nlohmann::json& j, const CentringMetrics& v) {
        {"acquired_s", Optional(v.acquired_s)},
        {"time_to_acquire_s", Optional(v.time_to_acquire_s)},
        {"acquired_gt_id", Optional(v.acquired_gt_id)},
+       {"followed_frames", v.followed_frames},
+       {"followed_centred_frames", v.followed_centred_frames},
+       {"followed_no_face_frames", v.followed_no_face_frames},
+       {"followed_centred_fraction", v.followed_centred_fraction},
        {"per_person", v.per_person}};
 }
 
 void to_json(nlohmann::json& j, const Expectation& v) {
-  j = {{"name", v.name},           {"metric", v.metric},         {"comparison", v.comparison},
-       {"threshold", v.threshold}, {"value", Optional(v.value)}, {"pass", v.pass}};
+  j = {{"name", v.name},
+       {"metric", v.metric},
+       {"scope", v.scope},
+       {"comparison", v.comparison},
+       {"threshold", v.threshold},
+       {"value", Optional(v.value)},
+       {"pass", v.pass},
+       {"outcome", v.Outcome()},
+       {"known_failure", v.known_failure},
+       {"report_only", v.report_only}};
 }
 
 }  // namespace heed::scoring

@@ -41,6 +41,23 @@ section { background: #fff; border: 1px solid #d0d7de; border-radius: 8px; paddi
 .verdict.pass { background: #dafbe1; color: #116329; border: 1px solid #4ac26b; }
 .verdict.fail { background: #ffebe9; color: #a40e26; border: 1px solid #ff8182; }
 .verdict.none { background: #eaeef2; color: #424a53; border: 1px solid #afb8c1; }
+.verdict.known { background: #fff8c5; color: #7d4e00; border: 1px solid #d4a72c; }
+p.verdict-why { margin: 0 0 8px; color: #57606a; font-size: 13px; }
+.headline { display: flex; flex-wrap: wrap; gap: 8px 28px; }
+.figure-group { min-width: 240px; flex: 1 1 240px; }
+.figure-group h3 { font-size: 14px; margin: 8px 0 4px; color: #57606a; text-transform: uppercase;
+  letter-spacing: 0.04em; }
+.figure { margin: 4px 0 8px; }
+.figure-value { font-size: 20px; font-weight: bold; font-variant-numeric: tabular-nums; }
+.figure-label { font-weight: bold; }
+.figure-meaning { font-size: 13px; color: #57606a; }
+.table-wrap { max-width: 100%; overflow-x: auto; }
+span.note { font-weight: normal; font-size: 13px; color: #57606a; }
+tr.known td { background: #fffbe6; }
+tr.known td.result { color: #7d4e00; }
+tr.report td { background: #f6f8fa; }
+tr.report td.result { color: #424a53; }
+.run-plots svg { margin-bottom: 6px; }
 dl.summary { display: grid; grid-template-columns: max-content 1fr; gap: 2px 16px; margin: 6px 0; }
 dl.summary dt { font-weight: bold; color: #57606a; }
 dl.summary dd { margin: 0; }
@@ -362,7 +379,9 @@ std::string PanTiltSvg(const ReportInput& in) {
 // ---- tables ----
 
 void WriteTable(std::ostringstream& o, const ReportTable& t) {
-  o << "<table class=\"metrics\">\n<caption>" << EscapeHtml(t.title) << "</caption>\n<thead><tr>";
+  o << "<div class=\"table-wrap\"><table class=\"metrics\">\n<caption>" << EscapeHtml(t.title);
+  if (!t.note.empty()) o << "<br><span class=\"note\">" << EscapeHtml(t.note) << "</span>";
+  o << "</caption>\n<thead><tr>";
   for (const std::string& h : t.header) o << "<th>" << EscapeHtml(h) << "</th>";
   o << "</tr></thead>\n<tbody>\n";
   for (const auto& row : t.rows) {
@@ -370,11 +389,82 @@ void WriteTable(std::ostringstream& o, const ReportTable& t) {
     const size_t n = std::max(row.size(), t.header.size());
     for (size_t c = 0; c < n; ++c) {
       const std::string cell = c < row.size() ? row[c] : std::string();
+      if (static_cast<int>(c) == t.link_column && !cell.empty()) {
+        o << "<td><a href=\"" << EscapeHtml(cell) << "\">" << EscapeHtml(cell) << "</a></td>";
+        continue;
+      }
       o << (IsNumericCell(cell) ? "<td class=\"num\">" : "<td>") << EscapeHtml(cell) << "</td>";
     }
     o << "</tr>\n";
   }
-  o << "</tbody>\n</table>\n";
+  o << "</tbody>\n</table></div>\n";
+}
+
+// The headline: figures grouped (3D head centres, interest, ... , 2D head boxes), each with a
+// line on what it measures.
+void WriteHeadline(std::ostringstream& o, const std::vector<HeadlineFigure>& figures) {
+  if (figures.empty()) return;
+  o << "<section id=\"headline\">\n<h2>Headline</h2>\n<div class=\"headline\">\n";
+  std::string group;
+  for (const HeadlineFigure& f : figures) {
+    if (f.group != group) {
+      if (!group.empty()) o << "</div>\n";
+      group = f.group;
+      o << "<div class=\"figure-group\"><h3>" << EscapeHtml(group) << "</h3>\n";
+    }
+    o << "<div class=\"figure\"><span class=\"figure-value\">" << EscapeHtml(f.value)
+      << "</span> <span class=\"figure-label\">" << EscapeHtml(f.label)
+      << "</span><div class=\"figure-meaning\">" << EscapeHtml(f.meaning) << "</div></div>\n";
+  }
+  if (!group.empty()) o << "</div>\n";
+  o << "</div>\n</section>\n";
+}
+
+std::string RowClass(const Expectation& e) {
+  if (e.report_only) return "report";
+  if (!e.known_failure.empty()) return "known";
+  return e.pass ? "pass" : "fail";
+}
+
+// The timeline and pan/tilt plot of this run, then of each other run (run_plots).
+void WritePlots(std::ostringstream& o, const ReportInput& in) {
+  if (!in.samples.empty() || in.run_plots.empty()) {
+    o << "<section id=\"timeline\">\n<h2>Intent and attention</h2>\n";
+    if (in.samples.empty()) {
+      o << "<p class=\"empty\">No time series was recorded.</p>\n";
+    } else {
+      o << TimelineSvg(in);
+    }
+    o << "</section>\n";
+    o << "<section id=\"pan-tilt\">\n<h2>Pan and tilt</h2>\n";
+    const bool any_angle = std::any_of(in.samples.begin(), in.samples.end(), [](const auto& s) {
+      return s.pan_deg.has_value() || s.tilt_deg.has_value();
+    });
+    if (!any_angle) {
+      o << "<p class=\"empty\">No pan/tilt angles were recorded.</p>\n";
+    } else {
+      o << PanTiltSvg(in);
+    }
+    o << "</section>\n";
+  }
+  if (in.run_plots.empty()) return;
+  o << "<section id=\"runs\">\n<h2>Intent and attention, pan and tilt, per run</h2>\n";
+  for (const ReportRunPlot& r : in.run_plots) {
+    ReportInput one;
+    one.persons = in.persons;
+    one.samples = r.samples;
+    o << "<h3>" << EscapeHtml(r.title);
+    if (!r.href.empty()) {
+      o << " <a href=\"" << EscapeHtml(r.href) << "\">(its report)</a>";
+    }
+    o << "</h3>\n";
+    if (one.samples.empty()) {
+      o << "<p class=\"empty\">No time series was recorded.</p>\n";
+      continue;
+    }
+    o << "<div class=\"run-plots\">" << TimelineSvg(one) << PanTiltSvg(one) << "</div>\n";
+  }
+  o << "</section>\n";
 }
 
 void WriteExpectations(std::ostringstream& o, const std::vector<Expectation>& ex) {
@@ -382,15 +472,29 @@ void WriteExpectations(std::ostringstream& o, const std::vector<Expectation>& ex
     o << "<p class=\"empty\">No expectations were given.</p>\n";
     return;
   }
-  o << "<table class=\"expectations\">\n<thead><tr><th>Result</th><th>Expectation</th>"
-       "<th>Metric</th><th>Value</th><th>Required</th></tr></thead>\n<tbody>\n";
+  o << "<div class=\"table-wrap\"><table class=\"expectations\">\n<thead><tr><th>Result</th>"
+       "<th>Where</th><th>Metric</th><th>Scope</th><th>Value</th><th>Required</th><th>Note</th>"
+       "</tr></thead>\n<tbody>\n";
   for (const Expectation& e : ex) {
-    o << "<tr class=\"" << (e.pass ? "pass" : "fail") << "\"><td class=\"result\">"
-      << (e.pass ? "PASS" : "FAIL") << "</td><td>" << EscapeHtml(e.name) << "</td><td><code>"
-      << EscapeHtml(e.metric) << "</code></td><td class=\"num\">" << Opt(e.value, 3) << "</td><td>"
-      << EscapeHtml(e.comparison) << " " << FormatFixed(e.threshold, 3) << "</td></tr>\n";
+    std::string note;
+    if (!e.known_failure.empty()) note = "known failure: " + e.known_failure;
+    if (e.Outcome() == "FIXED?") note += " (it holds now: remove known_failure?)";
+    if (e.report_only) note = "measured and shown, never failing";
+    if (e.runs > 0) {
+      note += std::string(note.empty() ? "" : "; ") + "median of " + std::to_string(e.present) +
+              " of " + std::to_string(e.runs) + " seeds" +
+              (e.present < e.runs ? " (the others did not produce it)" : "");
+    }
+    if (!e.value) note += std::string(note.empty() ? "" : "; ") + "not measured";
+    o << "<tr class=\"" << RowClass(e) << "\"><td class=\"result\">" << EscapeHtml(e.Outcome())
+      << "</td><td>" << EscapeHtml(e.name) << "</td><td><code>" << EscapeHtml(e.metric)
+      << "</code></td><td>" << EscapeHtml(e.scope.empty() ? "run" : e.scope)
+      << "</td><td class=\"num\">" << Opt(e.value, 3) << "</td><td>"
+      << (e.comparison.empty() ? std::string("-")
+                               : EscapeHtml(e.comparison) + " " + FormatFixed(e.threshold, 3))
+      << "</td><td>" << EscapeHtml(note) << "</td></tr>\n";
   }
-  o << "</tbody>\n</table>\n";
+  o << "</tbody>\n</table></div>\n";
 }
 
 }  // namespace
@@ -459,7 +563,12 @@ std::string FormatFixed(double value, int decimals) {
 
 Expectation MakeExpectation(std::string name, std::string metric, std::string comparison,
                             double threshold, std::optional<double> value) {
-  Expectation e{std::move(name), std::move(metric), std::move(comparison), threshold, value, false};
+  Expectation e;
+  e.name = std::move(name);
+  e.metric = std::move(metric);
+  e.comparison = std::move(comparison);
+  e.threshold = threshold;
+  e.value = value;
   const std::string& c = e.comparison;
   if (c != ">=" && c != ">" && c != "<=" && c != "<" && c != "==") {
     throw std::invalid_argument("expectation '" + e.name + "': comparison '" + c +
@@ -476,6 +585,47 @@ Expectation MakeExpectation(std::string name, std::string metric, std::string co
   return e;
 }
 
+std::string Expectation::Outcome() const {
+  if (report_only) return "REPORT";
+  if (!known_failure.empty()) return pass ? "FIXED?" : "KNOWN FAILURE";
+  return pass ? "PASS" : "FAIL";
+}
+
+Verdict VerdictOf(const std::vector<Expectation>& expectations) {
+  Verdict v;
+  for (const Expectation& e : expectations) {
+    const std::string outcome = e.Outcome();
+    if (outcome == "REPORT") ++v.report_only;
+    if (outcome == "PASS") ++v.passed;
+    if (outcome == "FAIL") ++v.failed;
+    if (outcome == "KNOWN FAILURE") ++v.known_failures;
+    if (outcome == "FIXED?") ++v.fixed;
+  }
+  const int checked = v.passed + v.failed + v.known_failures + v.fixed;
+  const auto plural = [](int n, const char* what) {
+    return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+  };
+  std::ostringstream t;
+  if (checked == 0) {
+    v.css = "none";
+    t << "no expectations checked";
+  } else if (v.failed > 0) {
+    v.css = "fail";
+    t << "FAIL: " << plural(v.failed, "expectation") << " of " << checked << " failed";
+  } else if (v.known_failures + v.fixed > 0) {
+    v.css = "known";
+    t << "PASS with " << plural(v.known_failures, "known failure") << ": " << v.passed + v.fixed
+      << " of " << checked << " expectations met; the known failures do not fail the run";
+    if (v.fixed > 0) t << " (" << v.fixed << " now holds)";
+  } else {
+    v.css = "pass";
+    t << "PASS: " << v.passed << " of " << checked << " expectations met";
+  }
+  if (v.report_only > 0) t << "; " << plural(v.report_only, "report-only check") << " shown";
+  v.text = t.str();
+  return v;
+}
+
 std::string BuildHtmlReport(const ReportInput& in) {
   ValidateInput(in);
   std::ostringstream o;
@@ -485,14 +635,11 @@ std::string BuildHtmlReport(const ReportInput& in) {
 
   // Header: title, verdict, summary.
   o << "<header>\n<h1>" << EscapeHtml(in.title) << "</h1>\n";
-  const auto passed = std::count_if(in.expectations.begin(), in.expectations.end(),
-                                    [](const Expectation& e) { return e.pass; });
-  if (in.expectations.empty()) {
-    o << "<p class=\"verdict none\">no expectations</p>\n";
-  } else {
-    const bool all = passed == static_cast<long>(in.expectations.size());
-    o << "<p class=\"verdict " << (all ? "pass" : "fail") << "\">" << (all ? "PASS" : "FAIL")
-      << ": " << passed << " of " << in.expectations.size() << " expectations met</p>\n";
+  const Verdict verdict = VerdictOf(in.expectations);
+  o << "<p class=\"verdict " << verdict.css << "\">" << EscapeHtml(verdict.text) << "</p>\n";
+  if (verdict.css != "none") {
+    o << "<p class=\"verdict-why\">The badge is the expectations' verdict (below), on the "
+         "metrics they name; the other figures are shown, not checked.</p>\n";
   }
   if (!in.summary.empty()) {
     o << "<dl class=\"summary\">\n";
@@ -502,30 +649,13 @@ std::string BuildHtmlReport(const ReportInput& in) {
     o << "</dl>\n";
   }
   o << "</header>\n";
+  WriteHeadline(o, in.headline);
 
   o << "<section id=\"expectations\">\n<h2>Expectations</h2>\n";
   WriteExpectations(o, in.expectations);
   o << "</section>\n";
 
-  o << "<section id=\"timeline\">\n<h2>Intent and attention</h2>\n";
-  if (in.samples.empty()) {
-    o << "<p class=\"empty\">No time series was recorded.</p>\n";
-  } else {
-    o << TimelineSvg(in);
-  }
-  o << "</section>\n";
-
-  o << "<section id=\"pan-tilt\">\n<h2>Pan and tilt</h2>\n";
-  const bool any_angle = std::any_of(in.samples.begin(), in.samples.end(), [](const auto& s) {
-    return s.pan_deg.has_value() || s.tilt_deg.has_value();
-  });
-  if (!any_angle) {
-    o << "<p class=\"empty\">No pan/tilt angles were recorded.</p>\n";
-  } else {
-    o << PanTiltSvg(in);
-  }
-  o << "</section>\n";
-
+  WritePlots(o, in);
   o << "<section id=\"metrics\">\n<h2>Metrics</h2>\n";
   if (in.tables.empty()) o << "<p class=\"empty\">No metrics were given.</p>\n";
   o << "<div class=\"metrics-grid\">\n";

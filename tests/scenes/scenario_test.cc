@@ -127,6 +127,61 @@ TEST(ScenarioTest, WrongTypesAndRangesAreNamed) {
   EXPECT_THAT(ErrorOf("key: [unclosed\n"), HasSubstr("not valid YAML"));
 }
 
+// A metric path metrics.json does not have is bad input found when the file is read, with the
+// nearest valid names; so are a person or interval the scenario does not have.
+TEST(ScenarioTest, MetricPathsAreCheckedWhenTheFileIsRead) {
+  EXPECT_THAT(ErrorOf("expect:\n  - {metric: tracking.motaa, op: \">=\", value: 0.5}\n"),
+              HasSubstr("bad.yaml:2:14: expect[0].metric: no metric 'tracking.motaa' in "
+                        "metrics.json; nearest: tracking.clear.mota, tracking.clear.motal, "
+                        "tracking_3d.clear.mota"));
+  EXPECT_THAT(ErrorOf("expect:\n  - {metric: tracking.mota, value: 0.5}\n"),
+              HasSubstr("nearest: tracking.clear.mota"));
+  const std::string people =
+      "people:\n  - {id: 2, intent: [[1, 3], [5, 7]]}\n  - {id: 4, intent: [[2, 4]]}\n";
+  EXPECT_THAT(ErrorOf(people + "expect:\n  - {metric: recal, person: 2, value: 0.5}\n"),
+              HasSubstr("expect[0].metric: no metric 'recal' of a person; nearest: recall"));
+  EXPECT_THAT(ErrorOf(people + "expect:\n  - {metric: interest.f1, person: 2, value: 0.5}\n"),
+              HasSubstr("no metric 'interest.f1' of a person"));
+  EXPECT_THAT(ErrorOf(people + "expect:\n  - {metric: recall, person: 3, value: 0.5}\n"),
+              HasSubstr("expect[0].person: no person 3 in this scenario (ids: 2, 4)"));
+  EXPECT_THAT(
+      ErrorOf(people + "expect:\n  - {metric: latency_s, person: 4, interval: 2, value: 1}\n"),
+      HasSubstr("expect[0].interval: interval 2, but person 4 has 1 intent interval(s)"));
+  EXPECT_THAT(ErrorOf(people + "expect:\n  - {metric: latency_s, interval: 4, value: 1}\n"),
+              HasSubstr("interval 4, but the scenario has 3 intent interval(s)"));
+  EXPECT_THAT(ErrorOf("duration_s: 5\nexpect:\n  - {metric: interest.f1, during_s: [3, 6], "
+                      "value: 1}\n"),
+              HasSubstr("expect[0].during_s: expected [from, to] with 0 <= from < to <= "
+                        "duration_s"));
+  EXPECT_THAT(ErrorOf("expect:\n  - {metric: interest.f1, check: maybe, value: 1}\n"),
+              HasSubstr("expect[0].check: expected one of pass, report, got 'maybe'"));
+}
+
+TEST(ScenarioTest, ExpectationsAddressPersonsIntervalsAndWindows) {
+  const Scenario s = ParseScenario(R"(duration_s: 8
+people:
+  - {id: 2, intent: [[1, 3], [5, 7]]}
+expect:
+  - {metric: attention.attending_s, during_s: [0, 1], op: "==", value: 0}
+  - {metric: attended_after_s, person: 2, during_s: [5, 8], op: "<=", value: 1.5}
+  - {metric: off_latency_s, person: 2, interval: 2, op: "<=", value: 0.5}
+  - {metric: interest.attention_without_intent_s, check: report}
+  - {metric: interest.f1, check: report, op: ">=", value: 0.5}
+)",
+                                   "ok.yaml");
+  ASSERT_EQ(s.expectations.size(), 5u);
+  EXPECT_EQ(s.expectations[0].during_s, std::make_pair(0.0, 1.0));
+  EXPECT_FALSE(s.expectations[0].person.has_value());
+  EXPECT_EQ(s.expectations[1].person, 2);
+  EXPECT_EQ(s.expectations[1].during_s, std::make_pair(5.0, 8.0));
+  EXPECT_EQ(s.expectations[2].interval, 2);
+  EXPECT_TRUE(s.expectations[3].report_only);
+  EXPECT_EQ(s.expectations[3].op, "");  // report-only without a threshold
+  EXPECT_TRUE(s.expectations[4].report_only);
+  EXPECT_EQ(s.expectations[4].op, ">=");
+  EXPECT_FALSE(s.expectations[0].report_only);
+}
+
 // Found by fuzzing: integers that do not fit were cast anyway (undefined behaviour; messages
 // quoted INT_MIN), a negative face_seed wrapped, and negative sizes failed only in the simulator.
 std::string ErrorOfFile(const std::string& name) {

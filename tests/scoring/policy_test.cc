@@ -58,6 +58,79 @@ TEST(PolicyTest, MedianOfRunsTakesEachNumbersMedian) {
   EXPECT_THROW(MedianOfRuns({}), std::invalid_argument);
 }
 
+TEST(PolicyTest, MedianIsTheMiddleOrTheMeanOfTheTwoMiddleValues) {
+  EXPECT_FALSE(Median({}).has_value());
+  EXPECT_EQ(Median({3, 1, 2}), 2.0);
+  EXPECT_EQ(Median({4, 1, 3, 2}), 2.5);
+}
+
+// The bug seen on centring.time_to_acquire_s: seeds 3.13, 0.87, 3.13, 1.33 and one null gave
+// seed 1's 3.13. The median of the four present values is (1.33 + 3.13) / 2 = 2.23, over 4 of 5.
+TEST(PolicyTest, MedianOfRunsLeavesOutNullsAndAbsentKeys) {
+  const auto run = [](nlohmann::json t) {
+    return nlohmann::json{{"centring", {{"time_to_acquire_s", t}}}};
+  };
+  const std::vector<nlohmann::json> runs = {run(3.13), run(0.87), run(3.13), run(1.33),
+                                            run(nullptr)};
+  EXPECT_NEAR(MedianOfRuns(runs)["centring"]["time_to_acquire_s"].get<double>(), 2.23, 1e-12);
+  // The null first: still the median of the others (the first run does not decide).
+  const std::vector<nlohmann::json> null_first = {run(nullptr), run(5.0), run(1.0), run(2.0)};
+  EXPECT_DOUBLE_EQ(MedianOfRuns(null_first)["centring"]["time_to_acquire_s"].get<double>(), 2.0);
+  // A key one run lacks entirely is left out the same way.
+  const std::vector<nlohmann::json> absent = {
+      nlohmann::json{{"centring", nlohmann::json::object()}}, run(4.0), run(6.0)};
+  EXPECT_DOUBLE_EQ(MedianOfRuns(absent)["centring"]["time_to_acquire_s"].get<double>(), 5.0);
+  // No run has it: null.
+  EXPECT_TRUE(
+      MedianOfRuns({run(nullptr), run(nullptr)})["centring"]["time_to_acquire_s"].is_null());
+
+  const nlohmann::json spread = SpreadOfRuns(runs)["centring.time_to_acquire_s"];
+  EXPECT_DOUBLE_EQ(spread["min"].get<double>(), 0.87);
+  EXPECT_NEAR(spread["median"].get<double>(), 2.23, 1e-12);
+  EXPECT_DOUBLE_EQ(spread["max"].get<double>(), 3.13);
+  EXPECT_EQ(spread["present"], 4);
+  EXPECT_EQ(spread["runs"], 5);
+}
+
+TEST(PolicyTest, AnExpectationOnAMetricSomeSeedsLackSaysSo) {
+  nlohmann::json metrics = nlohmann::json::object();
+  const std::vector<ExpectationSpec> specs = {
+      {"a.yaml:3", "centring.time_to_acquire_s", "<=", 2.5, ""}};
+  const Measured m = Summarise({3.13, 0.87, 3.13, 1.33, std::nullopt});
+  int failed = -1;
+  const std::vector<Expectation> checked = CheckExpectations(specs, {m}, &metrics, &failed);
+  ASSERT_EQ(checked.size(), 1u);
+  EXPECT_NEAR(*checked[0].value, 2.23, 1e-12);
+  EXPECT_TRUE(checked[0].pass);
+  EXPECT_EQ(checked[0].present, 4);
+  EXPECT_EQ(checked[0].runs, 5);
+  EXPECT_EQ(metrics["expectations"][0]["over_seeds"]["present"], 4);
+  EXPECT_EQ(metrics["expectations"][0]["over_seeds"]["runs"], 5);
+  EXPECT_EQ(failed, 0);
+  // One value per expectation, or it is a programming error.
+  EXPECT_THROW(CheckExpectations(specs, {}, &metrics, &failed), std::invalid_argument);
+}
+
+TEST(PolicyTest, ReportOnlyExpectationsAreShownButNeverFail) {
+  nlohmann::json metrics = {{"interest", {{"f1", 0.2}}}};
+  ExpectationSpec report{"a.yaml:3", "interest.f1", ">=", 0.9, ""};
+  report.report_only = true;
+  ExpectationSpec scoped{"a.yaml:4", "recall", ">=", 0.5, ""};
+  scoped.person = 2;
+  scoped.during_s = std::make_pair(0.0, 4.5);
+  int failed = -1;
+  const std::vector<Expectation> checked =
+      CheckExpectations({report, scoped}, {Summarise({0.2}), Summarise({0.75})}, &metrics, &failed);
+  EXPECT_EQ(failed, 0);
+  EXPECT_FALSE(checked[0].pass);
+  EXPECT_FALSE(checked[0].Fails());
+  EXPECT_EQ(checked[0].Outcome(), "REPORT");
+  EXPECT_EQ(checked[1].scope, "person 2, 0.00-4.50 s");
+  EXPECT_EQ(checked[1].Outcome(), "PASS");
+  EXPECT_EQ(metrics["pass"], true);
+  EXPECT_EQ(metrics["expectations"][0]["report_only"], true);
+}
+
 TEST(PolicyTest, CheckExpectationsCountsOnlyFailuresThatAreNotKnown) {
   nlohmann::json metrics = {{"interest", {{"f1", 0.5}}}, {"frames", 10}};
   const std::vector<ExpectationSpec> specs = {
@@ -72,7 +145,10 @@ TEST(PolicyTest, CheckExpectationsCountsOnlyFailuresThatAreNotKnown) {
   ASSERT_EQ(checked.size(), 4u);
   EXPECT_TRUE(checked[0].pass);
   EXPECT_FALSE(checked[2].pass);
-  EXPECT_THAT(checked[2].name, HasSubstr("known failure: the last frame is dropped"));
+  EXPECT_EQ(checked[2].known_failure, "the last frame is dropped");
+  EXPECT_EQ(checked[2].Outcome(), "KNOWN FAILURE");
+  EXPECT_EQ(checked[0].Outcome(), "PASS");
+  EXPECT_EQ(checked[1].Outcome(), "FAIL");
   EXPECT_FALSE(checked[3].value.has_value());
   EXPECT_EQ(metrics["pass"], false);
   ASSERT_EQ(metrics["expectations"].size(), 4u);

@@ -66,7 +66,7 @@ TEST(ReportTest, ContainsTheExpectedElements) {
   EXPECT_THAT(html, HasSubstr("no person"));  // the lane for attention on no person
   EXPECT_THAT(html, HasSubstr("<tr class=\"pass\"><td class=\"result\">PASS</td>"));
   EXPECT_THAT(html, HasSubstr("<tr class=\"fail\"><td class=\"result\">FAIL</td>"));
-  EXPECT_THAT(html, HasSubstr("FAIL: 1 of 3 expectations met"));
+  EXPECT_THAT(html, HasSubstr("FAIL: 2 expectations of 3 failed"));
   EXPECT_THAT(html, HasSubstr("<td class=\"num\">n/a</td>"));
   EXPECT_THAT(html, HasSubstr("<caption>Tracking &lt;2D&gt;</caption>"));
   EXPECT_THAT(html, HasSubstr(std::string("src=\"data:image/png;base64,") + kPngBase64 + "\""));
@@ -76,6 +76,66 @@ TEST(ReportTest, ContainsTheExpectedElements) {
   EXPECT_THAT(html, Not(HasSubstr("<script")));
   EXPECT_THAT(html, Not(HasSubstr("href=")));
   EXPECT_THAT(html, Not(HasSubstr("src=\"http")));
+}
+
+// The badge and the rows agree: a known failure is shown as one (not FAIL above a passing
+// result), a report-only check never fails, and a badge is never green over a failure.
+TEST(ReportTest, BadgeAndRowsAgreeOnKnownFailuresAndReportOnlyChecks) {
+  ReportInput in;
+  in.title = "known";
+  Expectation known = MakeExpectation("a.yaml:3", "interest.f1", ">=", 0.9, 0.5);
+  known.known_failure = "the cascade misses profile faces";
+  Expectation report = MakeExpectation("a.yaml:4", "interest.precision", ">=", 0.9, 0.2);
+  report.report_only = true;
+  Expectation over = MakeExpectation("a.yaml:5", "centring.time_to_acquire_s", "<=", 2.5, 2.23);
+  over.present = 4;
+  over.runs = 5;
+  in.expectations = {MakeExpectation("a.yaml:2", "interest.recall", ">=", 0.5, 0.6), known, report,
+                     over};
+  const Verdict v = VerdictOf(in.expectations);
+  EXPECT_EQ(v.css, "known");
+  EXPECT_EQ(v.failed, 0);
+  EXPECT_EQ(v.known_failures, 1);
+  EXPECT_EQ(v.report_only, 1);
+  const std::string html = BuildHtmlReport(in);
+  EXPECT_THAT(html, HasSubstr("<p class=\"verdict known\">PASS with 1 known failure: 2 of 3 "
+                              "expectations met; the known failures do not fail the run; 1 "
+                              "report-only check shown</p>"));
+  EXPECT_THAT(html, HasSubstr("<tr class=\"known\"><td class=\"result\">KNOWN FAILURE</td>"));
+  EXPECT_THAT(html, HasSubstr("known failure: the cascade misses profile faces"));
+  EXPECT_THAT(html, HasSubstr("<tr class=\"report\"><td class=\"result\">REPORT</td>"));
+  EXPECT_THAT(html, HasSubstr("median of 4 of 5 seeds (the others did not produce it)"));
+  EXPECT_THAT(html, Not(HasSubstr("verdict pass")));
+  // One ordinary failure makes the badge red whatever else holds.
+  in.expectations.push_back(MakeExpectation("a.yaml:6", "interest.f1", ">=", 0.9, 0.1));
+  EXPECT_EQ(VerdictOf(in.expectations).css, "fail");
+  EXPECT_EQ(VerdictOf({}).css, "none");
+}
+
+TEST(ReportTest, HeadlineLinksAndPerRunPlots) {
+  ReportInput in = Input();
+  in.headline = {{"3D head centres (300 mm)", "IDF1", "0.930", "one id per person"},
+                 {"2D head boxes (IoU 0.5)", "MOTA", "-0.810", "box fit more than tracking"}};
+  in.tables.push_back(ReportTable{"Seeds", {"seed", "report"}, {{"1", "seed_1/report.html"}}});
+  in.tables.back().link_column = 1;
+  in.run_plots = {{"seed 1", "seed_1/report.html", in.samples}, {"seed 2", "", {}}};
+  const std::string html = BuildHtmlReport(in);
+  const auto headline = html.find("id=\"headline\"");
+  ASSERT_NE(headline, std::string::npos);
+  EXPECT_LT(headline, html.find("id=\"expectations\""));  // the headline comes first
+  EXPECT_LT(html.find("3D head centres"), html.find("2D head boxes"));
+  EXPECT_THAT(html, HasSubstr("<span class=\"figure-value\">-0.810</span>"));
+  EXPECT_THAT(html, HasSubstr("box fit more than tracking"));
+  EXPECT_THAT(html, HasSubstr("<td><a href=\"seed_1/report.html\">seed_1/report.html</a></td>"));
+  EXPECT_THAT(html, HasSubstr("<h3>seed 1 <a href=\"seed_1/report.html\">(its report)</a></h3>"));
+  // Two timelines: this run's and seed 1's; seed 2 says it has none.
+  std::size_t timelines = 0;
+  for (auto at = html.find("class=\"timeline\""); at != std::string::npos;
+       at = html.find("class=\"timeline\"", at + 1)) {
+    ++timelines;
+  }
+  EXPECT_EQ(timelines, 2u);
+  EXPECT_THAT(html, HasSubstr("<h3>seed 2</h3>\n<p class=\"empty\">No time series was recorded."));
 }
 
 TEST(ReportTest, EscapesText) {

@@ -139,14 +139,11 @@ int PrintRun(const cli::RunResult& r, const std::string& out_dir) {
                 m["seeds"].dump().c_str(), out_dir.c_str());
   }
   for (const auto& e : m["expectations"]) {
-    const bool pass = e.value("pass", false);
-    const bool known = !e.value("known_failure", "").empty();
-    std::printf("  %s  %s %s %g (measured %s)\n",
-                pass    ? "pass"
-                : known ? "known failure"
-                        : "FAIL",
-                e.value("metric", "").c_str(), e.value("comparison", "").c_str(),
-                e.value("threshold", 0.0),
+    // outcome: PASS, FAIL, KNOWN FAILURE, FIXED? or REPORT (scoring::Expectation::Outcome).
+    const std::string scope = e.value("scope", "");
+    std::printf("  %s  %s%s %s %g (measured %s)\n", e.value("outcome", "?").c_str(),
+                e.value("metric", "").c_str(), scope.empty() ? "" : (" [" + scope + "]").c_str(),
+                e.value("comparison", "").c_str(), e.value("threshold", 0.0),
                 e["value"].is_number() ? std::to_string(e["value"].get<double>()).c_str() : "none");
   }
   std::printf("report: %s/report.html\n", out_dir.c_str());

@@ -21,7 +21,9 @@
 #include "heed/scoring/interest.h"
 #include "heed/scoring/policy.h"
 #include "heed/scoring/report.h"
+#include "heed/scoring/run_metrics.h"
 #include "heed/scoring/sequence.h"
+#include "heed/tracker/engagement.h"
 #include "heed/tracker/params.h"
 
 namespace heed::loop {
@@ -31,9 +33,16 @@ struct RunResult {
   bool expectations_hold = false;
   int expectations_failed = 0;
   std::int64_t frames = 0;
-  bool stopped = false;    ///< the stop flag ended the run early
-  nlohmann::json metrics;  ///< what metrics.json holds
+  bool stopped = false;                        ///< the stop flag ended the run early
+  nlohmann::json metrics;                      ///< what metrics.json holds
+  std::vector<scoring::ReportSample> samples;  ///< the timeline (a multi-seed report plots it)
 };
+
+/// The headline of a report: the figures whose meaning is clear first (3D head centres,
+/// interest, pan/tilt), then the 2D head boxes, each labelled with what it measures. With
+/// `over_seeds` (SpreadOfRuns) each value also shows its range over the seeds.
+std::vector<scoring::HeadlineFigure> HeadlineOf(const nlohmann::json& metrics,
+                                                const nlohmann::json* over_seeds = nullptr);
 
 struct ScorerOptions {
   std::string out_dir;
@@ -44,6 +53,12 @@ struct ScorerOptions {
 
 /// The scenario's expectations in scoring's terms ("FILE:LINE" as where).
 std::vector<scoring::ExpectationSpec> ExpectationsOf(const scenes::Scenario& scenario);
+
+/// An expectation's value in the sections of a run or a window (run_metrics.h): the metric
+/// path in the run, in persons.<person>, or in the interval-th of attention.intervals (of the
+/// person, if given). Empty when absent or null.
+std::optional<double> LookUpScoped(const nlohmann::json& metrics,
+                                   const scoring::ExpectationSpec& spec);
 
 class ScorerSink final : public Sink {
  public:
@@ -68,14 +83,19 @@ class ScorerSink final : public Sink {
     std::optional<int> interested_id, tracked_id;
     TrackReason tracked_reason = TrackReason::kNone;
     std::vector<int> head_ids;
+    std::vector<int> engaged_head_ids;  ///< heads at ENGAGED (ROS4HRI)
     std::vector<int> intent_gt_ids;
     std::vector<scoring::FaceCentre> faces;
+    std::vector<scoring::Bearing> bearings;  ///< of each counted ground-truth head, from P
     PanTiltState pantilt;
   };
   struct Scores;  // the metrics of the run and the per-frame samples of the report
 
   void AddKeyFrameAndVideo(std::int64_t index, const FrameEvent& event);
-  Scores Score() const;
+  /// Scores frames [begin, end): the whole run, or an expectation's time window.
+  Scores Score(std::size_t begin, std::size_t end) const;
+  /// Each expectation's value: in its scope, over its window.
+  std::vector<scoring::Measured> Measure(const nlohmann::json& metrics) const;
   nlohmann::json MetricsJson(const Scores& scores, const Timing& timing) const;
   void WriteTimeline(const Scores& scores) const;
   void WriteReport(const Scores& scores, const nlohmann::json& metrics,
@@ -91,6 +111,7 @@ class ScorerSink final : public Sink {
   scoring::HeadSequence gt_seq_, tracker_seq_;
   std::vector<FrameRecord> records_;
   std::vector<scoring::KeyFrame> key_frames_;
+  EngagementTracker engagement_;
 };
 
 /// One seed's run of a scenario over several seeds.

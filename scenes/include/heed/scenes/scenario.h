@@ -148,14 +148,24 @@ const char* ToString(CharacterSpec::Hair hair);
 const char* ToString(CharacterSpec::Face face);
 const char* ToString(DistractorSpec::Kind kind);
 
+/// A threshold on one metric (scenes/README.md, `expect[]`; docs/metrics.md defines the
+/// metrics). The metric path is checked when the file is read (scoring/run_metrics.h,
+/// MetricPaths): a path metrics.json does not have is an error naming the nearest valid ones.
 struct Expectation {
   std::string metric;  ///< dotted path into metrics.json, e.g. "interest.f1"
-  std::string op;      ///< ">=", "<=", ">", "<", "=="
+  std::string op;      ///< ">=", "<=", ">", "<", "=="; empty for a report-only check without one
   double value = 0.0;
   int source_line = 0;
   /// A known gap: checked and reported, but its failure does not fail the run (the reason is
   /// shown in the report). Empty: an ordinary expectation.
   std::string known_failure;
+  bool report_only = false;   ///< `check: report`: measured and shown, never failing
+  std::optional<int> person;  ///< the metric is a path in persons.<id>
+  /// The metric is a path in this intent interval (1-based: the person's own intervals in time
+  /// order when `person` is given, else every interval in time order).
+  std::optional<int> interval;
+  /// `during_s: [from, to]`: scored over the frames with from <= t < to only.
+  std::optional<std::pair<double, double>> during_s;
   bool Holds(double measured) const;
 };
 

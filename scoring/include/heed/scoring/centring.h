@@ -41,6 +41,12 @@ struct CentringMetrics {
   std::optional<double> time_to_acquire_s;
   std::optional<int> acquired_gt_id;
   std::vector<CentringPerPerson> per_person;  ///< attended persons, by id
+  /// The same over every frame in which the pan/tilt follows a person (followed_gt_id), whether
+  /// or not the tracker deems that person interested.
+  int followed_frames = 0;
+  int followed_centred_frames = 0;
+  int followed_no_face_frames = 0;
+  double followed_centred_fraction = 0.0;  ///< followed centred / max(1, followed)
 };
 
 /// Throws std::invalid_argument on bad params, or bad frames as ComputeInterestMetrics does,

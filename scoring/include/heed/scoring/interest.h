@@ -16,8 +16,17 @@ struct FaceCentre {
   double v_px = 0.0;  ///< down from the image's top edge
 };
 
+/// A person's head as a bearing from the pan/tilt base P (ground truth): the pan and tilt that
+/// point the axes' origin at the head centre (pan > 0 right, tilt > 0 up; geometry.h).
+struct Bearing {
+  int gt_id = 0;
+  double pan_rad = 0.0;
+  double tilt_rad = 0.0;
+};
+
 /// What one frame says about intent and attention. The runner builds it from the ground truth
-/// and the tracker output of the frame (see GtIdOfTracker).
+/// and the tracker output of the frame (see GtIdOfTracker). The fields after face_centres_px
+/// serve the attention, following and engagement metrics (attention.h) and may stay empty.
 struct AttentionFrame {
   double time_s = 0.0;             ///< strictly increasing over the sequence
   std::vector<int> intent_gt_ids;  ///< ground truth: persons who intend to interact (unique)
@@ -26,6 +35,17 @@ struct AttentionFrame {
   /// attention is on no person at all) or if attending is false.
   std::optional<int> attended_gt_id;
   std::vector<FaceCentre> face_centres_px;  ///< ground truth, for the centring metrics
+  /// The tracker id of the attended head (set with attending): identity switches on attention.
+  std::optional<int> attended_tracker_id = std::nullopt;
+  /// The person whose head the pan/tilt follows (the tracker's tracked head, matched).
+  std::optional<int> followed_gt_id = std::nullopt;
+  std::vector<int> visible_gt_ids = {};  ///< persons whose head counts (is expected to be tracked)
+  std::vector<int> tracked_gt_ids = {};  ///< persons a tracker head matched
+  std::optional<double> pan_rad = std::nullopt,
+                        tilt_rad = std::nullopt;  ///< the measured pan/tilt angles
+  std::vector<Bearing> bearings = {};             ///< of each person's head
+  std::vector<int> engaged_gt_ids = {};           ///< persons whose matched head is ENGAGED
+  int engaged_unmatched = 0;                      ///< ENGAGED heads that match nobody
 };
 
 /// The ground-truth id a tracker id was matched to in a frame (the CLEAR matches), if any.

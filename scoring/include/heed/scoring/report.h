@@ -25,6 +25,16 @@ struct Expectation {
   double threshold = 0.0;
   std::optional<double> value;  ///< empty if the run did not produce the metric
   bool pass = false;
+  std::string scope = {};          ///< "person 2, 0-4.5 s"; empty: the whole run
+  std::string known_failure = {};  ///< non-empty: a known gap, its failure does not fail the run
+  bool report_only = false;        ///< measured and shown, never failing
+  /// Over seeds: how many seeds had the value, of how many (-1: one run).
+  int present = -1, runs = -1;
+  /// What the row says: PASS, FAIL, KNOWN FAILURE (failed, known), FIXED? (a known failure
+  /// that holds), REPORT (report-only).
+  std::string Outcome() const;
+  /// Counts against the run: fails and is neither a known failure nor report-only.
+  bool Fails() const { return !pass && known_failure.empty() && !report_only; }
 };
 
 /// Fills pass = value compares with threshold (false if value is empty). Throws
@@ -37,6 +47,16 @@ struct ReportTable {
   std::string title;
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;
+  int link_column = -1;   ///< cells of this column are relative links, shown as links
+  std::string note = {};  ///< a line under the title (what the table measures)
+};
+
+/// One number of the headline: what it is, in which terms, and one line on what it measures.
+struct HeadlineFigure {
+  std::string group;    ///< "3D head centres", "2D head boxes", "interest", "pan/tilt"
+  std::string label;    ///< "IDF1"
+  std::string value;    ///< formatted, e.g. "0.93" or "0.93 (0.90-0.95 over 5 seeds)"
+  std::string meaning;  ///< one line
 };
 
 /// A timeline lane label for a ground-truth person.
@@ -59,6 +79,13 @@ struct ReportSample {
   std::optional<double> tilt_deg;
 };
 
+/// Another run's timeline and pan/tilt plot (a multi-seed report shows one per seed).
+struct ReportRunPlot {
+  std::string title;
+  std::string href;  ///< that run's own report, relative
+  std::vector<ReportSample> samples;
+};
+
 struct KeyFrame {
   std::string caption;
   std::optional<double> time_s;
@@ -68,7 +95,11 @@ struct KeyFrame {
 struct ReportInput {
   std::string title;
   std::vector<std::pair<std::string, std::string>> summary;  ///< key/value lines under the title
+  /// The numbers shown first, grouped, each with its meaning; the 3D and interest groups first.
+  std::vector<HeadlineFigure> headline;
   std::vector<Expectation> expectations;
+  /// Runs whose timelines are shown below this run's (or instead: a report without samples).
+  std::vector<ReportRunPlot> run_plots;
   std::vector<ReportTable> tables;
   /// Timeline lanes, in this order; if empty, one lane per id seen in samples, by id.
   std::vector<ReportPerson> persons;
@@ -91,6 +122,16 @@ std::string Base64Encode(const std::vector<std::uint8_t>& bytes);
 
 /// Fixed-point decimal, independent of the C++ and C locales ("-0.000" prints as "0.000").
 std::string FormatFixed(double value, int decimals);
+
+/// What the expectations come to, as the badge and the summary both say it.
+struct Verdict {
+  int passed = 0, failed = 0, known_failures = 0, fixed = 0, report_only = 0;
+  /// "pass" (nothing fails, no known failure), "known" (nothing fails but a known failure or a
+  /// fixed known failure is open), "fail", "none" (no expectation checked).
+  std::string css;
+  std::string text;  ///< e.g. "PASS: 4 of 4 expectations met", "PASS with 1 known failure: ..."
+};
+Verdict VerdictOf(const std::vector<Expectation>& expectations);
 
 // Tables of the scoring results, ready for ReportInput::tables.
 ReportTable TrackingSummaryTable(const std::string& title, const TrackingMetrics& m);
