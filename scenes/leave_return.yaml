@@ -21,3 +21,10 @@ expect:
   - {metric: interest.f1, op: ">=", value: 0.93,
      known_failure: "heed profile: on seeds 2 and 3 of 5 the head state holding interest during the first intent interval (1-7 s) is never within 300 mm of the person, so that interval counts as not attended (F1 0.58-0.59; the return is attended; seeds 1, 4, 5 reach 0.85-0.96), median F1 0.85. Probably the wrong-depth head state of drinking.yaml's known failure; the seed profile passes"}
   - {metric: interest.precision, op: ">=", value: 0.95}
+  # Measured and shown, never failing (check: report): how fast attention returns after the
+  # person comes back, how long it drops while they intend, and how the pan/tilt follows.
+  - {metric: latency_s, person: 1, interval: 2, check: report}
+  - {metric: gap_longest_s, person: 1, check: report}
+  - {metric: attended_after_s, person: 1, during_s: [14.5, 24], check: report, op: "<=", value: 2.0}
+  - {metric: following.pan_lag_median_deg, check: report}
+  - {metric: engagement.f1, check: report}

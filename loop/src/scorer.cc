@@ -239,6 +239,11 @@ ScorerSink::Scores ScorerSink::Score(std::size_t begin, std::size_t end) const {
     sample.tracked_gt_ids = a.tracked_gt_ids;
     sample.pan_deg = r.pantilt.pan_rad * 180.0 / kPi;
     sample.tilt_deg = r.pantilt.tilt_rad * 180.0 / kPi;
+    for (const scoring::Bearing& b : r.bearings) {
+      if (b.gt_id != a.followed_gt_id) continue;
+      sample.bearing_pan_deg = b.pan_rad * 180.0 / kPi;
+      sample.bearing_tilt_deg = b.tilt_rad * 180.0 / kPi;
+    }
     s.samples.push_back(sample);
   }
   scoring::CentringParams centring;

@@ -26,12 +26,21 @@ std::ofstream OpenForWriting(const std::string& path) {
 
 OutputsSink::OutputsSink(const std::string& path, const TrackerParams& params,
                          bool flush_each_frame)
-    : path_(path), flush_each_frame_(flush_each_frame), out_(OpenForWriting(path)) {
+    : path_(path),
+      flush_each_frame_(flush_each_frame),
+      out_(OpenForWriting(path)),
+      engagement_(params) {
   out_ << io::OutputsHeaderLine(params) << "\n";
 }
 
 void OutputsSink::OnFrame(const FrameEvent& event) {
-  out_ << io::ToJson(event.output).dump() << "\n";
+  nlohmann::json line = io::ToJson(event.output);
+  nlohmann::json engagement = nlohmann::json::array();
+  for (const PersonEngagement& e : engagement_.Update(event.output)) {
+    engagement.push_back({{"id", e.id}, {"level", ToString(e.level)}});
+  }
+  line["engagement"] = std::move(engagement);
+  out_ << line.dump() << "\n";
   if (flush_each_frame_) out_ << std::flush;
 }
 

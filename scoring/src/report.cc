@@ -316,8 +316,10 @@ std::string PanTiltSvg(const ReportInput& in) {
   const auto& s = in.samples;
   double lo = 0.0;
   double hi = 0.0;
+  bool any_bearing = false;
   for (const ReportSample& r : s) {
-    for (const auto& v : {r.pan_deg, r.tilt_deg}) {
+    any_bearing = any_bearing || r.bearing_pan_deg || r.bearing_tilt_deg;
+    for (const auto& v : {r.pan_deg, r.tilt_deg, r.bearing_pan_deg, r.bearing_tilt_deg}) {
       if (!v) continue;
       lo = std::min(lo, *v);
       hi = std::max(hi, *v);
@@ -335,6 +337,12 @@ std::string PanTiltSvg(const ReportInput& in) {
     << "\" role=\"img\" aria-label=\"pan and tilt angles\">\n";
   LegendItem(o, kPlotLeft, 16, kPanColour, "pan (deg)");
   LegendItem(o, kPlotLeft + 120, 16, kTiltColour, "tilt (deg)");
+  if (any_bearing) {
+    o << "<line x1=\"" << Num(kPlotLeft + 240) << "\" y1=\"11\" x2=\"" << Num(kPlotLeft + 262)
+      << "\" y2=\"11\" stroke=\"#57606a\" stroke-width=\"2\" stroke-dasharray=\"5 3\"/>"
+      << "<text x=\"" << Num(kPlotLeft + 268)
+      << "\" y=\"16\">bearing of the followed head (dashed, same colours)</text>\n";
+  }
   for (int k = 0;; ++k) {
     const double v = yt.lo + k * yt.step;
     if (v > yt.hi + 1e-9 * yt.step) break;
@@ -350,12 +358,13 @@ std::string PanTiltSvg(const ReportInput& in) {
     << Num(kPlotLeft) << "\" y2=\"" << Num(bottom) << "\"/>\n";
   DrawTimeTicks(o, axis, top, bottom);
   // One polyline per run of samples that have the angle.
-  auto draw = [&](const char* colour, auto get) {
+  auto draw = [&](const char* colour, auto get, bool dashed = false) {
     std::string points;
     auto flush = [&]() {
       if (!points.empty()) {
-        o << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"2\" points=\""
-          << points << "\"/>\n";
+        o << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\""
+          << (dashed ? "1.5\" stroke-dasharray=\"5 3" : "2") << "\" points=\"" << points
+          << "\"/>\n";
       }
       points.clear();
     };
@@ -372,6 +381,10 @@ std::string PanTiltSvg(const ReportInput& in) {
   };
   draw(kPanColour, [](const ReportSample& r) { return r.pan_deg; });
   draw(kTiltColour, [](const ReportSample& r) { return r.tilt_deg; });
+  draw(
+      kPanColour, [](const ReportSample& r) { return r.bearing_pan_deg; }, true);
+  draw(
+      kTiltColour, [](const ReportSample& r) { return r.bearing_tilt_deg; }, true);
   o << "</svg>\n";
   return o.str();
 }

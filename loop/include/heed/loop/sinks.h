@@ -2,7 +2,8 @@
 // The loop's ordinary sinks (heed/loop/loop.h). Each is one small class; the scorer is in
 // heed/loop/scorer.h.
 //
-//   OutputsSink   outputs.jsonl: one JSON line per frame, everything the tracker decided
+//   OutputsSink   outputs.jsonl: one JSON line per frame, everything the tracker decided, and
+//                 each head's ROS4HRI engagement level (heed/tracker/engagement.h)
 //   RecorderSink  a session folder (io/session.h), with each frame's ground truth when known
 //   TracksSink    tracks.txt (MOTChallenge) of the heads scored as persons, and a summary
 //   CallbackSink  a function per frame: the live view, a progress line
@@ -16,6 +17,7 @@
 
 #include "heed/io/session.h"
 #include "heed/loop/loop.h"
+#include "heed/tracker/engagement.h"
 #include "heed/tracker/params.h"
 
 namespace heed::loop {
@@ -25,7 +27,9 @@ class OutputsSink final : public Sink {
   /// Creates the folder of `path`; `flush_each_frame` keeps the file whole if the process dies
   /// (live runs). Throws std::runtime_error naming the file when it cannot be written.
   /// The first line is the header naming the tracker's profile and parameters
-  /// (io::OutputsHeaderLine).
+  /// (io::OutputsHeaderLine). Each frame's line is io::ToJson(output) plus `engagement`: every
+  /// head's level, [{"id": 3, "level": "ENGAGED"}, ...] (EngagementTracker::Update; a head
+  /// that is gone is listed once as UNKNOWN).
   OutputsSink(const std::string& path, const TrackerParams& params, bool flush_each_frame = false);
   void OnFrame(const FrameEvent& event) override;
   void OnEnd(const Result& result) override;
@@ -34,6 +38,7 @@ class OutputsSink final : public Sink {
   std::string path_;
   bool flush_each_frame_;
   std::ofstream out_;
+  EngagementTracker engagement_;
 };
 
 class RecorderSink final : public Sink {

@@ -77,6 +77,9 @@ struct ReportSample {
   std::vector<int> tracked_gt_ids;      ///< persons with a tracker head matched this frame
   std::optional<double> pan_deg;
   std::optional<double> tilt_deg;
+  /// The followed person's head bearing (what pan and tilt should be), when one is followed.
+  std::optional<double> bearing_pan_deg = std::nullopt;
+  std::optional<double> bearing_tilt_deg = std::nullopt;
 };
 
 /// Another run's timeline and pan/tilt plot (a multi-seed report shows one per seed).
