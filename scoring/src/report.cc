@@ -51,6 +51,7 @@ p.verdict-why { margin: 0 0 8px; color: #57606a; font-size: 13px; }
 .figure-value { font-size: 20px; font-weight: bold; font-variant-numeric: tabular-nums; }
 .figure-label { font-weight: bold; }
 .figure-meaning { font-size: 13px; color: #57606a; }
+.figure-spread { font-size: 13px; color: #24292f; font-variant-numeric: tabular-nums; }
 .table-wrap { max-width: 100%; overflow-x: auto; }
 span.note { font-weight: normal; font-size: 13px; color: #57606a; }
 tr.known td { background: #fffbe6; }
@@ -425,9 +426,15 @@ void WriteHeadline(std::ostringstream& o, const std::vector<HeadlineFigure>& fig
       group = f.group;
       o << "<div class=\"figure-group\"><h3>" << EscapeHtml(group) << "</h3>\n";
     }
-    o << "<div class=\"figure\"><span class=\"figure-value\">" << EscapeHtml(f.value)
-      << "</span> <span class=\"figure-label\">" << EscapeHtml(f.label)
-      << "</span><div class=\"figure-meaning\">" << EscapeHtml(f.meaning) << "</div></div>\n";
+    // "0.93 (0.90 to 0.95, 5 of 5 seeds)": the value large, its spread small.
+    const std::size_t paren = f.value.find(" (");
+    o << "<div class=\"figure\"><span class=\"figure-value\">"
+      << EscapeHtml(f.value.substr(0, paren)) << "</span> <span class=\"figure-label\">"
+      << EscapeHtml(f.label) << "</span>";
+    if (paren != std::string::npos) {
+      o << "<div class=\"figure-spread\">" << EscapeHtml(f.value.substr(paren + 1)) << "</div>";
+    }
+    o << "<div class=\"figure-meaning\">" << EscapeHtml(f.meaning) << "</div></div>\n";
   }
   if (!group.empty()) o << "</div>\n";
   o << "</div>\n</section>\n";
