@@ -4,7 +4,7 @@
 //
 // It keeps a few small numbers per frame (memory stays small on long runs), writes the video as
 // it goes, and at the end scores the run (scoring/) and writes metrics.json, gt.txt, tracks.txt,
-// timeline.jsonl and report.html (the layout of metrics.json is written down in README.md).
+// timeline.jsonl and report.html (docs/metrics.md defines every key of metrics.json).
 // A scenario played over several seeds is summarised by WriteOverSeeds.
 
 #include <cstdint>
