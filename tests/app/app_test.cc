@@ -192,18 +192,20 @@ TEST(AppTest, RunSummaryNamesEachExpectationsVerdict) {
       "tracking": {"clear": {"mota": 0.5}, "identity": {"idf1": 0.25}, "hota": {"hota": 0.125}},
       "interest": {"f1": 1.0}, "timing": {"realtime_factor": 6.04},
       "expectations": [
-        {"metric": "interest.f1", "comparison": ">=", "threshold": 0.8, "value": 1.0, "pass": true},
+        {"metric": "interest.f1", "comparison": ">=", "threshold": 0.8, "value": 1.0, "pass": true,
+         "outcome": "PASS"},
         {"metric": "tracking.clear.mota", "comparison": ">=", "threshold": 0.7, "value": 0.5,
-         "pass": false},
+         "pass": false, "outcome": "FAIL", "scope": "person 2"},
         {"metric": "centring.centred_fraction", "comparison": ">=", "threshold": 0.9,
-         "value": null, "pass": false, "known_failure": "issue 3"}]})");
+         "value": null, "pass": false, "known_failure": "issue 3", "outcome": "KNOWN FAILURE"}]})");
   std::string text = RunSummaryText(r, "out/x");
   EXPECT_THAT(text, HasSubstr("default: 120 frames, MOTA 0.500, IDF1 0.250, HOTA 0.125, "
                               "interest F1 1.000, 6.0x realtime\n"));
   EXPECT_THAT(text, HasSubstr("(medians over seeds [1,2]; each seed's outputs in out/x/seed_N/)"));
-  EXPECT_THAT(text, HasSubstr("  pass  interest.f1 >= 0.8 (measured 1.000000)\n"));
-  EXPECT_THAT(text, HasSubstr("  FAIL  tracking.clear.mota >= 0.7 (measured 0.500000)\n"));
-  EXPECT_THAT(text, HasSubstr("  known failure  centring.centred_fraction >= 0.9 (measured none)"));
+  EXPECT_THAT(text, HasSubstr("  PASS  interest.f1 >= 0.8 (measured 1.000000)\n"));
+  EXPECT_THAT(text,
+              HasSubstr("  FAIL  tracking.clear.mota [person 2] >= 0.7 (measured 0.500000)\n"));
+  EXPECT_THAT(text, HasSubstr("  KNOWN FAILURE  centring.centred_fraction >= 0.9 (measured none)"));
   EXPECT_THAT(text, HasSubstr("report: out/x/report.html\n"));
   EXPECT_THAT(text, Not(HasSubstr("stopped")));
   r.stopped = true;
