@@ -15,9 +15,10 @@ people:
       - {at_s: 14, do: face_robot}
     intent: [[0.5, 7], [14.5, 24]]
 # Thresholds: what the tracker achieves today, as the median over the five seeds (heed run
-# checks the medians), tightened as it improves.
+# checks the medians), tightened as it improves. The heed profile measured interest F1 0.95-0.97
+# and precision 1.0 on the five seeds with face_size_depth and report_head_centre (measured
+# together; before them seeds 2 and 3 reached F1 0.58-0.59).
 expect:
   - {metric: interest.intervals_attended, op: ">=", value: 2}
-  - {metric: interest.f1, op: ">=", value: 0.93,
-     known_failure: "heed profile: on seeds 2 and 3 of 5 the head state holding interest during the first intent interval (1-7 s) is never within 300 mm of the person, so that interval counts as not attended (F1 0.58-0.59; the return is attended; seeds 1, 4, 5 reach 0.85-0.96), median F1 0.85. Probably the wrong-depth head state of drinking.yaml's known failure; the seed profile passes"}
+  - {metric: interest.f1, op: ">=", value: 0.93}
   - {metric: interest.precision, op: ">=", value: 0.95}

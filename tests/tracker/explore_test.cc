@@ -114,7 +114,7 @@ TEST(Explore, FindsBlobsKeepsTheBestOfOverlaps) {
 
 // The whole pipeline: one exploration cycle over a scene with a head and a skin-coloured floor.
 TEST(Explore, TrackerFindsTheHeadButNotTheFloor) {
-  TrackerParams p;
+  TrackerParams p = testing::ParamsReportingT();
   // A wide height band, so only the template can reject the floor.
   p.min_head_height_mm = -1e5;
   p.max_head_height_mm = 1e5;
@@ -156,7 +156,7 @@ TEST(Explore, TrackerFindsTheHeadButNotTheFloor) {
 }
 
 TEST(Explore, FloorAloneCreatesNothing) {
-  TrackerParams p;
+  TrackerParams p = testing::ParamsReportingT();
   p.min_head_height_mm = -1e5;
   p.max_head_height_mm = 1e5;
   Tracker tracker(p, RigGeometry());
@@ -175,7 +175,7 @@ TEST(Explore, FloorAloneCreatesNothing) {
 // A head at 700 mm has a disparity of 74 px, outside the main matcher's range at offset 0: the
 // coarse half-resolution matcher finds it, and the main offset then follows it.
 TEST(Explore, NearHeadOutsideTheHoropterIsFoundWithStereo) {
-  Tracker tracker{TrackerParams(), RigGeometry()};
+  Tracker tracker{testing::ParamsReportingT(), RigGeometry()};
   const CameraModel cam;
   testing::Scene scene;
   scene.background_z_mm = 3000;

@@ -15,7 +15,13 @@ namespace {
 using testing::DepthSource;
 
 TrackerParams Seed() { return TrackerParams::ForProfile(TrackerProfile::kSeed); }
-TrackerParams Heed() { return TrackerParams::ForProfile(TrackerProfile::kHeed); }
+// The heed profile reporting T itself: these tests measure T against the synthetic head
+// (report_head_centre is tested on its own below).
+TrackerParams Heed() {
+  TrackerParams p = TrackerParams::ForProfile(TrackerProfile::kHeed);
+  p.report_head_centre = false;
+  return p;
+}
 
 testing::Scene StandingPerson(const Eigen::Vector3d& head_mm, bool skin_shirt) {
   testing::Scene scene;
@@ -180,6 +186,62 @@ TEST(HeedProfile, ForgettingPerSecondIsTheSameAt15And30Hz) {
   EXPECT_NEAR(heed15, heed30, 0.2);
   const double seed15 = StopLatency(Seed(), 1 / 15.0);
   EXPECT_GT(seed15, heed15);
+}
+
+// face_size_depth: a head state at 1.8 m whose detected face has the width of a face at 2.8 m
+// is re-seated on the face's ray at the depth the face's width gives; the seed keeps its depth.
+double DepthAfterSmallFace(const TrackerParams& p) {
+  Tracker tracker(p, RigGeometry());
+  const CameraModel cam;
+  const Eigen::Vector3d head(0, -100, 1800);
+  const testing::Scene scene = StandingPerson(head, false);
+  const double dt = 1 / 15.0;
+  for (int i = 0; i < 30; ++i) {
+    StereoFrame f = testing::MakeFrame(cam, scene, i * dt, DepthSource::kDepth);
+    cv::Rect box = *FaceRect(cam, head, 140, 168);
+    if (i >= 15) {  // from frame 15: a face as wide as the cascade's box of a head at 2.8 m
+      const int w = static_cast<int>(std::lround(cam.PixelsAt(140, 2800) * p.face_width_ratio));
+      box = cv::Rect(box.x + (box.width - w) / 2, box.y + (box.height - w) / 2, w, w);
+    }
+    f.known_faces = std::vector<KnownFace>{{box}};
+    const TrackerOutput out = tracker.Step(f);
+    if (i >= 15 && !out.heads.empty() && out.heads[0].face_found)
+      return out.heads[0].p_LoH_L_mm.z();
+  }
+  return 0;
+}
+
+TEST(HeedProfile, FaceSizeDepthReseatsAHeadStateAtTheFacesDepth) {
+  EXPECT_NEAR(DepthAfterSmallFace(Heed()), 2800, 150);
+  TrackerParams seed_faces = Seed();
+  seed_faces.face_min_relative_size = 0.3;  // the seed accepts the face, and keeps its depth
+  EXPECT_NEAR(DepthAfterSmallFace(seed_faces), 1800, 100);
+}
+
+// report_head_centre: the reported head is T moved back along its ray and raised, with the
+// whole head's box around it; with the switch off it is T and faceRect(T).
+TEST(HeedProfile, ReportHeadCentreReportsTheHeadNotTheFace) {
+  const testing::Scene scene = StandingPerson({0, -150, 1800}, false);
+  TrackerParams on = TrackerParams::ForProfile(TrackerProfile::kHeed);
+  TrackerParams off = on;
+  off.report_head_centre = false;
+  Tracker a(on, RigGeometry()), b(off, RigGeometry());
+  const CameraModel cam;
+  TrackerOutput oa, ob;
+  for (int i = 0; i < 20; ++i) {
+    StereoFrame f = testing::MakeFrame(cam, scene, i / 15.0, DepthSource::kDepth);
+    f.known_faces = std::vector<KnownFace>{};
+    oa = a.Step(f);
+    ob = b.Step(f);
+  }
+  ASSERT_EQ(oa.heads.size(), 1u);
+  ASSERT_EQ(ob.heads.size(), 1u);
+  const Eigen::Vector3d T = ob.heads[0].p_LoH_L_mm, c = oa.heads[0].p_LoH_L_mm;
+  EXPECT_NEAR(c.norm() - T.norm(), on.head_centre_depth_mm, 1.0);
+  EXPECT_NEAR(c.y(), T.y() * c.z() / T.z() - on.head_centre_raise_mm, 1.0);
+  EXPECT_EQ(ob.heads[0].face_rect_px, *FaceRect(cam, T, 140, 168));
+  EXPECT_EQ(oa.heads[0].face_rect_px, *FaceRect(cam, c, 154, 228));
+  EXPECT_GT(oa.heads[0].face_rect_px.height, ob.heads[0].face_rect_px.height);
 }
 
 }  // namespace

@@ -58,7 +58,7 @@ TEST(PanTilt, TargetCentresTheHead) {
 TEST(PanTilt, TrackerCompensatesHeadStates) {
   const CameraModel cam;
   const RigGeometry rig;
-  Tracker tracker(TrackerParams(), rig);
+  Tracker tracker(testing::ParamsReportingT(), rig);
   testing::Scene scene;
   scene.background_z_mm = 5000;
   scene.heads.push_back({});

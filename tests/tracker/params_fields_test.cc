@@ -54,9 +54,9 @@ TEST(TrackerParamFields, SeedProfileTurnsEverySwitchOff) {
   const TrackerParams s = TrackerParams::ForProfile(TrackerProfile::kSeed);
   const TrackerParams h = TrackerParams::ForProfile(TrackerProfile::kHeed);
   EXPECT_FALSE(s.head_shape_score || s.robust_prediction || s.interest_evidence ||
-               s.forgetting_per_second);
+               s.forgetting_per_second || s.face_size_depth || s.report_head_centre);
   EXPECT_TRUE(h.head_shape_score && h.robust_prediction && h.interest_evidence &&
-              h.forgetting_per_second);
+              h.forgetting_per_second && h.face_size_depth && h.report_head_centre);
   EXPECT_NO_THROW(s.Validate());
   EXPECT_NO_THROW(h.Validate());
   // The seed's numbers are shared: only the switches differ.

@@ -16,6 +16,7 @@
 
 #include "heed/tracker/camera_model.h"
 #include "heed/tracker/frame.h"
+#include "heed/tracker/params.h"
 
 namespace heed::testing {
 
@@ -51,6 +52,14 @@ struct RenderedFrame {
   cv::Mat depth_mm;        ///< CV_32F, left view
   cv::Mat disparity_px16;  ///< CV_16S, left view
 };
+
+/// The default (heed) parameters reporting T itself (report_head_centre off): the tests that
+/// check the tracker's head position against a synthetic head compare T, the measured surface.
+inline TrackerParams ParamsReportingT() {
+  TrackerParams p;
+  p.report_head_centre = false;
+  return p;
+}
 
 inline std::uint32_t Hash3(std::int64_t a, std::int64_t b, std::uint32_t seed) {
   std::uint64_t h =

@@ -23,7 +23,7 @@ struct RunResult {
 // The head starts at p0 and moves at v (mm/s); frames at the given times.
 RunResult RunScene(DepthSource source, const Eigen::Vector3d& p0, const Eigen::Vector3d& v,
                    const std::vector<double>& times, double tol_mm) {
-  Tracker tracker{TrackerParams(), RigGeometry()};
+  Tracker tracker{testing::ParamsReportingT(), RigGeometry()};
   const CameraModel cam;
   testing::Scene scene;
   scene.background_z_mm = 3500;
@@ -104,7 +104,7 @@ TEST(Update, VelocityUsesRealTimeAcrossDroppedFrames) {
 }
 
 TEST(Update, RemovedAfterOneSecondInvisible) {
-  Tracker tracker{TrackerParams(), RigGeometry()};
+  Tracker tracker{testing::ParamsReportingT(), RigGeometry()};
   const CameraModel cam;
   testing::Scene with, without;
   with.heads.push_back({});
@@ -138,7 +138,7 @@ TEST(Update, RemovedAfterOneSecondInvisible) {
 }
 
 TEST(Update, KnownFacesFeedTheFaceRate) {
-  Tracker tracker{TrackerParams(), RigGeometry()};
+  Tracker tracker{testing::ParamsReportingT(), RigGeometry()};
   const CameraModel cam;
   testing::Scene scene;
   scene.heads.push_back({});
@@ -167,7 +167,7 @@ TEST(Update, KnownFacesFeedTheFaceRate) {
   EXPECT_EQ(*out.interested_id, out.heads[0].id);
   EXPECT_EQ(out.tracked_reason, TrackReason::kInterested);
   // The same without faces: f-hat stays 0, nobody interested.
-  Tracker t2{TrackerParams(), RigGeometry()};
+  Tracker t2{testing::ParamsReportingT(), RigGeometry()};
   for (int i = 0; i < 40; ++i) {
     StereoFrame f = testing::MakeFrame(cam, scene, i / 30.0, DepthSource::kDepth);
     f.known_faces = std::vector<KnownFace>{};
@@ -179,7 +179,7 @@ TEST(Update, KnownFacesFeedTheFaceRate) {
 }
 
 TEST(Update, DebugImagesAndIds) {
-  Tracker tracker{TrackerParams(), RigGeometry()};
+  Tracker tracker{testing::ParamsReportingT(), RigGeometry()};
   const CameraModel cam;
   testing::Scene scene;
   scene.heads.push_back({});

@@ -91,6 +91,14 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(forgetting_per_second, C::kNone),
       F(tau_v_s, C::kPositive),
       F(tau_m_s, C::kPositive),
+      F(face_size_depth, C::kNone),
+      F(face_width_ratio, C::kRange, 0.2, 5),
+      F(face_depth_tolerance, C::kRange, 1.01, 10),
+      F(report_head_centre, C::kNone),
+      F(head_box_width_mm, C::kPositive),
+      F(head_box_height_mm, C::kPositive),
+      F(head_centre_raise_mm, C::kRange, -500, 500),
+      F(head_centre_depth_mm, C::kRange, -500, 500),
 #undef F
   };
   return fields;
@@ -129,6 +137,8 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.robust_prediction = false;
     p.interest_evidence = false;
     p.forgetting_per_second = false;
+    p.face_size_depth = false;
+    p.report_head_centre = false;
   }
   return p;
 }

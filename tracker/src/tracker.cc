@@ -133,6 +133,13 @@ struct Tracker::Impl {
     if (!params.forgetting_per_second) return per_frame;
     return std::clamp(1.0 - std::exp(-std::max(dt_s, 0.0) / tau_s), 1e-6, 1.0);
   }
+  // report_head_centre: T moved back along its ray and raised to the head's centre.
+  Eigen::Vector3d HeadCentre(const Eigen::Vector3d& T) const {
+    const double n = T.norm();
+    Eigen::Vector3d c = n > 0 ? Eigen::Vector3d(T * ((n + params.head_centre_depth_mm) / n)) : T;
+    c.y() -= params.head_centre_raise_mm;
+    return c;
+  }
   void ValidateFrame(const StereoFrame& f) const;
   void ComputeChannels(const StereoFrame& f);
   void UpdateHead(HeadState* h, double dt_s);
@@ -259,6 +266,22 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
     }
   }
   const bool relocated = F.has_value();  // a face detection placed F_rect
+  if (F && p.face_size_depth) {
+    // heed: the face's width in pixels measures the head's depth (a face half the expected
+    // width is a head twice as far). A stereo mismatch can create a head state at a wrong depth
+    // that the horopter offset, which follows it, then keeps self-consistent (the true depth
+    // falls outside the matcher's range); such a state is re-seated on the face's ray at the
+    // depth its size gives, and the next frames measure it by stereo again.
+    const double ratio = F->width / (B->width * p.face_width_ratio);
+    if (ratio < 1.0 / p.face_depth_tolerance || ratio > p.face_depth_tolerance) {
+      const double u = F->x + (F->width - 1) / 2.0, v = F->y + (F->height - 1) / 2.0;
+      h->T_mm = camera.BackProject(u, v, T1.z() / ratio);
+      h->V_mm_s.setZero();
+      h->invisible_s = 0.0;
+      h->updated = true;
+      return;
+    }
+  }
   if (!F) {
     // Not tried, or tried and failed: F_rect = maxRect(J, S_rect, width(B_rect), height(B_rect)).
     const cv::Point2d centre(B->x + (B->width - 1) / 2.0 - J_rect.x,
@@ -480,8 +503,10 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
   for (const HeadState& h : heads) {
     HeadReport r;
     r.id = h.id;
-    r.p_LoH_L_mm = h.T_mm;
-    r.p_PoH_P_mm = X * h.T_mm;
+    // report_head_centre: the head's centre and whole box, else T and faceRect(T).
+    const Eigen::Vector3d centre = params.report_head_centre ? HeadCentre(h.T_mm) : h.T_mm;
+    r.p_LoH_L_mm = centre;
+    r.p_PoH_P_mm = X * centre;
     r.height_above_floor_mm = HeightAboveFloorMm(rig, r.p_PoH_P_mm);
     r.v_L_mm_s = h.V_mm_s;
     r.v_hat_L_mm_s = h.VHat();
@@ -492,7 +517,10 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
     r.since_motion_s = h.since_motion_s;
     r.since_face_try_s = h.since_face_try_s;
     r.invisible_s = h.invisible_s;
-    const auto fr = FaceRect(camera, h.T_mm, params.head_width_mm, params.head_height_mm);
+    const auto fr =
+        params.report_head_centre
+            ? FaceRect(camera, centre, params.head_box_width_mm, params.head_box_height_mm)
+            : FaceRect(camera, h.T_mm, params.head_width_mm, params.head_height_mm);
     r.face_rect_px = fr ? *fr : cv::Rect();
     r.search_rect_px = h.search_rect_px;
     r.updated = h.updated;

@@ -154,6 +154,36 @@ struct TrackerParams {
   double tau_v_s = 0.3;   ///< V-hat's time constant
   double tau_m_s = 2.19;  ///< m-hat's: the seed's alpha_m = 0.03 at 15 Hz
 
+  /// The detected face's width measures depth: a face whose width, divided by
+  /// face_width_ratio, differs from the expected head box width at the state's depth by more
+  /// than the factor face_depth_tolerance re-seats the state on the face's ray at the depth
+  /// that size gives (a stereo mismatch otherwise leaves a head state at a wrong depth, which
+  /// the horopter offset following it keeps self-consistent).
+  bool face_size_depth = true;
+  /// The Haar cascade's face box width over faceRect's width (head_width_mm) at the true depth:
+  /// 1.13, the median over the face detections of scenes/default.yaml and two_interested.yaml
+  /// (1.02-1.23).
+  double face_width_ratio = 1.13;
+  double face_depth_tolerance = 1.3;
+
+  /// What is reported as the head (HeadReport.p_LoH_L_mm, p_PoH_P_mm, face_rect_px, and so
+  /// what the scenario scoring compares with the ground-truth head): the head's centre and its
+  /// whole box (crown to chin), not T and faceRect(T). T is the mean of the visible skin and
+  /// depth pixels, so it lies on the face's surface, in front of the head's centre and below it
+  /// (the neck in searchRect); faceRect(T) (head_width_mm x head_height_mm, 140 x 168) is the
+  /// face, not the head. The centre is T moved head_centre_depth_mm back along its ray and
+  /// head_centre_raise_mm up (-y of the camera); the box is head_box_width_mm x
+  /// head_box_height_mm there. The tracker's own state (T, faceRect, search, pan/tilt command)
+  /// is unchanged. false: T and faceRect(T), the seed's.
+  bool report_head_centre = true;
+  double head_box_width_mm = 154.0;   ///< head breadth of the simulated adult (sim/humans)
+  double head_box_height_mm = 228.0;  ///< chin to crown of the simulated adult
+  /// T below the head's centre: 27 mm, the median over scenes/default.yaml and
+  /// two_interested.yaml (seed 1) of faceRect(T)'s centre below the ground-truth head box's.
+  double head_centre_raise_mm = 27.0;
+  /// T in front of the head's centre: the visible surface lies 41-57 mm in front of it.
+  double head_centre_depth_mm = 50.0;
+
   /// The parameters of a profile (the seed's values, or heed's defaults).
   static TrackerParams ForProfile(TrackerProfile profile);
 
