@@ -237,8 +237,11 @@ TEST(HeedProfile, ReportHeadCentreReportsTheHeadNotTheFace) {
   ASSERT_EQ(oa.heads.size(), 1u);
   ASSERT_EQ(ob.heads.size(), 1u);
   const Eigen::Vector3d T = ob.heads[0].p_LoH_L_mm, c = oa.heads[0].p_LoH_L_mm;
-  EXPECT_NEAR(c.norm() - T.norm(), on.head_centre_depth_mm, 1.0);
-  EXPECT_NEAR(c.y(), T.y() * c.z() / T.z() - on.head_centre_raise_mm, 1.0);
+  // Undo the raise: what is left lies on T's ray, head_centre_depth_mm beyond T.
+  const Eigen::Vector3d back = c + Eigen::Vector3d(0, on.head_centre_raise_mm, 0);
+  EXPECT_NEAR(back.norm() - T.norm(), on.head_centre_depth_mm, 1e-6);
+  EXPECT_NEAR((back.normalized() - T.normalized()).norm(), 0.0, 1e-9);
+  EXPECT_LT(c.y(), T.y() - 20.0);  // raised
   EXPECT_EQ(ob.heads[0].face_rect_px, *FaceRect(cam, T, 140, 168));
   EXPECT_EQ(oa.heads[0].face_rect_px, *FaceRect(cam, c, 154, 228));
   EXPECT_GT(oa.heads[0].face_rect_px.height, ob.heads[0].face_rect_px.height);
