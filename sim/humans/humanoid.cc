@@ -330,6 +330,32 @@ double Interp(const std::vector<std::pair<double, double>>& t, double x) {
 
 enum Mat { kMatSkin, kMatShirt, kMatTrousers, kMatShoes, kMatHead, kMatHair, kMatGlass };
 
+// The hair cap (and, for long hair, a drape behind the neck) on the head ellipsoid.
+void AddHair(const HumanoidParams& hp, const Body& b, MeshData* hair) {
+  const bool is_long = hp.hair == HairStyle::kLong;
+  // Keep the cap above a cut height that falls from the hairline (front) to the nape (back).
+  const std::vector<std::pair<double, double>> cut =
+      is_long ? std::vector<std::pair<double, double>>{{0, 0.58},
+                                                       {55, 0.45},
+                                                       {75, -0.1},
+                                                       {100, -0.75},
+                                                       {180, -0.9}}
+              : std::vector<std::pair<double, double>>{
+                    {0, 0.58}, {55, 0.45}, {85, 0.2}, {120, -0.2}, {180, -0.45}};
+  auto keep = [cut](const Vec3& d) {
+    const double az = std::abs(std::atan2(d.y(), d.x())) / kDeg;
+    return d.z() >= Interp(cut, az);
+  };
+  AddEllipsoid(
+      hair, b.head_c, b.head_semi * 1.07, 24, 32, [](const Vec3&) { return One(kHead); }, -kPi, kPi,
+      nullptr, keep);
+  if (is_long) {  // a drape behind the neck, down to the shoulders
+    const Vec3 c = b.head_c + Vec3(-0.55 * b.head_semi.x(), 0, -0.95 * b.head_semi.z());
+    const Vec3 semi(0.35 * b.head_semi.x(), 0.95 * b.head_semi.y(), 0.9 * b.head_semi.z());
+    AddEllipsoid(hair, c, semi, 12, 16, [](const Vec3&) { return One(kHead); });
+  }
+}
+
 std::vector<MeshData> MakeMeshes(const HumanoidParams& hp, const Body& b) {
   const auto& p = b.p;
   const double H = b.H, g = b.girth;
@@ -365,29 +391,7 @@ std::vector<MeshData> MakeMeshes(const HumanoidParams& hp, const Body& b) {
       1.5 * kPi, back_uv);
 
   if (hp.hair != HairStyle::kNone) {
-    MeshData& hair = mesh("hair", kMatHair);
-    const bool is_long = hp.hair == HairStyle::kLong;
-    // Keep the cap above a cut height that falls from the hairline (front) to the nape (back).
-    const std::vector<std::pair<double, double>> cut =
-        is_long ? std::vector<std::pair<double, double>>{{0, 0.58},
-                                                         {55, 0.45},
-                                                         {75, -0.1},
-                                                         {100, -0.75},
-                                                         {180, -0.9}}
-                : std::vector<std::pair<double, double>>{
-                      {0, 0.58}, {55, 0.45}, {85, 0.2}, {120, -0.2}, {180, -0.45}};
-    auto keep = [cut](const Vec3& d) {
-      const double az = std::abs(std::atan2(d.y(), d.x())) / kDeg;
-      return d.z() >= Interp(cut, az);
-    };
-    AddEllipsoid(
-        &hair, b.head_c, b.head_semi * 1.07, 24, 32, [](const Vec3&) { return One(kHead); }, -kPi,
-        kPi, nullptr, keep);
-    if (is_long) {  // a drape behind the neck, down to the shoulders
-      const Vec3 c = b.head_c + Vec3(-0.55 * b.head_semi.x(), 0, -0.95 * b.head_semi.z());
-      const Vec3 semi(0.35 * b.head_semi.x(), 0.95 * b.head_semi.y(), 0.9 * b.head_semi.z());
-      AddEllipsoid(&hair, c, semi, 12, 16, [](const Vec3&) { return One(kHead); });
-    }
+    AddHair(hp, b, &mesh("hair", kMatHair));
   }
 
   // Skin: neck and hands.
@@ -750,33 +754,37 @@ std::vector<std::string> HumanoidJointNames() {
   return std::vector<std::string>(kJointNames.begin(), kJointNames.end());
 }
 
-void WriteHumanoidGltf(const HumanoidParams& hp, const std::string& path) {
-  hp.Validate();
-  const std::string ext = Lower(std::filesystem::path(path).extension().string());
-  if (ext != ".glb" && ext != ".gltf") {
-    throw std::invalid_argument("WriteHumanoidGltf: '" + path +
-                                "': the file name must end in .glb or .gltf");
+namespace {
+
+// One vertex's JOINTS_0 / WEIGHTS_0: repeated joints merged, zero weights dropped, normalised.
+void AppendInfluences(const Influences& inf, std::vector<std::uint16_t>* jnt,
+                      std::vector<float>* wts) {
+  std::array<std::uint16_t, 4> jj{0, 0, 0, 0};
+  std::array<float, 4> ww{0, 0, 0, 0};
+  int n_used = 0;
+  double total = 0;
+  for (int k = 0; k < 4; ++k) {
+    if (inf.w[k] <= 1e-6) continue;
+    int slot = -1;
+    for (int q = 0; q < n_used; ++q) {
+      if (jj[q] == inf.j[k]) slot = q;
+    }
+    if (slot < 0) {
+      slot = n_used++;
+      jj[slot] = static_cast<std::uint16_t>(inf.j[k]);
+    }
+    ww[slot] += static_cast<float>(inf.w[k]);
+    total += inf.w[k];
   }
-  // The face texture, sized to this head.
-  Body probe = MakeBody(hp, 62.0);
-  FaceParams fp = hp.face;
-  fp.head_width_mm = 2 * probe.head_semi.y();
-  fp.head_height_mm = 2 * probe.head_semi.z();
-  if (fp.source == FaceSource::kProcedural && !fp.skin_rgb) fp.skin_rgb = hp.skin_rgb;
-  const cv::Mat face_rgb = MakeFaceTexture(fp);
-  const double eye_mm = (FaceTextureLeftEyePx(fp) - FaceTextureRightEyePx(fp)).norm() /
-                        (fp.width_px / fp.head_width_mm);
-  const Body b = MakeBody(hp, eye_mm);
-  const std::vector<MeshData> meshes = MakeMeshes(hp, b);
-  const std::vector<Clip> clips = MakeClips(b);
+  for (float& x : ww) x = static_cast<float>(x / total);
+  jnt->insert(jnt->end(), jj.begin(), jj.end());
+  wts->insert(wts->end(), ww.begin(), ww.end());
+}
+
+// Nodes: joints 0..19, then the keypoint nodes ("kp_*", read back by Character for
+// HeadKeypoints); the mesh nodes follow (AddMeshes).
+json MakeNodes(const Body& b) {
   constexpr double kM = 0.001;  // mm -> m
-
-  Writer w;
-  json& doc = w.doc;
-  doc["asset"] = {{"version", "2.0"}, {"generator", "heed humanoid generator"}};
-  doc["scene"] = 0;
-
-  // Nodes: joints 0..19, then keypoints, then one node per mesh.
   json nodes = json::array();
   for (int j = 0; j < kNumJoints; ++j) {
     const Vec3 t = kParent[j] < 0 ? b.p[j] : Vec3(b.p[j] - b.p[kParent[j]]);
@@ -801,7 +809,14 @@ void WriteHumanoidGltf(const HumanoidParams& hp, const std::string& path) {
     nodes.push_back({{"name", name}, {"translation", {tg.x(), tg.y(), tg.z()}}});
   }
 
-  // Skin: inverse bind matrices (joints unrotated: a translation each), column-major.
+  return nodes;
+}
+
+// Skin: inverse bind matrices (joints unrotated: a translation each), column-major.
+void AddSkin(const Body& b, Writer* writer) {
+  constexpr double kM = 0.001;  // mm -> m
+  Writer& w = *writer;
+  json& doc = w.doc;
   std::vector<float> ibm;
   json joints = json::array();
   for (int j = 0; j < kNumJoints; ++j) {
@@ -814,8 +829,12 @@ void WriteHumanoidGltf(const HumanoidParams& hp, const std::string& path) {
                                {"inverseBindMatrices", w.Accessor(ibm, kFloat, "MAT4", 16, 0)},
                                {"joints", joints},
                                {"skeleton", 0}}});
+}
 
-  // Materials, the face texture (PNG in the buffer).
+// Materials, the face texture (PNG in the buffer).
+void AddMaterials(const HumanoidParams& hp, const cv::Mat& face_rgb, Writer* writer) {
+  Writer& w = *writer;
+  json& doc = w.doc;
   std::vector<std::uint8_t> png;
   {
     cv::Mat bgr;
@@ -843,8 +862,13 @@ void WriteHumanoidGltf(const HumanoidParams& hp, const std::string& path) {
   // Closed surfaces: back faces culled (glTF's default). The hair cap is open at its rim.
   for (json& m : doc["materials"]) m["doubleSided"] = false;
   doc["materials"][kMatHair]["doubleSided"] = true;
+}
 
-  // Meshes.
+// Meshes, one node each (appended to `nodes`), and the scene.
+void AddMeshes(const std::vector<MeshData>& meshes, json nodes, Writer* writer) {
+  constexpr double kM = 0.001;  // mm -> m
+  Writer& w = *writer;
+  json& doc = w.doc;
   json scene_nodes = json::array({0});
   for (const MeshData& m : meshes) {
     std::vector<float> pos, nrm, uv, wts;
@@ -854,27 +878,7 @@ void WriteHumanoidGltf(const HumanoidParams& hp, const std::string& path) {
       pos.insert(pos.end(), {p.x(), p.y(), p.z()});
       nrm.insert(nrm.end(), {n.x(), n.y(), n.z()});
       uv.insert(uv.end(), {float(m.uv[i].x()), float(m.uv[i].y())});
-      // Merge repeated joints, drop zero weights, normalise.
-      std::array<std::uint16_t, 4> jj{0, 0, 0, 0};
-      std::array<float, 4> ww{0, 0, 0, 0};
-      int n_used = 0;
-      double total = 0;
-      for (int k = 0; k < 4; ++k) {
-        if (m.inf[i].w[k] <= 1e-6) continue;
-        int slot = -1;
-        for (int q = 0; q < n_used; ++q) {
-          if (jj[q] == m.inf[i].j[k]) slot = q;
-        }
-        if (slot < 0) {
-          slot = n_used++;
-          jj[slot] = static_cast<std::uint16_t>(m.inf[i].j[k]);
-        }
-        ww[slot] += static_cast<float>(m.inf[i].w[k]);
-        total += m.inf[i].w[k];
-      }
-      for (float& x : ww) x = static_cast<float>(x / total);
-      jnt.insert(jnt.end(), jj.begin(), jj.end());
-      wts.insert(wts.end(), ww.begin(), ww.end());
+      AppendInfluences(m.inf[i], &jnt, &wts);
     }
     json attrs = {{"POSITION", w.Accessor(pos, kFloat, "VEC3", 3, kArrayBuffer, true)},
                   {"NORMAL", w.Accessor(nrm, kFloat, "VEC3", 3, kArrayBuffer)},
@@ -892,8 +896,13 @@ void WriteHumanoidGltf(const HumanoidParams& hp, const std::string& path) {
   }
   doc["nodes"] = nodes;
   doc["scenes"] = json::array({{{"name", "humanoid"}, {"nodes", scene_nodes}}});
+}
 
-  // Animations: a rotation channel per rotating joint, a translation channel for the hips.
+// Animations: a rotation channel per rotating joint, a translation channel for the hips.
+void AddAnimations(const std::vector<Clip>& clips, const Body& b, Writer* writer) {
+  constexpr double kM = 0.001;  // mm -> m
+  Writer& w = *writer;
+  json& doc = w.doc;
   for (const Clip& c : clips) {
     json anim = {{"name", c.name}, {"channels", json::array()}, {"samplers", json::array()}};
     std::vector<float> times;
@@ -929,9 +938,12 @@ void WriteHumanoidGltf(const HumanoidParams& hp, const std::string& path) {
     }
     doc["animations"].push_back(anim);
   }
+}
 
-  // Serialise: .glb (JSON chunk + BIN chunk) or .gltf (buffer as a base64 data URI).
-  std::vector<std::uint8_t>& bytes = w.bin.bytes();
+// Serialise: .glb (JSON chunk + BIN chunk) or .gltf (buffer as a base64 data URI).
+std::string Serialise(const std::string& ext, Writer* writer) {
+  json& doc = writer->doc;
+  std::vector<std::uint8_t>& bytes = writer->bin.bytes();
   while (bytes.size() % 4) bytes.push_back(0);
   std::string out;
   if (ext == ".gltf") {
@@ -957,6 +969,40 @@ void WriteHumanoidGltf(const HumanoidParams& hp, const std::string& path) {
     u32(0x004E4942);  // "BIN"
     out.append(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   }
+  return out;
+}
+
+}  // namespace
+
+void WriteHumanoidGltf(const HumanoidParams& hp, const std::string& path) {
+  hp.Validate();
+  const std::string ext = Lower(std::filesystem::path(path).extension().string());
+  if (ext != ".glb" && ext != ".gltf") {
+    throw std::invalid_argument("WriteHumanoidGltf: '" + path +
+                                "': the file name must end in .glb or .gltf");
+  }
+  // The face texture, sized to this head.
+  Body probe = MakeBody(hp, 62.0);
+  FaceParams fp = hp.face;
+  fp.head_width_mm = 2 * probe.head_semi.y();
+  fp.head_height_mm = 2 * probe.head_semi.z();
+  if (fp.source == FaceSource::kProcedural && !fp.skin_rgb) fp.skin_rgb = hp.skin_rgb;
+  const cv::Mat face_rgb = MakeFaceTexture(fp);
+  const double eye_mm = (FaceTextureLeftEyePx(fp) - FaceTextureRightEyePx(fp)).norm() /
+                        (fp.width_px / fp.head_width_mm);
+  const Body b = MakeBody(hp, eye_mm);
+  const std::vector<MeshData> meshes = MakeMeshes(hp, b);
+  const std::vector<Clip> clips = MakeClips(b);
+
+  Writer w;
+  w.doc["asset"] = {{"version", "2.0"}, {"generator", "heed humanoid generator"}};
+  w.doc["scene"] = 0;
+  const json nodes = MakeNodes(b);
+  AddSkin(b, &w);
+  AddMaterials(hp, face_rgb, &w);
+  AddMeshes(meshes, nodes, &w);
+  AddAnimations(clips, b, &w);
+  const std::string out = Serialise(ext, &w);
   std::ofstream f(path, std::ios::binary);
   if (!f) throw std::runtime_error("WriteHumanoidGltf: cannot open '" + path + "' for writing");
   f.write(out.data(), static_cast<std::streamsize>(out.size()));
