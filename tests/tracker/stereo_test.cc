@@ -1,4 +1,7 @@
 // The disparity channel (seed 2.1.3): StereoBM with 48 disparities and a moving x offset.
+#include <random>
+#include <vector>
+
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
@@ -79,6 +82,65 @@ TEST(Stereo, TheOffsetMovesTheHoropter) {
       const short v = d40.at<short>(y, x);
       ASSERT_TRUE(v == 0 || v >= 40 * 16) << v;
     }
+}
+
+// Matching in regions (Begin + Ensure) gives, inside each requested rectangle, exactly the
+// whole-frame result: random rectangles (at the borders too), offsets from 0 to 60, with and
+// without left padding, at 320x240 and at an odd size.
+TEST(Stereo, RegionsMatchExactlyLikeTheWholeFrame) {
+  const Pair p = MakePair(900, 3000);
+  std::mt19937 rng(7);
+  for (const bool pad : {true, false}) {
+    for (const cv::Size size : {cv::Size(320, 240), cv::Size(301, 227)}) {
+      const cv::Mat left = p.left(cv::Rect(cv::Point(0, 0), size));
+      const cv::Mat right = p.right(cv::Rect(cv::Point(0, 0), size));
+      StereoMatcherConfig config;
+      config.pad_left = pad;
+      StereoMatcher whole{config}, regions{config};
+      for (const int offset : {0, 1, 13, 30, 60}) {
+        cv::Mat full;
+        whole.Compute(left, right, offset, &full);
+        ASSERT_GT(cv::countNonZero(full), 1000);
+        regions.Begin(left, right, offset);
+        std::uniform_int_distribution<int> ux(-20, size.width), uy(-20, size.height), us(1, 120);
+        std::vector<cv::Rect> asked;
+        for (int k = 0; k < 12; ++k) {
+          const cv::Rect r(ux(rng), uy(rng), us(rng), us(rng));
+          std::vector<cv::Rect> written;
+          regions.Ensure(r, &written);
+          asked.push_back(r & cv::Rect(cv::Point(0, 0), size));
+          for (const cv::Rect& a : asked) {
+            cv::Mat diff;
+            cv::compare(regions.disparity()(a), full(a), diff, cv::CMP_NE);
+            ASSERT_EQ(cv::countNonZero(diff), 0)
+                << "pad " << pad << " size " << size << " offset " << offset << " rect " << a;
+          }
+        }
+        // The whole frame in regions is the whole frame.
+        regions.Ensure(cv::Rect(cv::Point(0, 0), size), nullptr);
+        cv::Mat diff;
+        cv::compare(regions.disparity(), full, diff, cv::CMP_NE);
+        EXPECT_EQ(cv::countNonZero(diff), 0) << "offset " << offset;
+        EXPECT_GE(regions.matched_pixels(), size.area());
+      }
+    }
+  }
+}
+
+// What is matched is not matched again, and nothing outside what was asked (whole tiles).
+TEST(Stereo, RegionsMatchOnlyTheTilesAsked) {
+  const Pair p = MakePair(900, 3000);
+  StereoMatcher m{StereoMatcherConfig{}};
+  m.Begin(p.left, p.right, 10);
+  std::vector<cv::Rect> written;
+  m.Ensure(cv::Rect(100, 100, 20, 20), &written);  // tiles 6..7 x 6..7
+  ASSERT_EQ(written.size(), 1u);
+  EXPECT_EQ(written[0], cv::Rect(96, 96, 32, 32));
+  EXPECT_EQ(m.matched_pixels(), 32 * 32);
+  written.clear();
+  m.Ensure(cv::Rect(97, 97, 30, 30), &written);  // already matched
+  EXPECT_TRUE(written.empty());
+  EXPECT_EQ(cv::countNonZero(m.disparity()(cv::Rect(0, 0, 96, 240))), 0);
 }
 
 }  // namespace

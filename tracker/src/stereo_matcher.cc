@@ -1,11 +1,27 @@
-// The disparity channel D (seed 2.1.3) with OpenCV's StereoBM.
+// The disparity channel D (seed 2.1.3) with OpenCV's StereoBM, on the whole frame or in regions
+// (stereo_matcher.h explains why both give the same values).
 #include "heed/tracker/stereo_matcher.h"
 
 #include <algorithm>
+#include <cstdint>
 
 #include <opencv2/imgproc.hpp>
 
 namespace heed {
+
+namespace {
+
+// StereoBM marks (offset - 1) * 16 outside its search range; that, and anything <= 0, is 0.
+void ClearInvalid(cv::Mat d, int offset_px) {
+  const short lowest = static_cast<short>(offset_px * 16);
+  for (int y = 0; y < d.rows; ++y) {
+    short* p = d.ptr<short>(y);
+    for (int x = 0; x < d.cols; ++x)
+      if (p[x] < lowest || p[x] <= 0) p[x] = 0;
+  }
+}
+
+}  // namespace
 
 StereoMatcher::StereoMatcher(const StereoMatcherConfig& config)
     : config_(config), disparities_((std::max(config.disparities, 16) + 15) / 16 * 16) {
@@ -14,6 +30,7 @@ StereoMatcher::StereoMatcher(const StereoMatcherConfig& config)
   bm_->setUniquenessRatio(config_.uniqueness_ratio);
   bm_->setSpeckleWindowSize(0);
   bm_->setDisp12MaxDiff(-1);
+  pad_ = config_.pad_left ? disparities_ + config_.window_px / 2 + 1 : 0;
 }
 
 void StereoMatcher::Compute(const cv::Mat& left_grey, const cv::Mat& right_grey, int offset_px,
@@ -22,23 +39,85 @@ void StereoMatcher::Compute(const cv::Mat& left_grey, const cv::Mat& right_grey,
             left_grey.size() == right_grey.size());
   offset_px = std::max(offset_px, 0);
   bm_->setMinDisparity(offset_px);
-  const int pad = config_.pad_left ? disparities_ + config_.window_px / 2 + 1 : 0;
-  if (pad > 0) {
+  if (pad_ > 0) {
     // seed 2.1.3 with StereoBM: its blind left border would hide offset + 48 + 5 columns.
-    cv::copyMakeBorder(left_grey, left_pad_, 0, 0, pad, 0, cv::BORDER_REPLICATE);
-    cv::copyMakeBorder(right_grey, right_pad_, 0, 0, pad, 0, cv::BORDER_REPLICATE);
+    cv::copyMakeBorder(left_grey, left_pad_, 0, 0, pad_, 0, cv::BORDER_REPLICATE);
+    cv::copyMakeBorder(right_grey, right_pad_, 0, 0, pad_, 0, cv::BORDER_REPLICATE);
     bm_->compute(left_pad_, right_pad_, raw_);
-    raw_(cv::Rect(pad, 0, left_grey.cols, left_grey.rows)).copyTo(*disparity_px16);
+    raw_(cv::Rect(pad_, 0, left_grey.cols, left_grey.rows)).copyTo(*disparity_px16);
   } else {
     bm_->compute(left_grey, right_grey, *disparity_px16);
   }
-  // Outside the search range (StereoBM marks it (offset - 1) * 16) or <= 0: invalid, 0.
-  const short lowest = static_cast<short>(offset_px * 16);
-  for (int y = 0; y < disparity_px16->rows; ++y) {
-    short* d = disparity_px16->ptr<short>(y);
-    for (int x = 0; x < disparity_px16->cols; ++x)
-      if (d[x] < lowest || d[x] <= 0) d[x] = 0;
+  ClearInvalid(*disparity_px16, offset_px);
+}
+
+void StereoMatcher::Begin(const cv::Mat& left_grey, const cv::Mat& right_grey, int offset_px) {
+  CV_Assert(left_grey.type() == CV_8U && right_grey.type() == CV_8U &&
+            left_grey.size() == right_grey.size());
+  offset_px_ = std::max(offset_px, 0);
+  bm_->setMinDisparity(offset_px_);
+  // The same padded images Compute matches (no padding: the images themselves).
+  cv::copyMakeBorder(left_grey, left_pad_, 0, 0, pad_, 0, cv::BORDER_REPLICATE);
+  cv::copyMakeBorder(right_grey, right_pad_, 0, 0, pad_, 0, cv::BORDER_REPLICATE);
+  // A disparity handed out (a tracker's debug images) keeps its values: match into a new buffer.
+  if (disparity_.u != nullptr && disparity_.u->refcount > 1) disparity_.release();
+  disparity_.create(left_grey.size(), CV_16S);
+  disparity_.setTo(0);
+  done_.create((left_grey.rows + kTilePx - 1) / kTilePx, (left_grey.cols + kTilePx - 1) / kTilePx,
+               CV_8U);
+  done_.setTo(0);
+  matched_pixels_ = 0;
+}
+
+void StereoMatcher::Ensure(const cv::Rect& rect, std::vector<cv::Rect>* written) {
+  const cv::Rect r = rect & cv::Rect(0, 0, disparity_.cols, disparity_.rows);
+  if (r.empty()) return;
+  // The tiles of r not matched yet, as one bounding box of tiles.
+  const int tx0 = r.x / kTilePx, ty0 = r.y / kTilePx;
+  const int tx1 = (r.x + r.width - 1) / kTilePx, ty1 = (r.y + r.height - 1) / kTilePx;
+  int bx0 = tx1 + 1, by0 = ty1 + 1, bx1 = -1, by1 = -1;
+  for (int ty = ty0; ty <= ty1; ++ty) {
+    const std::uint8_t* d = done_.ptr<std::uint8_t>(ty);
+    for (int tx = tx0; tx <= tx1; ++tx) {
+      if (d[tx]) continue;
+      bx0 = std::min(bx0, tx);
+      bx1 = std::max(bx1, tx);
+      by0 = std::min(by0, ty);
+      by1 = std::max(by1, ty);
+    }
   }
+  if (bx1 < 0) return;
+  const cv::Rect tiles =
+      cv::Rect(bx0 * kTilePx, by0 * kTilePx, (bx1 - bx0 + 1) * kTilePx, (by1 - by0 + 1) * kTilePx) &
+      cv::Rect(0, 0, disparity_.cols, disparity_.rows);
+  MatchRect(tiles);
+  done_(cv::Rect(bx0, by0, bx1 - bx0 + 1, by1 - by0 + 1)).setTo(1);
+  matched_pixels_ += tiles.area();
+  if (written != nullptr) written->push_back(tiles);
+}
+
+void StereoMatcher::MatchRect(const cv::Rect& r) {
+  // Margins (stereo_matcher.h): StereoBM's invalid border (window/2) plus the prefilter's one
+  // pixel plus one, and on the left the right image's reach (offset + disparities - 1).
+  const int m = config_.window_px / 2 + 2;
+  const int reach = offset_px_ + disparities_ - 1;
+  const int x0 = std::max(r.x + pad_ - reach - m, 0);
+  const int x1 = std::min(r.x + r.width + pad_ + m, left_pad_.cols);
+  // The prefilter works on pairs of rows from the top of what it is given, and a last unpaired
+  // row gets no gradient: an even first row keeps the pairs (and the image's last row) the
+  // whole frame's.
+  const int y1 = std::min(r.y + r.height + m, left_pad_.rows);
+  // StereoBM needs more rows than the window (a short last row of tiles): start higher.
+  const int y0 = std::max(std::min(r.y - m, y1 - config_.window_px - 1), 0) / 2 * 2;
+  const cv::Rect crop(x0, y0, x1 - x0, y1 - y0);
+  // StereoBM writes nothing at all when no pixel of the crop can have a result (all of it lies
+  // in its invalid left border); the whole frame has "invalid" there.
+  raw_.create(crop.size(), CV_16S);
+  raw_.setTo(0);
+  bm_->compute(left_pad_(crop), right_pad_(crop), raw_);
+  cv::Mat out = disparity_(r);
+  raw_(cv::Rect(r.x + pad_ - x0, r.y - y0, r.width, r.height)).copyTo(out);
+  ClearInvalid(out, offset_px_);
 }
 
 }  // namespace heed

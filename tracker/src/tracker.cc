@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 #include <stdexcept>
 
@@ -133,6 +134,14 @@ struct Tracker::Impl {
     if (!params.forgetting_per_second) return per_frame;
     return std::clamp(1.0 - std::exp(-std::max(dt_s, 0.0) / tau_s), 1e-6, 1.0);
   }
+  // Matching in regions (stereo_matcher.h): D and depth hold the whole-frame values wherever
+  // the step reads them, and 0 elsewhere. EnsureDepth(r) matches what r still lacks.
+  void EnsureDepth(const cv::Rect& r);
+  void EnsureSkinDepth();  // every tile with a skin pixel (exploring on the main map)
+  bool full_debug_depth = false;
+  bool skin_depth_done = false;
+  std::vector<cv::Rect> written;
+
   void ValidateFrame(const StereoFrame& f) const;
   void ComputeChannels(const StereoFrame& f);
   void UpdateHead(HeadState* h, double dt_s);
@@ -195,11 +204,47 @@ void Tracker::Impl::ComputeChannels(const StereoFrame& f) {
     SanitizeDepth(f.depth_mm, &depth);
     DisparityFromDepth(depth, camera, &disparity);
   } else {
-    // seed 2.1.3: block matching with the horopter offset.
+    // seed 2.1.3: block matching with the horopter offset, only where the step reads D
+    // (EnsureDepth); the result there is the whole frame's.
     cv::cvtColor(f.right_bgr, right_grey, cv::COLOR_BGR2GRAY);
-    main_matcher.Compute(grey, right_grey, horopter_offset, &disparity);
-    DepthFromDisparity(disparity, camera, &depth);
+    main_matcher.Begin(grey, right_grey, horopter_offset);
+    disparity = main_matcher.disparity();
+    depth.create(disparity.size(), CV_32F);
+    depth.setTo(0);
+    skin_depth_done = false;
     matched = true;
+  }
+}
+
+void Tracker::Impl::EnsureDepth(const cv::Rect& r) {
+  if (!matched) return;
+  written.clear();
+  main_matcher.Ensure(r, &written);
+  for (const cv::Rect& w : written) {
+    cv::Mat z = depth(w);
+    DepthFromDisparity(disparity(w), camera, &z);
+  }
+}
+
+void Tracker::Impl::EnsureSkinDepth() {
+  if (!matched || skin_depth_done) return;
+  skin_depth_done = true;
+  // The tiles holding a skin pixel, matched as the bounding boxes of their connected groups.
+  constexpr int kTile = StereoMatcher::kTilePx;
+  cv::Mat tiles((skin_mask.rows + kTile - 1) / kTile, (skin_mask.cols + kTile - 1) / kTile, CV_8U,
+                cv::Scalar(0));
+  for (int y = 0; y < skin_mask.rows; ++y) {
+    const std::uint8_t* s = skin_mask.ptr<std::uint8_t>(y);
+    std::uint8_t* t = tiles.ptr<std::uint8_t>(y / kTile);
+    for (int x = 0; x < skin_mask.cols; ++x)
+      if (s[x] != 0) t[x / kTile] = 255;
+  }
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(tiles, labels, stats, centroids, 8, CV_32S);
+  for (int i = 1; i < n; ++i) {
+    EnsureDepth(cv::Rect(
+        stats.at<int>(i, cv::CC_STAT_LEFT) * kTile, stats.at<int>(i, cv::CC_STAT_TOP) * kTile,
+        stats.at<int>(i, cv::CC_STAT_WIDTH) * kTile, stats.at<int>(i, cv::CC_STAT_HEIGHT) * kTile));
   }
 }
 
@@ -239,6 +284,7 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
                               S_rect.height + shape.top_margin_px),
                      camera.width_px, camera.height_px)
           : S_rect;
+  EnsureDepth(J_rect);
   cv::Mat J =
       FilterDepth(depth, J_rect, T1.z() - p.skin_depth_band_mm, T1.z() + p.skin_depth_band_mm);
   cv::bitwise_and(J, skin_mask(J_rect), J);
@@ -279,6 +325,7 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
     }
   }
   // seed 2.2.2: T'' = calc3DPos(D, F_rect), over J's pixels (params.t2_skin_depth_mask).
+  EnsureDepth(*F);
   const auto T2 = p.t2_skin_depth_mask
                       ? Calc3DPos(depth, camera, *F, &J, p.min_depth_pixels, J_rect.tl())
                       : Calc3DPos(depth, camera, *F, nullptr, p.min_depth_pixels);
@@ -286,6 +333,7 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   // K = filter(D, T''_z - d_closer, T''_z + d_further); T(t+1) = calc3DPos(D, searchRect(T''), K).
   const auto S2 = SearchRect(camera, *T2, p.head_width_mm, p.head_height_mm, b);
   if (!S2) return invisible();
+  EnsureDepth(*S2);
   const auto T_new = Calc3DPosInBand(depth, camera, *S2, T2->z() - p.depth_closer_mm,
                                      T2->z() + p.depth_further_mm, p.min_depth_pixels);
   if (!T_new) return invisible();
@@ -333,6 +381,7 @@ int Tracker::Impl::Explore(double r) {
     cv::resize(skin_mask, skin_r, l.size(), 0, 0, cv::INTER_NEAREST);
     min_pixels = std::max(1, min_pixels / 4);
   } else {
+    EnsureSkinDepth();  // J below is 0 wherever there is no skin
     skin_r = skin_mask;
     depth_r = depth;
   }
@@ -350,6 +399,7 @@ int Tracker::Impl::Explore(double r) {
     if (!T2) continue;
     const auto S2 = SearchRect(cam, *T2, p.head_width_mm, p.head_height_mm, p.search_border_mm);
     if (!S2) continue;
+    if (!coarse) EnsureDepth(*S2);
     const auto T = Calc3DPosInBand(depth_r, cam, *S2, T2->z() - p.depth_closer_mm,
                                    T2->z() + p.depth_further_mm, min_pixels);
     if (!T) continue;
@@ -501,6 +551,7 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
     out.heads.push_back(r);
   }
 
+  if (full_debug_depth) EnsureDepth(cv::Rect(0, 0, camera.width_px, camera.height_px));
   debug.skin_mask = skin_mask;
   debug.motion_mask = motion_mask;
   debug.disparity_px16 = disparity;
@@ -523,6 +574,7 @@ Tracker& Tracker::operator=(Tracker&&) noexcept = default;
 
 TrackerOutput Tracker::Step(const StereoFrame& frame) { return impl_->Step(frame); }
 const TrackerDebugImages& Tracker::LastDebugImages() const { return impl_->debug; }
+void Tracker::SetWholeFrameDepth(bool on) { impl_->full_debug_depth = on; }
 const TrackerParams& Tracker::params() const { return impl_->params; }
 const RigGeometry& Tracker::rig() const { return impl_->rig; }
 

@@ -63,6 +63,7 @@ LiveSummary RunLive(StereoCamera& camera, PanTiltUnit* pantilt, const LiveOption
                     const std::function<void(std::int64_t)>& progress) {
   PanTiltGuard guard(pantilt);
   Tracker tracker(o.params, o.rig);
+  tracker.SetWholeFrameDepth(static_cast<bool>(o.on_frame));  // the view shows all of D
   loop::Config config;
   config.max_frames = o.max_frames;
   config.stop = &stop;

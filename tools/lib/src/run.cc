@@ -55,6 +55,7 @@ RunResult RunScenario(const RunOptions& options) {
   const fs::path out(options.out_dir);
   sim::ScenarioCamera camera(s, out / "characters", options.pantilt);
   Tracker tracker(params, s.rig.geometry);
+  tracker.SetWholeFrameDepth(static_cast<bool>(options.on_frame));  // the view shows all of D
 
   loop::Config config;
   config.max_frames = camera.frames();

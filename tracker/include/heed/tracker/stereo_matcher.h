@@ -10,6 +10,20 @@
 // result. With `pad_left`, both images are padded on the left (replicated border) by
 // disparities + window/2 columns before matching, so every column u >= offset gets a result;
 // columns u < offset cannot have one (their match would lie left of the right image).
+//
+// Matching in regions (Begin + Ensure): a tracker step reads D only in a few rectangles (the
+// search rectangles of its head states, the skin pixels of the explored depth), so the matcher
+// can match only those. StereoBM's result at a pixel depends only on a neighbourhood of it: the
+// x-Sobel prefilter reads one pixel around, the window window/2 around, and the right image
+// offset + disparities - 1 columns to the left; StereoBM marks window/2 columns and rows at each
+// border of what it is given as invalid. Ensure(rect) therefore runs StereoBM on the (padded)
+// images cut to the rectangle plus RegionMargins() (clipped at the image), and keeps only the
+// rectangle: inside it the result equals whole-frame matching bit for bit
+// (tests/tracker/stereo_test.cc checks this on random rectangles and offsets). Work is tracked
+// in tiles of kTilePx x kTilePx pixels: Ensure matches the bounding box of the tiles of `rect`
+// not matched yet in this frame (nothing when there are none).
+
+#include <vector>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
@@ -26,20 +40,44 @@ struct StereoMatcherConfig {
 
 class StereoMatcher final {
  public:
+  static constexpr int kTilePx = 16;
+
   explicit StereoMatcher(const StereoMatcherConfig& config);
   /// Matches rectified CV_8U grey images of equal size with the search range
   /// [offset_px, offset_px + disparities). Writes CV_16S, 1/16 px, 0 invalid.
   void Compute(const cv::Mat& left_grey, const cv::Mat& right_grey, int offset_px,
                cv::Mat* disparity_px16);
+
+  /// Starts a frame matched in regions: disparity() becomes all 0 (nothing matched yet). The
+  /// images must stay alive and unchanged until the next Begin.
+  void Begin(const cv::Mat& left_grey, const cv::Mat& right_grey, int offset_px);
+  /// Matches what is not yet matched of `rect` (clipped to the image; whole tiles) and appends
+  /// the rectangles newly written to `written` (may be null). Afterwards disparity() inside
+  /// `rect` equals Compute's result on the whole frame.
+  void Ensure(const cv::Rect& rect, std::vector<cv::Rect>* written);
+  /// The frame's disparity so far (CV_16S, 1/16 px, 0 invalid or not matched yet).
+  const cv::Mat& disparity() const { return disparity_; }
+  /// Pixels matched since Begin (whole tiles, counted again when matched again), for
+  /// benchmarks and tests.
+  long matched_pixels() const { return matched_pixels_; }
+
   const StereoMatcherConfig& config() const { return config_; }
   /// The disparities actually searched (config.disparities rounded up to a multiple of 16).
   int disparities() const { return disparities_; }
 
  private:
+  // Runs StereoBM on the padded images around `r` (image coordinates) and writes r into
+  // disparity_.
+  void MatchRect(const cv::Rect& r);
+
   StereoMatcherConfig config_;
   int disparities_ = 48;
+  int pad_ = 0;
+  int offset_px_ = 0;
   cv::Ptr<cv::StereoBM> bm_;
-  cv::Mat left_pad_, right_pad_, raw_;
+  cv::Mat left_pad_, right_pad_, raw_, disparity_;
+  cv::Mat done_;  // CV_8U, one per tile: 1 = matched this frame
+  long matched_pixels_ = 0;
 };
 
 }  // namespace heed

@@ -16,8 +16,8 @@ namespace heed {
 struct TrackerDebugImages {
   cv::Mat skin_mask;       ///< C_m, CV_8U 0/255
   cv::Mat motion_mask;     ///< M_m, CV_8U 0/255 (empty while the pan/tilt moves)
-  cv::Mat disparity_px16;  ///< D, CV_16S
-  cv::Mat depth_mm;        ///< CV_32F, 0 invalid
+  cv::Mat disparity_px16;  ///< D, CV_16S (matched images: only where the step read it, else 0)
+  cv::Mat depth_mm;        ///< CV_32F, 0 invalid (likewise)
 };
 
 class Tracker final {
@@ -37,6 +37,10 @@ class Tracker final {
 
   /// The images of the last step (for visual feedback); empty before the first step.
   const TrackerDebugImages& LastDebugImages() const;
+  /// When the tracker matches the images itself, it matches only where a step reads the
+  /// disparity (the outputs are the same); on: also the rest of the frame, so the debug images
+  /// show the whole disparity and depth (a live view). Off by default.
+  void SetWholeFrameDepth(bool on);
 
   const TrackerParams& params() const;
   const RigGeometry& rig() const;
