@@ -5,13 +5,20 @@ function(heed_add_tests module)
   foreach(source ${sources})
     get_filename_component(name ${source} NAME_WE)
     set(target ${module}_${name})
+    # The command-line tests run whole scenarios (5 to 25 s each): `ctest -j` starts them early
+    # (with the scenarios, tests/scenarios) so no long test is left running alone at the end.
+    set(cost 0)
+    if(target MATCHES "^tools_(cli|replay)_test$")
+      set(cost 15)
+    endif()
     add_executable(${target} ${source})
     target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gmock GTest::gtest_main)
     target_compile_definitions(${target} PRIVATE
         HEED_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HEED_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
     gtest_discover_tests(${target} TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60
                          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-                         PROPERTIES ENVIRONMENT "LP_NUM_THREADS=0;MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-cache")
+                         PROPERTIES ENVIRONMENT "LP_NUM_THREADS=0;MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-cache"
+                                    COST ${cost})
   endforeach()
 endfunction()
 

@@ -34,10 +34,15 @@ foreach(source ${sources})
     # once (seconds of CPU) and every case reads that result.
     add_test(NAME hardware.${name} COMMAND ${target}
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-    set_tests_properties(hardware.${name} PROPERTIES FAIL_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+    set_tests_properties(hardware.${name} PROPERTIES FAIL_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
+                         COST 60)  # among the longest: start it with the scenarios
   else()
+    set(cost 0)
+    if(name STREQUAL "calibrate_cli_test")
+      set(cost 20)  # each case calibrates from the real pairs (5 to 50 s): start them early
+    endif()
     gtest_discover_tests(${target} TEST_PREFIX "hardware." DISCOVERY_TIMEOUT 60
-                         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+                         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES COST ${cost})
   endif()
 endforeach()
 
