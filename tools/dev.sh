@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The README's two commands, and a few more for developers.
 #   tools/dev.sh demo    install what is missing, build, run the default scenario
-#   tools/dev.sh test    install what is missing, build, run the whole test suite
+#   tools/dev.sh test    install what is missing, build, run the whole test suite, then sanitize
 #   tools/dev.sh asan    build with AddressSanitizer + UBSan in build-asan/ and run the unit tests
 #   tools/dev.sh bench   build and run the benchmarks
 #   tools/dev.sh sanitize [SECONDS]  the unit tests under clang ASan + UBSan, then each fuzz
@@ -74,8 +74,8 @@ case "$cmd" in
   test)
     tools/setup.sh
     configure_and_build "$build"
-    cd "$build"
-    exec ctest --output-on-failure -j "$jobs" --timeout 600
+    (cd "$build" && ctest --output-on-failure -j "$jobs" --timeout 600)
+    exec tools/dev.sh sanitize  # the unit tests under ASan + UBSan, each fuzz target briefly
     ;;
   asan)
     tools/setup.sh
@@ -116,6 +116,19 @@ case "$cmd" in
      ctest --output-on-failure -j "$jobs" --timeout 600 \
          -E '_NOT_BUILT|^tools\.|^hardware\.CalibrateCli|read_back|^scenario\.')
     run_fuzzers "$seconds" 0
+    ;;
+  soak)
+    # A benchmark, not a test (README.md, "Soak"): MINUTES (default 60) of a paced simulated run
+    # with memory sampled, then RUNS (default 1000) short scenario runs of the heed binary.
+    minutes=${2:-60}
+    runs=${3:-1000}
+    tools/setup.sh
+    cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DHEED_BUILD_BENCHMARKS=ON >/dev/null
+    cmake --build "$build" -j "$jobs" --target heed heed_soak
+    status=0
+    "$build/tests/soak/heed_soak" --minutes "$minutes" --out "$build/soak/long" || status=1
+    tests/soak/short_runs.sh "$build/tools/heed" "$runs" "$build/soak/short" || status=1
+    exit $status
     ;;
   *)
     echo "usage: tools/dev.sh demo|test|asan|bench|sanitize [SECONDS]|fuzz [SECONDS]|soak [MINUTES] [RUNS]" >&2

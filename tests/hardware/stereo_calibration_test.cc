@@ -266,7 +266,9 @@ TEST(OpenCvStereoCalibration, DamagedFilesAreClearErrors) {
       {"stereo-yaml-root-is-a-list.yml",
        "stereo-yaml-root-is-a-list.yml: the top level must be a map of keys"},
   };
-  for (const auto& [file, message] : cases) {
+  for (const auto& c : cases) {
+    const char* const file = c.first;  // (clang 14 lambdas cannot capture structured bindings)
+    const char* const message = c.second;
     EXPECT_THAT([&] { LoadOpenCvStereoCalibration(dir + file); },
                 testing::ThrowsMessage<std::invalid_argument>(HasSubstr(message)))
         << file;
