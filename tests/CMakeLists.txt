@@ -59,6 +59,12 @@ if(TARGET heed_cli_lib)
 endif()
 if(TARGET heed AND TARGET heed_sim)
   add_subdirectory(scenarios)
+  # Each stop signal sent to the binary mid-run: exit 128 + signal, everything written.
+  add_test(NAME tools.signals_end_runs_cleanly
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/signals_test.sh $<TARGET_FILE:heed>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/signals)
+  set_tests_properties(tools.signals_end_runs_cleanly PROPERTIES TIMEOUT 300
+      ENVIRONMENT "LP_NUM_THREADS=0;MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-cache")
 endif()
 if(HEED_BUILD_BENCHMARKS)
   add_subdirectory(bench)

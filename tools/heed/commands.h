@@ -60,7 +60,8 @@ void AddTrackerOption(CLI::App* cmd, std::string* profile);
 /// The profile named by --tracker; nullopt when it was not given.
 std::optional<TrackerProfile> TrackerProfileOption(const std::string& profile);
 
-/// Ctrl-C and SIGTERM set this flag: the loop ends after the current frame.
+/// SIGINT, SIGTERM, SIGHUP, SIGQUIT set this flag: the loop ends after the current frame
+/// (heed/loop/stop.h; a second signal stops the pan/tilt and exits at once).
 const std::atomic<bool>& CatchStopSignals();
 double MonotonicSeconds();
 void SleepSeconds(double s);

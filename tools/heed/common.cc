@@ -13,6 +13,7 @@
 #include "commands.h"
 #include "heed/cli/progress.h"
 #include "heed/io/session.h"
+#include "heed/loop/stop.h"
 #include "heed/scoring/policy.h"
 #include "heed/tracker/params_fields.h"
 #include "heed/view/panel.h"
@@ -34,22 +35,13 @@ std::optional<TrackerProfile> TrackerProfileOption(const std::string& profile) {
   return ParseTrackerProfile(profile);
 }
 
-namespace {
-std::atomic<bool> g_stop{false};
-extern "C" void OnSignal(int) { g_stop.store(true); }
-}  // namespace
-
 const char* const kPerceptionModes = "full, oracle-depth, oracle-faces or oracle";
 const std::vector<std::string> kModeChoices = {"full", "oracle-depth", "oracle-faces", "oracle"};
 const char* const kCameraHelp = "megadcs[:GUID], uvc:LEFT,RIGHT, uvc-sbs:N, or session:DIR";
 const char* const kLivePanTiltHelp =
     "none (a fixed camera), sim (a simulated unit), trackerpod, or ptu46:PORT";
 
-const std::atomic<bool>& CatchStopSignals() {
-  std::signal(SIGINT, OnSignal);
-  std::signal(SIGTERM, OnSignal);
-  return g_stop;
-}
+const std::atomic<bool>& CatchStopSignals() { return loop::CatchStopSignals(); }
 
 double MonotonicSeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -74,6 +66,8 @@ std::unique_ptr<StereoCamera> OpenCameraOption(const std::string& device,
   }
   if (device.rfind("session:", 0) == 0) {
     auto reader = std::make_unique<io::SessionReader>(device.substr(8));
+    for (const std::string& w : reader->warnings())
+      std::fprintf(stderr, "heed: warning: %s\n", w.c_str());
     *rig = reader->info().rig;
     return reader;
   }

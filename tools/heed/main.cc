@@ -1,6 +1,6 @@
 // heed: one binary, one subcommand per job, each added by one line below (its own file in
 // tools/heed/). Exit codes: 0 success, 1 an expectation failed, 2 bad input (a wrong file, flag
-// or device), 3 an internal error, 130 stopped by Ctrl-C.
+// or device), 3 an internal error, 128 + signal stopped by SIGINT (130), SIGTERM, SIGHUP, SIGQUIT.
 
 #include <cstdio>
 #include <stdexcept>
@@ -10,6 +10,7 @@
 
 #include "commands.h"
 #include "export_mcap.h"
+#include "heed/loop/stop.h"
 
 int main(int argc, char** argv) {
   using namespace heed::cmd;
@@ -35,7 +36,8 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : kExitBadInput;
   }
   try {
-    return commands.RunParsed();
+    // A run ended by a stop signal exits 128 + signal (heed/loop/stop.h).
+    return heed::loop::StopExitCode(commands.RunParsed());
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "heed: %s\n", e.what());
     return kExitBadInput;

@@ -62,6 +62,7 @@ LiveSummary RunLive(StereoCamera& camera, PanTiltUnit* pantilt, const LiveOption
                     const std::atomic<bool>& stop,
                     const std::function<void(std::int64_t)>& progress) {
   PanTiltGuard guard(pantilt);
+  pantilt = guard.unit();  // calls serialised with the emergency stop
   Tracker tracker(o.params, o.rig);
   loop::Config config;
   config.max_frames = o.max_frames;
@@ -85,7 +86,12 @@ LiveSummary RunLive(StereoCamera& camera, PanTiltUnit* pantilt, const LiveOption
   });
   live.AddSink(&progress_sink);
   const loop::Result ran = live.Run();
-  return {ran.frames, recorder ? recorder->frames() : 0, ran.reason, ran.message};
+  LiveSummary summary{ran.frames, recorder ? recorder->frames() : 0, ran.reason, ran.message};
+  if (recorder && !recorder->error().empty()) {  // a full disk: the run went on without it
+    summary.ended_because = loop::EndReason::kDeviceError;
+    summary.message = recorder->error();
+  }
+  return summary;
 }
 
 }  // namespace heed::cli

@@ -1,5 +1,6 @@
 #include "heed/cli/replay.h"
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -98,6 +99,8 @@ TrackResult RunTrack(StereoCamera& source, std::int64_t total_frames, const Trac
 ReplayResult ReplaySession(const ReplayOptions& options) {
   RejectSessionOfSeeds(options.session_dir);
   io::SessionReader reader(options.session_dir);
+  for (const std::string& w : reader.warnings())
+    std::fprintf(stderr, "heed: warning: %s\n", w.c_str());
   const auto total = static_cast<std::int64_t>(reader.frame_count());
   ReplayResult result;
   const fs::path run_json = fs::path(options.session_dir) / "run.json";

@@ -19,13 +19,13 @@ namespace fs = std::filesystem;
 namespace {
 
 // Brings a real unit to the scenario's initial angles before the clock starts (at most 10 s).
-void MoveToStart(double pan_rad, double tilt_rad, const RunOptions& options) {
-  options.pantilt->MoveTo(pan_rad, tilt_rad);
+void MoveToStart(double pan_rad, double tilt_rad, const RunOptions& options, PanTiltUnit* unit) {
+  unit->MoveTo(pan_rad, tilt_rad);
   const double give_up_s = options.clock_s() + 10.0;
   options.sleep_s(0.05);
-  while (options.pantilt->Read().moving) {
+  while (unit->Read().moving) {
     if (options.clock_s() > give_up_s) {
-      throw std::runtime_error(options.pantilt->Describe() +
+      throw std::runtime_error(unit->Describe() +
                                ": still moving 10 s after the move to the start angles");
     }
     options.sleep_s(0.05);
@@ -51,9 +51,9 @@ RunResult RunScenario(const RunOptions& options) {
   if (real_pantilt && (!options.clock_s || !options.sleep_s)) {
     throw std::invalid_argument("RunOptions: a real pan/tilt needs clock_s and sleep_s");
   }
-  PanTiltGuard stop_on_exit(options.pantilt.get());
+  PanTiltGuard guard(options.pantilt);  // calls serialised with the emergency stop
   const fs::path out(options.out_dir);
-  sim::ScenarioCamera camera(s, out / "characters", options.pantilt);
+  sim::ScenarioCamera camera(s, out / "characters", guard.shared());
   Tracker tracker(params, s.rig.geometry);
 
   loop::Config config;
@@ -91,10 +91,16 @@ RunResult RunScenario(const RunOptions& options) {
   });
   run.AddSink(&progress);
 
-  if (real_pantilt) MoveToStart(s.rig.initial_pan_rad, s.rig.initial_tilt_rad, options);
+  if (real_pantilt)
+    MoveToStart(s.rig.initial_pan_rad, s.rig.initial_tilt_rad, options, guard.unit());
   const loop::Result ran = run.Run();
   RunResult result = scorer.Finish(ran.timing);
   result.stopped = ran.reason == loop::EndReason::kStopped;
+  // A recording that failed (a full disk) did not stop the run: its metrics are written.
+  if (recorder && !recorder->error().empty()) {
+    throw std::runtime_error(
+        recorder->error() + "; the run went on: its outputs and metrics are in " + options.out_dir);
+  }
   return result;
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "heed/loop/loop.h"
+#include "heed/loop/stop.h"
 #include "heed/tracker/geometry.h"
 #include "heed/tracker/params.h"
 #include "heed/tracker/ports.h"
@@ -38,25 +39,15 @@ struct LiveSummary {
 /// Runs until the camera's stream ends, `stop` becomes true or max_frames. `pantilt` may be
 /// null (a fixed camera; the frame's own pan/tilt state is then kept). The pan/tilt is stopped
 /// and released on every way out, errors included. A device error ends the run with kDeviceError
-/// and its message; every frame recorded before it is kept.
+/// and its message; every frame recorded before it is kept. A recording that cannot be written
+/// (a full disk) stops recording, not the run, and is reported the same way at the end.
 LiveSummary RunLive(StereoCamera& camera, PanTiltUnit* pantilt, const LiveOptions& options,
                     const std::atomic<bool>& stop,
                     const std::function<void(std::int64_t)>& progress = {});
 
-/// Stops and releases a pan/tilt unit (may be null) however the scope is left, errors included
-/// (seed rig safety): what `heed live` and `heed run` with a real unit hold for the whole loop.
-class PanTiltGuard final {
- public:
-  explicit PanTiltGuard(PanTiltUnit* unit) : unit_(unit) {}
-  ~PanTiltGuard() {
-    if (unit_ != nullptr) unit_->Stop();
-  }
-  PanTiltGuard(const PanTiltGuard&) = delete;
-  PanTiltGuard& operator=(const PanTiltGuard&) = delete;
-
- private:
-  PanTiltUnit* unit_;
-};
+/// Stops and releases a pan/tilt unit however the run ends, on a second stop signal and on
+/// std::terminate too (heed/loop/stop.h).
+using PanTiltGuard = loop::PanTiltGuard;
 
 /// A simulated pan/tilt unit (sim/pantilt.h, default dynamics) whose time follows `clock_s`
 /// (seconds, monotonic): what `--pantilt sim` gives a real camera to drive.
