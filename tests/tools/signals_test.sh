@@ -20,7 +20,7 @@ interrupt() {
   shift 4
   "$heed" "$@" >"$work/$name.log" 2>&1 &
   local pid=$! waited=0
-  while [ "$(wc -l <"$file" 2>/dev/null || echo 0)" -lt 3 ] && [ $waited -lt 600 ]; do
+  while [ "$( (wc -l <"$file") 2>/dev/null || echo 0)" -lt 3 ] && [ $waited -lt 600 ]; do
     kill -0 $pid 2>/dev/null || break
     sleep 0.1
     waited=$((waited + 1))
