@@ -1,5 +1,7 @@
 #include "heed/app/devices.h"
 
+#include <cstdio>
+
 #include <stdexcept>
 
 #include "heed/app/live.h"
@@ -57,6 +59,8 @@ std::unique_ptr<StereoCamera> OpenCameraOption(const std::string& device,
   }
   if (IsSession(device)) {
     auto reader = std::make_unique<io::SessionReader>(device.substr(8));
+    for (const std::string& w : reader->warnings())
+      std::fprintf(stderr, "heed: warning: %s\n", w.c_str());
     *rig = reader->info().rig;
     return reader;
   }

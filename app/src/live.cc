@@ -35,6 +35,7 @@ LiveSummary RunLive(StereoCamera& camera, PanTiltUnit* pantilt, const LiveOption
                     const std::atomic<bool>& stop,
                     const std::function<void(std::int64_t)>& progress) {
   PanTiltGuard guard(pantilt);
+  pantilt = guard.unit();  // calls serialised with the emergency stop
   Tracker tracker(o.params, o.rig);
   tracker.SetWholeFrameDepth(static_cast<bool>(o.on_frame));  // the view shows all of D
   loop::Config config;
@@ -63,7 +64,12 @@ LiveSummary RunLive(StereoCamera& camera, PanTiltUnit* pantilt, const LiveOption
   });
   live.AddSink(&progress_sink);
   const loop::Result ran = live.Run();
-  return {ran.frames, recorder ? recorder->frames() : 0, ran.reason, ran.message};
+  LiveSummary summary{ran.frames, recorder ? recorder->frames() : 0, ran.reason, ran.message};
+  if (recorder && !recorder->error().empty()) {  // a full disk: the run went on without it
+    summary.ended_because = loop::EndReason::kDeviceError;
+    summary.message = recorder->error();
+  }
+  return summary;
 }
 
 }  // namespace heed::app

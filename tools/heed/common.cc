@@ -4,7 +4,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -15,6 +14,7 @@
 #include "heed/app/live_view.h"
 #include "heed/app/progress.h"
 #include "heed/app/run_summary.h"
+#include "heed/loop/stop.h"
 #include "heed/tracker/params_fields.h"
 
 namespace heed::cmd {
@@ -30,22 +30,13 @@ std::optional<TrackerProfile> TrackerProfileOption(const std::string& profile) {
   return ParseTrackerProfile(profile);
 }
 
-namespace {
-std::atomic<bool> g_stop{false};
-extern "C" void OnSignal(int) { g_stop.store(true); }
-}  // namespace
-
 const char* const kPerceptionModes = "full, oracle-depth, oracle-faces or oracle";
 const std::vector<std::string> kModeChoices = {"full", "oracle-depth", "oracle-faces", "oracle"};
 const char* const kCameraHelp = "megadcs[:GUID], uvc:LEFT,RIGHT, uvc-sbs:N, or session:DIR";
 const char* const kLivePanTiltHelp =
     "none (a fixed camera), sim (a simulated unit), trackerpod, or ptu46:PORT";
 
-const std::atomic<bool>& CatchStopSignals() {
-  std::signal(SIGINT, OnSignal);
-  std::signal(SIGTERM, OnSignal);
-  return g_stop;
-}
+const std::atomic<bool>& CatchStopSignals() { return loop::CatchStopSignals(); }
 
 double MonotonicSeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
