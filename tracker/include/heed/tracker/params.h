@@ -164,7 +164,12 @@ struct TrackerParams {
   /// 1.13, the median over the face detections of scenes/default.yaml and two_interested.yaml
   /// (1.02-1.23).
   double face_width_ratio = 1.13;
-  double face_depth_tolerance = 1.3;
+  /// 1.5: only gross depth errors are corrected (drinking.yaml's wrong state is off by a
+  /// factor of about 1.9). face_width_ratio is measured on the simulator's faces; another face
+  /// source can differ from it by about 1.4 (make-sequence's photo face: the cascade's box is
+  /// 0.8 of the head's width, not 1.03), and a tighter tolerance moved such heads to a wrong
+  /// depth and lost them.
+  double face_depth_tolerance = 1.5;
 
   /// What is reported as the head (HeadReport.p_LoH_L_mm, p_PoH_P_mm, face_rect_px, and so
   /// what the scenario scoring compares with the ground-truth head): the head's centre and its
