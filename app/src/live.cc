@@ -37,7 +37,8 @@ LiveSummary RunLive(StereoCamera& camera, PanTiltUnit* pantilt, const LiveOption
   PanTiltGuard guard(pantilt);
   pantilt = guard.unit();  // calls serialised with the emergency stop
   Tracker tracker(o.params, o.rig);
-  tracker.SetWholeFrameDepth(static_cast<bool>(o.on_frame));  // the view shows all of D
+  tracker.SetWholeFrameDepth(o.on_frame ||
+                             !o.mcap_path.empty());  // the view and MCAP show all of D
   loop::Config config;
   config.max_frames = o.max_frames;
   config.stop = &stop;

@@ -83,7 +83,7 @@ TrackResult RunTrack(StereoCamera& source, std::int64_t total_frames, const Trac
                      const std::function<void(const loop::FrameEvent&)>& on_frame,
                      const std::atomic<bool>* stop, const std::string& mcap_path) {
   Tracker tracker(params, rig);
-  tracker.SetWholeFrameDepth(static_cast<bool>(on_frame));  // the view shows all of D
+  tracker.SetWholeFrameDepth(on_frame || !mcap_path.empty());  // the view and MCAP show all of D
   loop::Config config;
   config.stop = stop;
   loop::Loop track(source, nullptr, tracker, config);
@@ -126,7 +126,8 @@ ReplayResult ReplaySession(const ReplayOptions& options) {
   const Eigen::Isometry3d X_WP = heed::X_WP(s.rig.position_W_mm.x(), s.rig.position_W_mm.y(),
                                             reader.info().rig.base_height_mm, s.rig.yaw_rad);
   Tracker tracker(params, reader.info().rig);
-  tracker.SetWholeFrameDepth(static_cast<bool>(options.on_frame));  // the view shows all of D
+  tracker.SetWholeFrameDepth(options.on_frame ||
+                             !options.mcap_path.empty());  // the view and MCAP show all of D
   loop::Config config;
   config.stop = options.stop;
   const std::string gt_file = (fs::path(options.session_dir) / "ground_truth.jsonl").string();

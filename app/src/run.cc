@@ -56,7 +56,8 @@ RunResult RunScenario(const RunOptions& options) {
   const fs::path out(options.out_dir);
   sim::ScenarioCamera camera(s, out / "characters", guard.shared());
   Tracker tracker(params, s.rig.geometry);
-  tracker.SetWholeFrameDepth(static_cast<bool>(options.on_frame));  // the view shows all of D
+  tracker.SetWholeFrameDepth(options.on_frame ||
+                             !options.mcap_path.empty());  // the view and MCAP show all of D
 
   loop::Config config;
   config.max_frames = camera.frames();
