@@ -431,8 +431,8 @@ constexpr Figure kHeadline[] = {
     {"pan/tilt", "pan lag, median (deg)", "following.pan_lag_median_deg", 1,
      "measured pan behind the followed head's bearing"},
     {"2D head boxes (IoU 0.5)", "MOTA", "tracking.clear.mota", 3,
-     "the tracker's face box against the true head box: scores box fit more than tracking "
-     "(a face box rarely reaches IoU 0.5 with the whole head)"},
+     "the reported head box against the true head box (the seed profile reports its face "
+     "box, which rarely reaches IoU 0.5 with the whole head; heed reports the head's box)"},
     {"2D head boxes (IoU 0.5)", "IDF1", "tracking.identity.idf1", 3,
      "the same boxes, identity-matched"},
 };
