@@ -211,6 +211,30 @@ void SessionWriter::Append(const StereoFrame& frame, const nlohmann::json* groun
   ++frames_written_;
 }
 
+namespace {
+
+// A frame's `known_faces`: [x, y, w, h] boxes, each coordinate an integer in range.
+std::vector<KnownFace> KnownFacesFromJson(const nlohmann::json& list, const std::string& at) {
+  if (!list.is_array())
+    throw std::invalid_argument(at + ".known_faces: expected an array of [x, y, w, h] boxes, got " +
+                                Show(list));
+  std::vector<KnownFace> faces;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const nlohmann::json& f = list[i];
+    const std::string box_at = at + ".known_faces[" + std::to_string(i) + "]";
+    if (!f.is_array() || f.size() != 4) {
+      throw std::invalid_argument(box_at + ": expected an [x, y, w, h] box, got " + Show(f));
+    }
+    constexpr int kAnyPx = -(1 << 20);
+    faces.push_back({cv::Rect(
+        BoxCoordinate(f[0], kAnyPx, box_at + "[0]"), BoxCoordinate(f[1], kAnyPx, box_at + "[1]"),
+        BoxCoordinate(f[2], 0, box_at + "[2]"), BoxCoordinate(f[3], 0, box_at + "[3]"))});
+  }
+  return faces;
+}
+
+}  // namespace
+
 SessionReader::SessionReader(const std::string& dir) : dir_(dir) {
   const fs::path root(dir);
   if (!fs::is_directory(root)) throw std::runtime_error(dir + ": no such session folder");
@@ -267,26 +291,7 @@ SessionReader::SessionReader(const std::string& dir) : dir_(dir) {
     e.pantilt.pan_rad = Optional<double>(j, "pan_rad", 0.0, at);
     e.pantilt.tilt_rad = Optional<double>(j, "tilt_rad", 0.0, at);
     e.pantilt.moving = Optional<bool>(j, "moving", false, at);
-    if (j.contains("known_faces")) {
-      const nlohmann::json& list = j["known_faces"];
-      if (!list.is_array())
-        throw std::invalid_argument(
-            at + ".known_faces: expected an array of [x, y, w, h] boxes, got " + Show(list));
-      std::vector<KnownFace> faces;
-      for (std::size_t i = 0; i < list.size(); ++i) {
-        const nlohmann::json& f = list[i];
-        const std::string box_at = at + ".known_faces[" + std::to_string(i) + "]";
-        if (!f.is_array() || f.size() != 4) {
-          throw std::invalid_argument(box_at + ": expected an [x, y, w, h] box, got " + Show(f));
-        }
-        constexpr int kAnyPx = -(1 << 20);
-        faces.push_back({cv::Rect(BoxCoordinate(f[0], kAnyPx, box_at + "[0]"),
-                                  BoxCoordinate(f[1], kAnyPx, box_at + "[1]"),
-                                  BoxCoordinate(f[2], 0, box_at + "[2]"),
-                                  BoxCoordinate(f[3], 0, box_at + "[3]"))});
-      }
-      e.known_faces = std::move(faces);
-    }
+    if (j.contains("known_faces")) e.known_faces = KnownFacesFromJson(j["known_faces"], at);
     entries_.push_back(std::move(e));
   }
   if (entries_.empty()) throw std::runtime_error(index_path.string() + ": holds no frames");

@@ -153,6 +153,7 @@ struct Tracker::Impl {
   void ValidateFrame(const StereoFrame& f) const;
   void ComputeChannels(const StereoFrame& f);
   void UpdateHead(HeadState* h, double dt_s);
+  bool ReseatAtFaceDepth(HeadState* h, const cv::Rect& F, const cv::Rect& B, double predicted_z_mm);
   int Explore(double depth_mm);
   void Control(TrackerOutput* out, int* removed);
   TrackerOutput Step(const StereoFrame& f);
@@ -256,6 +257,24 @@ void Tracker::Impl::EnsureSkinDepth() {
   }
 }
 
+// heed (face_size_depth): the face's width in pixels measures the head's depth (a face half the
+// expected width is a head twice as far). A stereo mismatch can create a head state at a wrong
+// depth that the horopter offset, which follows it, then keeps self-consistent (the true depth
+// falls outside the matcher's range); such a state is re-seated on the face's ray at the depth
+// its size gives, and the next frames measure it by stereo again. True when re-seated.
+bool Tracker::Impl::ReseatAtFaceDepth(HeadState* h, const cv::Rect& F, const cv::Rect& B,
+                                      double predicted_z_mm) {
+  const TrackerParams& p = params;
+  const double ratio = F.width / (B.width * p.face_width_ratio);
+  if (!(ratio < 1.0 / p.face_depth_tolerance || ratio > p.face_depth_tolerance)) return false;
+  const double u = F.x + (F.width - 1) / 2.0, v = F.y + (F.height - 1) / 2.0;
+  h->T_mm = camera.BackProject(u, v, predicted_z_mm / ratio);
+  h->V_mm_s.setZero();
+  h->invisible_s = 0.0;
+  h->updated = true;
+  return true;
+}
+
 void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   const TrackerParams& p = params;
   h->updated = h->face_tried = h->face_found = false;
@@ -313,22 +332,7 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
     }
   }
   const bool relocated = F.has_value();  // a face detection placed F_rect
-  if (F && p.face_size_depth) {
-    // heed: the face's width in pixels measures the head's depth (a face half the expected
-    // width is a head twice as far). A stereo mismatch can create a head state at a wrong depth
-    // that the horopter offset, which follows it, then keeps self-consistent (the true depth
-    // falls outside the matcher's range); such a state is re-seated on the face's ray at the
-    // depth its size gives, and the next frames measure it by stereo again.
-    const double ratio = F->width / (B->width * p.face_width_ratio);
-    if (ratio < 1.0 / p.face_depth_tolerance || ratio > p.face_depth_tolerance) {
-      const double u = F->x + (F->width - 1) / 2.0, v = F->y + (F->height - 1) / 2.0;
-      h->T_mm = camera.BackProject(u, v, T1.z() / ratio);
-      h->V_mm_s.setZero();
-      h->invisible_s = 0.0;
-      h->updated = true;
-      return;
-    }
-  }
+  if (F && p.face_size_depth && ReseatAtFaceDepth(h, *F, *B, T1.z())) return;
   if (!F) {
     // Not tried, or tried and failed: F_rect = maxRect(J, S_rect, width(B_rect), height(B_rect)).
     const cv::Point2d centre(B->x + (B->width - 1) / 2.0 - J_rect.x,
