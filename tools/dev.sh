@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # The README's two commands, and a few more for developers.
 #   tools/dev.sh demo    install what is missing, build, run the default scenario
-#   tools/dev.sh test    install what is missing, build, run the whole test suite, then sanitize
+#   tools/dev.sh test    install what is missing, build, run the whole test suite (what CI runs)
 #   tools/dev.sh asan    build with AddressSanitizer + UBSan in build-asan/ and run the unit tests
 #   tools/dev.sh bench   build and run the benchmarks
 #   tools/dev.sh sanitize [SECONDS]  the unit tests under clang ASan + UBSan, then each fuzz
-#                        target SECONDS (default 5) on its corpus (build-sanitize/; CI runs it)
+#                        target SECONDS (default 5) on its corpus (build-sanitize/; not in CI yet)
 #   tools/dev.sh fuzz [SECONDS]  the libFuzzer targets (build-sanitize/), each for SECONDS
 #                        (default 60) on its seed corpus, under nice
 #   tools/dev.sh soak [MINUTES] [RUNS]  the soak benchmark (README.md, "Soak")
@@ -74,8 +74,11 @@ case "$cmd" in
   test)
     tools/setup.sh
     configure_and_build "$build"
-    (cd "$build" && ctest --output-on-failure -j "$jobs" --timeout 600)
-    exec tools/dev.sh sanitize  # the unit tests under ASan + UBSan, each fuzz target briefly
+    cd "$build"
+    # The sanitizer run (tools/dev.sh sanitize) is a second, clang build: about 10 more minutes
+    # on 2 cores from a cold cache, which the 10-minute CI budget has no room for yet (README.md,
+    # "Sanitizers"). Run it before merging a change to image or parsing code.
+    exec ctest --output-on-failure -j "$jobs" --timeout 600
     ;;
   asan)
     tools/setup.sh
@@ -99,7 +102,7 @@ case "$cmd" in
     run_fuzzers "$seconds" 10
     ;;
   sanitize)
-    # What CI runs after the ordinary tests (README.md, "Hardening"): the unit tests built with
+    # Before merging image, parsing or device code (README.md, "Sanitizers"): the unit tests built with
     # clang ASan + UBSan, then each fuzz target for SECONDS (default 5) on its committed corpus.
     seconds=${2:-5}
     tools/setup.sh
