@@ -74,7 +74,9 @@ int main(int argc, char** argv) {
     if (!unpaced) {
       config.target_period_s = camera.frame_period_s();
       config.clock_s = MonotonicSeconds;
-      config.sleep_s = [](double t) { std::this_thread::sleep_for(std::chrono::duration<double>(t)); };
+      config.sleep_s = [](double t) {
+        std::this_thread::sleep_for(std::chrono::duration<double>(t));
+      };
     }
     heed::loop::Loop run(camera, &camera.PanTilt(), tracker, config);
     heed::loop::OutputsSink outputs(out + "/outputs.jsonl", params, true);

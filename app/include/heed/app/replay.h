@@ -67,7 +67,6 @@ TrackResult RunTrack(StereoCamera& source, std::int64_t total_frames, const Trac
                      const RigGeometry& rig, const std::string& out_dir,
                      const std::function<void(std::int64_t, std::int64_t)>& progress,
                      const std::function<void(const loop::FrameEvent&)>& on_frame = {},
-                     const std::atomic<bool>* stop = nullptr,
-                     const std::string& mcap_path = {});
+                     const std::atomic<bool>* stop = nullptr, const std::string& mcap_path = {});
 
 }  // namespace heed::app
