@@ -1,5 +1,11 @@
 #include "heed/hardware/trackerpod.h"
 
+#include <fcntl.h>
+#include <linux/usbdevice_fs.h>
+#include <sys/ioctl.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -48,8 +54,11 @@ struct TrackerPod::Impl {
   uint16_t vendor = 0, product = 0;
   bool have_target = false;
   tp::Position target;
+  int crash_fd = -1;                      ///< the device node, for StopFromSignalHandler
+  usbdevfs_ctrltransfer crash_stop = {};  ///< motors_off, prepared at Open
 
   ~Impl() {
+    if (crash_fd >= 0) close(crash_fd);
     if (handle != nullptr) {
       if (claimed && !lost) libusb_release_interface(handle, tp::kInterface);
       libusb_close(handle);
@@ -98,6 +107,23 @@ struct TrackerPod::Impl {
     }
     buffer.resize(static_cast<size_t>(r));
     return buffer;
+  }
+
+  /// The crash path's transfer (StopFromSignalHandler): motors_off on the usbfs node libusb
+  /// opened, through a descriptor of our own (libusb does not give out its). A vendor request to
+  /// the device needs no claimed interface on that descriptor.
+  void PrepareCrashStop() {
+    char node[32];
+    std::snprintf(node, sizeof node, "/dev/bus/usb/%03d/%03d", bus, address);
+    crash_fd = open(node, O_RDWR | O_CLOEXEC);
+    const tp::ControlTransfer t = tp::EncodeMotorsOff();
+    crash_stop.bRequestType = t.request_type;
+    crash_stop.bRequest = t.request;
+    crash_stop.wValue = t.value;
+    crash_stop.wIndex = t.index;
+    crash_stop.wLength = 0;  // motors_off carries no data
+    crash_stop.timeout = static_cast<uint32_t>(std::min(options.timeout_ms, 200));
+    crash_stop.data = nullptr;
   }
 
   tp::Position ReadSteps() {
@@ -209,6 +235,7 @@ std::unique_ptr<TrackerPod> TrackerPod::Open(const PanTiltOptions& options) {
                              std::to_string(tp::kInterface) + ": " + libusb_error_name(r) +
                              (r == LIBUSB_ERROR_BUSY ? " (another program holds it)" : ""));
   impl->claimed = true;
+  impl->PrepareCrashStop();
   std::unique_ptr<TrackerPod> pod(new TrackerPod(std::move(impl)));
   pod->SetStepSize(s.step_size);
   pod->impl_->ReadSteps();  // the device answers
@@ -268,6 +295,15 @@ void TrackerPod::Stop() noexcept {
   } catch (...) {
     // Stop must not throw: a device that no longer answers is already stopped or gone.
   }
+}
+
+void TrackerPod::StopFromSignalHandler() noexcept {
+  // ioctl(2) is not on POSIX's list of async-signal-safe functions, but glibc's is the bare
+  // system call, as write(2) is; the kernel bounds the transfer by crash_stop.timeout. A copy of
+  // the prepared request: the kernel does not write an OUT request back, but need not be trusted.
+  if (!impl_ || impl_->crash_fd < 0) return;
+  usbdevfs_ctrltransfer t = impl_->crash_stop;
+  ioctl(impl_->crash_fd, USBDEVFS_CONTROL, &t);
 }
 
 std::string TrackerPod::Describe() const { return impl_->Name(); }

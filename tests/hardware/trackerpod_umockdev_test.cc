@@ -119,6 +119,15 @@ class FakeTrackerPod {
     for (const auto& s : setups_) names.push_back(tp::RequestName(s[1]));
     return names;
   }
+  /// The setup bytes of each USBDEVFS_CONTROL (a synchronous transfer libusb never makes).
+  std::vector<std::vector<uint8_t>> Controls() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return controls_;
+  }
+  int control_timeout_ms() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return control_timeout_ms_;
+  }
   void Clear() {
     std::lock_guard<std::mutex> lock(mutex_);
     setups_.clear();
@@ -174,6 +183,8 @@ class FakeTrackerPod {
         return TRUE;
       case USBDEVFS_SUBMITURB:
         return Submit(client, arg);
+      case USBDEVFS_CONTROL:  // a synchronous control transfer (the crash path's; not libusb's)
+        return Control(client, arg);
       case USBDEVFS_REAPURB:
       case USBDEVFS_REAPURBNDELAY:
         return Reap(client, arg);
@@ -270,6 +281,25 @@ class FakeTrackerPod {
     return TRUE;
   }
 
+  // Only OUT requests without data: what the crash path sends.
+  gboolean Control(UMockdevIoctlClient* client, UMockdevIoctlData* arg) {
+    UMockdevIoctlData* d =
+        umockdev_ioctl_data_resolve(arg, 0, sizeof(usbdevfs_ctrltransfer), nullptr);
+    const auto* t = reinterpret_cast<const usbdevfs_ctrltransfer*>(d->data);
+    controls_.push_back(
+        {t->bRequestType, t->bRequest, static_cast<uint8_t>(t->wValue & 0xFF),
+         static_cast<uint8_t>(t->wValue >> 8), static_cast<uint8_t>(t->wIndex & 0xFF),
+         static_cast<uint8_t>(t->wIndex >> 8), static_cast<uint8_t>(t->wLength & 0xFF),
+         static_cast<uint8_t>(t->wLength >> 8)});
+    control_timeout_ms_ = static_cast<int>(t->timeout);
+    const bool ok = !unplugged_ && t->bRequestType == tp::kRequestTypeOut && t->wLength == 0 &&
+                    t->bRequest == static_cast<uint8_t>(tp::Request::kMotorsOff);
+    if (ok) motors_on_ = false;
+    g_object_unref(d);
+    umockdev_ioctl_client_complete(client, ok ? 0 : -1, ok ? 0 : (unplugged_ ? ENODEV : EPIPE));
+    return TRUE;
+  }
+
   gboolean Reap(UMockdevIoctlClient* client, UMockdevIoctlData* arg) {
     std::vector<Urb>* from = !discarded_.empty() ? &discarded_ : &flying_;
     auto it = std::find_if(from->begin(), from->end(), [](const Urb& u) { return u.complete; });
@@ -297,6 +327,8 @@ class FakeTrackerPod {
   std::mutex mutex_;
   std::vector<Urb> flying_, discarded_;
   std::vector<std::vector<uint8_t>> setups_;
+  std::vector<std::vector<uint8_t>> controls_;  // USBDEVFS_CONTROL's setup fields
+  int control_timeout_ms_ = 0;
   Fault fault_ = Fault::kNone;
   uint8_t fault_request_ = 0;
   bool unplugged_ = false;
@@ -489,6 +521,29 @@ TEST_F(TrackerPodTest, StopNeverThrowsEvenWhenTheDeviceStalls) {
   fake.SetFault(FakeTrackerPod::Fault::kStall, tp::Request::kMotorsOff);
   pod->Stop();
   EXPECT_THAT(fake.Requests().back(), "motors_off");
+}
+
+// The crash path (heed/loop/stop.h): motors_off as one prepared usbfs control transfer on a
+// descriptor opened at Open, without libusb; the signal handler itself is tested with a fake
+// unit in tests/loop/stop_test.cc.
+TEST_F(TrackerPodTest, TheSignalHandlersStopReleasesTheMotorsWithoutLibusb) {
+  FakeTrackerPod fake;
+  PanTiltOptions options = Options();
+  options.timeout_ms = 5000;  // a crash waits at most 200 ms for the device
+  auto pod = TrackerPod::Open(options);
+  pod->MoveTo(0.2, 0.1);
+  ASSERT_TRUE(fake.motors_on());
+  fake.Clear();
+  pod->StopFromSignalHandler();
+  EXPECT_FALSE(fake.motors_on());
+  EXPECT_TRUE(fake.Setups().empty()) << "an URB went through libusb";
+  const std::vector<uint8_t> motors_off = tp::EncodeMotorsOff().SetupBytes();
+  EXPECT_THAT(fake.Controls(), ElementsAre(motors_off));
+  EXPECT_EQ(fake.control_timeout_ms(), 200);
+  // A unit already gone: the transfer fails, nothing throws or waits.
+  fake.Unplug();
+  pod->StopFromSignalHandler();
+  EXPECT_EQ(fake.Controls().size(), 2u);
 }
 
 TEST_F(TrackerPodTest, PermissionDeniedMessageExplainsTheUdevRule) {

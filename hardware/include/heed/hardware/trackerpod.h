@@ -5,12 +5,13 @@
 #include <memory>
 #include <string>
 
+#include "heed/common/signal_safe_stop.h"
 #include "heed/hardware/options.h"
 #include "heed/tracker/ports.h"
 
 namespace heed::hw {
 
-class TrackerPod final : public PanTiltUnit {
+class TrackerPod final : public PanTiltUnit, public SignalSafeStop {
  public:
   /// Finds the first USB device with vendor 0x0c35 (and options.trackerpod.product_id unless 0),
   /// opens and claims it, sets the step size and reads the position once. Throws
@@ -34,6 +35,12 @@ class TrackerPod final : public PanTiltUnit {
   void MotorsOff();
   /// Releases the motors (motors_off); never throws.
   void Stop() noexcept override;
+  /// For a crash (heed/loop/stop.h): the same motors_off, as one usbfs control transfer
+  /// (ioctl USBDEVFS_CONTROL, at most 200 ms) prepared at Open on a second descriptor of the
+  /// device node, /dev/bus/usb/BBB/DDD, opened then; no libusb call, no allocation, no lock.
+  /// Does nothing when that node could not be opened. Like the rest of the encoding, whether
+  /// motors_off stops a real TrackerPod is UNVERIFIED.
+  void StopFromSignalHandler() noexcept override;
   /// "trackerpod (USB bus B device D, 0c35:PPPP)".
   std::string Describe() const override;
 
