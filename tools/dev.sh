@@ -10,8 +10,10 @@
 #   tools/dev.sh sanitize [SECONDS]  every unit test that needs no simulator under clang ASan +
 #                        UBSan, then each fuzz target SECONDS (default 5) on its corpus
 #                        (build-sanitize/; sanitize-libs is a part of it)
-#   tools/dev.sh fuzz [SECONDS]  the libFuzzer targets (build-sanitize/), each for SECONDS
-#                        (default 60) on its seed corpus, under nice
+#   tools/dev.sh fuzz [SECONDS] [RUNS]  the libFuzzer targets (build-sanitize/), each for
+#                        SECONDS (default 60) or RUNS executions, whichever comes first, on its
+#                        seed corpus, one after another at nice FUZZ_NICE (default 10);
+#                        FUZZ_TARGETS="mot scenario" picks targets and their order
 #   tools/dev.sh soak [MINUTES] [RUNS]  the soak benchmark (README.md, "Soak")
 #   tools/dev.sh screenshot OUT_DIR [REPORT.html...]  full-page PNGs of reports as headless
 #                        Chromium shows them (NAME.png, and NAME_1.png ... in 1400-pixel pieces;
@@ -45,22 +47,32 @@ configure_sanitize() {
       >/dev/null
 }
 
-# Runs each fuzz target for $1 seconds at nice $2 on its committed seeds (tests/fuzz/corpus/NAME,
-# never written) and a working corpus (build-sanitize/fuzz-corpus/NAME) that grows from run to
-# run; findings land in build-sanitize/fuzz-findings/NAME. One line per target at the end.
+# Runs each fuzz target for $1 seconds (or $3 executions, when given) at nice $2 on its committed
+# seeds (tests/fuzz/corpus/NAME, never written) and a working corpus
+# (build-sanitize/fuzz-corpus/NAME) that grows from run to run; findings land in
+# build-sanitize/fuzz-findings/NAME. The targets are FUZZ_TARGETS (names without fuzz_, in that
+# order) or all. One line per target at the end: executions, wall seconds, result.
 run_fuzzers() {
-  local seconds=$1 niceness=$2 summary=() failed=0 bin name work findings log result runs
-  for bin in build-sanitize/tests/fuzz/fuzz_*; do
-    name=$(basename "$bin")
-    name=${name#fuzz_}
+  local seconds=$1 niceness=$2 max_runs=${3:-0} summary=() failed=0 name work findings log
+  local result runs names bin started took
+  if [ -n "${FUZZ_TARGETS:-}" ]; then
+    read -r -a names <<<"$FUZZ_TARGETS"
+  else
+    names=()
+    for bin in build-sanitize/tests/fuzz/fuzz_*; do names+=("$(basename "$bin" | sed 's/^fuzz_//')"); done
+  fi
+  for name in "${names[@]}"; do
+    bin=build-sanitize/tests/fuzz/fuzz_$name
     work=build-sanitize/fuzz-corpus/$name
     findings=build-sanitize/fuzz-findings/$name
     mkdir -p "$work" "$findings"
     log=build-sanitize/fuzz-$name.log
-    echo "fuzz: $name for ${seconds}s"
+    echo "fuzz: $name for ${seconds}s$([ "$max_runs" -gt 0 ] && echo " or $max_runs executions")"
+    started=$(date +%s)
     if ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0 \
        UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-       nice -n "$niceness" "$bin" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+       nice -n "$niceness" "$bin" -max_total_time="$seconds" -runs="$((max_runs > 0 ? max_runs : -1))" \
+           -timeout=10 -rss_limit_mb=2048 \
            -dict="tests/fuzz/dict/$name.dict" -artifact_prefix="$findings/" -print_final_stats=1 \
            "$work" "tests/fuzz/corpus/$name" >"$log" 2>&1; then
       result=ok
@@ -68,8 +80,9 @@ run_fuzzers() {
       result="FINDING (see $log, $findings/)"
       failed=1
     fi
+    took=$(($(date +%s) - started))
     runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
-    summary+=("$(printf '%-20s %10s executions in %4ss  %s' "$name" "$runs" "$seconds" "$result")")
+    summary+=("$(printf '%-20s %10s executions in %4ss  %s' "$name" "$runs" "$took" "$result")")
   done
   printf '%s\n' "${summary[@]}"
   return $failed
@@ -166,7 +179,7 @@ case "$cmd" in
     tools/setup.sh
     configure_sanitize
     cmake --build build-sanitize -j "$jobs" --target heed_fuzzers
-    run_fuzzers "$seconds" 10
+    run_fuzzers "$seconds" "${FUZZ_NICE:-10}" "${3:-0}"
     ;;
   sanitize)
     # Before merging image, parsing or device code (README.md, "Sanitizers"): the unit tests built with

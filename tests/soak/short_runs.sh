@@ -41,6 +41,10 @@ for ((k = 0; k < runs; k++)); do
       tail -n 5 "$dir/log"
     fi
   fi
+  # A line every 50 runs, so that a series stopped early still says how far it got.
+  if [ $(((k + 1) % 50)) -eq 0 ]; then
+    echo "short runs: $((k + 1)) of $runs in $(($(date +%s) - start)) s wall: $failures failures"
+  fi
 done
 echo "short runs: $runs runs of ${duration} s over ${#scenes[@]} scenarios in $(($(date +%s) - start)) s wall: $failures failures"
 [ "$failures" -eq 0 ]
