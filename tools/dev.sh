@@ -2,6 +2,8 @@
 # The README's two commands, and a few more for developers.
 #   tools/dev.sh demo    install what is missing, build, run the default scenario
 #   tools/dev.sh test    install what is missing, build, run the whole test suite (what CI runs)
+#   tools/dev.sh sanitize-ci [SECONDS]  the unit tests of the readers of files and device replies
+#                        under clang ASan + UBSan, each fuzz target SECONDS (default 2)
 #   tools/dev.sh sanitize-libs [SECONDS]  the sanitizer step: unit tests of the parsing, image,
 #                        tracker, io, scoring, hardware and loop code under clang ASan + UBSan,
 #                        each fuzz target SECONDS (default 3); not in CI (README, "Sanitizers")
@@ -121,6 +123,11 @@ sanitized_tests_and_fuzz() {
 # MCAP read-back (Node.js) and the scenarios (both need the simulator).
 sanitize_never='_NOT_BUILT|^tools\.|^hardware\.CalibrateCli|read_back|^scenario\.'
 
+# The unit tests of the readers of files and device replies (sanitize-ci): the checked
+# conversion, session folders, scenarios, MOT text, SVS and OpenCV calibrations, the PTU-D46 and
+# TrackerPod replies (the fuzz targets need the same libraries).
+sanitize_ci_targets='^(common_checked_number|io_[a-z_]+|scenes_scenario|scoring_mot_io|hardware_(svs_params|stereo_calibration|ptu46|trackerpod_protocol|trackerpod_umockdev))_test$'
+
 case "$cmd" in
   demo)
     tools/setup.sh
@@ -136,6 +143,14 @@ case "$cmd" in
     # takes longer than CI's 10-minute budget from a cold cache; run it before merging a change
     # to image, parsing or device code.
     exec ctest --output-on-failure -j "$jobs" --timeout 600
+    ;;
+  sanitize-ci)
+    # The input readers' part of the sanitizer step (README.md, "Sanitizers"): their unit tests
+    # under clang ASan + UBSan, the fuzz corpora replayed, each fuzz target SECONDS (default 2).
+    seconds=${2:-2}
+    tools/setup.sh
+    sanitized_tests_and_fuzz "$sanitize_ci_targets" '^(common|io|scenes|scoring|hardware|fuzz)\.' \
+        "$sanitize_never|^hardware\.calibrate_test" "$seconds" 0
     ;;
   sanitize-libs)
     # The unit tests of the libraries that read files, images and device replies, under clang

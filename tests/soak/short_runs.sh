@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Many short scenario runs of the heed binary (README.md, "Soak"): run K plays scenario
-# K mod N of scenes/ (sorted), cut to DURATION_S seconds, at seed K, and must end as a run ends:
-# exit 0 (expectations hold) or 1 (an expectation failed: expected, the runs are cut short),
-# with metrics.json whole JSON. Anything else (exit 2 or 3, a signal, a sanitizer report, a
-# missing or broken metrics.json) is a failure; the first few are listed, with their logs.
+# K mod N of scenes/ (sorted), cut to DURATION_S seconds and without its expectations, at seed
+# K, and must end as a run ends: exit 0 (or 1, an expectation failing, which cannot happen
+# without expectations but is a run's normal end), with metrics.json whole JSON. Anything else
+# (exit 2 or 3, a signal, a sanitizer report, a missing or broken metrics.json) is a failure;
+# the first few are listed, with their logs.
 # Usage: short_runs.sh HEED RUNS WORK_DIR [DURATION_S]
 set -uo pipefail
 heed=$1
@@ -21,8 +22,10 @@ for ((k = 0; k < runs; k++)); do
   dir="$work/run_$k"
   rm -rf "$dir"
   mkdir -p "$dir"
-  # The scenario cut short: duration_s replaced, and one seed (the run's) instead of the list.
-  sed -e "s/^duration_s:.*/duration_s: $duration/" -e '/^seeds:/d' "$scene" >"$dir/$name.yaml"
+  # The scenario cut short: duration_s replaced, one seed (the run's) instead of the list, and no
+  # expectations (their intervals may lie beyond the new end, which the parser refuses).
+  sed -e "s/^duration_s:.*/duration_s: $duration/" -e '/^seeds:/d' \
+      -e '/^expect:/,/^[^ ]/{/^expect:/d;/^ /d}' "$scene" >"$dir/$name.yaml"
   "$heed" run "$dir/$name.yaml" --seed "$k" --out "$dir/out" --quiet >"$dir/log" 2>&1
   rc=$?
   ok=1
