@@ -8,6 +8,7 @@
 #include "heed/app/scenario_check.h"
 #include "heed/io/atomic_file.h"
 #include "heed/scoring/report.h"
+#include "heed/tracker/params_fields.h"
 
 namespace heed::app {
 
@@ -15,6 +16,8 @@ namespace fs = std::filesystem;
 
 CheckResult CheckScenario(const std::string& path, const std::string& plan_path) {
   CheckResult r{scenes::LoadScenario(path), plan_path};
+  // The tracker: overrides are text until converted; a run would refuse them, so check does too.
+  MakeTrackerParams(r.scenario.tracker_params);
   if (!plan_path.empty()) {
     const fs::path parent = fs::path(plan_path).parent_path();
     if (!parent.empty()) fs::create_directories(parent);

@@ -86,6 +86,16 @@ TEST(ScenarioCheckTest, BadScenarioNamesFileLineAndKeyAndDrawsNothing) {
   fs::remove_all(dir);
 }
 
+// A tracker: value a run refuses (max_heads: 1e300 once became INT_MIN) is refused by check too.
+TEST(ScenarioCheckTest, TrackerOverridesAreConvertedNamingFileLineAndKey) {
+  const std::string path =
+      std::string(HEED_SOURCE_DIR) + "/tests/data/repro/scenario-ub-maxheads.yaml";
+  EXPECT_THAT([&] { CheckScenario(path, ""); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("scenario-ub-maxheads.yaml:1:22: tracker.max_heads: expected an "
+                            "integer, got \"1e300\"")));
+}
+
 TEST(ScenarioCheckTest, NewRefusesToOverwriteOrAName) {
   const fs::path dir = TempDir("new_refuses");
   const std::string path = (dir / "s.yaml").string();

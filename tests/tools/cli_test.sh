@@ -2,7 +2,8 @@
 # The command line as a new user meets it, without running a scenario: heed new writes a
 # scenario heed check accepts (plan view drawn), a bad scenario is exit 2 naming file and line,
 # a mistyped subcommand or flag is named with the nearest names, --seed out of range is exit 2,
-# missing webcams are said before any calibration is asked for, make-sequence names its flags.
+# missing webcams are said before any calibration is asked for, make-sequence names its flags,
+# and each input that once crashed, hung or failed late is exit 2 naming file, line and key.
 # Usage: cli_test.sh HEED_BINARY WORK_DIR
 set -uo pipefail
 heed=$1
@@ -60,5 +61,36 @@ expect uvc_calibration 2 "--camera uvc:/dev/null,/dev/zero: webcams need --calib
   live --camera uvc:/dev/null,/dev/zero
 expect calibrate_missing 2 "--camera uvc-sbs:97: no such camera: 97 \(/dev/video97\)" \
   calibrate --camera uvc-sbs:97 --out "$work/cal.yml"
+# Inputs that once crashed, hung or failed late (tests/data/repro, tests/hardware/data/repro):
+# exit 2 naming file, line and key, through the command line.
+repro=$(dirname "$(readlink -f "$0")")/../data/repro
+hw_repro=$(dirname "$(readlink -f "$0")")/../hardware/data/repro
+expect repro_width 2 "scenario-ub-width.yaml:1:26: rig.camera.width_px: expected an integer" \
+  check "$repro/scenario-ub-width.yaml" --no-plan
+expect repro_id 2 "scenario-ub-id.yaml:2:10: people\[0\].id: expected an integer >= 1, got '1e10'" \
+  check "$repro/scenario-ub-id.yaml" --no-plan
+expect repro_face_seed 2 "scenario-ub-faceseed.yaml:2:36: people\[0\].character.face_seed" \
+  check "$repro/scenario-ub-faceseed.yaml" --no-plan
+expect repro_max_heads 2 "scenario-ub-maxheads.yaml:1:22: tracker.max_heads: expected an integer" \
+  check "$repro/scenario-ub-maxheads.yaml" --no-plan
+expect repro_far 2 "far-person.yaml:27:49: props\[1\].position_m: expected a position inside" \
+  check "$repro/scenario-ub-sim-far-person.yaml" --no-plan
+expect repro_box 2 "negative-box.yaml:26:52: props\[0\].size_m\[0\]: expected a positive size" \
+  check "$repro/scenario-late-error-negative-box.yaml" --no-plan
+expect repro_ball 2 "negative-ball.yaml:29:27: distractors\[0\].size_m\[0\]: expected a positive" \
+  check "$repro/scenario-late-error-negative-ball.yaml" --no-plan
+expect repro_xml 2 "stereo-opencv-xml-segv.xml:1: not valid XML" \
+  live --camera uvc:/dev/null,/dev/zero --calibration "$hw_repro/stereo-opencv-xml-segv.xml"
+expect repro_nul_1 2 "stereo-opencv-yaml-hang-1.yml:2: a NUL byte" \
+  live --camera uvc:/dev/null,/dev/zero --calibration "$hw_repro/stereo-opencv-yaml-hang-1.yml"
+expect repro_nul_2 2 "stereo-opencv-yaml-hang-2.yml:4: a NUL byte" \
+  live --camera uvc:/dev/null,/dev/zero --calibration "$hw_repro/stereo-opencv-yaml-hang-2.yml"
+expect repro_huge 2 "stereo-yaml-huge-matrix.yml:5: key 'M1': rows: expected an integer in \[1, 16\]" \
+  live --camera uvc:/dev/null,/dev/zero --calibration "$hw_repro/stereo-yaml-huge-matrix.yml"
+expect repro_length 2 "stereo-yaml-length-error.yml:9: a NUL byte" \
+  live --camera uvc:/dev/null,/dev/zero --calibration "$hw_repro/stereo-yaml-length-error.yml"
+expect repro_list 2 "stereo-yaml-root-is-a-list.yml: the top level must be a map" \
+  live --camera uvc:/dev/null,/dev/zero --calibration "$hw_repro/stereo-yaml-root-is-a-list.yml"
+
 [ -e "$work/run/metrics.json" ] && { echo "FAIL: a refused run wrote outputs"; fail=1; }
 exit $fail
