@@ -76,6 +76,37 @@ TEST(ViewTest, GarbageAndCutStreamsAreNamed) {
   close(fds[1]);
 }
 
+// Found by fuzzing: the header alone of an 8192 x 8192 frame made the reader allocate 200 MB
+// before the first pixel (a timeout under ASan). A frame cut short leaves the last one as it was;
+// frames larger than the reader's 1 MB steps, and of a changing size, still arrive whole.
+TEST(ViewTest, ACutFrameClaimsNoMemoryForPixelsThatNeverCame) {
+  int fds[2];
+  ASSERT_EQ(socketpair(AF_UNIX, SOCK_STREAM, 0, fds), 0);
+  const cv::Mat big = Pattern(1024, 700), small = Pattern(64, 48);
+  std::thread writer([&] {
+    EXPECT_TRUE(WriteViewFrame(fds[0], big));
+    EXPECT_TRUE(WriteViewFrame(fds[0], big));  // the same size: read in place
+    EXPECT_TRUE(WriteViewFrame(fds[0], small));
+    const char header[12] = {'H', 'V', 'F', '1', 0, 0x20, 0, 0, 0, 0x20, 0, 0};  // 8192 x 8192
+    EXPECT_EQ(write(fds[0], header, 12), 12);
+    EXPECT_EQ(write(fds[0], "\2", 1), 1);
+    close(fds[0]);
+  });
+  cv::Mat got;
+  for (int i = 0; i < 2; ++i) {
+    ASSERT_TRUE(ReadViewFrame(fds[1], &got));
+    EXPECT_EQ(cv::norm(got, big, cv::NORM_INF), 0.0) << i;
+  }
+  ASSERT_TRUE(ReadViewFrame(fds[1], &got));
+  EXPECT_EQ(cv::norm(got, small, cv::NORM_INF), 0.0);
+  EXPECT_THAT([&] { ReadViewFrame(fds[1], &got); }, ::testing::ThrowsMessage<std::runtime_error>(
+                                                        HasSubstr("cut inside a frame's pixels")));
+  EXPECT_EQ(got.size(), small.size());
+  EXPECT_EQ(cv::norm(got, small, cv::NORM_INF), 0.0);
+  writer.join();
+  close(fds[1]);
+}
+
 TEST(ViewTest, AViewerThatGoesAwayDoesNotKillTheSender) {
   // This viewer reads 100 bytes and exits, as heed-view does when its window is closed.
   ViewerProcess viewer("/bin/sh", {"-c", "head -c 100 >/dev/null"});

@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <chrono>
@@ -18,6 +19,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <thread>
+#include <vector>
 
 extern char** environ;
 
@@ -109,11 +111,29 @@ bool ReadViewFrame(int fd, cv::Mat* bgr) {
     throw std::runtime_error("view stream: frame size " + std::to_string(w) + "x" +
                              std::to_string(h) + " is out of range 1.." + std::to_string(kMaxSide));
   }
-  bgr->create(static_cast<int>(h), static_cast<int>(w), CV_8UC3);
   const std::size_t bytes = std::size_t{w} * h * 3;
-  if (ReadAll(fd, bgr->data, bytes) != bytes) {
-    throw std::runtime_error("view stream: cut inside a frame's pixels");
+  const int rows = static_cast<int>(h), cols = static_cast<int>(w);
+  if (bgr->rows == rows && bgr->cols == cols && bgr->type() == CV_8UC3 && bgr->isContinuous()) {
+    // The size of the frame before (the usual case): read in place.
+    if (ReadAll(fd, bgr->data, bytes) != bytes) {
+      throw std::runtime_error("view stream: cut inside a frame's pixels");
+    }
+    return true;
   }
+  // A new size: memory follows the bytes that arrive, not what 12 bytes of header claim (an
+  // 8192 x 8192 frame cut short would otherwise take 200 MB first), and *bgr stays as it was
+  // when the frame is cut short.
+  constexpr std::size_t kChunk = std::size_t{1} << 20;
+  std::vector<unsigned char> pixels;
+  while (pixels.size() < bytes) {
+    const std::size_t at = pixels.size(), want = std::min(kChunk, bytes - at);
+    pixels.resize(at + want);
+    if (ReadAll(fd, pixels.data() + at, want) != want) {
+      throw std::runtime_error("view stream: cut inside a frame's pixels");
+    }
+  }
+  bgr->create(rows, cols, CV_8UC3);
+  std::memcpy(bgr->data, pixels.data(), bytes);
   return true;
 }
 
