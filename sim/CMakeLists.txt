@@ -22,8 +22,10 @@ if(HEED_SIM_SOURCES)
                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_definitions(heed_sim PRIVATE GL_GLEXT_PROTOTYPES)
   # assimp reads static props (shapes.h LoadStaticModel); OSMesa renders. Both stay PRIVATE.
+  # Threads: StereoHeadConfig.threads = 2 renders the right view on a worker thread.
+  find_package(Threads REQUIRED)
   target_link_libraries(heed_sim PUBLIC heed_tracker opencv_imgcodecs
-                        PRIVATE PkgConfig::OSMESA assimp::assimp)
+                        PRIVATE PkgConfig::OSMESA assimp::assimp Threads::Threads)
   if(TARGET heed_sim_humans)
     target_link_libraries(heed_sim PUBLIC heed_sim_humans)
     # world.h's MakeCharacterModel / AddPerson(Character) exist only with the humans library.

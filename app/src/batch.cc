@@ -74,11 +74,12 @@ struct Job {
   std::string scenario, seed, profile, out_dir;
 };
 
-pid_t Spawn(const std::string& binary, const Job& job, const std::string& mode) {
+pid_t Spawn(const std::string& binary, const Job& job, const std::string& mode, int jobs) {
   std::vector<std::string> args = {binary, "run", job.scenario, "--out", job.out_dir, "--quiet"};
   if (!job.seed.empty()) args.insert(args.end(), {"--seed", job.seed});
   if (!job.profile.empty()) args.insert(args.end(), {"--tracker", job.profile});
   if (!mode.empty()) args.insert(args.end(), {"--mode", mode});
+  if (jobs > 1) args.insert(args.end(), {"--threads", "1"});  // the jobs fill the cores
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -195,7 +196,8 @@ std::vector<BatchRow> RunBatch(const BatchOptions& o) {
   const auto batch_start = std::chrono::steady_clock::now();
   while (done < jobs.size()) {
     while (next < jobs.size() && static_cast<int>(running.size()) < o.jobs) {
-      running[Spawn(o.heed_binary, jobs[next], o.mode)] = {next, std::chrono::steady_clock::now()};
+      running[Spawn(o.heed_binary, jobs[next], o.mode, o.jobs)] = {
+          next, std::chrono::steady_clock::now()};
       ++next;
     }
     int status = 0;

@@ -58,7 +58,7 @@ RunResult RunScenario(const RunOptions& options) {
   PanTiltGuard guard(options.pantilt);  // calls serialised with the emergency stop
   const fs::path out(options.out_dir);
   RemoveStaleOutputs(options.out_dir, true, options.video, {}, true);
-  sim::ScenarioCamera camera(s, out / "characters", guard.shared());
+  sim::ScenarioCamera camera(s, out / "characters", guard.shared(), options.render_threads);
   Tracker tracker(params, s.rig.geometry);
   tracker.SetWholeFrameDepth(options.on_frame ||
                              !options.mcap_path.empty());  // the view and MCAP show all of D

@@ -96,15 +96,19 @@ bool Loop::Step(std::int64_t index, Result* result) {
     return false;
   }
   if (config_.read_pantilt && pantilt_ != nullptr) frame.pantilt = pantilt_->Read();
-  std::optional<io::FrameTruth> truth;
-  if (config_.truth) truth = config_.truth(index);
   const auto t1 = Stopwatch::now();
   const TrackerOutput output = tracker_.Step(frame);
   const auto t2 = Stopwatch::now();
   if (pantilt_ != nullptr && output.command.move) {
     pantilt_->MoveTo(output.command.pan_rad, output.command.tilt_rad);
   }
-  result->timing.source_ms.push_back(MsBetween(t0, t1));
+  // The truth is asked for after the step: a simulator may compute it beside the step
+  // (sim::StereoHeadConfig.threads); the time spent waiting for it counts as the source's.
+  const auto t3 = Stopwatch::now();
+  std::optional<io::FrameTruth> truth;
+  if (config_.truth) truth = config_.truth(index);
+  const auto t4 = Stopwatch::now();
+  result->timing.source_ms.push_back(MsBetween(t0, t1) + MsBetween(t3, t4));
   result->timing.tracker_ms.push_back(MsBetween(t1, t2));
   const FrameEvent event{index, frame, output, tracker_.LastDebugImages(),
                          truth ? &*truth : nullptr};

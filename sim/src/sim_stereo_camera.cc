@@ -106,11 +106,11 @@ bool SimStereoCamera::Grab(StereoFrame* frame) {
       config_.mode == PerceptionMode::kOracleFaces || config_.mode == PerceptionMode::kOracle;
   RenderRequest req;
   req.right = !oracle_depth || config_.render_right_in_oracle_depth;
-  req.ground_truth = true;
-  FrameGroundTruth gt;
-  last_images_ = head_.Render(*world_, t, X_WL(), req, &gt);
-  gt.pantilt_true = pose_.true_state();
-  last_gt_ = gt;
+  req.ground_truth = false;  // started below: on the head's worker thread when it has one
+  last_images_ = head_.Render(*world_, t, X_WL(), req);
+  head_.StartGroundTruth(last_images_);
+  gt_pending_ = true;
+  pantilt_true_ = pose_.true_state();
   grabbed_ = true;
   last_t_s_ = t;
 
@@ -121,13 +121,22 @@ bool SimStereoCamera::Grab(StereoFrame* frame) {
   if (oracle_depth) frame->disparity_px16 = last_images_.disparity_px16;
   if (oracle_faces) {
     std::vector<KnownFace> faces;
-    for (const PersonGroundTruth& p : gt.people)
+    for (const PersonGroundTruth& p : LastGroundTruth().people)
       if (p.face_visible) faces.push_back(KnownFace{p.face_box_pixels});
     frame->known_faces = faces;
   }
   frame->pantilt = pose_.reading();  // the run loop may overwrite it with its own reading
   frame->camera = config_.head.camera;
   return true;
+}
+
+const FrameGroundTruth& SimStereoCamera::LastGroundTruth() {
+  if (gt_pending_) {
+    gt_pending_ = false;
+    last_gt_ = head_.FinishGroundTruth();
+    last_gt_.pantilt_true = pantilt_true_;
+  }
+  return last_gt_;
 }
 
 }  // namespace heed::sim

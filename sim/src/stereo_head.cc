@@ -1,5 +1,7 @@
 #include "heed/sim/stereo_head.h"
 
+#include "worker.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -98,6 +100,7 @@ void StereoHeadConfig::Validate() const {
   renderer.Validate();
   sensor.Validate();
   ground_truth.Validate();
+  if (threads != 1 && threads != 2) Fail("StereoHeadConfig.threads", threads, "1 or 2");
 }
 
 cv::Mat DisparityFromDepth(const cv::Mat& depth_mm, const CameraModel& camera) {
@@ -121,13 +124,36 @@ StereoHead::StereoHead(const StereoHeadConfig& config) : config_(config) {
   config_.Validate();
   renderer_ = std::make_unique<Renderer>(config_.renderer);
   if (config_.sensor.auto_exposure.enabled) auto_exposure_.emplace(config_.sensor.auto_exposure);
+  if (config_.threads == 2) {
+    // The worker's context is made on the worker, so that only that thread ever uses it.
+    worker_ = std::make_unique<Worker>();
+    worker_->Start([this] { worker_renderer_ = std::make_unique<Renderer>(config_.renderer); });
+    worker_->Wait();
+  }
 }
 
-StereoHead::~StereoHead() = default;
+StereoHead::~StereoHead() {
+  if (!worker_) return;
+  worker_->WaitQuietly();
+  worker_->Start([this] { worker_renderer_.reset(); });
+  worker_->WaitQuietly();
+}
+
+void StereoHead::SettleGroundTruth() {
+  if (!gt_on_worker_) return;
+  gt_on_worker_ = false;
+  try {
+    worker_->Wait();
+  } catch (...) {
+    gt_started_ = false;
+    throw;
+  }
+}
 
 void StereoHead::PoseWorld(const World& world, double t_s) {
   if (!std::isfinite(t_s))
     throw std::invalid_argument("StereoHead::PoseWorld: t_s: expected a finite time");
+  SettleGroundTruth();  // it reads the posed people
   if (world_ != &world) posed_.clear();
   world_ = &world;
   t_s_ = t_s;
@@ -175,11 +201,8 @@ StereoImages StereoHead::Render(const World& world, double t_s, const Eigen::Iso
   return RenderPosed(X_WL, request, gt);
 }
 
-StereoImages StereoHead::RenderPosed(const Eigen::Isometry3d& X_WL, const RenderRequest& request,
-                                     FrameGroundTruth* gt) {
-  if (world_ == nullptr) throw std::logic_error("StereoHead::RenderPosed: call PoseWorld first");
+void StereoHead::QueueDraws(Renderer& r) const {
   const World& world = *world_;
-  Renderer& r = *renderer_;
   r.BeginFrame(lighting_);
   for (const World::Object& o : world.Objects()) {
     if (!o.visible) continue;
@@ -200,8 +223,54 @@ StereoImages StereoHead::RenderPosed(const Eigen::Isometry3d& X_WL, const Render
         r.DrawDynamic(pp.meshes_M[i], p.state.X_WM, id);
     }
   }
+}
+
+void StereoHead::ApplyEffects(const SensorConfig& sensor, int index, cv::Mat* image) const {
+  std::seed_seq seq{static_cast<std::uint32_t>(config_.seed),
+                    static_cast<std::uint32_t>(config_.seed >> 32), TimeBits(t_s_, 0),
+                    TimeBits(t_s_, 1), static_cast<std::uint32_t>(index)};
+  std::mt19937 rng(seq);
+  ApplySensorEffects(sensor, config_.camera, &rng, image);
+}
+
+cv::Mat StereoHead::RenderRight(Renderer& r, const Eigen::Isometry3d& X_WL,
+                                const SensorConfig* sensor) const {
+  const CameraModel& cam = config_.camera;
+  Eigen::Isometry3d X_LR = Eigen::Isometry3d::Identity();
+  X_LR.translation() = Eigen::Vector3d(cam.baseline_mm, 0.0, 0.0);  // R = L + B along +x_L
+  cv::Mat right = r.Render(cam, X_WL * X_LR, ViewOutputs{true, false, false}).bgr;
+  if (sensor != nullptr) ApplyEffects(*sensor, 1, &right);
+  return right;
+}
+
+StereoImages StereoHead::RenderPosed(const Eigen::Isometry3d& X_WL, const RenderRequest& request,
+                                     FrameGroundTruth* gt) {
+  if (world_ == nullptr) throw std::logic_error("StereoHead::RenderPosed: call PoseWorld first");
+  SettleGroundTruth();  // the worker's context is about to get the new draws
+  gt_started_ = false;
+  // The sensor settings of this frame (auto exposure's come from the frames before).
+  const bool active = config_.sensor.Active();
+  SensorConfig sensor = config_.sensor;
+  if (active && auto_exposure_) sensor = auto_exposure_->Settings(config_.sensor);
+  const SensorConfig* effects = active ? &sensor : nullptr;
 
   StereoImages out;
+  if (worker_) {
+    // The worker always takes the draws (its context computes the ground truth), and renders
+    // the right view when asked.
+    worker_->Start([this, &X_WL, &request, effects, &out] {
+      QueueDraws(*worker_renderer_);
+      if (request.right) out.right_bgr = RenderRight(*worker_renderer_, X_WL, effects);
+    });
+  }
+  struct Join {  // the job uses this frame's locals: never leave before it ends
+    Worker* w;
+    ~Join() {
+      if (w != nullptr) w->WaitQuietly();
+    }
+  } join{worker_.get()};
+  Renderer& r = *renderer_;
+  QueueDraws(r);
   out.time_s = t_s_;
   out.X_WL = X_WL;
   const CameraModel& cam = config_.camera;
@@ -210,35 +279,44 @@ StereoImages StereoHead::RenderPosed(const Eigen::Isometry3d& X_WL, const Render
   out.depth_mm = left.depth_mm;
   out.ids = left.ids;
   out.disparity_px16 = DisparityFromDepth(out.depth_mm, cam);
-  if (request.right) {
-    Eigen::Isometry3d X_LR = Eigen::Isometry3d::Identity();
-    X_LR.translation() = Eigen::Vector3d(cam.baseline_mm, 0.0, 0.0);  // R = L + B along +x_L
-    out.right_bgr = r.Render(cam, X_WL * X_LR, ViewOutputs{true, false, false}).bgr;
-  }
-  out.exposure = config_.sensor.exposure;
-  out.gain_db = config_.sensor.gain_db;
-  if (config_.sensor.Active()) {
-    const SensorConfig sensor =
-        auto_exposure_ ? auto_exposure_->Settings(config_.sensor) : config_.sensor;
-    out.exposure = sensor.exposure;
-    out.gain_db = sensor.gain_db;
+  out.exposure = sensor.exposure;
+  out.gain_db = sensor.gain_db;
+  if (active) {
     if (auto_exposure_) {
       // The next frame's settings from this one's image as rendered (scale 1): its mean grey.
       const cv::Scalar m = cv::mean(out.left_bgr);
       auto_exposure_->Update((m[0] + m[1] + m[2]) / 3.0);
     }
-    for (int i = 0; i < 2; ++i) {
-      cv::Mat* img = i == 0 ? &out.left_bgr : &out.right_bgr;
-      if (img->empty()) continue;
-      std::seed_seq seq{static_cast<std::uint32_t>(config_.seed),
-                        static_cast<std::uint32_t>(config_.seed >> 32), TimeBits(t_s_, 0),
-                        TimeBits(t_s_, 1), static_cast<std::uint32_t>(i)};
-      std::mt19937 rng(seq);
-      ApplySensorEffects(sensor, cam, &rng, img);
-    }
+    ApplyEffects(sensor, 0, &out.left_bgr);
   }
-  if (request.ground_truth && gt != nullptr) *gt = ComputeGroundTruth(out);
+  if (worker_) {
+    join.w = nullptr;
+    worker_->Wait();
+  } else if (request.right) {
+    out.right_bgr = RenderRight(r, X_WL, effects);
+  }
+  if (request.ground_truth && gt != nullptr) *gt = ComputeGroundTruth(out, r);
   return out;
+}
+
+void StereoHead::StartGroundTruth(const StereoImages& images) {
+  if (world_ == nullptr)
+    throw std::logic_error("StereoHead::StartGroundTruth: call PoseWorld and RenderPosed first");
+  SettleGroundTruth();
+  gt_started_ = true;
+  if (!worker_) {
+    gt_ = ComputeGroundTruth(images, *renderer_);
+    return;
+  }
+  gt_on_worker_ = true;
+  worker_->Start([this, images] { gt_ = ComputeGroundTruth(images, *worker_renderer_); });
+}
+
+FrameGroundTruth StereoHead::FinishGroundTruth() {
+  SettleGroundTruth();
+  if (!gt_started_)
+    throw std::logic_error("StereoHead::FinishGroundTruth: no StartGroundTruth since the render");
+  return gt_;
 }
 
 namespace {
@@ -368,7 +446,7 @@ CameraModel HeadBoxCamera(const CameraModel& cam, const cv::Rect2d& hb, double* 
 
 // Ground truth of a rendered frame: pixel counts from the id image, then per person the head's
 // ellipsoid, face angles and boxes, and its visible fraction (the head rendered alone).
-FrameGroundTruth StereoHead::ComputeGroundTruth(const StereoImages& images) {
+FrameGroundTruth StereoHead::ComputeGroundTruth(const StereoImages& images, Renderer& renderer) {
   const World& world = *world_;
   const CameraModel& cam = config_.camera;
   const GroundTruthConfig& gc = config_.ground_truth;
@@ -411,7 +489,7 @@ FrameGroundTruth StereoHead::ComputeGroundTruth(const StereoImages& images) {
       // Unoccluded head pixels: the head meshes alone (the count is scaled back).
       double scale = 1.0;
       const CameraModel sub = HeadBoxCamera(cam, pg.head_box_px, &scale);
-      const int n = renderer_->CountUnoccludedPixels(sub, images.X_WL, p.head_instance_id);
+      const int n = renderer.CountUnoccludedPixels(sub, images.X_WL, p.head_instance_id);
       pg.head_pixels_unoccluded = n / (scale * scale);
       pg.visible_fraction = pg.head_pixels_unoccluded > 0
                                 ? std::min(1.0, pg.head_pixels_visible / pg.head_pixels_unoccluded)

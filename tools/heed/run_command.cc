@@ -30,6 +30,12 @@ void AddRunCommand(CLI::App& app, Commands& commands) {
   cmd->add_option("--mcap", a->run.mcap_path,
                   "Also write the run as an MCAP file for Foxglove (mcap/README.md); several "
                   "seeds: FILE_seed_N.mcap each");
+  a->run.render_threads = 2;
+  cmd->add_option("--threads", a->run.render_threads,
+                  "Render threads: 2 renders the right view and the ground truth beside the "
+                  "left view and the tracker; 1 renders everything in turn (the same outputs)")
+      ->check(CLI::Range(1, 2))
+      ->capture_default_str();
   cmd->add_flag("--video", a->run.video, "Also write an annotated run.mp4");
   cmd->add_flag("--view", a->view, "Show the live view window (heed-view)");
   cmd->add_flag("--quiet", a->quiet, "No progress line");

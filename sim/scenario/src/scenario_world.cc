@@ -314,13 +314,14 @@ SimulatedPanTiltConfig PanTiltConfigOf(const Scenario& s) {
 }
 
 ScenarioCamera::ScenarioCamera(const Scenario& s, const fs::path& characters_dir,
-                               std::shared_ptr<PanTiltUnit> real_pantilt)
+                               std::shared_ptr<PanTiltUnit> real_pantilt, int render_threads)
     : scenario_(s), real_pantilt_(std::move(real_pantilt)) {
   // An unknown mode string is named here, before anything is rendered.
   const PerceptionMode mode = ParsePerceptionMode(s.mode);
   world_ = BuildWorld(s, characters_dir);
   sim_pantilt_ = std::make_shared<SimulatedPanTilt>(PanTiltConfigOf(s));
-  const SimStereoCameraConfig cam = CameraConfigOf(s, mode);
+  SimStereoCameraConfig cam = CameraConfigOf(s, mode);
+  cam.head.threads = render_threads;
   if (real_pantilt_) {
     // A real unit: the head is rendered where the unit says it is, at the loop's time.
     camera_ = std::make_unique<SimStereoCamera>(
@@ -335,6 +336,9 @@ ScenarioCamera::ScenarioCamera(const Scenario& s, const fs::path& characters_dir
 
 bool ScenarioCamera::Grab(StereoFrame* frame) {
   if (next_ >= frames_) return false;
+  // The last frame's ground truth may still be computed from the world (threads 2): let it end
+  // before the world moves on.
+  camera_->LastGroundTruth();
   t_s_ = static_cast<double>(next_) * frame_period_s();  // i * dt, as every run before
   PoseWorld(scenario_, t_s_, camera_->X_WL().translation(), &world_);
   if (real_pantilt_) {

@@ -34,6 +34,10 @@ struct RunOptions {
   std::optional<TrackerProfile> tracker_profile;
   bool video = false;  ///< also write run.mp4 with the tracker's state drawn
   int key_frames = 8;  ///< annotated frames in the report, evenly spaced; as many at events
+  /// 1 or 2 (`heed run --threads`, default 2 there): with 2 the simulator renders the right
+  /// view beside the left one and computes each frame's ground truth beside the tracker's step
+  /// (sim::StereoHeadConfig.threads); the outputs are the same bytes.
+  int render_threads = 1;
   /// Called after each frame with (frames done, frames in all).
   std::function<void(std::int64_t, std::int64_t)> progress;
 

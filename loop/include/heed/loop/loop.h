@@ -4,8 +4,8 @@
 //
 // One frame:  frame limit? stop flag?  ->  wait for the frame's due time (real-time pacing,
 //   when a target period and a clock are given)  ->  camera.Grab  ->  (pan/tilt Read into the
-//   frame)  ->  tracker.Step  ->  pan/tilt MoveTo (the tracker's command)  ->  every sink, in
-//   the order added.
+//   frame)  ->  tracker.Step  ->  pan/tilt MoveTo (the tracker's command)  ->  the frame's
+//   ground truth (Config::truth)  ->  every sink, in the order added.
 //
 // The camera port decides what time it is: the simulator's scenario camera (sim/scenario) poses
 // the world and advances the simulated pan/tilt before it renders, a session replays its own
@@ -44,6 +44,7 @@ const char* ToString(EndReason reason);
 /// metrics.json `timing`, never used to decide anything).
 struct Timing {
   std::vector<double> source_ms;   ///< per frame: camera Grab (rendering, reading a session)
+                                   ///< plus the wait for the frame's truth after the step
   std::vector<double> tracker_ms;  ///< per frame: Tracker::Step
   double wall_s = 0.0;
   int late_frames = 0;  ///< paced runs: frames that started more than half a period late

@@ -79,8 +79,11 @@ class SimStereoCamera final : public StereoCamera {
   CameraModel Model() const override { return config_.head.camera; }
   std::string Describe() const override { return "sim:" + ToString(config_.mode); }
 
-  /// Ground truth of the last Grab (for scoring; never give it to the tracker).
-  const FrameGroundTruth& LastGroundTruth() const { return last_gt_; }
+  /// Ground truth of the last Grab (for scoring; never give it to the tracker). With
+  /// config.head.threads 2 it is computed on the head's worker thread while the caller goes on
+  /// (the tracker's step): this waits for it. The world must not change between a Grab and
+  /// this call (the next Grab calls it first).
+  const FrameGroundTruth& LastGroundTruth();
   /// The last frame's rendered images including depth and ids (debugging, recording).
   const StereoImages& LastImages() const { return last_images_; }
   /// The left camera pose at the pan/tilt's current true angles.
@@ -96,6 +99,8 @@ class SimStereoCamera final : public StereoCamera {
   HeadPoseSource pose_;
   StereoHead head_;
   FrameGroundTruth last_gt_;
+  bool gt_pending_ = false;    // started by the last Grab, not fetched yet
+  PanTiltState pantilt_true_;  // the true state at the last Grab
   StereoImages last_images_;
   bool grabbed_ = false;
   double last_t_s_ = 0.0;

@@ -22,6 +22,8 @@
 
 namespace heed::sim {
 
+class Worker;  // sim/src/worker.h
+
 struct StereoHeadConfig {
   CameraModel camera = CameraModel::MegaDcs320x240();  ///< left camera and baseline
   RendererConfig renderer;
@@ -35,6 +37,12 @@ struct StereoHeadConfig {
   /// half its width, the first Renderer::kMaxShadowSpheres people), so the neck under the chin is
   /// not lit like the face. Off by default: it changes every image with a person in it.
   bool head_shadows = false;
+  /// 1: one OSMesa context, everything in the calling thread. 2: a second context on a worker
+  /// thread renders the right view while the calling thread renders the left one, and
+  /// StartGroundTruth computes the ground truth there. The bytes are the same either way: each
+  /// view is rasterised in one thread (LP_NUM_THREADS=0) from the same draws, and each image's
+  /// noise has its own seed (tests/sim_scenario/render_threads_test.cc compares the two).
+  int threads = 1;
 
   /// Throws std::invalid_argument naming the field (camera sizes up to 1280x1024).
   void Validate() const;
@@ -85,6 +93,15 @@ class StereoHead final {
   StereoImages RenderPosed(const Eigen::Isometry3d& X_WL, const RenderRequest& request = {},
                            FrameGroundTruth* gt = nullptr);
 
+  /// Ground truth of `images` (the last RenderPosed's) without waiting for it: with threads 2
+  /// it is computed on the worker thread (from its context's copy of the same draws) while the
+  /// caller goes on; FinishGroundTruth waits for it. The world and the posed people must not
+  /// change until then (PoseWorld and RenderPosed wait for it themselves). With threads 1 it is
+  /// computed here.
+  void StartGroundTruth(const StereoImages& images);
+  /// The ground truth started last; throws std::logic_error when none was started.
+  FrameGroundTruth FinishGroundTruth();
+
   Renderer& GetRenderer() { return *renderer_; }
 
  private:
@@ -93,7 +110,15 @@ class StereoHead final {
     HeadKeypoints head;
     std::vector<std::shared_ptr<const Mesh>> static_meshes;  // StaticMeshes() models
   };
-  FrameGroundTruth ComputeGroundTruth(const StereoImages& images);
+  FrameGroundTruth ComputeGroundTruth(const StereoImages& images, Renderer& renderer);
+  // BeginFrame and every draw of the posed world, into `r`.
+  void QueueDraws(Renderer& r) const;
+  // The right view's colour (sensor effects applied when `sensor` is active).
+  cv::Mat RenderRight(Renderer& r, const Eigen::Isometry3d& X_WL, const SensorConfig* sensor) const;
+  // Noise and the rest of ApplySensorEffects on image `index` (0 left, 1 right).
+  void ApplyEffects(const SensorConfig& sensor, int index, cv::Mat* image) const;
+  // Waits for a ground truth in progress on the worker (keeps its result for Finish).
+  void SettleGroundTruth();
 
   StereoHeadConfig config_;
   std::unique_ptr<Renderer> renderer_;
@@ -102,6 +127,11 @@ class StereoHead final {
   Lighting lighting_;
   std::vector<PosedPerson> posed_;             // parallel to world_->People()
   std::optional<AutoExposure> auto_exposure_;  // when config_.sensor.auto_exposure.enabled
+  // threads == 2: the worker and the context it owns (made, used and destroyed on it).
+  std::unique_ptr<Worker> worker_;
+  std::unique_ptr<Renderer> worker_renderer_;
+  bool gt_started_ = false, gt_on_worker_ = false;
+  FrameGroundTruth gt_;  // StartGroundTruth's result
 };
 
 }  // namespace heed::sim

@@ -57,9 +57,10 @@ class ScenarioCamera final : public StereoCamera {
  public:
   /// `real_pantilt` null: the scenario's simulated unit. Throws std::invalid_argument for an
   /// unknown perception mode (before anything is rendered), std::runtime_error when the
-  /// renderer cannot start or a file cannot be read.
+  /// renderer cannot start or a file cannot be read. `render_threads` 2: the right view and
+  /// the ground truth on a second thread (StereoHeadConfig.threads; the same bytes as 1).
   ScenarioCamera(const scenes::Scenario& scenario, const std::filesystem::path& characters_dir,
-                 std::shared_ptr<PanTiltUnit> real_pantilt = nullptr);
+                 std::shared_ptr<PanTiltUnit> real_pantilt = nullptr, int render_threads = 1);
   ScenarioCamera(const ScenarioCamera&) = delete;
   ScenarioCamera& operator=(const ScenarioCamera&) = delete;
 
@@ -73,7 +74,7 @@ class ScenarioCamera final : public StereoCamera {
   double frame_period_s() const { return 1.0 / scenario_.frame_rate_hz; }
   /// The unit the tracker commands: the simulated one, or the real one.
   PanTiltUnit& PanTilt() { return real_pantilt_ ? *real_pantilt_ : *sim_pantilt_; }
-  /// Ground truth of the last Grab.
+  /// Ground truth of the last Grab (waits for it when it is computed on the render thread).
   io::FrameTruth LastTruth() const { return TruthOf(camera_->LastGroundTruth()); }
   Eigen::Isometry3d X_WP() const { return camera_->X_WP(); }
 
