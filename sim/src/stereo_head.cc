@@ -322,7 +322,8 @@ FrameGroundTruth StereoHead::FinishGroundTruth() {
 namespace {
 
 // One pass over the id image: pixel counts and boxes per object (by id, from 1) and head pixel
-// counts per person.
+// counts per person. A row is taken in runs of one id (the image is mostly long runs), and the
+// boxes are kept as column and row extremes (a cv::Rect union per pixel took most of the time).
 struct IdCounts {
   std::vector<int> obj_count, head_count;
   std::vector<cv::Rect> obj_box;
@@ -332,24 +333,32 @@ IdCounts CountIds(const cv::Mat& id_image, int W, int H, std::size_t objects, st
   c.obj_count.assign(objects + 1, 0);
   c.head_count.assign(people, 0);
   c.obj_box.resize(objects + 1);
+  std::vector<int> u0(objects + 1, W), v0(objects + 1, H), u1(objects + 1, -1), v1(objects + 1, -1);
   for (int v = 0; v < H; ++v) {
     const std::int32_t* ids = id_image.ptr<std::int32_t>(v);
-    for (int u = 0; u < W; ++u) {
-      const auto id = static_cast<std::uint32_t>(ids[u]);
-      if (id == 0) continue;
-      if (id < kPersonInstanceBase) {
+    for (int u = 0; u < W;) {
+      const std::int32_t raw = ids[u];
+      int end = u + 1;
+      while (end < W && ids[end] == raw) ++end;
+      const auto id = static_cast<std::uint32_t>(raw);
+      if (id != 0 && id < kPersonInstanceBase) {
         if (id <= objects) {
-          if (c.obj_count[id]++ == 0)
-            c.obj_box[id] = cv::Rect(u, v, 1, 1);
-          else
-            c.obj_box[id] |= cv::Rect(u, v, 1, 1);
+          c.obj_count[id] += end - u;
+          u0[id] = std::min(u0[id], u);
+          u1[id] = std::max(u1[id], end - 1);
+          v0[id] = std::min(v0[id], v);
+          v1[id] = std::max(v1[id], v);
         }
-      } else if ((id - kPersonInstanceBase) % 2 == 1) {
+      } else if (id != 0 && (id - kPersonInstanceBase) % 2 == 1) {
         const std::uint32_t k = (id - kPersonInstanceBase) / 2;
-        if (k < people) ++c.head_count[k];
+        if (k < people) c.head_count[k] += end - u;
       }
+      u = end;
     }
   }
+  for (std::size_t id = 1; id <= objects; ++id)
+    if (c.obj_count[id] > 0)
+      c.obj_box[id] = cv::Rect(u0[id], v0[id], u1[id] - u0[id] + 1, v1[id] - v0[id] + 1);
   return c;
 }
 

@@ -42,15 +42,21 @@ struct Scene {
   World world;
   Eigen::Isometry3d X_WL;
   int triangles = 0;
-  explicit Scene(bool humanoid) {
+  int people = 3;
+  // `people` 3: the three of every benchmark; more (cost curves): rows of four across the view,
+  // each row 600 mm further away, all facing the camera.
+  explicit Scene(bool humanoid, int n = 3) : people(n) {
     AddRoom(RoomConfig{}, &world);
     RigGeometry rig;
     X_WL = heed::X_WP(0, 0, rig.base_height_mm, 0) * heed::X_PL(rig, 0, 0.1);
     auto model = Model(humanoid);
-    for (int k = 0; k < 3; ++k) {
+    for (int k = 0; k < people; ++k) {
       PersonState s;
       s.X_WM.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-      s.X_WM.translation() = Eigen::Vector3d(1800 + 700 * k, -700 + 700 * k, 0);
+      if (people == 3)
+        s.X_WM.translation() = Eigen::Vector3d(1800 + 700 * k, -700 + 700 * k, 0);
+      else
+        s.X_WM.translation() = Eigen::Vector3d(1800 + 600 * (k / 4), -900 + 600 * (k % 4), 0);
       world.AddPerson(k + 1, model, s);
     }
     std::vector<Mesh> meshes;
@@ -60,7 +66,7 @@ struct Scene {
   }
   // The people walk (clip time advances with t) when the model has clips.
   void SetTime(double t, bool humanoid) {
-    for (int k = 0; k < 3; ++k) {
+    for (int k = 0; k < people; ++k) {
       PersonState s = world.GetPersonState(k + 1);
       if (humanoid) s.pose.clips = {ClipSample{"walk", t + 0.3 * k, 1.0, true}};
       s.pose.look = HeadLook{0.3 * std::sin(t + k), 0.0, 1.0};
@@ -143,11 +149,69 @@ void BM_FullFrameWithGroundTruth(benchmark::State& state) {
   state.SetLabel(humanoid ? "humanoid" : "stand-in");
 }
 
+// The same frame with StereoHeadConfig.threads 2 (right view and ground truth on a second
+// context; the caller waits for the ground truth here, where a run's loop steps the tracker).
+// Wall time is the figure: CPU time counts the calling thread only.
+void BM_FullFrameTwoThreads(benchmark::State& state) {
+  const bool humanoid = HaveHumans();
+  Scene scene(humanoid);
+  StereoHeadConfig config;
+  config.threads = static_cast<int>(state.range(0));
+  StereoHead head(config);
+  RenderRequest req;
+  req.ground_truth = false;
+  double t = 0;
+  head.Render(scene.world, t, scene.X_WL, req);
+  for (auto _ : state) {
+    scene.SetTime(t += 1.0 / 30, humanoid);
+    const StereoImages images = head.Render(scene.world, t, scene.X_WL, req);
+    head.StartGroundTruth(images);
+    benchmark::DoNotOptimize(head.FinishGroundTruth());
+  }
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.SetLabel(config.threads == 2 ? "two threads" : "one thread");
+}
+
+// Cost curve: a whole frame (skinning, the pair, ground truth) with N walking humanoids in view,
+// at 320x240 (Args N, 320) and 640x480 (N, 640; the camera scaled, same field of view).
+void BM_FrameWithPeople(benchmark::State& state) {
+  const bool humanoid = HaveHumans();
+  Scene scene(humanoid, static_cast<int>(state.range(0)));
+  StereoHeadConfig config;
+  if (state.range(1) == 640) {
+    CameraModel& c = config.camera;
+    c.width_px *= 2;
+    c.height_px *= 2;
+    c.fx_px *= 2;
+    c.fy_px *= 2;
+    c.cx_px = c.cx_px * 2 + 0.5;
+    c.cy_px = c.cy_px * 2 + 0.5;
+  }
+  StereoHead head(config);
+  FrameGroundTruth gt;
+  double t = 0;
+  head.Render(scene.world, t, scene.X_WL, {}, &gt);
+  int visible = 0;
+  for (auto _ : state) {
+    scene.SetTime(t += 1.0 / 30, humanoid);
+    benchmark::DoNotOptimize(head.Render(scene.world, t, scene.X_WL, {}, &gt));
+  }
+  for (const PersonGroundTruth& p : gt.people) visible += p.head_pixels_visible > 0;
+  state.counters["heads_in_view"] = visible;
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
 // Arg 1 = generated humanoids (Character), 0 = ~5k-triangle stand-ins re-uploaded as if skinned.
 BENCHMARK(BM_SkinThreePeople)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RenderStereoPair)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FullFrameWithGroundTruth)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RenderStereoPairShadows)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FullFrameTwoThreads)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FrameWithPeople)
+    ->ArgsProduct({{1, 3, 6, 12}, {320, 640}})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace heed::sim

@@ -292,11 +292,17 @@ TEST(StereoHead, VisibleFractionCountsOccludersAndTheImageEdge) {
   sc.world.AddBox("board", ObjectKind::kDistractor, {10, 1000 * 0.75, 600}, Flat(0.2f, 0.2f, 0.2f),
                   X_WB);
   FrameGroundTruth gt;
-  SharedHead().Render(sc.world, 0, sc.X_WL, {}, &gt);
+  const StereoImages im = SharedHead().Render(sc.world, 0, sc.X_WL, {}, &gt);
   EXPECT_NEAR(gt.people[0].visible_fraction, 0.5, 0.08);
   ASSERT_EQ(gt.objects.size(), 1u);
   EXPECT_EQ(gt.objects[0].name, "board");
   EXPECT_GT(gt.objects[0].pixels_visible, 100);
+  // Counts and boxes are exactly those of the id image's pixels.
+  const cv::Mat board = im.ids == gt.objects[0].id;
+  EXPECT_EQ(gt.objects[0].pixels_visible, cv::countNonZero(board));
+  EXPECT_EQ(gt.objects[0].visible_box_pixels, cv::boundingRect(board));
+  const cv::Mat head = im.ids == static_cast<int>(gt.people[0].head_instance_id);
+  EXPECT_EQ(gt.people[0].head_pixels_visible, cv::countNonZero(head));
   // Now half out of the image: pan the camera so the head sits on the image's left edge.
   World w2;
   PersonScene sc2;
