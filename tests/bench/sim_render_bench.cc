@@ -3,6 +3,7 @@
 // truth. Target (issue): >= 150 pairs/s median on one core for the render step.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 
@@ -43,20 +44,22 @@ struct Scene {
   Eigen::Isometry3d X_WL;
   int triangles = 0;
   int people = 3;
-  // `people` 3: the three of every benchmark; more (cost curves): rows of four across the view,
-  // each row 600 mm further away, all facing the camera.
-  explicit Scene(bool humanoid, int n = 3) : people(n) {
+  // `spread` false: the three people of every benchmark (two heads in view); true (cost
+  // curves): `n` people in rows of up to four across the view, each row 700 mm further away.
+  explicit Scene(bool humanoid, int n = 3, bool spread = false) : people(n) {
     AddRoom(RoomConfig{}, &world);
     RigGeometry rig;
     X_WL = heed::X_WP(0, 0, rig.base_height_mm, 0) * heed::X_PL(rig, 0, 0.1);
     auto model = Model(humanoid);
+    const int columns = std::min(people, 4);
     for (int k = 0; k < people; ++k) {
       PersonState s;
       s.X_WM.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-      if (people == 3)
-        s.X_WM.translation() = Eigen::Vector3d(1800 + 700 * k, -700 + 700 * k, 0);
+      const double x = 2000.0 + 700.0 * (k / 4);
+      if (spread)
+        s.X_WM.translation() = Eigen::Vector3d(x, (k % 4 - 0.5 * (columns - 1)) * 0.15 * x, 0);
       else
-        s.X_WM.translation() = Eigen::Vector3d(1800 + 600 * (k / 4), -900 + 600 * (k % 4), 0);
+        s.X_WM.translation() = Eigen::Vector3d(1800 + 700 * k, -700 + 700 * k, 0);
       world.AddPerson(k + 1, model, s);
     }
     std::vector<Mesh> meshes;
@@ -177,7 +180,7 @@ void BM_FullFrameTwoThreads(benchmark::State& state) {
 // at 320x240 (Args N, 320) and 640x480 (N, 640; the camera scaled, same field of view).
 void BM_FrameWithPeople(benchmark::State& state) {
   const bool humanoid = HaveHumans();
-  Scene scene(humanoid, static_cast<int>(state.range(0)));
+  Scene scene(humanoid, static_cast<int>(state.range(0)), /*spread=*/true);
   StereoHeadConfig config;
   if (state.range(1) == 640) {
     CameraModel& c = config.camera;

@@ -112,6 +112,69 @@ void BM_WholeFrameHaar(benchmark::State& state) {
 }
 BENCHMARK(BM_WholeFrameHaar)->Unit(benchmark::kMillisecond);
 
+// Cost curve: N heads (rows of up to four across the view, each row 500 mm further) at 320x240
+// or 640x480 (the camera scaled, same field of view), heed profile, the median frame's CPU time.
+std::vector<heed::StereoFrame> MakeCrowdFrames(int n, int width) {
+  heed::CameraModel cam;
+  if (width == 640) {
+    cam.width_px *= 2;
+    cam.height_px *= 2;
+    cam.fx_px *= 2;
+    cam.fy_px *= 2;
+    cam.cx_px = cam.cx_px * 2 + 0.5;
+    cam.cy_px = cam.cy_px * 2 + 0.5;
+  }
+  heed::testing::Scene scene;
+  scene.background_z_mm = 4500;
+  scene.heads.resize(n);
+  const int columns = std::min(n, 4);
+  std::vector<heed::StereoFrame> frames;
+  for (int i = 0; i < 30; ++i) {
+    const double t = i / 30.0;
+    for (int k = 0; k < n; ++k) {
+      const double z = 1700 + 500 * (k / 4);
+      scene.heads[k].centre_mm =
+          Eigen::Vector3d((k % 4 - 0.5 * (columns - 1)) * 0.14 * z + 40 * t, -40 + 20 * (k % 2), z);
+    }
+    frames.push_back(heed::testing::MakeFrame(cam, scene, t, heed::testing::DepthSource::kStereo));
+  }
+  return frames;
+}
+
+void BM_TrackerStepPeople(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const std::vector<heed::StereoFrame> frames =
+      MakeCrowdFrames(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  heed::Tracker tracker{heed::TrackerParams::ForProfile(heed::TrackerProfile::kHeed),
+                        heed::RigGeometry()};
+  double t = 0;
+  std::size_t i = 0;
+  auto next = [&]() {
+    heed::StereoFrame f = frames[i % frames.size()];
+    f.timestamp_s = t;
+    t += 1 / 30.0;
+    ++i;
+    return f;
+  };
+  for (int k = 0; k < 45; ++k) tracker.Step(next());
+  std::size_t heads = 0;
+  std::vector<double> cpu_ms;
+  for (auto _ : state) {
+    state.PauseTiming();
+    const heed::StereoFrame f = next();
+    state.ResumeTiming();
+    const double c0 = ThreadCpuMs();
+    heads = tracker.Step(f).heads.size();
+    cpu_ms.push_back(ThreadCpuMs() - c0);
+  }
+  std::sort(cpu_ms.begin(), cpu_ms.end());
+  if (!cpu_ms.empty()) state.counters["frame_cpu_median_ms"] = cpu_ms[cpu_ms.size() / 2];
+  state.counters["heads"] = static_cast<double>(heads);
+}
+BENCHMARK(BM_TrackerStepPeople)
+    ->ArgsProduct({{1, 3, 6, 12}, {320, 640}})
+    ->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();
