@@ -18,8 +18,11 @@ foreach(scenario ${scenarios})
     set(n_seeds 1)
   endif()
   math(EXPR cost "${duration} * ${n_seeds}")
+  # --threads 1: `ctest -j` already fills the cores, and a second render thread per run only
+  # adds its copy of the draws (about 7 % more CPU a run); the outputs are the same bytes.
   add_test(NAME scenario.${name}
-           COMMAND heed run ${scenario} --out ${CMAKE_BINARY_DIR}/scenario-out/${name} --quiet)
+           COMMAND heed run ${scenario} --out ${CMAKE_BINARY_DIR}/scenario-out/${name} --quiet
+                   --threads 1)
   set_tests_properties(scenario.${name} PROPERTIES TIMEOUT 600 LABELS scenario COST ${cost}
                        ENVIRONMENT "LP_NUM_THREADS=0;MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-cache")
 endforeach()
