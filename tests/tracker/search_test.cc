@@ -19,12 +19,7 @@ using testing::DepthSource;
 constexpr double kDeg = M_PI / 180.0;
 
 TrackerParams Seed() { return TrackerParams::ForProfile(TrackerProfile::kSeed); }
-// The heed profile with the search on (it is off by default for now: tracker/README.md).
-TrackerParams Heed() {
-  TrackerParams p = TrackerParams::ForProfile(TrackerProfile::kHeed);
-  p.head_search = true;
-  return p;
-}
+TrackerParams Heed() { return TrackerParams::ForProfile(TrackerProfile::kHeed); }
 
 // A pan/tilt that runs to its target at a fixed speed per axis, clamped to its limits.
 struct Unit {
@@ -56,6 +51,7 @@ struct Person {
   Eigen::Vector3d p_P_mm;
   Eigen::Vector3d v_P_mm_s = Eigen::Vector3d::Zero();
   double stop_s = 0.0;
+  double faces_from_s = 0.0;  // the face shows (faces: true) from this time on
   Eigen::Vector3d At(double t) const { return p_P_mm + std::min(t, stop_s) * v_P_mm_s; }
 };
 
@@ -64,9 +60,11 @@ struct LoopRun {
   double centred_s = -1.0;    // first time that head is within 5 degrees of the optical axis
   double first_move_pan = 0;  // the first commanded pan (0: never commanded)
   double first_move_s = -1.0;
-  double refound_s = -1.0;  // first time after the first move a head lies near the person
+  double refound_s = -1.0;     // first time after the first move a head lies near the person
+  double interested_s = -1.0;  // first time the interested head lies near the person
   double max_abs_pan = 0.0, min_tilt = 0.0, max_tilt = 0.0;  // of every command issued
   int frames_moved = 0;
+  std::vector<PanTiltAngles> targets;  // every commanded target that differs from the last one
 };
 
 LoopRun RunLoop(const TrackerParams& p, const Person& person, double seconds,
@@ -94,7 +92,7 @@ LoopRun RunLoop(const TrackerParams& p, const Person& person, double seconds,
     // face, as a skin-coloured patch of wall).
     f.known_faces = std::vector<KnownFace>{};
     const auto box = FaceRect(cam, h.centre_mm, 140, 168);
-    if (faces && box && InsideImage(*box, cam.width_px, cam.height_px))
+    if (faces && t >= person.faces_from_s && box && InsideImage(*box, cam.width_px, cam.height_px))
       f.known_faces->push_back({*box});
     const TrackerOutput out = tracker.Step(f);
     if (out.command.move) {
@@ -103,6 +101,9 @@ LoopRun RunLoop(const TrackerParams& p, const Person& person, double seconds,
         r.first_move_s = t;
         r.first_move_pan = out.command.pan_rad;
       }
+      if (r.targets.empty() || std::abs(r.targets.back().pan_rad - out.command.pan_rad) > 1e-6 ||
+          std::abs(r.targets.back().tilt_rad - out.command.tilt_rad) > 1e-6)
+        r.targets.push_back({out.command.pan_rad, out.command.tilt_rad});
       r.max_abs_pan = std::max(r.max_abs_pan, std::abs(out.command.pan_rad));
       r.min_tilt = std::min(r.min_tilt, out.command.tilt_rad);
       r.max_tilt = std::max(r.max_tilt, out.command.tilt_rad);
@@ -116,6 +117,8 @@ LoopRun RunLoop(const TrackerParams& p, const Person& person, double seconds,
       const double off =
           std::atan2(std::hypot(hr.p_LoH_L_mm.x(), hr.p_LoH_L_mm.y()), hr.p_LoH_L_mm.z());
       if (r.centred_s < 0 && off < 5 * kDeg) r.centred_s = t;
+      if (r.interested_s < 0 && out.interested_id && *out.interested_id == hr.id)
+        r.interested_s = t;
     }
     unit.Command(out.command);
     unit.Advance(dt);
@@ -152,10 +155,16 @@ TEST(HeadSearch, FindsAChildBelowTheViewNearTheRobot) {
   child.p_P_mm = Eigen::Vector3d(0, 400, 1000);
   EXPECT_LT(RunLoop(Seed(), child, 15).found_s, 0);
   const LoopRun heed = RunLoop(Heed(), child, 15);
-  std::printf("child: found %.2f s, centred %.2f s\n", heed.found_s, heed.centred_s);
+  std::printf("child: found %.2f s, centred %.2f s, interested %.2f s\n", heed.found_s,
+              heed.centred_s, heed.interested_s);
   ASSERT_GE(heed.found_s, 0);
   EXPECT_LT(heed.min_tilt, -10 * kDeg) << "found by tilting down";
   EXPECT_GE(heed.centred_s, 0);
+  // The first view below comes after search_idle_s (1.5 s): found within 2.5 s, interested
+  // within 4 s (a person who faces the robot expects it to look at them soon).
+  EXPECT_LT(heed.found_s, 2.5);
+  ASSERT_GE(heed.interested_s, 0);
+  EXPECT_LT(heed.interested_s, 4.0);
 }
 
 TEST(HeadSearch, LooksWhereTheHeadWentFirst) {
@@ -179,6 +188,73 @@ TEST(HeadSearch, LooksWhereTheHeadWentFirst) {
   EXPECT_LT(heed.refound_s, walker.stop_s + 1.5);
   const LoopRun seed = RunLoop(Seed(), walker, 8, PanTiltLimits(), /*faces=*/false);
   EXPECT_EQ(seed.frames_moved, 0);
+}
+
+TEST(HeadSearch, FindsAWalkerWhoStopsOutOfViewAndTurnsLater) {
+  // Walks out of the view to the left at 1.4 m/s, stops 58 degrees to the side and shows the
+  // face only 1 s after stopping: the search must still be watching where the head went, or be
+  // back there, when the face shows.
+  Person walker;
+  walker.p_P_mm = Eigen::Vector3d(0, 0, 2000);
+  walker.v_P_mm_s = Eigen::Vector3d(-1400, 0, -570);
+  walker.stop_s = 1.3;  // at x = -1.82 m, z = 1.26 m: 55 degrees to the left
+  walker.faces_from_s = 2.3;
+  const LoopRun heed = RunLoop(Heed(), walker, 10, PanTiltLimits(), /*faces=*/true);
+  std::printf("walk out and stop: first move %.2f s to pan %.1f deg, interested %.2f s\n",
+              heed.first_move_s, heed.first_move_pan / kDeg, heed.interested_s);
+  ASSERT_GE(heed.interested_s, 0) << "never attended again";
+  EXPECT_LT(heed.interested_s, walker.faces_from_s + 2.0);
+}
+
+TEST(HeadSearch, ComesBackToTheHomeViewRegularly) {
+  // Nobody anywhere: the scan visits search_home_every views, then the view it started from.
+  Person nobody;
+  nobody.p_P_mm = Eigen::Vector3d(0, 0, -5000);  // behind the rig: never seen
+  const TrackerParams p = Heed();
+  const LoopRun heed = RunLoop(p, nobody, 40);
+  ASSERT_GE(heed.targets.size(), 8u);
+  int since_home = 0, homes = 0;
+  for (const PanTiltAngles& a : heed.targets) {
+    if (std::abs(a.pan_rad) < 1e-6 && std::abs(a.tilt_rad) < 1e-6) {
+      ++homes;
+      since_home = 0;
+      continue;
+    }
+    ++since_home;
+    EXPECT_LE(since_home, p.search_home_every) << "too long away from the home view";
+  }
+  EXPECT_GE(homes, 3);
+  // Every view of the grid is still visited.
+  const std::vector<PanTiltAngles> grid =
+      SearchViews(p, CameraModel(), MakeSearchRange(p, PanTiltLimits()));
+  for (const PanTiltAngles& v : grid) {
+    const bool seen = std::any_of(heed.targets.begin(), heed.targets.end(), [&](const auto& a) {
+      return std::abs(a.pan_rad - v.pan_rad) < 1e-6 && std::abs(a.tilt_rad - v.tilt_rad) < 1e-6;
+    });
+    if (!(std::abs(v.pan_rad) < 1e-6 && std::abs(v.tilt_rad) < 1e-6)) {
+      EXPECT_TRUE(seen) << "view " << v.pan_rad / kDeg << ", " << v.tilt_rad / kDeg;
+    }
+  }
+}
+
+TEST(HeadSearch, StaysWhileTheStillViewShowsMotion) {
+  const TrackerParams p = Heed();
+  const CameraModel cam;
+  auto first_command_s = [&](bool activity) {
+    HeadSearch s(p, PanTiltLimits());
+    PanTiltState still;
+    for (int i = 0; i < 300; ++i) {
+      const double t = i / 15.0;
+      if (s.Step(t, still, cam, false, std::nullopt, 0.0, 8, 39, activity)) return t;
+    }
+    return -1.0;
+  };
+  const double idle = first_command_s(false);
+  EXPECT_NEAR(idle, p.search_idle_s, 0.07);
+  // Motion in the view (someone walking in): the view is watched up to search_hold_max_s.
+  const double held = first_command_s(true);
+  EXPECT_NEAR(held, p.search_hold_max_s, 0.07);
+  EXPECT_GT(held, idle + 1.0);
 }
 
 TEST(HeadSearch, StaysWithinTheUnitsLimitsAndTheSearchRange) {

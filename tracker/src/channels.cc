@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/LU>
 #include <opencv2/imgproc.hpp>
 
 namespace heed {
@@ -87,6 +88,116 @@ void SkinClassifier::SetValueLow(int v_low) {
   v_low_ = v_low;
   for (int v = 0; v < 256; ++v)
     for (int d = 0; d <= v; ++d) sv_ok_[v * 256 + d] = SvOk(v, v - d) ? 255 : 0;
+}
+
+cv::Rect FaceSkinPatch(const cv::Rect& f, int width, int height) {
+  const cv::Rect p(f.x + static_cast<int>(0.2 * f.width), f.y + static_cast<int>(0.45 * f.height),
+                   std::max(1, static_cast<int>(0.6 * f.width)),
+                   std::max(1, static_cast<int>(0.3 * f.height)));
+  return ClipRect(p, width, height);
+}
+
+std::optional<FaceSkinModel> LearnFaceSkinModel(const cv::Mat& bgr, const cv::Rect& face) {
+  CV_Assert(bgr.type() == CV_8UC3);
+  const cv::Rect patch = FaceSkinPatch(face, bgr.cols, bgr.rows);
+  std::vector<Eigen::Vector2d> c;
+  std::vector<int> v, sum;
+  for (int y = patch.y; y < patch.y + patch.height; ++y) {
+    const std::uint8_t* row = bgr.ptr<std::uint8_t>(y);
+    for (int x = patch.x; x < patch.x + patch.width; ++x) {
+      const int b = row[3 * x], g = row[3 * x + 1], r = row[3 * x + 2];
+      const int s = b + g + r;
+      if (std::max({b, g, r}) < 8) continue;  // black: no colour to learn
+      c.emplace_back(static_cast<double>(r) / s, static_cast<double>(g) / s);
+      v.push_back(std::max({b, g, r}));
+      sum.push_back(s);
+    }
+  }
+  constexpr std::size_t kMinPixels = 20;
+  if (c.size() < kMinPixels) return std::nullopt;
+  auto median = [](std::vector<double> x) {
+    std::nth_element(x.begin(), x.begin() + x.size() / 2, x.end());
+    return x[x.size() / 2];
+  };
+  std::vector<double> cr, cg;
+  for (const auto& q : c) {
+    cr.push_back(q.x());
+    cg.push_back(q.y());
+  }
+  const Eigen::Vector2d med(median(cr), median(cg));
+  std::vector<double> dev;
+  for (const auto& q : c) dev.push_back((q - med).norm());
+  const double spread = std::max(1.4826 * median(dev), 1e-3);
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  std::vector<int> kept_v;
+  double kept_sum = 0.0;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    if ((c[i] - med).norm() > 2.5 * spread) continue;
+    mean += c[i];
+    kept_v.push_back(v[i]);
+    kept_sum += sum[i];
+  }
+  if (kept_v.size() < kMinPixels) return std::nullopt;
+  const double n = static_cast<double>(kept_v.size());
+  mean /= n;
+  for (std::size_t i = 0; i < c.size(); ++i)
+    if ((c[i] - med).norm() <= 2.5 * spread) cov += (c[i] - mean) * (c[i] - mean).transpose();
+  cov /= n;
+  // Sensor noise of about 3 grey levels per channel moves c by about 3 / (R + G + B).
+  const double noise = 3.0 / std::max(kept_sum / n, 1.0);
+  cov += Eigen::Matrix2d::Identity() * (noise * noise + 1e-6);
+  std::sort(kept_v.begin(), kept_v.end());
+  FaceSkinModel m;
+  m.mean = mean;
+  m.inv_cov = cov.inverse();
+  const int p10 = kept_v[kept_v.size() / 10], p90 = kept_v[kept_v.size() * 9 / 10];
+  m.v_low = std::max(8, static_cast<int>(0.5 * p10));
+  m.v_high = std::min(255, static_cast<int>(1.5 * p90) + 10);
+  m.pixels = static_cast<int>(kept_v.size());
+  return m;
+}
+
+void FaceSkinMask(const FaceSkinModel& m, const cv::Mat& bgr, const cv::Rect& roi, double sigma,
+                  cv::Mat* mask) {
+  CV_Assert(bgr.type() == CV_8UC3);
+  const cv::Rect r = ClipRect(roi, bgr.cols, bgr.rows);
+  mask->create(roi.height, roi.width, CV_8U);
+  mask->setTo(0);
+  const double s2 = sigma * sigma;
+  for (int y = r.y; y < r.y + r.height; ++y) {
+    const std::uint8_t* row = bgr.ptr<std::uint8_t>(y);
+    std::uint8_t* out = mask->ptr<std::uint8_t>(y - roi.y);
+    for (int x = r.x; x < r.x + r.width; ++x) {
+      const int b = row[3 * x], g = row[3 * x + 1], rr = row[3 * x + 2];
+      const int v = std::max({b, g, rr});
+      if (v < m.v_low || v > m.v_high) continue;
+      const double s = b + g + rr;
+      const Eigen::Vector2d d(rr / s - m.mean.x(), g / s - m.mean.y());
+      if (d.dot(m.inv_cov * d) <= s2) out[x - roi.x] = 255;
+    }
+  }
+}
+
+void SkinCandidateMask(const cv::Mat& bgr, double hue_max_deg, double sat_min, double val_min,
+                       cv::Mat* mask) {
+  CV_Assert(bgr.type() == CV_8UC3);
+  mask->create(bgr.rows, bgr.cols, CV_8U);
+  for (int y = 0; y < bgr.rows; ++y) {
+    const std::uint8_t* row = bgr.ptr<std::uint8_t>(y);
+    std::uint8_t* out = mask->ptr<std::uint8_t>(y);
+    for (int x = 0; x < bgr.cols; ++x) {
+      const std::uint8_t b = row[3 * x], g = row[3 * x + 1], r = row[3 * x + 2];
+      const int mx = std::max({b, g, r}), mn = std::min({b, g, r});
+      bool ok = false;
+      if (mx > mn && mx >= val_min && 255.0 * (mx - mn) >= sat_min * mx && mx != b) {
+        // ToHsv's sectors: R the largest (H in [-60, 60]), else G (H in [60, 180]).
+        const double h = mx == r ? 60.0 * (g - b) / (mx - mn) : 120.0 + 60.0 * (b - r) / (mx - mn);
+        ok = h >= 0.0 && h < hue_max_deg;
+      }
+      out[x] = ok ? 255 : 0;
+    }
+  }
 }
 
 int ExposureLevel(const cv::Mat& bgr) {

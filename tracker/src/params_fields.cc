@@ -100,6 +100,12 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(skin_exposure_relative, C::kNone),
       F(skin_exposure_ref, C::kRange, 1, 255),
       F(skin_val_min, C::kRange, 0, 255),
+      F(skin_face_model, C::kNone),
+      F(skin_model_sigma, C::kPositive),
+      F(skin_model_seed_interval_s, C::kNonNegative),
+      F(skin_candidate_hue_max_deg, C::kRange, 0, 360),
+      F(skin_candidate_sat_min, C::kRange, 0, 255),
+      F(skin_candidate_val_min, C::kRange, 0, 255),
       F(head_search, C::kNone),
       F(search_pan_max_deg, C::kRange, 0, 180),
       F(search_tilt_min_deg, C::kRange, -90, 0),
@@ -107,6 +113,11 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(search_step_fraction, C::kRange, 0.1, 1),
       F(search_idle_s, C::kNonNegative),
       F(search_dwell_s, C::kNonNegative),
+      F(search_home_every, C::kRange, 1, 1000),
+      F(search_home_dwell_s, C::kNonNegative),
+      F(search_look_dwell_s, C::kNonNegative),
+      F(search_motion_pixels, C::kNonNegative),
+      F(search_hold_max_s, C::kNonNegative),
       F(search_lookahead_s, C::kRange, 0, 10),
       F(search_memory_s, C::kNonNegative),
       F(search_evidence_s, C::kNonNegative),
@@ -156,6 +167,7 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.report_head_centre = false;
     p.head_search = false;
     p.skin_exposure_relative = false;
+    p.skin_face_model = false;
   }
   return p;
 }

@@ -119,31 +119,76 @@ void HeadSearch::Arrive(double t_s, const PanTiltState& pt, int explored) {
 }
 
 bool HeadSearch::Dwelt(double t_s, double dwell_s) const {
-  return arrived_ && t_s - arrived_s_ >= dwell_s && explored_since_arrival_ >= depth_cycle_;
+  if (!arrived_ || t_s - arrived_s_ < dwell_s || explored_since_arrival_ < depth_cycle_)
+    return false;
+  // Activity in the view (someone may be walking in): stay, for at most search_hold_max_s.
+  return !activity_ || t_s - arrived_s_ >= params_.search_hold_max_s;
 }
 
 void HeadSearch::StartScan(const PanTiltAngles& from, double pan_direction, double t_s) {
+  home_ = range_.Clamp(from);
   views_ = OrderViews(grid_, from, pan_direction);
-  // Views about where the scan starts have just been looked at.
+  // Views about where the scan starts are the home view, watched already and again later.
   const double near = 0.5 * params_.search_step_fraction * FieldOfViewOf(grid_camera_).x_rad;
+  auto at_home = [&](const PanTiltAngles& v) {
+    return std::hypot(v.pan_rad - from.pan_rad, v.tilt_rad - from.tilt_rad) < near;
+  };
+  views_.erase(std::remove_if(views_.begin(), views_.end(), at_home), views_.end());
+  // A head that went to one side: the views on that side first (nearest first), then the rest.
+  if (pan_direction != 0.0) {
+    std::stable_partition(views_.begin(), views_.end(), [&](const PanTiltAngles& v) {
+      return (v.pan_rad - from.pan_rad) * pan_direction > 1e-9;
+    });
+  }
+  if (views_.empty()) views_.push_back(home_);
   index_ = 0;
-  while (index_ + 1 < views_.size() && std::hypot(views_[index_].pan_rad - from.pan_rad,
-                                                  views_[index_].tilt_rad - from.tilt_rad) < near)
-    ++index_;
+  since_home_ = 0;
   phase_ = Phase::kScan;
   Aim(views_[index_], t_s);
+}
+
+void HeadSearch::NextView(double t_s) {
+  index_ = (index_ + 1) % views_.size();
+  phase_ = Phase::kScan;
+  Aim(views_[index_], t_s);
+}
+
+// One step of the phases that move the unit: arrive, dwell, then the next target.
+void HeadSearch::Advance(double t_s, const PanTiltState& pt, int explored) {
+  Arrive(t_s, pt, explored);
+  switch (phase_) {
+    case Phase::kLook:
+      if (Dwelt(t_s, params_.search_look_dwell_s)) StartScan(target_, look_direction_, t_s);
+      break;
+    case Phase::kScan:
+      if (!Dwelt(t_s, params_.search_dwell_s)) break;
+      if (++since_home_ >= params_.search_home_every) {
+        since_home_ = 0;
+        phase_ = Phase::kHome;
+        Aim(home_, t_s);
+      } else {
+        NextView(t_s);
+      }
+      break;
+    case Phase::kHome:
+      if (Dwelt(t_s, params_.search_home_dwell_s)) NextView(t_s);
+      break;
+    default:
+      break;
+  }
 }
 
 std::optional<PanTiltCommand> HeadSearch::Step(double t_s, const PanTiltState& pt,
                                                const CameraModel& camera, bool someone_in_view,
                                                const std::optional<PanTiltAngles>& went_to,
                                                double went_pan_direction, int explored,
-                                               int depth_cycle) {
+                                               int depth_cycle, bool activity) {
   found_ = false;
+  activity_ = activity;
   depth_cycle_ = std::max(1, depth_cycle);
   if (someone_in_view) {
     if (phase_ != Phase::kOff) {
-      found_ = phase_ == Phase::kLook || phase_ == Phase::kScan;
+      found_ = phase_ != Phase::kWait;
       last_active_s_ = t_s;
       phase_ = Phase::kOff;
     }
@@ -155,20 +200,21 @@ std::optional<PanTiltCommand> HeadSearch::Step(double t_s, const PanTiltState& p
     grid_camera_ = camera;
     grid_ = SearchViews(params_, camera, range_);
     grid_valid_ = true;
-    if (phase_ == Phase::kScan) phase_ = Phase::kOff;  // restart with the new grid
+    if (phase_ == Phase::kScan || phase_ == Phase::kHome) phase_ = Phase::kOff;  // new grid
   }
   const PanTiltAngles here{pt.pan_rad, pt.tilt_rad};
   if (went_to) {
     phase_ = Phase::kLook;
     look_direction_ = went_pan_direction;
     Aim(*went_to, t_s);
+    home_ = target_;
   } else if (phase_ == Phase::kOff) {
     if (t_s - last_active_s_ <= params_.search_idle_s && !views_.empty()) {
-      phase_ = Phase::kScan;  // a short break (a head seen for a moment): resume the scan
-      Aim(views_[index_], t_s);
+      phase_ = Phase::kHome;  // a short break (a head seen for a moment): home, then on
+      Aim(home_, t_s);
     } else {
       phase_ = Phase::kWait;
-      target_ = here;
+      target_ = home_ = range_.Clamp(here);
       arrived_ = true;
       arrived_s_ = t_s;
       explored_since_arrival_ = explored;
@@ -176,25 +222,12 @@ std::optional<PanTiltCommand> HeadSearch::Step(double t_s, const PanTiltState& p
     }
   }
   last_active_s_ = t_s;
-  switch (phase_) {
-    case Phase::kOff:
-      return std::nullopt;
-    case Phase::kWait:
-      explored_since_arrival_ += explored;
-      if (!Dwelt(t_s, params_.search_idle_s) || pt.moving) return std::nullopt;
-      StartScan(here, 0.0, t_s);
-      break;
-    case Phase::kLook:
-      Arrive(t_s, pt, explored);
-      if (Dwelt(t_s, params_.search_dwell_s)) StartScan(target_, look_direction_, t_s);
-      break;
-    case Phase::kScan:
-      Arrive(t_s, pt, explored);
-      if (Dwelt(t_s, params_.search_dwell_s)) {
-        index_ = (index_ + 1) % views_.size();
-        Aim(views_[index_], t_s);
-      }
-      break;
+  if (phase_ == Phase::kWait) {
+    explored_since_arrival_ += explored;
+    if (!Dwelt(t_s, params_.search_idle_s) || pt.moving) return std::nullopt;
+    StartScan(here, 0.0, t_s);
+  } else {
+    Advance(t_s, pt, explored);
   }
   PanTiltCommand c;
   c.move = true;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -123,8 +124,20 @@ struct Tracker::Impl {
     double t_s = 0.0;
   };
   std::optional<Sighting> last_seen;
+
+  // skin_face_model: the skin models learned from faces, by head id; the exploration's last face
+  // try on a candidate blob; this frame's candidate mask.
+  std::map<int, FaceSkinModel> skin_models;
+  double last_seed_try_s = -1e300;
+  cv::Mat candidate_mask;
+  bool candidate_done = false;
   double looked_for_s = -1e300;  // the sighting the search last looked for
   bool centre_found = false;     // centre the head the search found until one is tracked
+  struct DullDir {
+    Eigen::Vector3d dir;  // base frame P, unit
+    double t_s = 0.0;
+  };
+  std::vector<DullDir> dull_dirs;  // where head states showed neither face nor motion
 
   // The previous frame.
   bool have_prev = false;
@@ -158,6 +171,7 @@ struct Tracker::Impl {
   // the step reads them, and 0 elsewhere. EnsureDepth(r) matches what r still lacks.
   void EnsureDepth(const cv::Rect& r);
   void EnsureSkinDepth();  // every tile with a skin pixel (exploring on the main map)
+  void EnsureMaskDepth(const cv::Mat& mask);  // every tile with a pixel of mask
   bool full_debug_depth = false;
   bool skin_depth_done = false;
   std::vector<cv::Rect> written;
@@ -167,6 +181,10 @@ struct Tracker::Impl {
   void UpdateHead(HeadState* h, double dt_s);
   bool ReseatAtFaceDepth(HeadState* h, const cv::Rect& F, const cv::Rect& B, double predicted_z_mm);
   int Explore(double depth_mm);
+  void AddHead(const Eigen::Vector3d& T);
+  bool Known(const Eigen::Vector3d& T, const cv::Rect& face_rect) const;
+  int SeedFromFace(double r, const ExploreTemplate& t);
+  void LearnSkin(HeadState* h, const cv::Rect& face);
   void Control(TrackerOutput* out, int* removed);
   void Search(TrackerOutput* out, int explored);
   TrackerOutput Step(const StereoFrame& f);
@@ -218,6 +236,7 @@ void Tracker::Impl::ComputeChannels(const StereoFrame& f) {
         static_cast<int>(std::ceil(std::max(params.skin_val_min, params.skin_val_low * k))));
   }
   skin.Compute(f.left_bgr, &skin_mask);  // C_m (2.1.2)
+  candidate_done = false;
   // seed 2.1.1: only while the pan/tilt is still, and was still at the previous frame.
   motion_valid = have_prev && !f.pantilt.moving && !prev_pantilt.moving;
   if (motion_valid)
@@ -257,14 +276,19 @@ void Tracker::Impl::EnsureDepth(const cv::Rect& r) {
 void Tracker::Impl::EnsureSkinDepth() {
   if (!matched || skin_depth_done) return;
   skin_depth_done = true;
-  // The tiles holding a skin pixel, matched as the bounding boxes of their connected groups.
+  EnsureMaskDepth(skin_mask);
+}
+
+void Tracker::Impl::EnsureMaskDepth(const cv::Mat& mask) {
+  if (!matched) return;
+  // The tiles holding a pixel of mask, matched as the bounding boxes of their connected groups.
   constexpr int kTile = StereoMatcher::kTilePx;
-  cv::Mat tiles((skin_mask.rows + kTile - 1) / kTile, (skin_mask.cols + kTile - 1) / kTile, CV_8U,
+  cv::Mat tiles((mask.rows + kTile - 1) / kTile, (mask.cols + kTile - 1) / kTile, CV_8U,
                 cv::Scalar(0));
-  for (int y = 0; y < skin_mask.rows; ++y) {
-    const std::uint8_t* s = skin_mask.ptr<std::uint8_t>(y);
+  for (int y = 0; y < mask.rows; ++y) {
+    const std::uint8_t* s = mask.ptr<std::uint8_t>(y);
     std::uint8_t* t = tiles.ptr<std::uint8_t>(y / kTile);
-    for (int x = 0; x < skin_mask.cols; ++x)
+    for (int x = 0; x < mask.cols; ++x)
       if (s[x] != 0) t[x / kTile] = 255;
   }
   cv::Mat labels, stats, centroids;
@@ -334,7 +358,16 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   EnsureDepth(J_rect);
   cv::Mat J =
       FilterDepth(depth, J_rect, T1.z() - p.skin_depth_band_mm, T1.z() + p.skin_depth_band_mm);
-  cv::bitwise_and(J, skin_mask(J_rect), J);
+  const auto model = skin_models.find(h->id);
+  if (model != skin_models.end()) {
+    // skin_face_model: this person's skin, besides the fixed bounds.
+    cv::Mat own;
+    FaceSkinMask(model->second, frame->left_bgr, J_rect, p.skin_model_sigma, &own);
+    cv::bitwise_or(own, skin_mask(J_rect), own);
+    cv::bitwise_and(J, own, J);
+  } else {
+    cv::bitwise_and(J, skin_mask(J_rect), J);
+  }
 
   std::optional<cv::Rect> F;
   if (h->since_face_try_s >= p.face_try_interval_s) {
@@ -349,6 +382,7 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
       h->face_found = true;
       h->since_face_s = 0.0;
       F = face;
+      if (p.skin_face_model) LearnSkin(h, *face);
     }
   }
   const bool relocated = F.has_value();  // a face detection placed F_rect
@@ -438,6 +472,10 @@ int Tracker::Impl::Explore(double r) {
   cv::bitwise_and(J, skin_r, J);
   const ExploreTemplate t = MakeExploreTemplate(cam, p, r);
   const std::vector<ExploreMatch> matches = FindHeadMatches(J, t, p.explore_match_threshold);
+  // skin_face_model: no head of the fixed bounds here: a face on a candidate blob may make one.
+  if (matches.empty() && !coarse && p.skin_face_model &&
+      frame->timestamp_s - last_seed_try_s >= p.skin_model_seed_interval_s)
+    return SeedFromFace(r, t);
   const Eigen::Isometry3d X_PL_now = X_PL(rig, frame->pantilt.pan_rad, frame->pantilt.tilt_rad);
   int created = 0;
   for (const ExploreMatch& m : matches) {
@@ -454,28 +492,87 @@ int Tracker::Impl::Explore(double r) {
     const auto fr = FaceRect(camera, *T, p.head_width_mm, p.head_height_mm);
     if (!fr) continue;
     // Not where a head state already is (faceRects intersect, or within delta_q).
-    bool known = false;
-    for (const HeadState& h : heads) {
-      const auto hr = FaceRect(camera, h.T_mm, p.head_width_mm, p.head_height_mm);
-      if ((hr && (*hr & *fr).area() > 0) || (h.T_mm - *T).norm() < p.merge_distance_mm) {
-        known = true;
-        break;
-      }
-    }
-    if (known) continue;
+    if (Known(*T, *fr)) continue;
     // Not at a height the controlling process would remove at once (2.2.4).
     const double height = HeightAboveFloorMm(rig, X_PL_now * *T);
     if (height < p.min_head_height_mm || height > p.max_head_height_mm) continue;
-    HeadState h;
-    h.id = next_id++;
-    h.T_mm = *T;
-    h.V_hat_mm_s.Add(Eigen::Vector3d::Zero(), p.alpha_v);  // V-hat_0 = V_0 = 0 at creation
-    if (p.interest_evidence) h.f_hat.Add(0.0, p.alpha_f);  // f-hat_0 = 0: faces must accumulate
-    h.since_face_try_s = kNever;                           // never tried: the first update tries
-    heads.push_back(h);
+    AddHead(*T);
     ++created;
   }
   return created;
+}
+
+bool Tracker::Impl::Known(const Eigen::Vector3d& T, const cv::Rect& fr) const {
+  for (const HeadState& h : heads) {
+    const auto hr = FaceRect(camera, h.T_mm, params.head_width_mm, params.head_height_mm);
+    if ((hr && (*hr & fr).area() > 0) || (h.T_mm - T).norm() < params.merge_distance_mm)
+      return true;
+  }
+  return false;
+}
+
+void Tracker::Impl::AddHead(const Eigen::Vector3d& T) {
+  const TrackerParams& p = params;
+  HeadState h;
+  h.id = next_id++;
+  h.T_mm = T;
+  h.V_hat_mm_s.Add(Eigen::Vector3d::Zero(), p.alpha_v);  // V-hat_0 = V_0 = 0 at creation
+  if (p.interest_evidence) h.f_hat.Add(0.0, p.alpha_f);  // f-hat_0 = 0: faces must accumulate
+  h.since_face_try_s = kNever;                           // never tried: the first update tries
+  heads.push_back(h);
+}
+
+// skin_face_model: a face whose cheeks the fixed bounds mostly reject (very light or very dark
+// skin) teaches its head a skin model; a face the fixed bounds accept needs none.
+void Tracker::Impl::LearnSkin(HeadState* h, const cv::Rect& face) {
+  const cv::Rect patch = FaceSkinPatch(face, camera.width_px, camera.height_px);
+  if (patch.area() <= 0) return;
+  if (CountInRect(skin_mask, patch) * 2 >= patch.area()) return;
+  const auto m = LearnFaceSkinModel(frame->left_bgr, face);
+  if (m) skin_models[h->id] = *m;
+}
+
+// skin_face_model: the head-shaped blob of the candidate mask at depth r that is nearest to a
+// head, if no head state is there, is tried for a face (one try per skin_model_seed_interval_s);
+// a face creates the head with the skin model learned from it.
+int Tracker::Impl::SeedFromFace(double r, const ExploreTemplate& t) {
+  const TrackerParams& p = params;
+  if (!candidate_done) {
+    SkinCandidateMask(frame->left_bgr, p.skin_candidate_hue_max_deg, p.skin_candidate_sat_min,
+                      p.skin_candidate_val_min, &candidate_mask);
+    EnsureMaskDepth(candidate_mask);
+    candidate_done = true;
+  }
+  cv::Mat J = FilterDepth(depth, cv::Rect(0, 0, depth.cols, depth.rows), r - p.explore_band_mm,
+                          r + p.explore_band_mm);
+  cv::bitwise_and(J, candidate_mask, J);
+  const Eigen::Isometry3d X = X_PL(rig, frame->pantilt.pan_rad, frame->pantilt.tilt_rad);
+  for (const ExploreMatch& m : FindHeadMatches(J, t, p.explore_match_threshold)) {
+    const auto T2 = Calc3DPos(depth, camera, m.inner_px, &J, p.min_depth_pixels);
+    if (!T2) continue;
+    const auto S2 = SearchRect(camera, *T2, p.head_width_mm, p.head_height_mm, p.search_border_mm);
+    if (!S2) continue;
+    EnsureDepth(*S2);
+    const auto T = Calc3DPosInBand(depth, camera, *S2, T2->z() - p.depth_closer_mm,
+                                   T2->z() + p.depth_further_mm, p.min_depth_pixels);
+    if (!T) continue;
+    const auto B = FaceRect(camera, *T, p.head_width_mm, p.head_height_mm);
+    if (!B || Known(*T, *B)) continue;
+    const double height = HeightAboveFloorMm(rig, X * *T);
+    if (height < p.min_head_height_mm || height > p.max_head_height_mm) continue;
+    last_seed_try_s = frame->timestamp_s;
+    const cv::Rect S = ClipRect(*S2, camera.width_px, camera.height_px);
+    const std::optional<cv::Rect> face = frame->known_faces
+                                             ? faces.SelectKnown(*frame->known_faces, S, *B)
+                                             : faces.Detect(grey, S, *B);
+    if (!face) return 0;
+    const auto model = LearnFaceSkinModel(frame->left_bgr, *face);
+    if (!model) return 0;
+    AddHead(*T);
+    skin_models[heads.back().id] = *model;
+    return 1;
+  }
+  return 0;
 }
 
 void Tracker::Impl::Control(TrackerOutput* out, int* removed) {
@@ -539,19 +636,43 @@ void Tracker::Impl::Search(TrackerOutput* out, int explored) {
   const double t = frame->timestamp_s;
   const Eigen::Isometry3d X = X_PL(rig, frame->pantilt.pan_rad, frame->pantilt.tilt_rad);
   // A person in the view: a head state in the view with a face or motion within
-  // search_evidence_s, or younger than search_grace_s (its first face tries); a head state that
-  // never shows either (a skin-coloured patch of wall) does not hold the search.
-  auto person = [&](const HeadState& h) {
+  // search_evidence_s (or the tracked one); only such a sighting is followed where it went. A
+  // head state that never shows a face or motion (a skin-coloured patch of wall, which the
+  // exploration finds again and again) does not hold the search for long, nor is it centred.
+  auto sighted = [&](const HeadState& h) {
     const bool tracked = out->tracked_id && h.id == *out->tracked_id;
-    return tracked || h.age_s <= p.search_grace_s || h.since_face_s <= p.search_evidence_s ||
+    return tracked || h.since_face_s <= p.search_evidence_s ||
            h.since_motion_s <= p.search_evidence_s;
+  };
+  // Directions where a head state outlived its grace without a face or motion: a young head
+  // state there again is the same patch, not someone new (search_memory_s x 3).
+  auto dull = [&](const HeadState& h) {
+    const Eigen::Vector3d d = (X * h.T_mm).normalized();
+    return std::any_of(dull_dirs.begin(), dull_dirs.end(), [&](const DullDir& q) {
+      return t - q.t_s <= 3 * p.search_memory_s && d.dot(q.dir) > std::cos(3 * M_PI / 180);
+    });
+  };
+  for (const HeadState& h : heads) {
+    if (!h.updated || sighted(h) || h.age_s <= p.search_grace_s || dull(h)) continue;
+    if (dull_dirs.size() >= 16) dull_dirs.erase(dull_dirs.begin());
+    dull_dirs.push_back({(X * h.T_mm).normalized(), t});
+  }
+  // A young head state being measured is someone (its first face tries), unless it is where a
+  // patch was; there it is only activity.
+  auto person = [&](const HeadState& h) {
+    return sighted(h) || (h.updated && h.age_s <= p.search_grace_s && !dull(h));
   };
   const HeadState* seen = nullptr;  // the tracked head if measured this step, else the first
   const HeadState* first_in_view = nullptr;
+  bool young_in_view = false;
   for (const HeadState& h : heads) {
-    if (!person(h)) continue;
+    if (!person(h)) {
+      young_in_view = young_in_view || (h.in_view && h.updated && h.age_s <= p.search_grace_s);
+      continue;
+    }
     if (h.in_view && !first_in_view) first_in_view = &h;
-    if (h.updated && (!seen || (out->tracked_id && h.id == *out->tracked_id))) seen = &h;
+    if (h.updated && sighted(h) && (!seen || (out->tracked_id && h.id == *out->tracked_id)))
+      seen = &h;
   }
   const bool in_view = first_in_view != nullptr;
   if (seen) last_seen = Sighting{X * seen->T_mm, X.linear() * seen->V_mm_s, t};
@@ -579,8 +700,12 @@ void Tracker::Impl::Search(TrackerOutput* out, int explored) {
       went_direction = a.pan_rad - frame->pantilt.pan_rad;
     }
   }
+  // Activity: motion in the still view (someone may be walking in), or a new head state being
+  // measured; the search stays there.
+  const bool activity = young_in_view || (motion_valid && cv::countNonZero(motion_mask) >=
+                                                              std::max(1, p.search_motion_pixels));
   const auto command = search.Step(t, frame->pantilt, camera, in_view, went_to, went_direction,
-                                   explored, static_cast<int>(depths.size()));
+                                   explored, static_cast<int>(depths.size()), activity);
   if (command) {
     out->command = *command;
     centre_found = false;
@@ -636,6 +761,11 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
 
   // seed 2.2.4: controlling.
   Control(&out, &removed);
+  for (auto it = skin_models.begin(); it != skin_models.end();) {
+    const bool alive = std::any_of(heads.begin(), heads.end(),
+                                   [&](const HeadState& h) { return h.id == it->first; });
+    it = alive ? std::next(it) : skin_models.erase(it);
+  }
   if (params.head_search) Search(&out, explored);
   out.removed_heads = removed;
   out.horopter_offset_px = offset_used;

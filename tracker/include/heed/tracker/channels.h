@@ -2,6 +2,7 @@
 // The tracker's input channels (seed 2.1) and the image helpers of the updating process (2.2.2):
 //   - SkinClassifier: the colour mask C_m (2.1.2), usual HSV with H in [0,360), S, V in [0,255],
 //     hue in Circ(h_l, h_u); exact for real-valued H and S, evaluated through a lookup table.
+//   - FaceSkinModel (heed, skin_face_model): one person's skin colour learned from a face.
 //   - ComputeMotionMask: M_m = |I(t) - I(t-1)| > delta_m (2.1.1).
 //   - DepthFromDisparity / DisparityFromDepth: D (CV_16S, 1/16 px) <-> depth (CV_32F, mm).
 //   - FilterDepth: the seed's filter(D, a, b) (2.2.2), on the metric depth image.
@@ -60,6 +61,40 @@ class SkinClassifier final {
   int v_low_ = 0, v_high_ = 0;  // V in [v_low_, v_high_]
   double s_low_ = 0.0, s_high_ = 0.0;
 };
+
+/// heed (TrackerParams::skin_face_model): one person's skin colour, learned from the pixels of
+/// a detected face. Chromaticity c = (R, G) / (R + G + B) does not change with shading or the
+/// light's intensity, so a Gaussian on c (mean, covariance) with a brightness range describes
+/// skin from very light to very dark under one light; the fixed HSV bounds reject both ends
+/// (very light skin is under s_l, very dark skin under v_l).
+struct FaceSkinModel {
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d inv_cov = Eigen::Matrix2d::Identity();
+  int v_low = 0, v_high = 255;  ///< V = max(R, G, B) in [v_low, v_high]
+  int pixels = 0;               ///< the face pixels it was learned from
+};
+
+/// The patch of a face box the model learns from: the cheeks and the nose (x 0.2-0.8, y
+/// 0.45-0.75 of the box), clipped to the image.
+cv::Rect FaceSkinPatch(const cv::Rect& face, int width, int height);
+
+/// Learns the model from the patch of `face` in the CV_8UC3 BGR image: pixels further than 2.5
+/// robust deviations from the median chromaticity are dropped (eyes, brows, a lip), the rest
+/// give the mean and covariance, widened by the chromaticity noise of a 3-grey-level sensor
+/// noise at the patch's brightness; V spans 0.5 x its 10th to 1.5 x its 90th percentile (+10).
+/// nullopt when fewer than 20 pixels are usable.
+std::optional<FaceSkinModel> LearnFaceSkinModel(const cv::Mat& bgr, const cv::Rect& face);
+
+/// The model's mask over `roi` of the BGR image: CV_8U of roi's size, 255 where the pixel's V
+/// lies in range and its chromaticity within `sigma` (Mahalanobis) of the mean.
+void FaceSkinMask(const FaceSkinModel& model, const cv::Mat& bgr, const cv::Rect& roi, double sigma,
+                  cv::Mat* mask);
+
+/// The loose candidate mask of skin_face_model's exploration (CV_8U 0/255, the whole image):
+/// hue in [0, hue_max_deg), S >= sat_min, V >= val_min; far wider than any one person's skin,
+/// so only a face detection turns a blob of it into a head.
+void SkinCandidateMask(const cv::Mat& bgr, double hue_max_deg, double sat_min, double val_min,
+                       cv::Mat* mask);
 
 /// The exposure of a CV_8UC3 BGR image: the 95th percentile of max(B, G, R) over every fourth
 /// pixel of every fourth row.

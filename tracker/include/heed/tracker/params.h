@@ -196,6 +196,21 @@ struct TrackerParams {
   double skin_exposure_ref = 200.0;
   double skin_val_min = 30.0;
 
+  /// A skin model per person (channels.h, FaceSkinModel): when a face is detected on a head
+  /// whose face pixels the fixed bounds mostly reject (very light or very dark skin), the head
+  /// learns the face's colour (chromaticity mean and spread, brightness range) and its J uses
+  /// the union of the fixed mask and that model. The exploration, where the fixed bounds form no
+  /// head, tries the face detector on head-shaped blobs of a loose candidate mask (hue in
+  /// [0, skin_candidate_hue_max_deg), S >= skin_candidate_sat_min, V >= skin_candidate_val_min)
+  /// at depth, at most once per skin_model_seed_interval_s, and a face found there creates the
+  /// head with its model. skin_model_sigma bounds the chromaticity's Mahalanobis distance.
+  bool skin_face_model = true;
+  double skin_model_sigma = 3.0;
+  double skin_model_seed_interval_s = 0.2;
+  double skin_candidate_hue_max_deg = 70.0;
+  double skin_candidate_sat_min = 8.0;
+  double skin_candidate_val_min = 15.0;
+
   /// Search (search.h): when no head state is in the view (nobody found yet, or the head
   /// followed left the view), the pan/tilt looks where the last head seen went (its last
   /// position carried on along its velocity for search_lookahead_s, a sighting at most
@@ -206,13 +221,23 @@ struct TrackerParams {
   /// first. While searching the exploration scans search_explore_depths_per_step depths per
   /// step. A head state found by the search is centred until one is tracked. The seed has no
   /// search: the pan/tilt moves only to follow a head state.
-  bool head_search = false;  // off in both profiles for now (tracker/README.md, "Profiles")
+  bool head_search = true;
   double search_pan_max_deg = 60.0;
   double search_tilt_min_deg = -20.0;
   double search_tilt_max_deg = 5.0;
   double search_step_fraction = 0.8;
-  double search_idle_s = 3.0;
+  double search_idle_s = 1.5;
   double search_dwell_s = 0.4;
+  /// The home view (where the last head went, else where the search started) is watched again
+  /// after every search_home_every views of the scan, for search_home_dwell_s; where the last
+  /// head went is watched search_look_dwell_s first. No view is left while at least
+  /// search_motion_pixels of the still image show motion (someone may be walking in), for at
+  /// most search_hold_max_s after arriving there.
+  int search_home_every = 2;
+  double search_home_dwell_s = 1.0;
+  double search_look_dwell_s = 1.5;
+  int search_motion_pixels = 50;
+  double search_hold_max_s = 4.0;
   double search_lookahead_s = 0.7;
   double search_memory_s = 3.0;
   /// What holds the search (a person in the view): a head state in the view with a face or

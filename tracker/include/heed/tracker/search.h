@@ -1,8 +1,13 @@
 #pragma once
 // heed's search behaviour (not in the seed; TrackerParams::head_search): when no head state is in
 // the view, the pan/tilt first looks where the last head seen went (its last position carried on
-// along its velocity), then scans a grid of views inside the pan/tilt limits and the search range,
-// dwelling at each view until the exploration process has scanned every depth there.
+// along its velocity) and watches there, or, with nobody seen, watches the current view; that
+// view is the search's home. Then it scans a grid of views inside the pan/tilt limits and the
+// search range, dwelling at each view until the exploration process has scanned every depth
+// there, and comes back to watch the home view after every search_home_every views (people who
+// left the view mostly come back where they left it, or walk into it). While the view shows
+// activity (motion in the still image: someone may be walking in), no view is left, for at most
+// search_hold_max_s.
 //
 // Views of the scan: a grid of pan stops at 0, +-s, +-2s, ... within [-search_pan_max,
 // +search_pan_max] and the unit's limits, s at most search_step_fraction of the horizontal field
@@ -61,6 +66,7 @@ class HeadSearch {
     kWait,  ///< nobody in the view yet: looking at the current view for search_idle_s
     kLook,  ///< turning to, then dwelling at, where the last head seen went
     kScan,  ///< the scan's views in turn
+    kHome,  ///< back at the home view, watching it for search_home_dwell_s
   };
 
   HeadSearch(const TrackerParams& params, const PanTiltLimits& limits);
@@ -71,11 +77,14 @@ class HeadSearch {
   /// newer than the last one looked for (nullopt otherwise), and `went_pan_direction` its
   /// direction from the current pan (its sign orders the scan that follows). `explored` is the
   /// number of depths the exploration scanned this step and `depth_cycle` how many make one
-  /// full cycle. Returns the command to issue, or nullopt to leave the controlling process's.
+  /// full cycle. `activity`: the still view shows motion (a view is not left while it does, for
+  /// at most search_hold_max_s). Returns the command to issue, or nullopt to leave the
+  /// controlling process's.
   std::optional<PanTiltCommand> Step(double t_s, const PanTiltState& pantilt,
                                      const CameraModel& camera, bool someone_in_view,
                                      const std::optional<PanTiltAngles>& went_to,
-                                     double went_pan_direction, int explored, int depth_cycle);
+                                     double went_pan_direction, int explored, int depth_cycle,
+                                     bool activity = false);
 
   Phase phase() const { return phase_; }
   /// Searching (wait, look or scan): the exploration may scan more depths per step.
@@ -84,12 +93,16 @@ class HeadSearch {
   bool Found() const { return found_; }
   const std::vector<PanTiltAngles>& views() const { return views_; }
   std::size_t view_index() const { return index_; }
+  /// The view the search comes back to (where the last head went, or where it started).
+  const PanTiltAngles& home() const { return home_; }
 
  private:
   void StartScan(const PanTiltAngles& from, double pan_direction, double t_s);
+  void NextView(double t_s);
   void Aim(const PanTiltAngles& target, double t_s);
   void Arrive(double t_s, const PanTiltState& pantilt, int explored);
   bool Dwelt(double t_s, double dwell_s) const;
+  void Advance(double t_s, const PanTiltState& pantilt, int explored);
 
   TrackerParams params_;
   SearchRange range_;
@@ -107,6 +120,9 @@ class HeadSearch {
   CameraModel grid_camera_;
   bool grid_valid_ = false;
   std::size_t index_ = 0;
+  PanTiltAngles home_;
+  int since_home_ = 0;  ///< views visited since the home view was last watched
+  bool activity_ = false;
   double last_active_s_ = -1e300;
 };
 

@@ -1,0 +1,152 @@
+// heed's skin_face_model (channels.h, FaceSkinModel): a skin model learned from a detected face,
+// so a head forms and is tracked across the simulator's skin-tone range (the Monk scale, 1 very
+// light to 10 very dark), where the fixed HSV bounds reject both ends, without turning
+// skin-coloured floors or shirts into heads.
+#include <cmath>
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include "heed/tracker/channels.h"
+#include "heed/tracker/geometry.h"
+#include "heed/tracker/head_state.h"
+#include "heed/tracker/tracker.h"
+#include "synthetic_scene.h"
+
+namespace heed {
+namespace {
+
+using testing::DepthSource;
+
+// The Monk Skin Tone Scale's swatches (scenes/src/scenario.cc), as BGR.
+cv::Vec3b MonkBgr(int tone) {
+  static constexpr unsigned kHex[10] = {0xf6ede4, 0xf3e7db, 0xf7ead0, 0xeadaba, 0xd7bd96,
+                                        0xa07e56, 0x825c43, 0x604134, 0x3a312a, 0x292420};
+  const unsigned h = kHex[tone - 1];
+  return cv::Vec3b(h & 0xff, (h >> 8) & 0xff, (h >> 16) & 0xff);
+}
+
+TrackerParams Heed() {
+  TrackerParams p;
+  p.head_search = false;  // the pan/tilt stays: only the skin is under test
+  return p;
+}
+TrackerParams WithoutModel() {
+  TrackerParams p = Heed();
+  p.skin_face_model = false;
+  return p;
+}
+
+const Eigen::Vector3d kHead(0, -100, 1800);
+
+testing::Scene Person(const cv::Vec3b& skin) {
+  testing::Scene scene;
+  scene.background_z_mm = 3500;
+  testing::SceneHead h;
+  h.centre_mm = kHead;
+  h.bgr = skin;
+  h.body = true;
+  scene.heads.push_back(h);
+  return scene;
+}
+
+// Frames of the still scene (the image scaled by `light`), the face known where `face` is
+// true. Returns the frames at the end at which a head state lies within 150 mm of the head.
+struct SkinRun {
+  bool tracked_at_end = false;
+  int heads_at_end = 0;
+  int frames_tracked = 0;
+};
+SkinRun RunStill(const TrackerParams& p, const testing::Scene& scene, double light, bool face,
+                 int frames = 45) {
+  Tracker tracker(p, RigGeometry());
+  const CameraModel cam;
+  SkinRun r;
+  for (int i = 0; i < frames; ++i) {
+    StereoFrame f = testing::MakeFrame(cam, scene, i / 15.0, DepthSource::kDepth);
+    if (light != 1.0) f.left_bgr.convertTo(f.left_bgr, CV_8UC3, light);
+    f.known_faces = std::vector<KnownFace>{};
+    if (face) f.known_faces->push_back({*FaceRect(cam, kHead, 140, 168)});
+    const TrackerOutput out = tracker.Step(f);
+    bool near = false;
+    for (const HeadReport& h : out.heads)
+      if ((h.p_LoH_L_mm - kHead).norm() < 150) near = true;
+    r.tracked_at_end = near;
+    r.heads_at_end = static_cast<int>(out.heads.size());
+    if (near) ++r.frames_tracked;
+  }
+  return r;
+}
+
+TEST(FaceSkinModel, LearnedFromAFaceCoversItAcrossTonesAndLight) {
+  const CameraModel cam;
+  const cv::Rect face = *FaceRect(cam, kHead, 140, 168);
+  const cv::Rect inner = *FaceRect(cam, kHead, 100, 120);  // inside the head's ellipse
+  for (int tone = 1; tone <= 10; ++tone) {
+    for (double light : {1.0, 0.5}) {
+      StereoFrame f = testing::MakeFrame(cam, Person(MonkBgr(tone)), 0.0, DepthSource::kDepth);
+      f.left_bgr.convertTo(f.left_bgr, CV_8UC3, light);
+      const auto m = LearnFaceSkinModel(f.left_bgr, face);
+      ASSERT_TRUE(m) << "tone " << tone;
+      cv::Mat mask;
+      FaceSkinMask(*m, f.left_bgr, cv::Rect(0, 0, cam.width_px, cam.height_px), 3.0, &mask);
+      const double on_face = cv::countNonZero(mask(inner)) / static_cast<double>(inner.area());
+      // The grey textured wall and the blue shirt: columns left of the person.
+      const cv::Rect wall(0, 0, 60, cam.height_px);
+      const double on_wall = cv::countNonZero(mask(wall)) / static_cast<double>(wall.area());
+      std::printf("tone %d light %.1f: model %.2f of the face, %.3f of the wall\n", tone, light,
+                  on_face, on_wall);
+      EXPECT_GT(on_face, 0.8) << "tone " << tone << " light " << light;
+      // Tones 4-8 stand clear of a grey wall in chromaticity. The palest and darkest lie within
+      // the sensor noise of grey (tone 1: S 19; tone 9: S 70 at V 58), so the model also takes
+      // grey pixels there (measured 0.14-0.73 of this wall); J keeps only those at the head's
+      // depth, and a wall the head stands before is not at it.
+      if (tone >= 4 && tone <= 8) {
+        EXPECT_LT(on_wall, 0.02) << "tone " << tone << " light " << light;
+      }
+    }
+  }
+}
+
+TEST(FaceSkinModel, AHeadFormsAndIsTrackedAtEverySkinTone) {
+  int without = 0;
+  for (int tone = 1; tone <= 10; ++tone) {
+    const SkinRun heed = RunStill(Heed(), Person(MonkBgr(tone)), 1.0, true);
+    const SkinRun seed_bounds = RunStill(WithoutModel(), Person(MonkBgr(tone)), 1.0, true);
+    std::printf("tone %d: tracked %d of 45 frames (fixed bounds only: %d)\n", tone,
+                heed.frames_tracked, seed_bounds.frames_tracked);
+    EXPECT_TRUE(heed.tracked_at_end) << "tone " << tone;
+    EXPECT_GE(heed.frames_tracked, 30) << "tone " << tone;
+    if (seed_bounds.tracked_at_end) ++without;
+  }
+  // The fixed bounds reject very light (S < 65: tones 1-4) and very dark (V < 89: 9-10) skin.
+  EXPECT_LE(without, 4);
+}
+
+TEST(FaceSkinModel, AHeadFormsInDimLight) {
+  for (int tone : {1, 3, 5, 7, 9}) {
+    const SkinRun heed = RunStill(Heed(), Person(MonkBgr(tone)), 0.4, true);
+    std::printf("tone %d at 40 %% light: tracked %d of 45 frames\n", tone, heed.frames_tracked);
+    EXPECT_TRUE(heed.tracked_at_end) << "tone " << tone;
+  }
+}
+
+TEST(FaceSkinModel, SkinColouredFloorsAndShirtsWithoutAFaceMakeNoHead) {
+  // Without a face nothing seeds a model: the heads are those of the fixed bounds alone.
+  testing::Scene floor;
+  floor.background_z_mm = 3500;
+  floor.floor = testing::SceneFloor();
+  testing::Scene shirt = Person(MonkBgr(9));
+  shirt.heads[0].torso_bgr = MonkBgr(9);  // a dark skin-coloured shirt under a dark face
+  for (const testing::Scene* s : {&floor, &shirt}) {
+    const SkinRun heed = RunStill(Heed(), *s, 1.0, false);
+    const SkinRun fixed = RunStill(WithoutModel(), *s, 1.0, false);
+    EXPECT_EQ(heed.heads_at_end, fixed.heads_at_end);
+  }
+  // Tone 9 in a tone-9 shirt with the face known: the head is tracked, on the head.
+  const SkinRun dark = RunStill(Heed(), shirt, 1.0, true);
+  EXPECT_TRUE(dark.tracked_at_end);
+}
+
+}  // namespace
+}  // namespace heed
