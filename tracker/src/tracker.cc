@@ -138,6 +138,7 @@ struct Tracker::Impl {
     double t_s = 0.0;
   };
   std::vector<DullDir> dull_dirs;  // where head states showed neither face nor motion
+  double young_hold_s = 0.0;       // how long only young head states have held the search
 
   // The previous frame.
   bool have_prev = false;
@@ -186,7 +187,7 @@ struct Tracker::Impl {
   int SeedFromFace(double r, const ExploreTemplate& t);
   void LearnSkin(HeadState* h, const cv::Rect& face);
   void Control(TrackerOutput* out, int* removed);
-  void Search(TrackerOutput* out, int explored);
+  void Search(TrackerOutput* out, int explored, double dt_s);
   TrackerOutput Step(const StereoFrame& f);
 };
 
@@ -631,7 +632,7 @@ void Tracker::Impl::Control(TrackerOutput* out, int* removed) {
 
 // head_search (search.h): when no head state is in the view, the search's command replaces the
 // controlling process's; the first head it finds is centred until a head is tracked.
-void Tracker::Impl::Search(TrackerOutput* out, int explored) {
+void Tracker::Impl::Search(TrackerOutput* out, int explored, double dt_s) {
   const TrackerParams& p = params;
   const double t = frame->timestamp_s;
   const Eigen::Isometry3d X = X_PL(rig, frame->pantilt.pan_rad, frame->pantilt.tilt_rad);
@@ -659,22 +660,34 @@ void Tracker::Impl::Search(TrackerOutput* out, int explored) {
   }
   // A young head state being measured is someone (its first face tries), unless it is where a
   // patch was; there it is only activity.
+  // Young head states hold the search for at most search_hold_max_s in a row (the exploration
+  // can find a new patch every few frames); then only a face or motion does.
   auto person = [&](const HeadState& h) {
-    return sighted(h) || (h.updated && h.age_s <= p.search_grace_s && !dull(h));
+    return sighted(h) || (h.updated && h.age_s <= p.search_grace_s && !dull(h) &&
+                          young_hold_s <= p.search_hold_max_s);
   };
   const HeadState* seen = nullptr;  // the tracked head if measured this step, else the first
   const HeadState* first_in_view = nullptr;
   bool young_in_view = false;
+  bool sighted_in_view = false;
   for (const HeadState& h : heads) {
     if (!person(h)) {
       young_in_view = young_in_view || (h.in_view && h.updated && h.age_s <= p.search_grace_s);
       continue;
     }
-    if (h.in_view && !first_in_view) first_in_view = &h;
+    // In the view: predicted inside the image and measured lately (a state that stopped being
+    // measured is where the head was, not where it is).
+    const bool here = h.in_view && (h.updated || h.invisible_s <= p.search_grace_s);
+    if (here && !first_in_view) first_in_view = &h;
+    sighted_in_view = sighted_in_view || (here && sighted(h));
     if (h.updated && sighted(h) && (!seen || (out->tracked_id && h.id == *out->tracked_id)))
       seen = &h;
   }
   const bool in_view = first_in_view != nullptr;
+  if (sighted_in_view)
+    young_hold_s = 0.0;
+  else if (in_view)
+    young_hold_s += dt_s;
   if (seen) last_seen = Sighting{X * seen->T_mm, X.linear() * seen->V_mm_s, t};
   std::optional<PanTiltAngles> went_to;
   double went_direction = 0.0;
@@ -709,6 +722,7 @@ void Tracker::Impl::Search(TrackerOutput* out, int explored) {
   if (command) {
     out->command = *command;
     centre_found = false;
+    young_hold_s = 0.0;  // on to another view
     return;
   }
   if (search.Found()) centre_found = true;
@@ -766,7 +780,7 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
                                    [&](const HeadState& h) { return h.id == it->first; });
     it = alive ? std::next(it) : skin_models.erase(it);
   }
-  if (params.head_search) Search(&out, explored);
+  if (params.head_search) Search(&out, explored, dt_s);
   out.removed_heads = removed;
   out.horopter_offset_px = offset_used;
 

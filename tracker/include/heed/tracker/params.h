@@ -238,7 +238,7 @@ struct TrackerParams {
   double search_look_dwell_s = 1.5;
   int search_motion_pixels = 50;
   double search_hold_max_s = 4.0;
-  double search_lookahead_s = 0.7;
+  double search_lookahead_s = 1.0;
   double search_memory_s = 3.0;
   /// What holds the search (a person in the view): a head state in the view with a face or
   /// motion within search_evidence_s, or younger than search_grace_s.
