@@ -180,6 +180,7 @@ struct Tracker::Impl {
   void ValidateFrame(const StereoFrame& f) const;
   void ComputeChannels(const StereoFrame& f);
   void UpdateHead(HeadState* h, double dt_s);
+  cv::Mat HeadJ(const HeadState& h, const cv::Rect& J_rect, double z_mm) const;
   bool ReseatAtFaceDepth(HeadState* h, const cv::Rect& F, const cv::Rect& B, double predicted_z_mm);
   int Explore(double depth_mm);
   void AddHead(const Eigen::Vector3d& T);
@@ -319,6 +320,23 @@ bool Tracker::Impl::ReseatAtFaceDepth(HeadState* h, const cv::Rect& F, const cv:
   return true;
 }
 
+// seed 2.2.2: J = C_m AND filter(D, T'_z - d, T'_z + d) over J_rect; skin_face_model: C_m or
+// this person's skin model.
+cv::Mat Tracker::Impl::HeadJ(const HeadState& h, const cv::Rect& J_rect, double z_mm) const {
+  const TrackerParams& p = params;
+  cv::Mat J = FilterDepth(depth, J_rect, z_mm - p.skin_depth_band_mm, z_mm + p.skin_depth_band_mm);
+  const auto model = skin_models.find(h.id);
+  if (model != skin_models.end()) {
+    cv::Mat own;
+    FaceSkinMask(model->second, frame->left_bgr, J_rect, p.skin_model_sigma, &own);
+    cv::bitwise_or(own, skin_mask(J_rect), own);
+    cv::bitwise_and(J, own, J);
+  } else {
+    cv::bitwise_and(J, skin_mask(J_rect), J);
+  }
+  return J;
+}
+
 void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   const TrackerParams& p = params;
   h->updated = h->face_tried = h->face_found = false;
@@ -357,18 +375,7 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
                      camera.width_px, camera.height_px)
           : S_rect;
   EnsureDepth(J_rect);
-  cv::Mat J =
-      FilterDepth(depth, J_rect, T1.z() - p.skin_depth_band_mm, T1.z() + p.skin_depth_band_mm);
-  const auto model = skin_models.find(h->id);
-  if (model != skin_models.end()) {
-    // skin_face_model: this person's skin, besides the fixed bounds.
-    cv::Mat own;
-    FaceSkinMask(model->second, frame->left_bgr, J_rect, p.skin_model_sigma, &own);
-    cv::bitwise_or(own, skin_mask(J_rect), own);
-    cv::bitwise_and(J, own, J);
-  } else {
-    cv::bitwise_and(J, skin_mask(J_rect), J);
-  }
+  cv::Mat J = HeadJ(*h, J_rect, T1.z());
 
   std::optional<cv::Rect> F;
   if (h->since_face_try_s >= p.face_try_interval_s) {
