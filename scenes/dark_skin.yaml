@@ -13,9 +13,11 @@ people:
       - {at_s: 0, do: walk_to, target_m: [2.0, -0.1], speed_m_s: 0.8}
       - {at_s: 2, do: face_robot}
     intent: [[2.5, 12]]
-# Thresholds: what the heed profile should meet. Measured today (heed profile, five seeds): no head
-# state ever forms on the face (3D IDF1 0 and interest F1 0 on every seed).
+# Thresholds: what the heed profile should meet. Without skin_face_model no head state ever forms
+# on the face (3D IDF1 0 and interest F1 0 on every seed); with it (heed profile, five seeds) 3D
+# IDF1 0.93, interest F1 0.98, attended 0.27 s after the intent starts (medians; seed 5: 0.87,
+# 0.81, 2.4 s).
 expect:
-  - {metric: tracking_3d.identity.idf1, op: ">=", value: 0.9, known_failure: "the skin bounds (V >= 89) reject a tone-9 face: no head state forms (IDF1 0 on 5 of 5 seeds)"}
-  - {metric: interest.f1, op: ">=", value: 0.9, known_failure: "the skin bounds reject a tone-9 face: never tracked, never interested (F1 0 on 5 of 5 seeds)"}
-  - {metric: attended_after_s, person: 1, during_s: [2.5, 12], op: "<=", value: 1.5, known_failure: "the skin bounds reject a tone-9 face: never attended (0 of 5 seeds)"}
+  - {metric: tracking_3d.identity.idf1, op: ">=", value: 0.9}
+  - {metric: interest.f1, op: ">=", value: 0.9}
+  - {metric: attended_after_s, person: 1, during_s: [2.5, 12], op: "<=", value: 1.5}
