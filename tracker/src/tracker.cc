@@ -138,6 +138,7 @@ struct Tracker::Impl {
     double t_s = 0.0;
   };
   std::vector<DullDir> dull_dirs;  // where head states showed neither face nor motion
+  double young_hold_s = 0.0;       // how long only young head states have held the search
 
   // The previous frame.
   bool have_prev = false;
@@ -179,6 +180,7 @@ struct Tracker::Impl {
   void ValidateFrame(const StereoFrame& f) const;
   void ComputeChannels(const StereoFrame& f);
   void UpdateHead(HeadState* h, double dt_s);
+  cv::Mat HeadJ(const HeadState& h, const cv::Rect& J_rect, double z_mm) const;
   bool ReseatAtFaceDepth(HeadState* h, const cv::Rect& F, const cv::Rect& B, double predicted_z_mm);
   int Explore(double depth_mm);
   void AddHead(const Eigen::Vector3d& T);
@@ -186,7 +188,7 @@ struct Tracker::Impl {
   int SeedFromFace(double r, const ExploreTemplate& t);
   void LearnSkin(HeadState* h, const cv::Rect& face);
   void Control(TrackerOutput* out, int* removed);
-  void Search(TrackerOutput* out, int explored);
+  void Search(TrackerOutput* out, int explored, double dt_s);
   TrackerOutput Step(const StereoFrame& f);
 };
 
@@ -318,6 +320,23 @@ bool Tracker::Impl::ReseatAtFaceDepth(HeadState* h, const cv::Rect& F, const cv:
   return true;
 }
 
+// seed 2.2.2: J = C_m AND filter(D, T'_z - d, T'_z + d) over J_rect; skin_face_model: C_m or
+// this person's skin model.
+cv::Mat Tracker::Impl::HeadJ(const HeadState& h, const cv::Rect& J_rect, double z_mm) const {
+  const TrackerParams& p = params;
+  cv::Mat J = FilterDepth(depth, J_rect, z_mm - p.skin_depth_band_mm, z_mm + p.skin_depth_band_mm);
+  const auto model = skin_models.find(h.id);
+  if (model != skin_models.end()) {
+    cv::Mat own;
+    FaceSkinMask(model->second, frame->left_bgr, J_rect, p.skin_model_sigma, &own);
+    cv::bitwise_or(own, skin_mask(J_rect), own);
+    cv::bitwise_and(J, own, J);
+  } else {
+    cv::bitwise_and(J, skin_mask(J_rect), J);
+  }
+  return J;
+}
+
 void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   const TrackerParams& p = params;
   h->updated = h->face_tried = h->face_found = false;
@@ -356,18 +375,7 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
                      camera.width_px, camera.height_px)
           : S_rect;
   EnsureDepth(J_rect);
-  cv::Mat J =
-      FilterDepth(depth, J_rect, T1.z() - p.skin_depth_band_mm, T1.z() + p.skin_depth_band_mm);
-  const auto model = skin_models.find(h->id);
-  if (model != skin_models.end()) {
-    // skin_face_model: this person's skin, besides the fixed bounds.
-    cv::Mat own;
-    FaceSkinMask(model->second, frame->left_bgr, J_rect, p.skin_model_sigma, &own);
-    cv::bitwise_or(own, skin_mask(J_rect), own);
-    cv::bitwise_and(J, own, J);
-  } else {
-    cv::bitwise_and(J, skin_mask(J_rect), J);
-  }
+  cv::Mat J = HeadJ(*h, J_rect, T1.z());
 
   std::optional<cv::Rect> F;
   if (h->since_face_try_s >= p.face_try_interval_s) {
@@ -631,7 +639,7 @@ void Tracker::Impl::Control(TrackerOutput* out, int* removed) {
 
 // head_search (search.h): when no head state is in the view, the search's command replaces the
 // controlling process's; the first head it finds is centred until a head is tracked.
-void Tracker::Impl::Search(TrackerOutput* out, int explored) {
+void Tracker::Impl::Search(TrackerOutput* out, int explored, double dt_s) {
   const TrackerParams& p = params;
   const double t = frame->timestamp_s;
   const Eigen::Isometry3d X = X_PL(rig, frame->pantilt.pan_rad, frame->pantilt.tilt_rad);
@@ -659,22 +667,34 @@ void Tracker::Impl::Search(TrackerOutput* out, int explored) {
   }
   // A young head state being measured is someone (its first face tries), unless it is where a
   // patch was; there it is only activity.
+  // Young head states hold the search for at most search_hold_max_s in a row (the exploration
+  // can find a new patch every few frames); then only a face or motion does.
   auto person = [&](const HeadState& h) {
-    return sighted(h) || (h.updated && h.age_s <= p.search_grace_s && !dull(h));
+    return sighted(h) || (h.updated && h.age_s <= p.search_grace_s && !dull(h) &&
+                          young_hold_s <= p.search_hold_max_s);
   };
   const HeadState* seen = nullptr;  // the tracked head if measured this step, else the first
   const HeadState* first_in_view = nullptr;
   bool young_in_view = false;
+  bool sighted_in_view = false;
   for (const HeadState& h : heads) {
     if (!person(h)) {
       young_in_view = young_in_view || (h.in_view && h.updated && h.age_s <= p.search_grace_s);
       continue;
     }
-    if (h.in_view && !first_in_view) first_in_view = &h;
+    // In the view: predicted inside the image and measured lately (a state that stopped being
+    // measured is where the head was, not where it is).
+    const bool here = h.in_view && (h.updated || h.invisible_s <= p.search_grace_s);
+    if (here && !first_in_view) first_in_view = &h;
+    sighted_in_view = sighted_in_view || (here && sighted(h));
     if (h.updated && sighted(h) && (!seen || (out->tracked_id && h.id == *out->tracked_id)))
       seen = &h;
   }
   const bool in_view = first_in_view != nullptr;
+  if (sighted_in_view)
+    young_hold_s = 0.0;
+  else if (in_view)
+    young_hold_s += dt_s;
   if (seen) last_seen = Sighting{X * seen->T_mm, X.linear() * seen->V_mm_s, t};
   std::optional<PanTiltAngles> went_to;
   double went_direction = 0.0;
@@ -709,6 +729,7 @@ void Tracker::Impl::Search(TrackerOutput* out, int explored) {
   if (command) {
     out->command = *command;
     centre_found = false;
+    young_hold_s = 0.0;  // on to another view
     return;
   }
   if (search.Found()) centre_found = true;
@@ -766,7 +787,7 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
                                    [&](const HeadState& h) { return h.id == it->first; });
     it = alive ? std::next(it) : skin_models.erase(it);
   }
-  if (params.head_search) Search(&out, explored);
+  if (params.head_search) Search(&out, explored, dt_s);
   out.removed_heads = removed;
   out.horopter_offset_px = offset_used;
 
