@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The README's two commands, and a few more for developers.
 #   tools/dev.sh demo    install what is missing, build, run the default scenario
-#   tools/dev.sh test    install what is missing, build, run the whole test suite (what CI runs)
+#   tools/dev.sh test    install what is missing, build, run the whole test suite (what CI runs);
+#                        with HEED_TEST_SANITIZE=1 then sanitize-ci too
 #   tools/dev.sh sanitize-ci [SECONDS]  the unit tests of the readers of files and device replies
 #                        under clang ASan + UBSan, each fuzz target SECONDS (default 2)
 #   tools/dev.sh sanitize-libs [SECONDS]  the sanitizer step: unit tests of the parsing, image,
@@ -138,11 +139,18 @@ case "$cmd" in
   test)
     tools/setup.sh
     configure_and_build "$build"
-    cd "$build"
-    # The sanitizer step (`sanitize-libs`, README.md "Sanitizers") is a second, clang build that
-    # takes longer than CI's 10-minute budget from a cold cache; run it before merging a change
-    # to image, parsing or device code.
-    exec ctest --output-on-failure -j "$jobs" --timeout 600
+    # The readers' sanitizer step (sanitize-ci, README.md "Sanitizers") is a second, clang build:
+    # about 500 CPU seconds from a cold cache, which with the ordinary build and tests comes to
+    # about CI's 10-minute budget on 2 cores, so it runs only with HEED_TEST_SANITIZE=1 until
+    # measured on the CI machine. Run sanitize-libs before merging image, parsing or device code.
+    if [ "${HEED_TEST_SANITIZE:-0}" != 1 ]; then
+      cd "$build"
+      exec ctest --output-on-failure -j "$jobs" --timeout 600
+    fi
+    status=0
+    (cd "$build" && ctest --output-on-failure -j "$jobs" --timeout 600) || status=1
+    tools/dev.sh sanitize-ci 2 || status=1
+    exit $status
     ;;
   sanitize-ci)
     # The input readers' part of the sanitizer step (README.md, "Sanitizers"): their unit tests
