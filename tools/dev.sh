@@ -54,10 +54,10 @@ configure_sanitize() {
 # seeds (tests/fuzz/corpus/NAME, never written) and a working corpus
 # (build-sanitize/fuzz-corpus/NAME) that grows from run to run; findings land in
 # build-sanitize/fuzz-findings/NAME. The targets are FUZZ_TARGETS (names without fuzz_, in that
-# order) or all. One line per target at the end: executions, wall seconds, result.
+# order) or all. One line per target at the end: executions, wall and CPU seconds, result.
 run_fuzzers() {
   local seconds=$1 niceness=$2 max_runs=${3:-0} summary=() failed=0 name work findings log
-  local result runs names bin started took
+  local result runs names bin started took cpu
   if [ -n "${FUZZ_TARGETS:-}" ]; then
     read -r -a names <<<"$FUZZ_TARGETS"
   else
@@ -72,20 +72,24 @@ run_fuzzers() {
     log=build-sanitize/fuzz-$name.log
     echo "fuzz: $name for ${seconds}s$([ "$max_runs" -gt 0 ] && echo " or $max_runs executions")"
     started=$(date +%s)
-    if ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0 \
+    # The CPU seconds too (bash's time, user + sys): under nice on a busy machine they, not the
+    # wall time, say how much fuzzing a target got.
+    if { TIMEFORMAT='%U %S'; time ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0 \
        UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
        nice -n "$niceness" "$bin" -max_total_time="$seconds" -runs="$((max_runs > 0 ? max_runs : -1))" \
            -timeout=10 -rss_limit_mb=2048 \
            -dict="tests/fuzz/dict/$name.dict" -artifact_prefix="$findings/" -print_final_stats=1 \
-           "$work" "tests/fuzz/corpus/$name" >"$log" 2>&1; then
+           "$work" "tests/fuzz/corpus/$name" >"$log" 2>&1; } 2>"$log.cpu"; then
       result=ok
     else
       result="FINDING (see $log, $findings/)"
       failed=1
     fi
     took=$(($(date +%s) - started))
+    cpu=$(awk '{printf "%.0f", $1 + $2}' "$log.cpu" 2>/dev/null || echo '?')
     runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
-    summary+=("$(printf '%-20s %10s executions in %4ss  %s' "$name" "$runs" "$took" "$result")")
+    summary+=("$(printf '%-20s %10s executions in %4ss (%ss of CPU)  %s' "$name" "$runs" "$took" \
+        "$cpu" "$result")")
   done
   printf '%s\n' "${summary[@]}"
   return $failed
