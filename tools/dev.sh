@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The README's two commands, and a few more for developers.
 #   tools/dev.sh demo    install what is missing, build, run the default scenario
-#   tools/dev.sh test    install what is missing, build, run the whole test suite (what CI runs)
+#   tools/dev.sh test    install what is missing, build, run the whole test suite (what CI runs);
+#                        with HEED_TEST_SANITIZE=1 then sanitize-ci too
 #   tools/dev.sh sanitize-ci [SECONDS]  the unit tests of the readers of files and device replies
 #                        under clang ASan + UBSan, each fuzz target SECONDS (default 2)
 #   tools/dev.sh sanitize-libs [SECONDS]  the sanitizer step: unit tests of the parsing, image,
@@ -53,10 +54,10 @@ configure_sanitize() {
 # seeds (tests/fuzz/corpus/NAME, never written) and a working corpus
 # (build-sanitize/fuzz-corpus/NAME) that grows from run to run; findings land in
 # build-sanitize/fuzz-findings/NAME. The targets are FUZZ_TARGETS (names without fuzz_, in that
-# order) or all. One line per target at the end: executions, wall seconds, result.
+# order) or all. One line per target at the end: executions, wall and CPU seconds, result.
 run_fuzzers() {
   local seconds=$1 niceness=$2 max_runs=${3:-0} summary=() failed=0 name work findings log
-  local result runs names bin started took
+  local result runs names bin started took cpu
   if [ -n "${FUZZ_TARGETS:-}" ]; then
     read -r -a names <<<"$FUZZ_TARGETS"
   else
@@ -71,20 +72,24 @@ run_fuzzers() {
     log=build-sanitize/fuzz-$name.log
     echo "fuzz: $name for ${seconds}s$([ "$max_runs" -gt 0 ] && echo " or $max_runs executions")"
     started=$(date +%s)
-    if ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0 \
+    # The CPU seconds too (bash's time, user + sys): under nice on a busy machine they, not the
+    # wall time, say how much fuzzing a target got.
+    if { TIMEFORMAT='%U %S'; time ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0 \
        UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
        nice -n "$niceness" "$bin" -max_total_time="$seconds" -runs="$((max_runs > 0 ? max_runs : -1))" \
            -timeout=10 -rss_limit_mb=2048 \
            -dict="tests/fuzz/dict/$name.dict" -artifact_prefix="$findings/" -print_final_stats=1 \
-           "$work" "tests/fuzz/corpus/$name" >"$log" 2>&1; then
+           "$work" "tests/fuzz/corpus/$name" >"$log" 2>&1; } 2>"$log.cpu"; then
       result=ok
     else
       result="FINDING (see $log, $findings/)"
       failed=1
     fi
     took=$(($(date +%s) - started))
+    cpu=$(awk '{printf "%.0f", $1 + $2}' "$log.cpu" 2>/dev/null || echo '?')
     runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
-    summary+=("$(printf '%-20s %10s executions in %4ss  %s' "$name" "$runs" "$took" "$result")")
+    summary+=("$(printf '%-20s %10s executions in %4ss (%ss of CPU)  %s' "$name" "$runs" "$took" \
+        "$cpu" "$result")")
   done
   printf '%s\n' "${summary[@]}"
   return $failed
@@ -138,11 +143,18 @@ case "$cmd" in
   test)
     tools/setup.sh
     configure_and_build "$build"
-    cd "$build"
-    # The sanitizer step (`sanitize-libs`, README.md "Sanitizers") is a second, clang build that
-    # takes longer than CI's 10-minute budget from a cold cache; run it before merging a change
-    # to image, parsing or device code.
-    exec ctest --output-on-failure -j "$jobs" --timeout 600
+    # The readers' sanitizer step (sanitize-ci, README.md "Sanitizers") is a second, clang build:
+    # about 500 CPU seconds from a cold cache, which with the ordinary build and tests comes to
+    # about CI's 10-minute budget on 2 cores, so it runs only with HEED_TEST_SANITIZE=1 until
+    # measured on the CI machine. Run sanitize-libs before merging image, parsing or device code.
+    if [ "${HEED_TEST_SANITIZE:-0}" != 1 ]; then
+      cd "$build"
+      exec ctest --output-on-failure -j "$jobs" --timeout 600
+    fi
+    status=0
+    (cd "$build" && ctest --output-on-failure -j "$jobs" --timeout 600) || status=1
+    tools/dev.sh sanitize-ci 2 || status=1
+    exit $status
     ;;
   sanitize-ci)
     # The input readers' part of the sanitizer step (README.md, "Sanitizers"): their unit tests
