@@ -159,17 +159,17 @@ TEST(HeedProfile, InterestRestsOnAccumulatedEvidence) {
   EXPECT_LE(heed, 1.0);
 }
 
-// A head approaching at 600 mm/s stops at 1.8 m and faces the robot: the time until it is
-// interested. Per-second forgetting gives about the same latency at 15 and 30 Hz (measured 0.90 s
-// and 0.87 s with tau_v_s = 0.25 s; 1.03 s at both with 0.3 s); the seed's per-frame alpha_v needs
-// far longer at 15 Hz.
-double StopLatency(const TrackerParams& p, double dt) {
+// A head approaching at `speed` mm/s stops at 1.8 m and faces the robot: the time until it is
+// interested. Per-second forgetting gives about the same latency at 15 and 30 Hz; with tau_v_s =
+// 0.3 s V-hat alone needs 1.03 s at both, and stop_detector tells the stop from the last 0.6 s of
+// positions. The seed's per-frame alpha_v needs far longer at 15 Hz.
+double StopLatency(const TrackerParams& p, double dt, double speed_mm_s = 600) {
   Tracker tracker(p, RigGeometry());
   const CameraModel cam;
   const double stop_s = 1.5;
   for (int i = 0; i * dt < 6.0; ++i) {
     const double t = i * dt;
-    const Eigen::Vector3d head(0, -100, 1800 + 600 * std::max(0.0, stop_s - t));
+    const Eigen::Vector3d head(0, -100, 1800 + speed_mm_s * std::max(0.0, stop_s - t));
     const testing::Scene scene = StandingPerson(head, false);
     StereoFrame f = testing::MakeFrame(cam, scene, t, DepthSource::kDepth);
     f.known_faces = std::vector<KnownFace>{{*FaceRect(cam, head, 140, 168)}};
@@ -188,6 +188,77 @@ TEST(HeedProfile, ForgettingPerSecondIsTheSameAt15And30Hz) {
   EXPECT_NEAR(heed15, heed30, 0.2);
   const double seed15 = StopLatency(Seed(), 1 / 15.0);
   EXPECT_GT(seed15, heed15);
+}
+
+// stop_detector: the stop is told by the recent positions, not by V-hat's forgetting. Without it
+// (tau_v_s 0.3 s) V-hat needs over 1 s after a walk at 600 mm/s, and longer after a faster one;
+// with it the latency is about the window, whatever the speed before.
+TEST(HeedProfile, StopDetectorTellsAStopWithinTheWindow) {
+  TrackerParams off = Heed();
+  off.stop_detector = false;
+  for (double dt : {1 / 15.0, 1 / 30.0}) {
+    const double with = StopLatency(Heed(), dt);
+    const double without = StopLatency(off, dt);
+    const double fast_with = StopLatency(Heed(), dt, 1200);
+    const double fast_without = StopLatency(off, dt, 1200);
+    std::printf(
+        "dt %.3f: stop to interest %.2f s (off %.2f s); after 1.2 m/s %.2f s (off %.2f s)\n", dt,
+        with, without, fast_with, fast_without);
+    EXPECT_GT(without, 1.0);
+    EXPECT_GT(fast_without, without);
+    EXPECT_LE(with, Heed().stop_window_s + 0.2);
+    EXPECT_LE(fast_with, Heed().stop_window_s + 0.2);
+    EXPECT_GE(with, 0.5 * Heed().stop_window_s);  // the window is waited for
+  }
+}
+
+// A head that keeps walking slowly towards the camera (100 mm/s, five times eta_front) is never
+// still in the window, so the detector never lets V-hat re-settle: never interested.
+TEST(HeedProfile, StopDetectorDoesNotStopASlowWalker) {
+  Tracker tracker(Heed(), RigGeometry());
+  const CameraModel cam;
+  const double dt = 1 / 15.0;
+  int interested = 0;
+  for (int i = 0; i * dt < 6.0; ++i) {
+    const double t = i * dt;
+    const Eigen::Vector3d head(0, -100, 2600 - 100 * t);
+    StereoFrame f = testing::MakeFrame(cam, StandingPerson(head, false), t, DepthSource::kDepth);
+    f.known_faces = std::vector<KnownFace>{{*FaceRect(cam, head, 140, 168)}};
+    if (tracker.Step(f).interested_id) ++interested;
+  }
+  EXPECT_EQ(interested, 0);
+}
+
+// interest_face_hold: a person standing still shows no face for 2 s (turned to someone else),
+// then a face from 2 s for `face_s` seconds, then none again: the seconds of interest.
+double InterestAfterFaceFor(const TrackerParams& p, double face_s) {
+  Tracker tracker(p, RigGeometry());
+  const CameraModel cam;
+  const Eigen::Vector3d head(0, -100, 1800);
+  const testing::Scene scene = StandingPerson(head, false);
+  const double dt = 1 / 15.0;
+  double interested_s = 0;
+  for (int i = 0; i * dt < 6.0; ++i) {
+    const double t = i * dt;
+    StereoFrame f = testing::MakeFrame(cam, scene, t, DepthSource::kDepth);
+    f.known_faces = std::vector<KnownFace>{};
+    if (t >= 2.0 && t < 2.0 + face_s) f.known_faces->push_back({*FaceRect(cam, head, 140, 168)});
+    if (tracker.Step(f).interested_id) interested_s += dt;
+  }
+  return interested_s;
+}
+
+TEST(HeedProfile, InterestFaceHoldIgnoresAGlance) {
+  TrackerParams no_hold = Heed();
+  no_hold.interest_face_hold = false;
+  const double glance = InterestAfterFaceFor(Heed(), 0.6);
+  const double glance_no_hold = InterestAfterFaceFor(no_hold, 0.6);
+  const double look = InterestAfterFaceFor(Heed(), 2.0);
+  std::printf("glance 0.6 s: %.2f s of interest (hold off: %.2f s); look 2 s: %.2f s\n", glance,
+              glance_no_hold, look);
+  EXPECT_EQ(glance, 0.0);
+  EXPECT_GT(glance_no_hold, 0.3);
+  EXPECT_GT(look, 1.0);
 }
 
 // face_size_depth: a head state at 1.8 m whose detected face has the width of a face at 2.8 m

@@ -91,6 +91,118 @@ TEST(Interest, HeedAsksForAMinimumAgeToGainButNotToKeep) {
   EXPECT_TRUE(MeetsInterest(h, p, false));
 }
 
+// interest_face_current and interest_face_hold: gaining the status needs a face at the last try
+// and a run of faces interest_face_hold_s long; keeping it does not.
+TEST(Interest, GainingNeedsAFaceNowAndHeld) {
+  const TrackerParams p;  // heed
+  ASSERT_TRUE(p.interest_face_current && p.interest_face_hold);
+  HeadState h = Head(1, {0, 0, 0}, 0.9);
+  h.age_s = 5.0;
+  h.frontal_at_last_try = true;
+  h.face_run_s = p.interest_face_hold_s;
+  EXPECT_TRUE(MayGainInterest(h, p));
+  EXPECT_EQ(SelectHeads({&h}, std::nullopt, p).interested_id, 1);
+  // f-hat still remembers faces, but the last try found none (the face turned away).
+  HeadState away = h;
+  away.frontal_at_last_try = false;
+  EXPECT_FALSE(MayGainInterest(away, p));
+  EXPECT_FALSE(SelectHeads({&away}, std::nullopt, p).interested_id.has_value());
+  EXPECT_EQ(SelectHeads({&away}, 1, p).interested_id, 1);  // the holder keeps it
+  // A glance: faces for less than interest_face_hold_s.
+  HeadState glance = h;
+  glance.face_run_s = p.interest_face_hold_s - 0.3;
+  EXPECT_FALSE(MayGainInterest(glance, p));
+  EXPECT_FALSE(SelectHeads({&glance}, std::nullopt, p).interested_id.has_value());
+  // Each switch alone, and the seed profile without either.
+  TrackerParams no_hold = p;
+  no_hold.interest_face_hold = false;
+  EXPECT_TRUE(MayGainInterest(glance, no_hold));
+  EXPECT_FALSE(MayGainInterest(away, no_hold));
+  TrackerParams no_current = p;
+  no_current.interest_face_current = false;
+  EXPECT_TRUE(MayGainInterest(away, no_current));
+  EXPECT_TRUE(MayGainInterest(away, kSeed) && MayGainInterest(glance, kSeed));
+}
+
+// stop_detector: the robust velocity of the recent positions, and V-hat re-settling to it.
+// `walk_frames` frames at v_walk, then `still_frames` at v_after, at 15 Hz unless dt says.
+RecentPositions Track(const Eigen::Vector3d& v_walk, int walk_frames,
+                      const Eigen::Vector3d& v_after, int still_frames, double window_s,
+                      double dt = 1 / 15.0) {
+  RecentPositions r;
+  Eigen::Vector3d T(0, -100, 1800);
+  for (int i = 0; i < walk_frames + still_frames; ++i) {
+    if (i > 0) T += dt * (i <= walk_frames ? v_walk : v_after);
+    r.Add(i * dt, T, 2 * window_s);
+  }
+  return r;
+}
+
+TEST(StopDetector, RobustVelocityOfTheRecentPositions) {
+  const Eigen::Vector3d walk(0, 0, -600), still(0, 0, 0);
+  // Walking at 600 mm/s towards the camera: the window's velocity is the walk's.
+  const RecentPositions w = Track(walk, 40, still, 0, 1.0);
+  EXPECT_NEAR(w.samples.back().t_s - w.samples.front().t_s, 2.0, 1e-9);
+  const double end = w.samples.back().t_s;
+  const auto v = w.RobustVelocity(end, 1.0);
+  ASSERT_TRUE(v.has_value());
+  EXPECT_NEAR(v->z(), -600, 1e-6);
+  EXPECT_NEAR(v->x(), 0, 1e-9);
+  // Too little history for the window: no velocity.
+  const RecentPositions shortr = Track(still, 0, still, 5, 1.0);
+  EXPECT_FALSE(shortr.RobustVelocity(shortr.samples.back().t_s, 1.0).has_value());
+  // Walked, then still for 1 s: the last window is still, the one before it moving.
+  const RecentPositions stop = Track(walk, 20, still, 16, 1.0);
+  const double t = stop.samples.back().t_s;
+  EXPECT_LT(stop.RobustVelocity(t, 1.0)->norm(), 1e-9);
+  EXPECT_LT(stop.RobustVelocity(t - 1.0, 1.0)->z(), -300);
+  EXPECT_LT(stop.VelocitySinceOldest(t, 1.0)->z(), -200);  // came from 600 mm further
+  EXPECT_FALSE(shortr.VelocitySinceOldest(shortr.samples.back().t_s, 1.0).has_value());
+  // Still, with one position thrown 80 mm up (a face relocation) in the later half: the medians
+  // ignore it.
+  RecentPositions jump = Track(still, 0, still, 31, 1.0);
+  jump.samples[jump.samples.size() - 2].T_mm.y() -= 80;
+  EXPECT_LT(jump.RobustVelocity(jump.samples.back().t_s, 1.0)->norm(), 1e-9);
+  // The same at 30 Hz: the window is in seconds.
+  const RecentPositions w30 = Track(walk, 80, still, 0, 1.0, 1 / 30.0);
+  EXPECT_NEAR(w30.RobustVelocity(w30.samples.back().t_s, 1.0)->z(), -600, 1e-6);
+}
+
+TEST(StopDetector, VHatResettlesOnlyAfterAWalkThenStill) {
+  const TrackerParams p;  // heed: stop_detector on
+  ASSERT_TRUE(p.stop_detector);
+  const double w = p.stop_window_s;
+  const int n = static_cast<int>(w * 15) + 2;  // frames at 15 Hz over one window
+  const Eigen::Vector3d walk(0, 0, -600), still(0, 0, 0);
+  // V-hat still remembers a walk at 300 mm/s; walked, then still for a window: re-settled.
+  HeadState h = Head(1, {0, 0, -300}, 0.9);
+  h.recent = Track(walk, n, still, n, w);
+  EXPECT_TRUE(ResettleIfStopped(&h, p));
+  EXPECT_LT(h.VHat().norm(), 1e-9);
+  // Still slowly moving (30 mm/s towards the camera, over eta_front): V-hat is kept.
+  HeadState m = Head(2, {0, 0, -300}, 0.9);
+  m.recent = Track(walk, n, {0, 0, -30}, n, w);
+  EXPECT_FALSE(ResettleIfStopped(&m, p));
+  EXPECT_NEAR(m.VHat().z(), -300, 1e-9);
+  // Sideways at 60 mm/s after the walk (over eta_lat): kept.
+  HeadState l = Head(3, {0, 0, -300}, 0.9);
+  l.recent = Track(walk, n, {60, 0, 0}, n, w);
+  EXPECT_FALSE(ResettleIfStopped(&l, p));
+  // No walk before (a head that stood and swayed: V-hat high from the sway): kept.
+  HeadState s = Head(4, {0, 0, -300}, 0.9);
+  s.recent = Track(still, n, still, n, w);
+  EXPECT_FALSE(ResettleIfStopped(&s, p));
+  // A V-hat already within the bounds is left as it is (its own average, not the window's).
+  HeadState q = Head(5, {0, 0, 5}, 0.9);
+  q.recent = Track(walk, n, {0, 0, 10}, n, w);
+  EXPECT_FALSE(ResettleIfStopped(&q, p));
+  EXPECT_NEAR(q.VHat().z(), 5, 1e-9);
+  // Stopped for less than the window: kept.
+  HeadState y = Head(6, {0, 0, -300}, 0.9);
+  y.recent = Track(walk, n, still, n / 2, w);
+  EXPECT_FALSE(ResettleIfStopped(&y, p));
+}
+
 TEST(Horopter, OffsetKeepsTheTargetInsideWithMargin) {
   const TrackerParams p;  // margin 8, 48 disparities
   // No target: the default offset.

@@ -20,6 +20,42 @@ bool MeetsInterest(const HeadState& head, const TrackerParams& p, bool relaxed) 
          head.FHat() > p.theta_face / k;
 }
 
+namespace {
+bool WithinVelocityBounds(const Eigen::Vector3d& v, const TrackerParams& p, double k) {
+  return std::hypot(v.x(), v.y()) < k * p.eta_lat_mm_s && std::abs(v.z()) < k * p.eta_front_mm_s;
+}
+}  // namespace
+
+bool ResettleIfStopped(HeadState* head, const TrackerParams& p) {
+  if (!head->V_hat_mm_s.initialised || head->recent.samples.empty() ||
+      WithinVelocityBounds(head->V_hat_mm_s.value, p, 1.0))
+    return false;
+  // A stop: still over the last window (the strict bounds), after a walk: the last window's
+  // median position lies beyond the relaxed bounds from the oldest positions kept (up to two
+  // windows back; a head found shortly before it stopped has less). A head that sways in place
+  // (drinking, turning) has not walked.
+  const double t = head->recent.samples.back().t_s, w = p.stop_window_s;
+  const std::optional<Eigen::Vector3d> now = head->recent.RobustVelocity(t, w);
+  if (!now || !WithinVelocityBounds(*now, p, 1.0)) return false;
+  const std::optional<Eigen::Vector3d> walked = head->recent.VelocitySinceOldest(t, w);
+  if (!walked || WithinVelocityBounds(*walked, p, p.interest_hysteresis)) return false;
+  head->V_hat_mm_s.value = *now;
+  return true;
+}
+
+bool MayGainInterest(const HeadState& head, const TrackerParams& p) {
+  if (p.interest_face_current && !head.frontal_at_last_try) return false;
+  // A head seen with a face since its first face try (found walking up, or entering the view
+  // facing the robot) needs only interest_min_age_s; a face that appears on a head seen without
+  // one (a turn towards the robot) must be held for interest_face_hold_s.
+  const bool face_since_found =
+      head.face_run_s >= 0 && head.face_run_s + p.face_try_interval_s >= head.age_s;
+  if (p.interest_face_hold && !face_since_found &&
+      !(head.face_run_s >= p.interest_face_hold_s - 1e-9))
+    return false;
+  return true;
+}
+
 bool MeetsFallback(const HeadState& head, const TrackerParams& p) {
   return head.MHat() > p.mu_motion && head.FHat() > p.mu_face;
 }
@@ -39,7 +75,7 @@ Selection SelectHeads(const std::vector<const HeadState*>& ordered,
   // Otherwise the first head in the order meeting the strict criterion.
   if (!s.interested_id) {
     for (const HeadState* h : ordered) {
-      if (MeetsInterest(*h, params, /*relaxed=*/false)) {
+      if (MeetsInterest(*h, params, /*relaxed=*/false) && MayGainInterest(*h, params)) {
         s.interested_id = h->id;
         break;
       }
@@ -111,6 +147,7 @@ void CompensateHead(const Eigen::Isometry3d& X_L1L0, HeadState* head) {
   // V and V-hat: orientation only, not the pan/tilt's own speed (seed 2.2.4).
   head->V_mm_s = R * head->V_mm_s;
   if (head->V_hat_mm_s.initialised) head->V_hat_mm_s.value = R * head->V_hat_mm_s.value;
+  for (RecentPositions::Sample& s : head->recent.samples) s.T_mm = X_L1L0 * s.T_mm;
 }
 
 int ChooseHoropterOffset(std::optional<double> target_disparity_px,

@@ -12,17 +12,26 @@
 
 namespace heed {
 
-FaceDetector::FaceDetector(const TrackerParams& params) : params_(params) {
+namespace {
+
+void LoadCascade(const std::string& path, const char* field, cv::CascadeClassifier* cascade) {
   bool ok = false;
   try {
-    ok = cascade_.load(params.face_cascade_path);
+    ok = cascade->load(path);
   } catch (const cv::Exception&) {
     ok = false;
   }
-  if (!ok || cascade_.empty())
-    throw std::runtime_error("FaceDetector: cannot load the Haar cascade '" +
-                             params.face_cascade_path +
-                             "' (TrackerParams.face_cascade_path; Debian package opencv-data)");
+  if (!ok || cascade->empty())
+    throw std::runtime_error("FaceDetector: cannot load the Haar cascade '" + path +
+                             "' (TrackerParams." + field + "; Debian package opencv-data)");
+}
+
+}  // namespace
+
+FaceDetector::FaceDetector(const TrackerParams& params) : params_(params) {
+  LoadCascade(params.face_cascade_path, "face_cascade_path", &cascade_);
+  if (params.profile_faces)
+    LoadCascade(params.profile_cascade_path, "profile_cascade_path", &profile_cascade_);
 }
 
 double FaceDetector::UpscaleFor(int expected_width_px) const {
@@ -67,11 +76,9 @@ std::optional<cv::Rect> FaceDetector::SelectKnown(const std::vector<KnownFace>& 
   return Best(boxes, region, expected_px);
 }
 
-std::optional<cv::Rect> FaceDetector::Detect(const cv::Mat& grey, const cv::Rect& region,
-                                             const cv::Rect& expected_px) {
-  CV_Assert(grey.type() == CV_8U);
-  const cv::Rect r = ClipRect(region, grey.cols, grey.rows);
-  if (r.width < 8 || r.height < 8) return std::nullopt;
+std::vector<cv::Rect> FaceDetector::Run(cv::CascadeClassifier* cascade, const cv::Mat& grey,
+                                        const cv::Rect& r, const cv::Rect& expected_px,
+                                        bool mirror) {
   const double scale = UpscaleFor(expected_px.width);
   const cv::Mat* img = &roi_;
   roi_ = grey(r);
@@ -80,21 +87,47 @@ std::optional<cv::Rect> FaceDetector::Detect(const cv::Mat& grey, const cv::Rect
     cv::resize(roi_, scaled_, cv::Size(), scale, scale, cv::INTER_LINEAR);
     img = &scaled_;
   }
+  if (mirror) {
+    cv::flip(*img, mirrored_, 1);
+    img = &mirrored_;
+  }
   const double ew = expected_px.width * scale;
   const int min_side =
       std::max(20, static_cast<int>(std::floor(params_.face_min_relative_size * ew)));
   const int max_side =
       std::max(min_side + 1, static_cast<int>(std::ceil(params_.face_max_relative_size * ew)));
   std::vector<cv::Rect> found;
-  cascade_.detectMultiScale(*img, found, 1.1, 3, 0, cv::Size(min_side, min_side),
+  cascade->detectMultiScale(*img, found, 1.1, 3, 0, cv::Size(min_side, min_side),
                             cv::Size(max_side, max_side));
-  // Back to image coordinates.
+  // Back to image coordinates (unmirrored).
   for (cv::Rect& b : found) {
+    if (mirror) b.x = img->cols - b.x - b.width;
     b = cv::Rect(static_cast<int>(std::lround(r.x + b.x / scale)),
                  static_cast<int>(std::lround(r.y + b.y / scale)),
                  static_cast<int>(std::lround(b.width / scale)),
                  static_cast<int>(std::lround(b.height / scale)));
   }
+  return found;
+}
+
+std::optional<cv::Rect> FaceDetector::Detect(const cv::Mat& grey, const cv::Rect& region,
+                                             const cv::Rect& expected_px) {
+  CV_Assert(grey.type() == CV_8U);
+  const cv::Rect r = ClipRect(region, grey.cols, grey.rows);
+  if (r.width < 8 || r.height < 8) return std::nullopt;
+  return Best(Run(&cascade_, grey, r, expected_px, false), r, expected_px);
+}
+
+std::optional<cv::Rect> FaceDetector::DetectProfile(const cv::Mat& grey, const cv::Rect& region,
+                                                    const cv::Rect& expected_px) {
+  if (!params_.profile_faces) return std::nullopt;
+  CV_Assert(grey.type() == CV_8U);
+  const cv::Rect r = ClipRect(region, grey.cols, grey.rows);
+  if (r.width < 8 || r.height < 8) return std::nullopt;
+  // The cascade finds faces turned one way; the mirror image finds those turned the other.
+  std::vector<cv::Rect> found = Run(&profile_cascade_, grey, r, expected_px, false);
+  const std::vector<cv::Rect> other = Run(&profile_cascade_, grey, r, expected_px, true);
+  found.insert(found.end(), other.begin(), other.end());
   return Best(found, r, expected_px);
 }
 

@@ -40,6 +40,8 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(face_min_relative_size, C::kPositive),
       F(face_max_relative_size, C::kNone),
       F(face_max_upscale, C::kRange, 1, 16),
+      F(profile_faces, C::kNone),
+      F(profile_cascade_path, C::kNone),
       F(alpha_v, C::kRate),
       F(alpha_m, C::kRate),
       F(alpha_f, C::kRate),
@@ -89,6 +91,11 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(forgetting_per_second, C::kNone),
       F(tau_v_s, C::kPositive),
       F(tau_m_s, C::kPositive),
+      F(interest_face_current, C::kNone),
+      F(interest_face_hold, C::kNone),
+      F(interest_face_hold_s, C::kNonNegative),
+      F(stop_detector, C::kNone),
+      F(stop_window_s, C::kRange, 0.05, 10),
       F(face_size_depth, C::kNone),
       F(face_width_ratio, C::kRange, 0.2, 5),
       F(face_depth_tolerance, C::kRange, 1.01, 10),
@@ -152,6 +159,10 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.robust_prediction = false;
     p.interest_evidence = false;
     p.forgetting_per_second = false;
+    p.stop_detector = false;
+    p.interest_face_current = false;
+    p.interest_face_hold = false;
+    p.profile_faces = false;
     p.face_size_depth = false;
     p.report_head_centre = false;
     p.head_search = false;

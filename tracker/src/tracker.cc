@@ -165,6 +165,7 @@ struct Tracker::Impl {
   void ValidateFrame(const StereoFrame& f) const;
   void ComputeChannels(const StereoFrame& f);
   void UpdateHead(HeadState* h, double dt_s);
+  std::optional<cv::Rect> TryFace(HeadState* h, const cv::Rect& S_rect, const cv::Rect& B);
   bool ReseatAtFaceDepth(HeadState* h, const cv::Rect& F, const cv::Rect& B, double predicted_z_mm);
   int Explore(double depth_mm);
   void Control(TrackerOutput* out, int* removed);
@@ -289,9 +290,34 @@ bool Tracker::Impl::ReseatAtFaceDepth(HeadState* h, const cv::Rect& F, const cv:
   const double u = F.x + (F.width - 1) / 2.0, v = F.y + (F.height - 1) / 2.0;
   h->T_mm = camera.BackProject(u, v, predicted_z_mm / ratio);
   h->V_mm_s.setZero();
+  h->recent.Clear();  // the positions before measured another depth
   h->invisible_s = 0.0;
   h->updated = true;
   return true;
+}
+
+// seed 2.2.2: F_rect = detectFace(I, S_rect) every delta_faceTry; f-hat and Delta_face.
+std::optional<cv::Rect> Tracker::Impl::TryFace(HeadState* h, const cv::Rect& S_rect,
+                                               const cv::Rect& B) {
+  const TrackerParams& p = params;
+  h->face_tried = true;
+  h->since_face_try_s = 0.0;
+  const std::optional<cv::Rect> face = frame->known_faces
+                                           ? faces.SelectKnown(*frame->known_faces, S_rect, B)
+                                           : faces.Detect(grey, S_rect, B);
+  h->f_hat.Add(face ? 1.0 : 0.0, p.alpha_f);
+  h->frontal_at_last_try = face.has_value();
+  h->face_run_misses = face ? 0 : h->face_run_misses + 1;  // interest_face_hold's run
+  if (face && h->face_run_s < 0) h->face_run_s = 0.0;
+  if (h->face_run_misses >= 2) h->face_run_s = -1.0;
+  if (face) {
+    h->face_found = true;
+    h->since_face_s = 0.0;
+  } else if (p.profile_faces && !frame->known_faces && faces.DetectProfile(grey, S_rect, B)) {
+    // heed: a face seen from the side is face evidence of the head, not interest (f-hat).
+    h->since_face_s = 0.0;
+  }
+  return face;
 }
 
 void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
@@ -301,6 +327,7 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   h->since_face_s += dt_s;
   h->since_face_try_s += dt_s;
   h->since_motion_s += dt_s;
+  if (h->face_run_s >= 0) h->face_run_s += dt_s;
   // Time since the last successful update: Delta, plus the frames the head was invisible.
   const double dt_meas = h->invisible_s + dt_s;
   auto invisible = [&] { h->invisible_s += dt_s; };  // Delta_inv(t+1) = Delta_inv + Delta
@@ -337,20 +364,7 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   cv::bitwise_and(J, skin_mask(J_rect), J);
 
   std::optional<cv::Rect> F;
-  if (h->since_face_try_s >= p.face_try_interval_s) {
-    // seed 2.2.2: F_rect = detectFace(I, S_rect).
-    h->face_tried = true;
-    h->since_face_try_s = 0.0;
-    const std::optional<cv::Rect> face = frame->known_faces
-                                             ? faces.SelectKnown(*frame->known_faces, S_rect, *B)
-                                             : faces.Detect(grey, S_rect, *B);
-    h->f_hat.Add(face ? 1.0 : 0.0, p.alpha_f);
-    if (face) {
-      h->face_found = true;
-      h->since_face_s = 0.0;
-      F = face;
-    }
-  }
+  if (h->since_face_try_s >= p.face_try_interval_s) F = TryFace(h, S_rect, *B);
   const bool relocated = F.has_value();  // a face detection placed F_rect
   if (F && p.face_size_depth && ReseatAtFaceDepth(h, *F, *B, T1.z())) return;
   if (!F) {
@@ -395,6 +409,10 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   if (!(p.robust_prediction && relocated)) h->V_mm_s = V_meas;
   h->V_hat_mm_s.Add(V_meas, Alpha(p.alpha_v, p.tau_v_s, dt_meas));
   h->T_mm = *T_new;
+  if (p.stop_detector) {  // heed: a stop is told by the last stop_window_s of T (control.h)
+    h->recent.Add(frame->timestamp_s, h->T_mm, 2 * p.stop_window_s);
+    ResettleIfStopped(h, p);
+  }
   h->invisible_s = 0.0;
   h->updated = true;
   // Motion: count(M_m, faceRect(T(t+1))) > delta_m, only while the pan/tilt is still.

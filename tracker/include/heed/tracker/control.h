@@ -28,6 +28,19 @@ namespace heed {
 /// params.interest_hysteresis.
 bool MeetsInterest(const HeadState& head, const TrackerParams& params, bool relaxed);
 
+/// Whether a head that does not hold the interest status may gain it (besides the strict
+/// criterion): interest_face_current, the last face try found a face; interest_face_hold, the
+/// current run of faces has lasted interest_face_hold_s, or began at the head's first face try.
+/// Both true when their switch is off.
+bool MayGainInterest(const HeadState& head, const TrackerParams& params);
+
+/// heed (stop_detector): a stop, the robust velocity of the head's recent positions within the
+/// strict velocity bounds of the interest criterion over the last params.stop_window_s and
+/// outside the relaxed ones over the window before, while V-hat is outside the strict bounds:
+/// V-hat re-settles to the last window's velocity (the person has stopped; V-hat still remembers
+/// the walk). True when it did.
+bool ResettleIfStopped(HeadState* head, const TrackerParams& params);
+
 /// The fallback criterion (seed 2.2.4): m-hat > mu_motion and f-hat > mu_face.
 bool MeetsFallback(const HeadState& head, const TrackerParams& params);
 
@@ -39,8 +52,8 @@ struct Selection {
 
 /// Picks the interested and tracked heads among `ordered` (the kept heads in the controlling
 /// order). The previous holder keeps the status while it meets the relaxed criterion; otherwise
-/// the first head in the order meeting the strict criterion gets it. The tracked head is the
-/// interested one, else the first one meeting the fallback criterion.
+/// the first head in the order meeting the strict criterion (and MayGainInterest) gets it. The
+/// tracked head is the interested one, else the first one meeting the fallback criterion.
 Selection SelectHeads(const std::vector<const HeadState*>& ordered,
                       std::optional<int> previous_interested_id, const TrackerParams& params);
 

@@ -32,6 +32,12 @@ class FaceDetector final {
   std::optional<cv::Rect> Detect(const cv::Mat& grey, const cv::Rect& region,
                                  const cv::Rect& expected_px);
 
+  /// heed (profile_faces): a face seen from the side, with params.profile_cascade_path (which
+  /// finds faces turned to one side) on the region and on its mirror image, under the same
+  /// upscaling, size check and choice as Detect. nullopt when profile_faces is off.
+  std::optional<cv::Rect> DetectProfile(const cv::Mat& grey, const cv::Rect& region,
+                                        const cv::Rect& expected_px);
+
   /// The same selection among known faces (no cascade).
   std::optional<cv::Rect> SelectKnown(const std::vector<KnownFace>& faces, const cv::Rect& region,
                                       const cv::Rect& expected_px) const;
@@ -42,9 +48,13 @@ class FaceDetector final {
  private:
   std::optional<cv::Rect> Best(const std::vector<cv::Rect>& boxes, const cv::Rect& region,
                                const cv::Rect& expected_px) const;
+  // The cascade's detections in region (image coordinates), mirrored first when `mirror`.
+  std::vector<cv::Rect> Run(cv::CascadeClassifier* cascade, const cv::Mat& grey,
+                            const cv::Rect& region, const cv::Rect& expected_px, bool mirror);
   TrackerParams params_;
   cv::CascadeClassifier cascade_;
-  cv::Mat roi_, scaled_;
+  cv::CascadeClassifier profile_cascade_;  // loaded only with params.profile_faces
+  cv::Mat roi_, scaled_, mirrored_;
 };
 
 }  // namespace heed

@@ -6,6 +6,7 @@
 
 #include <limits>
 #include <optional>
+#include <vector>
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
@@ -29,6 +30,31 @@ struct ForgettingAverage {
   }
 };
 
+/// heed (stop_detector): the positions T of the last successful updates within a short window
+/// (two stop windows), and their robust velocity. A person who stops is told by these alone, while
+/// V-hat, which forgets at tau_v_s, still remembers the walk.
+struct RecentPositions {
+  struct Sample {
+    double t_s = 0.0;
+    Eigen::Vector3d T_mm = Eigen::Vector3d::Zero();
+  };
+  std::vector<Sample> samples;  ///< oldest first
+
+  /// Appends (t, T) and drops the samples older than t - window_s, except the newest of those
+  /// (so the samples span at least window_s once there is that much history).
+  void Add(double t_s, const Eigen::Vector3d& T_mm, double window_s);
+  void Clear() { samples.clear(); }
+  /// The robust velocity over the samples in [end_t_s - span_s, end_t_s]: the component-wise
+  /// median of their later half minus that of their earlier half, over the time between the
+  /// halves' median times. One outlying position in either half moves neither median. nullopt
+  /// with fewer than 4 samples there or when they span less than 0.9 span_s.
+  std::optional<Eigen::Vector3d> RobustVelocity(double end_t_s, double span_s) const;
+  /// The median of the samples in [end_t_s - span_s, end_t_s] minus the median of the (up to 3)
+  /// oldest samples before them, over the time between: how fast the head came to where it is
+  /// now. nullopt without samples before the window or with fewer than 4 in it.
+  std::optional<Eigen::Vector3d> VelocitySinceOldest(double end_t_s, double span_s) const;
+};
+
 /// "Never happened" for the Delta clocks (Delta_face, Delta_motion): +infinity.
 inline constexpr double kNever = std::numeric_limits<double>::infinity();
 
@@ -41,10 +67,16 @@ struct HeadState {
   double since_motion_s = kNever;                                                 ///< Delta_motion
   double since_face_s = kNever;                                                   ///< Delta_face
   double since_face_try_s = 0.0;                                                  ///< Delta_faceTry
-  ForgettingAverage<double> m_hat;  ///< m-hat (alpha_m)
-  ForgettingAverage<double> f_hat;  ///< f-hat (alpha_f)
+  /// heed (interest_face_hold): how long the current run of faces has lasted, from its first
+  /// face (-1: no run). One failed try does not end a run, two in a row do.
+  double face_run_s = -1.0;
+  int face_run_misses = 0;
+  bool frontal_at_last_try = false;  ///< the last face try found a frontal face
+  ForgettingAverage<double> m_hat;   ///< m-hat (alpha_m)
+  ForgettingAverage<double> f_hat;   ///< f-hat (alpha_f)
   double age_s = 0.0;
   double invisible_s = 0.0;  ///< Delta_inv
+  RecentPositions recent;    ///< heed (stop_detector): T over the last 2 stop_window_s
   // Per-step bookkeeping for the output (not part of the seed's state).
   cv::Rect search_rect_px;
   bool in_view = true;  ///< this step's predicted faceRect lies wholly inside the image

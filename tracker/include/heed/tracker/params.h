@@ -64,6 +64,12 @@ struct TrackerParams {
   double face_max_relative_size = 2.0;
   /// Not in the seed: the largest upscaling factor applied to a small search region.
   double face_max_upscale = 4.0;
+  /// heed: a face try whose frontal detection fails also looks for a face from the side
+  /// (profile_cascade_path, on the region and its mirror image). A profile face is face evidence
+  /// of the head state (Delta_face: the ordering, the search, and what counts as a person), not
+  /// interest: f-hat, and with it interest, counts frontal faces only (the seed's intent).
+  bool profile_faces = false;
+  std::string profile_cascade_path = "/usr/share/opencv4/haarcascades/haarcascade_profileface.xml";
 
   // --- 2.2.1 head state ---
   double alpha_v = 0.05;  ///< forgetting rate of V-hat
@@ -151,8 +157,29 @@ struct TrackerParams {
   /// per-frame alpha_v and alpha_m. (f-hat is updated per face try, every face_try_interval_s,
   /// so alpha_f is already a rate in time.)
   bool forgetting_per_second = true;
-  double tau_v_s = 0.25;  ///< V-hat's time constant (0.25 s: a stop is still within 1 s)
+  double tau_v_s = 0.3;   ///< V-hat's time constant
   double tau_m_s = 2.19;  ///< m-hat's: the seed's alpha_m = 0.03 at 15 Hz
+  /// Interest is gained (not kept: the holder's relaxed test is unchanged) only on a face seen
+  /// now: the last face try found one. f-hat remembers faces for several tries after the face
+  /// turned away, and a head whose V-hat settles in that time (the turn itself moves T) was
+  /// granted interest on faces no longer there.
+  bool interest_face_current = true;
+  /// A face that appears on a head seen without one gains interest only once its run of faces
+  /// has lasted interest_face_hold_s (one missed try does not end a run): a brief glance at the
+  /// robot is not an invitation. A head seen with a face since it was found needs only
+  /// interest_min_age_s.
+  bool interest_face_hold = true;
+  double interest_face_hold_s = 0.8;
+  /// A person who stops is told by a short-window robust velocity of T (RecentPositions: the
+  /// median position of the later half of a window minus that of its earlier half): when it
+  /// meets the strict interest bounds on V-hat (eta_lat, |eta_front|) over the last
+  /// stop_window_s, and fails the relaxed ones over the window before (a walk, not a head
+  /// swaying in place), while V-hat fails the strict ones, V-hat re-settles to it. V-hat alone
+  /// needs tau_v_s ln(v / eta_front) after a stop (1.0 s from 600 mm/s with 0.3 s, 1.2 s from
+  /// 1.2 m/s); the detector about 0.85 stop_window_s whatever the speed before (a 0.6 s window
+  /// granted interest before the person's intent on the suite's walk-ups).
+  bool stop_detector = true;
+  double stop_window_s = 1.0;
 
   /// The detected face's width measures depth: a face whose width, divided by
   /// face_width_ratio, differs from the expected head box width at the state's depth by more
