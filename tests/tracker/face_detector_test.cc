@@ -107,5 +107,35 @@ TEST(FaceDetector, MissingCascadeNamesThePath) {
   }
 }
 
+// profile_faces: the profile cascade is loaded only when the switch is on (a missing file names
+// its field), and DetectProfile finds nothing while it is off. On the frontal portrait it finds
+// the same face in the image and in its mirror image (both turns are looked for).
+TEST_F(FaceDetectorTest, ProfileFacesOnlyWhenOn) {
+  TrackerParams p;
+  p.profile_faces = false;
+  p.profile_cascade_path = "/no/such/dir/profile.xml";
+  FaceDetector off{p};  // not loaded
+  const cv::Rect region(0, 0, grey_.cols, grey_.rows), expected(70, 40, 70, 80);
+  EXPECT_FALSE(off.DetectProfile(grey_, region, expected));
+  p.profile_faces = true;
+  try {
+    FaceDetector d{p};
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("profile_cascade_path"));
+  }
+  TrackerParams q;
+  q.profile_faces = true;
+  FaceDetector d{q};
+  const auto a = d.DetectProfile(grey_, region, expected);
+  cv::Mat mirrored;
+  cv::flip(grey_, mirrored, 1);
+  const cv::Rect expected_m(grey_.cols - expected.x - expected.width, expected.y, expected.width,
+                            expected.height);
+  const auto b = d.DetectProfile(mirrored, region, expected_m);
+  ASSERT_EQ(a.has_value(), b.has_value());
+  if (a) EXPECT_NEAR(a->x + a->width / 2.0, grey_.cols - (b->x + b->width / 2.0), 6.0);
+}
+
 }  // namespace
 }  // namespace heed

@@ -57,6 +57,9 @@ TEST(TrackerParamFields, SeedProfileTurnsEverySwitchOff) {
                s.forgetting_per_second || s.face_size_depth || s.report_head_centre);
   EXPECT_TRUE(h.head_shape_score && h.robust_prediction && h.interest_evidence &&
               h.forgetting_per_second && h.face_size_depth && h.report_head_centre);
+  EXPECT_FALSE(s.stop_detector || s.interest_face_current || s.interest_face_hold ||
+               s.profile_faces);
+  EXPECT_TRUE(h.stop_detector && h.interest_face_current && h.interest_face_hold);
   EXPECT_NO_THROW(s.Validate());
   EXPECT_NO_THROW(h.Validate());
   // The seed's numbers are shared: only the switches differ.
