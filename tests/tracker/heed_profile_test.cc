@@ -161,7 +161,7 @@ TEST(HeedProfile, InterestRestsOnAccumulatedEvidence) {
 
 // A head approaching at `speed` mm/s stops at 1.8 m and faces the robot: the time until it is
 // interested. Per-second forgetting gives about the same latency at 15 and 30 Hz; with tau_v_s =
-// 0.3 s V-hat alone needs 1.03 s at both, and stop_detector tells the stop from the last 0.6 s of
+// 0.3 s V-hat alone needs 1.03 s at both, and stop_detector tells the stop from the last second of
 // positions. The seed's per-frame alpha_v needs far longer at 15 Hz.
 double StopLatency(const TrackerParams& p, double dt, double speed_mm_s = 600) {
   Tracker tracker(p, RigGeometry());

@@ -35,10 +35,10 @@ bool MeetsInterest(const HeadState& head, const TrackerParams& params, bool rela
 bool MayGainInterest(const HeadState& head, const TrackerParams& params);
 
 /// heed (stop_detector): a stop, the robust velocity of the head's recent positions within the
-/// strict velocity bounds of the interest criterion over the last params.stop_window_s and
-/// outside the relaxed ones over the window before, while V-hat is outside the strict bounds:
-/// V-hat re-settles to the last window's velocity (the person has stopped; V-hat still remembers
-/// the walk). True when it did.
+/// strict velocity bounds of the interest criterion over the last params.stop_window_s, after a
+/// walk (RecentPositions::VelocitySinceOldest outside the relaxed bounds), while V-hat is outside
+/// the strict bounds: V-hat re-settles to the last window's velocity (the person has stopped;
+/// V-hat still remembers the walk). True when it did.
 bool ResettleIfStopped(HeadState* head, const TrackerParams& params);
 
 /// The fallback criterion (seed 2.2.4): m-hat > mu_motion and f-hat > mu_face.

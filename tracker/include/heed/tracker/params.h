@@ -173,11 +173,12 @@ struct TrackerParams {
   /// A person who stops is told by a short-window robust velocity of T (RecentPositions: the
   /// median position of the later half of a window minus that of its earlier half): when it
   /// meets the strict interest bounds on V-hat (eta_lat, |eta_front|) over the last
-  /// stop_window_s, and fails the relaxed ones over the window before (a walk, not a head
-  /// swaying in place), while V-hat fails the strict ones, V-hat re-settles to it. V-hat alone
-  /// needs tau_v_s ln(v / eta_front) after a stop (1.0 s from 600 mm/s with 0.3 s, 1.2 s from
-  /// 1.2 m/s); the detector about 0.85 stop_window_s whatever the speed before (a 0.6 s window
-  /// granted interest before the person's intent on the suite's walk-ups).
+  /// stop_window_s, after a walk (the window's median lies beyond the relaxed bounds from the
+  /// oldest positions kept, up to two windows back; a head swaying in place has not walked),
+  /// while V-hat fails the strict bounds, V-hat re-settles to it. V-hat alone needs
+  /// tau_v_s ln(v / eta_front) after a stop (1.0 s from 600 mm/s with 0.3 s, 1.2 s from
+  /// 1.2 m/s); the detector 0.77 s whatever the speed before (a 0.6 s window granted interest
+  /// before the person's intent on the suite's walk-ups).
   bool stop_detector = true;
   double stop_window_s = 1.0;
 
