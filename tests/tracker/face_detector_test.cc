@@ -134,7 +134,9 @@ TEST_F(FaceDetectorTest, ProfileFacesOnlyWhenOn) {
                             expected.height);
   const auto b = d.DetectProfile(mirrored, region, expected_m);
   ASSERT_EQ(a.has_value(), b.has_value());
-  if (a) EXPECT_NEAR(a->x + a->width / 2.0, grey_.cols - (b->x + b->width / 2.0), 6.0);
+  if (a) {
+    EXPECT_NEAR(a->x + a->width / 2.0, grey_.cols - (b->x + b->width / 2.0), 6.0);
+  }
 }
 
 }  // namespace
