@@ -16,11 +16,9 @@ people:
     intent: [[0.5, 3], [5.5, 12]]
 # Thresholds: what the heed profile should meet. Measured today (heed profile, five seeds): seeds 1
 # and 3 follow the person and attend again 0.4-0.6 s after they turn (F1 0.90); seeds 2, 4 and 5
-# lose them in the walk and never find them again (F1 0.29-0.30). With head_search (five seeds)
-# seeds 2 and 4 are found again where they stopped and attended 5.1-5.2 s after they turn,
-# seed 5 never (F1 0.29-0.44 on those three).
+# lose them in the walk and never find them again (F1 0.29-0.30).
 expect:
-  - {metric: interest.intervals_attended, op: ">=", value: 2}
-  - {metric: interest.f1, op: ">=", value: 0.8, known_failure: "lost in the walk on 3 of 5 seeds; the search finds two of them again only about 5 s after they turn (median F1 0.44)"}
+  - {metric: interest.intervals_attended, op: ">=", value: 2, known_failure: "no search: a head that left the view is not looked for (3 of 5 seeds never attend again)"}
+  - {metric: interest.f1, op: ">=", value: 0.8, known_failure: "no search: lost in the walk on 3 of 5 seeds, never found again (median F1 0.30)"}
   # Over the seeds that attend again at all (the count is shown beside the median).
   - {metric: attended_after_s, person: 1, during_s: [5.5, 12], op: "<=", value: 2}

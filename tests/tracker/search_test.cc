@@ -19,7 +19,12 @@ using testing::DepthSource;
 constexpr double kDeg = M_PI / 180.0;
 
 TrackerParams Seed() { return TrackerParams::ForProfile(TrackerProfile::kSeed); }
-TrackerParams Heed() { return TrackerParams::ForProfile(TrackerProfile::kHeed); }
+// The heed profile with its search on (off by default: tracker/README.md, "Profiles").
+TrackerParams Heed() {
+  TrackerParams p = TrackerParams::ForProfile(TrackerProfile::kHeed);
+  p.head_search = true;
+  return p;
+}
 
 // A pan/tilt that runs to its target at a fixed speed per axis, clamped to its limits.
 struct Unit {

@@ -248,8 +248,9 @@ struct TrackerParams {
   /// exploration cycle at each; nobody seen at all: the current view is watched search_idle_s
   /// first. While searching the exploration scans search_explore_depths_per_step depths per
   /// step. A head state found by the search is centred until one is tracked. The seed has no
-  /// search: the pan/tilt moves only to follow a head state.
-  bool head_search = true;
+  /// search: the pan/tilt moves only to follow a head state. Off by default: on, it lowers the
+  /// tracking of people already in view (tracker/README.md, "Profiles").
+  bool head_search = false;
   double search_pan_max_deg = 60.0;
   double search_tilt_min_deg = -20.0;
   double search_tilt_max_deg = 5.0;
