@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -125,9 +124,8 @@ struct Tracker::Impl {
   };
   std::optional<Sighting> last_seen;
 
-  // skin_face_model: the skin models learned from faces, by head id; the exploration's last face
-  // try on a candidate blob; this frame's candidate mask.
-  std::map<int, FaceSkinModel> skin_models;
+  // skin_face_model (each head's model is HeadState::skin_model): the exploration's last face try
+  // on a candidate blob; this frame's candidate mask.
   double last_seed_try_s = -1e300;
   cv::Mat candidate_mask;
   bool candidate_done = false;
@@ -184,6 +182,15 @@ struct Tracker::Impl {
   std::optional<cv::Rect> TryFace(HeadState* h, const cv::Rect& S_rect, const cv::Rect& B);
   bool ReseatAtFaceDepth(HeadState* h, const cv::Rect& F, const cv::Rect& B, double predicted_z_mm);
   int Explore(double depth_mm);
+  struct Candidate {
+    Eigen::Vector3d T;
+    cv::Rect search_rect, face_rect;  // searchRect(T'') in the matched image's pixels, faceRect(T)
+  };
+  std::optional<Candidate> MeasureCandidate(const ExploreMatch& m, const cv::Mat& depth_r,
+                                            const CameraModel& cam, const cv::Mat& J,
+                                            int min_pixels, bool match_depth,
+                                            const Eigen::Isometry3d& X_PL_now);
+  std::optional<cv::Rect> DetectFace(const cv::Rect& S_rect, const cv::Rect& B);
   void AddHead(const Eigen::Vector3d& T);
   bool Known(const Eigen::Vector3d& T, const cv::Rect& face_rect) const;
   int SeedFromFace(double r, const ExploreTemplate& t);
@@ -327,10 +334,9 @@ bool Tracker::Impl::ReseatAtFaceDepth(HeadState* h, const cv::Rect& F, const cv:
 cv::Mat Tracker::Impl::HeadJ(const HeadState& h, const cv::Rect& J_rect, double z_mm) const {
   const TrackerParams& p = params;
   cv::Mat J = FilterDepth(depth, J_rect, z_mm - p.skin_depth_band_mm, z_mm + p.skin_depth_band_mm);
-  const auto model = skin_models.find(h.id);
-  if (model != skin_models.end()) {
+  if (h.skin_model) {
     cv::Mat own;
-    FaceSkinMask(model->second, frame->left_bgr, J_rect, p.skin_model_sigma, &own);
+    FaceSkinMask(*h.skin_model, frame->left_bgr, J_rect, p.skin_model_sigma, &own);
     cv::bitwise_or(own, skin_mask(J_rect), own);
     cv::bitwise_and(J, own, J);
   } else {
@@ -345,9 +351,7 @@ std::optional<cv::Rect> Tracker::Impl::TryFace(HeadState* h, const cv::Rect& S_r
   const TrackerParams& p = params;
   h->face_tried = true;
   h->since_face_try_s = 0.0;
-  const std::optional<cv::Rect> face = frame->known_faces
-                                           ? faces.SelectKnown(*frame->known_faces, S_rect, B)
-                                           : faces.Detect(grey, S_rect, B);
+  const std::optional<cv::Rect> face = DetectFace(S_rect, B);
   h->f_hat.Add(face ? 1.0 : 0.0, p.alpha_f);
   h->frontal_at_last_try = face.has_value();
   h->face_run_misses = face ? 0 : h->face_run_misses + 1;  // interest_face_hold's run
@@ -507,27 +511,42 @@ int Tracker::Impl::Explore(double r) {
   const Eigen::Isometry3d X_PL_now = X_PL(rig, frame->pantilt.pan_rad, frame->pantilt.tilt_rad);
   int created = 0;
   for (const ExploreMatch& m : matches) {
-    // The position as the updating process measures it: T'' from J's pixels in the rectangle,
-    // then T = calc3DPos(D, searchRect(T''), K).
-    const auto T2 = Calc3DPos(depth_r, cam, m.inner_px, &J, min_pixels);
-    if (!T2) continue;
-    const auto S2 = SearchRect(cam, *T2, p.head_width_mm, p.head_height_mm, p.search_border_mm);
-    if (!S2) continue;
-    if (!coarse) EnsureDepth(*S2);
-    const auto T = Calc3DPosInBand(depth_r, cam, *S2, T2->z() - p.depth_closer_mm,
-                                   T2->z() + p.depth_further_mm, min_pixels);
-    if (!T) continue;
-    const auto fr = FaceRect(camera, *T, p.head_width_mm, p.head_height_mm);
-    if (!fr) continue;
-    // Not where a head state already is (faceRects intersect, or within delta_q).
-    if (Known(*T, *fr)) continue;
-    // Not at a height the controlling process would remove at once (2.2.4).
-    const double height = HeightAboveFloorMm(rig, X_PL_now * *T);
-    if (height < p.min_head_height_mm || height > p.max_head_height_mm) continue;
-    AddHead(*T);
+    const auto c = MeasureCandidate(m, depth_r, cam, J, min_pixels, !coarse, X_PL_now);
+    if (!c) continue;
+    AddHead(c->T);
     ++created;
   }
   return created;
+}
+
+// seed 2.2.3: the head a match stands for, as the updating process measures it: T'' from J's
+// pixels in the match, then T = calc3DPos(D, searchRect(T''), K); nullopt when it cannot be
+// measured, lies where a head state already is (faceRects intersect, or within delta_q), or at a
+// height the controlling process would remove at once (2.2.4). `match_depth`: depth_r is the main
+// map, whose stereo is matched where it is read.
+std::optional<Tracker::Impl::Candidate> Tracker::Impl::MeasureCandidate(
+    const ExploreMatch& m, const cv::Mat& depth_r, const CameraModel& cam, const cv::Mat& J,
+    int min_pixels, bool match_depth, const Eigen::Isometry3d& X_PL_now) {
+  const TrackerParams& p = params;
+  const auto T2 = Calc3DPos(depth_r, cam, m.inner_px, &J, min_pixels);
+  if (!T2) return std::nullopt;
+  const auto S2 = SearchRect(cam, *T2, p.head_width_mm, p.head_height_mm, p.search_border_mm);
+  if (!S2) return std::nullopt;
+  if (match_depth) EnsureDepth(*S2);
+  const auto T = Calc3DPosInBand(depth_r, cam, *S2, T2->z() - p.depth_closer_mm,
+                                 T2->z() + p.depth_further_mm, min_pixels);
+  if (!T) return std::nullopt;
+  const auto fr = FaceRect(camera, *T, p.head_width_mm, p.head_height_mm);
+  if (!fr || Known(*T, *fr)) return std::nullopt;
+  const double height = HeightAboveFloorMm(rig, X_PL_now * *T);
+  if (height < p.min_head_height_mm || height > p.max_head_height_mm) return std::nullopt;
+  return Candidate{*T, *S2, *fr};
+}
+
+// seed 2.2.2's detectFace(I, S_rect), or the oracle's faces when the frame carries them.
+std::optional<cv::Rect> Tracker::Impl::DetectFace(const cv::Rect& S_rect, const cv::Rect& B) {
+  return frame->known_faces ? faces.SelectKnown(*frame->known_faces, S_rect, B)
+                            : faces.Detect(grey, S_rect, B);
 }
 
 bool Tracker::Impl::Known(const Eigen::Vector3d& T, const cv::Rect& fr) const {
@@ -557,7 +576,7 @@ void Tracker::Impl::LearnSkin(HeadState* h, const cv::Rect& face) {
   if (patch.area() <= 0) return;
   if (CountInRect(skin_mask, patch) * 2 >= patch.area()) return;
   const auto m = LearnFaceSkinModel(frame->left_bgr, face);
-  if (m) skin_models[h->id] = *m;
+  if (m) h->skin_model = *m;
 }
 
 // skin_face_model: the head-shaped blob of the candidate mask at depth r that is nearest to a
@@ -576,28 +595,16 @@ int Tracker::Impl::SeedFromFace(double r, const ExploreTemplate& t) {
   cv::bitwise_and(J, candidate_mask, J);
   const Eigen::Isometry3d X = X_PL(rig, frame->pantilt.pan_rad, frame->pantilt.tilt_rad);
   for (const ExploreMatch& m : FindHeadMatches(J, t, p.explore_match_threshold)) {
-    const auto T2 = Calc3DPos(depth, camera, m.inner_px, &J, p.min_depth_pixels);
-    if (!T2) continue;
-    const auto S2 = SearchRect(camera, *T2, p.head_width_mm, p.head_height_mm, p.search_border_mm);
-    if (!S2) continue;
-    EnsureDepth(*S2);
-    const auto T = Calc3DPosInBand(depth, camera, *S2, T2->z() - p.depth_closer_mm,
-                                   T2->z() + p.depth_further_mm, p.min_depth_pixels);
-    if (!T) continue;
-    const auto B = FaceRect(camera, *T, p.head_width_mm, p.head_height_mm);
-    if (!B || Known(*T, *B)) continue;
-    const double height = HeightAboveFloorMm(rig, X * *T);
-    if (height < p.min_head_height_mm || height > p.max_head_height_mm) continue;
+    const auto c = MeasureCandidate(m, depth, camera, J, p.min_depth_pixels, true, X);
+    if (!c) continue;
     last_seed_try_s = frame->timestamp_s;
-    const cv::Rect S = ClipRect(*S2, camera.width_px, camera.height_px);
-    const std::optional<cv::Rect> face = frame->known_faces
-                                             ? faces.SelectKnown(*frame->known_faces, S, *B)
-                                             : faces.Detect(grey, S, *B);
+    const cv::Rect S = ClipRect(c->search_rect, camera.width_px, camera.height_px);
+    const std::optional<cv::Rect> face = DetectFace(S, c->face_rect);
     if (!face) return 0;
     const auto model = LearnFaceSkinModel(frame->left_bgr, *face);
     if (!model) return 0;
-    AddHead(*T);
-    skin_models[heads.back().id] = *model;
+    AddHead(c->T);
+    heads.back().skin_model = *model;
     return 1;
   }
   return 0;
@@ -802,11 +809,6 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
 
   // seed 2.2.4: controlling.
   Control(&out, &removed);
-  for (auto it = skin_models.begin(); it != skin_models.end();) {
-    const bool alive = std::any_of(heads.begin(), heads.end(),
-                                   [&](const HeadState& h) { return h.id == it->first; });
-    it = alive ? std::next(it) : skin_models.erase(it);
-  }
   if (params.head_search) Search(&out, explored, dt_s);
   out.removed_heads = removed;
   out.horopter_offset_px = offset_used;

@@ -12,6 +12,7 @@
 #include <opencv2/core.hpp>
 
 #include "heed/tracker/camera_model.h"
+#include "heed/tracker/channels.h"
 
 namespace heed {
 
@@ -77,6 +78,9 @@ struct HeadState {
   double age_s = 0.0;
   double invisible_s = 0.0;  ///< Delta_inv
   RecentPositions recent;    ///< heed (stop_detector): T over the last 2 stop_window_s
+  /// heed (skin_face_model): the skin model learned from this head's face, when the fixed bounds
+  /// reject its skin.
+  std::optional<FaceSkinModel> skin_model;
   // Per-step bookkeeping for the output (not part of the seed's state).
   cv::Rect search_rect_px;
   bool in_view = true;  ///< this step's predicted faceRect lies wholly inside the image
