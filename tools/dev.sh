@@ -147,13 +147,11 @@ case "$cmd" in
     # about 500 CPU seconds from a cold cache, which with the ordinary build and tests comes to
     # about CI's 10-minute budget on 2 cores, so it runs only with HEED_TEST_SANITIZE=1 until
     # measured on the CI machine. Run sanitize-libs before merging image, parsing or device code.
-    if [ "${HEED_TEST_SANITIZE:-0}" != 1 ]; then
-      cd "$build"
-      exec ctest --output-on-failure -j "$jobs" --timeout 600
-    fi
     status=0
-    (cd "$build" && ctest --output-on-failure -j "$jobs" --timeout 600) || status=1
-    tools/dev.sh sanitize-ci 2 || status=1
+    (cd "$build" && ctest --output-on-failure -j "$jobs" --timeout 600) || status=$?
+    if [ "${HEED_TEST_SANITIZE:-0}" = 1 ]; then
+      tools/dev.sh sanitize-ci 2 || status=1
+    fi
     exit $status
     ;;
   sanitize-ci)
