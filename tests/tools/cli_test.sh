@@ -65,32 +65,38 @@ expect calibrate_missing 2 "--camera uvc-sbs:97: no such camera: 97 \(/dev/video
 # exit 2 naming file, line and key, through the command line.
 repro=$(dirname "$(readlink -f "$0")")/../data/repro
 hw_repro=$(dirname "$(readlink -f "$0")")/../hardware/data/repro
-expect repro_width 2 "scenario-ub-width.yaml:1:26: rig.camera.width_px: expected an integer" \
-  check "$repro/scenario-ub-width.yaml" --no-plan
-expect repro_id 2 "scenario-ub-id.yaml:2:10: people\[0\].id: expected an integer >= 1, got '1e10'" \
-  check "$repro/scenario-ub-id.yaml" --no-plan
-expect repro_face_seed 2 "scenario-ub-faceseed.yaml:2:36: people\[0\].character.face_seed" \
-  check "$repro/scenario-ub-faceseed.yaml" --no-plan
-expect repro_max_heads 2 "scenario-ub-maxheads.yaml:1:22: tracker.max_heads: expected an integer" \
-  check "$repro/scenario-ub-maxheads.yaml" --no-plan
-expect repro_far 2 "far-person.yaml:27:49: props\[1\].position_m: expected a position inside" \
-  check "$repro/scenario-ub-sim-far-person.yaml" --no-plan
-expect repro_box 2 "negative-box.yaml:26:52: props\[0\].size_m\[0\]: expected a positive size" \
-  check "$repro/scenario-late-error-negative-box.yaml" --no-plan
-expect repro_ball 2 "negative-ball.yaml:29:27: distractors\[0\].size_m\[0\]: expected a positive" \
-  check "$repro/scenario-late-error-negative-ball.yaml" --no-plan
-expect repro_xml 2 "stereo-opencv-xml-segv.xml:1: not valid XML" \
-  live --camera uvc:/dev/null,/dev/zero --calibration "$hw_repro/stereo-opencv-xml-segv.xml"
-expect repro_nul_1 2 "stereo-opencv-yaml-hang-1.yml:2: a NUL byte" \
-  live --camera uvc:/dev/null,/dev/zero --calibration "$hw_repro/stereo-opencv-yaml-hang-1.yml"
-expect repro_nul_2 2 "stereo-opencv-yaml-hang-2.yml:4: a NUL byte" \
-  live --camera uvc:/dev/null,/dev/zero --calibration "$hw_repro/stereo-opencv-yaml-hang-2.yml"
-expect repro_huge 2 "stereo-yaml-huge-matrix.yml:5: key 'M1': rows: expected an integer in \[1, 16\]" \
-  live --camera uvc:/dev/null,/dev/zero --calibration "$hw_repro/stereo-yaml-huge-matrix.yml"
-expect repro_length 2 "stereo-yaml-length-error.yml:9: a NUL byte" \
-  live --camera uvc:/dev/null,/dev/zero --calibration "$hw_repro/stereo-yaml-length-error.yml"
-expect repro_list 2 "stereo-yaml-root-is-a-list.yml: the top level must be a map" \
-  live --camera uvc:/dev/null,/dev/zero --calibration "$hw_repro/stereo-yaml-root-is-a-list.yml"
+# heed check on a scenario of tests/data/repro; heed live on a calibration of
+# tests/hardware/data/repro.
+expect_check() { expect "$1" 2 "$2" check "$repro/$3" --no-plan; }
+expect_calibration() {
+  expect "$1" 2 "$2" live --camera uvc:/dev/null,/dev/zero --calibration "$hw_repro/$3"
+}
+expect_check repro_width "scenario-ub-width.yaml:1:26: rig.camera.width_px: expected an integer" \
+  scenario-ub-width.yaml
+expect_check repro_id "scenario-ub-id.yaml:2:10: people\[0\].id: expected an integer >= 1, got '1e10'" \
+  scenario-ub-id.yaml
+expect_check repro_face_seed "scenario-ub-faceseed.yaml:2:36: people\[0\].character.face_seed" \
+  scenario-ub-faceseed.yaml
+expect_check repro_max_heads "scenario-ub-maxheads.yaml:1:22: tracker.max_heads: expected an integer" \
+  scenario-ub-maxheads.yaml
+expect_check repro_far "far-person.yaml:27:49: props\[1\].position_m: expected a position inside" \
+  scenario-ub-sim-far-person.yaml
+expect_check repro_box "negative-box.yaml:26:52: props\[0\].size_m\[0\]: expected a positive size" \
+  scenario-late-error-negative-box.yaml
+expect_check repro_ball "negative-ball.yaml:29:27: distractors\[0\].size_m\[0\]: expected a positive" \
+  scenario-late-error-negative-ball.yaml
+expect_calibration repro_xml "stereo-opencv-xml-segv.xml:1: not valid XML" \
+  stereo-opencv-xml-segv.xml
+expect_calibration repro_nul_1 "stereo-opencv-yaml-hang-1.yml:2: a NUL byte" \
+  stereo-opencv-yaml-hang-1.yml
+expect_calibration repro_nul_2 "stereo-opencv-yaml-hang-2.yml:4: a NUL byte" \
+  stereo-opencv-yaml-hang-2.yml
+expect_calibration repro_huge "stereo-yaml-huge-matrix.yml:5: key 'M1': rows: expected an integer in \[1, 16\]" \
+  stereo-yaml-huge-matrix.yml
+expect_calibration repro_length "stereo-yaml-length-error.yml:9: a NUL byte" \
+  stereo-yaml-length-error.yml
+expect_calibration repro_list "stereo-yaml-root-is-a-list.yml: the top level must be a map" \
+  stereo-yaml-root-is-a-list.yml
 
 [ -e "$work/run/metrics.json" ] && { echo "FAIL: a refused run wrote outputs"; fail=1; }
 exit $fail
