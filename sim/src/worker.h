@@ -34,11 +34,6 @@ class Worker final {
     }
     wake_.notify_all();
   }
-  /// True between Start and the Wait that follows it.
-  bool Busy() const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return pending_ || running_;
-  }
   /// Blocks until the job has run; rethrows its exception. Returns at once when idle.
   void Wait() {
     std::unique_lock<std::mutex> lock(mutex_);
@@ -80,7 +75,7 @@ class Worker final {
     }
   }
 
-  mutable std::mutex mutex_;
+  std::mutex mutex_;
   std::condition_variable wake_, done_;
   std::function<void()> job_;
   bool pending_ = false, running_ = false, quit_ = false;
