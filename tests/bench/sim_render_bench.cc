@@ -14,6 +14,8 @@
 #ifdef HEED_SIM_HAVE_HUMANS
 #include "heed/sim/humans/character.h"
 #include "heed/sim/humans/humanoid.h"
+
+#include "bench_camera.h"
 #endif
 
 namespace heed::sim {
@@ -182,15 +184,7 @@ void BM_FrameWithPeople(benchmark::State& state) {
   const bool humanoid = HaveHumans();
   Scene scene(humanoid, static_cast<int>(state.range(0)), /*spread=*/true);
   StereoHeadConfig config;
-  if (state.range(1) == 640) {
-    CameraModel& c = config.camera;
-    c.width_px *= 2;
-    c.height_px *= 2;
-    c.fx_px *= 2;
-    c.fy_px *= 2;
-    c.cx_px = c.cx_px * 2 + 0.5;
-    c.cy_px = c.cy_px * 2 + 0.5;
-  }
+  if (state.range(1) == 640) config.camera = heed::bench::DoubleResolution(config.camera);
   StereoHead head(config);
   FrameGroundTruth gt;
   double t = 0;

@@ -12,6 +12,7 @@
 #include <opencv2/objdetect.hpp>
 
 #include "../tracker/synthetic_scene.h"
+#include "bench_camera.h"
 #include "heed/tracker/tracker.h"
 
 namespace {
@@ -47,15 +48,12 @@ const std::vector<heed::StereoFrame>& Frames() {
   return frames;
 }
 
-// Arg 0: the seed profile, 1: heed (side by side in one run).
-void BM_TrackerStep(benchmark::State& state) {
-  cv::setNumThreads(1);
-  const auto& frames = Frames();
-  const heed::TrackerProfile profile =
-      state.range(0) == 0 ? heed::TrackerProfile::kSeed : heed::TrackerProfile::kHeed;
-  state.SetLabel(state.range(0) == 0 ? "seed" : "heed");
-  heed::Tracker tracker{heed::TrackerParams::ForProfile(profile), heed::RigGeometry()};
-  // Warm up: one exploration cycle so the three heads exist.
+// Steps `tracker` over `frames` in turn (30 Hz): 45 untimed steps first (one exploration cycle,
+// so the heads exist), then one timed step per iteration. Per-frame CPU time: Google Benchmark
+// reports means; the median frame is what the targets speak of (frames with face detection are
+// the slow tail).
+void TimeSteps(benchmark::State& state, heed::Tracker* tracker,
+               const std::vector<heed::StereoFrame>& frames) {
   double t = 0;
   std::size_t i = 0;
   auto next = [&]() {
@@ -65,7 +63,7 @@ void BM_TrackerStep(benchmark::State& state) {
     ++i;
     return f;
   };
-  for (int k = 0; k < 45; ++k) tracker.Step(next());
+  for (int k = 0; k < 45; ++k) tracker->Step(next());
   std::size_t heads = 0;
   std::vector<double> cpu_ms;
   for (auto _ : state) {
@@ -73,19 +71,27 @@ void BM_TrackerStep(benchmark::State& state) {
     const heed::StereoFrame f = next();
     state.ResumeTiming();
     const double c0 = ThreadCpuMs();
-    const heed::TrackerOutput out = tracker.Step(f);
+    const heed::TrackerOutput out = tracker->Step(f);
     cpu_ms.push_back(ThreadCpuMs() - c0);
     heads = out.heads.size();
     benchmark::DoNotOptimize(heads);
   }
-  // Per-frame CPU time: Google Benchmark reports means; the median frame is what the target
-  // speaks of (frames with face detection are the slow tail).
   std::sort(cpu_ms.begin(), cpu_ms.end());
   if (!cpu_ms.empty()) {
     state.counters["frame_cpu_median_ms"] = cpu_ms[cpu_ms.size() / 2];
     state.counters["frame_cpu_p90_ms"] = cpu_ms[cpu_ms.size() * 9 / 10];
   }
   state.counters["heads"] = static_cast<double>(heads);
+}
+
+// Arg 0: the seed profile, 1: heed (side by side in one run).
+void BM_TrackerStep(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const heed::TrackerProfile profile =
+      state.range(0) == 0 ? heed::TrackerProfile::kSeed : heed::TrackerProfile::kHeed;
+  state.SetLabel(state.range(0) == 0 ? "seed" : "heed");
+  heed::Tracker tracker{heed::TrackerParams::ForProfile(profile), heed::RigGeometry()};
+  TimeSteps(state, &tracker, Frames());
 }
 BENCHMARK(BM_TrackerStep)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
@@ -116,14 +122,7 @@ BENCHMARK(BM_WholeFrameHaar)->Unit(benchmark::kMillisecond);
 // or 640x480 (the camera scaled, same field of view), heed profile, the median frame's CPU time.
 std::vector<heed::StereoFrame> MakeCrowdFrames(int n, int width) {
   heed::CameraModel cam;
-  if (width == 640) {
-    cam.width_px *= 2;
-    cam.height_px *= 2;
-    cam.fx_px *= 2;
-    cam.fy_px *= 2;
-    cam.cx_px = cam.cx_px * 2 + 0.5;
-    cam.cy_px = cam.cy_px * 2 + 0.5;
-  }
+  if (width == 640) cam = heed::bench::DoubleResolution(cam);
   heed::testing::Scene scene;
   scene.background_z_mm = 4500;
   scene.heads.resize(n);
@@ -147,29 +146,7 @@ void BM_TrackerStepPeople(benchmark::State& state) {
       MakeCrowdFrames(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   heed::Tracker tracker{heed::TrackerParams::ForProfile(heed::TrackerProfile::kHeed),
                         heed::RigGeometry()};
-  double t = 0;
-  std::size_t i = 0;
-  auto next = [&]() {
-    heed::StereoFrame f = frames[i % frames.size()];
-    f.timestamp_s = t;
-    t += 1 / 30.0;
-    ++i;
-    return f;
-  };
-  for (int k = 0; k < 45; ++k) tracker.Step(next());
-  std::size_t heads = 0;
-  std::vector<double> cpu_ms;
-  for (auto _ : state) {
-    state.PauseTiming();
-    const heed::StereoFrame f = next();
-    state.ResumeTiming();
-    const double c0 = ThreadCpuMs();
-    heads = tracker.Step(f).heads.size();
-    cpu_ms.push_back(ThreadCpuMs() - c0);
-  }
-  std::sort(cpu_ms.begin(), cpu_ms.end());
-  if (!cpu_ms.empty()) state.counters["frame_cpu_median_ms"] = cpu_ms[cpu_ms.size() / 2];
-  state.counters["heads"] = static_cast<double>(heads);
+  TimeSteps(state, &tracker, frames);
 }
 BENCHMARK(BM_TrackerStepPeople)
     ->ArgsProduct({{1, 3, 6, 12}, {320, 640}})
