@@ -5,18 +5,20 @@
 # without expectations but is a run's normal end), with metrics.json whole JSON. Anything else
 # (exit 2 or 3, a signal, a sanitizer report, a missing or broken metrics.json) is a failure;
 # the first few are listed, with their logs.
-# Usage: short_runs.sh HEED RUNS WORK_DIR [DURATION_S]
+# Usage: short_runs.sh HEED RUNS WORK_DIR [DURATION_S] [FIRST_RUN]
+# FIRST_RUN (default 0) continues a series: runs FIRST_RUN to FIRST_RUN + RUNS - 1.
 set -uo pipefail
 heed=$1
 runs=$2
 work=$3
 duration=${4:-2}
+first=${5:-0}
 root="$(dirname "$(readlink -f "$0")")/../.."
 mkdir -p "$work"
 mapfile -t scenes < <(ls "$root"/scenes/*.yaml | sort)
 failures=0
 start=$(date +%s)
-for ((k = 0; k < runs; k++)); do
+for ((k = first; k < first + runs; k++)); do
   scene=${scenes[$((k % ${#scenes[@]}))]}
   name=$(basename "$scene" .yaml)
   dir="$work/run_$k"
@@ -45,9 +47,9 @@ for ((k = 0; k < runs; k++)); do
     fi
   fi
   # A line every 50 runs, so that a series stopped early still says how far it got.
-  if [ $(((k + 1) % 50)) -eq 0 ]; then
-    echo "short runs: $((k + 1)) of $runs in $(($(date +%s) - start)) s wall: $failures failures"
+  if [ $(((k + 1 - first) % 50)) -eq 0 ]; then
+    echo "short runs: $((k + 1 - first)) of $runs in $(($(date +%s) - start)) s wall: $failures failures"
   fi
 done
-echo "short runs: $runs runs of ${duration} s over ${#scenes[@]} scenarios in $(($(date +%s) - start)) s wall: $failures failures"
+echo "short runs: $runs runs (from run $first) of ${duration} s over ${#scenes[@]} scenarios in $(($(date +%s) - start)) s wall: $failures failures"
 [ "$failures" -eq 0 ]
