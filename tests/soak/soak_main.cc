@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <thread>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -93,10 +94,50 @@ int main(int argc, char** argv) {
                   e.frame.timestamp_s, last_mb);
       std::fflush(stdout);
     });
+    // Where a late frame's time went: each frame's end (after the file sinks) against its due
+    // time, and the file sinks' own time (outputs.jsonl and tracks.txt, written on this thread).
+    struct FrameEnd {
+      std::int64_t index;
+      double late_ms;   // end of the frame's sinks minus the frame's due start
+      double sinks_ms;  // outputs.jsonl + tracks.txt
+    };
+    std::vector<FrameEnd> worst;  // the kWorst latest-ending frames
+    constexpr std::size_t kWorst = 10;
+    const double period_s = camera.frame_period_s();
+    double loop_start_s = 0.0, sinks_start_s = 0.0;
+    heed::loop::CallbackSink before_files(
+        [&](const heed::loop::FrameEvent&) { sinks_start_s = MonotonicSeconds(); });
+    heed::loop::CallbackSink after_files([&](const heed::loop::FrameEvent& e) {
+      const double now_s = MonotonicSeconds();
+      const FrameEnd f{e.index,
+                       1e3 * (now_s - loop_start_s - static_cast<double>(e.index) * period_s),
+                       1e3 * (now_s - sinks_start_s)};
+      auto later = [](const FrameEnd& a, const FrameEnd& b) { return a.late_ms > b.late_ms; };
+      if (worst.size() < kWorst || f.late_ms > worst.back().late_ms) {
+        worst.insert(std::upper_bound(worst.begin(), worst.end(), f, later), f);
+        if (worst.size() > kWorst) worst.pop_back();
+      }
+    });
+    run.AddSink(&before_files);
     run.AddSink(&outputs);
     run.AddSink(&tracks);
+    run.AddSink(&after_files);
     run.AddSink(&sampler);
+    loop_start_s = MonotonicSeconds();
     const heed::loop::Result r = run.Run();
+    if (!unpaced) {
+      std::printf("the %zu latest-ending frames (end of the file sinks after the due start; a\n"
+                  "frame counts as late when it *starts* more than half a period, %.0f ms, late):\n",
+                  worst.size(), 500.0 * period_s);
+      for (const FrameEnd& f : worst) {
+        const auto i = static_cast<std::size_t>(f.index);
+        std::printf("  frame %8lld  t %8.1f s  ends %7.1f ms after due  source %6.1f ms  "
+                    "tracker %6.1f ms  file sinks %6.1f ms\n",
+                    static_cast<long long>(f.index), static_cast<double>(f.index) * period_s,
+                    f.late_ms, i < r.timing.source_ms.size() ? r.timing.source_ms[i] : -1.0,
+                    i < r.timing.tracker_ms.size() ? r.timing.tracker_ms[i] : -1.0, f.sinks_ms);
+      }
+    }
     const double growth = warm_mb < 0 ? 0.0 : last_mb - warm_mb;
     std::printf(
         "soak: %lld frames (%s) in %.0f s wall, %s; %d late frames; rss after warm-up %.1f MB, "
