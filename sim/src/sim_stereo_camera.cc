@@ -86,8 +86,9 @@ Eigen::Isometry3d SimStereoCamera::X_WP() const {
                     config_.base_yaw_rad);
 }
 
-Eigen::Isometry3d SimStereoCamera::X_WL() const {
-  const PanTiltState s = pose_.true_state();
+Eigen::Isometry3d SimStereoCamera::X_WL() const { return X_WLAt(pose_.true_state()); }
+
+Eigen::Isometry3d SimStereoCamera::X_WLAt(const PanTiltState& s) const {
   return X_WP() * heed::X_PL(config_.rig, s.pan_rad, s.tilt_rad);
 }
 
@@ -108,7 +109,10 @@ bool SimStereoCamera::Grab(StereoFrame* frame) {
   req.right = !oracle_depth || config_.render_right_in_oracle_depth;
   req.ground_truth = false;  // started below: on the head's worker thread when it has one
   last_images_ = head_.Render(*world_, t, X_WL(), req);
-  head_.StartGroundTruth(last_images_);
+  std::optional<AheadFrame> ahead;
+  if (lookahead_) ahead = lookahead_();
+  if (ahead) ahead->right = req.right;
+  head_.StartGroundTruth(last_images_, std::move(ahead));
   gt_pending_ = true;
   pantilt_true_ = pose_.true_state();
   grabbed_ = true;

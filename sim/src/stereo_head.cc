@@ -140,20 +140,39 @@ StereoHead::~StereoHead() {
 }
 
 void StereoHead::SettleGroundTruth() {
+  WaitForWorker();
   if (!gt_on_worker_) return;
   gt_on_worker_ = false;
   try {
-    worker_->Wait();
+    gt_done_.get();
   } catch (...) {
     gt_started_ = false;
     throw;
   }
 }
 
+void StereoHead::WaitForWorker() {
+  if (!worker_ || !worker_job_) return;
+  worker_->WaitQuietly();  // StartGroundTruth's job keeps its errors (gt_done_, ahead_.ready)
+  worker_job_ = false;
+}
+
+void StereoHead::DiscardAhead() {
+  WaitForWorker();
+  if (ahead_.ready) ++ahead_misses_;
+  ahead_.ready = false;
+  ahead_.images = StereoImages{};
+}
+
 void StereoHead::PoseWorld(const World& world, double t_s) {
+  SettleGroundTruth();  // it reads the posed people
+  DiscardAhead();
+  PoseWorldHere(world, t_s);
+}
+
+void StereoHead::PoseWorldHere(const World& world, double t_s) {
   if (!std::isfinite(t_s))
     throw std::invalid_argument("StereoHead::PoseWorld: t_s: expected a finite time");
-  SettleGroundTruth();  // it reads the posed people
   if (world_ != &world) posed_.clear();
   world_ = &world;
   t_s_ = t_s;
@@ -195,8 +214,33 @@ void StereoHead::PoseWorld(const World& world, double t_s) {
   }
 }
 
+namespace {
+template <typename T>
+bool SameBits(const T& a, const T& b) {
+  return std::memcmp(&a, &b, sizeof(T)) == 0;
+}
+}  // namespace
+
 StereoImages StereoHead::Render(const World& world, double t_s, const Eigen::Isometry3d& X_WL,
                                 const RenderRequest& request, FrameGroundTruth* gt) {
+  SettleGroundTruth();
+  if (ahead_.ready && ahead_.world == &world && SameBits(ahead_.t_s, t_s) &&
+      SameBits(ahead_.X_WL.matrix(), X_WL.matrix()) && ahead_.right == request.right) {
+    // The worker posed this world at t_s and rendered it from X_WL: the frame in order would
+    // be the same bytes.
+    ahead_.ready = false;
+    ++ahead_hits_;
+    gt_started_ = false;
+    StereoImages out = std::move(ahead_.images);
+    ahead_.images = StereoImages{};
+    auto_exposure_ = ahead_.auto_exposure;
+    if (request.ground_truth && gt != nullptr) {
+      // The worker's context holds this frame's draws.
+      worker_->Start([this, &out, gt] { *gt = ComputeGroundTruth(out, *worker_renderer_); });
+      worker_->Wait();
+    }
+    return out;
+  }
   PoseWorld(world, t_s);
   return RenderPosed(X_WL, request, gt);
 }
@@ -243,11 +287,49 @@ cv::Mat StereoHead::RenderRight(Renderer& r, const Eigen::Isometry3d& X_WL,
   return right;
 }
 
+StereoImages StereoHead::RenderAll(Renderer& r, const Eigen::Isometry3d& X_WL, bool right,
+                                   std::optional<AutoExposure>* ae) const {
+  // The sensor settings of this frame (auto exposure's come from the frames before).
+  const bool active = config_.sensor.Active();
+  SensorConfig sensor = config_.sensor;
+  if (active && *ae) sensor = (*ae)->Settings(config_.sensor);
+  const SensorConfig* effects = active ? &sensor : nullptr;
+  QueueDraws(r);
+  StereoImages out;
+  out.time_s = t_s_;
+  out.X_WL = X_WL;
+  const CameraModel& cam = config_.camera;
+  RenderedView left = r.Render(cam, X_WL);
+  out.left_bgr = left.bgr;
+  out.depth_mm = left.depth_mm;
+  out.ids = left.ids;
+  out.disparity_px16 = DisparityFromDepth(out.depth_mm, cam);
+  out.exposure = sensor.exposure;
+  out.gain_db = sensor.gain_db;
+  if (active) {
+    if (*ae) {
+      // The next frame's settings from this one's image as rendered (scale 1): its mean grey.
+      const cv::Scalar m = cv::mean(out.left_bgr);
+      (*ae)->Update((m[0] + m[1] + m[2]) / 3.0);
+    }
+    ApplyEffects(sensor, 0, &out.left_bgr);
+  }
+  if (right) out.right_bgr = RenderRight(r, X_WL, effects);
+  return out;
+}
+
 StereoImages StereoHead::RenderPosed(const Eigen::Isometry3d& X_WL, const RenderRequest& request,
                                      FrameGroundTruth* gt) {
   if (world_ == nullptr) throw std::logic_error("StereoHead::RenderPosed: call PoseWorld first");
   SettleGroundTruth();  // the worker's context is about to get the new draws
+  DiscardAhead();
   gt_started_ = false;
+  Renderer& r = *renderer_;
+  if (!worker_) {
+    StereoImages out = RenderAll(r, X_WL, request.right, &auto_exposure_);
+    if (request.ground_truth && gt != nullptr) *gt = ComputeGroundTruth(out, r);
+    return out;
+  }
   // The sensor settings of this frame (auto exposure's come from the frames before).
   const bool active = config_.sensor.Active();
   SensorConfig sensor = config_.sensor;
@@ -255,21 +337,18 @@ StereoImages StereoHead::RenderPosed(const Eigen::Isometry3d& X_WL, const Render
   const SensorConfig* effects = active ? &sensor : nullptr;
 
   StereoImages out;
-  if (worker_) {
-    // The worker always takes the draws (its context computes the ground truth), and renders
-    // the right view when asked.
-    worker_->Start([this, &X_WL, &request, effects, &out] {
-      QueueDraws(*worker_renderer_);
-      if (request.right) out.right_bgr = RenderRight(*worker_renderer_, X_WL, effects);
-    });
-  }
+  // The worker always takes the draws (its context computes the ground truth), and renders
+  // the right view when asked.
+  worker_->Start([this, &X_WL, &request, effects, &out] {
+    QueueDraws(*worker_renderer_);
+    if (request.right) out.right_bgr = RenderRight(*worker_renderer_, X_WL, effects);
+  });
   struct Join {  // the job uses this frame's locals: never leave before it ends
     Worker* w;
     ~Join() {
       if (w != nullptr) w->WaitQuietly();
     }
   } join{worker_.get()};
-  Renderer& r = *renderer_;
   QueueDraws(r);
   out.time_s = t_s_;
   out.X_WL = X_WL;
@@ -289,31 +368,64 @@ StereoImages StereoHead::RenderPosed(const Eigen::Isometry3d& X_WL, const Render
     }
     ApplyEffects(sensor, 0, &out.left_bgr);
   }
-  if (worker_) {
-    join.w = nullptr;
-    worker_->Wait();
-  } else if (request.right) {
-    out.right_bgr = RenderRight(r, X_WL, effects);
-  }
+  join.w = nullptr;
+  worker_->Wait();
   if (request.ground_truth && gt != nullptr) *gt = ComputeGroundTruth(out, r);
   return out;
 }
 
-void StereoHead::StartGroundTruth(const StereoImages& images) {
+void StereoHead::StartGroundTruth(const StereoImages& images, std::optional<AheadFrame> ahead) {
   if (world_ == nullptr)
     throw std::logic_error("StereoHead::StartGroundTruth: call PoseWorld and RenderPosed first");
   SettleGroundTruth();
+  DiscardAhead();
   gt_started_ = true;
   if (!worker_) {
     gt_ = ComputeGroundTruth(images, *renderer_);
     return;
   }
+  auto done = std::make_shared<std::promise<void>>();
+  gt_done_ = done->get_future();
   gt_on_worker_ = true;
-  worker_->Start([this, images] { gt_ = ComputeGroundTruth(images, *worker_renderer_); });
+  worker_job_ = true;
+  if (ahead) {
+    ahead_.world = world_;
+    ahead_.t_s = ahead->t_s;
+    ahead_.X_WL = ahead->X_WL;
+    ahead_.right = ahead->right;
+    ahead_.auto_exposure = auto_exposure_;  // continued on the worker from this frame's state
+  }
+  worker_->Start([this, images, done, ahead = std::move(ahead)] {
+    try {
+      gt_ = ComputeGroundTruth(images, *worker_renderer_);
+      done->set_value();
+    } catch (...) {
+      done->set_exception(std::current_exception());
+      return;
+    }
+    if (!ahead) return;
+    try {
+      ahead->pose_world();
+      PoseWorldHere(*world_, ahead->t_s);
+      ahead_.images =
+          RenderAll(*worker_renderer_, ahead->X_WL, ahead->right, &ahead_.auto_exposure);
+      ahead_.ready = true;
+    } catch (...) {
+      // Not used: the frame is posed and rendered again in order, where the error shows.
+    }
+  });
 }
 
 FrameGroundTruth StereoHead::FinishGroundTruth() {
-  SettleGroundTruth();
+  if (gt_on_worker_) {
+    gt_on_worker_ = false;
+    try {
+      gt_done_.get();  // the frame ahead, if any, goes on
+    } catch (...) {
+      gt_started_ = false;
+      throw;
+    }
+  }
   if (!gt_started_)
     throw std::logic_error("StereoHead::FinishGroundTruth: no StartGroundTruth since the render");
   return gt_;

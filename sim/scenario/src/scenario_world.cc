@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -330,6 +331,28 @@ ScenarioCamera::ScenarioCamera(const Scenario& s, const fs::path& characters_dir
                        [this] { return reading_; }});
   } else {
     camera_ = std::make_unique<SimStereoCamera>(cam, world_.world, sim_pantilt_);
+    if (render_threads == 2) {
+      // The next frame is rendered on the worker while the tracker steps, where the head will
+      // be if the tracker's command does not change its motion before that frame's exposure
+      // (the unit's state now, advanced to the next frame's time). The next Grab uses it only
+      // when the world and the pose turn out bit-identical (StereoHead::Render).
+      camera_->SetLookahead([this]() -> std::optional<AheadFrame> {
+        if (next_ + 1 >= frames_) return std::nullopt;
+        SimulatedPanTilt unit = *sim_pantilt_;
+        AheadFrame a;
+        a.t_s = static_cast<double>(next_ + 1) * frame_period_s();
+        unit.AdvanceTo(a.t_s);
+        a.X_WL = camera_->X_WLAt(unit.TrueState());
+        ahead_t_s_ = a.t_s;
+        ahead_p_WoL_ = camera_->X_WL().translation();
+        ahead_posed_ = false;
+        a.pose_world = [this, t = a.t_s, p = ahead_p_WoL_] {
+          PoseWorld(scenario_, t, p, &world_);
+          ahead_posed_ = true;
+        };
+        return a;
+      });
+    }
   }
   frames_ = static_cast<std::int64_t>(std::floor(s.duration_s * s.frame_rate_hz));
 }
@@ -339,8 +362,15 @@ bool ScenarioCamera::Grab(StereoFrame* frame) {
   // The last frame's ground truth may still be computed from the world (threads 2): let it end
   // before the world moves on.
   camera_->LastGroundTruth();
+  camera_->Head().WaitForWorker();                       // a frame ahead poses the world there
   t_s_ = static_cast<double>(next_) * frame_period_s();  // i * dt, as every run before
-  PoseWorld(scenario_, t_s_, camera_->X_WL().translation(), &world_);
+  const Eigen::Vector3d p_WoL = camera_->X_WL().translation();
+  if (!(ahead_posed_ && std::memcmp(&ahead_t_s_, &t_s_, sizeof(double)) == 0 &&
+        std::memcmp(ahead_p_WoL_.data(), p_WoL.data(), sizeof(double) * 3) == 0)) {
+    camera_->Head().DiscardAhead();
+    PoseWorld(scenario_, t_s_, p_WoL, &world_);
+  }
+  ahead_posed_ = false;
   if (real_pantilt_) {
     reading_ = real_pantilt_->Read();
   } else {

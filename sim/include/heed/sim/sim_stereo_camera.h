@@ -88,6 +88,15 @@ class SimStereoCamera final : public StereoCamera {
   const StereoImages& LastImages() const { return last_images_; }
   /// The left camera pose at the pan/tilt's current true angles.
   Eigen::Isometry3d X_WL() const;
+  /// The left camera pose at angles `s`.
+  Eigen::Isometry3d X_WLAt(const PanTiltState& s) const;
+  /// The next frame to render ahead while the caller works on this one (config.head.threads
+  /// 2; StereoHead::AheadFrame): asked for at the end of each Grab; nullopt: none. Whoever
+  /// sets it poses the world in the frame's pose_world and must call Head().DiscardAhead()
+  /// when it changes the world otherwise before the next Grab.
+  void SetLookahead(std::function<std::optional<AheadFrame>()> next) {
+    lookahead_ = std::move(next);
+  }
   Eigen::Isometry3d X_WP() const;
   const SimStereoCameraConfig& Config() const { return config_; }
   StereoHead& Head() { return head_; }
@@ -104,6 +113,7 @@ class SimStereoCamera final : public StereoCamera {
   StereoImages last_images_;
   bool grabbed_ = false;
   double last_t_s_ = 0.0;
+  std::function<std::optional<AheadFrame>()> lookahead_;
 };
 
 }  // namespace heed::sim

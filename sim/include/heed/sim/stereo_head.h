@@ -6,6 +6,8 @@
 // ground truth.
 
 #include <cstdint>
+#include <functional>
+#include <future>
 #include <memory>
 #include <optional>
 #include <random>
@@ -66,6 +68,19 @@ struct RenderRequest {
   bool ground_truth = true;  ///< compute FrameGroundTruth (extra id-only renders per head)
 };
 
+/// The next frame, for StartGroundTruth to render ahead on the worker thread (threads 2) while
+/// the caller works on the current one (sim/README.md, "Determinism").
+struct AheadFrame {
+  double t_s = 0.0;  ///< the next frame's time
+  /// Where the left camera will be if nothing changes its motion (e.g. no pan/tilt command).
+  Eigen::Isometry3d X_WL = Eigen::Isometry3d::Identity();
+  bool right = true;  ///< RenderRequest::right of the next frame
+  /// Sets the world's state for t_s (people, objects): run on the worker after the current
+  /// frame's ground truth, so the world must not be touched by anyone else until the next
+  /// Render (or DiscardAhead) has waited for it.
+  std::function<void()> pose_world;
+};
+
 /// Ground-truth disparity from left depth: round(16 f B / z) in 1/16 px, 0 where z <= 0,
 /// saturated at 32767.
 cv::Mat DisparityFromDepth(const cv::Mat& depth_mm, const CameraModel& camera);
@@ -98,7 +113,23 @@ class StereoHead final {
   /// caller goes on; FinishGroundTruth waits for it. The world and the posed people must not
   /// change until then (PoseWorld and RenderPosed wait for it themselves). With threads 1 it is
   /// computed here.
-  void StartGroundTruth(const StereoImages& images);
+  ///
+  /// `ahead` (threads 2; ignored with 1): after the ground truth, the worker poses the world
+  /// for the next frame (`ahead->pose_world`, then PoseWorld) and renders it on its own context
+  /// at `ahead->X_WL`. The next Render uses those images only when its world, time and X_WL
+  /// are bit-identical to the ones rendered ahead (and the request's right view the same);
+  /// otherwise it renders again. The images are then the bytes Render would have made: each
+  /// view is rasterised by one thread from the same draws, auto exposure continues from a copy
+  /// of its state, and the noise is seeded by the frame's time.
+  void StartGroundTruth(const StereoImages& images, std::optional<AheadFrame> ahead = {});
+  /// Forgets a frame rendered ahead (waits for it first): call it when the world was changed
+  /// otherwise than by the AheadFrame's pose_world.
+  void DiscardAhead();
+  /// Waits until the worker is idle (the world and the posed people may then be changed).
+  void WaitForWorker();
+  /// Frames whose images rendered ahead were used, and frames rendered ahead in vain.
+  std::int64_t AheadHits() const { return ahead_hits_; }
+  std::int64_t AheadMisses() const { return ahead_misses_; }
   /// The ground truth started last; throws std::logic_error when none was started.
   FrameGroundTruth FinishGroundTruth();
 
@@ -117,8 +148,15 @@ class StereoHead final {
   cv::Mat RenderRight(Renderer& r, const Eigen::Isometry3d& X_WL, const SensorConfig* sensor) const;
   // Noise and the rest of ApplySensorEffects on image `index` (0 left, 1 right).
   void ApplyEffects(const SensorConfig& sensor, int index, cv::Mat* image) const;
-  // Waits for a ground truth in progress on the worker (keeps its result for Finish).
+  // Waits for the worker (a ground truth and a frame ahead in progress); keeps the ground
+  // truth's result for Finish and rethrows its error.
   void SettleGroundTruth();
+  // PoseWorld without waiting for the worker (runs on it for a frame ahead).
+  void PoseWorldHere(const World& world, double t_s);
+  // The whole pair on one context: left (colour, depth, ids, disparity), auto exposure's update
+  // into *ae, sensor effects, and the right view when asked.
+  StereoImages RenderAll(Renderer& r, const Eigen::Isometry3d& X_WL, bool right,
+                         std::optional<AutoExposure>* ae) const;
 
   StereoHeadConfig config_;
   std::unique_ptr<Renderer> renderer_;
@@ -131,7 +169,20 @@ class StereoHead final {
   std::unique_ptr<Worker> worker_;
   std::unique_ptr<Renderer> worker_renderer_;
   bool gt_started_ = false, gt_on_worker_ = false;
-  FrameGroundTruth gt_;  // StartGroundTruth's result
+  FrameGroundTruth gt_;        // StartGroundTruth's result
+  std::future<void> gt_done_;  // gt_on_worker_: set once gt_ is written (or its error)
+  // A frame rendered ahead on the worker: written there, read after worker_->Wait().
+  bool worker_job_ = false;  // StartGroundTruth's job was started and not waited for
+  struct Ahead {
+    bool ready = false;  // images rendered (the job ended without an error)
+    const World* world = nullptr;
+    double t_s = 0.0;
+    Eigen::Isometry3d X_WL = Eigen::Isometry3d::Identity();
+    bool right = true;
+    StereoImages images;
+    std::optional<AutoExposure> auto_exposure;  // the state after the frame
+  } ahead_;
+  std::int64_t ahead_hits_ = 0, ahead_misses_ = 0;
 };
 
 }  // namespace heed::sim

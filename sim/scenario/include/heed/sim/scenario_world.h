@@ -74,6 +74,9 @@ class ScenarioCamera final : public StereoCamera {
   double frame_period_s() const { return 1.0 / scenario_.frame_rate_hz; }
   /// The unit the tracker commands: the simulated one, or the real one.
   PanTiltUnit& PanTilt() { return real_pantilt_ ? *real_pantilt_ : *sim_pantilt_; }
+  /// Frames whose images were rendered ahead and used, and rendered ahead in vain (threads 2).
+  std::int64_t AheadHits() const { return camera_->Head().AheadHits(); }
+  std::int64_t AheadMisses() const { return camera_->Head().AheadMisses(); }
   /// Ground truth of the last Grab (waits for it when it is computed on the render thread).
   io::FrameTruth LastTruth() const { return TruthOf(camera_->LastGroundTruth()); }
   Eigen::Isometry3d X_WP() const { return camera_->X_WP(); }
@@ -88,6 +91,11 @@ class ScenarioCamera final : public StereoCamera {
   std::int64_t next_ = 0;
   double t_s_ = 0.0;
   PanTiltState reading_;
+  // The frame rendered ahead (render_threads 2, the simulated unit): its time and the camera
+  // position its world was posed for; ahead_posed_ once its pose_world has run.
+  double ahead_t_s_ = 0.0;
+  Eigen::Vector3d ahead_p_WoL_ = Eigen::Vector3d::Zero();
+  bool ahead_posed_ = false;
 };
 
 }  // namespace heed::sim
