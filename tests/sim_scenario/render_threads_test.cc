@@ -20,6 +20,7 @@ namespace fs = std::filesystem;
 struct Played {
   std::vector<cv::Mat> left, right, disparity;
   std::vector<std::string> truth, commands;
+  std::int64_t ahead_hits = 0, ahead_misses = 0;  // frames rendered ahead (threads 2)
 };
 
 std::string CommandText(const TrackerOutput& o) {
@@ -30,7 +31,9 @@ std::string CommandText(const TrackerOutput& o) {
 }
 
 // The scenario closed loop (tracker commands the simulated pan/tilt) for `frames` frames.
-Played Play(const scenes::Scenario& s, int threads, int frames) {
+// `nudge_every` > 0: every so many frames a small extra command as well, so that the head's
+// motion changes after the next frame was rendered ahead.
+Played Play(const scenes::Scenario& s, int threads, int frames, int nudge_every = 0) {
   const fs::path dir = fs::temp_directory_path() /
                        (threads == 1 ? "heed_render_threads_1" : "heed_render_threads_2");
   ScenarioCamera camera(s, dir, nullptr, threads);
@@ -41,12 +44,17 @@ Played Play(const scenes::Scenario& s, int threads, int frames) {
   for (int i = 0; i < frames && camera.Grab(&frame); ++i) {
     const TrackerOutput out = tracker.Step(frame);
     if (out.command.move) camera.PanTilt().MoveTo(out.command.pan_rad, out.command.tilt_rad);
+    if (nudge_every > 0 && i % nudge_every == 0)
+      camera.PanTilt().MoveTo(frame.pantilt.pan_rad + (i % 2 == 0 ? 0.01 : -0.01),
+                              frame.pantilt.tilt_rad);
     p.left.push_back(frame.left_bgr.clone());
     p.right.push_back(frame.right_bgr.clone());
     p.disparity.push_back(frame.disparity_px16.clone());
     p.truth.push_back(io::ToJson(camera.LastTruth()).dump());
     p.commands.push_back(CommandText(out));
   }
+  p.ahead_hits = camera.AheadHits();
+  p.ahead_misses = camera.AheadMisses();
   fs::remove_all(dir);
   return p;
 }
@@ -81,12 +89,44 @@ TEST(RenderThreadsTest, TwoThreadsGiveTheBytesOfOneInEveryMode) {
     const Played two = Play(s, 2, frames);
     ASSERT_EQ(one.left.size(), static_cast<size_t>(frames)) << mode;
     ExpectSame(one, two, mode);
+    EXPECT_EQ(one.ahead_hits + one.ahead_misses, 0) << mode << ": one thread renders nothing ahead";
+    EXPECT_GT(two.ahead_hits, 0) << mode << ": frames rendered ahead were used";
     if (mode == "full") {
       // The run was a closed loop that moved the head, with both people in view.
       EXPECT_NE(one.truth.front(), one.truth.back());
       EXPECT_NE(one.commands.front(), one.commands.back());
     }
   }
+}
+
+// Other scenes as they are (their own seeds, lights and people; no extra effects).
+TEST(RenderThreadsTest, TwoThreadsGiveTheBytesOfOneInOtherScenes) {
+  for (const std::string name : {"drinking", "fast_walker", "group_face_turn"}) {
+    const scenes::Scenario s =
+        scenes::LoadScenario(std::string(HEED_SOURCE_DIR) + "/scenes/" + name + ".yaml");
+    const Played one = Play(s, 1, 20);
+    const Played two = Play(s, 2, 20);
+    ASSERT_EQ(one.left.size(), 20u) << name;
+    ExpectSame(one, two, name);
+    EXPECT_EQ(two.ahead_hits + two.ahead_misses, 19) << name;
+  }
+}
+
+// Commands that change the head's motion after the next frame was rendered ahead: that frame is
+// rendered again at the true pose, and the bytes stay those of one thread.
+TEST(RenderThreadsTest, AFrameRenderedAheadIsRenderedAgainWhenTheHeadsMotionChanged) {
+  scenes::Scenario s =
+      scenes::LoadScenario(std::string(HEED_SOURCE_DIR) + "/scenes/two_people_one_interested.yaml");
+  s.seed = 3;
+  s.rig.noise_sigma = 2.0;
+  s.rig.auto_exposure = true;
+  const Played one = Play(s, 1, 24, 3);
+  const Played two = Play(s, 2, 24, 3);
+  ASSERT_EQ(one.left.size(), 24u);
+  ExpectSame(one, two, "nudged");
+  EXPECT_GE(two.ahead_misses, 24 / 3 - 1);  // each nudge but the last frame's
+  EXPECT_GT(two.ahead_hits, 0);
+  EXPECT_EQ(two.ahead_hits + two.ahead_misses, 23);  // every frame but the first was rendered ahead
 }
 
 TEST(RenderThreadsTest, AThreadCountOtherThanOneOrTwoIsRefused) {
