@@ -249,7 +249,9 @@ void ScorerSink::AddKeyFrameAndVideo(std::int64_t i, const FrameEvent& event) {
     }
     std::ostringstream caption;
     caption << "frame " << i + 1 << (what.empty() ? "" : ": " + what);
-    key_frames_.push_back({caption.str(), t_s, EncodePng(view)});
+    // Encoded with the report, after the loop: a PNG costs ~10 ms, a frame's whole budget.
+    key_frames_.push_back({caption.str(), t_s, {}});
+    key_frame_views_.push_back(view);
   }
   if (options_.video) {
     if (!video_.isOpened()) {
@@ -453,6 +455,9 @@ void ScorerSink::WriteReport(const Scores& scores, const nlohmann::json& metrics
     report.persons.push_back({p.id, "person " + std::to_string(p.id)});
   }
   report.samples = scores.samples;
+  for (std::size_t k = 0; k < key_frames_.size(); ++k)
+    key_frames_[k].png = EncodePng(key_frame_views_[k]);
+  key_frame_views_.clear();
   report.key_frames = std::move(key_frames_);
   report.plan_view_png = options_.plan_view_png;
   scoring::WriteHtmlReport(report, fs::path(options_.out_dir) / "report.html");

@@ -121,7 +121,8 @@ class ScorerSink final : public Sink {
   cv::VideoWriter video_;
   scoring::HeadSequence gt_seq_, tracker_seq_;
   std::vector<FrameRecord> records_;
-  std::vector<scoring::KeyFrame> key_frames_;
+  std::vector<scoring::KeyFrame> key_frames_;  // .png filled in WriteReport
+  std::vector<cv::Mat> key_frame_views_;       // parallel to key_frames_: the images to encode
   EngagementTracker engagement_;
   std::optional<PanTiltCommand> last_command_;
   int event_frames_ = 0;
