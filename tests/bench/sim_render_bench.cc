@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <ctime>
 #include <filesystem>
 #include <memory>
 
@@ -178,6 +179,55 @@ void BM_FullFrameTwoThreads(benchmark::State& state) {
   state.SetLabel(config.threads == 2 ? "two threads" : "one thread");
 }
 
+// 4 ms of this thread's CPU time: stands in for the tracker's step (no GL).
+void WorkFor4Ms() {
+  timespec a, b;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &a);
+  do {
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &b);
+  } while ((b.tv_sec - a.tv_sec) * 1e3 + (b.tv_nsec - a.tv_nsec) * 1e-6 < 4.0);
+}
+
+// A closed loop's frame with two threads: render, start the ground truth, 4 ms of "tracker"
+// work in the calling thread, wait for the truth. Arg 0: the next frame is rendered when it is
+// due (as BM_FullFrameTwoThreads); 1: it is rendered ahead on the worker during the work
+// (StereoHead::AheadFrame; the pose never changes here, so every frame hits). Wall time per
+// frame is the figure; on an idle 2-core machine the difference is the overlap.
+void BM_LoopFrameAhead(benchmark::State& state) {
+  const bool humanoid = HaveHumans();
+  const bool ahead = state.range(0) == 1;
+  Scene scene(humanoid);
+  StereoHeadConfig config;
+  config.threads = 2;
+  StereoHead head(config);
+  RenderRequest req;
+  req.ground_truth = false;
+  const double dt = 1.0 / 15;
+  double t = 0;
+  scene.SetTime(t, humanoid);
+  StereoImages images = head.Render(scene.world, t, scene.X_WL, req);
+  for (auto _ : state) {
+    std::optional<AheadFrame> next;
+    if (ahead) {
+      next = AheadFrame{t + dt, scene.X_WL, true,
+                        [&scene, humanoid, t1 = t + dt] { scene.SetTime(t1, humanoid); }};
+    }
+    head.StartGroundTruth(images, next);
+    WorkFor4Ms();
+    benchmark::DoNotOptimize(head.FinishGroundTruth());
+    t += dt;
+    if (!ahead) {
+      head.WaitForWorker();
+      scene.SetTime(t, humanoid);
+    }
+    images = head.Render(scene.world, t, scene.X_WL, req);
+  }
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["ahead_hits"] = static_cast<double>(head.AheadHits());
+  state.SetLabel(ahead ? "rendered ahead" : "rendered when due");
+}
+
 // Cost curve: a whole frame (skinning, the pair, ground truth) with N walking humanoids in view,
 // at 320x240 (Args N, 320) and 640x480 (N, 640; the camera scaled, same field of view).
 void BM_FrameWithPeople(benchmark::State& state) {
@@ -206,6 +256,7 @@ BENCHMARK(BM_RenderStereoPair)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FullFrameWithGroundTruth)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RenderStereoPairShadows)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FullFrameTwoThreads)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_LoopFrameAhead)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FrameWithPeople)
     ->ArgsProduct({{1, 3, 6, 12}, {320, 640}})
     ->Unit(benchmark::kMillisecond);
