@@ -104,7 +104,7 @@ TEST(Stereo, RegionsMatchExactlyLikeTheWholeFrame) {
         regions.Begin(left, right, offset);
         std::uniform_int_distribution<int> ux(-20, size.width), uy(-20, size.height), us(1, 120);
         std::vector<cv::Rect> asked;
-        for (int k = 0; k < 12; ++k) {
+        for (int k = 0; k < 24; ++k) {
           const cv::Rect r(ux(rng), uy(rng), us(rng), us(rng));
           std::vector<cv::Rect> written;
           regions.Ensure(r, &written);
@@ -167,14 +167,44 @@ TEST(Stereo, RegionsMatchOnlyTheTilesAsked) {
   StereoMatcher m{StereoMatcherConfig{}};
   m.Begin(p.left, p.right, 10);
   std::vector<cv::Rect> written;
-  m.Ensure(cv::Rect(100, 100, 20, 20), &written);  // tiles 6..7 x 6..7
+  constexpr int kT = StereoMatcher::kTilePx;
+  m.Ensure(cv::Rect(101, 101, 18, 18), &written);
+  const int x0 = 101 / kT * kT, x1 = (119 + kT - 1) / kT * kT;
   ASSERT_EQ(written.size(), 1u);
-  EXPECT_EQ(written[0], cv::Rect(96, 96, 32, 32));
-  EXPECT_EQ(m.matched_pixels(), 32 * 32);
+  EXPECT_EQ(written[0], cv::Rect(x0, x0, x1 - x0, x1 - x0));
+  EXPECT_EQ(m.matched_pixels(), (x1 - x0) * (x1 - x0));
   written.clear();
-  m.Ensure(cv::Rect(97, 97, 30, 30), &written);  // already matched
+  m.Ensure(cv::Rect(x0 + 1, x0 + 1, x1 - x0 - 2, x1 - x0 - 2), &written);  // already matched
   EXPECT_TRUE(written.empty());
-  EXPECT_EQ(cv::countNonZero(m.disparity()(cv::Rect(0, 0, 96, 240))), 0);
+  EXPECT_EQ(cv::countNonZero(m.disparity()(cv::Rect(0, 0, x0, 240))), 0);
+}
+
+// A rectangle around one already matched is matched as the ring of tiles around it (when that
+// is less work than matching the whole rectangle again), never the matched part twice; the
+// values equal the whole frame's, at offset 0 and with an offset.
+TEST(Stereo, ARingAroundAMatchedPartIsMatchedWithoutIt) {
+  const Pair p = MakePair(900, 3000);
+  for (const int offset : {0, 20}) {
+    StereoMatcher whole{StereoMatcherConfig{}}, m{StereoMatcherConfig{}};
+    cv::Mat full;
+    whole.Compute(p.left, p.right, offset, &full);
+    m.Begin(p.left, p.right, offset);
+    const cv::Rect inner(120, 80, 80, 80), outer(112, 72, 96, 96);
+    m.Ensure(inner, nullptr);
+    std::vector<cv::Rect> written;
+    m.Ensure(outer, &written);
+    ASSERT_GT(written.size(), 1u) << offset;
+    int area = 0;
+    for (const cv::Rect& w : written) {
+      EXPECT_EQ((w & inner).area(), 0) << w;
+      area += w.area();
+    }
+    EXPECT_EQ(area, outer.area() - inner.area());
+    EXPECT_EQ(m.matched_pixels(), outer.area());
+    cv::Mat diff;
+    cv::compare(m.disparity()(outer), full(outer), diff, cv::CMP_NE);
+    EXPECT_EQ(cv::countNonZero(diff), 0) << offset;
+  }
 }
 
 }  // namespace

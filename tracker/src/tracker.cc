@@ -170,7 +170,8 @@ struct Tracker::Impl {
   // the step reads them, and 0 elsewhere. EnsureDepth(r) matches what r still lacks.
   void EnsureDepth(const cv::Rect& r);
   void EnsureSkinDepth();  // every tile with a skin pixel (exploring on the main map)
-  void EnsureMaskDepth(const cv::Mat& mask);  // every tile with a pixel of mask
+  // Every tile with a pixel of mask, whose pixel (0, 0) is the image's `origin`.
+  void EnsureMaskDepth(const cv::Mat& mask, const cv::Point& origin = cv::Point(0, 0));
   bool full_debug_depth = false;
   bool skin_depth_done = false;
   std::vector<cv::Rect> written;
@@ -178,7 +179,7 @@ struct Tracker::Impl {
   void ValidateFrame(const StereoFrame& f) const;
   void ComputeChannels(const StereoFrame& f);
   void UpdateHead(HeadState* h, double dt_s);
-  cv::Mat HeadJ(const HeadState& h, const cv::Rect& J_rect, double z_mm) const;
+  cv::Mat HeadJ(const HeadState& h, const cv::Rect& J_rect, double z_mm);
   std::optional<cv::Rect> TryFace(HeadState* h, const cv::Rect& S_rect, const cv::Rect& B);
   bool ReseatAtFaceDepth(HeadState* h, const cv::Rect& F, const cv::Rect& B, double predicted_z_mm);
   int Explore(double depth_mm);
@@ -289,24 +290,26 @@ void Tracker::Impl::EnsureSkinDepth() {
   EnsureMaskDepth(skin_mask);
 }
 
-void Tracker::Impl::EnsureMaskDepth(const cv::Mat& mask) {
-  if (!matched) return;
+void Tracker::Impl::EnsureMaskDepth(const cv::Mat& mask, const cv::Point& origin) {
+  if (!matched || mask.empty()) return;
   // The tiles holding a pixel of mask, matched as the bounding boxes of their connected groups.
   constexpr int kTile = StereoMatcher::kTilePx;
-  cv::Mat tiles((mask.rows + kTile - 1) / kTile, (mask.cols + kTile - 1) / kTile, CV_8U,
-                cv::Scalar(0));
+  const int tx0 = origin.x / kTile, ty0 = origin.y / kTile;
+  const int tx1 = (origin.x + mask.cols - 1) / kTile, ty1 = (origin.y + mask.rows - 1) / kTile;
+  cv::Mat tiles(ty1 - ty0 + 1, tx1 - tx0 + 1, CV_8U, cv::Scalar(0));
   for (int y = 0; y < mask.rows; ++y) {
     const std::uint8_t* s = mask.ptr<std::uint8_t>(y);
-    std::uint8_t* t = tiles.ptr<std::uint8_t>(y / kTile);
+    std::uint8_t* t = tiles.ptr<std::uint8_t>((origin.y + y) / kTile - ty0);
     for (int x = 0; x < mask.cols; ++x)
-      if (s[x] != 0) t[x / kTile] = 255;
+      if (s[x] != 0) t[(origin.x + x) / kTile - tx0] = 255;
   }
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(tiles, labels, stats, centroids, 8, CV_32S);
   for (int i = 1; i < n; ++i) {
-    EnsureDepth(cv::Rect(
-        stats.at<int>(i, cv::CC_STAT_LEFT) * kTile, stats.at<int>(i, cv::CC_STAT_TOP) * kTile,
-        stats.at<int>(i, cv::CC_STAT_WIDTH) * kTile, stats.at<int>(i, cv::CC_STAT_HEIGHT) * kTile));
+    EnsureDepth(cv::Rect((tx0 + stats.at<int>(i, cv::CC_STAT_LEFT)) * kTile,
+                         (ty0 + stats.at<int>(i, cv::CC_STAT_TOP)) * kTile,
+                         stats.at<int>(i, cv::CC_STAT_WIDTH) * kTile,
+                         stats.at<int>(i, cv::CC_STAT_HEIGHT) * kTile));
   }
 }
 
@@ -330,18 +333,20 @@ bool Tracker::Impl::ReseatAtFaceDepth(HeadState* h, const cv::Rect& F, const cv:
 }
 
 // seed 2.2.2: J = C_m AND filter(D, T'_z - d, T'_z + d) over J_rect; skin_face_model: C_m or
-// this person's skin model.
-cv::Mat Tracker::Impl::HeadJ(const HeadState& h, const cv::Rect& J_rect, double z_mm) const {
+// this person's skin model. D is read (so matched) only where the skin mask is set: elsewhere J
+// is 0 whatever D holds.
+cv::Mat Tracker::Impl::HeadJ(const HeadState& h, const cv::Rect& J_rect, double z_mm) {
   const TrackerParams& p = params;
-  cv::Mat J = FilterDepth(depth, J_rect, z_mm - p.skin_depth_band_mm, z_mm + p.skin_depth_band_mm);
+  cv::Mat skin_j = skin_mask(J_rect);
   if (h.skin_model) {
     cv::Mat own;
     FaceSkinMask(*h.skin_model, frame->left_bgr, J_rect, p.skin_model_sigma, &own);
-    cv::bitwise_or(own, skin_mask(J_rect), own);
-    cv::bitwise_and(J, own, J);
-  } else {
-    cv::bitwise_and(J, skin_mask(J_rect), J);
+    cv::bitwise_or(own, skin_j, own);
+    skin_j = own;
   }
+  EnsureMaskDepth(skin_j, J_rect.tl());
+  cv::Mat J = FilterDepth(depth, J_rect, z_mm - p.skin_depth_band_mm, z_mm + p.skin_depth_band_mm);
+  cv::bitwise_and(J, skin_j, J);
   return J;
 }
 
@@ -405,7 +410,9 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
                               S_rect.height + shape.top_margin_px),
                      camera.width_px, camera.height_px)
           : S_rect;
-  EnsureDepth(J_rect);
+  // D is read in all of S_rect (F_rect lies in it, and searchRect(T'') about where it is), in
+  // J_rect only where the skin mask is set (HeadJ).
+  EnsureDepth(S_rect);
   cv::Mat J = HeadJ(*h, J_rect, T1.z());
 
   std::optional<cv::Rect> F;

@@ -17,15 +17,21 @@
 // x-Sobel prefilter reads one pixel around, the window window/2 around, and the right image
 // offset + disparities - 1 columns to the left; StereoBM marks window/2 columns and rows at each
 // border of what it is given as invalid. Ensure(rect) therefore runs StereoBM on the (padded)
-// images cut to the rectangle plus RegionMargins() (clipped at the image), and keeps only the
-// rectangle: inside it the result equals whole-frame matching bit for bit
-// (tests/tracker/stereo_test.cc checks this on random rectangles and offsets). Both clear
-// everything outside StereoBM's valid rectangle of what it was given: with an offset m > 0
-// StereoBM writes each row's last m results past the row's end, and those of its last row land
-// in the bottom border (row h - window/2, columns 0..m-1) with values that depend on the right
-// edge of what was matched. Work is tracked
-// in tiles of kTilePx x kTilePx pixels: Ensure matches the bounding box of the tiles of `rect`
-// not matched yet in this frame (nothing when there are none).
+// images cut to the rectangle plus Margin() (window/2 + 1) rows and columns around it, clipped
+// at the image, and keeps only the rectangle: inside it the result equals whole-frame matching
+// bit for bit (tests/tracker/stereo_test.cc checks this on random rectangles and offsets; a
+// margin of window/2 alone fails it). Both clear everything outside StereoBM's valid rectangle
+// of what it was given: with an offset m > 0 StereoBM writes each row's last m results past the
+// row's end, and those of its last row land in the bottom border (row h - window/2, columns
+// 0..m-1) with values that depend on the right edge of what was matched. With an offset, a
+// region away from the image's left and right edges is matched with minimum disparity 0
+// against the right image moved left by the offset (the same pixel pairs, every result
+// offset * 16 lower in StereoBM's integer arithmetic), which spares StereoBM those columns past
+// the end. Work is tracked in tiles of kTilePx x kTilePx pixels (small, as a tile's rounding is
+// matched for nothing): Ensure matches the tiles of `rect` not matched yet in this frame
+// (nothing when there are none) as their bounding box or, when that would match again much
+// that is matched already (a ring around a matched part), as rectangles of runs of them,
+// whichever is less work for StereoBM.
 
 #include <vector>
 
@@ -44,7 +50,7 @@ struct StereoMatcherConfig {
 
 class StereoMatcher final {
  public:
-  static constexpr int kTilePx = 16;
+  static constexpr int kTilePx = 4;
 
   explicit StereoMatcher(const StereoMatcherConfig& config);
   /// Matches rectified CV_8U grey images of equal size with the search range
@@ -73,6 +79,11 @@ class StereoMatcher final {
   // Runs StereoBM on the padded images around `r` (image coordinates) and writes r into
   // disparity_.
   void MatchRect(const cv::Rect& r);
+  // The rows and columns matched around a rectangle so that it gets the whole frame's values.
+  int Margin() const { return config_.window_px / 2 + 1; }
+  // StereoBM's work for matching `r` (image pixels), in pixel sweeps, to choose how to match.
+  long MatchCost(const cv::Rect& r) const;
+  cv::Rect TilesToPixels(const cv::Rect& tiles) const;
 
   StereoMatcherConfig config_;
   int disparities_ = 48;
@@ -80,7 +91,8 @@ class StereoMatcher final {
   int offset_px_ = 0;
   cv::Ptr<cv::StereoBM> bm_;
   cv::Mat left_pad_, right_pad_, raw_, disparity_;
-  cv::Mat done_;  // CV_8U, one per tile: 1 = matched this frame
+  cv::Mat done_;                // CV_8U, one per tile: 1 = matched this frame
+  std::vector<cv::Rect> runs_;  // Ensure's rectangles to match (in tiles)
   long matched_pixels_ = 0;
 };
 
