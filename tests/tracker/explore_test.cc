@@ -202,5 +202,55 @@ TEST(Explore, NearHeadOutsideTheHoropterIsFoundWithStereo) {
   EXPECT_TRUE(out.heads[0].updated);
 }
 
+// FindHeadMatches looks only at windows that meet the mask's pixels: it finds what a scan of
+// every window of its grid finds, in the same order, on random sparse masks and templates with
+// a stride of 1 and of more.
+TEST(Explore, FindHeadMatchesEqualsTheScanOfEveryWindow) {
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 12; ++trial) {
+    cv::Mat m(120, 160, CV_8U, cv::Scalar(0));
+    std::uniform_int_distribution<int> ux(-10, 150), uy(-10, 110), us(3, 40);
+    for (int k = 0; k < 1 + trial % 4; ++k)
+      m(cv::Rect(ux(rng), uy(rng), us(rng), us(rng)) & cv::Rect(0, 0, 160, 120)).setTo(255);
+    ExploreTemplate t;
+    t.inner_w_px = trial % 2 == 0 ? 12 : 34;  // stride 1, stride 2
+    t.inner_h_px = t.inner_w_px + 4;
+    t.side_margin_px = t.inner_w_px / 2;
+    t.top_margin_px = t.inner_h_px / 4;
+    cv::Mat ones, integral;
+    cv::min(m, 1, ones);
+    cv::integral(ones, integral, CV_32S);
+    std::vector<ExploreMatch> all;
+    const int stride = t.inner_w_px < 16 ? 1 : t.inner_w_px / 16;
+    for (int y = 0; y + t.inner_h_px <= m.rows; y += stride)
+      for (int x = 0; x + t.inner_w_px <= m.cols; x += stride) {
+        const double score = ExploreScore(integral, m.cols, m.rows, x, y, t);
+        if (score > 0.15) all.push_back({cv::Rect(x, y, t.inner_w_px, t.inner_h_px), score});
+      }
+    std::stable_sort(all.begin(), all.end(), [](const ExploreMatch& a, const ExploreMatch& b) {
+      return a.score > b.score;
+    });
+    std::vector<ExploreMatch> kept;
+    for (const ExploreMatch& a : all) {
+      bool overlaps = false;
+      for (const ExploreMatch& k : kept)
+        overlaps = overlaps || (a.inner_px & k.inner_px).area() > 0;
+      if (!overlaps) kept.push_back(a);
+    }
+    const std::vector<ExploreMatch> found = FindHeadMatches(m, t, 0.15);
+    ASSERT_EQ(found.size(), kept.size()) << trial;
+    for (std::size_t i = 0; i < kept.size(); ++i) {
+      EXPECT_EQ(found[i].inner_px, kept[i].inner_px) << trial;
+      EXPECT_DOUBLE_EQ(found[i].score, kept[i].score) << trial;
+    }
+    if (trial == 0) {
+      EXPECT_FALSE(kept.empty());
+    }
+  }
+  EXPECT_TRUE(
+      FindHeadMatches(cv::Mat(50, 50, CV_8U, cv::Scalar(0)), ExploreTemplate{10, 12, 5, 3}, 0.15)
+          .empty());
+}
+
 }  // namespace
 }  // namespace heed

@@ -1,4 +1,5 @@
 // The skin colour mask C_m (seed 2.1.2) against hand-computed pixels, incl. a wrapping interval.
+#include <algorithm>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -105,6 +106,51 @@ TEST(Skin, TableAgreesWithTheFormula) {
   wrap.skin_hue_high_deg = 30.5;
   wrap.skin_val_high = 200;
   CompareWithFormula(wrap, 2);
+}
+
+// The skin candidate mask (skin_face_model) through its tables equals its formula (ToHsv's
+// sectors, in doubles) on random and on grey and saturated pixels, and follows its bounds when
+// they change between calls.
+bool CandidateByFormula(int b, int g, int r, double hue_max, double sat_min, double val_min) {
+  const int mx = std::max({b, g, r}), mn = std::min({b, g, r});
+  if (!(mx > mn && mx >= val_min && 255.0 * (mx - mn) >= sat_min * mx && mx != b)) return false;
+  const double h = mx == r ? 60.0 * (g - b) / (mx - mn) : 120.0 + 60.0 * (b - r) / (mx - mn);
+  return h >= 0.0 && h < hue_max;
+}
+
+TEST(Skin, CandidateMaskAgreesWithTheFormula) {
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<int> u(0, 255);
+  cv::Mat img(64, 256, CV_8UC3);
+  for (int y = 0; y < img.rows; ++y)
+    for (int x = 0; x < img.cols; ++x) {
+      cv::Vec3b& p = img.at<cv::Vec3b>(y, x);
+      if (y == 0) {
+        p = cv::Vec3b(x, x, x);  // grey
+      } else if (y == 1) {
+        p = cv::Vec3b(0, x, 255);  // R largest, every hue of its sector
+      } else if (y == 2) {
+        p = cv::Vec3b(x, 255, 0);  // G largest
+      } else {
+        p = cv::Vec3b(u(rng), u(rng), u(rng));
+      }
+    }
+  const double bounds[][3] = {{70.0, 8.0, 15.0}, {25.5, 40.0, 60.0}, {70.0, 8.0, 15.0}};
+  for (const auto& b : bounds) {
+    cv::Mat mask;
+    SkinCandidateMask(img, b[0], b[1], b[2], &mask);
+    int set = 0;
+    for (int y = 0; y < img.rows; ++y)
+      for (int x = 0; x < img.cols; ++x) {
+        const cv::Vec3b p = img.at<cv::Vec3b>(y, x);
+        const bool expected = CandidateByFormula(p[0], p[1], p[2], b[0], b[1], b[2]);
+        ASSERT_EQ(mask.at<uchar>(y, x), expected ? 255 : 0)
+            << int(p[0]) << "," << int(p[1]) << "," << int(p[2]) << " hue max " << b[0];
+        set += expected;
+      }
+    EXPECT_GT(set, 100) << b[0];
+    EXPECT_LT(set, img.rows * img.cols - 100) << b[0];
+  }
 }
 
 }  // namespace

@@ -182,18 +182,43 @@ void FaceSkinMask(const FaceSkinModel& m, const cv::Mat& bgr, const cv::Rect& ro
 void SkinCandidateMask(const cv::Mat& bgr, double hue_max_deg, double sat_min, double val_min,
                        cv::Mat* mask) {
   CV_Assert(bgr.type() == CV_8UC3);
+  // The test below as two tables, built with the same arithmetic when the bounds change: S and
+  // V over (max, max - min), the hue over (R or G the largest, max - min, the numerator).
+  struct Tables {
+    double hue_max = -1, sat_min = -1, val_min = -1;
+    std::vector<std::uint8_t> sv, hue;
+  };
+  thread_local Tables t;
+  if (t.sv.empty() || t.hue_max != hue_max_deg || t.sat_min != sat_min || t.val_min != val_min) {
+    t.hue_max = hue_max_deg;
+    t.sat_min = sat_min;
+    t.val_min = val_min;
+    t.sv.assign(256 * 256, 0);
+    for (int mx = 0; mx < 256; ++mx)
+      for (int d = 0; d <= mx; ++d)
+        t.sv[mx * 256 + d] = d > 0 && mx >= val_min && 255.0 * d >= sat_min * mx ? 1 : 0;
+    t.hue.assign(2 * 256 * 511, 0);
+    for (int sector = 0; sector < 2; ++sector)
+      for (int d = 1; d < 256; ++d)
+        for (int num = -d; num <= d; ++num) {
+          // ToHsv's sectors: R the largest (H in [-60, 60]), else G (H in [60, 180]).
+          const double h = sector == 0 ? 60.0 * num / d : 120.0 + 60.0 * num / d;
+          t.hue[(sector * 256 + d) * 511 + num + 255] = h >= 0.0 && h < hue_max_deg ? 1 : 0;
+        }
+  }
+  const std::uint8_t* sv = t.sv.data();
+  const std::uint8_t* hue = t.hue.data();
   mask->create(bgr.rows, bgr.cols, CV_8U);
   for (int y = 0; y < bgr.rows; ++y) {
     const std::uint8_t* row = bgr.ptr<std::uint8_t>(y);
     std::uint8_t* out = mask->ptr<std::uint8_t>(y);
     for (int x = 0; x < bgr.cols; ++x) {
-      const std::uint8_t b = row[3 * x], g = row[3 * x + 1], r = row[3 * x + 2];
+      const int b = row[3 * x], g = row[3 * x + 1], r = row[3 * x + 2];
       const int mx = std::max({b, g, r}), mn = std::min({b, g, r});
       bool ok = false;
-      if (mx > mn && mx >= val_min && 255.0 * (mx - mn) >= sat_min * mx && mx != b) {
-        // ToHsv's sectors: R the largest (H in [-60, 60]), else G (H in [60, 180]).
-        const double h = mx == r ? 60.0 * (g - b) / (mx - mn) : 120.0 + 60.0 * (b - r) / (mx - mn);
-        ok = h >= 0.0 && h < hue_max_deg;
+      if (sv[mx * 256 + mx - mn] != 0 && mx != b) {
+        const int d = mx - mn;
+        ok = mx == r ? hue[d * 511 + g - b + 255] != 0 : hue[(256 + d) * 511 + b - r + 255] != 0;
       }
       out[x] = ok ? 255 : 0;
     }
@@ -246,7 +271,9 @@ void SkinClassifier::Compute(const cv::Mat& bgr, cv::Mat* mask) const {
       const int mx = std::max(r, std::max(g, b));
       const int mn = std::min(r, std::min(g, b));
       const int delta = mx - mn;
-      out[x] = sv[mx * 256 + delta] & (hue[HueTableIndexOf(b, g, r, mx, delta)] ? 255 : 0);
+      // Most pixels fail S or V (grey, dark): the hue is looked up only for the others.
+      const std::uint8_t ok = sv[mx * 256 + delta];
+      out[x] = ok != 0 && hue[HueTableIndexOf(b, g, r, mx, delta)] != 0 ? ok : 0;
     }
   }
 }

@@ -70,8 +70,22 @@ std::vector<ExploreMatch> FindHeadMatches(const cv::Mat& mask_j, const ExploreTe
   cv::integral(ones, integral, CV_32S);
   const int stride = w < 16 ? 1 : w / 16;
   const double area = static_cast<double>(w) * h;
-  for (int y = 0; y + h <= height; y += stride) {
-    for (int x = 0; x + w <= width; x += stride) {
+  // A window holding no pixel of J has inner = 0 <= threshold: only the windows that meet J's
+  // bounding box can match (the same positions of the stride's grid, in the same order).
+  int x_begin = 0, y_begin = 0, x_end = width - w, y_end = height - h;  // last positions
+  if (threshold >= 0) {
+    const cv::Rect box = cv::boundingRect(mask_j);
+    if (box.empty()) return matches;
+    auto first_on_grid = [stride](int v) {
+      return v <= 0 ? 0 : (v + stride - 1) / stride * stride;
+    };
+    x_begin = first_on_grid(box.x - w + 1);
+    y_begin = first_on_grid(box.y - h + 1);
+    x_end = std::min(x_end, box.x + box.width - 1);
+    y_end = std::min(y_end, box.y + box.height - 1);
+  }
+  for (int y = y_begin; y <= y_end; y += stride) {
+    for (int x = x_begin; x <= x_end; x += stride) {
       const double inner = IntegralSum(integral, x, y, w, h) / area;
       if (inner <= threshold) continue;  // score <= frac(I)
       const double score = inner - MarginFraction(integral, width, height, x, y, t);
