@@ -113,6 +113,13 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(skin_candidate_hue_max_deg, C::kRange, 0, 360),
       F(skin_candidate_sat_min, C::kRange, 0, 255),
       F(skin_candidate_val_min, C::kRange, 0, 255),
+      F(reidentify_heads, C::kNone),
+      F(reid_memory_s, C::kNonNegative),
+      F(reid_decide_s, C::kNonNegative),
+      F(reid_min_similarity, C::kRange, 0, 1),
+      F(reid_radius_mm, C::kNonNegative),
+      F(reid_blind_s, C::kNonNegative),
+      F(reid_height_tolerance_mm, C::kNonNegative),
       F(head_search, C::kNone),
       F(search_pan_max_deg, C::kRange, 0, 180),
       F(search_tilt_min_deg, C::kRange, -90, 0),
@@ -179,6 +186,7 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.head_search = false;
     p.skin_exposure_relative = false;
     p.skin_face_model = false;
+    p.reidentify_heads = false;
   }
   return p;
 }

@@ -17,6 +17,7 @@
 #include "heed/tracker/face_detector.h"
 #include "heed/tracker/head_state.h"
 #include "heed/tracker/ordering.h"
+#include "heed/tracker/reid.h"
 #include "heed/tracker/search.h"
 #include "heed/tracker/stereo_matcher.h"
 
@@ -99,7 +100,8 @@ struct Tracker::Impl {
         coarse_matcher(CoarseConfig(params)),
         depths(ExploreDepths(params)),
         horopter_offset(params.horopter_default_offset_px),
-        search(params, PanTiltLimits()) {}
+        search(params, PanTiltLimits()),
+        reid(params) {}
 
   TrackerParams params;
   RigGeometry rig;
@@ -137,6 +139,12 @@ struct Tracker::Impl {
   };
   std::vector<DullDir> dull_dirs;  // where head states showed neither face nor motion
   double young_hold_s = 0.0;       // how long only young head states have held the search
+
+  // reidentify_heads (reid.h): the lost people, and the hooks of the head states' lifecycle.
+  Reidentifier reid;
+  void LoseHead(const HeadState& h, const Eigen::Isometry3d& X);
+  void TryReidentify(HeadState* h, const Eigen::Isometry3d& X);
+  void Reidentify();
 
   // The previous frame.
   bool have_prev = false;
@@ -566,7 +574,63 @@ void Tracker::Impl::AddHead(const Eigen::Vector3d& T) {
   h.V_hat_mm_s.Add(Eigen::Vector3d::Zero(), p.alpha_v);  // V-hat_0 = V_0 = 0 at creation
   if (p.interest_evidence) h.f_hat.Add(0.0, p.alpha_f);  // f-hat_0 = 0: faces must accumulate
   h.since_face_try_s = kNever;                           // never tried: the first update tries
+  if (p.reidentify_heads) {
+    h.born_t_s = frame->timestamp_s;
+    h.reid_open = true;
+    if (const auto c = MeasureChest(frame->left_bgr, camera, T, p)) h.chest.Add(*c);
+    TryReidentify(&h, X_PL(rig, frame->pantilt.pan_rad, frame->pantilt.tilt_rad));
+  }
   heads.push_back(h);
+}
+
+// reidentify_heads: a removed head state that counted as a person becomes a dormant record.
+void Tracker::Impl::LoseHead(const HeadState& h, const Eigen::Isometry3d& X) {
+  if (!(h.since_face_s < params.gamma_face_s)) return;
+  const double t = frame->timestamp_s;
+  DormantHead d;
+  d.id = h.id;
+  d.lost_t_s = t - h.invisible_s;
+  d.p_P_mm = X * h.T_mm;
+  d.v_P_mm_s = X.linear() * h.V_mm_s;
+  d.height_mm = HeightAboveFloorMm(rig, d.p_P_mm);
+  d.face_t_s = t - h.since_face_s;
+  d.chest = h.chest;
+  d.skin_model = h.skin_model;
+  reid.Lose(d);
+}
+
+// reidentify_heads: a new head state that matches a dormant record takes its id, its last face
+// and its skin model (reid.h).
+void Tracker::Impl::TryReidentify(HeadState* h, const Eigen::Isometry3d& X) {
+  ReidQuery q;
+  q.born_t_s = h->born_t_s;
+  q.p_P_mm = X * h->T_mm;
+  q.height_mm = HeightAboveFloorMm(rig, q.p_P_mm);
+  q.chest = &h->chest;
+  const std::optional<DormantHead> d = reid.Claim(q, frame->timestamp_s);
+  if (!d) return;
+  h->id = d->id;
+  h->since_face_s = std::min(h->since_face_s, frame->timestamp_s - d->face_t_s);
+  if (!h->skin_model) h->skin_model = d->skin_model;
+  if (!h->chest.Known()) h->chest = d->chest;
+  h->reid_open = false;
+}
+
+// reidentify_heads, after the updating process: each measured head's chest colour; a new head
+// state still open tries the dormant records, for the last time at its first face or once it is
+// reid_decide_s old.
+void Tracker::Impl::Reidentify() {
+  const double t = frame->timestamp_s;
+  reid.Expire(t);
+  const Eigen::Isometry3d X = X_PL(rig, frame->pantilt.pan_rad, frame->pantilt.tilt_rad);
+  for (HeadState& h : heads) {
+    if (!h.updated) continue;
+    if (const auto c = MeasureChest(frame->left_bgr, camera, h.T_mm, params)) h.chest.Add(*c);
+    if (h.age_s > params.reid_decide_s) h.reid_open = false;
+    if (!h.reid_open) continue;
+    if (!reid.dormant().empty()) TryReidentify(&h, X);
+    if (h.face_found) h.reid_open = false;
+  }
 }
 
 // skin_face_model: a face whose cheeks the fixed bounds mostly reject (very light or very dark
@@ -626,9 +690,12 @@ void Tracker::Impl::Control(TrackerOutput* out, int* removed) {
   std::vector<HeadState> kept;
   for (const HeadState& h : merged) {
     const double height = HeightAboveFloorMm(rig, X * h.T_mm);
-    if (height < p.min_head_height_mm || height > p.max_head_height_mm) continue;
-    if (static_cast<int>(kept.size()) >= p.max_heads) continue;
-    kept.push_back(h);
+    const bool keep = !(height < p.min_head_height_mm || height > p.max_head_height_mm) &&
+                      static_cast<int>(kept.size()) < p.max_heads;
+    if (keep)
+      kept.push_back(h);
+    else if (p.reidentify_heads)
+      LoseHead(h, X);
   }
   *removed += static_cast<int>(heads.size() - kept.size());
   heads = std::move(kept);
@@ -788,11 +855,16 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
   // seed 2.2.2: updating; removal after delta_inv invisible.
   int removed = 0;
   for (HeadState& h : heads) UpdateHead(&h, dt_s);
-  const auto gone = std::remove_if(heads.begin(), heads.end(), [&](const HeadState& h) {
-    return h.invisible_s > params.invisible_timeout_s;
+  const auto gone = std::stable_partition(heads.begin(), heads.end(), [&](const HeadState& h) {
+    return !(h.invisible_s > params.invisible_timeout_s);
   });
   removed += static_cast<int>(heads.end() - gone);
+  if (params.reidentify_heads) {
+    const Eigen::Isometry3d X = X_PL(rig, f.pantilt.pan_rad, f.pantilt.tilt_rad);
+    for (auto it = gone; it != heads.end(); ++it) LoseHead(*it, X);
+  }
   heads.erase(gone, heads.end());
+  if (params.reidentify_heads) Reidentify();
 
   // seed 2.2.3: exploring, cycling through the depths (head_search: more while searching).
   const int per_step =

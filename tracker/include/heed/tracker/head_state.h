@@ -13,6 +13,7 @@
 
 #include "heed/tracker/camera_model.h"
 #include "heed/tracker/channels.h"
+#include "heed/tracker/reid.h"
 
 namespace heed {
 
@@ -81,6 +82,11 @@ struct HeadState {
   /// heed (skin_face_model): the skin model learned from this head's face, when the fixed bounds
   /// reject its skin.
   std::optional<FaceSkinModel> skin_model;
+  /// heed (reidentify_heads, reid.h): the colour of the chest below the head over its updates;
+  /// when the state was created; whether it may still take a lost person's id.
+  ChestAppearance chest;
+  double born_t_s = 0.0;
+  bool reid_open = false;
   // Per-step bookkeeping for the output (not part of the seed's state).
   cv::Rect search_rect_px;
   bool in_view = true;  ///< this step's predicted faceRect lies wholly inside the image

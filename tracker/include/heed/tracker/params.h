@@ -239,6 +239,25 @@ struct TrackerParams {
   double skin_candidate_sat_min = 8.0;
   double skin_candidate_val_min = 15.0;
 
+  /// Re-identification (reid.h): a lost head state that counted as a person (a face within
+  /// gamma_face_s) is kept as a dormant record for reid_memory_s (its id, last position and
+  /// bounded velocity in the base frame, height above the floor, last face, skin model and the
+  /// colour of its chest); a new head state, until its first face or reid_decide_s after its
+  /// creation, takes the id of the record it matches: born after the record's last measurement
+  /// (never two people in view at once), within reach (reid_radius_mm plus max_head_speed_mm_s
+  /// times the time since), within reid_height_tolerance_mm of its height, and with a chest
+  /// colour similarity (Bhattacharyya) of at least reid_min_similarity; without a colour on
+  /// either side, only within reid_radius_mm of where it was lost and within reid_blind_s. It
+  /// also takes the record's last face (Delta_face) and its skin model. The seed gives every new
+  /// head state a new id, so a person who leaves and comes back is someone else.
+  bool reidentify_heads = true;
+  double reid_memory_s = 10.0;
+  double reid_decide_s = 1.0;
+  double reid_min_similarity = 0.8;
+  double reid_radius_mm = 400.0;
+  double reid_blind_s = 1.5;
+  double reid_height_tolerance_mm = 150.0;
+
   /// Search (search.h): when no head state is in the view (nobody found yet, or the head
   /// followed left the view), the pan/tilt looks where the last head seen went (its last
   /// position carried on along its velocity for search_lookahead_s, a sighting at most
