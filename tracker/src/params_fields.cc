@@ -127,6 +127,7 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(search_hold_max_s, C::kNonNegative),
       F(search_lookahead_s, C::kRange, 0, 10),
       F(search_memory_s, C::kNonNegative),
+      F(search_look_face_s, C::kNonNegative),
       F(search_evidence_s, C::kNonNegative),
       F(search_grace_s, C::kNonNegative),
       F(search_explore_depths_per_step, C::kRange, 1, 1000),

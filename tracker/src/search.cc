@@ -223,8 +223,12 @@ std::optional<PanTiltCommand> HeadSearch::Step(double t_s, const PanTiltState& p
   }
   last_active_s_ = t_s;
   if (phase_ == Phase::kWait) {
-    explored_since_arrival_ += explored;
-    if (!Dwelt(t_s, params_.search_idle_s) || pt.moving) return std::nullopt;
+    // The first view is watched search_idle_s (longer while it shows activity), at the
+    // exploration's own rate: it is watched again, faster, each time the scan comes home.
+    const double waited = t_s - arrived_s_;
+    if (waited < params_.search_idle_s || pt.moving ||
+        (activity_ && waited < params_.search_hold_max_s))
+      return std::nullopt;
     StartScan(here, 0.0, t_s);
   } else {
     Advance(t_s, pt, explored);

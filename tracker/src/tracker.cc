@@ -121,6 +121,7 @@ struct Tracker::Impl {
   struct Sighting {
     Eigen::Vector3d p_P_mm, v_P_mm_s;
     double t_s = 0.0;
+    bool faced = false;  // a face within search_look_face_s
   };
   std::optional<Sighting> last_seen;
 
@@ -136,7 +137,6 @@ struct Tracker::Impl {
     double t_s = 0.0;
   };
   std::vector<DullDir> dull_dirs;  // where head states showed neither face nor motion
-  double young_hold_s = 0.0;       // how long only young head states have held the search
 
   // The previous frame.
   bool have_prev = false;
@@ -196,7 +196,7 @@ struct Tracker::Impl {
   int SeedFromFace(double r, const ExploreTemplate& t);
   void LearnSkin(HeadState* h, const cv::Rect& face);
   void Control(TrackerOutput* out, int* removed);
-  void Search(TrackerOutput* out, int explored, double dt_s);
+  void Search(TrackerOutput* out, int explored);
   TrackerOutput Step(const StereoFrame& f);
 };
 
@@ -666,7 +666,7 @@ void Tracker::Impl::Control(TrackerOutput* out, int* removed) {
 
 // head_search (search.h): when no head state is in the view, the search's command replaces the
 // controlling process's; the first head it finds is centred until a head is tracked.
-void Tracker::Impl::Search(TrackerOutput* out, int explored, double dt_s) {
+void Tracker::Impl::Search(TrackerOutput* out, int explored) {
   const TrackerParams& p = params;
   const double t = frame->timestamp_s;
   const Eigen::Isometry3d X = X_PL(rig, frame->pantilt.pan_rad, frame->pantilt.tilt_rad);
@@ -692,46 +692,49 @@ void Tracker::Impl::Search(TrackerOutput* out, int explored, double dt_s) {
     if (dull_dirs.size() >= 16) dull_dirs.erase(dull_dirs.begin());
     dull_dirs.push_back({(X * h.T_mm).normalized(), t});
   }
-  // A young head state being measured is someone (its first face tries), unless it is where a
-  // patch was; there it is only activity.
-  // Young head states hold the search for at most search_hold_max_s in a row (the exploration
-  // can find a new patch every few frames); then only a face or motion does.
-  auto person = [&](const HeadState& h) {
-    return sighted(h) || (h.updated && h.age_s <= p.search_grace_s && !dull(h) &&
-                          young_hold_s <= p.search_hold_max_s);
-  };
+  // A young head state being measured (its first face tries) is activity, not yet a person: it
+  // holds the view the search is at (search.h), for at most search_hold_max_s, but neither ends
+  // a look nor is centred; a face or motion makes it a person. Where a patch was, it is not even
+  // activity.
   const HeadState* seen = nullptr;  // the tracked head if measured this step, else the first
   const HeadState* first_in_view = nullptr;
   bool young_in_view = false;
-  bool sighted_in_view = false;
   for (const HeadState& h : heads) {
-    if (!person(h)) {
-      young_in_view = young_in_view || (h.in_view && h.updated && h.age_s <= p.search_grace_s);
+    if (!sighted(h)) {
+      young_in_view =
+          young_in_view || (h.in_view && h.updated && h.age_s <= p.search_grace_s && !dull(h));
       continue;
     }
     // In the view: predicted inside the image and measured lately (a state that stopped being
     // measured is where the head was, not where it is).
-    const bool here = h.in_view && (h.updated || h.invisible_s <= p.search_grace_s);
+    // While the unit turns, the head states it turns away from are no longer measured, but are
+    // predicted in the image for a few frames: only a measured one is in the view then.
+    const bool here =
+        h.in_view && (h.updated || (!frame->pantilt.moving && h.invisible_s <= p.search_grace_s));
     if (here && !first_in_view) first_in_view = &h;
-    sighted_in_view = sighted_in_view || (here && sighted(h));
-    if (h.updated && sighted(h) && (!seen || (out->tracked_id && h.id == *out->tracked_id)))
-      seen = &h;
+    if (h.updated && (!seen || (out->tracked_id && h.id == *out->tracked_id))) seen = &h;
   }
   const bool in_view = first_in_view != nullptr;
-  if (sighted_in_view)
-    young_hold_s = 0.0;
-  else if (in_view)
-    young_hold_s += dt_s;
-  if (seen) last_seen = Sighting{X * seen->T_mm, X.linear() * seen->V_mm_s, t};
+  // Only a head that showed a face lately (search_look_face_s before it was last seen) is looked
+  // for where it went: someone who turned away from the robot well before walking off is leaving.
+  if (seen)
+    last_seen = Sighting{X * seen->T_mm, X.linear() * seen->V_mm_s, t,
+                         seen->since_face_s <= p.search_look_face_s};
   std::optional<PanTiltAngles> went_to;
   double went_direction = 0.0;
-  if (!in_view && last_seen && last_seen->t_s > looked_for_s &&
+  if (!in_view && last_seen && last_seen->faced && last_seen->t_s > looked_for_s &&
       t - last_seen->t_s <= p.search_memory_s) {
     looked_for_s = last_seen->t_s;
-    // Where it went: the last position carried on along its (bounded) velocity.
+    // Where it went: the last position carried on along its (bounded) velocity across the line
+    // of sight, at its last range. Only the part across the line of sight takes a head out of
+    // the view; carried on along the line of sight, a head that walked up would be put behind
+    // the robot, or at the pan/tilt's limit, and one that walked off would be looked for at
+    // twice its range where it is smaller than the exploration's faces.
+    const Eigen::Vector3d u = last_seen->p_P_mm.normalized();
+    const Eigen::Vector3d v = ClampNorm(last_seen->v_P_mm_s, p.max_head_speed_mm_s);
     const Eigen::Vector3d q =
-        last_seen->p_P_mm +
-        p.search_lookahead_s * ClampNorm(last_seen->v_P_mm_s, p.max_head_speed_mm_s);
+        (last_seen->p_P_mm + p.search_lookahead_s * (v - v.dot(u) * u)).normalized() *
+        last_seen->p_P_mm.norm();
     PanTiltState start;
     start.pan_rad = std::atan2(q.x(), q.z());
     start.tilt_rad = -std::atan2(q.y(), std::hypot(q.x(), q.z()));
@@ -751,15 +754,20 @@ void Tracker::Impl::Search(TrackerOutput* out, int explored, double dt_s) {
   // measured; the search stays there.
   const bool activity = young_in_view || (motion_valid && cv::countNonZero(motion_mask) >=
                                                               std::max(1, p.search_motion_pixels));
+  const bool looking = search.phase() == HeadSearch::Phase::kLook;
   const auto command = search.Step(t, frame->pantilt, camera, in_view, went_to, went_direction,
                                    explored, static_cast<int>(depths.size()), activity);
   if (command) {
     out->command = *command;
     centre_found = false;
-    young_hold_s = 0.0;  // on to another view
     return;
   }
-  if (search.Found()) centre_found = true;
+  // The head found is centred when the search was looking for someone who left the view facing
+  // the robot (it is that person, walking on), or when it shows a face; a head found by motion
+  // alone in a scan is left where it is (someone walking by or away).
+  if (search.Found() && first_in_view &&
+      (looking || first_in_view->since_face_s <= p.search_look_face_s))
+    centre_found = true;
   if (out->tracked_id || !first_in_view) centre_found = false;
   if (centre_found)
     out->command = PanTiltCommandFor(camera, rig, p, frame->pantilt, first_in_view->T_mm);
@@ -796,7 +804,7 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
 
   // seed 2.2.3: exploring, cycling through the depths (head_search: more while searching).
   const int per_step =
-      params.head_search && search.Active()
+      params.head_search && search.Turned()
           ? std::max(params.explore_depths_per_step, params.search_explore_depths_per_step)
           : params.explore_depths_per_step;
   int explored = 0;
@@ -809,7 +817,7 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
 
   // seed 2.2.4: controlling.
   Control(&out, &removed);
-  if (params.head_search) Search(&out, explored, dt_s);
+  if (params.head_search) Search(&out, explored);
   out.removed_heads = removed;
   out.horopter_offset_px = offset_used;
 

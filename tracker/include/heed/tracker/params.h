@@ -247,10 +247,11 @@ struct TrackerParams {
   /// search_step_fraction of the field of view apart, dwelling search_dwell_s and at least one
   /// exploration cycle at each; nobody seen at all: the current view is watched search_idle_s
   /// first. While searching the exploration scans search_explore_depths_per_step depths per
-  /// step. A head state found by the search is centred until one is tracked. The seed has no
-  /// search: the pan/tilt moves only to follow a head state. Off by default: on, it lowers the
-  /// tracking of people already in view (tracker/README.md, "Profiles").
-  bool head_search = false;
+  /// step once the search has turned the unit (not while it watches the first view). A head
+  /// state found by the search is centred until one is tracked (search_look_face_s). The seed
+  /// has no search: the pan/tilt moves only to follow a head state (tracker/README.md,
+  /// "Profiles").
+  bool head_search = true;
   double search_pan_max_deg = 60.0;
   double search_tilt_min_deg = -20.0;
   double search_tilt_max_deg = 5.0;
@@ -269,6 +270,10 @@ struct TrackerParams {
   double search_hold_max_s = 4.0;
   double search_lookahead_s = 1.0;
   double search_memory_s = 3.0;
+  /// Only a head that showed a face within this long before it was last seen is looked for
+  /// where it went (someone who turned away well before walking off is leaving); a head the
+  /// search finds is centred when it was found by that look or shows a face within this long.
+  double search_look_face_s = 1.5;
   /// What holds the search (a person in the view): a head state in the view with a face or
   /// motion within search_evidence_s, or younger than search_grace_s.
   double search_evidence_s = 5.0;

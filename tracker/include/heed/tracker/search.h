@@ -87,8 +87,14 @@ class HeadSearch {
                                      bool activity = false);
 
   Phase phase() const { return phase_; }
-  /// Searching (wait, look or scan): the exploration may scan more depths per step.
+  /// Searching (wait, look or scan).
   bool Active() const { return phase_ != Phase::kOff; }
+  /// The search has turned the unit to a view of its own (look, scan or home): the exploration
+  /// may scan more depths per step there. Not while waiting: the first view is watched as the
+  /// tracker without a search watches it (someone may be walking in, unmeasured yet).
+  bool Turned() const {
+    return phase_ == Phase::kLook || phase_ == Phase::kScan || phase_ == Phase::kHome;
+  }
   /// The search ended this step because a head state came into the view.
   bool Found() const { return found_; }
   const std::vector<PanTiltAngles>& views() const { return views_; }
