@@ -51,8 +51,10 @@ if(HEED_BUILD_FUZZ)
     message(FATAL_ERROR "HEED_BUILD_FUZZ needs clang (CC=clang CXX=clang++): libFuzzer, and UBSan's "
                         "float-cast-overflow check, which gcc lacks")
   endif()
+  # -gline-tables-only: file and line in every sanitizer and libFuzzer stack trace, at a fraction
+  # of the compile and link time of full debug information (-g).
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer -g)
+                      -fno-omit-frame-pointer -gline-tables-only)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The README's two commands, and a few more for developers.
 #   tools/dev.sh demo    install what is missing, build, run the default scenario
-#   tools/dev.sh test    install what is missing, build, run the whole test suite (what CI runs);
-#                        with HEED_TEST_SANITIZE=1 then sanitize-ci too
+#   tools/dev.sh test    install what is missing, build, run the whole test suite and sanitize-ci 2
+#                        (what CI runs; HEED_TEST_SANITIZE=0 leaves sanitize-ci out)
 #   tools/dev.sh sanitize-ci [SECONDS]  the unit tests of the readers of files and device replies
 #                        under clang ASan + UBSan, each fuzz target SECONDS (default 2)
 #   tools/dev.sh sanitize-libs [SECONDS]  the sanitizer step: unit tests of the parsing, image,
@@ -42,22 +42,66 @@ configure_and_build() {  # $1 build dir, rest: extra cmake flags
 # coverage instrumentation over the whole build, in build-sanitize/: one build for the sanitized
 # unit tests and the fuzz targets. The simulator (OSMesa) is left out: its tests run in the
 # ordinary build, and its renderer would dominate the build time.
+# -O1 and line tables only (-gline-tables-only, CMakeLists.txt): ASan's usual level, and stack
+# traces with file and line, for less compile time than RelWithDebInfo's -O2 -g.
 configure_sanitize() {
-  # -g (RelWithDebInfo) would make ccache hash the build directory: other checkouts then miss.
+  # Debug information would make ccache hash the build directory: other checkouts then miss.
   export CCACHE_NOHASHDIR=1
   CC=clang CXX=clang++ cmake -S . -B build-sanitize -DHEED_BUILD_FUZZ=ON -DHEED_BUILD_TESTS=ON \
-      -DHEED_BUILD_BENCHMARKS=OFF -DHEED_BUILD_SIM=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" \
+      -DHEED_BUILD_BENCHMARKS=OFF -DHEED_BUILD_SIM=OFF -DCMAKE_BUILD_TYPE=Release \
+      -DCMAKE_C_FLAGS_RELEASE='-O1 -DNDEBUG' -DCMAKE_CXX_FLAGS_RELEASE='-O1 -DNDEBUG' "$@" \
       >/dev/null
+}
+
+# A fresh CI machine (CI set, nothing in the cache): every compilation misses, and each miss
+# costs ccache's own preprocessing on top of the compiler (about a tenth of a compilation here).
+ccache_off_on_a_fresh_ci_machine() {
+  if [ -n "${CI:-}" ] && command -v ccache >/dev/null &&
+     [ "$(ccache --print-stats 2>/dev/null | awk '$1 == "files_in_cache" {print $2}')" = 0 ]; then
+    echo "dev.sh: CI with an empty ccache: compiling without it"
+    export CCACHE_DISABLE=1
+  fi
 }
 
 # Runs each fuzz target for $1 seconds (or $3 executions, when given) at nice $2 on its committed
 # seeds (tests/fuzz/corpus/NAME, never written) and a working corpus
 # (build-sanitize/fuzz-corpus/NAME) that grows from run to run; findings land in
-# build-sanitize/fuzz-findings/NAME. The targets are FUZZ_TARGETS (names without fuzz_, in that
+# build-sanitize/fuzz-findings/NAME. $4 targets at a time (default 1: one after another; a
+# target is one process on one core). The targets are FUZZ_TARGETS (names without fuzz_, in that
 # order) or all. One line per target at the end: executions, wall and CPU seconds, result.
+# libFuzzer executes every input of the corpora before it starts mutating, whatever the time
+# limit, so a committed input that fails fails here too.
+fuzz_one() {  # $1 name, $2 seconds, $3 niceness, $4 executions (0: no limit); writes its line
+  local name=$1 seconds=$2 niceness=$3 max_runs=$4 bin work findings log result runs started
+  local took cpu
+  bin=build-sanitize/tests/fuzz/fuzz_$name
+  work=build-sanitize/fuzz-corpus/$name
+  findings=build-sanitize/fuzz-findings/$name
+  mkdir -p "$work" "$findings"
+  log=build-sanitize/fuzz-$name.log
+  echo "fuzz: $name for ${seconds}s$([ "$max_runs" -gt 0 ] && echo " or $max_runs executions")"
+  started=$(date +%s)
+  # The CPU seconds too (bash's time, user + sys): under nice on a busy machine they, not the
+  # wall time, say how much fuzzing a target got.
+  if { TIMEFORMAT='%U %S'; time ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0 \
+     UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+     nice -n "$niceness" "$bin" -max_total_time="$seconds" -runs="$((max_runs > 0 ? max_runs : -1))" \
+         -timeout=10 -rss_limit_mb=2048 \
+         -dict="tests/fuzz/dict/$name.dict" -artifact_prefix="$findings/" -print_final_stats=1 \
+         "$work" "tests/fuzz/corpus/$name" >"$log" 2>&1; } 2>"$log.cpu"; then
+    result=ok
+  else
+    result="FINDING (see $log, $findings/)"
+  fi
+  took=$(($(date +%s) - started))
+  cpu=$(awk '{printf "%.0f", $1 + $2}' "$log.cpu" 2>/dev/null || echo '?')
+  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
+  printf '%-20s %10s executions in %4ss (%ss of CPU)  %s\n' "$name" "$runs" "$took" "$cpu" \
+      "$result" >"build-sanitize/fuzz-$name.result"
+}
+
 run_fuzzers() {
-  local seconds=$1 niceness=$2 max_runs=${3:-0} summary=() failed=0 name work findings log
-  local result runs names bin started took cpu
+  local seconds=$1 niceness=$2 max_runs=${3:-0} parallel=${4:-1} failed=0 name names bin running=0
   if [ -n "${FUZZ_TARGETS:-}" ]; then
     read -r -a names <<<"$FUZZ_TARGETS"
   else
@@ -65,33 +109,24 @@ run_fuzzers() {
     for bin in build-sanitize/tests/fuzz/fuzz_*; do names+=("$(basename "$bin" | sed 's/^fuzz_//')"); done
   fi
   for name in "${names[@]}"; do
-    bin=build-sanitize/tests/fuzz/fuzz_$name
-    work=build-sanitize/fuzz-corpus/$name
-    findings=build-sanitize/fuzz-findings/$name
-    mkdir -p "$work" "$findings"
-    log=build-sanitize/fuzz-$name.log
-    echo "fuzz: $name for ${seconds}s$([ "$max_runs" -gt 0 ] && echo " or $max_runs executions")"
-    started=$(date +%s)
-    # The CPU seconds too (bash's time, user + sys): under nice on a busy machine they, not the
-    # wall time, say how much fuzzing a target got.
-    if { TIMEFORMAT='%U %S'; time ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0 \
-       UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-       nice -n "$niceness" "$bin" -max_total_time="$seconds" -runs="$((max_runs > 0 ? max_runs : -1))" \
-           -timeout=10 -rss_limit_mb=2048 \
-           -dict="tests/fuzz/dict/$name.dict" -artifact_prefix="$findings/" -print_final_stats=1 \
-           "$work" "tests/fuzz/corpus/$name" >"$log" 2>&1; } 2>"$log.cpu"; then
-      result=ok
+    rm -f "build-sanitize/fuzz-$name.result"
+    if [ "$running" -ge "$parallel" ]; then
+      wait -n || true
+      running=$((running - 1))
+    fi
+    fuzz_one "$name" "$seconds" "$niceness" "$max_runs" &
+    running=$((running + 1))
+  done
+  wait || true
+  for name in "${names[@]}"; do
+    if [ -f "build-sanitize/fuzz-$name.result" ]; then
+      cat "build-sanitize/fuzz-$name.result"
+      grep -q '  ok$' "build-sanitize/fuzz-$name.result" || failed=1
     else
-      result="FINDING (see $log, $findings/)"
+      echo "$name: no result"
       failed=1
     fi
-    took=$(($(date +%s) - started))
-    cpu=$(awk '{printf "%.0f", $1 + $2}' "$log.cpu" 2>/dev/null || echo '?')
-    runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
-    summary+=("$(printf '%-20s %10s executions in %4ss (%ss of CPU)  %s' "$name" "$runs" "$took" \
-        "$cpu" "$result")")
   done
-  printf '%s\n' "${summary[@]}"
   return $failed
 }
 
@@ -103,11 +138,9 @@ sanitized_test_targets() {
       grep -v -e '^tools_' -e '^hardware_calibrate_cli_test$' | grep -E "$1"
 }
 
-# Builds the unit-test targets matching $1 and the fuzz targets in build-sanitize/, runs the
-# tests whose ctest name matches $2 (not $3) with halt_on_error, then each fuzz target for $4
-# seconds at nice $5.
-sanitized_tests_and_fuzz() {
-  local targets=$1 names=$2 except=$3 seconds=$4 niceness=$5 tests status=0
+# Builds the unit-test targets matching $1 and the fuzz targets in build-sanitize/.
+sanitized_build() {
+  local targets=$1 tests
   # Called as `... || status=1`, where `set -e` does not apply: each failure returns.
   configure_sanitize || return 1
   mapfile -t tests < <(sanitized_test_targets "$targets")
@@ -116,12 +149,23 @@ sanitized_tests_and_fuzz() {
   # after another, each single-file test without parallelism.
   configure_sanitize "-DHEED_BUILD_GROUP=$(IFS=';'; echo "${tests[*]};heed_fuzzers")" || return 1
   cmake --build build-sanitize -j "$jobs" --target heed_build_group || return 1
+}
+
+# Runs the tests of build-sanitize/ whose ctest name matches $1 (not $2) with halt_on_error,
+# then each fuzz target for $3 seconds at nice $4, $jobs targets at a time.
+sanitized_run() {
+  local names=$1 except=$2 seconds=$3 niceness=$4 status=0
   (cd build-sanitize &&
    ASAN_OPTIONS=halt_on_error=1:detect_leaks=0 \
    UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
    ctest --output-on-failure -j "$jobs" --timeout 600 -R "$names" -E "$except") || status=1
-  run_fuzzers "$seconds" "$niceness" || status=1
+  run_fuzzers "$seconds" "$niceness" 0 "$jobs" || status=1
   return $status
+}
+
+sanitized_tests_and_fuzz() {  # sanitized_build $1, then sanitized_run $2 $3 $4 $5
+  sanitized_build "$1" || return 1
+  sanitized_run "$2" "$3" "$4" "$5"
 }
 
 # What never runs in the sanitizer build: tests of targets not built, the command line's, the
@@ -132,6 +176,10 @@ sanitize_never='_NOT_BUILT|^tools\.|^hardware\.CalibrateCli|read_back|^scenario\
 # conversion, session folders, scenarios, MOT text, SVS and OpenCV calibrations, the PTU-D46 and
 # TrackerPod replies (the fuzz targets need the same libraries).
 sanitize_ci_targets='^(common_checked_number|io_[a-z_]+|scenes_scenario|scoring_mot_io|hardware_(svs_params|stereo_calibration|ptu46|trackerpod_protocol|trackerpod_umockdev))_test$'
+# Their ctest names; not the fuzz.NAME replays of the committed corpora, which each fuzz run
+# executes anyway before it mutates.
+sanitize_ci_names='^(common|io|scenes|scoring|hardware)\.'
+sanitize_ci_except="$sanitize_never|^hardware\.calibrate_test"
 
 case "$cmd" in
   demo)
@@ -141,26 +189,49 @@ case "$cmd" in
     exec "$build/tools/heed" demo "$@"
     ;;
   test)
+    # The ordinary build and every test, then the readers' sanitizer step (sanitize-ci 2,
+    # README.md "Sanitizers"; HEED_TEST_SANITIZE=0 leaves it out). Its clang build starts first
+    # at nice 10, beside the ordinary build and tests: it gets the CPU they leave (configure,
+    # the last links, tests that wait on a device's timeout) and the rest after them.
     tools/setup.sh
-    configure_and_build "$build"
-    # The readers' sanitizer step (sanitize-ci, README.md "Sanitizers") is a second, clang build:
-    # about 500 CPU seconds from a cold cache, which with the ordinary build and tests comes to
-    # about CI's 10-minute budget on 2 cores, so it runs only with HEED_TEST_SANITIZE=1 until
-    # measured on the CI machine. Run sanitize-libs before merging image, parsing or device code.
+    ccache_off_on_a_fresh_ci_machine
     status=0
+    sanitize=${HEED_TEST_SANITIZE:-1}
+    if [ "$sanitize" != 0 ]; then
+      mkdir -p build-sanitize
+      # Its own session, so that a failure of the ordinary build can stop it whole.
+      setsid nice -n 10 tools/dev.sh sanitize-ci-build >build-sanitize/build.log 2>&1 &
+      sanitize_pid=$!
+      trap 'kill -- -$sanitize_pid 2>/dev/null || true' EXIT
+    fi
+    configure_and_build "$build"
     (cd "$build" && ctest --output-on-failure -j "$jobs" --timeout 600) || status=$?
-    if [ "${HEED_TEST_SANITIZE:-0}" = 1 ]; then
-      tools/dev.sh sanitize-ci 2 || status=1
+    if [ "$sanitize" != 0 ]; then
+      echo "dev.sh test: waiting for the sanitizer build (build-sanitize/build.log)"
+      if wait "$sanitize_pid"; then
+        trap - EXIT
+        sanitized_run "$sanitize_ci_names" "$sanitize_ci_except" 2 0 || status=1
+      else
+        trap - EXIT
+        echo "dev.sh test: the sanitizer build failed; the end of build-sanitize/build.log:" >&2
+        tail -n 40 build-sanitize/build.log >&2
+        status=1
+      fi
     fi
     exit $status
     ;;
+  sanitize-ci-build)
+    # What `test` starts beside the ordinary build: sanitize-ci's build alone.
+    sanitized_build "$sanitize_ci_targets"
+    ;;
   sanitize-ci)
     # The input readers' part of the sanitizer step (README.md, "Sanitizers"): their unit tests
-    # under clang ASan + UBSan, the fuzz corpora replayed, each fuzz target SECONDS (default 2).
+    # under clang ASan + UBSan, then each fuzz target SECONDS (default 2) after replaying its
+    # corpora.
     seconds=${2:-2}
     tools/setup.sh
-    sanitized_tests_and_fuzz "$sanitize_ci_targets" '^(common|io|scenes|scoring|hardware|fuzz)\.' \
-        "$sanitize_never|^hardware\.calibrate_test" "$seconds" 0
+    sanitized_tests_and_fuzz "$sanitize_ci_targets" "$sanitize_ci_names" "$sanitize_ci_except" \
+        "$seconds" 0
     ;;
   sanitize-libs)
     # The unit tests of the libraries that read files, images and device replies, under clang
