@@ -78,39 +78,40 @@ TEST(Reid, ClaimNeedsTheSameColourAHeightAndABirthAfterTheLoss) {
     r.Lose(Lost(7, 2.0, {0, 0, 2000}, blue));
     ReidQuery red_q = q;
     red_q.chest = &red_now;
-    EXPECT_FALSE(r.Claim(red_q, 6.0));  // another shirt: someone else
+    DormantHead d;
+    EXPECT_FALSE(r.Claim(red_q, 6.0, &d));  // another shirt: someone else
     ReidQuery tall = q;
     tall.height_mm = 1900;
-    EXPECT_FALSE(r.Claim(tall, 6.0));  // another height
+    EXPECT_FALSE(r.Claim(tall, 6.0, &d));  // another height
     ReidQuery early = q;
     early.born_t_s = 1.5;  // measured while the lost head still was: two people
-    EXPECT_FALSE(r.Claim(early, 6.0));
-    EXPECT_FALSE(r.Claim(q, 2.0 + p.reid_memory_s + 0.1));  // forgotten
-    const auto d = r.Claim(q, 6.0);
-    ASSERT_TRUE(d);
-    EXPECT_EQ(d->id, 7);
-    EXPECT_FALSE(r.Claim(q, 6.0));  // consumed: never given twice
+    EXPECT_FALSE(r.Claim(early, 6.0, &d));
+    EXPECT_FALSE(r.Claim(q, 2.0 + p.reid_memory_s + 0.1, &d));  // forgotten
+    ASSERT_TRUE(r.Claim(q, 6.0, &d));
+    EXPECT_EQ(d.id, 7);
+    EXPECT_FALSE(r.Claim(q, 6.0, &d));  // consumed: never given twice
   }
   {
     // Without a colour: only where it was lost, shortly after.
     Reidentifier r(p);
+    DormantHead d;
     r.Lose(Lost(3, 2.0, {0, 0, 2000}, blue));
     ReidQuery blind = q;
     blind.chest = &none;
     blind.born_t_s = 2.5;
-    EXPECT_FALSE(r.Claim(blind, 2.6));  // 800 mm away
+    EXPECT_FALSE(r.Claim(blind, 2.6, &d));  // 800 mm away
     blind.p_P_mm = {150, 0, 2000};
-    EXPECT_FALSE(r.Claim(blind, 2.0 + p.reid_blind_s + 0.1));  // too late
-    EXPECT_TRUE(r.Claim(blind, 2.6));
+    EXPECT_FALSE(r.Claim(blind, 2.0 + p.reid_blind_s + 0.1, &d));  // too late
+    EXPECT_TRUE(r.Claim(blind, 2.6, &d));
   }
   {
     // Two lost people: the one of the same colour.
     Reidentifier r(p);
     r.Lose(Lost(4, 2.0, {0, 0, 2000}, red));
     r.Lose(Lost(5, 2.0, {0, 0, 2000}, blue));
-    const auto d = r.Claim(q, 6.0);
-    ASSERT_TRUE(d);
-    EXPECT_EQ(d->id, 5);
+    DormantHead d;
+    ASSERT_TRUE(r.Claim(q, 6.0, &d));
+    EXPECT_EQ(d.id, 5);
   }
 }
 

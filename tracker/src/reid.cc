@@ -3,8 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include <opencv2/imgproc.hpp>
 
@@ -18,7 +16,9 @@ cv::Rect ChestRect(const CameraModel& cam, const Eigen::Vector3d& T_mm, const Tr
   const Eigen::Vector3d b(T_mm.x() + half_w, top + 300.0, T_mm.z());
   const Eigen::Vector2d pa = cam.Project(a), pb = cam.Project(b);
   const double limit = 1e6;
-  auto r = [limit](double v) { return static_cast<int>(std::lround(std::clamp(v, -limit, limit))); };
+  auto r = [limit](double v) {
+    return static_cast<int>(std::lround(std::clamp(v, -limit, limit)));
+  };
   const cv::Rect rect(cv::Point(r(pa.x()), r(pa.y())), cv::Point(r(pb.x()), r(pb.y())));
   return rect & cv::Rect(0, 0, cam.width_px, cam.height_px);
 }
@@ -37,7 +37,8 @@ std::optional<ChestHistogram> MeasureChest(const cv::Mat& bgr, const CameraModel
       const int H = row[x][0], S = row[x][1], V = row[x][2];
       int bin;
       if (S < 40 || V < 40) {
-        bin = kChestHueBins * kChestSatBins + std::min(kChestGreyBins - 1, V * kChestGreyBins / 256);
+        bin =
+            kChestHueBins * kChestSatBins + std::min(kChestGreyBins - 1, V * kChestGreyBins / 256);
       } else {
         const int hb = std::min(kChestHueBins - 1, H * kChestHueBins / 180);
         const int sb = std::min(kChestSatBins - 1, (S - 40) * kChestSatBins / 216);
@@ -69,14 +70,13 @@ void Reidentifier::Lose(const DormantHead& d) {
 }
 
 void Reidentifier::Expire(double t_s) {
-  dormant_.erase(std::remove_if(dormant_.begin(), dormant_.end(),
-                                [&](const DormantHead& d) {
-                                  return t_s - d.lost_t_s > p_.reid_memory_s;
-                                }),
-                 dormant_.end());
+  dormant_.erase(
+      std::remove_if(dormant_.begin(), dormant_.end(),
+                     [&](const DormantHead& d) { return t_s - d.lost_t_s > p_.reid_memory_s; }),
+      dormant_.end());
 }
 
-std::optional<DormantHead> Reidentifier::Claim(const ReidQuery& q, double t_s) {
+bool Reidentifier::Claim(const ReidQuery& q, double t_s, DormantHead* claimed) {
   int best = -1;
   double best_sim = -1.0, best_dist = 0.0;
   for (std::size_t i = 0; i < dormant_.size(); ++i) {
@@ -89,16 +89,12 @@ std::optional<DormantHead> Reidentifier::Claim(const ReidQuery& q, double t_s) {
     // Where it could be: its last position carried on along its bounded velocity (at most
     // max_prediction_s), within reid_radius_mm plus what it can walk in the time.
     const double n = d.v_P_mm_s.norm();
-    const Eigen::Vector3d v =
-        n > p_.max_head_speed_mm_s ? Eigen::Vector3d(d.v_P_mm_s * (p_.max_head_speed_mm_s / n))
-                                   : d.v_P_mm_s;
+    const Eigen::Vector3d v = n > p_.max_head_speed_mm_s
+                                  ? Eigen::Vector3d(d.v_P_mm_s * (p_.max_head_speed_mm_s / n))
+                                  : d.v_P_mm_s;
     const Eigen::Vector3d predicted = d.p_P_mm + std::min(dt, p_.max_prediction_s) * v;
     const double dist = (q.p_P_mm - predicted).norm();
     double sim = 0.0;
-    if (std::getenv("HEED_REID_DEBUG"))
-      std::fprintf(stderr, "REID t=%.2f d=%d dt=%.2f dh=%.0f dist=%.0f known=%d/%d sim=%.3f\n", t_s, d.id, dt,
-                   q.height_mm - d.height_mm, dist, q.chest && q.chest->Known(), d.chest.Known(),
-                   q.chest && q.chest->Known() && d.chest.Known() ? Similarity(q.chest->hist, d.chest.hist) : -1.0);
     if (q.chest && q.chest->Known() && d.chest.Known()) {
       if (dist > p_.reid_radius_mm + p_.max_head_speed_mm_s * dt) continue;
       sim = Similarity(q.chest->hist, d.chest.hist);
@@ -107,16 +103,17 @@ std::optional<DormantHead> Reidentifier::Claim(const ReidQuery& q, double t_s) {
       // No colour to compare: only where it was lost, shortly after.
       if (dt > p_.reid_blind_s || dist > p_.reid_radius_mm) continue;
     }
-    if (best < 0 || sim > best_sim + 1e-9 || (std::abs(sim - best_sim) <= 1e-9 && dist < best_dist)) {
+    if (best < 0 || sim > best_sim + 1e-9 ||
+        (std::abs(sim - best_sim) <= 1e-9 && dist < best_dist)) {
       best = static_cast<int>(i);
       best_sim = sim;
       best_dist = dist;
     }
   }
-  if (best < 0) return std::nullopt;
-  DormantHead d = dormant_[best];
+  if (best < 0) return false;
+  *claimed = std::move(dormant_[best]);
   dormant_.erase(dormant_.begin() + best);
-  return d;
+  return true;
 }
 
 }  // namespace heed

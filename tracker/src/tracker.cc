@@ -607,12 +607,12 @@ void Tracker::Impl::TryReidentify(HeadState* h, const Eigen::Isometry3d& X) {
   q.p_P_mm = X * h->T_mm;
   q.height_mm = HeightAboveFloorMm(rig, q.p_P_mm);
   q.chest = &h->chest;
-  const std::optional<DormantHead> d = reid.Claim(q, frame->timestamp_s);
-  if (!d) return;
-  h->id = d->id;
-  h->since_face_s = std::min(h->since_face_s, frame->timestamp_s - d->face_t_s);
-  if (!h->skin_model) h->skin_model = d->skin_model;
-  if (!h->chest.Known()) h->chest = d->chest;
+  DormantHead d;
+  if (!reid.Claim(q, frame->timestamp_s, &d)) return;
+  h->id = d.id;
+  h->since_face_s = std::min(h->since_face_s, frame->timestamp_s - d.face_t_s);
+  if (!h->skin_model) h->skin_model = d.skin_model;
+  if (!h->chest.Known()) h->chest = d.chest;
   h->reid_open = false;
 }
 

@@ -82,9 +82,9 @@ class Reidentifier {
   void Lose(const DormantHead& d);
   /// Drops the records older than reid_memory_s at t.
   void Expire(double t_s);
-  /// The best record q matches (the highest chest similarity, then the nearest), removed from
-  /// the records; nullopt when none does.
-  std::optional<DormantHead> Claim(const ReidQuery& q, double t_s);
+  /// The best record q matches (the highest chest similarity, then the nearest): moved to
+  /// *claimed and removed from the records. false when none matches.
+  bool Claim(const ReidQuery& q, double t_s, DormantHead* claimed);
   const std::vector<DormantHead>& dormant() const { return dormant_; }
 
  private:
