@@ -249,9 +249,10 @@ struct TrackerParams {
   /// first. While searching the exploration scans search_explore_depths_per_step depths per
   /// step once the search has turned the unit (not while it watches the first view). A head
   /// state found by the search is centred until one is tracked (search_look_face_s). The seed
-  /// has no search: the pan/tilt moves only to follow a head state (tracker/README.md,
-  /// "Profiles").
-  bool head_search = true;
+  /// has no search: the pan/tilt moves only to follow a head state. Off by default: on, a
+  /// walker who leaves the view is still lost on 3 of 5 seeds of walk_out_stop
+  /// (tracker/README.md, "Search and skin model, measured").
+  bool head_search = false;
   double search_pan_max_deg = 60.0;
   double search_tilt_min_deg = -20.0;
   double search_tilt_max_deg = 5.0;
