@@ -57,7 +57,10 @@ struct Person {
   Eigen::Vector3d v_P_mm_s = Eigen::Vector3d::Zero();
   double stop_s = 0.0;
   double faces_from_s = 0.0;  // the face shows (faces: true) from this time on
-  Eigen::Vector3d At(double t) const { return p_P_mm + std::min(t, stop_s) * v_P_mm_s; }
+  double start_s = 0.0;       // it starts moving at this time
+  Eigen::Vector3d At(double t) const {
+    return p_P_mm + (std::clamp(t, start_s, std::max(start_s, stop_s)) - start_s) * v_P_mm_s;
+  }
 };
 
 struct LoopRun {
@@ -67,6 +70,7 @@ struct LoopRun {
   double first_move_s = -1.0;
   double refound_s = -1.0;     // first time after the first move a head lies near the person
   double interested_s = -1.0;  // first time the interested head lies near the person
+  double interested_after_stop_s = -1.0;  // the same, after the person stopped moving
   double max_abs_pan = 0.0, min_tilt = 0.0, max_tilt = 0.0;  // of every command issued
   int frames_moved = 0;
   std::vector<PanTiltAngles> targets;  // every commanded target that differs from the last one
@@ -124,6 +128,9 @@ LoopRun RunLoop(const TrackerParams& p, const Person& person, double seconds,
       if (r.centred_s < 0 && off < 5 * kDeg) r.centred_s = t;
       if (r.interested_s < 0 && out.interested_id && *out.interested_id == hr.id)
         r.interested_s = t;
+      if (r.interested_after_stop_s < 0 && t > person.stop_s && out.interested_id &&
+          *out.interested_id == hr.id)
+        r.interested_after_stop_s = t;
     }
     unit.Command(out.command);
     unit.Advance(dt);
@@ -172,43 +179,40 @@ TEST(HeadSearch, FindsAChildBelowTheViewNearTheRobot) {
   EXPECT_LT(heed.interested_s, 4.0);
 }
 
-TEST(HeadSearch, LooksWhereTheHeadWentFirst) {
-  // Walks out of the view to the right at 0.8 m/s and stops 1 s later, 2.5 m away.
+TEST(HeadSearch, DoesNotLookWhereAFacelessWalkerWent) {
+  // Walks out of the view to the right at 0.8 m/s and stops 1 s later, 2.5 m away, never showing
+  // a face: someone leaving, not someone who was talking to the robot (search_look_face_s). The
+  // search does not turn after it; it watches the first view search_idle_s, then scans.
   Person walker;
   walker.p_P_mm = Eigen::Vector3d(0, 0, 2500);
   walker.v_P_mm_s = Eigen::Vector3d(800, 0, 0);
   walker.stop_s = 2.0;  // at x = 1.6 m, 33 degrees to the right
-  TrackerParams p = Heed();
-  // Without a face nobody is tracked, so the pan/tilt stays until the head has left the view
-  // (its motion makes it a person).
+  const TrackerParams p = Heed();
   const LoopRun heed = RunLoop(p, walker, 8, PanTiltLimits(), /*faces=*/false);
-  std::printf("walker: first move %.2f s to pan %.1f deg, found again %.2f s\n", heed.first_move_s,
-              heed.first_move_pan / kDeg, heed.refound_s);
-  // The search turns right, where it went, not into the scan's nearest-first order (left first).
+  std::printf("faceless walker: first move %.2f s to pan %.1f deg\n", heed.first_move_s,
+              heed.first_move_pan / kDeg);
   ASSERT_GE(heed.first_move_s, 0);
-  EXPECT_LT(heed.first_move_s, 2.5);
-  EXPECT_GT(heed.first_move_pan, 15 * kDeg);
-  // Found again where it stopped, by the look (before the scan's first view could).
-  EXPECT_GE(heed.refound_s, heed.first_move_s);
-  EXPECT_LT(heed.refound_s, walker.stop_s + 1.5);
+  EXPECT_GE(heed.first_move_s, p.search_idle_s) << "looked where it went";
+  EXPECT_LT(heed.first_move_pan, 15 * kDeg) << "turned after the walker";
   const LoopRun seed = RunLoop(Seed(), walker, 8, PanTiltLimits(), /*faces=*/false);
   EXPECT_EQ(seed.frames_moved, 0);
 }
 
-TEST(HeadSearch, FindsAWalkerWhoStopsOutOfViewAndTurnsLater) {
-  // Walks out of the view to the left at 1.4 m/s, stops 58 degrees to the side and shows the
-  // face only 1 s after stopping: the search must still be watching where the head went, or be
-  // back there, when the face shows.
+TEST(HeadSearch, FindsAWalkerWhoFacedTheRobotAndStopsOutOfView) {
+  // Faces the robot, then walks out of the view to the left at 1.4 m/s, face shown, and stops
+  // 55 degrees to the side: followed, or looked for where the head went, and attended again.
   Person walker;
   walker.p_P_mm = Eigen::Vector3d(0, 0, 2000);
   walker.v_P_mm_s = Eigen::Vector3d(-1400, 0, -570);
-  walker.stop_s = 1.3;  // at x = -1.82 m, z = 1.26 m: 55 degrees to the left
-  walker.faces_from_s = 2.3;
+  walker.start_s = 2.0;  // stands facing the robot first (found, attended)
+  walker.stop_s = 3.3;   // at x = -1.82 m, z = 1.26 m: 55 degrees to the left
+  walker.faces_from_s = 0.0;
   const LoopRun heed = RunLoop(Heed(), walker, 10, PanTiltLimits(), /*faces=*/true);
-  std::printf("walk out and stop: first move %.2f s to pan %.1f deg, interested %.2f s\n",
-              heed.first_move_s, heed.first_move_pan / kDeg, heed.interested_s);
-  ASSERT_GE(heed.interested_s, 0) << "never attended again";
-  EXPECT_LT(heed.interested_s, walker.faces_from_s + 2.0);
+  std::printf("walk out and stop: interested %.2f s, again after the stop %.2f s, max pan %.1f\n",
+              heed.interested_s, heed.interested_after_stop_s, heed.max_abs_pan / kDeg);
+  ASSERT_GE(heed.interested_after_stop_s, 0) << "never attended again";
+  EXPECT_LT(heed.interested_after_stop_s, walker.stop_s + 3.0);
+  EXPECT_GT(heed.max_abs_pan, 40 * kDeg) << "the unit turned to where the person stopped";
 }
 
 TEST(HeadSearch, ComesBackToTheHomeViewRegularly) {
