@@ -9,7 +9,7 @@
 #
 # Compared: outputs.jsonl, tracks.txt, gt.txt, timeline.jsonl, characters/*.glb, every file of the
 # recorded sessions, each command's exit code, and metrics.json with its wall-clock `timing`
-# removed (also from each `per_seed` entry). Not compared: report.html (shows the realtime factor).
+# removed (also from each `per_seed` entry and the summary over seeds). Not compared: report.html (shows the realtime factor).
 # Exit 0 when identical, 1 with the differing files listed. A full run takes several minutes
 # (70 simulated runs); -j sets how many scenarios run at once (default 2).
 set -euo pipefail
@@ -74,8 +74,10 @@ ls scenes/*.yaml | xargs -P "$jobs" -I{} bash -c \
   done
   find . -type f -name metrics.json -print0 | while IFS= read -r -d '' f; do
     mkdir -p "$work/cmp/$(dirname "$f")"
-    jq 'del(.timing) | if has("per_seed") then .per_seed |= map(del(.timing)) else . end' "$f" \
-      >"$work/cmp/$f"
+    # A scenario with seeds also summarises each metric over them ("timing.wall_s": ...).
+    jq 'del(.timing) | if has("per_seed") then .per_seed |= map(del(.timing)) else . end |
+      walk(if type == "object" then with_entries(select(.key | startswith("timing.") | not))
+           else . end)' "$f" >"$work/cmp/$f"
   done
 )
 # A session recorded from a session camera names its source folder: compare it without the path.
