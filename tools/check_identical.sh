@@ -9,7 +9,8 @@
 #
 # Compared: outputs.jsonl, tracks.txt, gt.txt, timeline.jsonl, characters/*.glb, every file of the
 # recorded sessions, each command's exit code, and metrics.json with its wall-clock `timing`
-# removed (also from each `per_seed` entry and the summary over seeds). Not compared: report.html (shows the realtime factor).
+# removed (also from each `per_seed` entry and the summary over seeds). Not compared: report.html
+# (shows the realtime factor).
 # Exit 0 when identical, 1 with the differing files listed. A full run takes several minutes
 # (70 simulated runs); -j sets how many scenarios run at once (default 2).
 set -euo pipefail
