@@ -34,8 +34,13 @@ std::string CommandText(const TrackerOutput& o) {
 // `nudge_every` > 0: every so many frames a small extra command as well, so that the head's
 // motion changes after the next frame was rendered ahead.
 Played Play(const scenes::Scenario& s, int threads, int frames, int nudge_every = 0) {
-  const fs::path dir = fs::temp_directory_path() /
-                       (threads == 1 ? "heed_render_threads_1" : "heed_render_threads_2");
+  // One folder per test and thread count: ctest runs this file's tests side by side, and each
+  // removes its folder when done.
+  const fs::path dir =
+      fs::temp_directory_path() /
+      ("heed_render_threads_" +
+       std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+       std::to_string(threads));
   ScenarioCamera camera(s, dir, nullptr, threads);
   Tracker tracker(TrackerParams{}, s.rig.geometry);
   tracker.SetPanTiltLimits(camera.PanTilt().Limits());
