@@ -210,8 +210,12 @@ TEST(Explore, FindHeadMatchesEqualsTheScanOfEveryWindow) {
   for (int trial = 0; trial < 12; ++trial) {
     cv::Mat m(120, 160, CV_8U, cv::Scalar(0));
     std::uniform_int_distribution<int> ux(-10, 150), uy(-10, 110), us(3, 40);
-    for (int k = 0; k < 1 + trial % 4; ++k)
-      m(cv::Rect(ux(rng), uy(rng), us(rng), us(rng)) & cv::Rect(0, 0, 160, 120)).setTo(255);
+    for (int k = 0; k < 1 + trial % 4; ++k) {
+      // Drawn one by one: the order in which a call's arguments are evaluated differs between
+      // compilers, and so would the masks.
+      const int h = us(rng), w = us(rng), y = uy(rng), x = ux(rng);
+      m(cv::Rect(x, y, w, h) & cv::Rect(0, 0, 160, 120)).setTo(255);
+    }
     ExploreTemplate t;
     t.inner_w_px = trial % 2 == 0 ? 12 : 34;  // stride 1, stride 2
     t.inner_h_px = t.inner_w_px + 4;
