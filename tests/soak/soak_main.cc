@@ -126,16 +126,18 @@ int main(int argc, char** argv) {
     loop_start_s = MonotonicSeconds();
     const heed::loop::Result r = run.Run();
     if (!unpaced) {
-      std::printf("the %zu latest-ending frames (end of the file sinks after the due start; a\n"
-                  "frame counts as late when it *starts* more than half a period, %.0f ms, late):\n",
-                  worst.size(), 500.0 * period_s);
+      std::printf(
+          "the %zu latest-ending frames (end of the file sinks after the due start; a\n"
+          "frame counts as late when it *starts* more than half a period, %.0f ms, late):\n",
+          worst.size(), 500.0 * period_s);
       for (const FrameEnd& f : worst) {
         const auto i = static_cast<std::size_t>(f.index);
-        std::printf("  frame %8lld  t %8.1f s  ends %7.1f ms after due  source %6.1f ms  "
-                    "tracker %6.1f ms  file sinks %6.1f ms\n",
-                    static_cast<long long>(f.index), static_cast<double>(f.index) * period_s,
-                    f.late_ms, i < r.timing.source_ms.size() ? r.timing.source_ms[i] : -1.0,
-                    i < r.timing.tracker_ms.size() ? r.timing.tracker_ms[i] : -1.0, f.sinks_ms);
+        std::printf(
+            "  frame %8lld  t %8.1f s  ends %7.1f ms after due  source %6.1f ms  "
+            "tracker %6.1f ms  file sinks %6.1f ms\n",
+            static_cast<long long>(f.index), static_cast<double>(f.index) * period_s, f.late_ms,
+            i < r.timing.source_ms.size() ? r.timing.source_ms[i] : -1.0,
+            i < r.timing.tracker_ms.size() ? r.timing.tracker_ms[i] : -1.0, f.sinks_ms);
       }
     }
     const double growth = warm_mb < 0 ? 0.0 : last_mb - warm_mb;
