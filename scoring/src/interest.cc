@@ -8,6 +8,7 @@
 #include <string>
 
 #include "attention_frames.h"
+#include "heed/scoring/policy.h"
 
 namespace heed::scoring {
 namespace internal {
@@ -54,17 +55,6 @@ std::optional<int> GtIdOfTracker(const FrameMatches& matches, int tracker_id) {
   }
   return std::nullopt;
 }
-
-namespace {
-
-std::optional<double> Median(std::vector<double> v) {
-  if (v.empty()) return std::nullopt;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-}  // namespace
 
 InterestMetrics ComputeInterestMetrics(const std::vector<AttentionFrame>& frames) {
   using internal::Contains;

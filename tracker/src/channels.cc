@@ -24,6 +24,21 @@ int HueTableIndexOf(int b, int g, int r, int mx, int delta) {
   return HueTableIndex(2, delta, r - g);
 }
 
+// The hue (degrees, before wrapping into [0, 360[) of a colour whose largest channel is R
+// (sector 0), G (1) or B (2), with delta = max - min > 0 and num the sector's numerator (G - B,
+// B - R or R - G): seed 2.1.2's hue with the usual HSV offsets 0, 120, 240 (the seed prints 180
+// for the G sector, read as the usual 120). ToHsv and both skin tables use this arithmetic.
+double SectorHueDeg(int sector, int delta, int num) {
+  constexpr double kOffsetDeg[3] = {0.0, 120.0, 240.0};
+  return kOffsetDeg[sector] + 60.0 * num / delta;
+}
+
+double WrapHueDeg(double h) {
+  if (h < 0) h += 360.0;
+  if (h >= 360.0) h -= 360.0;
+  return h;
+}
+
 }  // namespace
 
 Hsv ToHsv(std::uint8_t b, std::uint8_t g, std::uint8_t r) {
@@ -34,19 +49,16 @@ Hsv ToHsv(std::uint8_t b, std::uint8_t g, std::uint8_t r) {
   hsv.v = mx;
   hsv.s = mx == 0 ? 0.0 : 255.0 * delta / mx;
   if (delta == 0) return hsv;  // grey: H = 0
+  // seed 2.1.2: the sector of the maximum, R first, then G, then B.
   double h;
-  // seed 2.1.2: the sector of the maximum, R first, then G, then B (usual HSV offsets 0, 120,
-  // 240; the seed prints 180 for the G sector, read as the usual 120).
   if (mx == r) {
-    h = 60.0 * (g - b) / delta;
+    h = SectorHueDeg(0, delta, g - b);
   } else if (mx == g) {
-    h = 120.0 + 60.0 * (b - r) / delta;
+    h = SectorHueDeg(1, delta, b - r);
   } else {
-    h = 240.0 + 60.0 * (r - g) / delta;
+    h = SectorHueDeg(2, delta, r - g);
   }
-  if (h < 0) h += 360.0;
-  if (h >= 360.0) h -= 360.0;
-  hsv.h_deg = h;
+  hsv.h_deg = WrapHueDeg(h);
   return hsv;
 }
 
@@ -62,16 +74,10 @@ SkinClassifier::SkinClassifier(const TrackerParams& params)
   v_high_ = static_cast<int>(std::floor(params.skin_val_high));
   // The hue table: exact real-valued hue of every (sector, delta, numerator) in the same
   // arithmetic as ToHsv.
-  const double offsets[3] = {0.0, 120.0, 240.0};
   for (int sector = 0; sector < 3; ++sector) {
     for (int delta = 0; delta < 256; ++delta) {
       for (int num = -delta; num <= delta; ++num) {
-        double h = 0.0;
-        if (delta > 0) {
-          h = offsets[sector] + 60.0 * num / delta;
-          if (h < 0) h += 360.0;
-          if (h >= 360.0) h -= 360.0;
-        }
+        const double h = delta > 0 ? WrapHueDeg(SectorHueDeg(sector, delta, num)) : 0.0;
         hue_ok_[HueTableIndex(sector, delta, num)] =
             InCircularInterval(h, params.skin_hue_low_deg, params.skin_hue_high_deg) ? 1 : 0;
       }
@@ -202,7 +208,7 @@ void SkinCandidateMask(const cv::Mat& bgr, double hue_max_deg, double sat_min, d
       for (int d = 1; d < 256; ++d)
         for (int num = -d; num <= d; ++num) {
           // ToHsv's sectors: R the largest (H in [-60, 60]), else G (H in [60, 180]).
-          const double h = sector == 0 ? 60.0 * num / d : 120.0 + 60.0 * num / d;
+          const double h = SectorHueDeg(sector, d, num);
           t.hue[(sector * 256 + d) * 511 + num + 255] = h >= 0.0 && h < hue_max_deg ? 1 : 0;
         }
   }
