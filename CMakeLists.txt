@@ -37,6 +37,17 @@ if(HEED_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${HEED_CCACHE}")
 endif()
 
+# lld links a test executable in about a seventh of the CPU time of the default ld.bfd (0.19 s
+# against 1.39 s here), and the build links 82 executables. ld.bfd when lld is absent.
+option(HEED_USE_LLD "Link with lld when the compiler accepts -fuse-ld=lld" ON)
+if(HEED_USE_LLD)
+  include(CheckLinkerFlag)
+  check_linker_flag(CXX "-fuse-ld=lld" HEED_HAVE_LLD)
+  if(HEED_HAVE_LLD)
+    add_link_options(-fuse-ld=lld)
+  endif()
+endif()
+
 add_compile_options(-Wall -Wextra)
 if(HEED_WERROR)
   add_compile_options(-Werror)

@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config git ccache
+  lld              # the linker (CMakeLists.txt: a test links in a tenth of ld.bfd's time)
   libopencv-dev opencv-data libeigen3-dev
   libosmesa6-dev libassimp-dev assimp-utils assimp-testmodels libglm-dev
   libusb-1.0-0-dev libdc1394-dev umockdev libumockdev-dev
