@@ -1,5 +1,6 @@
 // The skin colour mask C_m (seed 2.1.2) against hand-computed pixels, incl. a wrapping interval.
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -75,25 +76,42 @@ TEST(Skin, WrappingHueInterval) {
   EXPECT_FALSE(Skin(c, 200, 140, 100));  // H 216
 }
 
-// The table must agree with the direct formula on every kind of colour.
-void CompareWithFormula(const TrackerParams& p, unsigned seed) {
-  const SkinClassifier c{p};
+// The table must agree with the direct formula on every kind of colour, in Compute's 16-pixel
+// lanes and in its scalar tail (250 = 15 x 16 + 10 columns). With set_value_low, the classifier
+// is made with p.skin_val_low = 89 and then moved to p's bound by SetValueLow.
+void CompareWithFormula(const TrackerParams& p, unsigned seed, bool set_value_low = false) {
+  TrackerParams made = p;
+  if (set_value_low) made.skin_val_low = 89;
+  SkinClassifier c{made};
+  if (set_value_low) c.SetValueLow(static_cast<int>(std::ceil(p.skin_val_low)));
   std::mt19937 rng(seed);
   std::uniform_int_distribution<int> d(0, 255);
-  cv::Mat img(200, 250, CV_8UC3), mask;
-  for (int y = 0; y < img.rows; ++y)
-    for (int x = 0; x < img.cols; ++x) img.at<cv::Vec3b>(y, x) = cv::Vec3b(d(rng), d(rng), d(rng));
-  c.Compute(img, &mask);
+  // Random colours, 200 x 250; then every (max, min) pair, row max and column min, with the
+  // hue in the skin band where it can be (B = min, G a third of the way up, R = max), so each S
+  // and V boundary is met exactly; a random colour where min > max.
+  cv::Mat random(200, 250, CV_8UC3), pairs(256, 256, CV_8UC3);
+  for (int y = 0; y < random.rows; ++y)
+    for (int x = 0; x < random.cols; ++x)
+      random.at<cv::Vec3b>(y, x) = cv::Vec3b(d(rng), d(rng), d(rng));
+  for (int mx = 0; mx < 256; ++mx)
+    for (int mn = 0; mn < 256; ++mn)
+      pairs.at<cv::Vec3b>(mx, mn) =
+          mn <= mx ? cv::Vec3b(mn, mn + (mx - mn) / 3, mx) : cv::Vec3b(d(rng), d(rng), d(rng));
   int skin = 0;
-  for (int y = 0; y < img.rows; ++y) {
-    for (int x = 0; x < img.cols; ++x) {
-      const cv::Vec3b px = img.at<cv::Vec3b>(y, x);
-      const Hsv h = ToHsv(px[0], px[1], px[2]);
-      const bool expected = InCircularInterval(h.h_deg, p.skin_hue_low_deg, p.skin_hue_high_deg) &&
-                            h.s >= p.skin_sat_low && h.s <= p.skin_sat_high &&
-                            h.v >= p.skin_val_low && h.v <= p.skin_val_high;
-      ASSERT_EQ(mask.at<uchar>(y, x) == 255, expected) << px;
-      skin += expected;
+  for (const cv::Mat& img : {random, pairs}) {
+    cv::Mat mask;
+    c.Compute(img, &mask);
+    for (int y = 0; y < img.rows; ++y) {
+      for (int x = 0; x < img.cols; ++x) {
+        const cv::Vec3b px = img.at<cv::Vec3b>(y, x);
+        const Hsv h = ToHsv(px[0], px[1], px[2]);
+        const bool expected =
+            InCircularInterval(h.h_deg, p.skin_hue_low_deg, p.skin_hue_high_deg) &&
+            h.s >= p.skin_sat_low && h.s <= p.skin_sat_high && h.v >= p.skin_val_low &&
+            h.v <= p.skin_val_high;
+        ASSERT_EQ(mask.at<uchar>(y, x) == 255, expected) << px;
+        skin += expected;
+      }
     }
   }
   EXPECT_GT(skin, 100);
@@ -106,6 +124,19 @@ TEST(Skin, TableAgreesWithTheFormula) {
   wrap.skin_hue_high_deg = 30.5;
   wrap.skin_val_high = 200;
   CompareWithFormula(wrap, 2);
+  // Bounds whose S test is not integer cross-multiplication (Compute's lanes are then not used),
+  // V from 0 (black passes V; S decides), and V's bound moved after construction.
+  TrackerParams fractional;
+  fractional.skin_sat_low = 65.5;
+  fractional.skin_sat_high = 204.5;
+  CompareWithFormula(fractional, 3);
+  TrackerParams from_black;
+  from_black.skin_val_low = 0;
+  from_black.skin_sat_low = 0;
+  CompareWithFormula(from_black, 4);
+  TrackerParams dim;
+  dim.skin_val_low = 40;
+  CompareWithFormula(dim, 5, /*set_value_low=*/true);
 }
 
 // The skin candidate mask (skin_face_model) through its tables equals its formula (ToHsv's

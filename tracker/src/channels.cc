@@ -6,6 +6,7 @@
 #include <limits>
 
 #include <Eigen/LU>
+#include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace heed {
@@ -87,6 +88,9 @@ SkinClassifier::SkinClassifier(const TrackerParams& params)
   sv_ok_.assign(256 * 256, 0);
   for (int v = 0; v < 256; ++v)
     for (int d = 0; d <= v; ++d) sv_ok_[v * 256 + d] = SvOk(v, v - d) ? 255 : 0;
+  s_low_int_ = static_cast<int>(std::clamp(std::ceil(s_low_), 0.0, 256.0));
+  s_high_int_ = static_cast<int>(std::clamp(std::floor(s_high_), 0.0, 256.0));
+  sv_lanes_exact_ = SvLanesExact();
 }
 
 void SkinClassifier::SetValueLow(int v_low) {
@@ -94,6 +98,18 @@ void SkinClassifier::SetValueLow(int v_low) {
   v_low_ = v_low;
   for (int v = 0; v < 256; ++v)
     for (int d = 0; d <= v; ++d) sv_ok_[v * 256 + d] = SvOk(v, v - d) ? 255 : 0;
+  sv_lanes_exact_ = SvLanesExact();
+}
+
+bool SkinClassifier::SvLanesExact() const {
+  if (v_low_ < 0 || v_low_ > 256 || v_high_ < 0 || v_high_ > 256) return false;
+  for (int v = 0; v < 256; ++v)
+    for (int d = 0; d <= v; ++d) {
+      const bool lanes =
+          v >= v_low_ && v <= v_high_ && s_low_int_ * v <= 255 * d && 255 * d <= s_high_int_ * v;
+      if (lanes != (sv_ok_[v * 256 + d] != 0)) return false;
+    }
+  return true;
 }
 
 cv::Rect FaceSkinPatch(const cv::Rect& f, int width, int height) {
@@ -272,7 +288,50 @@ void SkinClassifier::Compute(const cv::Mat& bgr, cv::Mat* mask) const {
   for (int y = 0; y < bgr.rows; ++y) {
     const std::uint8_t* p = bgr.ptr<std::uint8_t>(y);
     std::uint8_t* out = mask->ptr<std::uint8_t>(y);
-    for (int x = 0; x < bgr.cols; ++x, p += 3) {
+    int x = 0;
+#if CV_SIMD128
+    // S and V of 16 pixels at once in 16-bit lanes (exact: SvLanesExact); the hue is looked up
+    // only for the pixels that pass them, as below.
+    if (sv_lanes_exact_) {
+      const cv::v_uint16x8 v_lo = cv::v_setall_u16(static_cast<std::uint16_t>(v_low_));
+      const cv::v_uint16x8 v_hi = cv::v_setall_u16(static_cast<std::uint16_t>(v_high_));
+      const cv::v_uint16x8 s_lo = cv::v_setall_u16(static_cast<std::uint16_t>(s_low_int_));
+      const cv::v_uint16x8 s_hi = cv::v_setall_u16(static_cast<std::uint16_t>(s_high_int_));
+      const cv::v_uint16x8 k255 = cv::v_setall_u16(255);
+      alignas(16) std::uint8_t pass[16];
+      for (; x + 16 <= bgr.cols; x += 16, p += 48) {
+        cv::v_uint8x16 b, g, r;
+        cv::v_load_deinterleave(p, b, g, r);
+        const cv::v_uint8x16 mx = cv::v_max(cv::v_max(b, g), r);
+        const cv::v_uint8x16 delta = mx - cv::v_min(cv::v_min(b, g), r);
+        cv::v_uint16x8 mx0, mx1, d0, d1;
+        cv::v_expand(mx, mx0, mx1);
+        cv::v_expand(delta, d0, d1);
+        auto sv_ok = [&](const cv::v_uint16x8& m, const cv::v_uint16x8& d) {
+          const cv::v_uint16x8 sd = cv::v_mul_wrap(d, k255);
+          return (m >= v_lo) & (m <= v_hi) & (cv::v_mul_wrap(m, s_lo) <= sd) &
+                 (sd <= cv::v_mul_wrap(m, s_hi));
+        };
+        const cv::v_uint8x16 ok = cv::v_pack(sv_ok(mx0, d0), sv_ok(mx1, d1));
+        if (!cv::v_check_any(ok)) {
+          cv::v_store(out + x, cv::v_setzero_u8());
+          continue;
+        }
+        cv::v_store_aligned(pass, ok);
+        for (int i = 0; i < 16; ++i) {
+          const std::uint8_t* q = p + 3 * i;
+          const int bb = q[0], gg = q[1], rr = q[2];
+          const int m = std::max(rr, std::max(gg, bb));
+          out[x + i] =
+              pass[i] != 0 &&
+                      hue[HueTableIndexOf(bb, gg, rr, m, m - std::min(rr, std::min(gg, bb)))]
+                  ? 255
+                  : 0;
+        }
+      }
+    }
+#endif
+    for (; x < bgr.cols; ++x, p += 3) {
       const int b = p[0], g = p[1], r = p[2];
       const int mx = std::max(r, std::max(g, b));
       const int mn = std::min(r, std::min(g, b));

@@ -308,8 +308,17 @@ void Tracker::Impl::EnsureMaskDepth(const cv::Mat& mask, const cv::Point& origin
   for (int y = 0; y < mask.rows; ++y) {
     const std::uint8_t* s = mask.ptr<std::uint8_t>(y);
     std::uint8_t* t = tiles.ptr<std::uint8_t>((origin.y + y) / kTile - ty0);
-    for (int x = 0; x < mask.cols; ++x)
-      if (s[x] != 0) t[(origin.x + x) / kTile - tx0] = 255;
+    // Tile by tile: a tile already marked by a row above is not read again.
+    for (int j = 0; j < tiles.cols; ++j) {
+      if (t[j] != 0) continue;
+      const int xa = std::max(0, (tx0 + j) * kTile - origin.x);
+      const int xb = std::min(mask.cols, (tx0 + j + 1) * kTile - origin.x);
+      for (int x = xa; x < xb; ++x)
+        if (s[x] != 0) {
+          t[j] = 255;
+          break;
+        }
+    }
   }
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(tiles, labels, stats, centroids, 8, CV_32S);

@@ -54,6 +54,12 @@ class SkinClassifier final {
 
  private:
   bool SvOk(int v, int mn) const;
+  // True when the S and V test in 16-bit lanes (s_l max <= 255 (max - min) <= s_u max, v_l <=
+  // max <= v_u, integers) gives sv_ok_ for every (max, max - min); checked whenever the bounds
+  // change, so Compute's vector path equals the table for any bounds (else it is not used).
+  bool SvLanesExact() const;
+  bool sv_lanes_exact_ = false;
+  int s_low_int_ = 0, s_high_int_ = 0;
   // hue_ok_[(sector * 256 + delta) * 511 + numerator + 255]
   std::vector<std::uint8_t> hue_ok_;
   // sv_ok_[max * 256 + (max - min)]: 255 when S and V pass
