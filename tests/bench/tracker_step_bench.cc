@@ -63,9 +63,11 @@ void TimeSteps(benchmark::State& state, heed::Tracker* tracker,
     ++i;
     return f;
   };
-  for (int k = 0; k < 45; ++k) tracker->Step(next());
+  // The head count after the warm-up (the same whatever the iterations), and each timed step's.
   std::size_t heads = 0;
-  std::vector<double> cpu_ms;
+  for (int k = 0; k < 45; ++k) heads = tracker->Step(next()).heads.size();
+  state.counters["heads"] = static_cast<double>(heads);
+  std::vector<double> cpu_ms, step_heads;
   for (auto _ : state) {
     state.PauseTiming();
     const heed::StereoFrame f = next();
@@ -73,15 +75,16 @@ void TimeSteps(benchmark::State& state, heed::Tracker* tracker,
     const double c0 = ThreadCpuMs();
     const heed::TrackerOutput out = tracker->Step(f);
     cpu_ms.push_back(ThreadCpuMs() - c0);
-    heads = out.heads.size();
-    benchmark::DoNotOptimize(heads);
+    step_heads.push_back(static_cast<double>(out.heads.size()));
+    benchmark::DoNotOptimize(out);
   }
   std::sort(cpu_ms.begin(), cpu_ms.end());
+  std::sort(step_heads.begin(), step_heads.end());
   if (!cpu_ms.empty()) {
     state.counters["frame_cpu_median_ms"] = cpu_ms[cpu_ms.size() / 2];
     state.counters["frame_cpu_p90_ms"] = cpu_ms[cpu_ms.size() * 9 / 10];
+    state.counters["heads_median"] = step_heads[step_heads.size() / 2];
   }
-  state.counters["heads"] = static_cast<double>(heads);
 }
 
 // Arg 0: the seed profile, 1: heed (side by side in one run).
