@@ -32,9 +32,14 @@ option(HEED_BUILD_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; instru
 
 # ccache, when installed, makes rebuilds and builds of other checkouts of the same sources cheap.
 find_program(HEED_CCACHE ccache)
+# The sloppiness lets ccache cache the compilations that use the tests' precompiled header
+# (tests/CMakeLists.txt); without it every one of them would miss.
 if(HEED_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(CMAKE_C_COMPILER_LAUNCHER "${HEED_CCACHE}")
-  set(CMAKE_CXX_COMPILER_LAUNCHER "${HEED_CCACHE}")
+  set(HEED_CCACHE_LAUNCHER ${CMAKE_COMMAND} -E env
+      CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
+      ${HEED_CCACHE})
+  set(CMAKE_C_COMPILER_LAUNCHER ${HEED_CCACHE_LAUNCHER})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${HEED_CCACHE_LAUNCHER})
 endif()
 
 # lld links a test executable in about a seventh of the CPU time of the default ld.bfd (0.19 s

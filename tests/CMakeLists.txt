@@ -1,3 +1,19 @@
+# One precompiled header (tests/pch/test_pch.h) that every test executable reuses: the
+# GoogleTest, gMock, OpenCV and Eigen headers are parsed once, not once per test file.
+option(HEED_TEST_PCH "Test executables reuse one precompiled header" ON)
+if(HEED_TEST_PCH)
+  add_library(heed_test_pch OBJECT pch/test_pch.cc)
+  target_link_libraries(heed_test_pch PRIVATE GTest::gtest GTest::gmock opencv_core opencv_imgproc
+                                              Eigen3::Eigen)
+  target_precompile_headers(heed_test_pch PRIVATE pch/test_pch.h)
+endif()
+function(heed_use_test_pch target)
+  if(HEED_TEST_PCH)
+    target_precompile_headers(${target} REUSE_FROM heed_test_pch)
+    target_link_libraries(${target} PRIVATE opencv_core opencv_imgproc Eigen3::Eigen)
+  endif()
+endfunction()
+
 # One GoogleTest executable per *_test.cc file, so a module's tests build and run on their own.
 # heed_add_tests(MODULE LIBS...) picks up tests/MODULE/*_test.cc.
 function(heed_add_tests module)
@@ -15,6 +31,7 @@ function(heed_add_tests module)
     endif()
     add_executable(${target} ${source})
     target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gmock GTest::gtest_main)
+    heed_use_test_pch(${target})
     target_compile_definitions(${target} PRIVATE
         HEED_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HEED_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
     gtest_discover_tests(${target} TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60

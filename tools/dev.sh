@@ -51,7 +51,10 @@ configure_and_build() {  # $1 build dir, rest: extra cmake flags
 configure_sanitize() {
   # Debug information would make ccache hash the build directory: other checkouts then miss.
   export CCACHE_NOHASHDIR=1
+  # HEED_TEST_PCH=OFF: clang's precompiled header records its file times, which ccache's cached
+  # copy would not match.
   CC=clang CXX=clang++ cmake -S . -B build-sanitize -DHEED_BUILD_FUZZ=ON -DHEED_BUILD_TESTS=ON \
+      -DHEED_TEST_PCH=OFF \
       -DHEED_BUILD_BENCHMARKS=OFF -DHEED_BUILD_SIM=OFF -DCMAKE_BUILD_TYPE=Release \
       -DCMAKE_C_FLAGS_RELEASE='-O1 -DNDEBUG' -DCMAKE_CXX_FLAGS_RELEASE='-O1 -DNDEBUG' "$@" \
       >/dev/null

@@ -14,6 +14,7 @@ foreach(source ${sources})
   add_executable(${target} ${source})
   target_link_libraries(${target} PRIVATE heed_hardware opencv_videoio opencv_imgcodecs
                                           GTest::gtest GTest::gmock GTest::gtest_main)
+  heed_use_test_pch(${target})
   # Tests may use the library's internal headers (message texts).
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/hardware/src)
   target_compile_definitions(${target} PRIVATE
