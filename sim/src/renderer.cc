@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -499,14 +500,33 @@ struct Renderer::Impl {
     return tex;
   }
 
+  // The view being drawn (SetupView): its camera and uniforms, which the static tail's key
+  // repeats.
+  Eigen::Isometry3d view_X_CW = Eigen::Isometry3d::Identity();
+  bool view_shading = true;
+  float pos[4 * kMaxLights], rgb[3 * kMaxLights], inv_r2[kMaxLights];
+  float sph[4 * kMaxShadowSpheres];
+  GLuint skip[kMaxShadowSpheres];
+  std::string view_lights;
+
   // Draws the queue into the bound FBO, all of it or only `only_id` (> 0) with the id program.
   void DrawQueue(const CameraModel& camera, const Eigen::Isometry3d& X_WC, std::uint32_t only_id) {
+    SetupView(camera, X_WC, only_id);
+    DrawRange(0, order.size());
+  }
+
+  // Sets the programs' uniforms for a view and puts the draws in their order (`order`).
+  void SetupView(const CameraModel& camera, const Eigen::Isometry3d& X_WC, std::uint32_t only_id) {
     const Eigen::Matrix4f P = Projection(camera, config.near_mm, config.far_mm);
     const Eigen::Isometry3d X_CW = X_WC.inverse();
+    view_X_CW = X_CW;
     const bool shading = only_id == 0;
+    view_shading = shading;
     if (shading) {
       const int nl = static_cast<int>(lighting.lights.size());
-      float pos[4 * kMaxLights] = {0}, rgb[3 * kMaxLights] = {0}, inv_r2[kMaxLights] = {0};
+      std::fill(std::begin(pos), std::end(pos), 0.0f);
+      std::fill(std::begin(rgb), std::end(rgb), 0.0f);
+      std::fill(std::begin(inv_r2), std::end(inv_r2), 0.0f);
       for (int i = 0; i < nl; ++i) {
         const Light& l = lighting.lights[i];
         Eigen::Vector3d p;
@@ -523,10 +543,11 @@ struct Renderer::Impl {
         }
         inv_r2[i] = l.range_mm > 0 ? static_cast<float>(1.0 / (l.range_mm * l.range_mm)) : 0.0f;
       }
-      const std::string lights = LightsMacro(lighting);
+      view_lights = LightsMacro(lighting);
+      const std::string& lights = view_lights;
       const int ns = static_cast<int>(lighting.shadow_spheres.size());
-      float sph[4 * kMaxShadowSpheres] = {0};
-      GLuint skip[kMaxShadowSpheres] = {0};
+      std::fill(std::begin(sph), std::end(sph), 0.0f);
+      std::fill(std::begin(skip), std::end(skip), GLuint{0});
       for (int i = 0; i < ns; ++i) {
         const ShadowSphere& sp = lighting.shadow_spheres[i];
         const Eigen::Vector3d c = X_CW * sp.centre_W_mm;
@@ -581,10 +602,16 @@ struct Renderer::Impl {
     }
     std::stable_sort(order.begin(), order.end(),
                      [](const auto& a, const auto& b) { return a.first < b.first; });
+  }
+
+  // Draws order[begin, end) of the view SetupView prepared.
+  void DrawRange(size_t begin, size_t end) {
+    const Eigen::Isometry3d& X_CW = view_X_CW;
+    const bool shading = view_shading;
     GLuint current = shading ? 0 : id_prog;
     int cull_state = -1;  // 0 = off, 1 = cull (outside CCW), 2 = cull (mirrored pose)
-    for (const auto& [key, index] : order) {
-      const Draw& d = draws[index];
+    for (size_t o = begin; o < end; ++o) {
+      const Draw& d = draws[order[o].second];
       const Eigen::Matrix4f X_CM = (X_CW * d.X_WM).matrix().cast<float>();
       // Projection() mirrors window space, so counter-clockwise outside faces arrive clockwise;
       // a mirroring pose (negative determinant) flips them back.
@@ -620,6 +647,10 @@ struct Renderer::Impl {
   // Binds and clears the attachments a view writes: colour (shade), and z + ids (shade_all or
   // !shade); attachments nobody reads are not written (each costs a store per fragment).
   void Prepare(int w, int h, bool shade, bool shade_all = true) {
+    Bind(w, h, shade, shade_all);
+    Clear(shade, shade_all);
+  }
+  void Bind(int w, int h, bool shade, bool shade_all) {
     EnsureFbo(w, h);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     const bool z_ids = !shade || shade_all;
@@ -631,6 +662,9 @@ struct Renderer::Impl {
     glViewport(0, 0, w, h);
     glEnable(GL_SCISSOR_TEST);
     glScissor(0, 0, w, h);
+  }
+  void Clear(bool shade, bool shade_all) {
+    const bool z_ids = !shade || shade_all;
     const float bg[4] = {config.background_rgb[0], config.background_rgb[1],
                          config.background_rgb[2], 1.0f};
     const float zero_f[4] = {0, 0, 0, 0};
@@ -640,6 +674,203 @@ struct Renderer::Impl {
     if (shade && z_ids) glClearBufferfv(GL_COLOR, 1, zero_f);
     if (z_ids) glClearBufferuiv(GL_COLOR, 2, zero_u);
     glClearBufferfv(GL_DEPTH, 0, &one);
+  }
+
+  // The static tail (RendererConfig::reuse_static_tail). In the draw order (front to back,
+  // GL_LESS) a pixel shows the nearest fragment, and of equally near ones the first drawn. The
+  // tail T is the longest run of static draws at the end of the order; the rest H comes before
+  // it. Drawn alone, T leaves per pixel its winner's colour, z, id and depth d; drawing H on top
+  // of that with d + 1 in the depth buffer (24-bit steps; where T drew nothing the clear value
+  // stays) lets an H fragment at depth e win exactly when e <= d: e < d as before, and on a tie
+  // H wins, as it did when drawn first. So the view's bytes are those of drawing everything.
+  // A view whose key (size, outputs, camera, the lights' uniforms, and every tail draw: mesh,
+  // pose, material, id) matches a kept tail starts from its copy; a key seen in the view before
+  // (the camera did not move) is kept, others are drawn in full (a moving camera pays nothing).
+  struct TailCache {
+    std::vector<std::uint64_t> key;
+    std::vector<std::weak_ptr<const Mesh>> meshes;
+    GLuint rb[3] = {0, 0, 0};  // colour, z, ids as the tail left them
+    GLuint depth = 0;          // texture: the tail's depth + 1 where it drew
+    int w = 0, h = 0;
+    std::uint64_t used = 0;
+  };
+  TailCache tails[2];
+  std::vector<std::uint64_t> seen[2];  // keys of the last views drawn in full
+  int seen_next = 0;
+  std::uint64_t view_count = 0;
+  std::int64_t tail_hits = 0, tails_kept = 0;
+  bool tail_disabled = false;  // the depth round trip did not give the bits back
+  std::vector<std::uint64_t> key_buffer;
+  std::vector<GLuint> depth_words, depth_check;
+
+  static void Put(std::vector<std::uint64_t>* k, const void* data, size_t bytes) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < bytes; i += 8) {
+      std::uint64_t w = 0;
+      std::memcpy(&w, b + i, std::min<size_t>(8, bytes - i));
+      k->push_back(w);
+    }
+  }
+
+  // Where the static tail begins in `order` (order.size(): no tail).
+  size_t TailBegin() const {
+    size_t t = order.size();
+    while (t > 0 && draws[order[t - 1].second].keep) --t;
+    return t;
+  }
+
+  void TailKey(const CameraModel& camera, bool z_ids, size_t tail, std::vector<std::uint64_t>* k) {
+    k->clear();
+    const std::int64_t head[4] = {camera.width_px, camera.height_px, z_ids ? 1 : 0,
+                                  static_cast<std::int64_t>(order.size() - tail)};
+    Put(k, head, sizeof(head));
+    const double cam[4] = {camera.fx_px, camera.fy_px, camera.cx_px, camera.cy_px};
+    Put(k, cam, sizeof(cam));
+    Put(k, view_X_CW.matrix().data(), 16 * sizeof(double));
+    Put(k, lighting.ambient_rgb.data(), 3 * sizeof(float));
+    Put(k, pos, sizeof(pos));
+    Put(k, rgb, sizeof(rgb));
+    Put(k, inv_r2, sizeof(inv_r2));
+    Put(k, view_lights.data(), view_lights.size());
+    bool receives_any = false;
+    for (size_t o = tail; o < order.size(); ++o) {
+      const Draw& d = draws[order[o].second];
+      const bool receives = d.id >= lighting.shadow_receivers_from_id;
+      receives_any |= receives;
+      const std::uint64_t ident[5] = {
+          reinterpret_cast<std::uintptr_t>(d.keep.get()), d.vao,
+          static_cast<std::uint64_t>(d.index_count),
+          (std::uint64_t{d.id} << 8) | (d.cull ? 2u : 0u) | (receives ? 1u : 0u), d.tex};
+      Put(k, ident, sizeof(ident));
+      Put(k, d.base.data(), 3 * sizeof(float));
+      Put(k, &d.specular, sizeof(float));
+      Put(k, d.X_WM.matrix().data(), 16 * sizeof(double));
+    }
+    if (receives_any && !lighting.shadow_spheres.empty()) {
+      Put(k, sph, sizeof(sph));
+      Put(k, skip, sizeof(skip));
+    }
+  }
+
+  TailCache* FindTail(const std::vector<std::uint64_t>& key, size_t tail) {
+    for (TailCache& c : tails) {
+      if (c.key != key) continue;
+      bool alive = true;  // a freed mesh's address may have been reused
+      for (size_t o = tail, i = 0; o < order.size(); ++o, ++i)
+        alive = alive && c.meshes[i].lock() == draws[order[o].second].keep;
+      if (alive) return &c;
+    }
+    return nullptr;
+  }
+
+  // Copies the w x h region of the attachments the view writes between the FBO and a tail.
+  void CopyTail(const TailCache& c, bool to_fbo, bool z_ids) {
+    for (int i = 0; i < 3; ++i) {
+      if (i > 0 && !z_ids) break;
+      const GLuint src = to_fbo ? c.rb[i] : rb[i], dst = to_fbo ? rb[i] : c.rb[i];
+      glCopyImageSubData(src, GL_RENDERBUFFER, 0, 0, 0, 0, dst, GL_RENDERBUFFER, 0, 0, 0, 0, c.w,
+                         c.h, 1);
+    }
+  }
+
+  // Keeps the FBO's content (the tail drawn alone) in the least recently used slot, with the
+  // depth raised by one step where the tail drew, and puts that depth into the FBO.
+  TailCache* KeepTail(const std::vector<std::uint64_t>& key, size_t tail, int w, int h,
+                      bool z_ids) {
+    TailCache& c = tails[0].used <= tails[1].used ? tails[0] : tails[1];
+    if (c.w != w || c.h != h) {
+      if (c.depth == 0) {
+        glGenRenderbuffers(3, c.rb);
+        glGenTextures(1, &c.depth);
+      }
+      const GLenum formats[3] = {GL_RGBA8, GL_R32F, GL_R32UI};
+      for (int i = 0; i < 3; ++i) {
+        glBindRenderbuffer(GL_RENDERBUFFER, c.rb[i]);
+        glRenderbufferStorage(GL_RENDERBUFFER, formats[i], w, h);
+      }
+      glBindTexture(GL_TEXTURE_2D, c.depth);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, w, h, 0, GL_DEPTH_COMPONENT,
+                   GL_UNSIGNED_INT, nullptr);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+      c.w = w, c.h = h;
+    }
+    c.key = key;
+    c.meshes.clear();
+    for (size_t o = tail; o < order.size(); ++o) c.meshes.push_back(draws[order[o].second].keep);
+    CopyTail(c, false, z_ids);
+    // Depth as 32-bit words (the 24 bits in the high ones): + 1 step where the tail drew.
+    depth_words.resize(static_cast<size_t>(w) * h);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, depth_words.data());
+    for (GLuint& u : depth_words) {
+      const GLuint z = u >> 8;
+      if (z < 0xFFFFFFu) u = ((z + 1) << 8) | ((z + 1) >> 16);
+    }
+    glBindTexture(GL_TEXTURE_2D, c.depth);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT,
+                    depth_words.data());
+    if (tails_kept == 0) {
+      // Once: the texture holds exactly those 24 bits (else the tail is never used).
+      depth_check.resize(depth_words.size());
+      glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, depth_check.data());
+      for (size_t i = 0; i < depth_words.size() && !tail_disabled; ++i)
+        tail_disabled = (depth_words[i] >> 8) != (depth_check[i] >> 8);
+    }
+    glBindTexture(GL_TEXTURE_2D, 0);
+    ++tails_kept;
+    if (tail_disabled) {
+      c.key.clear();
+      return nullptr;
+    }
+    return &c;
+  }
+
+  void RestoreDepth(const TailCache& c) {
+    glCopyImageSubData(c.depth, GL_TEXTURE_2D, 0, 0, 0, 0, rb[3], GL_RENDERBUFFER, 0, 0, 0, 0, c.w,
+                       c.h, 1);
+  }
+
+  // Draws a shaded view into the FBO (SetupView done), from a kept tail when it can.
+  void DrawShadedView(const CameraModel& camera, bool z_ids) {
+    const int w = camera.width_px, h = camera.height_px;
+    const size_t tail = config.reuse_static_tail && !tail_disabled ? TailBegin() : order.size();
+    if (tail == order.size()) {
+      Prepare(w, h, true, z_ids);
+      DrawRange(0, order.size());
+      return;
+    }
+    ++view_count;
+    TailKey(camera, z_ids, tail, &key_buffer);
+    if (TailCache* c = FindTail(key_buffer, tail)) {
+      ++tail_hits;
+      c->used = view_count;
+      Bind(w, h, true, z_ids);
+      CopyTail(*c, true, z_ids);
+      RestoreDepth(*c);
+      DrawRange(0, tail);
+      return;
+    }
+    const bool again = seen[0] == key_buffer || seen[1] == key_buffer;
+    if (!again) {
+      seen[seen_next].swap(key_buffer);
+      seen_next ^= 1;
+      Prepare(w, h, true, z_ids);
+      DrawRange(0, order.size());
+      return;
+    }
+    Prepare(w, h, true, z_ids);
+    DrawRange(tail, order.size());
+    TailCache* c = KeepTail(key_buffer, tail, w, h, z_ids);
+    if (c == nullptr) {  // not kept: draw it all again in order
+      Prepare(w, h, true, z_ids);
+      DrawRange(0, order.size());
+      return;
+    }
+    c->used = view_count;
+    RestoreDepth(*c);
+    DrawRange(0, tail);
   }
 
   // Output images are reused once the caller has let go of them (refcount back to 1), so that a
@@ -751,6 +982,11 @@ Renderer::~Renderer() {
     glDeleteFramebuffers(1, &impl_->fbo);
     glDeleteRenderbuffers(4, impl_->rb);
   }
+  for (auto& c : impl_->tails) {
+    if (c.depth == 0) continue;
+    glDeleteRenderbuffers(3, c.rb);
+    glDeleteTextures(1, &c.depth);
+  }
   for (const auto& [key, sp] : impl_->shade) glDeleteProgram(sp.prog);
   glDeleteProgram(impl_->id_prog);
   glDeleteVertexArrays(1, &impl_->vao_empty);
@@ -835,8 +1071,8 @@ RenderedView Renderer::Render(const CameraModel& camera, const Eigen::Isometry3d
   camera.Validate();
   impl_->MakeCurrent();
   const int w = camera.width_px, h = camera.height_px;
-  impl_->Prepare(w, h, true, outputs.depth || outputs.ids);
-  impl_->DrawQueue(camera, X_WC, 0);
+  impl_->SetupView(camera, X_WC, 0);
+  impl_->DrawShadedView(camera, outputs.depth || outputs.ids);
   RenderedView view;
   if (outputs.colour) {
     // RGBA is the attachment's layout (a plain copy); Mesa's GL_BGR packing took five times as
@@ -884,5 +1120,7 @@ int Renderer::CachedStaticMeshes() const { return static_cast<int>(impl_->static
 int Renderer::CachedTextures() const { return static_cast<int>(impl_->textures.size()); }
 std::int64_t Renderer::DynamicBytesUploaded() const { return impl_->dynamic_bytes; }
 int Renderer::LastViewCulledDraws() const { return impl_->culled_draws; }
+std::int64_t Renderer::StaticTailHits() const { return impl_->tail_hits; }
+std::int64_t Renderer::StaticTailsKept() const { return impl_->tails_kept; }
 
 }  // namespace heed::sim

@@ -384,6 +384,63 @@ TEST(Renderer, DrawsOutsideTheViewAreSkipped) {
   EXPECT_EQ(r.LastViewCulledDraws(), 0);
 }
 
+// A view started from the kept static tail (RendererConfig::reuse_static_tail) has the bytes of
+// a full render: a wall (static, last in the order) with a moving ball and a box before it, and a
+// moving smaller quad in the wall's very plane (facing the camera: one depth all over), which
+// comes before the wall in the order, so that every pixel of it ties with the wall in depth (the
+// quad, drawn first, must show). The camera stays for five frames, moves
+// for three and comes back.
+TEST(Renderer, KeptStaticTailGivesTheBytesOfAFullRender) {
+  RendererConfig full_config;
+  full_config.reuse_static_tail = false;
+  Renderer kept, full(full_config);
+  Lighting l;
+  Light p;
+  p.position_W_mm = Eigen::Vector3d(300, -500, 0);
+  l.lights.push_back(p);
+  Material wall_m = Flat(0.8f, 0.7f, 0.6f, 0.1f);
+  wall_m.texture_rgb = MakeWoodTexture(4, 128);
+  auto wall = std::make_shared<const Mesh>(MakeQuad(4000, 3000, wall_m, 600));
+  auto box = std::make_shared<const Mesh>(MakeBox({300, 300, 300}, Flat(0.3f, 0.9f, 0.2f)));
+  const Mesh copy = MakeQuad(2000, 2000, Flat(0.2f, 0.3f, 0.9f));
+  const Mesh ball = MakeEllipsoid({200, 200, 200}, 24, Flat(0.9f, 0.2f, 0.2f, 0.4f));
+  const CameraModel cam = CameraModel::MegaDcs320x240();
+  Eigen::Isometry3d X_box = Eigen::Isometry3d::Identity();
+  X_box.translation() = Eigen::Vector3d(-300, 200, 3500);
+  for (int frame = 0; frame < 9; ++frame) {
+    Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+    if (frame >= 5 && frame <= 7) X_WC.translation().x() = 40;
+    Eigen::Isometry3d X_ball = Eigen::Isometry3d::Identity();
+    X_ball.translation() = Eigen::Vector3d(-400 + 100 * frame, 50, 2500);
+    RenderedView v[2];
+    for (int k = 0; k < 2; ++k) {
+      Renderer& r = k == 0 ? kept : full;
+      r.BeginFrame(l);
+      r.DrawDynamic(copy, QuadFacingCamera({-600, 0, 4000}), 7);
+      r.DrawStatic(wall, QuadFacingCamera({0, 0, 4000}), 1);
+      r.DrawStatic(box, X_box, 2);
+      r.DrawDynamic(ball, X_ball, 3);
+      v[k] = r.Render(cam, X_WC);
+    }
+    EXPECT_EQ(testing::Hash(v[0].bgr), testing::Hash(v[1].bgr)) << "frame " << frame;
+    EXPECT_EQ(testing::Hash(v[0].depth_mm), testing::Hash(v[1].depth_mm)) << "frame " << frame;
+    EXPECT_EQ(testing::Hash(v[0].ids), testing::Hash(v[1].ids)) << "frame " << frame;
+    if (frame == 0) {
+      // The quad covers the wall's left part; the ball and the box are in view.
+      EXPECT_GT(cv::countNonZero(v[0].ids == 7), 5000);
+      EXPECT_GT(cv::countNonZero(v[0].ids == 1), 5000);
+      EXPECT_GT(cv::countNonZero(v[0].ids == 2), 500);
+      EXPECT_GT(cv::countNonZero(v[0].ids == 3), 500);
+    }
+  }
+  // Kept at frames 1 and 6 (the second sight of a camera pose), used at 2, 3, 4, 7 and 8 (two
+  // tails are kept).
+  EXPECT_EQ(kept.StaticTailsKept(), 2);
+  EXPECT_EQ(kept.StaticTailHits(), 5);
+  EXPECT_EQ(full.StaticTailsKept(), 0);
+  EXPECT_EQ(full.StaticTailHits(), 0);
+}
+
 #ifdef HEED_SIM_HAVE_HUMANS
 // The generated humanoid is single-sided (glTF doubleSided false) but for its open hair cap;
 // culling its back faces changes no pixel of it.

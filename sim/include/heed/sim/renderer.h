@@ -66,6 +66,11 @@ struct RendererConfig {
   /// Where Mesa keeps compiled shaders when MESA_SHADER_CACHE_DIR is unset; empty = a folder
   /// "heed-mesa-cache" under the system temp directory.
   std::string shader_cache_dir;
+  /// Keep the image of a view's static tail (the static draws that come after every moving one
+  /// in the draw order: the room's walls, floor and ceiling, furniture behind the people) and
+  /// start the next view with the same camera, lights and tail from it, drawing only the rest.
+  /// The bytes are those of a full render (see Renderer::Render); false draws everything.
+  bool reuse_static_tail = true;
 
   void Validate() const;  ///< throws std::invalid_argument naming the field
 };
@@ -131,6 +136,10 @@ class Renderer final {
   /// Queued draws the last Render/CountUnoccludedPixels skipped because their bounding sphere
   /// lay wholly outside the view (tests check the frustum test).
   int LastViewCulledDraws() const;
+  /// Views that started from a kept static tail, and tails kept
+  /// (RendererConfig::reuse_static_tail).
+  std::int64_t StaticTailHits() const;
+  std::int64_t StaticTailsKept() const;
 
  private:
   struct Impl;
