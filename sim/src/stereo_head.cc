@@ -289,11 +289,20 @@ cv::Mat StereoHead::RenderRight(Renderer& r, const Eigen::Isometry3d& X_WL,
 
 StereoImages StereoHead::RenderAll(Renderer& r, const Eigen::Isometry3d& X_WL, bool right,
                                    std::optional<AutoExposure>* ae) const {
+  SensorConfig sensor;
+  StereoImages out = RenderLeft(r, X_WL, ae, &sensor, nullptr);
+  if (right) out.right_bgr = RenderRight(r, X_WL, config_.sensor.Active() ? &sensor : nullptr);
+  return out;
+}
+
+StereoImages StereoHead::RenderLeft(
+    Renderer& r, const Eigen::Isometry3d& X_WL, std::optional<AutoExposure>* ae,
+    SensorConfig* sensor, const std::function<void(const SensorConfig* effects)>& start) const {
   // The sensor settings of this frame (auto exposure's come from the frames before).
   const bool active = config_.sensor.Active();
-  SensorConfig sensor = config_.sensor;
-  if (active && *ae) sensor = (*ae)->Settings(config_.sensor);
-  const SensorConfig* effects = active ? &sensor : nullptr;
+  *sensor = config_.sensor;
+  if (active && *ae) *sensor = (*ae)->Settings(config_.sensor);
+  if (start) start(active ? sensor : nullptr);
   QueueDraws(r);
   StereoImages out;
   out.time_s = t_s_;
@@ -304,17 +313,16 @@ StereoImages StereoHead::RenderAll(Renderer& r, const Eigen::Isometry3d& X_WL, b
   out.depth_mm = left.depth_mm;
   out.ids = left.ids;
   out.disparity_px16 = DisparityFromDepth(out.depth_mm, cam);
-  out.exposure = sensor.exposure;
-  out.gain_db = sensor.gain_db;
+  out.exposure = sensor->exposure;
+  out.gain_db = sensor->gain_db;
   if (active) {
     if (*ae) {
       // The next frame's settings from this one's image as rendered (scale 1): its mean grey.
       const cv::Scalar m = cv::mean(out.left_bgr);
       (*ae)->Update((m[0] + m[1] + m[2]) / 3.0);
     }
-    ApplyEffects(sensor, 0, &out.left_bgr);
+    ApplyEffects(*sensor, 0, &out.left_bgr);
   }
-  if (right) out.right_bgr = RenderRight(r, X_WL, effects);
   return out;
 }
 
@@ -330,46 +338,28 @@ StereoImages StereoHead::RenderPosed(const Eigen::Isometry3d& X_WL, const Render
     if (request.ground_truth && gt != nullptr) *gt = ComputeGroundTruth(out, r);
     return out;
   }
-  // The sensor settings of this frame (auto exposure's come from the frames before).
-  const bool active = config_.sensor.Active();
-  SensorConfig sensor = config_.sensor;
-  if (active && auto_exposure_) sensor = auto_exposure_->Settings(config_.sensor);
-  const SensorConfig* effects = active ? &sensor : nullptr;
-
-  StereoImages out;
-  // The worker always takes the draws (its context computes the ground truth), and renders
-  // the right view when asked.
-  worker_->Start([this, &X_WL, &request, effects, &out] {
-    QueueDraws(*worker_renderer_);
-    if (request.right) out.right_bgr = RenderRight(*worker_renderer_, X_WL, effects);
-  });
   struct Join {  // the job uses this frame's locals: never leave before it ends
     Worker* w;
     ~Join() {
       if (w != nullptr) w->WaitQuietly();
     }
-  } join{worker_.get()};
-  QueueDraws(r);
-  out.time_s = t_s_;
-  out.X_WL = X_WL;
-  const CameraModel& cam = config_.camera;
-  RenderedView left = r.Render(cam, X_WL);
-  out.left_bgr = left.bgr;
-  out.depth_mm = left.depth_mm;
-  out.ids = left.ids;
-  out.disparity_px16 = DisparityFromDepth(out.depth_mm, cam);
-  out.exposure = sensor.exposure;
-  out.gain_db = sensor.gain_db;
-  if (active) {
-    if (auto_exposure_) {
-      // The next frame's settings from this one's image as rendered (scale 1): its mean grey.
-      const cv::Scalar m = cv::mean(out.left_bgr);
-      auto_exposure_->Update((m[0] + m[1] + m[2]) / 3.0);
-    }
-    ApplyEffects(sensor, 0, &out.left_bgr);
-  }
+  } join{nullptr};
+  SensorConfig sensor;
+  cv::Mat right;
+  // The worker always takes the draws (its context computes the ground truth), and renders
+  // the right view when asked, beside the left one.
+  StereoImages out =
+      RenderLeft(r, X_WL, &auto_exposure_, &sensor,
+                 [this, &X_WL, &request, &right, &join](const SensorConfig* effects) {
+                   worker_->Start([this, &X_WL, &request, effects, &right] {
+                     QueueDraws(*worker_renderer_);
+                     if (request.right) right = RenderRight(*worker_renderer_, X_WL, effects);
+                   });
+                   join.w = worker_.get();
+                 });
   join.w = nullptr;
   worker_->Wait();
+  out.right_bgr = right;
   if (request.ground_truth && gt != nullptr) *gt = ComputeGroundTruth(out, r);
   return out;
 }

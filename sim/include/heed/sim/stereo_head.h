@@ -153,10 +153,17 @@ class StereoHead final {
   void SettleGroundTruth();
   // PoseWorld without waiting for the worker (runs on it for a frame ahead).
   void PoseWorldHere(const World& world, double t_s);
-  // The whole pair on one context: left (colour, depth, ids, disparity), auto exposure's update
-  // into *ae, sensor effects, and the right view when asked.
+  // The whole pair on one context: RenderLeft, and the right view when asked.
   StereoImages RenderAll(Renderer& r, const Eigen::Isometry3d& X_WL, bool right,
                          std::optional<AutoExposure>* ae) const;
+  // The left view of a frame on `r`: this frame's sensor settings into *sensor (auto
+  // exposure's come from the frames before), then `start(effects)` if given (the two-thread
+  // path starts the worker's job there; `effects` is sensor, or null when the sensor is
+  // inactive), then the draws, the left view (colour, depth, ids, disparity), auto exposure's
+  // update into *ae and the sensor effects. *sensor must outlive what `start` started.
+  StereoImages RenderLeft(Renderer& r, const Eigen::Isometry3d& X_WL,
+                          std::optional<AutoExposure>* ae, SensorConfig* sensor,
+                          const std::function<void(const SensorConfig* effects)>& start) const;
 
   StereoHeadConfig config_;
   std::unique_ptr<Renderer> renderer_;
