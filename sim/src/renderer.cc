@@ -179,8 +179,10 @@ void ValidateMesh(const Mesh& mesh) {
   if (mesh.indices.size() % 3 != 0)
     FailField("Mesh", "indices.size()", static_cast<double>(mesh.indices.size()),
               "a multiple of 3");
-  for (std::uint32_t i : mesh.indices)
-    if (i >= n) FailField("Mesh", "indices[]", i, "< " + std::to_string(n) + " (the vertex count)");
+  std::uint32_t max_index = 0;  // one pass without a branch (skinned meshes come every frame)
+  for (std::uint32_t i : mesh.indices) max_index = std::max(max_index, i);
+  if (!mesh.indices.empty() && max_index >= n)
+    FailField("Mesh", "indices[]", max_index, "< " + std::to_string(n) + " (the vertex count)");
   const auto& tex = mesh.material.texture_rgb;
   if (tex && (tex->empty() || tex->type() != CV_8UC3))
     FailField("Mesh", "material.texture_rgb type", tex->empty() ? -1 : tex->type(),

@@ -111,10 +111,11 @@ cv::Mat DisparityFromDepth(const cv::Mat& depth_mm, const CameraModel& camera) {
   for (int v = 0; v < depth_mm.rows; ++v) {
     const float* z = depth_mm.ptr<float>(v);
     std::int16_t* out = d.ptr<std::int16_t>(v);
-    // round(q) as floor(q + 0.5) for q > 0, without a libm call per pixel (half the time).
+    // round(q) as floor(q + 0.5) for q > 0, without a libm call per pixel (half the time), and
+    // without a branch (the compiler vectorises it; z = 0 gives inf, then 32767, then 0).
     for (int u = 0; u < depth_mm.cols; ++u) {
-      const double q = z[u] > 0 ? std::min(32767.0, k / z[u] + 0.5) : 0.0;
-      out[u] = static_cast<std::int16_t>(q);
+      const double q = std::min(32767.0, k / z[u] + 0.5);
+      out[u] = z[u] > 0 ? static_cast<std::int16_t>(q) : std::int16_t{0};
     }
   }
   return d;

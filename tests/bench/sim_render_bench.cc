@@ -119,6 +119,30 @@ void BM_RenderStereoPair(benchmark::State& state) {
   state.SetLabel(humanoid ? "humanoid" : "stand-in");
 }
 
+// The same pair with the camera panning a little every frame (0.05 deg a frame, back and forth),
+// so that no view starts from the static tail kept from the one before
+// (RendererConfig::reuse_static_tail): a moving head's cost. Arg as BM_RenderStereoPair.
+void BM_RenderStereoPairMovingCamera(benchmark::State& state) {
+  const bool humanoid = state.range(0) == 1 && HaveHumans();
+  Scene scene(humanoid);
+  StereoHead head;
+  scene.SetTime(0, humanoid);
+  head.PoseWorld(scene.world, 0);
+  RenderRequest req;
+  req.ground_truth = false;
+  RigGeometry rig;
+  auto X_WL = [&rig](int i) {
+    const double pan = 0.05 * M_PI / 180 * (i % 40 < 20 ? i % 40 : 40 - i % 40);
+    return heed::X_WP(0, 0, rig.base_height_mm, 0) * heed::X_PL(rig, pan, 0.1);
+  };
+  head.RenderPosed(X_WL(0), req);  // warm-up: shader compile, static uploads
+  int i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(head.RenderPosed(X_WL(++i), req));
+  state.counters["pairs_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.SetLabel(humanoid ? "humanoid" : "stand-in");
+}
+
 // The same pair with the heads casting shadows (StereoHeadConfig.head_shadows), side by side:
 // Arg 0 without, 1 with (humanoids).
 void BM_RenderStereoPairShadows(benchmark::State& state) {
@@ -253,6 +277,7 @@ void BM_FrameWithPeople(benchmark::State& state) {
 // Arg 1 = generated humanoids (Character), 0 = ~5k-triangle stand-ins re-uploaded as if skinned.
 BENCHMARK(BM_SkinThreePeople)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RenderStereoPair)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RenderStereoPairMovingCamera)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FullFrameWithGroundTruth)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RenderStereoPairShadows)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FullFrameTwoThreads)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
