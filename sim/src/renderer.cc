@@ -168,7 +168,7 @@ GLuint Link(const char* vs, const char* fs, const char* fs_prefix = "") {
   return p;
 }
 
-void ValidateMesh(const Mesh& mesh) {
+void ValidateMesh(const Mesh& mesh, bool check_indices = true) {
   const size_t n = mesh.positions_M_mm.size();
   if (mesh.normals_M.size() != n)
     FailField("Mesh", "normals_M.size()", static_cast<double>(mesh.normals_M.size()),
@@ -180,7 +180,8 @@ void ValidateMesh(const Mesh& mesh) {
     FailField("Mesh", "indices.size()", static_cast<double>(mesh.indices.size()),
               "a multiple of 3");
   std::uint32_t max_index = 0;  // one pass without a branch (skinned meshes come every frame)
-  for (std::uint32_t i : mesh.indices) max_index = std::max(max_index, i);
+  if (check_indices)
+    for (std::uint32_t i : mesh.indices) max_index = std::max(max_index, i);
   if (!mesh.indices.empty() && max_index >= n)
     FailField("Mesh", "indices[]", max_index, "< " + std::to_string(n) + " (the vertex count)");
   const auto& tex = mesh.material.texture_rgb;
@@ -250,6 +251,10 @@ struct GpuMesh {
   GLuint ebo = 0;
   GLsizei index_count = 0;
   size_t capacity[4] = {0, 0, 0, 0};  // bytes allocated in vbo[0..2], ebo
+  // Dynamic meshes: the indices in ebo and the vertex count they were checked against (a
+  // skinned mesh's triangles stay the same from frame to frame: not checked and sent again).
+  std::vector<std::uint32_t> indices;
+  size_t vertices = 0;
 };
 
 // Uploads into a buffer, reusing its storage when the data fits (new storage means fresh pages,
@@ -265,7 +270,7 @@ void BufferInto(GLenum target, GLuint buffer, size_t bytes, const void* data, GL
   }
 }
 
-void UploadInto(const Mesh& mesh, GpuMesh* g, GLenum usage) {
+void UploadInto(const Mesh& mesh, GpuMesh* g, GLenum usage, bool indices = true) {
   if (g->vao == 0) {
     glGenVertexArrays(1, &g->vao);
     glGenBuffers(3, g->vbo);
@@ -290,8 +295,9 @@ void UploadInto(const Mesh& mesh, GpuMesh* g, GLenum usage) {
     glDisableVertexAttribArray(2);
     glVertexAttrib2f(2, 0.0f, 0.0f);
   }
-  BufferInto(GL_ELEMENT_ARRAY_BUFFER, g->ebo, mesh.indices.size() * sizeof(std::uint32_t),
-             mesh.indices.data(), usage, &g->capacity[3]);
+  if (indices)
+    BufferInto(GL_ELEMENT_ARRAY_BUFFER, g->ebo, mesh.indices.size() * sizeof(std::uint32_t),
+               mesh.indices.data(), usage, &g->capacity[3]);
   g->index_count = static_cast<GLsizei>(mesh.indices.size());
   glBindVertexArray(0);
 }
@@ -1054,14 +1060,21 @@ void Renderer::DrawStatic(const std::shared_ptr<const Mesh>& mesh_M, const Eigen
 void Renderer::DrawDynamic(const Mesh& mesh_M, const Eigen::Isometry3d& X_WM,
                            std::uint32_t instance_id) {
   if (mesh_M.indices.empty()) return;  // e.g. a hidden prop
-  ValidateMesh(mesh_M);
-  impl_->MakeCurrent();
   if (impl_->dynamic_used == impl_->dynamic_pool.size()) impl_->dynamic_pool.emplace_back();
-  GpuMesh& g = impl_->dynamic_pool[impl_->dynamic_used++];
-  UploadInto(mesh_M, &g, GL_STREAM_DRAW);
+  GpuMesh& g = impl_->dynamic_pool[impl_->dynamic_used];
+  const bool same_indices =
+      g.vao != 0 && g.vertices == mesh_M.positions_M_mm.size() && g.indices == mesh_M.indices;
+  ValidateMesh(mesh_M, !same_indices);
+  impl_->MakeCurrent();
+  ++impl_->dynamic_used;
+  UploadInto(mesh_M, &g, GL_STREAM_DRAW, !same_indices);
+  if (!same_indices) {
+    g.indices = mesh_M.indices;
+    g.vertices = mesh_M.positions_M_mm.size();
+  }
   impl_->dynamic_bytes += static_cast<std::int64_t>(
       mesh_M.positions_M_mm.size() * (2 * sizeof(Eigen::Vector3f)) +
-      mesh_M.uvs.size() * sizeof(Eigen::Vector2f) + mesh_M.indices.size() * 4);
+      mesh_M.uvs.size() * sizeof(Eigen::Vector2f) + (same_indices ? 0 : mesh_M.indices.size() * 4));
   const Material& m = mesh_M.material;
   impl_->draws.push_back(Impl::Draw{g.vao, g.index_count, m.base_colour_rgb, m.specular,
                                     impl_->Texture(m.texture_rgb), X_WM, instance_id, nullptr,

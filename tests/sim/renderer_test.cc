@@ -225,9 +225,11 @@ TEST(Renderer, StaticMeshesAndTexturesAreCachedDynamicOnesReuploaded) {
   }
   EXPECT_EQ(r.CachedStaticMeshes(), 1);
   EXPECT_EQ(r.CachedTextures(), 1);
-  const std::int64_t per_frame = static_cast<std::int64_t>(
-      dyn.positions_M_mm.size() * 24 + dyn.uvs.size() * 8 + dyn.indices.size() * 4);
-  EXPECT_EQ(r.DynamicBytesUploaded(), 3 * per_frame);
+  // Vertices every frame, the (unchanged) indices once.
+  const std::int64_t per_frame =
+      static_cast<std::int64_t>(dyn.positions_M_mm.size() * 24 + dyn.uvs.size() * 8);
+  EXPECT_EQ(r.DynamicBytesUploaded(),
+            3 * per_frame + static_cast<std::int64_t>(dyn.indices.size() * 4));
   box.reset();  // the owner lets go: the GPU copy goes at the next frame
   r.BeginFrame(FlatLight());
   EXPECT_EQ(r.CachedStaticMeshes(), 0);

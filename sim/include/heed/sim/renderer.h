@@ -131,7 +131,8 @@ class Renderer final {
   /// Number of meshes and textures currently held on the GPU (for tests of the caches).
   int CachedStaticMeshes() const;
   int CachedTextures() const;
-  /// Bytes uploaded by DrawDynamic since construction (tests check static meshes stay cached).
+  /// Bytes uploaded by DrawDynamic since construction (tests check static meshes stay cached;
+  /// a pooled buffer keeps indices that did not change since its last use).
   std::int64_t DynamicBytesUploaded() const;
   /// Queued draws the last Render/CountUnoccludedPixels skipped because their bounding sphere
   /// lay wholly outside the view (tests check the frustum test).
