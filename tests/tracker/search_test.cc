@@ -19,19 +19,18 @@ using testing::DepthSource;
 constexpr double kDeg = M_PI / 180.0;
 
 TrackerParams Seed() { return TrackerParams::ForProfile(TrackerProfile::kSeed); }
-// The heed profile with its search on (off by default: tracker/README.md, "Profiles").
-TrackerParams Heed() {
-  TrackerParams p = TrackerParams::ForProfile(TrackerProfile::kHeed);
-  p.head_search = true;
-  return p;
-}
+// The heed profile (its search on by default: tracker/README.md, "Profiles").
+TrackerParams Heed() { return TrackerParams::ForProfile(TrackerProfile::kHeed); }
 
-// A pan/tilt that runs to its target at a fixed speed per axis, clamped to its limits.
+// A pan/tilt that runs to its target at a fixed speed per axis, clamped to its limits; with
+// max_accel_rad_s2 > 0 it also speeds up and slows down at most that fast (a real unit's ramp).
 struct Unit {
   PanTiltLimits limits;
   PanTiltState state;
   PanTiltAngles target;
+  double max_accel_rad_s2 = 0.0;
   double last_pan = 0.0, last_tilt = 0.0;
+  double pan_speed = 0.0, tilt_speed = 0.0;
   void Command(const PanTiltCommand& c) {
     if (!c.move) return;
     target = {std::clamp(c.pan_rad, limits.pan_min_rad, limits.pan_max_rad),
@@ -39,9 +38,22 @@ struct Unit {
   }
   void Advance(double dt) {
     const double step = limits.max_speed_rad_s * dt;
-    auto toward = [&](double a, double b) { return a + std::clamp(b - a, -step, step); };
-    state.pan_rad = toward(state.pan_rad, target.pan_rad);
-    state.tilt_rad = toward(state.tilt_rad, target.tilt_rad);
+    auto toward = [&](double a, double b, double* speed) {
+      if (!(max_accel_rad_s2 > 0)) return a + std::clamp(b - a, -step, step);
+      // The speed that still stops at b, reached at most max_accel_rad_s2 * dt per step.
+      const double d = b - a;
+      const double want = std::copysign(
+          std::min(limits.max_speed_rad_s, std::sqrt(2 * max_accel_rad_s2 * std::abs(d))), d);
+      *speed += std::clamp(want - *speed, -max_accel_rad_s2 * dt, max_accel_rad_s2 * dt);
+      const double moved = *speed * dt;
+      if (std::abs(moved) >= std::abs(d) || moved * d <= 0) {
+        if (std::abs(moved) >= std::abs(d)) *speed = 0.0;
+        return std::abs(moved) >= std::abs(d) ? b : a + moved;
+      }
+      return a + moved;
+    };
+    state.pan_rad = toward(state.pan_rad, target.pan_rad, &pan_speed);
+    state.tilt_rad = toward(state.tilt_rad, target.tilt_rad, &tilt_speed);
     // Moving at the next capture when it moved since the last one or is not there yet.
     const bool moved = state.pan_rad != last_pan || state.tilt_rad != last_tilt;
     state.moving = moved || state.pan_rad != target.pan_rad || state.tilt_rad != target.tilt_rad;
@@ -57,7 +69,9 @@ struct Person {
   Eigen::Vector3d v_P_mm_s = Eigen::Vector3d::Zero();
   double stop_s = 0.0;
   double faces_from_s = 0.0;  // the face shows (faces: true) from this time on
-  double start_s = 0.0;       // it starts moving at this time
+  // ... except in [hidden_from_s, hidden_until_s) (walking sideways: no frontal face)
+  double hidden_from_s = 0.0, hidden_until_s = 0.0;
+  double start_s = 0.0;  // it starts moving at this time
   Eigen::Vector3d At(double t) const {
     return p_P_mm + (std::clamp(t, start_s, std::max(start_s, stop_s)) - start_s) * v_P_mm_s;
   }
@@ -72,21 +86,26 @@ struct LoopRun {
   double interested_s = -1.0;  // first time the interested head lies near the person
   double interested_after_stop_s = -1.0;  // the same, after the person stopped moving
   double max_abs_pan = 0.0, min_tilt = 0.0, max_tilt = 0.0;  // of every command issued
+  double pan_at_s = 0.0;  // the unit's pan at the time asked for (pan_probe_s)
+  double pan_probe_s = -1.0;
   int frames_moved = 0;
   std::vector<PanTiltAngles> targets;  // every commanded target that differs from the last one
 };
 
 LoopRun RunLoop(const TrackerParams& p, const Person& person, double seconds,
-                const PanTiltLimits& limits = PanTiltLimits(), bool faces = true) {
+                const PanTiltLimits& limits = PanTiltLimits(), bool faces = true,
+                double pan_probe_s = -1.0, double max_accel_rad_s2 = 0.0) {
   RigGeometry rig;
   rig.base_height_mm = 1450.0;  // the scenarios' rig: pan/tilt axes at eye level
   Tracker tracker(p, rig);
   tracker.SetPanTiltLimits(limits);
   Unit unit;
   unit.limits = limits;
+  unit.max_accel_rad_s2 = max_accel_rad_s2;
   const CameraModel cam;
   const double dt = 1 / 15.0;
   LoopRun r;
+  r.pan_probe_s = pan_probe_s;
   for (int i = 0; i * dt < seconds; ++i) {
     const double t = i * dt;
     const Eigen::Isometry3d X_LP = X_PL(rig, unit.state.pan_rad, unit.state.tilt_rad).inverse();
@@ -101,7 +120,9 @@ LoopRun RunLoop(const TrackerParams& p, const Person& person, double seconds,
     // face, as a skin-coloured patch of wall).
     f.known_faces = std::vector<KnownFace>{};
     const auto box = FaceRect(cam, h.centre_mm, 140, 168);
-    if (faces && t >= person.faces_from_s && box && InsideImage(*box, cam.width_px, cam.height_px))
+    const bool hidden = t >= person.hidden_from_s && t < person.hidden_until_s;
+    if (faces && t >= person.faces_from_s && !hidden && box &&
+        InsideImage(*box, cam.width_px, cam.height_px))
       f.known_faces->push_back({*box});
     const TrackerOutput out = tracker.Step(f);
     if (out.command.move) {
@@ -118,6 +139,7 @@ LoopRun RunLoop(const TrackerParams& p, const Person& person, double seconds,
       r.max_tilt = std::max(r.max_tilt, out.command.tilt_rad);
     }
     if (unit.state.moving) ++r.frames_moved;
+    if (r.pan_probe_s >= 0 && t <= r.pan_probe_s) r.pan_at_s = unit.state.pan_rad;
     for (const HeadReport& hr : out.heads) {
       // report_head_centre may be on or off: compare in the camera frame with 250 mm slack.
       if ((hr.p_LoH_L_mm - h.centre_mm).norm() > 250) continue;
@@ -213,6 +235,145 @@ TEST(HeadSearch, FindsAWalkerWhoFacedTheRobotAndStopsOutOfView) {
   ASSERT_GE(heed.interested_after_stop_s, 0) << "never attended again";
   EXPECT_LT(heed.interested_after_stop_s, walker.stop_s + 3.0);
   EXPECT_GT(heed.max_abs_pan, 40 * kDeg) << "the unit turned to where the person stopped";
+}
+
+TEST(HeadSearch, FollowsAWalkerWhoLeavesSidewaysAlongTheirPath) {
+  // Faces the robot at 2 m, then walks out sideways to the left at 1.4 m/s without a frontal
+  // face (hidden while walking), stops 58 degrees to the side (x = -1.9 m, z = 1.2 m) and faces
+  // the robot 0.5 s later. The seed's controller does not follow a head that lost its interest,
+  // so the head leaves the view; the look follows the walker's path (its velocity in the base
+  // frame), takes the head states it finds on that path as the walker, and is at the person
+  // before the face shows again, where a look at one predicted point and the scan were not.
+  Person walker;
+  walker.p_P_mm = Eigen::Vector3d(0, 0, 2000);
+  const Eigen::Vector3d stop(-1900, 0, 1200);
+  walker.start_s = 2.0;
+  walker.stop_s = walker.start_s + (stop - walker.p_P_mm).norm() / 1400.0;
+  walker.v_P_mm_s = (stop - walker.p_P_mm) / (walker.stop_s - walker.start_s);
+  walker.hidden_from_s = walker.start_s;
+  walker.hidden_until_s = walker.stop_s + 0.5;
+  const double stop_deg = std::atan2(-stop.x(), stop.z()) / kDeg;  // 57.7
+  const double kRamp = 3.0;  // rad/s^2: the unit starts late behind the walker
+  // The head state is dropped as soon as it is lost (delta_inv 0.1 s instead of 1 s) and not
+  // re-identified, so the walker is found again, while walking, only as a new head state
+  // without a face (as on the skin-coloured shirt of walk_out_stop).
+  TrackerParams p = Heed();
+  p.invisible_timeout_s = 0.1;
+  p.reidentify_heads = false;
+  const LoopRun heed = RunLoop(p, walker, 10, PanTiltLimits(), true, walker.hidden_until_s, kRamp);
+  std::printf(
+      "sideways walker: stops %.2f s at %.1f deg, pan then %.1f deg, attended again %.2f s\n",
+      walker.stop_s, -stop_deg, heed.pan_at_s / kDeg, heed.interested_after_stop_s);
+  EXPECT_NEAR(heed.pan_at_s / kDeg, -stop_deg, 10.0) << "not at the walker when the face shows";
+  ASSERT_GE(heed.interested_after_stop_s, 0) << "never attended again";
+  EXPECT_LT(heed.interested_after_stop_s, walker.hidden_until_s + 2.0);
+  // Without taking the head states on the path as the walker, the look stops where the path
+  // was predicted from the last sighting, short of the person.
+  TrackerParams blind = p;
+  blind.search_follow_radius_mm = 0.0;
+  const LoopRun open =
+      RunLoop(blind, walker, 10, PanTiltLimits(), true, walker.hidden_until_s, kRamp);
+  std::printf("  without re-measuring the path: pan %.1f deg\n", open.pan_at_s / kDeg);
+  EXPECT_GT(std::abs(open.pan_at_s / kDeg + stop_deg), std::abs(heed.pan_at_s / kDeg + stop_deg));
+}
+
+TEST(WalkerPath, VelocityIsHorizontalBoundedAndFromTheWholeWindow) {
+  TrackerParams p = Heed();
+  WalkerPath path(p);
+  EXPECT_TRUE(path.Empty());
+  // A walker at (-1200, 0, -500) mm/s, the head bobbing 40 mm up and down, sampled at 15 Hz.
+  const Eigen::Vector3d v(-1200, 0, -500), p0(0, -150, 2000);
+  for (int i = 0; i <= 12; ++i) {
+    const double t = i / 15.0;
+    path.Add(t, p0 + t * v + Eigen::Vector3d(0, (i % 2 ? 40.0 : -40.0), 0));
+  }
+  // Only the last search_velocity_window_s is kept; the fit is exact on a straight walk.
+  const Eigen::Vector3d fit = path.Velocity();
+  EXPECT_NEAR(fit.x(), v.x(), 1.0);
+  EXPECT_NEAR(fit.z(), v.z(), 1.0);
+  EXPECT_EQ(fit.y(), 0.0) << "people walk on the floor";
+  // Carried on for search_lookahead_s, then standing; at the head's last measured height.
+  const double t_last = 12 / 15.0;
+  const Eigen::Vector3d at_last = p0 + t_last * v;
+  const Eigen::Vector3d half = path.At(t_last + 0.5);
+  EXPECT_NEAR(half.x(), at_last.x() + 0.5 * v.x(), 1.0);
+  EXPECT_NEAR(half.z(), at_last.z() + 0.5 * v.z(), 1.0);
+  EXPECT_NEAR(half.y(), -150 - 40, 1e-9);  // the last sample's height (i = 12: -40)
+  const Eigen::Vector3d end = path.At(t_last + p.search_lookahead_s);
+  EXPECT_LT((path.At(t_last + 5.0) - end).norm(), 1e-9) << "the path ends at the lookahead";
+  // Too fast (a relocation): bounded.
+  WalkerPath jump(p);
+  jump.Add(0.0, p0);
+  jump.Add(0.1, p0 + Eigen::Vector3d(-500, 0, 0));
+  EXPECT_NEAR(jump.Velocity().norm(), p.max_head_speed_mm_s, 1e-6);
+  // One sample: no velocity, the path stands.
+  WalkerPath one(p);
+  one.Add(0.0, p0);
+  EXPECT_EQ(one.Velocity().norm(), 0.0);
+  EXPECT_LT((one.At(1.0) - p0).norm(), 1e-9);
+}
+
+TEST(WalkerPath, StopsShortOfTheRobot) {
+  // Walking straight at the robot from 1 m at 1.5 m/s: after 1 s it would be 0.5 m behind it.
+  TrackerParams p = Heed();
+  WalkerPath path(p);
+  path.Add(0.0, Eigen::Vector3d(0, 0, 1000));
+  path.Add(0.2, Eigen::Vector3d(0, 0, 700));
+  const Eigen::Vector3d q = path.At(0.2 + p.search_lookahead_s);
+  EXPECT_NEAR(std::hypot(q.x(), q.z()), p.explore_min_depth_mm, 1e-6);
+  EXPECT_GT(q.z(), 0.0);
+}
+
+TEST(WalkerPath, NearTakesHeadsAlongTheWalkOnlyWithinReach) {
+  TrackerParams p = Heed();
+  WalkerPath path(p);
+  // Walking to the left (-x) at 1 m/s, 2 m in front; last measured at t = 0.4 s at x = -400.
+  for (int i = 0; i <= 6; ++i) path.Add(i / 15.0, Eigen::Vector3d(-1000.0 * i / 15.0, -150, 2000));
+  const double t_last = 6 / 15.0, x_last = -400;
+  const double t = t_last + 1.0;  // 1 s later: predicted at x = -1400, reachable to -1900
+  EXPECT_TRUE(path.Near(Eigen::Vector3d(-1400, -150, 2000), t));
+  EXPECT_TRUE(path.Near(Eigen::Vector3d(-1850, -150, 2000), t)) << "faster than measured";
+  EXPECT_TRUE(path.Near(Eigen::Vector3d(x_last - 200, -150, 2000), t)) << "stopped early";
+  EXPECT_TRUE(path.Near(Eigen::Vector3d(-1400, 250, 2000), t)) << "on the shirt: any height";
+  EXPECT_FALSE(path.Near(Eigen::Vector3d(-2400, -150, 2000), t)) << "beyond the reach";
+  EXPECT_FALSE(path.Near(Eigen::Vector3d(-1400, -150, 2600), t)) << "off the path";
+  EXPECT_FALSE(path.Near(Eigen::Vector3d(400, -150, 2000), t)) << "the other way";
+  EXPECT_FALSE(path.Near(Eigen::Vector3d(-1400, -150, 2000), t_last + p.search_memory_s + 0.1));
+  path.Reset();
+  EXPECT_TRUE(path.Empty());
+  EXPECT_FALSE(path.Near(Eigen::Vector3d(-1400, -150, 2000), t));
+}
+
+TEST(HeadSearch, FollowMovesTheLookOnlyWhileLooking) {
+  const TrackerParams p = Heed();
+  const CameraModel cam;
+  HeadSearch s(p, PanTiltLimits());
+  PanTiltState still;
+  s.Follow({-0.5, 0.0});  // not looking: nothing
+  EXPECT_EQ(s.phase(), HeadSearch::Phase::kOff);
+  auto c = s.Step(0.0, still, cam, false, PanTiltAngles{-0.3, 0.0}, -1.0, 1, 39);
+  ASSERT_TRUE(c);
+  EXPECT_EQ(s.phase(), HeadSearch::Phase::kLook);
+  EXPECT_NEAR(c->pan_rad, -0.3, 1e-12);
+  s.Follow({-0.6, 0.0});
+  c = s.Step(1.0 / 15, still, cam, false, std::nullopt, 0.0, 1, 39);
+  ASSERT_TRUE(c);
+  EXPECT_NEAR(c->pan_rad, -0.6, 1e-12);
+  EXPECT_NEAR(s.home().pan_rad, -0.6, 1e-12) << "the scan's home is where the path ends";
+  s.Follow({-3.0, 0.0});  // beyond the search range: clamped
+  c = s.Step(2.0 / 15, still, cam, false, std::nullopt, 0.0, 1, 39);
+  ASSERT_TRUE(c);
+  EXPECT_NEAR(c->pan_rad, -p.search_pan_max_deg * kDeg, 1e-12);
+  // Arrived and dwelt where the path ends: the scan starts there.
+  PanTiltState there;
+  there.pan_rad = -p.search_pan_max_deg * kDeg;
+  double t = 3.0 / 15;
+  for (; t < 5.0 && s.phase() == HeadSearch::Phase::kLook; t += 1.0 / 15)
+    s.Step(t, there, cam, false, std::nullopt, 0.0, 39, 39);
+  EXPECT_EQ(s.phase(), HeadSearch::Phase::kScan);
+  EXPECT_NEAR(t, 3.0 / 15 + p.search_look_dwell_s, 0.15);
+  s.Follow({0.2, 0.0});  // scanning: nothing
+  EXPECT_NEAR(s.home().pan_rad, -p.search_pan_max_deg * kDeg, 1e-12);
 }
 
 TEST(HeadSearch, ComesBackToTheHomeViewRegularly) {

@@ -133,6 +133,8 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(search_motion_pixels, C::kNonNegative),
       F(search_hold_max_s, C::kNonNegative),
       F(search_lookahead_s, C::kRange, 0, 10),
+      F(search_velocity_window_s, C::kPositive),
+      F(search_follow_radius_mm, C::kNonNegative),
       F(search_memory_s, C::kNonNegative),
       F(search_look_face_s, C::kNonNegative),
       F(search_evidence_s, C::kNonNegative),

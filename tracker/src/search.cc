@@ -88,6 +88,79 @@ std::vector<PanTiltAngles> OrderViews(std::vector<PanTiltAngles> views, const Pa
   return views;
 }
 
+void WalkerPath::Add(double t_s, const Eigen::Vector3d& p_P_mm, bool head_height) {
+  if (head_height || !height_mm_) height_mm_ = p_P_mm.y();
+  samples_.push_back({t_s, p_P_mm});
+  while (samples_.size() > 1 && t_s - samples_.front().t_s > params_.search_velocity_window_s)
+    samples_.pop_front();
+}
+
+void WalkerPath::Fit(Eigen::Vector3d* at_last, Eigen::Vector3d* slope) const {
+  const double n = static_cast<double>(samples_.size());
+  double mt = 0.0;
+  Eigen::Vector3d mp = Eigen::Vector3d::Zero();
+  for (const Sample& s : samples_) {
+    mt += s.t_s / n;
+    mp += s.p / n;
+  }
+  double stt = 0.0;
+  Eigen::Vector3d stp = Eigen::Vector3d::Zero();
+  for (const Sample& s : samples_) {
+    stt += (s.t_s - mt) * (s.t_s - mt);
+    stp += (s.t_s - mt) * (s.p - mp);
+  }
+  *slope = stt > 1e-12 ? Eigen::Vector3d(stp / stt) : Eigen::Vector3d::Zero();
+  *at_last = mp + (samples_.back().t_s - mt) * *slope;
+}
+
+Eigen::Vector3d WalkerPath::Velocity() const {
+  if (samples_.empty()) return Eigen::Vector3d::Zero();
+  Eigen::Vector3d at_last, v;
+  Fit(&at_last, &v);
+  v.y() = 0.0;
+  const double n = v.norm();
+  if (n > params_.max_head_speed_mm_s) v *= params_.max_head_speed_mm_s / n;
+  return v;
+}
+
+Eigen::Vector3d WalkerPath::At(double t_s) const {
+  if (samples_.empty()) return Eigen::Vector3d::Zero();
+  Eigen::Vector3d p, slope;
+  Fit(&p, &slope);
+  const Eigen::Vector3d v = Velocity();
+  double dt = std::clamp(t_s - samples_.back().t_s, 0.0, params_.search_lookahead_s);
+  // Stop where the horizontal range first falls to explore_min_depth_mm:
+  // |p_h + s v|^2 = r^2, a s^2 + b s + c = 0 (v is horizontal).
+  const double r = params_.explore_min_depth_mm;
+  const double a = v.squaredNorm(), b = 2.0 * (p.x() * v.x() + p.z() * v.z());
+  const double c = p.x() * p.x() + p.z() * p.z() - r * r;
+  if (c <= 0.0) {
+    dt = 0.0;
+  } else if (a > 0.0 && b * b - 4 * a * c >= 0.0) {
+    const double s1 = (-b - std::sqrt(b * b - 4 * a * c)) / (2 * a);
+    if (s1 >= 0.0) dt = std::min(dt, s1);
+  }
+  Eigen::Vector3d q = p + dt * v;
+  q.y() = *height_mm_;
+  return q;
+}
+
+bool WalkerPath::Near(const Eigen::Vector3d& q, double t_s) const {
+  if (samples_.empty() || t_s - samples_.back().t_s > params_.search_memory_s) return false;
+  const Eigen::Vector3d a = At(samples_.back().t_s), v = Velocity();
+  // The farthest they can have walked on in the direction they walked (the velocity measured
+  // over a short window, and on a head leaving the image, is low rather than high).
+  const double speed = v.norm();
+  const double reach = params_.max_head_speed_mm_s * std::max(0.0, t_s - samples_.back().t_s);
+  const Eigen::Vector3d ab =
+      speed > 1e-9 ? Eigen::Vector3d(v * (reach / speed)) : Eigen::Vector3d::Zero();
+  const double l2 = ab.squaredNorm();
+  Eigen::Vector3d d = q - a;
+  d.y() = 0.0;  // horizontal: ab is
+  const double s = l2 > 0.0 ? std::clamp(d.dot(ab) / l2, 0.0, 1.0) : 0.0;
+  return (d - s * ab).norm() <= params_.search_follow_radius_mm;
+}
+
 HeadSearch::HeadSearch(const TrackerParams& params, const PanTiltLimits& limits)
     : params_(params), range_(MakeSearchRange(params, limits)) {}
 
@@ -114,6 +187,7 @@ void HeadSearch::Arrive(double t_s, const PanTiltState& pt, int explored) {
   if (there || t_s - since_s_ >= params_.search_travel_timeout_s) {
     arrived_ = true;
     arrived_s_ = t_s;
+    arrived_at_ = target_;
     explored_since_arrival_ = there ? explored : 0;  // this frame was seen from the target
   }
 }
@@ -123,6 +197,18 @@ bool HeadSearch::Dwelt(double t_s, double dwell_s) const {
     return false;
   // Activity in the view (someone may be walking in): stay, for at most search_hold_max_s.
   return !activity_ || t_s - arrived_s_ >= params_.search_hold_max_s;
+}
+
+void HeadSearch::Follow(const PanTiltAngles& target) {
+  if (phase_ != Phase::kLook) return;
+  const PanTiltAngles c = range_.Clamp(target);
+  const double tol = params_.search_arrive_deg * kDeg;
+  if (arrived_ && (std::abs(c.pan_rad - arrived_at_.pan_rad) > tol ||
+                   std::abs(c.tilt_rad - arrived_at_.tilt_rad) > tol)) {
+    arrived_ = false;  // the dwell starts again where the path ends
+    explored_since_arrival_ = 0;
+  }
+  target_ = home_ = c;
 }
 
 void HeadSearch::StartScan(const PanTiltAngles& from, double pan_direction, double t_s) {

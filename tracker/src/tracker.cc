@@ -101,6 +101,7 @@ struct Tracker::Impl {
         depths(ExploreDepths(params)),
         horopter_offset(params.horopter_default_offset_px),
         search(params, PanTiltLimits()),
+        path(params),
         reid(params) {}
 
   TrackerParams params;
@@ -118,14 +119,11 @@ struct Tracker::Impl {
   std::optional<int> interested_id;
   int horopter_offset = 0;
 
-  // head_search: the search, and the last sighting of a head (base frame P).
+  // head_search: the search, and the path of the last head seen (base frame P).
   HeadSearch search;
-  struct Sighting {
-    Eigen::Vector3d p_P_mm, v_P_mm_s;
-    double t_s = 0.0;
-    bool faced = false;  // a face within search_look_face_s
-  };
-  std::optional<Sighting> last_seen;
+  WalkerPath path;
+  int path_id = 0;          // the head state last measured on the path
+  bool path_faced = false;  // it showed a face within search_look_face_s before then
 
   // skin_face_model (each head's model is HeadState::skin_model): the exploration's last face try
   // on a candidate blob; this frame's candidate mask.
@@ -789,41 +787,70 @@ void Tracker::Impl::Search(TrackerOutput* out, int explored) {
     if (h.updated && (!seen || (out->tracked_id && h.id == *out->tracked_id))) seen = &h;
   }
   const bool in_view = first_in_view != nullptr;
-  // Only a head that showed a face lately (search_look_face_s before it was last seen) is looked
-  // for where it went: someone who turned away from the robot well before walking off is leaving.
-  if (seen)
-    last_seen = Sighting{X * seen->T_mm, X.linear() * seen->V_mm_s, t,
-                         seen->since_face_s <= p.search_look_face_s};
-  std::optional<PanTiltAngles> went_to;
-  double went_direction = 0.0;
-  if (!in_view && last_seen && last_seen->faced && last_seen->t_s > looked_for_s &&
-      t - last_seen->t_s <= p.search_memory_s) {
-    looked_for_s = last_seen->t_s;
-    // Where it went: the last position carried on along its (bounded) velocity across the line
-    // of sight, at its last range. Only the part across the line of sight takes a head out of
-    // the view; carried on along the line of sight, a head that walked up would be put behind
-    // the robot, or at the pan/tilt's limit, and one that walked off would be looked for at
-    // twice its range where it is smaller than the exploration's faces.
-    const Eigen::Vector3d u = last_seen->p_P_mm.normalized();
-    const Eigen::Vector3d v = ClampNorm(last_seen->v_P_mm_s, p.max_head_speed_mm_s);
-    const Eigen::Vector3d q =
-        (last_seen->p_P_mm + p.search_lookahead_s * (v - v.dot(u) * u)).normalized() *
-        last_seen->p_P_mm.norm();
+  // The path of the head seen (WalkerPath, base frame P: the unit's own turning is compensated,
+  // as every position is taken with the pan/tilt's reading of its frame). Another head state on
+  // the same path (the person, re-found) carries it on; anyone else starts a new one. Only a
+  // head that showed a face lately (search_look_face_s before it was last seen) is looked for
+  // where it went: someone who turned away from the robot well before walking off is leaving.
+  if (seen) {
+    const Eigen::Vector3d q = X * seen->T_mm;
+    if (seen->id != path_id && !path.Near(q, t)) path.Reset();
+    path.Add(t, q);
+    path_id = seen->id;
+    path_faced = seen->since_face_s <= p.search_look_face_s;
+  }
+  // Looking: a head state measured on the path is the person, seen again though not yet with a
+  // face or motion (walking sideways past a turning unit shows neither): the path is measured
+  // on from it, so the look follows the walker, and is followed longer than the lookahead.
+  if (!in_view && search.phase() == HeadSearch::Phase::kLook && !path.Empty()) {
+    const HeadState* on_path = nullptr;
+    double best = 0.0;
+    for (const HeadState& h : heads) {
+      if (!h.updated || !h.in_view) continue;
+      const Eigen::Vector3d q = X * h.T_mm;
+      if (!path.Near(q, t)) continue;
+      const Eigen::Vector3d e = path.At(t);
+      const double d = std::hypot(q.x() - e.x(), q.z() - e.z());
+      if (!on_path || d < best) {
+        on_path = &h;
+        best = d;
+      }
+    }
+    if (on_path) {
+      path.Add(t, X * on_path->T_mm, /*head_height=*/false);
+      path_id = on_path->id;
+      looked_for_s = t;  // the look goes on; no new look
+    }
+  }
+  // The angles that centre a point of the path (exact with the camera's offset from the axes).
+  auto angles_for = [&](const Eigen::Vector3d& q) {
     PanTiltState start;
     start.pan_rad = std::atan2(q.x(), q.z());
     start.tilt_rad = -std::atan2(q.y(), std::hypot(q.x(), q.z()));
     const Eigen::Vector3d q_L = X_PL(rig, start.pan_rad, start.tilt_rad).inverse() * q;
     const PanTiltCommand c = q_L.z() > 0 ? CentreTarget(rig, start, q_L) : PanTiltCommand{};
-    const PanTiltAngles a = q_L.z() > 0 ? PanTiltAngles{c.pan_rad, c.tilt_rad}
-                                        : PanTiltAngles{start.pan_rad, start.tilt_rad};
-    // Only when it went out of the view (within 0.4 of the field of view: stay and watch).
+    return q_L.z() > 0 ? PanTiltAngles{c.pan_rad, c.tilt_rad}
+                       : PanTiltAngles{start.pan_rad, start.tilt_rad};
+  };
+  std::optional<PanTiltAngles> went_to;
+  double went_direction = 0.0;
+  if (!in_view && !path.Empty() && path_faced && path.last_t_s() > looked_for_s &&
+      t - path.last_t_s() <= p.search_memory_s) {
+    looked_for_s = path.last_t_s();
+    // Where it goes: the path's end (search_lookahead_s on). Only when that lies out of the
+    // view (within 0.4 of the field of view: stay and watch) is the path followed, from where
+    // the person is predicted now.
+    const PanTiltAngles end = angles_for(path.At(path.last_t_s() + p.search_lookahead_s));
     const FieldOfView fov = FieldOfViewOf(camera);
-    if (std::abs(a.pan_rad - frame->pantilt.pan_rad) > 0.4 * fov.x_rad ||
-        std::abs(a.tilt_rad - frame->pantilt.tilt_rad) > 0.4 * fov.y_rad) {
-      went_to = a;
-      went_direction = a.pan_rad - frame->pantilt.pan_rad;
+    if (std::abs(end.pan_rad - frame->pantilt.pan_rad) > 0.4 * fov.x_rad ||
+        std::abs(end.tilt_rad - frame->pantilt.tilt_rad) > 0.4 * fov.y_rad) {
+      went_to = angles_for(path.At(t));
+      went_direction = end.pan_rad - frame->pantilt.pan_rad;
     }
   }
+  // Following the path: the look's target moves with the predicted person.
+  if (!went_to && !in_view && search.phase() == HeadSearch::Phase::kLook && !path.Empty())
+    search.Follow(angles_for(path.At(t)));
   // Activity: motion in the still view (someone may be walking in), or a new head state being
   // measured; the search stays there.
   const bool activity = young_in_view || (motion_valid && cv::countNonZero(motion_mask) >=

@@ -259,19 +259,20 @@ struct TrackerParams {
   double reid_height_tolerance_mm = 150.0;
 
   /// Search (search.h): when no head state is in the view (nobody found yet, or the head
-  /// followed left the view), the pan/tilt looks where the last head seen went (its last
-  /// position carried on along its velocity for search_lookahead_s, a sighting at most
-  /// search_memory_s old), then scans a grid of views within +-search_pan_max_deg and
-  /// [search_tilt_min_deg, search_tilt_max_deg] (and the unit's limits), views
-  /// search_step_fraction of the field of view apart, dwelling search_dwell_s and at least one
-  /// exploration cycle at each; nobody seen at all: the current view is watched search_idle_s
-  /// first. While searching the exploration scans search_explore_depths_per_step depths per
-  /// step once the search has turned the unit (not while it watches the first view). A head
-  /// state found by the search is centred until one is tracked (search_look_face_s). The seed
-  /// has no search: the pan/tilt moves only to follow a head state. Off by default: on, a
-  /// walker who leaves the view is still lost on 3 of 5 seeds of walk_out_stop
-  /// (tracker/README.md, "Search and skin model, measured").
-  bool head_search = false;
+  /// followed left the view), the pan/tilt follows the path of the last head seen (WalkerPath:
+  /// its positions in the base frame over search_velocity_window_s, their horizontal velocity,
+  /// carried on for search_lookahead_s; a head measured within search_follow_radius_mm of that
+  /// path while looking is that person, seen again, and the path is re-measured from it; a
+  /// sighting at most search_memory_s old), then scans a grid of views within
+  /// +-search_pan_max_deg and [search_tilt_min_deg, search_tilt_max_deg] (and the unit's
+  /// limits), views search_step_fraction of the field of view apart, dwelling search_dwell_s and
+  /// at least one exploration cycle at each; nobody seen at all: the current view is watched
+  /// search_idle_s first. While searching the exploration scans search_explore_depths_per_step
+  /// depths per step once the search has turned the unit (not while it watches the first view).
+  /// A head state found by the search is centred until one is tracked (search_look_face_s). The
+  /// seed has no search: the pan/tilt moves only to follow a head state (off in the seed
+  /// profile).
+  bool head_search = true;
   double search_pan_max_deg = 60.0;
   double search_tilt_min_deg = -20.0;
   double search_tilt_max_deg = 5.0;
@@ -289,6 +290,8 @@ struct TrackerParams {
   int search_motion_pixels = 50;
   double search_hold_max_s = 4.0;
   double search_lookahead_s = 1.0;
+  double search_velocity_window_s = 0.5;
+  double search_follow_radius_mm = 400.0;
   double search_memory_s = 3.0;
   /// Only a head that showed a face within this long before it was last seen is looked for
   /// where it went (someone who turned away well before walking off is leaving); a head the

@@ -20,8 +20,11 @@
 // counts as reached when the unit reads still within search_arrive_deg of it (or after
 // search_travel_timeout_s).
 
+#include <deque>
 #include <optional>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "heed/tracker/camera_model.h"
 #include "heed/tracker/frame.h"
@@ -59,6 +62,53 @@ std::vector<PanTiltAngles> SearchViews(const TrackerParams& params, const Camera
 std::vector<PanTiltAngles> OrderViews(std::vector<PanTiltAngles> views, const PanTiltAngles& centre,
                                       double pan_direction);
 
+/// The predicted path of the person the search looks for, in the pan/tilt's base frame P (x
+/// right, y down, z forward), which the unit's own turning does not move: every position of
+/// that person's head measured in the last search_velocity_window_s, their velocity the
+/// least-squares slope over them, horizontal (people walk on the floor: a head's vertical
+/// motion is measurement noise or a bow) and at most max_head_speed_mm_s. The path starts at the
+/// fit's position at the last measurement and runs on at that velocity for search_lookahead_s
+/// (then the person is predicted to stand), never nearer the unit's axis than
+/// explore_min_depth_mm (a path through the robot stops short of it).
+class WalkerPath {
+ public:
+  explicit WalkerPath(const TrackerParams& params) : params_(params) {}
+  void Reset() {
+    samples_.clear();
+    height_mm_.reset();
+  }
+  /// A measurement at t_s (increasing), the head's position in P. `head_height`: its height is
+  /// the head's (a head state that showed a face or motion); a head state found on the path
+  /// while looking may lie on the person's shirt or arm, below the head: its horizontal position
+  /// is the person's, its height is not taken.
+  void Add(double t_s, const Eigen::Vector3d& p_P_mm, bool head_height = true);
+  bool Empty() const { return samples_.empty(); }
+  double last_t_s() const { return samples_.empty() ? 0.0 : samples_.back().t_s; }
+  /// The horizontal velocity (P's y component 0), bounded; 0 with one measurement.
+  Eigen::Vector3d Velocity() const;
+  /// Where the person's head is predicted at t_s (not before the last measurement), at the
+  /// height last measured on the head.
+  Eigen::Vector3d At(double t_s) const;
+  /// q (in P, measured at t_s) lies on the path the person may have taken since the last
+  /// measurement: horizontally within search_follow_radius_mm of the segment from At(last)
+  /// along their velocity's direction as far as max_head_speed_mm_s takes them in the time
+  /// since (they may have walked on faster than measured, or slowed or stopped anywhere along
+  /// it), at most search_memory_s after the last measurement. Any height: the tracker keeps
+  /// only head states within its height band.
+  bool Near(const Eigen::Vector3d& q, double t_s) const;
+
+ private:
+  struct Sample {
+    double t_s;
+    Eigen::Vector3d p;
+  };
+  // The least-squares line through the samples: its value at the last sample and its slope.
+  void Fit(Eigen::Vector3d* at_last, Eigen::Vector3d* slope) const;
+  TrackerParams params_;
+  std::deque<Sample> samples_;
+  std::optional<double> height_mm_;
+};
+
 class HeadSearch {
  public:
   enum class Phase {
@@ -85,6 +135,11 @@ class HeadSearch {
                                      const std::optional<PanTiltAngles>& went_to,
                                      double went_pan_direction, int explored, int depth_cycle,
                                      bool activity = false);
+
+  /// While looking (kLook): the look's target moves to `target` (the walker's predicted path
+  /// as it runs on, or a new measurement of them), without restarting the look; the unit is
+  /// reached anew when the target moved away from where it arrived. Otherwise nothing.
+  void Follow(const PanTiltAngles& target);
 
   Phase phase() const { return phase_; }
   /// Searching (wait, look or scan).
@@ -118,6 +173,7 @@ class HeadSearch {
   PanTiltAngles target_;
   bool arrived_ = false;
   double arrived_s_ = 0.0;
+  PanTiltAngles arrived_at_;  ///< the target when the unit reached it
   int explored_since_arrival_ = 0;
   int depth_cycle_ = 1;
   double look_direction_ = 0.0;
