@@ -14,8 +14,9 @@ people:
       - {at_s: 0, do: face_robot}
     intent: [[0.5, 10]]
 # Thresholds: what the heed profile should meet. Measured today (heed profile, five seeds): the
-# head is never in the image and never found (interest F1 0, 3D IDF1 0 on every seed).
+# search's first view below finds the head and every seed attends 2.67 s after the start (F1
+# 0.84-0.87, 3D IDF1 0.98); without the search the head is never in the image (F1 0, 3D IDF1 0).
 expect:
-  - {metric: attended_after_s, person: 1, op: "<=", value: 3, known_failure: "no search: a head below the view at tilt 0 is never looked for (0 of 5 seeds attend)"}
-  - {metric: interest.f1, op: ">=", value: 0.8, known_failure: "no search: the child's head never enters the view (F1 0 on 5 of 5 seeds)"}
-  - {metric: tracking_3d.identity.idf1, op: ">=", value: 0.8, known_failure: "no search: the child's head is never tracked (IDF1 0 on 5 of 5 seeds)"}
+  - {metric: attended_after_s, person: 1, op: "<=", value: 3}
+  - {metric: interest.f1, op: ">=", value: 0.8}
+  - {metric: tracking_3d.identity.idf1, op: ">=", value: 0.8}

@@ -16,8 +16,8 @@ people:
 # Thresholds: what the heed profile should meet. Without skin_face_model no head state ever forms
 # on the face (3D IDF1 0 and interest F1 0 on every seed). With it (heed profile, five seeds) the
 # head forms once a face is detected: interest F1 0.91-0.93, onset latency 0.9-1.1 s, but the
-# first second of the walk-in is missed, so 3D IDF1 is 0.86 on every seed (0.93 with head_search
-# on, whose faster exploration finds the face sooner).
+# first second of the walk-in is missed, so 3D IDF1 is 0.86 on every seed (the same with
+# head_search on: the first view is watched at the exploration's own rate).
 expect:
   - {metric: tracking_3d.identity.idf1, op: ">=", value: 0.9, known_failure: "the head forms only at the first face detection, about 1 s into the walk-in (IDF1 0.86 on 5 of 5 seeds)"}
   - {metric: interest.f1, op: ">=", value: 0.9}

@@ -14,11 +14,12 @@ people:
       - {at_s: 3, do: walk_to, target_m: [1.2, 1.9], speed_m_s: 1.4}
       - {at_s: 5, do: face_robot}
     intent: [[0.5, 3], [5.5, 12]]
-# Thresholds: what the heed profile should meet. Measured today (heed profile, five seeds): seeds 1
-# and 3 follow the person and attend again 0.4-0.6 s after they turn (F1 0.90); seeds 2, 4 and 5
-# lose them in the walk and never find them again (F1 0.29-0.30).
+# Thresholds: what the heed profile should meet. Measured today (heed profile, five seeds): the
+# search follows the walker's path out of the view (head_search, tracker/README.md) and every seed
+# attends again 0.47-0.53 s after they turn (F1 0.89-0.92); without it seeds 2, 4 and 5 lost them
+# in the walk and never found them again (F1 0.29-0.30).
 expect:
-  - {metric: interest.intervals_attended, op: ">=", value: 2, known_failure: "no search: a head that left the view is not looked for (3 of 5 seeds never attend again)"}
-  - {metric: interest.f1, op: ">=", value: 0.8, known_failure: "no search: lost in the walk on 3 of 5 seeds, never found again (median F1 0.30)"}
+  - {metric: interest.intervals_attended, op: ">=", value: 2}
+  - {metric: interest.f1, op: ">=", value: 0.8}
   # Over the seeds that attend again at all (the count is shown beside the median).
   - {metric: attended_after_s, person: 1, during_s: [5.5, 12], op: "<=", value: 2}
