@@ -1,7 +1,8 @@
 #pragma once
 // heed's search behaviour (not in the seed; TrackerParams::head_search): when no head state is in
-// the view, the pan/tilt first looks where the last head seen went (its last position carried on
-// along its velocity) and watches there, or, with nobody seen, watches the current view; that
+// the view, the pan/tilt first follows the last head seen along its predicted path (WalkerPath:
+// its base-frame velocity, carried on, and re-measured from head states found on the path while
+// looking) and watches where the path ends, or, with nobody seen, watches the current view; that
 // view is the search's home. Then it scans a grid of views inside the pan/tilt limits and the
 // search range, dwelling at each view until the exploration process has scanned every depth
 // there, and comes back to watch the home view after every search_home_every views (people who
