@@ -127,7 +127,7 @@ Eigen::Vector3d WalkerPath::At(double t_s) const {
   if (samples_.empty()) return Eigen::Vector3d::Zero();
   Eigen::Vector3d p, slope;
   Fit(&p, &slope);
-  const Eigen::Vector3d v = Velocity();
+  const Eigen::Vector3d v = Velocity();  // the slope, horizontal and bounded
   double dt = std::clamp(t_s - samples_.back().t_s, 0.0, params_.search_lookahead_s);
   // Stop where the horizontal range first falls to explore_min_depth_mm:
   // |p_h + s v|^2 = r^2, a s^2 + b s + c = 0 (v is horizontal).
@@ -156,7 +156,7 @@ bool WalkerPath::Near(const Eigen::Vector3d& q, double t_s) const {
       speed > 1e-9 ? Eigen::Vector3d(v * (reach / speed)) : Eigen::Vector3d::Zero();
   const double l2 = ab.squaredNorm();
   Eigen::Vector3d d = q - a;
-  d.y() = 0.0;  // horizontal: ab is
+  d.y() = 0.0;  // compared horizontally (ab is horizontal): any height
   const double s = l2 > 0.0 ? std::clamp(d.dot(ab) / l2, 0.0, 1.0) : 0.0;
   return (d - s * ab).norm() <= params_.search_follow_radius_mm;
 }
