@@ -1,5 +1,6 @@
 // The heed profile's switches (params.h, tracker/README.md "Profiles"), each against the seed
 // profile on synthetic scenes whose heads stand on a neck and a torso.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -130,6 +131,61 @@ TEST(HeedProfile, RobustPredictionTreatsARelocationAsNoMotion) {
   EXPECT_GT(seed.v_after_jump_mm_s, 400.0);
   EXPECT_LT(heed.v_after_jump_mm_s, 200.0);
   EXPECT_TRUE(heed.followed_after);
+}
+
+// velocity_same_source: a person standing still at 1.4 m whose detected face box sits
+// `face_up_mm` above the head (as the cascade's box sits on the face, not on the skin blob the
+// shape score finds), so every face try places T higher than the frames between. Over the last
+// 4 s of 6: the largest lateral V-hat and the fraction of frames interested.
+struct StandingRun {
+  double max_lateral_v_hat_mm_s = 0.0;
+  double interested_fraction = 0.0;
+};
+StandingRun RunStandingWithOffsetFace(const TrackerParams& p, double face_up_mm, double dt) {
+  Tracker tracker(p, RigGeometry());
+  const CameraModel cam;
+  const Eigen::Vector3d head(0, -100, 1400);
+  const testing::Scene scene = StandingPerson(head, false);
+  StandingRun r;
+  int frames = 0, interested = 0;
+  for (int i = 0; i * dt < 6.0; ++i) {
+    const double t = i * dt;
+    StereoFrame f = testing::MakeFrame(cam, scene, t, DepthSource::kDepth);
+    const Eigen::Vector3d face = head + Eigen::Vector3d(0, -face_up_mm, 0);
+    f.known_faces = std::vector<KnownFace>{{*FaceRect(cam, face, 140, 168)}};
+    const TrackerOutput out = tracker.Step(f);
+    if (t < 2.0) continue;
+    ++frames;
+    if (out.interested_id) ++interested;
+    for (const HeadReport& h : out.heads)
+      r.max_lateral_v_hat_mm_s =
+          std::max(r.max_lateral_v_hat_mm_s, std::hypot(h.v_hat_L_mm_s.x(), h.v_hat_L_mm_s.y()));
+  }
+  r.interested_fraction = frames > 0 ? static_cast<double>(interested) / frames : 0.0;
+  return r;
+}
+
+TEST(HeedProfile, VelocitySameSourceTakesNoFaceOffsetForMotion) {
+  TrackerParams off = Heed();
+  off.velocity_same_source = false;
+  for (double dt : {1 / 15.0, 1 / 30.0}) {
+    const StandingRun with = RunStandingWithOffsetFace(Heed(), 70.0, dt);
+    const StandingRun without = RunStandingWithOffsetFace(off, 70.0, dt);
+    const StandingRun aligned = RunStandingWithOffsetFace(off, 0.0, dt);
+    std::printf(
+        "dt %.3f: face 70 mm up: max lateral V-hat %.0f mm/s, interested %.2f (off: %.0f mm/s, "
+        "%.2f); face on the head, off: %.0f mm/s, %.2f\n",
+        dt, with.max_lateral_v_hat_mm_s, with.interested_fraction, without.max_lateral_v_hat_mm_s,
+        without.interested_fraction, aligned.max_lateral_v_hat_mm_s, aligned.interested_fraction);
+    // Without the switch the offset alone moves V-hat of a head that stands still by most of
+    // eta_lat after every face try (measured 39 and 45 mm/s; the simulator's faces, whose box
+    // moves T by about 12 mm, gave 150-180 mm/s at 1.4 m), with it V-hat stays where a face on
+    // the head leaves it.
+    EXPECT_GT(without.max_lateral_v_hat_mm_s, 0.5 * Heed().eta_lat_mm_s);
+    EXPECT_LT(with.max_lateral_v_hat_mm_s, 0.1 * Heed().eta_lat_mm_s);
+    EXPECT_LT(with.max_lateral_v_hat_mm_s, aligned.max_lateral_v_hat_mm_s + 5.0);
+    EXPECT_GE(with.interested_fraction, 0.99);
+  }
 }
 
 // A person who has faced the robot from the start: the seed grants interest at the first update

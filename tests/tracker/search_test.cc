@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include <gtest/gtest.h>
 
@@ -327,6 +328,95 @@ TEST(HeadSearch, ViewsCoverTheRangeNearestFirst) {
   EXPECT_GT(ordered[3].pan_rad, 0);
   const auto right = OrderViews(grid, {0, 0}, 1.0);
   EXPECT_GT(right[2].pan_rad, 0);  // the side the head went first
+}
+
+// The pan/tilt rule in closed loop, heed profile without the search: from `from_s` on, the
+// fraction of frames whose true head centre projects inside the centre band (10 % of the width
+// and of the height from the image centre), and how many targets were commanded.
+struct CentringRun {
+  double centred_fraction = 0.0;
+  int targets = 0;
+};
+CentringRun RunCentring(const TrackerParams& p, const Person& person, double from_s,
+                        double seconds) {
+  RigGeometry rig;
+  rig.base_height_mm = 1450.0;
+  Tracker tracker(p, rig);
+  Unit unit;
+  const CameraModel cam;
+  const double dt = 1 / 15.0;
+  CentringRun r;
+  int frames = 0, centred = 0;
+  std::optional<PanTiltAngles> last;
+  for (int i = 0; i * dt < seconds; ++i) {
+    const double t = i * dt;
+    const Eigen::Isometry3d X_LP = X_PL(rig, unit.state.pan_rad, unit.state.tilt_rad).inverse();
+    testing::Scene scene;
+    scene.background_z_mm = 4500;
+    testing::SceneHead h;
+    h.centre_mm = X_LP * person.At(t);
+    h.body = true;
+    scene.heads.push_back(h);
+    StereoFrame f = testing::MakeFrame(cam, scene, t, DepthSource::kDepth, unit.state);
+    f.known_faces = std::vector<KnownFace>{};
+    const auto box = FaceRect(cam, h.centre_mm, 140, 168);
+    if (box && InsideImage(*box, cam.width_px, cam.height_px)) f.known_faces->push_back({*box});
+    const TrackerOutput out = tracker.Step(f);
+    if (t >= from_s) {
+      ++frames;
+      const Eigen::Vector2d uv = cam.Project(h.centre_mm);
+      if (std::abs(uv.x() - (cam.width_px - 1) / 2.0) <= 0.1 * cam.width_px &&
+          std::abs(uv.y() - (cam.height_px - 1) / 2.0) <= 0.1 * cam.height_px)
+        ++centred;
+      if (out.command.move && (!last || std::abs(last->pan_rad - out.command.pan_rad) > 1e-6 ||
+                               std::abs(last->tilt_rad - out.command.tilt_rad) > 1e-6)) {
+        ++r.targets;
+        last = PanTiltAngles{out.command.pan_rad, out.command.tilt_rad};
+      }
+    }
+    unit.Command(out.command);
+    unit.Advance(dt);
+  }
+  r.centred_fraction = frames > 0 ? static_cast<double>(centred) / frames : 0.0;
+  return r;
+}
+
+TrackerParams HeedNoSearch() { return TrackerParams::ForProfile(TrackerProfile::kHeed); }
+
+// moving_border_search_only: a person standing still at 1.4 m, above and beside the optical
+// axis at the start. With T averaged over the doubled border while the unit moves, the head
+// state sits lower on moving frames than on still ones, and the unit keeps correcting; with the
+// still border it centres the head and stays.
+TEST(PanTiltRule, MovingBorderSearchOnlyStopsTheTiltHunting) {
+  Person person;
+  person.p_P_mm = Eigen::Vector3d(-150, -250, 1400);
+  TrackerParams off = HeedNoSearch();
+  off.moving_border_search_only = false;
+  const CentringRun with = RunCentring(HeedNoSearch(), person, 1.0, 6.0);
+  const CentringRun without = RunCentring(off, person, 1.0, 6.0);
+  std::printf("standing at 1.4 m: centred %.2f, %d targets after 1 s (off: %.2f, %d)\n",
+              with.centred_fraction, with.targets, without.centred_fraction, without.targets);
+  EXPECT_GE(with.centred_fraction, 0.95);
+  EXPECT_LE(with.targets, 2);
+  EXPECT_GT(without.targets, with.targets);
+}
+
+// centre_lead: a person walking across the view at 2.5 m, 0.6 m/s. Aiming at where the head
+// will be keeps it inside the band more of the walk than aiming at where it is.
+TEST(PanTiltRule, CentreLeadKeepsAWalkerInTheBand) {
+  Person person;
+  person.p_P_mm = Eigen::Vector3d(-300, -150, 2500);
+  person.v_P_mm_s = Eigen::Vector3d(600, 0, 0);
+  person.start_s = 1.5;
+  person.stop_s = 4.5;
+  TrackerParams off = HeedNoSearch();
+  off.centre_lead = false;
+  const CentringRun with = RunCentring(HeedNoSearch(), person, 1.5, 4.5);
+  const CentringRun without = RunCentring(off, person, 1.5, 4.5);
+  std::printf("walker at 0.6 m/s: centred %.2f, %d targets (lead off: %.2f, %d)\n",
+              with.centred_fraction, with.targets, without.centred_fraction, without.targets);
+  EXPECT_GT(with.centred_fraction, without.centred_fraction);
+  EXPECT_GE(with.centred_fraction, 0.9);
 }
 
 }  // namespace

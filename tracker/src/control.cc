@@ -96,6 +96,14 @@ Selection SelectHeads(const std::vector<const HeadState*>& ordered,
   return s;
 }
 
+Eigen::Vector3d AimPoint(const HeadState& head, const TrackerParams& p) {
+  if (!p.centre_lead) return head.T_mm;
+  Eigen::Vector3d v = head.VHat();
+  if (!(v.norm() > p.eta_lat_mm_s)) return head.T_mm;  // standing still: as it is
+  if (v.norm() > p.max_head_speed_mm_s) v *= p.max_head_speed_mm_s / v.norm();
+  return head.T_mm + p.centre_lead_s * v;
+}
+
 PanTiltCommand CentreTarget(const RigGeometry& rig, const PanTiltState& current,
                             const Eigen::Vector3d& p_LoH_L_mm) {
   const Eigen::Vector3d p_PoH_P = X_PL(rig, current.pan_rad, current.tilt_rad) * p_LoH_L_mm;
@@ -148,6 +156,7 @@ void CompensateHead(const Eigen::Isometry3d& X_L1L0, HeadState* head) {
   head->V_mm_s = R * head->V_mm_s;
   if (head->V_hat_mm_s.initialised) head->V_hat_mm_s.value = R * head->V_hat_mm_s.value;
   for (RecentPositions::Sample& s : head->recent.samples) s.T_mm = X_L1L0 * s.T_mm;
+  for (HeadState::Placed& s : head->placed) s.T_mm = X_L1L0 * s.T_mm;
 }
 
 int ChooseHoropterOffset(std::optional<double> target_disparity_px,

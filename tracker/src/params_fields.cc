@@ -96,6 +96,11 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(interest_face_hold_s, C::kNonNegative),
       F(stop_detector, C::kNone),
       F(stop_window_s, C::kRange, 0.05, 10),
+      F(velocity_same_source, C::kNone),
+      F(same_source_max_span_s, C::kRange, 0.05, 10),
+      F(moving_border_search_only, C::kNone),
+      F(centre_lead, C::kNone),
+      F(centre_lead_s, C::kRange, 0, 2),
       F(face_size_depth, C::kNone),
       F(face_width_ratio, C::kRange, 0.2, 5),
       F(face_depth_tolerance, C::kRange, 1.01, 10),
@@ -179,6 +184,9 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.interest_evidence = false;
     p.forgetting_per_second = false;
     p.stop_detector = false;
+    p.velocity_same_source = false;
+    p.moving_border_search_only = false;
+    p.centre_lead = false;
     p.interest_face_current = false;
     p.interest_face_hold = false;
     p.profile_faces = false;

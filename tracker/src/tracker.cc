@@ -335,6 +335,7 @@ bool Tracker::Impl::ReseatAtFaceDepth(HeadState* h, const cv::Rect& F, const cv:
   h->T_mm = camera.BackProject(u, v, predicted_z_mm / ratio);
   h->V_mm_s.setZero();
   h->recent.Clear();  // the positions before measured another depth
+  h->placed[0] = h->placed[1] = HeadState::Placed{};
   h->invisible_s = 0.0;
   h->updated = true;
   return true;
@@ -456,7 +457,10 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
                       : Calc3DPos(depth, camera, *F, nullptr, p.min_depth_pixels);
   if (!T2) return invisible();
   // K = filter(D, T''_z - d_closer, T''_z + d_further); T(t+1) = calc3DPos(D, searchRect(T''), K).
-  const auto S2 = SearchRect(camera, *T2, p.head_width_mm, p.head_height_mm, b);
+  // moving_border_search_only: the doubled border widens the search (S_rect) only; averaged
+  // over it, T would take in more of the neck and shoulders while the unit moves.
+  const double b2 = p.moving_border_search_only ? p.search_border_mm : b;
+  const auto S2 = SearchRect(camera, *T2, p.head_width_mm, p.head_height_mm, b2);
   if (!S2) return invisible();
   EnsureDepth(*S2);
   const auto T_new = Calc3DPosInBand(depth, camera, *S2, T2->z() - p.depth_closer_mm,
@@ -470,7 +474,23 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   if (dt_meas > 0) V_meas = (*T_new - h->T_mm) / dt_meas;
   if (p.robust_prediction) V_meas = ClampNorm(V_meas, p.max_head_speed_mm_s);
   if (!(p.robust_prediction && relocated)) h->V_mm_s = V_meas;
-  h->V_hat_mm_s.Add(V_meas, Alpha(p.alpha_v, p.tau_v_s, dt_meas));
+  if (p.velocity_same_source) {
+    // heed: V-hat's sample spans the positions of one source (face or shape), so the offset
+    // between the two is not taken for motion.
+    HeadState::Placed& same = h->placed[relocated ? 1 : 0];
+    const double t = frame->timestamp_s, span = t - same.t_s;
+    if (same.t_s >= 0 && span > 0 && span <= p.same_source_max_span_s) {
+      Eigen::Vector3d v = (*T_new - same.T_mm) / span;
+      if (p.robust_prediction) v = ClampNorm(v, p.max_head_speed_mm_s);
+      h->V_hat_mm_s.Add(v, Alpha(p.alpha_v, p.tau_v_s, dt_meas));
+    } else if (!h->V_hat_mm_s.initialised) {
+      h->V_hat_mm_s.Add(V_meas, Alpha(p.alpha_v, p.tau_v_s, dt_meas));
+    }
+    same.t_s = t;
+    same.T_mm = *T_new;
+  } else {
+    h->V_hat_mm_s.Add(V_meas, Alpha(p.alpha_v, p.tau_v_s, dt_meas));
+  }
   h->T_mm = *T_new;
   if (p.stop_detector) {  // heed: a stop is told by the last stop_window_s of T (control.h)
     h->recent.Add(frame->timestamp_s, h->T_mm, 2 * p.stop_window_s);
@@ -720,7 +740,8 @@ void Tracker::Impl::Control(TrackerOutput* out, int* removed) {
   const HeadState* tracked = nullptr;
   for (const HeadState& h : heads)
     if (sel.tracked_id && h.id == *sel.tracked_id) tracked = &h;
-  if (tracked) out->command = PanTiltCommandFor(camera, rig, p, frame->pantilt, tracked->T_mm);
+  if (tracked)
+    out->command = PanTiltCommandFor(camera, rig, p, frame->pantilt, AimPoint(*tracked, p));
 
   // seed 2.1.3: the offset follows the tracked head (else the first head in the order).
   const HeadState* follow = tracked ? tracked : (heads.empty() ? nullptr : &heads.front());

@@ -57,6 +57,11 @@ struct Selection {
 Selection SelectHeads(const std::vector<const HeadState*>& ordered,
                       std::optional<int> previous_interested_id, const TrackerParams& params);
 
+/// Where the pan/tilt rule looks at the tracked head: T, or with params.centre_lead the position
+/// it will have in centre_lead_s, T + centre_lead_s V-hat (|V-hat| bounded by
+/// max_head_speed_mm_s), when V-hat exceeds eta_lat (a head standing still is aimed at as it is).
+Eigen::Vector3d AimPoint(const HeadState& head, const TrackerParams& params);
+
 /// Absolute pan/tilt angles that put p_LoH_L (camera frame at the current angles) on the optical
 /// axis, accounting for the camera's offset from the axes (fixed-point iteration on X_PL).
 PanTiltCommand CentreTarget(const RigGeometry& rig, const PanTiltState& current,

@@ -79,6 +79,15 @@ struct HeadState {
   double age_s = 0.0;
   double invisible_s = 0.0;  ///< Delta_inv
   RecentPositions recent;    ///< heed (stop_detector): T over the last 2 stop_window_s
+  /// heed (velocity_same_source): the last T placed by each source of F_rect, [0] the shape or
+  /// maxRect, [1] a face detection, with its time (t_s < 0: none yet). A face places T a few
+  /// millimetres from where the shape does, so V-hat takes its samples between positions of
+  /// the same source.
+  struct Placed {
+    double t_s = -1.0;
+    Eigen::Vector3d T_mm = Eigen::Vector3d::Zero();
+  };
+  Placed placed[2];
   /// heed (skin_face_model): the skin model learned from this head's face, when the fixed bounds
   /// reject its skin.
   std::optional<FaceSkinModel> skin_model;

@@ -181,6 +181,30 @@ struct TrackerParams {
   /// before the person's intent on the suite's walk-ups).
   bool stop_detector = true;
   double stop_window_s = 1.0;
+  /// V-hat's sample is the velocity since the last T placed by the same source of F_rect (a
+  /// face detection, or the shape score / maxRect), not since the previous frame: a face
+  /// places T about 10 mm above where the shape does, so every face try made V jump by about
+  /// 150 mm/s at 15 Hz and back on the next frame, and V-hat of a person standing still
+  /// crossed eta_lat after every try (interest lost and regained, the stop told late). The
+  /// velocity that predicts (V) is as before. A source last used more than
+  /// same_source_max_span_s ago gives no sample (V-hat is kept).
+  bool velocity_same_source = true;
+  double same_source_max_span_s = 0.5;
+  /// The border doubled while the pan/tilt moves (2 b_0) widens S_rect, where the head is
+  /// looked for, not searchRect(T''), over which T(t+1) is averaged: there it took in 66 mm
+  /// more of the neck and shoulders at the head's depth, and T sat about 60 mm lower while the
+  /// unit moved than while it was still (scenes/drink_cup_front.yaml at 1.4 m), so every move
+  /// aimed the camera too low, the next still frame too high, and the tilt hunted (about 3.7
+  /// degrees, 0.5 s a period) until it happened to stop. The still border keeps T where it is.
+  bool moving_border_search_only = true;
+  /// The pan/tilt rule (move when the head leaves the centre band, to centre it) is applied to
+  /// where the tracked head will be in centre_lead_s, T + centre_lead_s V-hat (|V-hat| bounded
+  /// by max_head_speed_mm_s), not where it is: a walker's head otherwise left the band before
+  /// each move and stayed out of it while the unit caught up (`default.yaml`'s walk-up: the
+  /// face 10-14 % of the width off centre for 10 of its 190 followed frames). A head standing
+  /// still (V-hat within eta_lat) is unchanged.
+  bool centre_lead = true;
+  double centre_lead_s = 0.3;
 
   /// The detected face's width measures depth: a face whose width, divided by
   /// face_width_ratio, differs from the expected head box width at the state's depth by more
