@@ -188,6 +188,39 @@ TEST(HeedProfile, VelocitySameSourceTakesNoFaceOffsetForMotion) {
   }
 }
 
+// moving_border_search_only: a person standing still at 1.4 m, measured 2 s with the unit still,
+// then 1 s of the same images flagged as taken while it moves (b doubled). The head state's
+// vertical shift (mm, > 0: down) between the two.
+double DropWhileMoving(const TrackerParams& p) {
+  Tracker tracker(p, RigGeometry());
+  const CameraModel cam;
+  const Eigen::Vector3d head(0, -60, 1400);
+  const testing::Scene scene = StandingPerson(head, false);
+  const double dt = 1 / 15.0;
+  double still_y = 0.0, moving_y = 0.0;
+  for (int i = 0; i * dt < 3.0; ++i) {
+    const double t = i * dt;
+    PanTiltState pt;
+    pt.moving = t >= 2.0;
+    StereoFrame f = testing::MakeFrame(cam, scene, t, DepthSource::kDepth, pt);
+    f.known_faces = std::vector<KnownFace>{};  // every F_rect from J: no face relocation
+    const TrackerOutput out = tracker.Step(f);
+    if (out.heads.empty()) continue;
+    (pt.moving ? moving_y : still_y) = out.heads[0].p_LoH_L_mm.y();
+  }
+  return moving_y - still_y;
+}
+
+TEST(HeedProfile, MovingBorderSearchOnlyKeepsTWhereItIsWhileTheUnitMoves) {
+  TrackerParams off = Heed();
+  off.moving_border_search_only = false;
+  const double with = DropWhileMoving(Heed());
+  const double without = DropWhileMoving(off);
+  std::printf("T while the unit moves: %.1f mm lower (off: %.1f mm)\n", with, without);
+  EXPECT_LT(std::abs(with), 3.0);
+  EXPECT_GT(without, 10.0);
+}
+
 // A person who has faced the robot from the start: the seed grants interest at the first update
 // (f-hat = 1 after one face, V-hat_0 = 0); heed waits for evidence (interest_min_age_s, f-hat
 // from 0) and grants it within 1 s.

@@ -330,6 +330,33 @@ TEST(HeadSearch, ViewsCoverTheRangeNearestFirst) {
   EXPECT_GT(right[2].pan_rad, 0);  // the side the head went first
 }
 
+// A pan/tilt like the scenarios' simulated one: 90 deg/s and 360 deg/s^2 per axis, so a move
+// of a few degrees takes several frames.
+struct AcceleratingUnit {
+  PanTiltState state;
+  PanTiltAngles target;
+  double v_pan = 0.0, v_tilt = 0.0;
+  void Command(const PanTiltCommand& c) {
+    if (c.move) target = {c.pan_rad, c.tilt_rad};
+  }
+  void Advance(double dt) {
+    const double vmax = 90 * kDeg, amax = 360 * kDeg;
+    auto axis = [&](double* pos, double* vel, double goal) {
+      // Brake in time: the speed that still stops at the goal, within the limits.
+      const double d = goal - *pos;
+      const double v_stop = std::copysign(std::sqrt(2 * amax * std::abs(d)), d);
+      const double v_des = std::clamp(v_stop, -vmax, vmax);
+      *vel += std::clamp(v_des - *vel, -amax * dt, amax * dt);
+      *pos += *vel * dt;
+      if ((goal - *pos) * d <= 0) *pos = goal, *vel = 0;  // arrived (or passed it)
+    };
+    const double pan0 = state.pan_rad, tilt0 = state.tilt_rad;
+    axis(&state.pan_rad, &v_pan, target.pan_rad);
+    axis(&state.tilt_rad, &v_tilt, target.tilt_rad);
+    state.moving = state.pan_rad != pan0 || state.tilt_rad != tilt0 || v_pan != 0 || v_tilt != 0;
+  }
+};
+
 // The pan/tilt rule in closed loop, heed profile without the search: from `from_s` on, the
 // fraction of frames whose true head centre projects inside the centre band (10 % of the width
 // and of the height from the image centre), and how many targets were commanded.
@@ -342,7 +369,7 @@ CentringRun RunCentring(const TrackerParams& p, const Person& person, double fro
   RigGeometry rig;
   rig.base_height_mm = 1450.0;
   Tracker tracker(p, rig);
-  Unit unit;
+  AcceleratingUnit unit;
   const CameraModel cam;
   const double dt = 1 / 15.0;
   CentringRun r;
@@ -383,37 +410,20 @@ CentringRun RunCentring(const TrackerParams& p, const Person& person, double fro
 
 TrackerParams HeedNoSearch() { return TrackerParams::ForProfile(TrackerProfile::kHeed); }
 
-// moving_border_search_only: a person standing still at 1.4 m, above and beside the optical
-// axis at the start. With T averaged over the doubled border while the unit moves, the head
-// state sits lower on moving frames than on still ones, and the unit keeps correcting; with the
-// still border it centres the head and stays.
-TEST(PanTiltRule, MovingBorderSearchOnlyStopsTheTiltHunting) {
+// centre_lead: a person who holds the interest while drifting sideways at 1.2 m, 90 mm/s (under
+// the holder's relaxed eta_lat). Aiming at where the head will be moves the unit before the head
+// leaves the band; aiming at where it is moves it after.
+TEST(PanTiltRule, CentreLeadKeepsADriftingHeadInTheBand) {
   Person person;
-  person.p_P_mm = Eigen::Vector3d(-150, -250, 1400);
-  TrackerParams off = HeedNoSearch();
-  off.moving_border_search_only = false;
-  const CentringRun with = RunCentring(HeedNoSearch(), person, 1.0, 6.0);
-  const CentringRun without = RunCentring(off, person, 1.0, 6.0);
-  std::printf("standing at 1.4 m: centred %.2f, %d targets after 1 s (off: %.2f, %d)\n",
-              with.centred_fraction, with.targets, without.centred_fraction, without.targets);
-  EXPECT_GE(with.centred_fraction, 0.95);
-  EXPECT_LE(with.targets, 2);
-  EXPECT_GT(without.targets, with.targets);
-}
-
-// centre_lead: a person walking across the view at 2.5 m, 0.6 m/s. Aiming at where the head
-// will be keeps it inside the band more of the walk than aiming at where it is.
-TEST(PanTiltRule, CentreLeadKeepsAWalkerInTheBand) {
-  Person person;
-  person.p_P_mm = Eigen::Vector3d(-300, -150, 2500);
-  person.v_P_mm_s = Eigen::Vector3d(600, 0, 0);
-  person.start_s = 1.5;
-  person.stop_s = 4.5;
+  person.p_P_mm = Eigen::Vector3d(-100, -100, 1200);
+  person.v_P_mm_s = Eigen::Vector3d(90, 0, 0);
+  person.start_s = 2.0;
+  person.stop_s = 7.0;
   TrackerParams off = HeedNoSearch();
   off.centre_lead = false;
-  const CentringRun with = RunCentring(HeedNoSearch(), person, 1.5, 4.5);
-  const CentringRun without = RunCentring(off, person, 1.5, 4.5);
-  std::printf("walker at 0.6 m/s: centred %.2f, %d targets (lead off: %.2f, %d)\n",
+  const CentringRun with = RunCentring(HeedNoSearch(), person, 2.0, 7.0);
+  const CentringRun without = RunCentring(off, person, 2.0, 7.0);
+  std::printf("drifting at 90 mm/s: centred %.2f, %d targets (lead off: %.2f, %d)\n",
               with.centred_fraction, with.targets, without.centred_fraction, without.targets);
   EXPECT_GT(with.centred_fraction, without.centred_fraction);
   EXPECT_GE(with.centred_fraction, 0.9);
