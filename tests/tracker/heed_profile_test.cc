@@ -221,6 +221,48 @@ TEST(HeedProfile, MovingBorderSearchOnlyKeepsTWhereItIsWhileTheUnitMoves) {
   EXPECT_GT(without, 10.0);
 }
 
+// busy_motion: a person facing the robot at 1.8 m raises a hand (a skin disc 80 mm across) from
+// 450 to 150 mm below the head at 0.5 m/s from 3 s on, `hand_dz_mm` nearer (< 0) or farther
+// than the head. The time from 3 s to the first frame not interested (99: never before 4 s).
+double InterestLostAfterHand(const TrackerParams& p, double hand_dz_mm) {
+  Tracker tracker(p, RigGeometry());
+  const CameraModel cam;
+  const Eigen::Vector3d head(0, -100, 1800);
+  const double dt = 1 / 15.0;
+  bool interested_before = false;
+  for (int i = 0; i * dt < 4.0; ++i) {
+    const double t = i * dt;
+    testing::Scene scene = StandingPerson(head, false);
+    if (t >= 3.0) {
+      testing::SceneHead hand;
+      const double rise = std::min(300.0, 500.0 * (t - 3.0));
+      hand.centre_mm = head + Eigen::Vector3d(120, 450 - rise, hand_dz_mm);
+      hand.semi_x_mm = hand.semi_y_mm = 40;
+      scene.heads.push_back(hand);
+    }
+    StereoFrame f = testing::MakeFrame(cam, scene, t, DepthSource::kDepth);
+    f.known_faces = std::vector<KnownFace>{{*FaceRect(cam, head, 140, 168)}};
+    const bool interested = tracker.Step(f).interested_id.has_value();
+    if (t > 2.5 && t < 3.0) interested_before = interested;
+    if (t >= 3.0 && !interested) return interested_before ? t - 3.0 : -1.0;
+  }
+  return interested_before ? 99.0 : -1.0;
+}
+
+TEST(HeedProfile, BusyMotionEndsInterestWhenAHandRisesBelowTheFace) {
+  TrackerParams off = Heed();
+  off.busy_motion = false;
+  const double with = InterestLostAfterHand(Heed(), -200);
+  const double without = InterestLostAfterHand(off, -200);
+  const double far_behind = InterestLostAfterHand(Heed(), 1200);
+  std::printf("hand rising: interest lost %.2f s after it starts (off: %.2f; 1.2 m behind: %.2f)\n",
+              with, without, far_behind);
+  EXPECT_GE(with, 0.1);  // two frames of motion, not one
+  EXPECT_LE(with, 0.5);  // measured 0.40 s: the hand enters the region 0.15 s in
+  EXPECT_EQ(without, 99.0);
+  EXPECT_EQ(far_behind, 99.0);  // motion at another depth is someone else's
+}
+
 // A person who has faced the robot from the start: the seed grants interest at the first update
 // (f-hat = 1 after one face, V-hat_0 = 0); heed waits for evidence (interest_min_age_s, f-hat
 // from 0) and grants it within 1 s.

@@ -59,7 +59,7 @@ TEST(TrackerParamFields, SeedProfileTurnsEverySwitchOff) {
               h.forgetting_per_second && h.face_size_depth && h.report_head_centre);
   EXPECT_FALSE(s.stop_detector || s.interest_face_current || s.interest_face_hold ||
                s.profile_faces || s.velocity_same_source || s.moving_border_search_only ||
-               s.centre_lead);
+               s.centre_lead || s.busy_motion);
   EXPECT_TRUE(h.stop_detector && h.interest_face_current && h.interest_face_hold &&
               h.velocity_same_source && h.moving_border_search_only && h.centre_lead);
   EXPECT_NO_THROW(s.Validate());

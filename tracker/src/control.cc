@@ -16,6 +16,8 @@ bool MeetsInterest(const HeadState& head, const TrackerParams& p, bool relaxed) 
   // seed 2.2.4: sqrt(Vhx^2 + Vhy^2) < eta_lat, Vhz < eta_front, f-hat > theta_face (printed "<").
   // interest_evidence: a head state too young to have accumulated evidence is never interested.
   if (p.interest_evidence && !relaxed && head.age_s < p.interest_min_age_s) return false;
+  // busy_motion: hands at work below the head (a drink under way): neither gained nor kept.
+  if (p.busy_motion && head.since_busy_s <= p.busy_hold_s) return false;
   return lateral < k * p.eta_lat_mm_s && front < k * p.eta_front_mm_s &&
          head.FHat() > p.theta_face / k;
 }

@@ -101,6 +101,10 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(moving_border_search_only, C::kNone),
       F(centre_lead, C::kNone),
       F(centre_lead_s, C::kRange, 0, 2),
+      F(busy_motion, C::kNone),
+      F(busy_motion_fraction, C::kRange, 0, 1),
+      F(busy_hold_s, C::kRange, 0, 10),
+      F(busy_depth_band_mm, C::kRange, 0, 5000),
       F(face_size_depth, C::kNone),
       F(face_width_ratio, C::kRange, 0.2, 5),
       F(face_depth_tolerance, C::kRange, 1.01, 10),
@@ -187,6 +191,7 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.velocity_same_source = false;
     p.moving_border_search_only = false;
     p.centre_lead = false;
+    p.busy_motion = false;
     p.interest_face_current = false;
     p.interest_face_hold = false;
     p.profile_faces = false;

@@ -388,6 +388,7 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   h->since_face_s += dt_s;
   h->since_face_try_s += dt_s;
   h->since_motion_s += dt_s;
+  h->since_busy_s += dt_s;
   if (h->face_run_s >= 0) h->face_run_s += dt_s;
   // Time since the last successful update: Delta, plus the frames the head was invisible.
   const double dt_meas = h->invisible_s + dt_s;
@@ -504,6 +505,23 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
     const bool m = fr && CountInRect(motion_mask, *fr) > p.motion_pixels_min;
     h->m_hat.Add(m ? 1.0 : 0.0, Alpha(p.alpha_m, p.tau_m_s, dt_s));
     if (m) h->since_motion_s = 0.0;
+    if (fr && p.busy_motion) {
+      // busy_motion: motion at the head's depth in the region below it, two frames running.
+      const cv::Rect zone = ClipRect(
+          cv::Rect(fr->x - fr->width, fr->y + fr->height, 3 * fr->width, 3 * fr->height / 2),
+          camera.width_px, camera.height_px);
+      bool busy = false;
+      const double need = p.busy_motion_fraction * zone.area();
+      if (zone.area() > 0 && CountInRect(motion_mask, zone) >= need) {
+        EnsureDepth(zone);
+        cv::Mat near = FilterDepth(depth, zone, h->T_mm.z() - p.busy_depth_band_mm,
+                                   h->T_mm.z() + p.busy_depth_band_mm);
+        cv::bitwise_and(near, motion_mask(zone), near);
+        busy = cv::countNonZero(near) >= need;
+      }
+      h->busy_frames = busy ? h->busy_frames + 1 : 0;
+      if (h->busy_frames >= 2) h->since_busy_s = 0.0;
+    }
   }
 }
 

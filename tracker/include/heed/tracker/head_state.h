@@ -88,6 +88,10 @@ struct HeadState {
     Eigen::Vector3d T_mm = Eigen::Vector3d::Zero();
   };
   Placed placed[2];
+  /// heed (busy_motion): successive still frames with motion below the head, and the time since
+  /// the head was last told busy.
+  int busy_frames = 0;
+  double since_busy_s = kNever;
   /// heed (skin_face_model): the skin model learned from this head's face, when the fixed bounds
   /// reject its skin.
   std::optional<FaceSkinModel> skin_model;

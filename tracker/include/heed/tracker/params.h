@@ -205,6 +205,19 @@ struct TrackerParams {
   /// still (V-hat within eta_lat) is unchanged.
   bool centre_lead = true;
   double centre_lead_s = 0.3;
+  /// A head whose person moves their hands below it is busy, not attending the robot: while
+  /// the unit is still, on two successive frames at least busy_motion_fraction of the region
+  /// below faceRect(T) (three head widths wide, 1.5 head heights high, clipped to the image)
+  /// shows motion (M_m) at the head's depth (within busy_depth_band_mm of T_z); the head then
+  /// neither gains nor keeps the interest status for busy_hold_s. A drink is told by the arm
+  /// that raises the glass (0.5-0.7 s into it in the suite, when the arm enters the view),
+  /// where the face is still detected until the glass covers it (about 1 s) and the holder
+  /// kept the status until the glass pulled T forward (0.87 s). The idle sway moves under
+  /// 0.5 % of the region, a rising arm 5-15 %; one frame (a clip change) is not enough.
+  bool busy_motion = true;
+  double busy_motion_fraction = 0.04;
+  double busy_hold_s = 0.5;
+  double busy_depth_band_mm = 500.0;
 
   /// The detected face's width measures depth: a face whose width, divided by
   /// face_width_ratio, differs from the expected head box width at the state's depth by more
