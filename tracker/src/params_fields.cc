@@ -105,6 +105,7 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(busy_motion_fraction, C::kRange, 0, 1),
       F(busy_hold_s, C::kRange, 0, 10),
       F(busy_depth_band_mm, C::kRange, 0, 5000),
+      F(busy_cover_mm, C::kRange, 0, 500),
       F(face_size_depth, C::kNone),
       F(face_width_ratio, C::kRange, 0.2, 5),
       F(face_depth_tolerance, C::kRange, 1.01, 10),

@@ -467,6 +467,15 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   const auto T_new = Calc3DPosInBand(depth, camera, *S2, T2->z() - p.depth_closer_mm,
                                      T2->z() + p.depth_further_mm, p.min_depth_pixels);
   if (!T_new) return invisible();
+  if (p.busy_motion) {
+    // busy_motion: T(t+1), averaged over searchRect(T'') in the band K, lies behind the face's
+    // skin (T'') by the hair, neck and shoulders; an object held before the face (a glass at the
+    // mouth) pulls it forward. Compared with the head's own usual gap, learnt while not busy.
+    const double gap = T_new->z() - T2->z();
+    const bool busy = h->since_busy_s <= p.busy_hold_s;
+    h->covered = busy && h->face_gap_mm.initialised && gap < h->face_gap_mm.value - p.busy_cover_mm;
+    if (!busy) h->face_gap_mm.Add(gap, Alpha(p.alpha_v, p.tau_v_s * 10, dt_meas));
+  }
   // V(t+1) = (T(t+1) - T(t)) / Delta, Delta in seconds from the timestamps.
   // V(t+1) = (T(t+1) - T(t)) / Delta'. robust_prediction: |V| bounded, and a relocation by a
   // face detection is not motion, so the V that predicts is kept; V-hat still averages every
@@ -523,6 +532,7 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
       if (h->busy_frames >= 2) h->since_busy_s = 0.0;
     }
   }
+  if (p.busy_motion && h->covered) h->since_busy_s = 0.0;  // still held before the face
 }
 
 int Tracker::Impl::Explore(double r) {

@@ -92,6 +92,10 @@ struct HeadState {
   /// the head was last told busy.
   int busy_frames = 0;
   double since_busy_s = kNever;
+  /// heed (busy_motion): the usual depth gap T_z - T''_z (T behind the face's skin), learnt
+  /// while not busy, and whether an object before the face keeps a busy head busy.
+  ForgettingAverage<double> face_gap_mm;
+  bool covered = false;
   /// heed (skin_face_model): the skin model learned from this head's face, when the fixed bounds
   /// reject its skin.
   std::optional<FaceSkinModel> skin_model;

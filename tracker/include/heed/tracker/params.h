@@ -218,6 +218,11 @@ struct TrackerParams {
   double busy_motion_fraction = 0.04;
   double busy_hold_s = 0.5;
   double busy_depth_band_mm = 500.0;
+  /// A busy head stays busy while something is held before its face: T(t+1) lies more than
+  /// busy_cover_mm nearer than usual relative to T'' (`drinking`: about 21 mm behind the face's
+  /// skin normally, 0-7 mm in front with the glass at the mouth, where the cascade may still
+  /// find the face and the hands are still).
+  double busy_cover_mm = 12.0;
 
   /// The detected face's width measures depth: a face whose width, divided by
   /// face_width_ratio, differs from the expected head box width at the state's depth by more
