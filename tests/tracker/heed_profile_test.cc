@@ -249,6 +249,61 @@ double InterestLostAfterHand(const TrackerParams& p, double hand_dz_mm) {
   return interested_before ? 99.0 : -1.0;
 }
 
+// busy_motion, something held before the face: the hand rises from 3 s as above, then a glass
+// (a grey disc 130 mm across, 120 mm before the mouth: it pulls T about 20 mm nearer, as the
+// simulator's glass does) is held there from 3.6 to 6 s, while the face is still found. The seconds
+// of interest from 3 s to 6 s, and from 6.5 s to 8 s (the glass lowered and out of the view).
+struct HeldRun {
+  double while_held_s = 0.0, after_s = 0.0;
+};
+HeldRun InterestWithGlassHeld(const TrackerParams& p) {
+  Tracker tracker(p, RigGeometry());
+  const CameraModel cam;
+  const Eigen::Vector3d head(0, -100, 1800);
+  const double dt = 1 / 15.0;
+  HeldRun r;
+  for (int i = 0; i * dt < 8.0; ++i) {
+    const double t = i * dt;
+    testing::Scene scene = StandingPerson(head, false);
+    if (t >= 3.0 && t < 3.6) {
+      testing::SceneHead hand;
+      hand.centre_mm = head + Eigen::Vector3d(60, 450 - 500 * (t - 3.0), -150);
+      hand.semi_x_mm = hand.semi_y_mm = 40;
+      scene.heads.push_back(hand);
+    } else if (t >= 3.6 && t < 6.0) {
+      testing::SceneHead glass;
+      glass.centre_mm = head + Eigen::Vector3d(0, 50, -120);
+      glass.semi_x_mm = glass.semi_y_mm = 65;
+      glass.bgr = cv::Vec3b(160, 160, 160);
+      scene.heads.push_back(glass);
+    }
+    StereoFrame f = testing::MakeFrame(cam, scene, t, DepthSource::kDepth);
+    f.known_faces = std::vector<KnownFace>{{*FaceRect(cam, head, 140, 168)}};
+    const bool interested = tracker.Step(f).interested_id.has_value();
+    if (interested && t >= 3.0 && t < 6.0) r.while_held_s += dt;
+    if (interested && t >= 6.5) r.after_s += dt;
+  }
+  return r;
+}
+
+TEST(HeedProfile, BusyMotionLastsWhileSomethingIsHeldBeforeTheFace) {
+  TrackerParams off = Heed();
+  off.busy_motion = false;
+  const HeldRun with = InterestWithGlassHeld(Heed());
+  const HeldRun without = InterestWithGlassHeld(off);
+  std::printf("glass held 3.6-6 s: %.2f s of interest while held, %.2f s after (off: %.2f, %.2f)\n",
+              with.while_held_s, with.after_s, without.while_held_s, without.after_s);
+  // busy_cover_mm 500: never covered, so busy ends busy_hold_s after the hand stopped.
+  TrackerParams no_cover = Heed();
+  no_cover.busy_cover_mm = 500;
+  const HeldRun uncovered = InterestWithGlassHeld(no_cover);
+  std::printf("without the cover test: %.2f s of interest while held\n", uncovered.while_held_s);
+  EXPECT_LE(with.while_held_s, 0.5);
+  EXPECT_GT(uncovered.while_held_s, with.while_held_s + 0.5);
+  EXPECT_GT(without.while_held_s, 1.0);
+  EXPECT_GE(with.after_s, 1.0);  // attended again once the glass is gone
+}
+
 TEST(HeedProfile, BusyMotionEndsInterestWhenAHandRisesBelowTheFace) {
   TrackerParams off = Heed();
   off.busy_motion = false;
