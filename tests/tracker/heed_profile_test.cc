@@ -166,10 +166,12 @@ StandingRun RunStandingWithOffsetFace(const TrackerParams& p, double face_up_mm,
 }
 
 TEST(HeedProfile, VelocitySameSourceTakesNoFaceOffsetForMotion) {
+  TrackerParams on = Heed();
+  on.velocity_same_source = true;  // off by default (tracker/README.md)
   TrackerParams off = Heed();
   off.velocity_same_source = false;
   for (double dt : {1 / 15.0, 1 / 30.0}) {
-    const StandingRun with = RunStandingWithOffsetFace(Heed(), 70.0, dt);
+    const StandingRun with = RunStandingWithOffsetFace(on, 70.0, dt);
     const StandingRun without = RunStandingWithOffsetFace(off, 70.0, dt);
     const StandingRun aligned = RunStandingWithOffsetFace(off, 0.0, dt);
     std::printf(

@@ -521,7 +521,11 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
           camera.width_px, camera.height_px);
       bool busy = false;
       const double need = p.busy_motion_fraction * zone.area();
-      if (zone.area() > 0 && CountInRect(motion_mask, zone) >= need) {
+      // A change of the light moves the whole image: the region must move at least three
+      // times as much of itself as the whole frame does.
+      const int in_zone = zone.area() > 0 ? CountInRect(motion_mask, zone) : 0;
+      if (in_zone >= need &&
+          in_zone >= 3.0 * zone.area() * cv::countNonZero(motion_mask) / motion_mask.total()) {
         EnsureDepth(zone);
         cv::Mat near = FilterDepth(depth, zone, h->T_mm.z() - p.busy_depth_band_mm,
                                    h->T_mm.z() + p.busy_depth_band_mm);

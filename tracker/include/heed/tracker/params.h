@@ -187,8 +187,10 @@ struct TrackerParams {
   /// 150 mm/s at 15 Hz and back on the next frame, and V-hat of a person standing still
   /// crossed eta_lat after every try (interest lost and regained, the stop told late). The
   /// velocity that predicts (V) is as before. A source last used more than
-  /// same_source_max_span_s ago gives no sample (V-hat is kept).
-  bool velocity_same_source = true;
+  /// same_source_max_span_s ago gives no sample (V-hat is kept). Off by default: on the suite it
+  /// cost `dim_ambient` interest F1 (0.80 and 0.88 on seeds 2 and 5 against 0.97 without it; not
+  /// yet understood) for no gain the other switches do not give.
+  bool velocity_same_source = false;
   double same_source_max_span_s = 0.5;
   /// The border doubled while the pan/tilt moves (2 b_0) widens S_rect, where the head is
   /// looked for, not searchRect(T''), over which T(t+1) is averaged: there it took in 66 mm
