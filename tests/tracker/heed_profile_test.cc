@@ -1,5 +1,6 @@
 // The heed profile's switches (params.h, tracker/README.md "Profiles"), each against the seed
 // profile on synthetic scenes whose heads stand on a neck and a torso.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -130,6 +131,193 @@ TEST(HeedProfile, RobustPredictionTreatsARelocationAsNoMotion) {
   EXPECT_GT(seed.v_after_jump_mm_s, 400.0);
   EXPECT_LT(heed.v_after_jump_mm_s, 200.0);
   EXPECT_TRUE(heed.followed_after);
+}
+
+// velocity_same_source: a person standing still at 1.4 m whose detected face box sits
+// `face_up_mm` above the head (as the cascade's box sits on the face, not on the skin blob the
+// shape score finds), so every face try places T higher than the frames between. Over the last
+// 4 s of 6: the largest lateral V-hat and the fraction of frames interested.
+struct StandingRun {
+  double max_lateral_v_hat_mm_s = 0.0;
+  double interested_fraction = 0.0;
+};
+StandingRun RunStandingWithOffsetFace(const TrackerParams& p, double face_up_mm, double dt) {
+  Tracker tracker(p, RigGeometry());
+  const CameraModel cam;
+  const Eigen::Vector3d head(0, -100, 1400);
+  const testing::Scene scene = StandingPerson(head, false);
+  StandingRun r;
+  int frames = 0, interested = 0;
+  for (int i = 0; i * dt < 6.0; ++i) {
+    const double t = i * dt;
+    StereoFrame f = testing::MakeFrame(cam, scene, t, DepthSource::kDepth);
+    const Eigen::Vector3d face = head + Eigen::Vector3d(0, -face_up_mm, 0);
+    f.known_faces = std::vector<KnownFace>{{*FaceRect(cam, face, 140, 168)}};
+    const TrackerOutput out = tracker.Step(f);
+    if (t < 2.0) continue;
+    ++frames;
+    if (out.interested_id) ++interested;
+    for (const HeadReport& h : out.heads)
+      r.max_lateral_v_hat_mm_s =
+          std::max(r.max_lateral_v_hat_mm_s, std::hypot(h.v_hat_L_mm_s.x(), h.v_hat_L_mm_s.y()));
+  }
+  r.interested_fraction = frames > 0 ? static_cast<double>(interested) / frames : 0.0;
+  return r;
+}
+
+TEST(HeedProfile, VelocitySameSourceTakesNoFaceOffsetForMotion) {
+  TrackerParams on = Heed();
+  on.velocity_same_source = true;  // off by default (tracker/README.md)
+  TrackerParams off = Heed();
+  off.velocity_same_source = false;
+  for (double dt : {1 / 15.0, 1 / 30.0}) {
+    const StandingRun with = RunStandingWithOffsetFace(on, 70.0, dt);
+    const StandingRun without = RunStandingWithOffsetFace(off, 70.0, dt);
+    const StandingRun aligned = RunStandingWithOffsetFace(off, 0.0, dt);
+    std::printf(
+        "dt %.3f: face 70 mm up: max lateral V-hat %.0f mm/s, interested %.2f (off: %.0f mm/s, "
+        "%.2f); face on the head, off: %.0f mm/s, %.2f\n",
+        dt, with.max_lateral_v_hat_mm_s, with.interested_fraction, without.max_lateral_v_hat_mm_s,
+        without.interested_fraction, aligned.max_lateral_v_hat_mm_s, aligned.interested_fraction);
+    // Without the switch the offset alone moves V-hat of a head that stands still by most of
+    // eta_lat after every face try (measured 39 and 45 mm/s; the simulator's faces, whose box
+    // moves T by about 12 mm, gave 150-180 mm/s at 1.4 m), with it V-hat stays where a face on
+    // the head leaves it.
+    EXPECT_GT(without.max_lateral_v_hat_mm_s, 0.5 * Heed().eta_lat_mm_s);
+    EXPECT_LT(with.max_lateral_v_hat_mm_s, 0.1 * Heed().eta_lat_mm_s);
+    EXPECT_LT(with.max_lateral_v_hat_mm_s, aligned.max_lateral_v_hat_mm_s + 5.0);
+    EXPECT_GE(with.interested_fraction, 0.99);
+  }
+}
+
+// moving_border_search_only: a person standing still at 1.4 m, measured 2 s with the unit still,
+// then 1 s of the same images flagged as taken while it moves (b doubled). The head state's
+// vertical shift (mm, > 0: down) between the two.
+double DropWhileMoving(const TrackerParams& p) {
+  Tracker tracker(p, RigGeometry());
+  const CameraModel cam;
+  const Eigen::Vector3d head(0, -60, 1400);
+  const testing::Scene scene = StandingPerson(head, false);
+  const double dt = 1 / 15.0;
+  double still_y = 0.0, moving_y = 0.0;
+  for (int i = 0; i * dt < 3.0; ++i) {
+    const double t = i * dt;
+    PanTiltState pt;
+    pt.moving = t >= 2.0;
+    StereoFrame f = testing::MakeFrame(cam, scene, t, DepthSource::kDepth, pt);
+    f.known_faces = std::vector<KnownFace>{};  // every F_rect from J: no face relocation
+    const TrackerOutput out = tracker.Step(f);
+    if (out.heads.empty()) continue;
+    (pt.moving ? moving_y : still_y) = out.heads[0].p_LoH_L_mm.y();
+  }
+  return moving_y - still_y;
+}
+
+TEST(HeedProfile, MovingBorderSearchOnlyKeepsTWhereItIsWhileTheUnitMoves) {
+  TrackerParams off = Heed();
+  off.moving_border_search_only = false;
+  const double with = DropWhileMoving(Heed());
+  const double without = DropWhileMoving(off);
+  std::printf("T while the unit moves: %.1f mm lower (off: %.1f mm)\n", with, without);
+  EXPECT_LT(std::abs(with), 3.0);
+  EXPECT_GT(without, 10.0);
+}
+
+// busy_motion: a person facing the robot at 1.8 m raises a hand (a skin disc 80 mm across) from
+// 450 to 150 mm below the head at 0.5 m/s from 3 s on, `hand_dz_mm` nearer (< 0) or farther
+// than the head. The time from 3 s to the first frame not interested (99: never before 4 s).
+double InterestLostAfterHand(const TrackerParams& p, double hand_dz_mm) {
+  Tracker tracker(p, RigGeometry());
+  const CameraModel cam;
+  const Eigen::Vector3d head(0, -100, 1800);
+  const double dt = 1 / 15.0;
+  bool interested_before = false;
+  for (int i = 0; i * dt < 4.0; ++i) {
+    const double t = i * dt;
+    testing::Scene scene = StandingPerson(head, false);
+    if (t >= 3.0) {
+      testing::SceneHead hand;
+      const double rise = std::min(300.0, 500.0 * (t - 3.0));
+      hand.centre_mm = head + Eigen::Vector3d(120, 450 - rise, hand_dz_mm);
+      hand.semi_x_mm = hand.semi_y_mm = 40;
+      scene.heads.push_back(hand);
+    }
+    StereoFrame f = testing::MakeFrame(cam, scene, t, DepthSource::kDepth);
+    f.known_faces = std::vector<KnownFace>{{*FaceRect(cam, head, 140, 168)}};
+    const bool interested = tracker.Step(f).interested_id.has_value();
+    if (t > 2.5 && t < 3.0) interested_before = interested;
+    if (t >= 3.0 && !interested) return interested_before ? t - 3.0 : -1.0;
+  }
+  return interested_before ? 99.0 : -1.0;
+}
+
+// busy_motion, something held before the face: the hand rises from 3 s as above, then a glass
+// (a grey disc 130 mm across, 120 mm before the mouth: it pulls T about 20 mm nearer, as the
+// simulator's glass does) is held there from 3.6 to 6 s, while the face is still found. The seconds
+// of interest from 3 s to 6 s, and from 6.5 s to 8 s (the glass lowered and out of the view).
+struct HeldRun {
+  double while_held_s = 0.0, after_s = 0.0;
+};
+HeldRun InterestWithGlassHeld(const TrackerParams& p) {
+  Tracker tracker(p, RigGeometry());
+  const CameraModel cam;
+  const Eigen::Vector3d head(0, -100, 1800);
+  const double dt = 1 / 15.0;
+  HeldRun r;
+  for (int i = 0; i * dt < 8.0; ++i) {
+    const double t = i * dt;
+    testing::Scene scene = StandingPerson(head, false);
+    if (t >= 3.0 && t < 3.6) {
+      testing::SceneHead hand;
+      hand.centre_mm = head + Eigen::Vector3d(60, 450 - 500 * (t - 3.0), -150);
+      hand.semi_x_mm = hand.semi_y_mm = 40;
+      scene.heads.push_back(hand);
+    } else if (t >= 3.6 && t < 6.0) {
+      testing::SceneHead glass;
+      glass.centre_mm = head + Eigen::Vector3d(0, 50, -120);
+      glass.semi_x_mm = glass.semi_y_mm = 65;
+      glass.bgr = cv::Vec3b(160, 160, 160);
+      scene.heads.push_back(glass);
+    }
+    StereoFrame f = testing::MakeFrame(cam, scene, t, DepthSource::kDepth);
+    f.known_faces = std::vector<KnownFace>{{*FaceRect(cam, head, 140, 168)}};
+    const bool interested = tracker.Step(f).interested_id.has_value();
+    if (interested && t >= 3.0 && t < 6.0) r.while_held_s += dt;
+    if (interested && t >= 6.5) r.after_s += dt;
+  }
+  return r;
+}
+
+TEST(HeedProfile, BusyMotionLastsWhileSomethingIsHeldBeforeTheFace) {
+  TrackerParams off = Heed();
+  off.busy_motion = false;
+  const HeldRun with = InterestWithGlassHeld(Heed());
+  const HeldRun without = InterestWithGlassHeld(off);
+  std::printf("glass held 3.6-6 s: %.2f s of interest while held, %.2f s after (off: %.2f, %.2f)\n",
+              with.while_held_s, with.after_s, without.while_held_s, without.after_s);
+  // busy_cover_mm 500: never covered, so busy ends busy_hold_s after the hand stopped.
+  TrackerParams no_cover = Heed();
+  no_cover.busy_cover_mm = 500;
+  const HeldRun uncovered = InterestWithGlassHeld(no_cover);
+  std::printf("without the cover test: %.2f s of interest while held\n", uncovered.while_held_s);
+  EXPECT_LE(with.while_held_s, 0.5);
+  EXPECT_GT(uncovered.while_held_s, with.while_held_s + 0.5);
+  EXPECT_GT(without.while_held_s, 1.0);
+  EXPECT_GE(with.after_s, 1.0);  // attended again once the glass is gone
+}
+
+TEST(HeedProfile, BusyMotionEndsInterestWhenAHandRisesBelowTheFace) {
+  TrackerParams off = Heed();
+  off.busy_motion = false;
+  const double with = InterestLostAfterHand(Heed(), -200);
+  const double without = InterestLostAfterHand(off, -200);
+  const double far_behind = InterestLostAfterHand(Heed(), 1200);
+  std::printf("hand rising: interest lost %.2f s after it starts (off: %.2f; 1.2 m behind: %.2f)\n",
+              with, without, far_behind);
+  EXPECT_GE(with, 0.1);  // two frames of motion, not one
+  EXPECT_LE(with, 0.5);  // measured 0.40 s: the hand enters the region 0.15 s in
+  EXPECT_EQ(without, 99.0);
+  EXPECT_EQ(far_behind, 99.0);  // motion at another depth is someone else's
 }
 
 // A person who has faced the robot from the start: the seed grants interest at the first update

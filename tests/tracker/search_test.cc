@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include <gtest/gtest.h>
 
@@ -488,6 +489,105 @@ TEST(HeadSearch, ViewsCoverTheRangeNearestFirst) {
   EXPECT_GT(ordered[3].pan_rad, 0);
   const auto right = OrderViews(grid, {0, 0}, 1.0);
   EXPECT_GT(right[2].pan_rad, 0);  // the side the head went first
+}
+
+// A pan/tilt like the scenarios' simulated one: 90 deg/s and 360 deg/s^2 per axis, so a move
+// of a few degrees takes several frames.
+struct AcceleratingUnit {
+  PanTiltState state;
+  PanTiltAngles target;
+  double v_pan = 0.0, v_tilt = 0.0;
+  void Command(const PanTiltCommand& c) {
+    if (c.move) target = {c.pan_rad, c.tilt_rad};
+  }
+  void Advance(double dt) {
+    const double vmax = 90 * kDeg, amax = 360 * kDeg;
+    auto axis = [&](double* pos, double* vel, double goal) {
+      // Brake in time: the speed that still stops at the goal, within the limits.
+      const double d = goal - *pos;
+      const double v_stop = std::copysign(std::sqrt(2 * amax * std::abs(d)), d);
+      const double v_des = std::clamp(v_stop, -vmax, vmax);
+      *vel += std::clamp(v_des - *vel, -amax * dt, amax * dt);
+      *pos += *vel * dt;
+      if ((goal - *pos) * d <= 0) *pos = goal, *vel = 0;  // arrived (or passed it)
+    };
+    const double pan0 = state.pan_rad, tilt0 = state.tilt_rad;
+    axis(&state.pan_rad, &v_pan, target.pan_rad);
+    axis(&state.tilt_rad, &v_tilt, target.tilt_rad);
+    state.moving = state.pan_rad != pan0 || state.tilt_rad != tilt0 || v_pan != 0 || v_tilt != 0;
+  }
+};
+
+// The pan/tilt rule in closed loop, heed profile without the search: from `from_s` on, the
+// fraction of frames whose true head centre projects inside the centre band (10 % of the width
+// and of the height from the image centre), and how many targets were commanded.
+struct CentringRun {
+  double centred_fraction = 0.0;
+  int targets = 0;
+};
+CentringRun RunCentring(const TrackerParams& p, const Person& person, double from_s,
+                        double seconds) {
+  RigGeometry rig;
+  rig.base_height_mm = 1450.0;
+  Tracker tracker(p, rig);
+  AcceleratingUnit unit;
+  const CameraModel cam;
+  const double dt = 1 / 15.0;
+  CentringRun r;
+  int frames = 0, centred = 0;
+  std::optional<PanTiltAngles> last;
+  for (int i = 0; i * dt < seconds; ++i) {
+    const double t = i * dt;
+    const Eigen::Isometry3d X_LP = X_PL(rig, unit.state.pan_rad, unit.state.tilt_rad).inverse();
+    testing::Scene scene;
+    scene.background_z_mm = 4500;
+    testing::SceneHead h;
+    h.centre_mm = X_LP * person.At(t);
+    h.body = true;
+    scene.heads.push_back(h);
+    StereoFrame f = testing::MakeFrame(cam, scene, t, DepthSource::kDepth, unit.state);
+    f.known_faces = std::vector<KnownFace>{};
+    const auto box = FaceRect(cam, h.centre_mm, 140, 168);
+    if (box && InsideImage(*box, cam.width_px, cam.height_px)) f.known_faces->push_back({*box});
+    const TrackerOutput out = tracker.Step(f);
+    if (t >= from_s) {
+      ++frames;
+      const Eigen::Vector2d uv = cam.Project(h.centre_mm);
+      if (std::abs(uv.x() - (cam.width_px - 1) / 2.0) <= 0.1 * cam.width_px &&
+          std::abs(uv.y() - (cam.height_px - 1) / 2.0) <= 0.1 * cam.height_px)
+        ++centred;
+      if (out.command.move && (!last || std::abs(last->pan_rad - out.command.pan_rad) > 1e-6 ||
+                               std::abs(last->tilt_rad - out.command.tilt_rad) > 1e-6)) {
+        ++r.targets;
+        last = PanTiltAngles{out.command.pan_rad, out.command.tilt_rad};
+      }
+    }
+    unit.Command(out.command);
+    unit.Advance(dt);
+  }
+  r.centred_fraction = frames > 0 ? static_cast<double>(centred) / frames : 0.0;
+  return r;
+}
+
+TrackerParams HeedNoSearch() { return TrackerParams::ForProfile(TrackerProfile::kHeed); }
+
+// centre_lead: a person who holds the interest while drifting sideways at 1.2 m, 90 mm/s (under
+// the holder's relaxed eta_lat). Aiming at where the head will be moves the unit before the head
+// leaves the band; aiming at where it is moves it after.
+TEST(PanTiltRule, CentreLeadKeepsADriftingHeadInTheBand) {
+  Person person;
+  person.p_P_mm = Eigen::Vector3d(-100, -100, 1200);
+  person.v_P_mm_s = Eigen::Vector3d(90, 0, 0);
+  person.start_s = 2.0;
+  person.stop_s = 7.0;
+  TrackerParams off = HeedNoSearch();
+  off.centre_lead = false;
+  const CentringRun with = RunCentring(HeedNoSearch(), person, 2.0, 7.0);
+  const CentringRun without = RunCentring(off, person, 2.0, 7.0);
+  std::printf("drifting at 90 mm/s: centred %.2f, %d targets (lead off: %.2f, %d)\n",
+              with.centred_fraction, with.targets, without.centred_fraction, without.targets);
+  EXPECT_GT(with.centred_fraction, without.centred_fraction);
+  EXPECT_GE(with.centred_fraction, 0.9);
 }
 
 }  // namespace

@@ -342,6 +342,7 @@ bool Tracker::Impl::ReseatAtFaceDepth(HeadState* h, const cv::Rect& F, const cv:
   h->T_mm = camera.BackProject(u, v, predicted_z_mm / ratio);
   h->V_mm_s.setZero();
   h->recent.Clear();  // the positions before measured another depth
+  h->placed[0] = h->placed[1] = HeadState::Placed{};
   h->invisible_s = 0.0;
   h->updated = true;
   return true;
@@ -394,6 +395,7 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   h->since_face_s += dt_s;
   h->since_face_try_s += dt_s;
   h->since_motion_s += dt_s;
+  h->since_busy_s += dt_s;
   if (h->face_run_s >= 0) h->face_run_s += dt_s;
   // Time since the last successful update: Delta, plus the frames the head was invisible.
   const double dt_meas = h->invisible_s + dt_s;
@@ -463,12 +465,24 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
                       : Calc3DPos(depth, camera, *F, nullptr, p.min_depth_pixels);
   if (!T2) return invisible();
   // K = filter(D, T''_z - d_closer, T''_z + d_further); T(t+1) = calc3DPos(D, searchRect(T''), K).
-  const auto S2 = SearchRect(camera, *T2, p.head_width_mm, p.head_height_mm, b);
+  // moving_border_search_only: the doubled border widens the search (S_rect) only; averaged
+  // over it, T would take in more of the neck and shoulders while the unit moves.
+  const double b2 = p.moving_border_search_only ? p.search_border_mm : b;
+  const auto S2 = SearchRect(camera, *T2, p.head_width_mm, p.head_height_mm, b2);
   if (!S2) return invisible();
   EnsureDepth(*S2);
   const auto T_new = Calc3DPosInBand(depth, camera, *S2, T2->z() - p.depth_closer_mm,
                                      T2->z() + p.depth_further_mm, p.min_depth_pixels);
   if (!T_new) return invisible();
+  if (p.busy_motion) {
+    // busy_motion: T(t+1), averaged over searchRect(T'') in the band K, lies behind the face's
+    // skin (T'') by the hair, neck and shoulders; an object held before the face (a glass at the
+    // mouth) pulls it forward. Compared with the head's own usual gap, learnt while not busy.
+    const double gap = T_new->z() - T2->z();
+    const bool busy = h->since_busy_s <= p.busy_hold_s;
+    h->covered = busy && h->face_gap_mm.initialised && gap < h->face_gap_mm.value - p.busy_cover_mm;
+    if (!busy) h->face_gap_mm.Add(gap, Alpha(p.alpha_v, p.tau_v_s * 10, dt_meas));
+  }
   // V(t+1) = (T(t+1) - T(t)) / Delta, Delta in seconds from the timestamps.
   // V(t+1) = (T(t+1) - T(t)) / Delta'. robust_prediction: |V| bounded, and a relocation by a
   // face detection is not motion, so the V that predicts is kept; V-hat still averages every
@@ -477,7 +491,23 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   if (dt_meas > 0) V_meas = (*T_new - h->T_mm) / dt_meas;
   if (p.robust_prediction) V_meas = ClampNorm(V_meas, p.max_head_speed_mm_s);
   if (!(p.robust_prediction && relocated)) h->V_mm_s = V_meas;
-  h->V_hat_mm_s.Add(V_meas, Alpha(p.alpha_v, p.tau_v_s, dt_meas));
+  if (p.velocity_same_source) {
+    // heed: V-hat's sample spans the positions of one source (face or shape), so the offset
+    // between the two is not taken for motion.
+    HeadState::Placed& same = h->placed[relocated ? 1 : 0];
+    const double t = frame->timestamp_s, span = t - same.t_s;
+    if (same.t_s >= 0 && span > 0 && span <= p.same_source_max_span_s) {
+      Eigen::Vector3d v = (*T_new - same.T_mm) / span;
+      if (p.robust_prediction) v = ClampNorm(v, p.max_head_speed_mm_s);
+      h->V_hat_mm_s.Add(v, Alpha(p.alpha_v, p.tau_v_s, dt_meas));
+    } else if (!h->V_hat_mm_s.initialised) {
+      h->V_hat_mm_s.Add(V_meas, Alpha(p.alpha_v, p.tau_v_s, dt_meas));
+    }
+    same.t_s = t;
+    same.T_mm = *T_new;
+  } else {
+    h->V_hat_mm_s.Add(V_meas, Alpha(p.alpha_v, p.tau_v_s, dt_meas));
+  }
   h->T_mm = *T_new;
   if (p.stop_detector) {  // heed: a stop is told by the last stop_window_s of T (control.h)
     h->recent.Add(frame->timestamp_s, h->T_mm, 2 * p.stop_window_s);
@@ -491,7 +521,29 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
     const bool m = fr && CountInRect(motion_mask, *fr) > p.motion_pixels_min;
     h->m_hat.Add(m ? 1.0 : 0.0, Alpha(p.alpha_m, p.tau_m_s, dt_s));
     if (m) h->since_motion_s = 0.0;
+    if (fr && p.busy_motion) {
+      // busy_motion: motion at the head's depth in the region below it, two frames running.
+      const cv::Rect zone = ClipRect(
+          cv::Rect(fr->x - fr->width, fr->y + fr->height, 3 * fr->width, 3 * fr->height / 2),
+          camera.width_px, camera.height_px);
+      bool busy = false;
+      const double need = p.busy_motion_fraction * zone.area();
+      // A change of the light moves the whole image: the region must move at least three
+      // times as much of itself as the whole frame does.
+      const int in_zone = zone.area() > 0 ? CountInRect(motion_mask, zone) : 0;
+      if (in_zone >= need &&
+          in_zone >= 3.0 * zone.area() * cv::countNonZero(motion_mask) / motion_mask.total()) {
+        EnsureDepth(zone);
+        cv::Mat near = FilterDepth(depth, zone, h->T_mm.z() - p.busy_depth_band_mm,
+                                   h->T_mm.z() + p.busy_depth_band_mm);
+        cv::bitwise_and(near, motion_mask(zone), near);
+        busy = cv::countNonZero(near) >= need;
+      }
+      h->busy_frames = busy ? h->busy_frames + 1 : 0;
+      if (h->busy_frames >= 2) h->since_busy_s = 0.0;
+    }
   }
+  if (p.busy_motion && h->covered) h->since_busy_s = 0.0;  // still held before the face
 }
 
 int Tracker::Impl::Explore(double r) {
@@ -727,7 +779,8 @@ void Tracker::Impl::Control(TrackerOutput* out, int* removed) {
   const HeadState* tracked = nullptr;
   for (const HeadState& h : heads)
     if (sel.tracked_id && h.id == *sel.tracked_id) tracked = &h;
-  if (tracked) out->command = PanTiltCommandFor(camera, rig, p, frame->pantilt, tracked->T_mm);
+  if (tracked)
+    out->command = PanTiltCommandFor(camera, rig, p, frame->pantilt, AimPoint(*tracked, p));
 
   // seed 2.1.3: the offset follows the tracked head (else the first head in the order).
   const HeadState* follow = tracked ? tracked : (heads.empty() ? nullptr : &heads.front());

@@ -181,6 +181,50 @@ struct TrackerParams {
   /// before the person's intent on the suite's walk-ups).
   bool stop_detector = true;
   double stop_window_s = 1.0;
+  /// V-hat's sample is the velocity since the last T placed by the same source of F_rect (a
+  /// face detection, or the shape score / maxRect), not since the previous frame: a face
+  /// places T about 10 mm above where the shape does, so every face try made V jump by about
+  /// 150 mm/s at 15 Hz and back on the next frame, and V-hat of a person standing still
+  /// crossed eta_lat after every try (interest lost and regained, the stop told late). The
+  /// velocity that predicts (V) is as before. A source last used more than
+  /// same_source_max_span_s ago gives no sample (V-hat is kept). Off by default: on the suite it
+  /// cost `dim_ambient` interest F1 (0.80 and 0.88 on seeds 2 and 5 against 0.97 without it; not
+  /// yet understood) for no gain the other switches do not give.
+  bool velocity_same_source = false;
+  double same_source_max_span_s = 0.5;
+  /// The border doubled while the pan/tilt moves (2 b_0) widens S_rect, where the head is
+  /// looked for, not searchRect(T''), over which T(t+1) is averaged: there it took in 66 mm
+  /// more of the neck and shoulders at the head's depth, and T sat about 60 mm lower while the
+  /// unit moved than while it was still (scenes/drink_cup_front.yaml at 1.4 m), so every move
+  /// aimed the camera too low, the next still frame too high, and the tilt hunted (about 3.7
+  /// degrees, 0.5 s a period) until it happened to stop. The still border keeps T where it is.
+  bool moving_border_search_only = true;
+  /// The pan/tilt rule (move when the head leaves the centre band, to centre it) is applied to
+  /// where the tracked head will be in centre_lead_s, T + centre_lead_s V-hat (|V-hat| bounded
+  /// by max_head_speed_mm_s), not where it is: a walker's head otherwise left the band before
+  /// each move and stayed out of it while the unit caught up (`default.yaml`'s walk-up: the
+  /// face 10-14 % of the width off centre for 10 of its 190 followed frames). A head standing
+  /// still (V-hat within eta_lat) is unchanged.
+  bool centre_lead = true;
+  double centre_lead_s = 0.3;
+  /// A head whose person moves their hands below it is busy, not attending the robot: while
+  /// the unit is still, on two successive frames at least busy_motion_fraction of the region
+  /// below faceRect(T) (three head widths wide, 1.5 head heights high, clipped to the image)
+  /// shows motion (M_m) at the head's depth (within busy_depth_band_mm of T_z); the head then
+  /// neither gains nor keeps the interest status for busy_hold_s. A drink is told by the arm
+  /// that raises the glass (0.5-0.7 s into it in the suite, when the arm enters the view),
+  /// where the face is still detected until the glass covers it (about 1 s) and the holder
+  /// kept the status until the glass pulled T forward (0.87 s). The idle sway moves under
+  /// 0.5 % of the region, a rising arm 5-15 %; one frame (a clip change) is not enough.
+  bool busy_motion = true;
+  double busy_motion_fraction = 0.04;
+  double busy_hold_s = 0.5;
+  double busy_depth_band_mm = 500.0;
+  /// A busy head stays busy while something is held before its face: T(t+1) lies more than
+  /// busy_cover_mm nearer than usual relative to T'' (`drinking`: about 21 mm behind the face's
+  /// skin normally, 0-7 mm in front with the glass at the mouth, where the cascade may still
+  /// find the face and the hands are still).
+  double busy_cover_mm = 12.0;
 
   /// The detected face's width measures depth: a face whose width, divided by
   /// face_width_ratio, differs from the expected head box width at the state's depth by more
