@@ -102,8 +102,11 @@ void BM_SkinThreePeople(benchmark::State& state) {
   state.SetLabel(humanoid ? "humanoid" : "stand-in");
 }
 
-// Render + readback of the pair (colour L/R, depth and ids L), people re-uploaded each frame.
-void BM_RenderStereoPair(benchmark::State& state) {
+// Renders the pair (colour L/R, depth and ids L, people re-uploaded each frame) once per
+// iteration from the camera pose X_WL_of(i) of iteration i (0 is the warm-up: shader
+// compilation, static uploads). Arg 0: stand-ins, 1: humanoids.
+template <class CameraPose>
+void RenderPairs(benchmark::State& state, CameraPose X_WL_of) {
   const bool humanoid = state.range(0) == 1 && HaveHumans();
   Scene scene(humanoid);
   StereoHead head;
@@ -111,36 +114,29 @@ void BM_RenderStereoPair(benchmark::State& state) {
   head.PoseWorld(scene.world, 0);
   RenderRequest req;
   req.ground_truth = false;
-  head.RenderPosed(scene.X_WL, req);  // warm-up: shader compile, static uploads
-  for (auto _ : state) benchmark::DoNotOptimize(head.RenderPosed(scene.X_WL, req));
+  head.RenderPosed(X_WL_of(scene, 0), req);
+  int i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(head.RenderPosed(X_WL_of(scene, ++i), req));
   state.counters["pairs_per_s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["tris_per_person"] = scene.triangles;
   state.SetLabel(humanoid ? "humanoid" : "stand-in");
 }
 
+// The pair from the scene's still camera.
+void BM_RenderStereoPair(benchmark::State& state) {
+  RenderPairs(state, [](const Scene& scene, int) { return scene.X_WL; });
+}
+
 // The same pair with the camera panning a little every frame (0.05 deg a frame, back and forth),
 // so that no view starts from the static tail kept from the one before
 // (RendererConfig::reuse_static_tail): a moving head's cost. Arg as BM_RenderStereoPair.
 void BM_RenderStereoPairMovingCamera(benchmark::State& state) {
-  const bool humanoid = state.range(0) == 1 && HaveHumans();
-  Scene scene(humanoid);
-  StereoHead head;
-  scene.SetTime(0, humanoid);
-  head.PoseWorld(scene.world, 0);
-  RenderRequest req;
-  req.ground_truth = false;
-  RigGeometry rig;
-  auto X_WL = [&rig](int i) {
+  const RigGeometry rig;
+  RenderPairs(state, [&rig](const Scene&, int i) {
     const double pan = 0.05 * M_PI / 180 * (i % 40 < 20 ? i % 40 : 40 - i % 40);
     return heed::X_WP(0, 0, rig.base_height_mm, 0) * heed::X_PL(rig, pan, 0.1);
-  };
-  head.RenderPosed(X_WL(0), req);  // warm-up: shader compile, static uploads
-  int i = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(head.RenderPosed(X_WL(++i), req));
-  state.counters["pairs_per_s"] =
-      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-  state.SetLabel(humanoid ? "humanoid" : "stand-in");
+  });
 }
 
 // The same pair with the heads casting shadows (StereoHeadConfig.head_shadows), side by side:
