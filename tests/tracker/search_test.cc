@@ -93,6 +93,26 @@ struct LoopRun {
   std::vector<PanTiltAngles> targets;  // every commanded target that differs from the last one
 };
 
+// The frame of one person (a head with neck and torso, `head_P_mm` in the pan/tilt base frame)
+// as the unit in `state` sees it, in front of a wall at background_z_mm; no face yet
+// (known_faces empty: the caller adds it where it shows). *head_L_mm: the head in the camera's
+// frame.
+StereoFrame PersonFrame(const CameraModel& cam, const RigGeometry& rig, const PanTiltState& state,
+                        const Eigen::Vector3d& head_P_mm, double background_z_mm, double t,
+                        Eigen::Vector3d* head_L_mm) {
+  const Eigen::Isometry3d X_LP = X_PL(rig, state.pan_rad, state.tilt_rad).inverse();
+  testing::Scene scene;
+  scene.background_z_mm = background_z_mm;
+  testing::SceneHead h;
+  h.centre_mm = X_LP * head_P_mm;
+  h.body = true;
+  scene.heads.push_back(h);
+  *head_L_mm = h.centre_mm;
+  StereoFrame f = testing::MakeFrame(cam, scene, t, DepthSource::kDepth, state);
+  f.known_faces = std::vector<KnownFace>{};
+  return f;
+}
+
 LoopRun RunLoop(const TrackerParams& p, const Person& person, double seconds,
                 const PanTiltLimits& limits = PanTiltLimits(), bool faces = true,
                 double pan_probe_s = -1.0, double max_accel_rad_s2 = 0.0) {
@@ -109,18 +129,11 @@ LoopRun RunLoop(const TrackerParams& p, const Person& person, double seconds,
   r.pan_probe_s = pan_probe_s;
   for (int i = 0; i * dt < seconds; ++i) {
     const double t = i * dt;
-    const Eigen::Isometry3d X_LP = X_PL(rig, unit.state.pan_rad, unit.state.tilt_rad).inverse();
-    testing::Scene scene;
-    scene.background_z_mm = 4000;
-    testing::SceneHead h;
-    h.centre_mm = X_LP * person.At(t);
-    h.body = true;
-    scene.heads.push_back(h);
-    StereoFrame f = testing::MakeFrame(cam, scene, t, DepthSource::kDepth, unit.state);
+    Eigen::Vector3d head_L_mm;
+    StereoFrame f = PersonFrame(cam, rig, unit.state, person.At(t), 4000, t, &head_L_mm);
     // The person's face where the head is wholly in the image (faces: false, a disc without a
     // face, as a skin-coloured patch of wall).
-    f.known_faces = std::vector<KnownFace>{};
-    const auto box = FaceRect(cam, h.centre_mm, 140, 168);
+    const auto box = FaceRect(cam, head_L_mm, 140, 168);
     const bool hidden = t >= person.hidden_from_s && t < person.hidden_until_s;
     if (faces && t >= person.faces_from_s && !hidden && box &&
         InsideImage(*box, cam.width_px, cam.height_px))
@@ -143,7 +156,7 @@ LoopRun RunLoop(const TrackerParams& p, const Person& person, double seconds,
     if (r.pan_probe_s >= 0 && t <= r.pan_probe_s) r.pan_at_s = unit.state.pan_rad;
     for (const HeadReport& hr : out.heads) {
       // report_head_centre may be on or off: compare in the camera frame with 250 mm slack.
-      if ((hr.p_LoH_L_mm - h.centre_mm).norm() > 250) continue;
+      if ((hr.p_LoH_L_mm - head_L_mm).norm() > 250) continue;
       if (r.found_s < 0) r.found_s = t;
       if (r.refound_s < 0 && r.first_move_s >= 0 && t > r.first_move_s) r.refound_s = t;
       const double off =
@@ -538,21 +551,14 @@ CentringRun RunCentring(const TrackerParams& p, const Person& person, double fro
   std::optional<PanTiltAngles> last;
   for (int i = 0; i * dt < seconds; ++i) {
     const double t = i * dt;
-    const Eigen::Isometry3d X_LP = X_PL(rig, unit.state.pan_rad, unit.state.tilt_rad).inverse();
-    testing::Scene scene;
-    scene.background_z_mm = 4500;
-    testing::SceneHead h;
-    h.centre_mm = X_LP * person.At(t);
-    h.body = true;
-    scene.heads.push_back(h);
-    StereoFrame f = testing::MakeFrame(cam, scene, t, DepthSource::kDepth, unit.state);
-    f.known_faces = std::vector<KnownFace>{};
-    const auto box = FaceRect(cam, h.centre_mm, 140, 168);
+    Eigen::Vector3d head_L_mm;
+    StereoFrame f = PersonFrame(cam, rig, unit.state, person.At(t), 4500, t, &head_L_mm);
+    const auto box = FaceRect(cam, head_L_mm, 140, 168);
     if (box && InsideImage(*box, cam.width_px, cam.height_px)) f.known_faces->push_back({*box});
     const TrackerOutput out = tracker.Step(f);
     if (t >= from_s) {
       ++frames;
-      const Eigen::Vector2d uv = cam.Project(h.centre_mm);
+      const Eigen::Vector2d uv = cam.Project(head_L_mm);
       if (std::abs(uv.x() - (cam.width_px - 1) / 2.0) <= 0.1 * cam.width_px &&
           std::abs(uv.y() - (cam.height_px - 1) / 2.0) <= 0.1 * cam.height_px)
         ++centred;
