@@ -5,8 +5,8 @@
 // than this one, as each compilation loads the whole of it.
 #pragma once
 
-#include <Eigen/Dense>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
