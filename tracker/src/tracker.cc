@@ -156,8 +156,14 @@ struct Tracker::Impl {
   CameraModel camera;
   cv::Mat grey, right_grey, skin_mask, motion_mask, disparity, depth;
   bool motion_valid = false;
-  bool matched = false;  // D came from our matcher (not supplied)
+  int motion_pixels = -1;  // pixels of motion_mask, counted at the first MotionPixels() of a frame
+  bool matched = false;    // D came from our matcher (not supplied)
   TrackerDebugImages debug;
+
+  int MotionPixels() {
+    if (motion_pixels < 0) motion_pixels = motion_valid ? cv::countNonZero(motion_mask) : 0;
+    return motion_pixels;
+  }
 
   // forgetting_per_second: alpha = 1 - exp(-Delta / tau); else the seed's per-frame alpha.
   double Alpha(double per_frame, double tau_s, double dt_s) const {
@@ -256,6 +262,7 @@ void Tracker::Impl::ComputeChannels(const StereoFrame& f) {
   candidate_done = false;
   // seed 2.1.1: only while the pan/tilt is still, and was still at the previous frame.
   motion_valid = have_prev && !f.pantilt.moving && !prev_pantilt.moving;
+  motion_pixels = -1;
   if (motion_valid)
     ComputeMotionMask(grey, prev_grey, params.motion_threshold_grey, &motion_mask);
   else
@@ -531,8 +538,7 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
       // A change of the light moves the whole image: the region must move at least three
       // times as much of itself as the whole frame does.
       const int in_zone = zone.area() > 0 ? CountInRect(motion_mask, zone) : 0;
-      if (in_zone >= need &&
-          in_zone >= 3.0 * zone.area() * cv::countNonZero(motion_mask) / motion_mask.total()) {
+      if (in_zone >= need && in_zone >= 3.0 * zone.area() * MotionPixels() / motion_mask.total()) {
         EnsureDepth(zone);
         cv::Mat near = FilterDepth(depth, zone, h->T_mm.z() - p.busy_depth_band_mm,
                                    h->T_mm.z() + p.busy_depth_band_mm);
@@ -867,11 +873,11 @@ void Tracker::Impl::Search(TrackerOutput* out, int explored) {
   if (!in_view && search.phase() == HeadSearch::Phase::kLook && !path.Empty()) {
     const HeadState* on_path = nullptr;
     double best = 0.0;
+    const Eigen::Vector3d e = path.At(t);  // where the walker is predicted now
     for (const HeadState& h : heads) {
       if (!h.updated || !h.in_view) continue;
       const Eigen::Vector3d q = X * h.T_mm;
       if (!path.Near(q, t)) continue;
-      const Eigen::Vector3d e = path.At(t);
       const double d = std::hypot(q.x() - e.x(), q.z() - e.z());
       if (!on_path || d < best) {
         on_path = &h;
@@ -915,8 +921,8 @@ void Tracker::Impl::Search(TrackerOutput* out, int explored) {
     search.Follow(angles_for(path.At(t)));
   // Activity: motion in the still view (someone may be walking in), or a new head state being
   // measured; the search stays there.
-  const bool activity = young_in_view || (motion_valid && cv::countNonZero(motion_mask) >=
-                                                              std::max(1, p.search_motion_pixels));
+  const bool activity =
+      young_in_view || (motion_valid && MotionPixels() >= std::max(1, p.search_motion_pixels));
   const bool looking = search.phase() == HeadSearch::Phase::kLook;
   const auto command = search.Step(t, frame->pantilt, camera, in_view, went_to, went_direction,
                                    explored, static_cast<int>(depths.size()), activity);
