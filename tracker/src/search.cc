@@ -113,21 +113,25 @@ void WalkerPath::Fit(Eigen::Vector3d* at_last, Eigen::Vector3d* slope) const {
   *at_last = mp + (samples_.back().t_s - mt) * *slope;
 }
 
-Eigen::Vector3d WalkerPath::Velocity() const {
-  if (samples_.empty()) return Eigen::Vector3d::Zero();
-  Eigen::Vector3d at_last, v;
-  Fit(&at_last, &v);
+void WalkerPath::Line(Eigen::Vector3d* at_last, Eigen::Vector3d* velocity) const {
+  Eigen::Vector3d& v = *velocity;
+  Fit(at_last, &v);
   v.y() = 0.0;
   const double n = v.norm();
   if (n > params_.max_head_speed_mm_s) v *= params_.max_head_speed_mm_s / n;
+}
+
+Eigen::Vector3d WalkerPath::Velocity() const {
+  if (samples_.empty()) return Eigen::Vector3d::Zero();
+  Eigen::Vector3d at_last, v;
+  Line(&at_last, &v);
   return v;
 }
 
 Eigen::Vector3d WalkerPath::At(double t_s) const {
   if (samples_.empty()) return Eigen::Vector3d::Zero();
-  Eigen::Vector3d p, slope;
-  Fit(&p, &slope);
-  const Eigen::Vector3d v = Velocity();  // the slope, horizontal and bounded
+  Eigen::Vector3d p, v;  // v: the slope, horizontal and bounded
+  Line(&p, &v);
   double dt = std::clamp(t_s - samples_.back().t_s, 0.0, params_.search_lookahead_s);
   // Stop where the horizontal range first falls to explore_min_depth_mm:
   // |p_h + s v|^2 = r^2, a s^2 + b s + c = 0 (v is horizontal).
@@ -147,7 +151,9 @@ Eigen::Vector3d WalkerPath::At(double t_s) const {
 
 bool WalkerPath::Near(const Eigen::Vector3d& q, double t_s) const {
   if (samples_.empty() || t_s - samples_.back().t_s > params_.search_memory_s) return false;
-  const Eigen::Vector3d a = At(samples_.back().t_s), v = Velocity();
+  // a: At(the last sample), whose height does not count below.
+  Eigen::Vector3d a, v;
+  Line(&a, &v);
   // The farthest they can have walked on in the direction they walked (the velocity measured
   // over a short window, and on a head leaving the image, is low rather than high).
   const double speed = v.norm();

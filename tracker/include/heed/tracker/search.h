@@ -105,6 +105,8 @@ class WalkerPath {
   };
   // The least-squares line through the samples: its value at the last sample and its slope.
   void Fit(Eigen::Vector3d* at_last, Eigen::Vector3d* slope) const;
+  // Fit's value at the last sample, and its slope made horizontal and bounded (Velocity).
+  void Line(Eigen::Vector3d* at_last, Eigen::Vector3d* velocity) const;
   TrackerParams params_;
   std::deque<Sample> samples_;
   std::optional<double> height_mm_;
