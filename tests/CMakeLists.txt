@@ -7,6 +7,12 @@ if(HEED_TEST_PCH)
                                               Eigen3::Eigen)
   target_precompile_headers(heed_test_pch PRIVATE pch/test_pch.h)
 endif()
+# The source tree's path for the tests (tests/support/source_tree.h), compiled once: the test
+# files' command lines carry no absolute path, so other checkouts hit ccache on them.
+add_library(heed_test_support STATIC support/source_tree.cc)
+target_include_directories(heed_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(heed_test_support PRIVATE HEED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 function(heed_use_test_pch target)
   if(HEED_TEST_PCH)
     target_precompile_headers(${target} REUSE_FROM heed_test_pch)
@@ -30,10 +36,9 @@ function(heed_add_tests module)
       set(cost 10)  # 9 scenario runs of 5 frames, through the heed binary
     endif()
     add_executable(${target} ${source})
-    target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gmock GTest::gtest_main)
+    target_link_libraries(${target} PRIVATE ${ARGN} heed_test_support GTest::gtest GTest::gmock
+                                            GTest::gtest_main)
     heed_use_test_pch(${target})
-    target_compile_definitions(${target} PRIVATE
-        HEED_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HEED_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
     gtest_discover_tests(${target} TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60
                          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
                          PROPERTIES ENVIRONMENT "LP_NUM_THREADS=0;MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-cache"

@@ -19,6 +19,7 @@
 #include "heed/app/run_summary.h"
 #include "heed/app/synthetic_sequence.h"
 #include "heed/io/session.h"
+#include "source_tree.h"
 #include "temp_files.h"
 
 namespace heed::app {
@@ -58,7 +59,7 @@ TEST(AppTest, ParseShard) {
 
 TEST(AppTest, ShardsPartitionTheScenarios) {
   BatchOptions o;
-  o.paths = {HEED_SOURCE_DIR "/scenes"};
+  o.paths = {heed::test::SourceDir() + "/scenes"};
   const std::vector<std::string> all = ListScenarios(o);
   ASSERT_GE(all.size(), 12u);
   std::multiset<std::string> seen;

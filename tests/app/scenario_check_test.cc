@@ -12,6 +12,7 @@
 #include "heed/app/progress.h"
 #include "heed/app/scenario_check.h"
 #include "heed/app/suggest.h"
+#include "source_tree.h"
 #include "temp_files.h"
 
 namespace heed::app {
@@ -88,8 +89,7 @@ TEST(ScenarioCheckTest, BadScenarioNamesFileLineAndKeyAndDrawsNothing) {
 
 // A tracker: value a run refuses (max_heads: 1e300 once became INT_MIN) is refused by check too.
 TEST(ScenarioCheckTest, TrackerOverridesAreConvertedNamingFileLineAndKey) {
-  const std::string path =
-      std::string(HEED_SOURCE_DIR) + "/tests/data/repro/scenario-ub-maxheads.yaml";
+  const std::string path = heed::test::TestDataDir() + "/repro/scenario-ub-maxheads.yaml";
   EXPECT_THAT([&] { CheckScenario(path, ""); },
               ::testing::ThrowsMessage<std::invalid_argument>(
                   HasSubstr("scenario-ub-maxheads.yaml:1:22: tracker.max_heads: expected an "

@@ -3,7 +3,6 @@ file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
 foreach(source ${sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_compile_definitions(${name} PRIVATE HEED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(${name} PRIVATE benchmark::benchmark)
   # Each benchmark names the heed libraries it needs in tests/bench/libs/<name>.cmake.
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.libs)

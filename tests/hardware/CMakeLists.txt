@@ -13,12 +13,11 @@ foreach(source ${sources})
   set(target hardware_${name})
   add_executable(${target} ${source})
   target_link_libraries(${target} PRIVATE heed_hardware opencv_videoio opencv_imgcodecs
-                                          GTest::gtest GTest::gmock GTest::gtest_main)
+                                          heed_test_support GTest::gtest GTest::gmock
+                                          GTest::gtest_main)
   heed_use_test_pch(${target})
   # Tests may use the library's internal headers (message texts).
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/hardware/src)
-  target_compile_definitions(${target} PRIVATE
-      HEED_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HEED_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   if(name MATCHES "_umockdev_test$")
     target_link_libraries(${target} PRIVATE PkgConfig::HEED_HW_TEST_UMOCKDEV
                                             PkgConfig::HEED_HW_TEST_USB)

@@ -12,6 +12,7 @@
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
+#include "source_tree.h"
 
 namespace heed::hw {
 namespace {
@@ -252,7 +253,7 @@ TEST(OpenCvStereoCalibration, ErrorsNameFileAndKey) {
 // Found by fuzzing cv::FileStorage: each crashed, hung, allocated 80 GB or threw an exception
 // heed reported as an internal error. Read without it, each is a message naming file and line.
 TEST(OpenCvStereoCalibration, DamagedFilesAreClearErrors) {
-  const std::string dir = std::string(HEED_TEST_DATA_DIR) + "/repro/";
+  const std::string dir = heed::test::SourceDir() + "/tests/hardware/data/repro/";
   const std::pair<const char*, const char*> cases[] = {
       {"stereo-opencv-xml-segv.xml", "stereo-opencv-xml-segv.xml:1: not valid XML"},
       {"stereo-opencv-yaml-hang-1.yml",
@@ -277,7 +278,7 @@ TEST(OpenCvStereoCalibration, DamagedFilesAreClearErrors) {
 
 // The same damaged files without their NUL bytes reach the YAML parser: still clear errors.
 TEST(OpenCvStereoCalibration, DamagedFilesWithoutNulAreClearErrorsToo) {
-  const std::string dir = std::string(HEED_TEST_DATA_DIR) + "/repro/";
+  const std::string dir = heed::test::SourceDir() + "/tests/hardware/data/repro/";
   for (const char* file : {"stereo-opencv-yaml-hang-1.yml", "stereo-opencv-yaml-hang-2.yml",
                            "stereo-yaml-length-error.yml"}) {
     std::ifstream in(dir + file, std::ios::binary);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "heed/hardware/stereo_calibration.h"
+#include "source_tree.h"
 
 namespace heed::hw {
 namespace {
@@ -14,7 +15,7 @@ namespace {
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 
-const std::string kData = HEED_TEST_DATA_DIR;
+const std::string kData = heed::test::SourceDir() + "/tests/hardware/data";
 
 std::string Read(const std::string& path) {
   std::ifstream in(path);

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "heed/io/json.h"
+#include "source_tree.h"
 
 namespace heed::io {
 namespace {
@@ -356,9 +357,9 @@ TEST_F(SessionTest, GroundTruthMagnitudesAreCheckedAtOpen) {
     SessionWriter w(dir_.string(), info);
     for (int i = 0; i < 12; ++i) w.Append(MakeFrame(i / 15.0, 10 * i));
   }
-  fs::copy_file(
-      fs::path(HEED_TEST_DATA_DIR) / "repro" / "session-late-error-gt-1e308.ground_truth.jsonl",
-      dir_ / "ground_truth.jsonl");
+  fs::copy_file(fs::path(heed::test::TestDataDir()) / "repro" /
+                    "session-late-error-gt-1e308.ground_truth.jsonl",
+                dir_ / "ground_truth.jsonl");
   EXPECT_THAT(
       OpenError(dir_),
       HasSubstr("ground_truth.jsonl:8: pan_true_rad: expected an angle within [-2 pi, 2 pi] "

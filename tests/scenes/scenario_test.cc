@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "heed/tracker/params_fields.h"
+#include "source_tree.h"
 
 namespace heed::scenes {
 namespace {
@@ -188,7 +189,7 @@ expect:
 // quoted INT_MIN), a negative face_seed wrapped, and negative sizes failed only in the simulator.
 std::string ErrorOfFile(const std::string& name) {
   try {
-    LoadScenario(std::string(HEED_TEST_DATA_DIR) + "/repro/" + name);
+    LoadScenario(heed::test::TestDataDir() + "/repro/" + name);
   } catch (const std::invalid_argument& e) {
     return e.what();
   }
@@ -219,8 +220,7 @@ TEST(ScenarioTest, IntegersAreWholeAndInRangeQuotingTheFile) {
 // tracker: values are text until the tracker's field list converts them, through the same checked
 // conversion: 1e300 for an int field was cast to INT_MIN.
 TEST(ScenarioTest, TrackerIntegersAreCheckedNamingFileLineAndKey) {
-  const Scenario s =
-      LoadScenario(std::string(HEED_TEST_DATA_DIR) + "/repro/scenario-ub-maxheads.yaml");
+  const Scenario s = LoadScenario(heed::test::TestDataDir() + "/repro/scenario-ub-maxheads.yaml");
   try {
     MakeTrackerParams(s.tracker_params);
     ADD_FAILURE() << "max_heads: 1e300 accepted";
@@ -358,7 +358,8 @@ TEST(ScenarioTest, LeaveRemovesThePersonOnArrival) {
 
 TEST(ScenarioTest, EveryShippedScenarioParses) {
   int count = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(HEED_SOURCE_DIR "/scenes")) {
+  for (const auto& entry :
+       std::filesystem::directory_iterator(heed::test::SourceDir() + "/scenes")) {
     if (entry.path().extension() != ".yaml") continue;
     SCOPED_TRACE(entry.path().string());
     EXPECT_NO_THROW(LoadScenario(entry.path().string()));

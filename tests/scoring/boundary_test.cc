@@ -10,6 +10,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include "source_tree.h"
 
 namespace {
 
@@ -17,7 +18,8 @@ namespace fs = std::filesystem;
 
 std::vector<fs::path> ScoringSources() {
   std::vector<fs::path> files;
-  for (const auto& e : fs::recursive_directory_iterator(fs::path(HEED_SOURCE_DIR) / "scoring")) {
+  for (const auto& e :
+       fs::recursive_directory_iterator(fs::path(heed::test::SourceDir()) / "scoring")) {
     const std::string ext = e.path().extension().string();
     if (e.is_regular_file() && (ext == ".h" || ext == ".cc")) files.push_back(e.path());
   }
@@ -60,7 +62,7 @@ TEST(ScoringBoundary, ScoringIncludesOnlyEigenJsonAndStd) {
 }
 
 TEST(ScoringBoundary, ScoringLinksOnlyEigenAndJson) {
-  std::ifstream in(fs::path(HEED_SOURCE_DIR) / "scoring" / "CMakeLists.txt");
+  std::ifstream in(fs::path(heed::test::SourceDir()) / "scoring" / "CMakeLists.txt");
   std::string text, line;
   while (std::getline(in, line)) {
     if (line.find("target_link_libraries") != std::string::npos) text += line + "\n";

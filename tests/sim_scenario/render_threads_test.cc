@@ -11,6 +11,7 @@
 #include "heed/scenes/scenario.h"
 #include "heed/sim/scenario_world.h"
 #include "heed/tracker/tracker.h"
+#include "source_tree.h"
 
 namespace heed::sim {
 namespace {
@@ -82,7 +83,7 @@ void ExpectSame(const Played& one, const Played& two, const std::string& mode) {
 
 TEST(RenderThreadsTest, TwoThreadsGiveTheBytesOfOneInEveryMode) {
   scenes::Scenario s =
-      scenes::LoadScenario(std::string(HEED_SOURCE_DIR) + "/scenes/two_people_one_interested.yaml");
+      scenes::LoadScenario(heed::test::SourceDir() + "/scenes/two_people_one_interested.yaml");
   s.seed = 2;
   s.shadows = true;
   s.rig.noise_sigma = 2.0;
@@ -108,7 +109,7 @@ TEST(RenderThreadsTest, TwoThreadsGiveTheBytesOfOneInEveryMode) {
 TEST(RenderThreadsTest, TwoThreadsGiveTheBytesOfOneInOtherScenes) {
   for (const std::string name : {"drinking", "fast_walker", "group_face_turn"}) {
     const scenes::Scenario s =
-        scenes::LoadScenario(std::string(HEED_SOURCE_DIR) + "/scenes/" + name + ".yaml");
+        scenes::LoadScenario(heed::test::SourceDir() + "/scenes/" + name + ".yaml");
     const Played one = Play(s, 1, 20);
     const Played two = Play(s, 2, 20);
     ASSERT_EQ(one.left.size(), 20u) << name;
@@ -121,7 +122,7 @@ TEST(RenderThreadsTest, TwoThreadsGiveTheBytesOfOneInOtherScenes) {
 // rendered again at the true pose, and the bytes stay those of one thread.
 TEST(RenderThreadsTest, AFrameRenderedAheadIsRenderedAgainWhenTheHeadsMotionChanged) {
   scenes::Scenario s =
-      scenes::LoadScenario(std::string(HEED_SOURCE_DIR) + "/scenes/two_people_one_interested.yaml");
+      scenes::LoadScenario(heed::test::SourceDir() + "/scenes/two_people_one_interested.yaml");
   s.seed = 3;
   s.rig.noise_sigma = 2.0;
   s.rig.auto_exposure = true;

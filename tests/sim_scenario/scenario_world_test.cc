@@ -10,6 +10,7 @@
 
 #include "heed/scenes/scenario.h"
 #include "heed/sim/humans/humanoid.h"
+#include "source_tree.h"
 
 namespace heed::sim {
 namespace {
@@ -100,8 +101,7 @@ TEST(ScenarioWorldTest, CameraPlaysTheScenarioFrameByFrame) {
 // it). Such a person is simply not visible. A file can no longer say so (people and props stay
 // inside the room), so the scenario is changed after parsing.
 TEST(ScenarioWorldTest, PersonFarToTheSideIsNotVisible) {
-  const std::string repro =
-      std::string(HEED_TEST_DATA_DIR) + "/repro/scenario-ub-sim-far-person.yaml";
+  const std::string repro = heed::test::TestDataDir() + "/repro/scenario-ub-sim-far-person.yaml";
   try {
     scenes::LoadScenario(repro);
     FAIL() << "a person 10^15 m away was accepted";

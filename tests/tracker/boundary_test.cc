@@ -11,6 +11,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include "source_tree.h"
 
 namespace {
 
@@ -18,7 +19,7 @@ namespace fs = std::filesystem;
 
 std::vector<fs::path> SourcesOf(const std::string& module) {
   std::vector<fs::path> files;
-  const fs::path root = fs::path(HEED_SOURCE_DIR) / module;
+  const fs::path root = fs::path(heed::test::SourceDir()) / module;
   for (const auto& e : fs::recursive_directory_iterator(root)) {
     const std::string ext = e.path().extension().string();
     if (e.is_regular_file() && (ext == ".h" || ext == ".cc" || ext == ".hpp" || ext == ".cpp"))
@@ -64,7 +65,7 @@ std::vector<Include> IncludesOf(const fs::path& file) {
 
 // The link lines of a module's CMakeLists.txt (comments may name what is forbidden).
 std::string LinkLinesOf(const std::string& module) {
-  std::ifstream in(fs::path(HEED_SOURCE_DIR) / module / "CMakeLists.txt");
+  std::ifstream in(fs::path(heed::test::SourceDir()) / module / "CMakeLists.txt");
   std::string text, line;
   while (std::getline(in, line))
     if (line.find("target_link_libraries") != std::string::npos) text += line + "\n";

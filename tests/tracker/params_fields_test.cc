@@ -8,6 +8,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include "source_tree.h"
 
 namespace heed {
 namespace {
@@ -101,7 +102,7 @@ TEST(TrackerParamFields, PrintedValuesRoundTrip) {
 
 // Every field declared in params.h is in the list, once, with its kind: it cannot fall behind.
 TEST(TrackerParamFields, CoversEveryFieldOfParamsHeader) {
-  std::ifstream header(HEED_SOURCE_DIR "/tracker/include/heed/tracker/params.h");
+  std::ifstream header(heed::test::SourceDir() + "/tracker/include/heed/tracker/params.h");
   ASSERT_TRUE(header.good());
   const std::regex field(R"(^\s+(int|double|bool|std::string|TrackerProfile)\s+([a-z_0-9]+)\s*=)");
   const auto& fields = TrackerParamFields();
