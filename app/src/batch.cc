@@ -97,14 +97,6 @@ pid_t Spawn(const std::string& binary, const Job& job, const std::string& mode, 
   return pid;
 }
 
-std::string Cell(const nlohmann::json& m, const char* path, int decimals) {
-  const auto v = scoring::MetricAt(m, path);
-  if (!v) return "-";
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.*f", decimals, *v);
-  return buf;
-}
-
 std::string Verdict(int code) {
   return code == 0 ? "pass" : code == 1 ? "FAIL" : code == 2 ? "bad input" : "error";
 }
@@ -118,15 +110,16 @@ std::string SummaryMarkdown(const std::vector<BatchRow>& rows) {
         "latency s | centred | x realtime |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const BatchRow& r : rows) {
     md << "| " << fs::path(r.scenario).stem().string() << " | " << (r.seed.empty() ? "-" : r.seed)
-       << " | " << Verdict(r.exit_code) << " | " << Cell(r.metrics, "tracking.clear.mota", 3)
-       << " | " << Cell(r.metrics, "tracking.identity.idf1", 3) << " | "
-       << Cell(r.metrics, "tracking.hota.hota", 3) << " | "
-       << Cell(r.metrics, "tracking_3d.clear.mota", 3) << " | "
-       << Cell(r.metrics, "tracking_3d.identity.idf1", 3) << " | "
-       << Cell(r.metrics, "interest.f1", 3) << " | "
-       << Cell(r.metrics, "interest.mean_latency_s", 2) << " | "
-       << Cell(r.metrics, "centring.centred_fraction", 2) << " | "
-       << Cell(r.metrics, "timing.realtime_factor", 1) << " |\n";
+       << " | " << Verdict(r.exit_code) << " | "
+       << scoring::MetricCell(r.metrics, "tracking.clear.mota", 3) << " | "
+       << scoring::MetricCell(r.metrics, "tracking.identity.idf1", 3) << " | "
+       << scoring::MetricCell(r.metrics, "tracking.hota.hota", 3) << " | "
+       << scoring::MetricCell(r.metrics, "tracking_3d.clear.mota", 3) << " | "
+       << scoring::MetricCell(r.metrics, "tracking_3d.identity.idf1", 3) << " | "
+       << scoring::MetricCell(r.metrics, "interest.f1", 3) << " | "
+       << scoring::MetricCell(r.metrics, "interest.mean_latency_s", 2) << " | "
+       << scoring::MetricCell(r.metrics, "centring.centred_fraction", 2) << " | "
+       << scoring::MetricCell(r.metrics, "timing.realtime_factor", 1) << " |\n";
   }
   return md.str();
 }
@@ -160,8 +153,9 @@ std::string CompareMarkdown(const std::vector<BatchRow>& rows) {
     md << "| result | " << (seed ? Verdict(seed->exit_code) : "-") << " | "
        << (heed ? Verdict(heed->exit_code) : "-") << " |\n";
     for (const auto& m : kMetrics) {
-      md << "| " << m.label << " | " << (seed ? Cell(seed->metrics, m.path, m.decimals) : "-")
-         << " | " << (heed ? Cell(heed->metrics, m.path, m.decimals) : "-") << " |\n";
+      md << "| " << m.label << " | "
+         << (seed ? scoring::MetricCell(seed->metrics, m.path, m.decimals) : "-") << " | "
+         << (heed ? scoring::MetricCell(heed->metrics, m.path, m.decimals) : "-") << " |\n";
     }
     md << "\n";
   }

@@ -29,11 +29,6 @@ constexpr Column kColumns[] = {{"3D IDF1", "tracking_3d.identity.idf1", 3},
                                {"2D IDF1", "tracking.identity.idf1", 3},
                                {"x realtime", "timing.realtime_factor", 1}};
 
-std::string Cell(const nlohmann::json& m, const char* path, int decimals) {
-  const auto v = scoring::MetricAt(m, path);
-  return v ? scoring::FormatFixed(*v, decimals) : "-";
-}
-
 }  // namespace
 
 std::string RelativeLink(const std::string& to, const std::string& from) {
@@ -74,7 +69,8 @@ void WriteSummaryHtml(const std::vector<BatchRow>& rows, const std::string& out_
                                : r.exit_code == 2 ? "bad input"
                                                   : "error";
     row.push_back(result);
-    for (const Column& col : kColumns) row.push_back(Cell(r.metrics, col.path, col.decimals));
+    for (const Column& col : kColumns)
+      row.push_back(scoring::MetricCell(r.metrics, col.path, col.decimals));
     const fs::path report = fs::path(r.out_dir) / "report.html";
     row.push_back(r.metrics.is_null() ? "" : RelativeLink(report.string(), out_dir));
     std::vector<std::string> classes(row.size());

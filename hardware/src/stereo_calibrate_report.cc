@@ -55,7 +55,7 @@ void WritePng(const std::string& path, const cv::Mat& image) {
   if (!ok) throw std::invalid_argument(path + ": cannot write the image");
 }
 
-cv::Mat ToBgr(const cv::Mat& image) {
+cv::Mat BgrForReport(const cv::Mat& image) {
   if (image.channels() == 3) return image;
   cv::Mat bgr;
   cv::cvtColor(image, bgr, image.channels() == 4 ? cv::COLOR_BGRA2BGR : cv::COLOR_GRAY2BGR);
@@ -86,7 +86,7 @@ void WriteCalibrationReport(const StereoCalibrateResult& result,
                                   e.right_name + " were not given");
     coverage.Offer(e.left_corners, board.inner_corners);
     cv::Mat l, r;
-    rectifier.Rectify(ToBgr(p->left), ToBgr(p->right), &l, &r);
+    rectifier.Rectify(BgrForReport(p->left), BgrForReport(p->right), &l, &r);
     cv::Mat both;
     cv::hconcat(l, r, both);
     for (int y = 10; y < both.rows; y += 20)
@@ -98,7 +98,7 @@ void WriteCalibrationReport(const StereoCalibrateResult& result,
   }
   // Coverage: the cells the boards of the used pairs reached, over the first left image.
   if (!pairs.empty()) {
-    cv::Mat base = ToBgr(pairs.front().left).clone();
+    cv::Mat base = BgrForReport(pairs.front().left).clone();
     cv::Mat tint(base.size(), CV_8UC3, cv::Scalar(0, 160, 0));
     cv::Mat blended;
     cv::addWeighted(base, 0.6, tint, 0.4, 0, blended);

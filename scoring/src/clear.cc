@@ -7,14 +7,14 @@
 
 #include "heed/scoring/assignment.h"
 #include "id_index.h"
+#include "numeric.h"
 
 namespace heed::scoring {
 namespace {
 
-constexpr double kEps = std::numeric_limits<double>::epsilon();
+using internal::kEps;
+using internal::Ratio;
 constexpr double kContinueBonus = 1000.0;  // TrackEval: prefer last frame's pairs
-
-double Ratio(double num, double den) { return num / std::max(1.0, den); }
 
 // TrackEval CLEAR._compute_final_fields.
 void ComputeFinalFields(ClearResult* r) {

@@ -6,11 +6,12 @@
 
 #include "heed/scoring/assignment.h"
 #include "id_index.h"
+#include "numeric.h"
 
 namespace heed::scoring {
 namespace {
 
-constexpr double kEps = std::numeric_limits<double>::epsilon();
+using internal::kEps;
 constexpr int kNumAlphas = 19;
 
 double Mean(const std::vector<double>& v) {

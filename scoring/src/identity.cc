@@ -6,13 +6,14 @@
 
 #include "heed/scoring/assignment.h"
 #include "id_index.h"
+#include "numeric.h"
 
 namespace heed::scoring {
 namespace {
 
 constexpr double kForbidden = 1e10;  // TrackEval's cost for impossible pairings
 
-double Ratio(double num, double den) { return num / std::max(1.0, den); }
+using internal::Ratio;
 
 }  // namespace
 

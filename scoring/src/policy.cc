@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "heed/scoring/json.h"
+#include "heed/scoring/report.h"
 
 namespace heed::scoring {
 
@@ -32,6 +33,12 @@ std::optional<double> MetricAt(const nlohmann::json& metrics, const std::string&
   if (node->is_boolean()) return node->get<bool>() ? 1.0 : 0.0;
   if (!node->is_number()) return std::nullopt;
   return node->get<double>();
+}
+
+std::string MetricCell(const nlohmann::json& metrics, const std::string& dotted_path,
+                       int decimals) {
+  const std::optional<double> v = MetricAt(metrics, dotted_path);
+  return v ? FormatFixed(*v, decimals) : "-";
 }
 
 namespace {

@@ -7,10 +7,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "numeric.h"
+
 namespace heed::scoring {
 namespace {
 
-constexpr double kEps = std::numeric_limits<double>::epsilon();
+using internal::kEps;
 
 void CheckUniqueIds(const std::vector<int>& ids, const char* what, size_t frame) {
   std::set<int> seen;

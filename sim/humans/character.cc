@@ -20,6 +20,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "text.h"
+
 namespace heed::sim {
 namespace {
 
@@ -28,10 +30,7 @@ using Quat = Eigen::Quaterniond;
 using Affine = Eigen::Affine3d;
 using Mat34f = Eigen::Matrix<float, 3, 4>;
 
-std::string Lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
+using internal::Lower;
 bool Has(const std::string& s, const char* part) { return s.find(part) != std::string::npos; }
 bool EndsWith(const std::string& s, const std::string& e) {
   return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
@@ -45,11 +44,7 @@ bool IsLeft(const std::string& n) {
          n.rfind("l_", 0) == 0;
 }
 
-std::string Num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
+using internal::Num;
 
 Affine ToEigen(const aiMatrix4x4& m) {
   Eigen::Matrix4d e;

@@ -12,6 +12,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "text.h"
+
 namespace heed::sim {
 namespace {
 
@@ -19,11 +21,7 @@ namespace {
   throw std::invalid_argument("FaceParams." + field + ": " + what);
 }
 
-std::string Num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
+using internal::Num;
 
 // Uniform in [lo, hi) from the raw mt19937 output (its sequence is fixed by the standard, unlike
 // std::uniform_real_distribution's mapping), so textures are the same on every library.

@@ -20,6 +20,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "text.h"
+
 namespace heed::sim {
 namespace {
 
@@ -753,20 +755,13 @@ std::string Base64(const std::vector<std::uint8_t>& in) {
   return out;
 }
 
-std::string Lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
+using internal::Lower;
 
 void Check(bool ok, const std::string& field, const std::string& what) {
   if (!ok) throw std::invalid_argument("HumanoidParams." + field + ": " + what);
 }
 
-std::string Num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
+using internal::Num;
 
 void CheckColour(const Eigen::Vector3f& c, const std::string& field) {
   for (int i = 0; i < 3; ++i) {

@@ -8,7 +8,7 @@
 namespace heed::sim {
 
 namespace {
-[[noreturn]] void Fail(const char* field, double value, const char* expected) {
+[[noreturn]] void FailPanTiltConfig(const char* field, double value, const char* expected) {
   std::ostringstream os;
   os << "SimulatedPanTiltConfig." << field << " = " << value << ": expected " << expected;
   throw std::invalid_argument(os.str());
@@ -19,25 +19,28 @@ bool Finite(double v) { return std::isfinite(v); }
 void SimulatedPanTiltConfig::Validate() const {
   const PanTiltLimits& l = limits;
   if (!Finite(l.pan_min_rad) || l.pan_min_rad < -M_PI)
-    Fail("limits.pan_min_rad", l.pan_min_rad, ">= -pi");
+    FailPanTiltConfig("limits.pan_min_rad", l.pan_min_rad, ">= -pi");
   if (!Finite(l.pan_max_rad) || l.pan_max_rad > M_PI || !(l.pan_max_rad > l.pan_min_rad))
-    Fail("limits.pan_max_rad", l.pan_max_rad, "> pan_min_rad and <= pi");
+    FailPanTiltConfig("limits.pan_max_rad", l.pan_max_rad, "> pan_min_rad and <= pi");
   if (!Finite(l.tilt_min_rad) || l.tilt_min_rad < -M_PI / 2)
-    Fail("limits.tilt_min_rad", l.tilt_min_rad, ">= -pi/2");
+    FailPanTiltConfig("limits.tilt_min_rad", l.tilt_min_rad, ">= -pi/2");
   if (!Finite(l.tilt_max_rad) || l.tilt_max_rad > M_PI / 2 || !(l.tilt_max_rad > l.tilt_min_rad))
-    Fail("limits.tilt_max_rad", l.tilt_max_rad, "> tilt_min_rad and <= pi/2");
+    FailPanTiltConfig("limits.tilt_max_rad", l.tilt_max_rad, "> tilt_min_rad and <= pi/2");
   if (!(l.max_speed_rad_s > 0) || l.max_speed_rad_s > 20)
-    Fail("limits.max_speed_rad_s", l.max_speed_rad_s, "0 < speed <= 20 rad/s");
+    FailPanTiltConfig("limits.max_speed_rad_s", l.max_speed_rad_s, "0 < speed <= 20 rad/s");
   if (!(max_accel_rad_s2 > 0) || max_accel_rad_s2 > 1000)
-    Fail("max_accel_rad_s2", max_accel_rad_s2, "0 < acceleration <= 1000 rad/s^2");
-  if (!(latency_s >= 0) || latency_s > 2) Fail("latency_s", latency_s, "0..2 s");
-  if (!(step_rad >= 0) || step_rad > 0.1) Fail("step_rad", step_rad, "0..0.1 rad (0 = continuous)");
+    FailPanTiltConfig("max_accel_rad_s2", max_accel_rad_s2, "0 < acceleration <= 1000 rad/s^2");
+  if (!(latency_s >= 0) || latency_s > 2) FailPanTiltConfig("latency_s", latency_s, "0..2 s");
+  if (!(step_rad >= 0) || step_rad > 0.1)
+    FailPanTiltConfig("step_rad", step_rad, "0..0.1 rad (0 = continuous)");
   if (!(initial_pan_rad >= l.pan_min_rad && initial_pan_rad <= l.pan_max_rad))
-    Fail("initial_pan_rad", initial_pan_rad, "within limits.pan_min_rad..pan_max_rad");
+    FailPanTiltConfig("initial_pan_rad", initial_pan_rad, "within limits.pan_min_rad..pan_max_rad");
   if (!(initial_tilt_rad >= l.tilt_min_rad && initial_tilt_rad <= l.tilt_max_rad))
-    Fail("initial_tilt_rad", initial_tilt_rad, "within limits.tilt_min_rad..tilt_max_rad");
-  if (!Finite(initial_time_s)) Fail("initial_time_s", initial_time_s, "a finite time");
-  if (!(sim_step_s >= 1e-5 && sim_step_s <= 0.01)) Fail("sim_step_s", sim_step_s, "1e-5..0.01 s");
+    FailPanTiltConfig("initial_tilt_rad", initial_tilt_rad,
+                      "within limits.tilt_min_rad..tilt_max_rad");
+  if (!Finite(initial_time_s)) FailPanTiltConfig("initial_time_s", initial_time_s, "a finite time");
+  if (!(sim_step_s >= 1e-5 && sim_step_s <= 0.01))
+    FailPanTiltConfig("sim_step_s", sim_step_s, "1e-5..0.01 s");
 }
 
 SimulatedPanTilt::SimulatedPanTilt(const SimulatedPanTiltConfig& config) : config_(config) {

@@ -10,7 +10,7 @@
 namespace heed::sim {
 
 namespace {
-[[noreturn]] void Fail(const char* field, double value, const char* expected) {
+[[noreturn]] void FailSensorConfig(const char* field, double value, const char* expected) {
   std::ostringstream os;
   os << "SensorConfig." << field << " = " << value << ": expected " << expected;
   throw std::invalid_argument(os.str());
@@ -19,24 +19,25 @@ namespace {
 
 void SensorConfig::Validate() const {
   auto_exposure.Validate();
-  if (!(exposure > 0 && exposure <= 100)) Fail("exposure", exposure, "0 < exposure <= 100");
-  if (!(gain_db >= -20 && gain_db <= 40)) Fail("gain_db", gain_db, "-20..40 dB");
+  if (!(exposure > 0 && exposure <= 100))
+    FailSensorConfig("exposure", exposure, "0 < exposure <= 100");
+  if (!(gain_db >= -20 && gain_db <= 40)) FailSensorConfig("gain_db", gain_db, "-20..40 dB");
   if (!(noise_sigma >= 0 && noise_sigma <= 100))
-    Fail("noise_sigma", noise_sigma, "0..100 grey levels");
-  if (!(std::fabs(k1) <= 1.0)) Fail("k1", k1, "|k1| <= 1");
-  if (!(std::fabs(k2) <= 1.0)) Fail("k2", k2, "|k2| <= 1");
+    FailSensorConfig("noise_sigma", noise_sigma, "0..100 grey levels");
+  if (!(std::fabs(k1) <= 1.0)) FailSensorConfig("k1", k1, "|k1| <= 1");
+  if (!(std::fabs(k2) <= 1.0)) FailSensorConfig("k2", k2, "|k2| <= 1");
 }
 
 void AutoExposureConfig::Validate() const {
   if (!(target_grey > 0 && target_grey < 255))
-    Fail("auto_exposure.target_grey", target_grey, "0 < target_grey < 255");
-  if (!(speed > 0 && speed <= 1)) Fail("auto_exposure.speed", speed, "0 < speed <= 1");
+    FailSensorConfig("auto_exposure.target_grey", target_grey, "0 < target_grey < 255");
+  if (!(speed > 0 && speed <= 1)) FailSensorConfig("auto_exposure.speed", speed, "0 < speed <= 1");
   if (!(min_exposure > 0 && min_exposure <= 1))
-    Fail("auto_exposure.min_exposure", min_exposure, "0 < min_exposure <= 1");
+    FailSensorConfig("auto_exposure.min_exposure", min_exposure, "0 < min_exposure <= 1");
   if (!(max_exposure >= 1 && max_exposure <= 100))
-    Fail("auto_exposure.max_exposure", max_exposure, "1..100");
+    FailSensorConfig("auto_exposure.max_exposure", max_exposure, "1..100");
   if (!(max_gain_db >= 0 && max_gain_db <= 40))
-    Fail("auto_exposure.max_gain_db", max_gain_db, "0..40 dB");
+    FailSensorConfig("auto_exposure.max_gain_db", max_gain_db, "0..40 dB");
 }
 
 AutoExposure::AutoExposure(const AutoExposureConfig& config) : config_(config) {

@@ -53,6 +53,10 @@ std::optional<double> Median(std::vector<double> values);
 /// read as 0 or 1; empty when absent or not a number.
 std::optional<double> MetricAt(const nlohmann::json& metrics, const std::string& dotted_path);
 
+/// MetricAt as fixed-point text with `decimals` (FormatFixed, report.h), or "-" when absent: a
+/// table's cell.
+std::string MetricCell(const nlohmann::json& metrics, const std::string& dotted_path, int decimals);
+
 /// The median over runs of every number in their metrics objects, key by key (arrays element
 /// by element when all runs have the same length). A number is the Median of the runs that have
 /// it (a null, or a key a run lacks, is left out); null when no run has it. Strings, booleans
