@@ -53,6 +53,14 @@ if(HEED_USE_LLD)
   endif()
 endif()
 
+# A unity build compiles each library's sources in batches of 8 (CMake's UNITY_BUILD): the
+# OpenCV, Eigen and nlohmann-json headers are parsed once a batch instead of once a file, about a
+# third of the CPU time of a build from scratch (the tracker library: 15.7 against 47.6 CPU s).
+# tools/dev.sh turns it on for its builds; off, each file compiles alone (incremental builds
+# recompile one file, and a missing #include shows).
+option(HEED_UNITY_BUILD "Compile each target's sources in batches (CMake UNITY_BUILD)" OFF)
+set(CMAKE_UNITY_BUILD ${HEED_UNITY_BUILD})
+
 add_compile_options(-Wall -Wextra)
 if(HEED_WERROR)
   add_compile_options(-Werror)

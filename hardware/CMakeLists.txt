@@ -8,6 +8,10 @@ find_package(yaml-cpp REQUIRED)
 
 file(GLOB HEED_HARDWARE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
 add_library(heed_hardware ${HEED_HARDWARE_SOURCES})
+# In a unity build (HEED_UNITY_BUILD) these two compile alone: their Impl holds a type of the
+# file's anonymous namespace, which gcc warns about (-Wsubobject-linkage) once it is included.
+set_source_files_properties(src/megadcs_camera.cc src/uvc_stereo_camera.cc
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(heed_hardware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(heed_hardware

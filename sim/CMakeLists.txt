@@ -18,6 +18,9 @@ endif()
 file(GLOB HEED_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
 if(HEED_SIM_SOURCES)
   add_library(heed_sim ${HEED_SIM_SOURCES})
+  # In a unity build the renderer compiles alone: its Impl holds types of its anonymous
+  # namespace, which gcc warns about (-Wsubobject-linkage) once the file is included.
+  set_source_files_properties(src/renderer.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
   target_include_directories(heed_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_definitions(heed_sim PRIVATE GL_GLEXT_PROTOTYPES)

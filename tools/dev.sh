@@ -38,7 +38,7 @@ build=${BUILD_DIR:-build}
 configure_and_build() {  # $1 build dir, rest: extra cmake flags
   local dir=$1
   shift
-  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DHEED_UNITY_BUILD=ON "$@" >/dev/null
   cmake --build "$dir" -j "$jobs"
 }
 
@@ -54,7 +54,7 @@ configure_sanitize() {
   # HEED_TEST_PCH=OFF: clang's precompiled header records its file times, which ccache's cached
   # copy would not match.
   CC=clang CXX=clang++ cmake -S . -B build-sanitize -DHEED_BUILD_FUZZ=ON -DHEED_BUILD_TESTS=ON \
-      -DHEED_TEST_PCH=OFF \
+      -DHEED_TEST_PCH=OFF -DHEED_UNITY_BUILD=ON \
       -DHEED_BUILD_BENCHMARKS=OFF -DHEED_BUILD_SIM=OFF -DCMAKE_BUILD_TYPE=Release \
       -DCMAKE_C_FLAGS_RELEASE='-O1 -DNDEBUG' -DCMAKE_CXX_FLAGS_RELEASE='-O1 -DNDEBUG' "$@" \
       >/dev/null
