@@ -34,9 +34,10 @@ FaceDetector::FaceDetector(const TrackerParams& params) : params_(params) {
     LoadCascade(params.profile_cascade_path, "profile_cascade_path", &profile_cascade_);
 }
 
-double FaceDetector::UpscaleFor(int expected_width_px) const {
-  if (expected_width_px >= params_.face_min_size_px) return 1.0;
-  const double s = params_.face_min_size_px * 1.5 / std::max(expected_width_px, 1);
+double FaceDetector::UpscaleFor(int expected_width_px, int min_size_px) const {
+  const int min_size = min_size_px > 0 ? min_size_px : params_.face_min_size_px;
+  if (expected_width_px >= min_size) return 1.0;
+  const double s = min_size * 1.5 / std::max(expected_width_px, 1);
   return std::clamp(s, 1.0, params_.face_max_upscale);
 }
 
@@ -78,8 +79,8 @@ std::optional<cv::Rect> FaceDetector::SelectKnown(const std::vector<KnownFace>& 
 
 std::vector<cv::Rect> FaceDetector::Run(cv::CascadeClassifier* cascade, const cv::Mat& grey,
                                         const cv::Rect& r, const cv::Rect& expected_px,
-                                        bool mirror) {
-  const double scale = UpscaleFor(expected_px.width);
+                                        bool mirror, int min_size_px) {
+  const double scale = UpscaleFor(expected_px.width, min_size_px);
   const cv::Mat* img = &roi_;
   roi_ = grey(r);
   if (scale > 1.0) {
@@ -115,7 +116,8 @@ std::optional<cv::Rect> FaceDetector::Detect(const cv::Mat& grey, const cv::Rect
   CV_Assert(grey.type() == CV_8U);
   const cv::Rect r = ClipRect(region, grey.cols, grey.rows);
   if (r.width < 8 || r.height < 8) return std::nullopt;
-  return Best(Run(&cascade_, grey, r, expected_px, false), r, expected_px);
+  return Best(Run(&cascade_, grey, r, expected_px, false, params_.face_min_size_px), r,
+              expected_px);
 }
 
 std::optional<cv::Rect> FaceDetector::DetectProfile(const cv::Mat& grey, const cv::Rect& region,
@@ -125,8 +127,9 @@ std::optional<cv::Rect> FaceDetector::DetectProfile(const cv::Mat& grey, const c
   const cv::Rect r = ClipRect(region, grey.cols, grey.rows);
   if (r.width < 8 || r.height < 8) return std::nullopt;
   // The cascade finds faces turned one way; the mirror image finds those turned the other.
-  std::vector<cv::Rect> found = Run(&profile_cascade_, grey, r, expected_px, false);
-  const std::vector<cv::Rect> other = Run(&profile_cascade_, grey, r, expected_px, true);
+  const int min_size = params_.profile_face_min_size_px;
+  std::vector<cv::Rect> found = Run(&profile_cascade_, grey, r, expected_px, false, min_size);
+  const std::vector<cv::Rect> other = Run(&profile_cascade_, grey, r, expected_px, true, min_size);
   found.insert(found.end(), other.begin(), other.end());
   return Best(found, r, expected_px);
 }

@@ -42,6 +42,8 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(face_max_upscale, C::kRange, 1, 16),
       F(profile_faces, C::kNone),
       F(profile_cascade_path, C::kNone),
+      F(profile_face_interval_s, C::kNonNegative),
+      F(profile_face_min_size_px, C::kRange, 1, 1000),
       F(alpha_v, C::kRate),
       F(alpha_m, C::kRate),
       F(alpha_f, C::kRate),

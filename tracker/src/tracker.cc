@@ -388,9 +388,14 @@ std::optional<cv::Rect> Tracker::Impl::TryFace(HeadState* h, const cv::Rect& S_r
   if (face) {
     h->face_found = true;
     h->since_face_s = 0.0;
-  } else if (p.profile_faces && !frame->known_faces && faces.DetectProfile(grey, S_rect, B)) {
-    // heed: a face seen from the side is face evidence of the head, not interest (f-hat).
-    h->since_face_s = 0.0;
+  } else if (p.profile_faces && !frame->known_faces &&
+             h->since_face_s > p.profile_face_interval_s &&
+             h->since_profile_try_s >= p.profile_face_interval_s) {
+    // heed: a face seen from the side is face evidence of the head, not interest (f-hat). One
+    // face counts for gamma_face_s: a head with a face lately needs no profile try, and a head
+    // turned away is tried once per profile_face_interval_s, not at every frontal try.
+    h->since_profile_try_s = 0.0;
+    if (faces.DetectProfile(grey, S_rect, B)) h->since_face_s = 0.0;
   }
   return face;
 }
@@ -401,6 +406,7 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   h->age_s += dt_s;
   h->since_face_s += dt_s;
   h->since_face_try_s += dt_s;
+  h->since_profile_try_s += dt_s;
   h->since_motion_s += dt_s;
   h->since_busy_s += dt_s;
   if (h->face_run_s >= 0) h->face_run_s += dt_s;

@@ -42,15 +42,17 @@ class FaceDetector final {
   std::optional<cv::Rect> SelectKnown(const std::vector<KnownFace>& faces, const cv::Rect& region,
                                       const cv::Rect& expected_px) const;
 
-  /// The upscaling factor used for an expected face width (>= 1).
-  double UpscaleFor(int expected_width_px) const;
+  /// The upscaling factor used for an expected face width (>= 1): until it is `min_size_px`
+  /// wide (params.face_min_size_px by default), at most params.face_max_upscale.
+  double UpscaleFor(int expected_width_px, int min_size_px = -1) const;
 
  private:
   std::optional<cv::Rect> Best(const std::vector<cv::Rect>& boxes, const cv::Rect& region,
                                const cv::Rect& expected_px) const;
   // The cascade's detections in region (image coordinates), mirrored first when `mirror`.
   std::vector<cv::Rect> Run(cv::CascadeClassifier* cascade, const cv::Mat& grey,
-                            const cv::Rect& region, const cv::Rect& expected_px, bool mirror);
+                            const cv::Rect& region, const cv::Rect& expected_px, bool mirror,
+                            int min_size_px);
   TrackerParams params_;
   cv::CascadeClassifier cascade_;
   cv::CascadeClassifier profile_cascade_;  // loaded only with params.profile_faces

@@ -69,6 +69,7 @@ struct HeadState {
   double since_motion_s = kNever;                                                 ///< Delta_motion
   double since_face_s = kNever;                                                   ///< Delta_face
   double since_face_try_s = 0.0;                                                  ///< Delta_faceTry
+  double since_profile_try_s = kNever;  ///< heed (profile_faces): since the last profile try
   /// heed (interest_face_hold): how long the current run of faces has lasted, from its first
   /// face (-1: no run). One failed try does not end a run, two in a row do.
   double face_run_s = -1.0;

@@ -68,8 +68,16 @@ struct TrackerParams {
   /// (profile_cascade_path, on the region and its mirror image). A profile face is face evidence
   /// of the head state (Delta_face: the ordering, the search, and what counts as a person), not
   /// interest: f-hat, and with it interest, counts frontal faces only (the seed's intent).
-  bool profile_faces = false;
+  bool profile_faces = true;
   std::string profile_cascade_path = "/usr/share/opencv4/haarcascades/haarcascade_profileface.xml";
+  /// heed (profile_faces): a head's profile try (both passes) runs at most once per this time,
+  /// and only while no face (frontal or profile) was seen on it within this time; one face
+  /// counts for gamma_face_s, so a head needs no profile try every face_try_interval_s. 0: a
+  /// profile try whenever a frontal try fails.
+  double profile_face_interval_s = 1.0;
+  /// heed (profile_faces): the profile cascade's search region is upscaled until the expected
+  /// face is this wide (its window is 20 px, and a turned face at 3 m is about 27 px wide).
+  int profile_face_min_size_px = 40;
 
   // --- 2.2.1 head state ---
   double alpha_v = 0.05;  ///< forgetting rate of V-hat
