@@ -77,6 +77,21 @@ TEST_F(FaceDetectorTest, UpscalesASmallFace) {
   EXPECT_FALSE(no_upscale.Detect(small, region, expected));
 }
 
+// profile_faces: the profile cascade's region is upscaled until the expected face is
+// profile_face_min_size_px wide (a turned face at 3 m is 27 px, near its 20 px window), while the
+// frontal cascade keeps face_min_size_px; both are bounded by face_max_upscale.
+TEST(FaceDetector, ProfileUpscaleHasItsOwnMinimum) {
+  TrackerParams p;
+  p.face_min_size_px = 24;
+  p.profile_face_min_size_px = 40;
+  FaceDetector d{p};
+  EXPECT_EQ(d.UpscaleFor(27), 1.0);                       // frontal: 27 >= 24
+  EXPECT_DOUBLE_EQ(d.UpscaleFor(27, 40), 40 * 1.5 / 27);  // profile: up to 1.5 x 40 px
+  EXPECT_EQ(d.UpscaleFor(40, 40), 1.0);
+  EXPECT_DOUBLE_EQ(d.UpscaleFor(5, 40), p.face_max_upscale);
+  EXPECT_DOUBLE_EQ(d.UpscaleFor(12), 24 * 1.5 / 12);  // the default is face_min_size_px
+}
+
 TEST(FaceDetector, KnownFacesSelection) {
   FaceDetector d{TrackerParams()};
   const std::vector<KnownFace> faces = {{cv::Rect(10, 10, 40, 40)},

@@ -62,7 +62,7 @@ TEST(TrackerParamFields, SeedProfileTurnsEverySwitchOff) {
                s.centre_lead || s.busy_motion);
   EXPECT_FALSE(h.velocity_same_source);  // off in both (tracker/README.md)
   EXPECT_TRUE(h.stop_detector && h.interest_face_current && h.interest_face_hold &&
-              h.moving_border_search_only && h.centre_lead);
+              h.profile_faces && h.moving_border_search_only && h.centre_lead);
   EXPECT_NO_THROW(s.Validate());
   EXPECT_NO_THROW(h.Validate());
   // The seed's numbers are shared: only the switches differ.

@@ -78,8 +78,8 @@ std::optional<cv::Rect> FaceDetector::SelectKnown(const std::vector<KnownFace>& 
 }
 
 std::vector<cv::Rect> FaceDetector::Run(cv::CascadeClassifier* cascade, const cv::Mat& grey,
-                                        const cv::Rect& r, const cv::Rect& expected_px,
-                                        bool mirror, int min_size_px) {
+                                        const cv::Rect& r, const cv::Rect& expected_px, bool mirror,
+                                        int min_size_px) {
   const double scale = UpscaleFor(expected_px.width, min_size_px);
   const cv::Mat* img = &roi_;
   roi_ = grey(r);
