@@ -25,9 +25,11 @@ people:
     script:
       - {at_s: 0, do: face_point, target_m: [3.0, 0.0]}
 # Thresholds: what the heed profile should meet and meets on the median (five seeds: attention
-# without intent 0.07-0.93 s, median 0.40, all of it after the glance). Tracking the turned heads
-# is poor (3D IDF1 0.36 on every seed), shown below.
+# without intent 0 s on every seed). The turned heads count as people from their first profile
+# face (profile_faces: 3D IDF1 0.68-0.89, median 0.79, 2D MOTA median 0.65, where without it
+# only the glancing head counted from 5.2 s: 0.28 and 0.16 on every seed).
 expect:
   - {metric: interest.attention_without_intent_s, op: "<=", value: 0.5}
   - {metric: attention.attending_s, during_s: [5, 10], op: "<=", value: 0.5}
-  - {metric: tracking_3d.identity.idf1, check: report}
+  - {metric: tracking_3d.identity.idf1, op: ">=", value: 0.7}
+  - {metric: tracking.clear.mota, op: ">=", value: 0.55}
