@@ -226,3 +226,37 @@ TEST(Horopter, OffsetKeepsTheTargetInsideWithMargin) {
 
 }  // namespace
 }  // namespace heed
+
+namespace heed {
+namespace {
+
+// profile_faces: a head state on a person's body (under their head, at their depth) gets no
+// profile try; a head beside them, behind them, above them or under a head without a face does.
+TEST(ProfileFaces, UnderAPersonsHeadIsTheirBody) {
+  const TrackerParams p;
+  HeadState person;
+  person.id = 1;
+  person.T_mm = Eigen::Vector3d(0, -100, 2200);  // y down: the head
+  person.since_face_s = 0.5;
+  HeadState chest;
+  chest.id = 2;
+  chest.T_mm = Eigen::Vector3d(130, 440, 2230);  // 540 mm lower, 130 mm across: the shirt
+  const std::vector<HeadState> heads = {person, chest};
+  EXPECT_TRUE(UnderAPersonsHead(chest, heads, p));
+  EXPECT_FALSE(UnderAPersonsHead(person, heads, p));  // above, not under
+  HeadState beside = chest;
+  beside.T_mm.x() = 1100;  // a second person next to them
+  EXPECT_FALSE(UnderAPersonsHead(beside, {person, beside}, p));
+  HeadState behind = chest;
+  behind.T_mm.z() = 3000;  // further back: someone else
+  EXPECT_FALSE(UnderAPersonsHead(behind, {person, behind}, p));
+  HeadState level = chest;
+  level.T_mm.y() = -100 + 0.5 * p.head_height_mm;  // less than a head height lower
+  EXPECT_FALSE(UnderAPersonsHead(level, {person, level}, p));
+  HeadState faceless = person;
+  faceless.since_face_s = kNever;  // the state above never showed a face: not a person
+  EXPECT_FALSE(UnderAPersonsHead(chest, {faceless, chest}, p));
+}
+
+}  // namespace
+}  // namespace heed

@@ -62,6 +62,18 @@ bool MeetsFallback(const HeadState& head, const TrackerParams& p) {
   return head.MHat() > p.mu_motion && head.FHat() > p.mu_face;
 }
 
+bool UnderAPersonsHead(const HeadState& head, const std::vector<HeadState>& heads,
+                       const TrackerParams& p) {
+  for (const HeadState& k : heads) {
+    if (k.id == head.id || !(k.since_face_s < p.gamma_face_s)) continue;
+    if (std::abs(k.T_mm.x() - head.T_mm.x()) < 1.5 * p.head_width_mm &&
+        std::abs(k.T_mm.z() - head.T_mm.z()) < p.skin_depth_band_mm &&
+        k.T_mm.y() < head.T_mm.y() - p.head_height_mm)  // y points down
+      return true;
+  }
+  return false;
+}
+
 Selection SelectHeads(const std::vector<const HeadState*>& ordered,
                       std::optional<int> previous_interested_id, const TrackerParams& params) {
   Selection s;

@@ -193,7 +193,6 @@ struct Tracker::Impl {
   void UpdateHead(HeadState* h, double dt_s);
   cv::Mat HeadJ(const HeadState& h, const cv::Rect& J_rect, double z_mm);
   std::optional<cv::Rect> TryFace(HeadState* h, const cv::Rect& S_rect, const cv::Rect& B);
-  bool BelowAPerson(const HeadState& h) const;
   bool ReseatAtFaceDepth(HeadState* h, const cv::Rect& F, const cv::Rect& B, double predicted_z_mm);
   int Explore(double depth_mm);
   struct Candidate {
@@ -374,21 +373,6 @@ cv::Mat Tracker::Impl::HeadJ(const HeadState& h, const cv::Rect& J_rect, double 
   return J;
 }
 
-// profile_faces: a head state under a person's head, at its depth and within a head width and a
-// half of it across, lies on that person's body (a skin-coloured shirt, a hand): a profile face
-// found there is the cascade's mistake on skin texture, not a second person.
-bool Tracker::Impl::BelowAPerson(const HeadState& h) const {
-  const TrackerParams& p = params;
-  for (const HeadState& k : heads) {
-    if (k.id == h.id || !(k.since_face_s < p.gamma_face_s)) continue;
-    if (std::abs(k.T_mm.x() - h.T_mm.x()) < 1.5 * p.head_width_mm &&
-        std::abs(k.T_mm.z() - h.T_mm.z()) < p.skin_depth_band_mm &&
-        k.T_mm.y() < h.T_mm.y() - p.head_height_mm)  // y points down
-      return true;
-  }
-  return false;
-}
-
 // seed 2.2.2: F_rect = detectFace(I, S_rect) every delta_faceTry; f-hat and Delta_face.
 std::optional<cv::Rect> Tracker::Impl::TryFace(HeadState* h, const cv::Rect& S_rect,
                                                const cv::Rect& B) {
@@ -406,7 +390,8 @@ std::optional<cv::Rect> Tracker::Impl::TryFace(HeadState* h, const cv::Rect& S_r
     h->since_face_s = 0.0;
   } else if (p.profile_faces && !frame->known_faces &&
              h->since_face_s > p.profile_face_interval_s &&
-             h->since_profile_try_s >= p.profile_face_interval_s && !BelowAPerson(*h)) {
+             h->since_profile_try_s >= p.profile_face_interval_s &&
+             !UnderAPersonsHead(*h, heads, p)) {
     // heed: a face seen from the side is face evidence of the head, not interest (f-hat). One
     // face counts for gamma_face_s: a head with a face lately needs no profile try, and a head
     // turned away is tried once per profile_face_interval_s, not at every frontal try.

@@ -44,6 +44,13 @@ bool ResettleIfStopped(HeadState* head, const TrackerParams& params);
 /// The fallback criterion (seed 2.2.4): m-hat > mu_motion and f-hat > mu_face.
 bool MeetsFallback(const HeadState& head, const TrackerParams& params);
 
+/// heed (profile_faces): `head` lies under the head of a person (another state with a face
+/// within gamma_face_s), at its depth (within skin_depth_band_mm), within 1.5 head widths across
+/// and more than a head height lower: on that person's body (a skin-coloured shirt, a hand), so
+/// a profile face found there is not a second person.
+bool UnderAPersonsHead(const HeadState& head, const std::vector<HeadState>& heads,
+                       const TrackerParams& params);
+
 struct Selection {
   std::optional<int> interested_id;
   std::optional<int> tracked_id;
