@@ -236,6 +236,8 @@ nlohmann::json ToJson(const TrackerOutput& o) {
                      {"updated", h.updated},
                      {"face_tried", h.face_tried},
                      {"face_found", h.face_found}});
+    // Written only when set (heed's busy_motion), so outputs without it are as before.
+    if (h.busy) heads.back()["busy"] = true;
   }
   nlohmann::json j = {{"t_s", o.timestamp_s},
                       {"heads", heads},

@@ -74,6 +74,10 @@ TrackerOutput TrackerOutputFromJson(const nlohmann::json& j, const std::string& 
     r.updated = Require<bool>(h, "updated", at);
     r.face_tried = Require<bool>(h, "face_tried", at);
     r.face_found = Require<bool>(h, "face_found", at);
+    if (const auto busy = h.find("busy"); busy != h.end()) {
+      if (!busy->is_boolean()) throw std::invalid_argument(at + ".busy: expected a boolean");
+      r.busy = busy->get<bool>();
+    }
     o.heads.push_back(r);
   }
   o.interested_id = OptionalId(j, "interested_id", where);

@@ -38,6 +38,7 @@ void OutputsSink::OnFrame(const FrameEvent& event) {
   nlohmann::json engagement = nlohmann::json::array();
   for (const PersonEngagement& e : engagement_.Update(event.output)) {
     engagement.push_back({{"id", e.id}, {"level", ToString(e.level)}});
+    if (e.busy) engagement.back()["busy"] = true;  // only when set: outputs without it unchanged
   }
   line["engagement"] = std::move(engagement);
   out_ << line.dump() << "\n";

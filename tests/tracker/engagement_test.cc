@@ -12,7 +12,8 @@ using L = EngagementLevel;
 using E = InterestEvidence;
 
 constexpr L kLevels[] = {L::kUnknown, L::kDisengaged, L::kEngaging, L::kEngaged, L::kDisengaging};
-constexpr E kEvidence[] = {E::kAbsent, E::kNone, E::kNear, E::kHeldByHysteresis, E::kHeld};
+constexpr E kEvidence[] = {E::kAbsent,           E::kNone, E::kNear,
+                           E::kHeldByHysteresis, E::kHeld, E::kBusy};
 
 TEST(Engagement, NamesAreRos4HriLevelsWithTheirNumbers) {
   EXPECT_STREQ(ToString(L::kUnknown), "UNKNOWN");
@@ -45,13 +46,14 @@ TEST(Engagement, LegalTransitionTableIsExactlyTheDocumentedOne) {
 
 // Every (level, evidence) pair: the documented next level, and it is always a legal step.
 TEST(Engagement, NextLevelTableIsExactlyTheDocumentedOneAndAlwaysLegal) {
-  // Rows: current level; columns: absent, none, near, held by hysteresis, held.
-  const L next[5][5] = {
-      {L::kUnknown, L::kDisengaged, L::kDisengaged, L::kDisengaged, L::kDisengaged},
-      {L::kUnknown, L::kDisengaged, L::kEngaging, L::kEngaging, L::kEngaging},
-      {L::kUnknown, L::kDisengaged, L::kEngaging, L::kEngaged, L::kEngaged},
-      {L::kUnknown, L::kDisengaging, L::kDisengaging, L::kDisengaging, L::kEngaged},
-      {L::kUnknown, L::kDisengaged, L::kDisengaged, L::kDisengaging, L::kEngaged},
+  // Rows: current level; columns: absent, none, near, held by hysteresis, held, busy.
+  const L next[5][6] = {
+      {L::kUnknown, L::kDisengaged, L::kDisengaged, L::kDisengaged, L::kDisengaged, L::kDisengaged},
+      {L::kUnknown, L::kDisengaged, L::kEngaging, L::kEngaging, L::kEngaging, L::kDisengaged},
+      {L::kUnknown, L::kDisengaged, L::kEngaging, L::kEngaged, L::kEngaged, L::kDisengaged},
+      {L::kUnknown, L::kDisengaging, L::kDisengaging, L::kDisengaging, L::kEngaged,
+       L::kDisengaging},
+      {L::kUnknown, L::kDisengaged, L::kDisengaged, L::kDisengaging, L::kEngaged, L::kDisengaged},
   };
   for (int l = 0; l < kEngagementLevelCount; ++l) {
     for (int e = 0; e < kInterestEvidenceCount; ++e) {
@@ -101,6 +103,20 @@ TEST(Engagement, EvidenceFollowsTheInterestCriterionAndItsHysteresis) {
       E::kHeld);
 }
 
+// busy_motion's busy head: present but occupied. It is kBusy unless it holds the status (which
+// the tracker never grants a busy head), whatever its V-hat and f-hat say.
+TEST(Engagement, BusyHeadIsBusyEvidence) {
+  const TrackerParams p;
+  HeadReport h = Head(1, 10.0, 0.9);
+  h.busy = true;
+  EXPECT_EQ(EvidenceFor(h, std::nullopt, p), E::kBusy);
+  EXPECT_EQ(EvidenceFor(h, 2, p), E::kBusy);
+  EXPECT_EQ(EvidenceFor(h, 1, p), E::kHeld);
+  h.busy = false;
+  EXPECT_EQ(EvidenceFor(h, std::nullopt, p), E::kNear);
+  EXPECT_STREQ(ToString(E::kBusy), "busy");
+}
+
 TrackerOutput Output(std::vector<HeadReport> heads, std::optional<int> interested) {
   TrackerOutput o;
   o.heads = std::move(heads);
@@ -137,6 +153,35 @@ TEST(Engagement, TrackerFollowsAPersonThroughARunAndForgetsTheLost) {
   r = step({Head(5, 300.0, 0.0)}, std::nullopt);
   ASSERT_EQ(r.size(), 1u);
   EXPECT_EQ(r[0].id, 5);
+}
+
+// A person who starts to drink: the interest status goes (busy_motion), the level falls from
+// ENGAGED through DISENGAGING to DISENGAGED, and every step of it reports the person busy; when
+// the drink ends the level climbs back through ENGAGING, as for any returning interest.
+TEST(Engagement, TrackerReportsABusyPersonAndLetsTheLevelFall) {
+  EngagementTracker tracker{TrackerParams{}};
+  auto step = [&](bool busy, std::optional<int> interested) {
+    HeadReport h = Head(4, 10.0, 0.9);
+    h.busy = busy;
+    const auto r = tracker.Update(Output({h}, interested));
+    EXPECT_EQ(r.size(), 1u);
+    return r.empty() ? PersonEngagement{} : r[0];
+  };
+  step(false, 4);
+  step(false, 4);
+  EXPECT_EQ(step(false, 4).level, L::kEngaged);
+  PersonEngagement e = step(true, std::nullopt);
+  EXPECT_EQ(e.level, L::kDisengaging);
+  EXPECT_TRUE(e.busy);
+  e = step(true, std::nullopt);
+  EXPECT_EQ(e.level, L::kDisengaged);
+  EXPECT_TRUE(e.busy);
+  // Without busy the same head (strict criterion met, another's status or none) is near:
+  // ENGAGING.
+  e = step(false, std::nullopt);
+  EXPECT_EQ(e.level, L::kEngaging);
+  EXPECT_FALSE(e.busy);
+  EXPECT_EQ(step(false, 4).level, L::kEngaged);
 }
 
 }  // namespace

@@ -257,8 +257,12 @@ double InterestLostAfterHand(const TrackerParams& p, double hand_dz_mm) {
 // of interest from 3 s to 6 s, and from 6.5 s to 8 s (the glass lowered and out of the view).
 struct HeldRun {
   double while_held_s = 0.0, after_s = 0.0;
+  double back_after_s = 99.0;  ///< from 6 s (the glass gone) to the first frame interested
+  bool busy_reported = false;  ///< a HeadReport said busy while the glass was held
+  bool busy_before = false;    ///< ... or before the hand rose (it must not)
 };
-HeldRun InterestWithGlassHeld(const TrackerParams& p) {
+// `face_hidden`: the face is not found while the glass is held (the glass covers it).
+HeldRun InterestWithGlassHeld(const TrackerParams& p, bool face_hidden = false) {
   Tracker tracker(p, RigGeometry());
   const CameraModel cam;
   const Eigen::Vector3d head(0, -100, 1800);
@@ -280,12 +284,43 @@ HeldRun InterestWithGlassHeld(const TrackerParams& p) {
       scene.heads.push_back(glass);
     }
     StereoFrame f = testing::MakeFrame(cam, scene, t, DepthSource::kDepth);
-    f.known_faces = std::vector<KnownFace>{{*FaceRect(cam, head, 140, 168)}};
-    const bool interested = tracker.Step(f).interested_id.has_value();
+    f.known_faces = std::vector<KnownFace>{};
+    if (!(face_hidden && t >= 3.6 && t < 6.0))
+      f.known_faces->push_back({*FaceRect(cam, head, 140, 168)});
+    const TrackerOutput out = tracker.Step(f);
+    const bool interested = out.interested_id.has_value();
+    for (const HeadReport& h : out.heads) {
+      if (h.busy && t >= 3.0 && t < 6.0) r.busy_reported = true;
+      if (h.busy && t < 3.0) r.busy_before = true;
+    }
     if (interested && t >= 3.0 && t < 6.0) r.while_held_s += dt;
     if (interested && t >= 6.5) r.after_s += dt;
+    if (interested && t >= 6.0 && r.back_after_s == 99.0) r.back_after_s = t - 6.0;
   }
   return r;
+}
+
+// busy_resume: the glass covers the face (no face found from 3.6 to 6 s, so the run of faces
+// ends); when it is lowered, the face is back. The drinker, whose interest the busy took, is
+// attended again once the busy ends (busy_hold_s after the glass left), without waiting
+// interest_face_hold_s for the returning face; without the switch the face must be held first.
+// The head reports busy while it is, and not before the hand rises.
+TEST(HeedProfile, BusyResumeAttendsTheDrinkerAgainWhenTheFaceReturns) {
+  TrackerParams off = Heed();
+  off.busy_resume = false;
+  const HeldRun with = InterestWithGlassHeld(Heed(), /*face_hidden=*/true);
+  const HeldRun without = InterestWithGlassHeld(off, /*face_hidden=*/true);
+  std::printf("face covered 3.6-6 s: attended again %.2f s after the glass left (off: %.2f s)\n",
+              with.back_after_s, without.back_after_s);
+  EXPECT_LE(with.while_held_s, 0.5);
+  EXPECT_GE(without.back_after_s, Heed().interest_face_hold_s);
+  EXPECT_LE(with.back_after_s, Heed().busy_hold_s + 0.3);
+  EXPECT_LE(with.back_after_s, without.back_after_s - 0.2);
+  EXPECT_TRUE(with.busy_reported);
+  EXPECT_FALSE(with.busy_before);
+  TrackerParams no_busy = Heed();
+  no_busy.busy_motion = false;
+  EXPECT_FALSE(InterestWithGlassHeld(no_busy, true).busy_reported);  // never busy without it
 }
 
 TEST(HeedProfile, BusyMotionLastsWhileSomethingIsHeldBeforeTheFace) {
@@ -347,6 +382,61 @@ TEST(HeedProfile, InterestRestsOnAccumulatedEvidence) {
   EXPECT_LE(heed, 1.0);
 }
 
+// vhat_after_first_update: a person standing at 1.8 m whose detected face box sits `raise_mm`
+// above the head's centre (the cascade's box is not the skin blob: the first update's face
+// places T there, the exploration's template match placed it on the blob). Returns |V-hat| after
+// the head state's first update and the time from its creation to interest.
+struct FirstUpdate {
+  double v_hat_mm_s = -1.0;
+  double onset_s = 99.0;
+};
+FirstUpdate FirstUpdateOfAStandingHead(const TrackerParams& p, double raise_mm) {
+  Tracker tracker(p, RigGeometry());
+  const CameraModel cam;
+  const Eigen::Vector3d head(0, -100, 1800);
+  const double dt = 1 / 15.0;
+  const testing::Scene scene = StandingPerson(head, false);
+  FirstUpdate r;
+  double created = -1;
+  for (int i = 0; i * dt < 3.0; ++i) {
+    StereoFrame f = testing::MakeFrame(cam, scene, i * dt, DepthSource::kDepth);
+    f.known_faces =
+        std::vector<KnownFace>{{*FaceRect(cam, head + Eigen::Vector3d(0, -raise_mm, 0), 140, 168)}};
+    const TrackerOutput out = tracker.Step(f);
+    if (out.heads.empty()) continue;
+    if (created < 0) {
+      created = i * dt;
+    } else if (r.v_hat_mm_s < 0) {
+      r.v_hat_mm_s = out.heads[0].v_hat_L_mm_s.norm();
+    }
+    if (out.interested_id) {
+      r.onset_s = i * dt - created;
+      break;
+    }
+  }
+  return r;
+}
+
+TEST(HeedProfile, VHatStartsAfterTheFirstUpdate) {
+  TrackerParams off = Heed();
+  off.vhat_after_first_update = false;
+  for (double raise : {0.0, 30.0}) {
+    const FirstUpdate with = FirstUpdateOfAStandingHead(Heed(), raise);
+    const FirstUpdate without = FirstUpdateOfAStandingHead(off, raise);
+    std::printf(
+        "face %.0f mm up: |V-hat| after the first update %.1f mm/s (off %.1f), onset %.2f s "
+        "(off %.2f s)\n",
+        raise, with.v_hat_mm_s, without.v_hat_mm_s, with.onset_s, without.onset_s);
+    EXPECT_EQ(with.v_hat_mm_s, 0.0);
+    EXPECT_GE(with.onset_s, Heed().interest_min_age_s - 1e-9);
+    EXPECT_LE(with.onset_s, without.onset_s);
+    if (raise > 0) {
+      EXPECT_GT(without.v_hat_mm_s, Heed().eta_lat_mm_s);  // the relocation taken for motion
+      EXPECT_LT(with.onset_s, without.onset_s);
+    }
+  }
+}
+
 // A head approaching at `speed` mm/s stops at 1.8 m and faces the robot: the time until it is
 // interested. Per-second forgetting gives about the same latency at 15 and 30 Hz; with tau_v_s =
 // 0.3 s V-hat alone needs 1.03 s at both, and stop_detector tells the stop from the last second of
@@ -367,9 +457,16 @@ double StopLatency(const TrackerParams& p, double dt, double speed_mm_s = 600) {
   return 99;
 }
 
+// The stop detector's own timing: interest_stop_hold (tested below) off.
+TrackerParams HeedNoStopHold() {
+  TrackerParams p = Heed();
+  p.interest_stop_hold = false;
+  return p;
+}
+
 TEST(HeedProfile, ForgettingPerSecondIsTheSameAt15And30Hz) {
-  const double heed15 = StopLatency(Heed(), 1 / 15.0);
-  const double heed30 = StopLatency(Heed(), 1 / 30.0);
+  const double heed15 = StopLatency(HeedNoStopHold(), 1 / 15.0);
+  const double heed30 = StopLatency(HeedNoStopHold(), 1 / 30.0);
   std::printf("stop to interest: %.2f s at 15 Hz, %.2f s at 30 Hz\n", heed15, heed30);
   EXPECT_LE(heed15, 1.0);
   EXPECT_LE(heed30, 1.0);
@@ -382,12 +479,12 @@ TEST(HeedProfile, ForgettingPerSecondIsTheSameAt15And30Hz) {
 // (tau_v_s 0.3 s) V-hat needs over 1 s after a walk at 600 mm/s, and longer after a faster one;
 // with it the latency is about the window, whatever the speed before.
 TEST(HeedProfile, StopDetectorTellsAStopWithinTheWindow) {
-  TrackerParams off = Heed();
+  TrackerParams off = HeedNoStopHold();
   off.stop_detector = false;
   for (double dt : {1 / 15.0, 1 / 30.0}) {
-    const double with = StopLatency(Heed(), dt);
+    const double with = StopLatency(HeedNoStopHold(), dt);
     const double without = StopLatency(off, dt);
-    const double fast_with = StopLatency(Heed(), dt, 1200);
+    const double fast_with = StopLatency(HeedNoStopHold(), dt, 1200);
     const double fast_without = StopLatency(off, dt, 1200);
     std::printf(
         "dt %.3f: stop to interest %.2f s (off %.2f s); after 1.2 m/s %.2f s (off %.2f s)\n", dt,
@@ -397,6 +494,28 @@ TEST(HeedProfile, StopDetectorTellsAStopWithinTheWindow) {
     EXPECT_LE(with, Heed().stop_window_s + 0.2);
     EXPECT_LE(fast_with, Heed().stop_window_s + 0.2);
     EXPECT_GE(with, 0.5 * Heed().stop_window_s);  // the window is waited for
+  }
+}
+
+// interest_stop_hold: the walker who stops (facing the robot all along) gains interest no sooner
+// than interest_face_hold_s after the walk ended as the detector tells it (the middle of its
+// window), at 15 and 30 Hz and after either speed; without it, as soon as the detector tells the
+// stop. Interest comes once, and stays.
+TEST(HeedProfile, StopHoldWaitsTheFaceHoldAfterTheWalk) {
+  const TrackerParams p = Heed();
+  ASSERT_TRUE(p.interest_stop_hold);
+  for (double dt : {1 / 15.0, 1 / 30.0}) {
+    for (double speed : {600.0, 1200.0}) {
+      const double with = StopLatency(p, dt, speed);
+      const double without = StopLatency(HeedNoStopHold(), dt, speed);
+      std::printf("dt %.3f, %.0f mm/s: stop to interest %.2f s (off %.2f s)\n", dt, speed, with,
+                  without);
+      EXPECT_GE(with, without + 0.2);
+      EXPECT_GE(with, p.interest_face_hold_s);
+      // The detector's moment plus interest_face_hold_s less half the window.
+      EXPECT_NEAR(with, without + p.interest_face_hold_s - 0.5 * p.stop_window_s, 1.5 * dt + 1e-9);
+      EXPECT_LE(with, 1.3);
+    }
   }
 }
 

@@ -124,6 +124,55 @@ TEST(Interest, GainingNeedsAFaceNowAndHeld) {
   EXPECT_TRUE(MayGainInterest(away, kSeed) && MayGainInterest(glance, kSeed));
 }
 
+// interest_stop_hold: a walker who stopped gains the status only interest_face_hold_s after
+// the walk ended (since_stop_s), facing the robot all along; the holder keeps it meanwhile.
+TEST(Interest, AStoppedWalkerWaitsTheFaceHold) {
+  const TrackerParams p;  // heed
+  ASSERT_TRUE(p.interest_stop_hold);
+  HeadState h = Head(1, {0, 0, 0}, 0.9);
+  h.age_s = 5.0;
+  h.frontal_at_last_try = true;
+  h.face_run_s = 5.0;                  // faced the robot since it was found (walking up)
+  EXPECT_TRUE(MayGainInterest(h, p));  // never stopped (kNever)
+  h.since_stop_s = p.interest_face_hold_s - 0.1;
+  EXPECT_FALSE(MayGainInterest(h, p));
+  EXPECT_FALSE(SelectHeads({&h}, std::nullopt, p).interested_id.has_value());
+  EXPECT_EQ(SelectHeads({&h}, 1, p).interested_id, 1);  // the holder keeps it
+  h.since_stop_s = p.interest_face_hold_s;
+  EXPECT_TRUE(MayGainInterest(h, p));
+  TrackerParams off = p;
+  off.interest_stop_hold = false;
+  h.since_stop_s = 0.0;
+  EXPECT_TRUE(MayGainInterest(h, off));
+  EXPECT_TRUE(MayGainInterest(h, kSeed));
+}
+
+// busy_resume: a face that returns on a head whose interest the busy took needs no hold when its
+// run began no later than busy_hold_s after the last busy moment; a face that returns later, or
+// on a head that was not attended when it turned busy, is held as any new face.
+TEST(Interest, AFaceBackFromBusyNeedsNoHold) {
+  const TrackerParams p;  // heed
+  ASSERT_TRUE(p.busy_resume && p.interest_face_hold);
+  HeadState h = Head(1, {0, 0, 0}, 0.9);
+  h.age_s = 10.0;
+  h.frontal_at_last_try = true;
+  h.face_run_s = 0.2;    // the face back for 0.2 s
+  h.since_busy_s = 0.6;  // the last busy moment 0.6 s ago: the run began 0.4 s after it
+  EXPECT_FALSE(MayGainInterest(h, p));  // not taken by the busy: held as any new face
+  h.interest_taken_by_busy = true;
+  EXPECT_TRUE(MayGainInterest(h, p));
+  EXPECT_EQ(SelectHeads({&h}, std::nullopt, p).interested_id, 1);
+  h.since_busy_s = 0.2 + p.busy_hold_s + 0.1;  // the face came back too late after the busy
+  EXPECT_FALSE(MayGainInterest(h, p));
+  h.since_busy_s = 0.3;  // still busy: MeetsInterest refuses, whatever the face
+  EXPECT_TRUE(MayGainInterest(h, p));
+  EXPECT_FALSE(MeetsInterest(h, p, false));
+  TrackerParams off = p;
+  off.busy_resume = false;
+  h.since_busy_s = 0.6;
+  EXPECT_FALSE(MayGainInterest(h, off));
+}
+
 // stop_detector: the robust velocity of the recent positions, and V-hat re-settling to it.
 // `walk_frames` frames at v_walk, then `still_frames` at v_after, at 15 Hz unless dt says.
 RecentPositions Track(const Eigen::Vector3d& v_walk, int walk_frames,

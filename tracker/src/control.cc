@@ -52,9 +52,15 @@ bool MayGainInterest(const HeadState& head, const TrackerParams& p) {
   // one (a turn towards the robot) must be held for interest_face_hold_s.
   const bool face_since_found =
       head.face_run_s >= 0 && head.face_run_s + p.face_try_interval_s >= head.age_s;
-  if (p.interest_face_hold && !face_since_found &&
+  // busy_resume: the face of a person whose interest the busy took, back as the busy ended.
+  const bool back_from_busy = p.busy_resume && head.interest_taken_by_busy &&
+                              head.face_run_s >= 0 &&
+                              head.face_run_s >= head.since_busy_s - p.busy_hold_s - 1e-9;
+  if (p.interest_face_hold && !face_since_found && !back_from_busy &&
       !(head.face_run_s >= p.interest_face_hold_s - 1e-9))
     return false;
+  // A walker who stopped: no sooner than interest_face_hold_s after the walk ended.
+  if (p.interest_stop_hold && head.since_stop_s < p.interest_face_hold_s - 1e-9) return false;
   return true;
 }
 

@@ -39,6 +39,8 @@ const char* ToString(InterestEvidence evidence) {
       return "held_by_hysteresis";
     case E::kHeld:
       return "held";
+    case E::kBusy:
+      return "busy";
   }
   return "absent";
 }
@@ -62,6 +64,7 @@ bool IsLegalTransition(EngagementLevel from, EngagementLevel to) {
 
 EngagementLevel NextEngagement(EngagementLevel current, InterestEvidence evidence) {
   if (evidence == E::kAbsent) return L::kUnknown;
+  if (evidence == E::kBusy) evidence = E::kNone;  // occupied: the level falls as without interest
   const bool held = evidence == E::kHeld || evidence == E::kHeldByHysteresis;
   switch (current) {
     case L::kUnknown:
@@ -93,6 +96,7 @@ InterestEvidence EvidenceFor(const HeadReport& head, std::optional<int> interest
   const bool strict = MeetsInterest(state, params, /*relaxed=*/false);
   const bool relaxed = MeetsInterest(state, params, /*relaxed=*/true);
   if (interested_id && *interested_id == head.id) return strict ? E::kHeld : E::kHeldByHysteresis;
+  if (head.busy) return E::kBusy;
   return relaxed ? E::kNear : E::kNone;
 }
 
@@ -108,7 +112,7 @@ std::vector<PersonEngagement> EngagementTracker::Update(const TrackerOutput& out
     const auto known = levels_.find(id);
     const L before = known == levels_.end() ? L::kUnknown : known->second;
     const L after = NextEngagement(before, e);
-    result.push_back({id, after, after != before});
+    result.push_back({id, after, after != before, e == E::kBusy});
     if (e == E::kAbsent) {
       levels_.erase(id);
     } else {

@@ -96,6 +96,8 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(interest_face_hold_s, C::kNonNegative),
       F(stop_detector, C::kNone),
       F(stop_window_s, C::kRange, 0.05, 10),
+      F(interest_stop_hold, C::kNone),
+      F(vhat_after_first_update, C::kNone),
       F(velocity_same_source, C::kNone),
       F(same_source_max_span_s, C::kRange, 0.05, 10),
       F(moving_border_search_only, C::kNone),
@@ -106,6 +108,7 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(busy_hold_s, C::kRange, 0, 10),
       F(busy_depth_band_mm, C::kRange, 0, 5000),
       F(busy_cover_mm, C::kRange, 0, 500),
+      F(busy_resume, C::kNone),
       F(face_size_depth, C::kNone),
       F(face_width_ratio, C::kRange, 0.2, 5),
       F(face_depth_tolerance, C::kRange, 1.01, 10),
@@ -191,10 +194,13 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.interest_evidence = false;
     p.forgetting_per_second = false;
     p.stop_detector = false;
+    p.interest_stop_hold = false;
+    p.vhat_after_first_update = false;
     p.velocity_same_source = false;
     p.moving_border_search_only = false;
     p.centre_lead = false;
     p.busy_motion = false;
+    p.busy_resume = false;
     p.interest_face_current = false;
     p.interest_face_hold = false;
     p.profile_faces = false;

@@ -403,6 +403,7 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   h->since_face_try_s += dt_s;
   h->since_motion_s += dt_s;
   h->since_busy_s += dt_s;
+  h->since_stop_s += dt_s;
   if (h->face_run_s >= 0) h->face_run_s += dt_s;
   // Time since the last successful update: Delta, plus the frames the head was invisible.
   const double dt_meas = h->invisible_s + dt_s;
@@ -498,6 +499,10 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   if (dt_meas > 0) V_meas = (*T_new - h->T_mm) / dt_meas;
   if (p.robust_prediction) V_meas = ClampNorm(V_meas, p.max_head_speed_mm_s);
   if (!(p.robust_prediction && relocated)) h->V_mm_s = V_meas;
+  // vhat_after_first_update: the first update's T comes from another estimator than the
+  // exploration's, so the step between them is no velocity sample for V-hat.
+  const bool vhat_sample = !(p.vhat_after_first_update && !h->measured);
+  h->measured = true;
   if (p.velocity_same_source) {
     // heed: V-hat's sample spans the positions of one source (face or shape), so the offset
     // between the two is not taken for motion.
@@ -506,19 +511,23 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
     if (same.t_s >= 0 && span > 0 && span <= p.same_source_max_span_s) {
       Eigen::Vector3d v = (*T_new - same.T_mm) / span;
       if (p.robust_prediction) v = ClampNorm(v, p.max_head_speed_mm_s);
-      h->V_hat_mm_s.Add(v, Alpha(p.alpha_v, p.tau_v_s, dt_meas));
+      if (vhat_sample) h->V_hat_mm_s.Add(v, Alpha(p.alpha_v, p.tau_v_s, dt_meas));
     } else if (!h->V_hat_mm_s.initialised) {
       h->V_hat_mm_s.Add(V_meas, Alpha(p.alpha_v, p.tau_v_s, dt_meas));
     }
     same.t_s = t;
     same.T_mm = *T_new;
-  } else {
+  } else if (vhat_sample) {
     h->V_hat_mm_s.Add(V_meas, Alpha(p.alpha_v, p.tau_v_s, dt_meas));
   }
   h->T_mm = *T_new;
   if (p.stop_detector) {  // heed: a stop is told by the last stop_window_s of T (control.h)
     h->recent.Add(frame->timestamp_s, h->T_mm, 2 * p.stop_window_s);
-    ResettleIfStopped(h, p);
+    // interest_stop_hold: the walk ended about the middle of the window that told the stop; a
+    // stop told again within two windows is the same stop.
+    if (ResettleIfStopped(h, p) && p.interest_stop_hold &&
+        !(h->since_stop_s <= 2 * p.stop_window_s))
+      h->since_stop_s = 0.5 * p.stop_window_s;
   }
   h->invisible_s = 0.0;
   h->updated = true;
@@ -772,9 +781,17 @@ void Tracker::Impl::Control(TrackerOutput* out, int* removed) {
   *removed += static_cast<int>(heads.size() - kept.size());
   heads = std::move(kept);
 
+  // busy_resume: the holder turned busy loses the status (MeetsInterest) and is marked.
+  if (p.busy_motion && p.busy_resume && interested_id)
+    for (HeadState& h : heads)
+      if (h.id == *interested_id && h.since_busy_s <= p.busy_hold_s)
+        h.interest_taken_by_busy = true;
   std::vector<const HeadState*> ordered;
   for (const HeadState& h : heads) ordered.push_back(&h);
   const Selection sel = SelectHeads(ordered, interested_id, p);
+  if (sel.interested_id)
+    for (HeadState& h : heads)
+      if (h.id == *sel.interested_id) h.interest_taken_by_busy = false;
   interested_id = sel.interested_id;
   out->interested_id = sel.interested_id;
   out->tracked_id = sel.tracked_id;
@@ -1022,6 +1039,7 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
     r.updated = h.updated;
     r.face_tried = h.face_tried;
     r.face_found = h.face_found;
+    r.busy = params.busy_motion && h.since_busy_s <= params.busy_hold_s;
     out.heads.push_back(r);
   }
 

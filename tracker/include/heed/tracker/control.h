@@ -30,8 +30,9 @@ bool MeetsInterest(const HeadState& head, const TrackerParams& params, bool rela
 
 /// Whether a head that does not hold the interest status may gain it (besides the strict
 /// criterion): interest_face_current, the last face try found a face; interest_face_hold, the
-/// current run of faces has lasted interest_face_hold_s, or began at the head's first face try.
-/// Both true when their switch is off.
+/// current run of faces has lasted interest_face_hold_s, or began at the head's first face try;
+/// interest_stop_hold, a head whose walk stop_detector told ended interest_face_hold_s ago or
+/// more. Each true when its switch is off.
 bool MayGainInterest(const HeadState& head, const TrackerParams& params);
 
 /// heed (stop_detector): a stop, the robust velocity of the head's recent positions within the

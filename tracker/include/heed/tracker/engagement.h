@@ -10,6 +10,9 @@
 //                     inside the hysteresis band, or meets the strict one while another head holds
 //   kHeldByHysteresis it holds the status, kept only by the relaxed criterion
 //   kHeld             it holds the status and meets the strict criterion
+//   kBusy             it does not hold the status and its person is busy (heed's busy_motion:
+//                     hands at work below the head, a glass before the face): there, attending
+//                     something else; the level falls as on kNone, and the person is reported busy
 //
 // Legal transitions (IsLegalTransition; staying is always legal):
 //   any -> UNKNOWN                 the head is lost
@@ -20,9 +23,9 @@
 //   DISENGAGING -> ENGAGED | DISENGAGED
 // NextEngagement moves one legal step per call toward what the evidence says:
 //   DISENGAGED  -> ENGAGING     on kNear, kHeld or kHeldByHysteresis
-//   ENGAGING    -> ENGAGED      on kHeld or kHeldByHysteresis; -> DISENGAGED on kNone
+//   ENGAGING    -> ENGAGED      on kHeld or kHeldByHysteresis; -> DISENGAGED on kNone or kBusy
 //   ENGAGED     -> DISENGAGING  on anything but kHeld (the status hangs on hysteresis, or is gone)
-//   DISENGAGING -> ENGAGED      on kHeld; -> DISENGAGED on kNone or kNear; stays on
+//   DISENGAGING -> ENGAGED      on kHeld; -> DISENGAGED on kNone, kNear or kBusy; stays on
 //                               kHeldByHysteresis
 //   any         -> UNKNOWN      on kAbsent; UNKNOWN -> DISENGAGED on any other evidence
 
@@ -48,8 +51,15 @@ inline constexpr int kEngagementLevelCount = 5;
 /// "UNKNOWN", "DISENGAGED", "ENGAGING", "ENGAGED", "DISENGAGING".
 const char* ToString(EngagementLevel level);
 
-enum class InterestEvidence : std::uint8_t { kAbsent, kNone, kNear, kHeldByHysteresis, kHeld };
-inline constexpr int kInterestEvidenceCount = 5;
+enum class InterestEvidence : std::uint8_t {
+  kAbsent,
+  kNone,
+  kNear,
+  kHeldByHysteresis,
+  kHeld,
+  kBusy,
+};
+inline constexpr int kInterestEvidenceCount = 6;
 const char* ToString(InterestEvidence evidence);
 
 /// Whether `to` may follow `from` (the table above; from == to is legal).
@@ -59,7 +69,8 @@ bool IsLegalTransition(EngagementLevel from, EngagementLevel to);
 EngagementLevel NextEngagement(EngagementLevel current, InterestEvidence evidence);
 
 /// The evidence of a reported head: the interest criterion of control.h (MeetsInterest) on its
-/// V-hat and f-hat, strict and relaxed, and whether it is `interested_id`.
+/// V-hat and f-hat, strict and relaxed, and whether it is `interested_id`; kBusy for a head
+/// reported busy (HeadReport::busy) that is not `interested_id`.
 InterestEvidence EvidenceFor(const HeadReport& head, std::optional<int> interested_id,
                              const TrackerParams& params);
 
@@ -68,6 +79,7 @@ struct PersonEngagement {
   int id = 0;  ///< the head state's id
   EngagementLevel level = EngagementLevel::kUnknown;
   bool changed = false;  ///< the level differs from the previous step's
+  bool busy = false;     ///< the evidence was kBusy: present, occupied with something else
 };
 
 /// Engagement of every head over a run: feed it each TrackerOutput in order.

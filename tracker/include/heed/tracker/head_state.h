@@ -92,10 +92,17 @@ struct HeadState {
   /// the head was last told busy.
   int busy_frames = 0;
   double since_busy_s = kNever;
+  /// heed (interest_stop_hold): the time since the walk ended, as stop_detector told it.
+  double since_stop_s = kNever;
+  /// heed (vhat_after_first_update): an update has measured T (V-hat's samples start after it).
+  bool measured = false;
   /// heed (busy_motion): the usual depth gap T_z - T''_z (T behind the face's skin), learnt
   /// while not busy, and whether an object before the face keeps a busy head busy.
   ForgettingAverage<double> face_gap_mm;
   bool covered = false;
+  /// heed (busy_resume): the head held the interest status when it turned busy, and has not
+  /// regained it since.
+  bool interest_taken_by_busy = false;
   /// heed (skin_face_model): the skin model learned from this head's face, when the fixed bounds
   /// reject its skin.
   std::optional<FaceSkinModel> skin_model;

@@ -46,6 +46,10 @@ struct HeadReport {
   bool updated = false;           ///< this step's update succeeded
   bool face_tried = false;        ///< face detection was tried this step
   bool face_found = false;        ///< ... and found a face
+  /// heed (busy_motion): the person is busy (hands at work below the head, something held
+  /// before the face): the head neither gains nor keeps the interest status. Always false with
+  /// busy_motion off.
+  bool busy = false;
 };
 
 /// Everything the tracker decided in one step.

@@ -181,6 +181,21 @@ struct TrackerParams {
   /// before the person's intent on the suite's walk-ups).
   bool stop_detector = true;
   double stop_window_s = 1.0;
+  /// A walker who stops gains interest only once their face has been held
+  /// interest_face_hold_s since the walk ended (the middle of the window in which
+  /// stop_detector told the stop; one stop per walk): facing the robot while walking up is where
+  /// the person walks, not yet attention, as a face that appears on a head seen without one must
+  /// be held (interest_face_hold). Without it the stop detector granted interest 0.8 s after the
+  /// stop, at the same moment the suite's walk-ups turn to the robot and 0.4-0.5 s before their
+  /// labelled intent.
+  bool interest_stop_hold = true;
+  /// V-hat's first sample is taken between the first two updates of a head state, not between
+  /// the exploration's position (a template match's depth pixels) and the first update's (a
+  /// face detection or the head shape): the two estimators place a standing head tens of
+  /// millimetres apart, which at 15 Hz is a velocity of several hundred mm/s that V-hat took
+  /// tau_v_s ln(v / eta_front), about 0.45 s, to forget (`dark_skin`: V-hat_z 87 mm/s at the
+  /// first update of the face's head state).
+  bool vhat_after_first_update = true;
   /// V-hat's sample is the velocity since the last T placed by the same source of F_rect (a
   /// face detection, or the shape score / maxRect), not since the previous frame: a face
   /// places T about 10 mm above where the shape does, so every face try made V jump by about
@@ -225,6 +240,13 @@ struct TrackerParams {
   /// skin normally, 0-7 mm in front with the glass at the mouth, where the cascade may still
   /// find the face and the hands are still).
   double busy_cover_mm = 12.0;
+  /// A person whose interest busy_motion took (the holder turned busy) gains it back, when the
+  /// face returns as the busy ends (the run of faces began no later than busy_hold_s after the
+  /// last busy moment), without interest_face_hold's hold: the face was covered by the glass, not
+  /// turned away, and the person attended the robot before. With the hold the drinker was
+  /// attended again only 0.8 s after the face came back (`drink_cup_front`: 0.47 s into the
+  /// labelled intent after the drink).
+  bool busy_resume = true;
 
   /// The detected face's width measures depth: a face whose width, divided by
   /// face_width_ratio, differs from the expected head box width at the state's depth by more
