@@ -385,7 +385,10 @@ TEST(HeedProfile, InterestRestsOnAccumulatedEvidence) {
 // vhat_after_first_update: a person standing at 1.8 m whose detected face box sits `raise_mm`
 // above the head's centre (the cascade's box is not the skin blob: the first update's face
 // places T there, the exploration's template match placed it on the blob). Returns |V-hat| after
-// the head state's first update and the time from its creation to interest.
+// the head state's first update and the time from its creation to interest. (30 and 60 mm give
+// 31 and 53 mm/s without the switch, which V-hat forgets within interest_min_age_s; 90 mm, 75
+// mm/s, delays the interest by a frame. On `dark_skin` the two placements differed by 29 mm in
+// depth, 87 mm/s of V-hat_z against eta_front's 20.)
 struct FirstUpdate {
   double v_hat_mm_s = -1.0;
   double onset_s = 99.0;
@@ -420,7 +423,7 @@ FirstUpdate FirstUpdateOfAStandingHead(const TrackerParams& p, double raise_mm) 
 TEST(HeedProfile, VHatStartsAfterTheFirstUpdate) {
   TrackerParams off = Heed();
   off.vhat_after_first_update = false;
-  for (double raise : {0.0, 30.0}) {
+  for (double raise : {0.0, 90.0}) {
     const FirstUpdate with = FirstUpdateOfAStandingHead(Heed(), raise);
     const FirstUpdate without = FirstUpdateOfAStandingHead(off, raise);
     std::printf(

@@ -524,9 +524,11 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   if (p.stop_detector) {  // heed: a stop is told by the last stop_window_s of T (control.h)
     h->recent.Add(frame->timestamp_s, h->T_mm, 2 * p.stop_window_s);
     // interest_stop_hold: the walk ended about the middle of the window that told the stop; a
-    // stop told again within two windows is the same stop.
+    // stop told again within two windows is the same stop. A head busy within those windows
+    // has not walked: what it held moved T (busy_motion's cover test).
     if (ResettleIfStopped(h, p) && p.interest_stop_hold &&
-        !(h->since_stop_s <= 2 * p.stop_window_s))
+        !(h->since_stop_s <= 2 * p.stop_window_s) &&
+        !(p.busy_motion && h->since_busy_s <= 2 * p.stop_window_s))
       h->since_stop_s = 0.5 * p.stop_window_s;
   }
   h->invisible_s = 0.0;
