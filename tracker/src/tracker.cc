@@ -404,6 +404,7 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   h->since_motion_s += dt_s;
   h->since_busy_s += dt_s;
   h->since_stop_s += dt_s;
+  h->since_covered_s += dt_s;
   if (h->face_run_s >= 0) h->face_run_s += dt_s;
   // Time since the last successful update: Delta, plus the frames the head was invisible.
   const double dt_meas = h->invisible_s + dt_s;
@@ -489,6 +490,7 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
     const double gap = T_new->z() - T2->z();
     const bool busy = h->since_busy_s <= p.busy_hold_s;
     h->covered = busy && h->face_gap_mm.initialised && gap < h->face_gap_mm.value - p.busy_cover_mm;
+    if (h->covered) h->since_covered_s = 0.0;
     if (!busy) h->face_gap_mm.Add(gap, Alpha(p.alpha_v, p.tau_v_s * 10, dt_meas));
   }
   // V(t+1) = (T(t+1) - T(t)) / Delta, Delta in seconds from the timestamps.
@@ -499,10 +501,14 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   if (dt_meas > 0) V_meas = (*T_new - h->T_mm) / dt_meas;
   if (p.robust_prediction) V_meas = ClampNorm(V_meas, p.max_head_speed_mm_s);
   if (!(p.robust_prediction && relocated)) h->V_mm_s = V_meas;
-  // vhat_after_first_update: the first update's T comes from another estimator than the
-  // exploration's, so the step between them is no velocity sample for V-hat.
-  const bool vhat_sample = !(p.vhat_after_first_update && !h->measured);
-  h->measured = true;
+  // vhat_after_first_update: V-hat's first sample is the step between two updates whose F_rect
+  // came from the same source (the exploration's match, a face, the shape): each places a
+  // standing head tens of millimetres from the others, which is no velocity. Then every step.
+  const int source = relocated ? 1 : 0;
+  const bool vhat_sample =
+      !p.vhat_after_first_update || h->vhat_sampled || h->last_source == source;
+  h->last_source = source;
+  if (vhat_sample) h->vhat_sampled = true;
   if (p.velocity_same_source) {
     // heed: V-hat's sample spans the positions of one source (face or shape), so the offset
     // between the two is not taken for motion.
@@ -524,11 +530,12 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   if (p.stop_detector) {  // heed: a stop is told by the last stop_window_s of T (control.h)
     h->recent.Add(frame->timestamp_s, h->T_mm, 2 * p.stop_window_s);
     // interest_stop_hold: the walk ended about the middle of the window that told the stop; a
-    // stop told again within two windows is the same stop. A head busy within those windows
-    // has not walked: what it held moved T (busy_motion's cover test).
+    // stop told again within two windows is the same stop. A head with something held before
+    // its face within those windows has not walked: what it held moved T (busy_motion's cover
+    // test; a walker's swinging arms make it busy, not covered).
     if (ResettleIfStopped(h, p) && p.interest_stop_hold &&
         !(h->since_stop_s <= 2 * p.stop_window_s) &&
-        !(p.busy_motion && h->since_busy_s <= 2 * p.stop_window_s))
+        !(p.busy_motion && h->since_covered_s <= 2 * p.stop_window_s))
       h->since_stop_s = 0.5 * p.stop_window_s;
   }
   h->invisible_s = 0.0;

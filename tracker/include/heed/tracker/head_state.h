@@ -94,12 +94,16 @@ struct HeadState {
   double since_busy_s = kNever;
   /// heed (interest_stop_hold): the time since the walk ended, as stop_detector told it.
   double since_stop_s = kNever;
-  /// heed (vhat_after_first_update): an update has measured T (V-hat's samples start after it).
-  bool measured = false;
+  /// heed (vhat_after_first_update): the source of the last update's F_rect (-1 the
+  /// exploration's match at creation, 0 the shape or maxRect, 1 a face), and whether V-hat has
+  /// taken a sample (its samples start between two updates of one source).
+  int last_source = -1;
+  bool vhat_sampled = false;
   /// heed (busy_motion): the usual depth gap T_z - T''_z (T behind the face's skin), learnt
   /// while not busy, and whether an object before the face keeps a busy head busy.
   ForgettingAverage<double> face_gap_mm;
   bool covered = false;
+  double since_covered_s = kNever;  ///< since `covered` was last set
   /// heed (busy_resume): the head held the interest status when it turned busy, and has not
   /// regained it since.
   bool interest_taken_by_busy = false;

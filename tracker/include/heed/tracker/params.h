@@ -189,12 +189,13 @@ struct TrackerParams {
   /// stop, at the same moment the suite's walk-ups turn to the robot and 0.4-0.5 s before their
   /// labelled intent.
   bool interest_stop_hold = true;
-  /// V-hat's first sample is taken between the first two updates of a head state, not between
-  /// the exploration's position (a template match's depth pixels) and the first update's (a
-  /// face detection or the head shape): the two estimators place a standing head tens of
-  /// millimetres apart, which at 15 Hz is a velocity of several hundred mm/s that V-hat took
-  /// tau_v_s ln(v / eta_front), about 0.45 s, to forget (`dark_skin`: V-hat_z 87 mm/s at the
-  /// first update of the face's head state).
+  /// V-hat's first sample is the step between two updates of a head state whose F_rect came
+  /// from the same source, not the steps from the exploration's position (a template match's
+  /// depth pixels) to the first update's (a face detection) and from there to the next (the
+  /// head shape): the estimators place a standing head tens of millimetres apart, which at
+  /// 15 Hz is a velocity of several hundred mm/s that V-hat took tau_v_s ln(v / eta_front),
+  /// about 0.45 s, to forget (`dark_skin`: V-hat_z 87 mm/s at the first update of the face's
+  /// head state). From that sample on, every step is one, as before.
   bool vhat_after_first_update = true;
   /// V-hat's sample is the velocity since the last T placed by the same source of F_rect (a
   /// face detection, or the shape score / maxRect), not since the previous frame: a face
