@@ -385,12 +385,13 @@ TEST(HeedProfile, InterestRestsOnAccumulatedEvidence) {
 // vhat_after_first_update: a person standing at 1.8 m whose detected face box sits `raise_mm`
 // above the head's centre (the cascade's box is not the skin blob: the first update's face
 // places T there, the exploration's template match placed it on the blob). Returns |V-hat| after
-// the head state's first update and the time from its creation to interest. (30 and 60 mm give
-// 31 and 53 mm/s without the switch, which V-hat forgets within interest_min_age_s; 90 mm, 75
-// mm/s, delays the interest by a frame. On `dark_skin` the two placements differed by 29 mm in
-// depth, 87 mm/s of V-hat_z against eta_front's 20.)
+// the head state's first and second updates and the time from its creation to interest. (90 mm
+// gives 75 mm/s without the switch. On `dark_skin` the placements differed by 29 mm in depth,
+// 87 mm/s of V-hat_z against eta_front's 20. Here the later face tries still move T by the
+// offset, so the onset is the same with and without: the switch only leaves out the first two.)
 struct FirstUpdate {
-  double v_hat_mm_s = -1.0;
+  double v_hat_mm_s = -1.0;         ///< after the first update (a face)
+  double v_hat_second_mm_s = -1.0;  ///< after the second (the shape)
   double onset_s = 99.0;
 };
 FirstUpdate FirstUpdateOfAStandingHead(const TrackerParams& p, double raise_mm) {
@@ -411,6 +412,8 @@ FirstUpdate FirstUpdateOfAStandingHead(const TrackerParams& p, double raise_mm) 
       created = i * dt;
     } else if (r.v_hat_mm_s < 0) {
       r.v_hat_mm_s = out.heads[0].v_hat_L_mm_s.norm();
+    } else if (r.v_hat_second_mm_s < 0) {
+      r.v_hat_second_mm_s = out.heads[0].v_hat_L_mm_s.norm();
     }
     if (out.interested_id) {
       r.onset_s = i * dt - created;
@@ -430,12 +433,13 @@ TEST(HeedProfile, VHatStartsAfterTheFirstUpdate) {
         "face %.0f mm up: |V-hat| after the first update %.1f mm/s (off %.1f), onset %.2f s "
         "(off %.2f s)\n",
         raise, with.v_hat_mm_s, without.v_hat_mm_s, with.onset_s, without.onset_s);
+    // Neither the face's placement nor the shape's after it is a velocity sample.
     EXPECT_EQ(with.v_hat_mm_s, 0.0);
+    EXPECT_EQ(with.v_hat_second_mm_s, 0.0);
     EXPECT_GE(with.onset_s, Heed().interest_min_age_s - 1e-9);
     EXPECT_LE(with.onset_s, without.onset_s);
     if (raise > 0) {
       EXPECT_GT(without.v_hat_mm_s, Heed().eta_lat_mm_s);  // the relocation taken for motion
-      EXPECT_LT(with.onset_s, without.onset_s);
     }
   }
 }
