@@ -17,5 +17,7 @@ people:
 # checks the medians), tightened as it improves.
 expect:
   - {metric: tracking_3d.identity.idf1, op: ">=", value: 0.9}
-  - {metric: interest.precision, op: ">=", value: 0.95, known_failure: "stop_detector judges the person interested 0.9 s after they stop (about 7.1 s), 0.53 s before the labelled intent at 8.5 s (precision 0.947 on 5 of 5 seeds; 0.97-0.99 before it)"}
+  # With interest_stop_hold the stop is judged after the face is held (precision 0.979 on 5 of 5
+  # seeds; 0.947 before, when interest came 0.53 s before the labelled intent).
+  - {metric: interest.precision, op: ">=", value: 0.95}
   - {metric: interest.f1, op: ">=", value: 0.78}

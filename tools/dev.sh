@@ -24,9 +24,10 @@
 #                        test's checks (tests/tools/report_browser.js)
 # BUILD_DIR (default build/) and JOBS (default: all cores) may be set in the environment.
 # CI (.ci/run) is `test` on a clean clone (README.md, "Sanitizers", "What CI runs"): from a cold
-# cache on 2 idle cores, apt about 80 s, the Release build about 520 s, ctest -j2 198 s, then
-# the sanitizer step, whose clang build runs at nice 10 beside the first two; with CI set and an
-# empty ccache, ccache is left out (every compilation would miss and pay its preprocessing).
+# cache on 2 idle cores with the packages installed, about 706 s: the Release build and the
+# sanitizer step's clang build (at nice 10 beside it) 440 s, ctest -j2 211 s, the sanitizer tests
+# and fuzzing about 55 s; with CI set and an empty ccache, ccache is left out (every compilation
+# would miss and pay its preprocessing). Builds here are unity builds (HEED_UNITY_BUILD).
 set -euo pipefail
 cd "$(dirname "$(readlink -f "$0")")/.."
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"  # cache hits across checkouts of the tree
