@@ -1,7 +1,6 @@
 #include "heed/scoring/clear.h"
 
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <string>
 

@@ -1,7 +1,6 @@
 #include "heed/scoring/hota.h"
 
 #include <cmath>
-#include <limits>
 #include <numeric>
 
 #include "heed/scoring/assignment.h"
