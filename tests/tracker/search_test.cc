@@ -189,8 +189,13 @@ TEST(HeadSearch, FindsAPersonOutsideTheViewWhereTheSeedNeverLooks) {
   std::printf("beside: found %.2f s, centred %.2f s, first move %.2f s to pan %.1f deg\n",
               heed.found_s, heed.centred_s, heed.first_move_s, heed.first_move_pan / kDeg);
   ASSERT_GE(heed.found_s, 0) << "the search never found the person";
-  // The current view is watched search_idle_s first.
-  EXPECT_GE(heed.first_move_s, Heed().search_idle_s - 1e-9);
+  // At start-up the current view is watched one exploration cycle first (search_startup_cycle:
+  // 39 depths at 8 a step, 5 frames); without it, search_idle_s.
+  EXPECT_GE(heed.first_move_s, 4 / 15.0 - 1e-9);
+  EXPECT_LT(heed.first_move_s, 0.5);
+  TrackerParams idle = Heed();
+  idle.search_startup_cycle = false;
+  EXPECT_GE(RunLoop(idle, Beside(), 3).first_move_s, idle.search_idle_s - 1e-9);
   EXPECT_LT(heed.found_s, 12.0);
   ASSERT_GE(heed.centred_s, 0) << "the found head is centred";
   EXPECT_GE(heed.centred_s, heed.found_s);
@@ -208,11 +213,64 @@ TEST(HeadSearch, FindsAChildBelowTheViewNearTheRobot) {
   ASSERT_GE(heed.found_s, 0);
   EXPECT_LT(heed.min_tilt, -10 * kDeg) << "found by tilting down";
   EXPECT_GE(heed.centred_s, 0);
-  // The first view below comes after search_idle_s (1.5 s): found within 2.5 s, interested
-  // within 4 s (a person who faces the robot expects it to look at them soon).
-  EXPECT_LT(heed.found_s, 2.5);
+  // The first view below comes after one exploration cycle of the first view
+  // (search_startup_cycle; search_idle_s, 1.5 s, without it): found within 1.5 s, interested
+  // within 2 s (a person who faces the robot expects it to look at them soon).
+  EXPECT_LT(heed.found_s, 1.5);
   ASSERT_GE(heed.interested_s, 0);
-  EXPECT_LT(heed.interested_s, 4.0);
+  EXPECT_LT(heed.interested_s, 2.0);
+  TrackerParams idle = Heed();
+  idle.search_startup_cycle = false;
+  const LoopRun later = RunLoop(idle, child, 15);
+  std::printf("child without search_startup_cycle: found %.2f s, interested %.2f s\n",
+              later.found_s, later.interested_s);
+  ASSERT_GE(later.interested_s, 0);
+  EXPECT_GT(later.interested_s, heed.interested_s + 1.0);
+}
+
+TEST(HeadSearch, AtStartUpTheFirstViewIsLeftAfterOneExplorationCycle) {
+  const CameraModel cam;
+  PanTiltState still;
+  // The step of the first command; someone is in the view over [seen_from, seen_until).
+  auto first_command = [&](const TrackerParams& p, int seen_from, int seen_until, bool activity) {
+    HeadSearch s(p, PanTiltLimits());
+    for (int i = 0; i < 300; ++i) {
+      const bool seen = i >= seen_from && i < seen_until;
+      // The tracker explores search_explore_depths_per_step depths a step while StartupWatch().
+      const int explored = s.StartupWatch() ? p.search_explore_depths_per_step : 1;
+      if (s.Step(i / 15.0, still, cam, seen, std::nullopt, 0.0, explored, 39, activity) && !seen)
+        return i;
+    }
+    return -1;
+  };
+  const TrackerParams p = Heed();
+  TrackerParams idle = p;
+  idle.search_startup_cycle = false;
+  EXPECT_EQ(first_command(p, -1, -1, false), 4);  // 5 steps of 8 depths cover the 39
+  EXPECT_EQ(first_command(idle, -1, -1, false), static_cast<int>(std::ceil(15 * 1.5)));
+  // Motion in the first view holds it as before (up to search_hold_max_s).
+  EXPECT_EQ(first_command(p, -1, -1, true), static_cast<int>(std::ceil(15 * 4.0)));
+  // Once someone was in the view, a view they left is watched search_idle_s again: the start-up
+  // is over (here seen in steps 2 and 3, gone from step 4).
+  const int after_seen = first_command(p, 2, 4, false);
+  EXPECT_GE(after_seen, 4 + static_cast<int>(std::floor(15 * p.search_idle_s)));
+}
+
+TEST(HeadSearch, AtStartUpAFacelessPatchHoldsTheFirstViewOnlyForTwoFaceTries) {
+  // A still skin-coloured disc in the first view that never shows a face: at start-up it holds
+  // the view until it failed two face tries (0.27 s), not its whole search_grace_s.
+  Person patch;
+  patch.p_P_mm = Eigen::Vector3d(0, 0, 1800);
+  const LoopRun heed = RunLoop(Heed(), patch, 3, PanTiltLimits(), /*faces=*/false);
+  TrackerParams idle = Heed();
+  idle.search_startup_cycle = false;
+  const LoopRun later = RunLoop(idle, patch, 3, PanTiltLimits(), /*faces=*/false);
+  std::printf("faceless patch at start-up: first move %.2f s (%.2f s without the switch)\n",
+              heed.first_move_s, later.first_move_s);
+  ASSERT_GE(heed.found_s, 0);
+  EXPECT_GE(heed.first_move_s, 4 / 15.0 - 1e-9);
+  EXPECT_LT(heed.first_move_s, Heed().search_grace_s);
+  EXPECT_GE(later.first_move_s, idle.search_idle_s - 1e-9);
 }
 
 TEST(HeadSearch, DoesNotLookWhereAFacelessWalkerWent) {
@@ -434,7 +492,9 @@ TEST(HeadSearch, StaysWhileTheStillViewShowsMotion) {
     return -1.0;
   };
   const double idle = first_command_s(false);
-  EXPECT_NEAR(idle, p.search_idle_s, 0.07);
+  // search_startup_cycle: at start-up the first view is watched one exploration cycle (8 depths
+  // a step of 39: 5 steps), not search_idle_s.
+  EXPECT_NEAR(idle, 4 / 15.0, 0.01);
   // Motion in the view (someone walking in): the view is watched up to search_hold_max_s.
   const double held = first_command_s(true);
   EXPECT_NEAR(held, p.search_hold_max_s, 0.07);

@@ -148,5 +148,102 @@ TEST(FaceSkinModel, SkinColouredFloorsAndShirtsWithoutAFaceMakeNoHead) {
   EXPECT_TRUE(dark.tracked_at_end);
 }
 
+// skin_seed_at_every_depth: a dark face (Monk 9, which the fixed bounds reject) beside a
+// skin-coloured patch without a face at the same depth (a hand, or the body's highlights): the
+// patch's head state, formed by the fixed bounds at that depth, no longer keeps the face search
+// away from it, so the face's head forms at the exploration's first pass over the depth.
+struct PatchRun {
+  int first_on_face = -1;  // the first frame with a head state within 150 mm of the face
+  int on_patch = 0;        // frames with a head state on the patch
+};
+PatchRun RunFaceBesidePatch(const TrackerParams& p, double face_width_scale = 1.0,
+                            int face_from = 0) {
+  testing::Scene scene = Person(MonkBgr(9));
+  testing::SceneHead patch;  // a light skin-coloured disc, no face, at the right hand's place
+  patch.centre_mm = kHead + Eigen::Vector3d(300, 200, 0);
+  patch.semi_x_mm = 60;
+  patch.semi_y_mm = 70;
+  scene.heads.push_back(patch);
+  Tracker tracker(p, RigGeometry());
+  const CameraModel cam;
+  const cv::Rect face = *FaceRect(cam, kHead, 140 * face_width_scale, 168 * face_width_scale);
+  PatchRun r;
+  for (int i = 0; i < 45; ++i) {
+    StereoFrame f = testing::MakeFrame(cam, scene, i / 15.0, DepthSource::kDepth);
+    f.known_faces = std::vector<KnownFace>{};
+    if (i >= face_from) f.known_faces->push_back({face});
+    const TrackerOutput out = tracker.Step(f);
+    bool on_patch = false;
+    for (const HeadReport& h : out.heads) {
+      if ((h.p_LoH_L_mm - kHead).norm() < 150 && r.first_on_face < 0) r.first_on_face = i;
+      if ((h.p_LoH_L_mm - patch.centre_mm).norm() < 150) on_patch = true;
+    }
+    if (on_patch) ++r.on_patch;
+  }
+  return r;
+}
+
+TEST(FaceSkinModel, AHeadOfTheFixedBoundsAtTheFacesDepthDoesNotKeepTheFaceSearchAway) {
+  TrackerParams before = Heed();
+  before.skin_seed_at_every_depth = false;
+  const PatchRun heed = RunFaceBesidePatch(Heed());
+  const PatchRun old = RunFaceBesidePatch(before);
+  std::printf(
+      "dark face beside a patch: head on the face from frame %d (%d without the switch), "
+      "patch tracked %d frames\n",
+      heed.first_on_face, old.first_on_face, heed.on_patch);
+  // The patch forms its head where the exploration first reaches 1.8 m (depth 1650, frame 5).
+  EXPECT_GT(heed.on_patch, 30);
+  EXPECT_GT(old.on_patch, 30);
+  // The face's head forms at that pass (1650 or 1900 mm), not a cycle (39 frames) later.
+  ASSERT_GE(heed.first_on_face, 0);
+  EXPECT_LE(heed.first_on_face, 8);
+  EXPECT_TRUE(old.first_on_face < 0 || old.first_on_face > 30);
+}
+
+TEST(FaceSkinModel, TheFaceSearchLooksAtTheDepthOfAHeadWithoutAFace) {
+  // The face turns to the robot at frame 12, after the exploration passed 1.8 m (frames 5, 6):
+  // the face search at the depth of the patch's faceless head state finds it within a face try
+  // (0.2 s), where the exploration comes back to that depth only a cycle (39 frames) later.
+  TrackerParams before = Heed();
+  before.skin_seed_at_every_depth = false;
+  const PatchRun heed = RunFaceBesidePatch(Heed(), 1.0, 12);
+  const PatchRun old = RunFaceBesidePatch(before, 1.0, 12);
+  std::printf(
+      "face from frame 12 beside a patch: head on the face from frame %d (%d without the "
+      "switch)\n",
+      heed.first_on_face, old.first_on_face);
+  ASSERT_GE(heed.first_on_face, 12);
+  EXPECT_LE(heed.first_on_face, 15);
+  EXPECT_TRUE(old.first_on_face < 0 || old.first_on_face > 40);
+}
+
+TEST(FaceSkinModel, AFaceThatDoesNotFitTheBlobsDepthMakesNoHead) {
+  // The known face twice as wide as a face at 1.8 m (a face at 0.9 m seen through the blob's
+  // search region): with skin_seed_at_every_depth no head is seeded on the blob.
+  TrackerParams before = Heed();
+  before.skin_seed_at_every_depth = false;
+  const SkinRun fits = RunStill(Heed(), Person(MonkBgr(9)), 1.0, true);
+  EXPECT_TRUE(fits.tracked_at_end);
+  EXPECT_LT(RunFaceBesidePatch(Heed(), 1.8).first_on_face, 0);
+  // Without the check, the very first try on the face's blob (before the patch's head forms
+  // there) seeds it: the check is what keeps it out.
+  testing::Scene alone = Person(MonkBgr(9));
+  auto seeded = [&](const TrackerParams& p) {
+    Tracker tracker(p, RigGeometry());
+    const CameraModel cam;
+    const cv::Rect wide = *FaceRect(cam, kHead, 140 * 1.8, 168 * 1.8);
+    int heads = 0;
+    for (int i = 0; i < 45; ++i) {
+      StereoFrame f = testing::MakeFrame(cam, alone, i / 15.0, DepthSource::kDepth);
+      f.known_faces = std::vector<KnownFace>{{wide}};
+      heads = std::max(heads, static_cast<int>(tracker.Step(f).heads.size()));
+    }
+    return heads;
+  };
+  EXPECT_EQ(seeded(Heed()), 0);
+  EXPECT_GE(seeded(before), 1);
+}
+
 }  // namespace
 }  // namespace heed

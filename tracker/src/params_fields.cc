@@ -128,6 +128,7 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(skin_candidate_hue_max_deg, C::kRange, 0, 360),
       F(skin_candidate_sat_min, C::kRange, 0, 255),
       F(skin_candidate_val_min, C::kRange, 0, 255),
+      F(skin_seed_at_every_depth, C::kNone),
       F(reidentify_heads, C::kNone),
       F(reid_memory_s, C::kNonNegative),
       F(reid_decide_s, C::kNonNegative),
@@ -141,6 +142,7 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(search_tilt_max_deg, C::kRange, 0, 90),
       F(search_step_fraction, C::kRange, 0.1, 1),
       F(search_idle_s, C::kNonNegative),
+      F(search_startup_cycle, C::kNone),
       F(search_dwell_s, C::kNonNegative),
       F(search_home_every, C::kRange, 1, 1000),
       F(search_home_dwell_s, C::kNonNegative),
@@ -211,6 +213,8 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.head_search = false;
     p.skin_exposure_relative = false;
     p.skin_face_model = false;
+    p.skin_seed_at_every_depth = false;
+    p.search_startup_cycle = false;
     p.reidentify_heads = false;
   }
   return p;

@@ -278,6 +278,7 @@ std::optional<PanTiltCommand> HeadSearch::Step(double t_s, const PanTiltState& p
   found_ = false;
   activity_ = activity;
   depth_cycle_ = std::max(1, depth_cycle);
+  if (someone_in_view || went_to) seen_ = true;
   if (someone_in_view) {
     if (phase_ != Phase::kOff) {
       found_ = phase_ != Phase::kWait;
@@ -318,9 +319,16 @@ std::optional<PanTiltCommand> HeadSearch::Step(double t_s, const PanTiltState& p
     // The first view is watched search_idle_s (longer while it shows activity), at the
     // exploration's own rate: it is watched again, faster, each time the scan comes home.
     const double waited = t_s - arrived_s_;
-    if (waited < params_.search_idle_s || pt.moving ||
-        (activity_ && waited < params_.search_hold_max_s))
+    // search_startup_cycle: at start-up the first view is watched one exploration cycle (at the
+    // search's rate), not search_idle_s.
+    bool watched = waited >= params_.search_idle_s;
+    if (StartupWatch()) {
+      explored_since_arrival_ += explored;
+      watched = explored_since_arrival_ >= depth_cycle_;
+    }
+    if (!watched || pt.moving || (activity_ && waited < params_.search_hold_max_s))
       return std::nullopt;
+    left_first_view_ = true;
     StartScan(here, 0.0, t_s);
   } else {
     Advance(t_s, pt, explored);

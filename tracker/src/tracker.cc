@@ -610,9 +610,9 @@ int Tracker::Impl::Explore(double r) {
   const ExploreTemplate t = MakeExploreTemplate(cam, p, r);
   const std::vector<ExploreMatch> matches = FindHeadMatches(J, t, p.explore_match_threshold);
   // skin_face_model: no head of the fixed bounds here: a face on a candidate blob may make one.
-  if (matches.empty() && !coarse && p.skin_face_model &&
-      frame->timestamp_s - last_seed_try_s >= p.skin_model_seed_interval_s)
-    return SeedFromFace(r, t);
+  const bool seed_face = !coarse && p.skin_face_model &&
+                         frame->timestamp_s - last_seed_try_s >= p.skin_model_seed_interval_s;
+  if (matches.empty() && seed_face) return SeedFromFace(r, t);
   const Eigen::Isometry3d X_PL_now = X_PL(rig, frame->pantilt.pan_rad, frame->pantilt.tilt_rad);
   int created = 0;
   for (const ExploreMatch& m : matches) {
@@ -621,6 +621,10 @@ int Tracker::Impl::Explore(double r) {
     AddHead(c->T);
     ++created;
   }
+  // skin_seed_at_every_depth: the heads of the fixed bounds here (a dark-skinned person's hand
+  // or body, where highlights pass the bounds) do not keep the face search from this depth; its
+  // candidate blobs exclude every head state, those just created included.
+  if (seed_face && p.skin_seed_at_every_depth) created += SeedFromFace(r, t);
   return created;
 }
 
@@ -762,6 +766,13 @@ int Tracker::Impl::SeedFromFace(double r, const ExploreTemplate& t) {
     const cv::Rect S = ClipRect(c->search_rect, camera.width_px, camera.height_px);
     const std::optional<cv::Rect> face = DetectFace(S, c->face_rect);
     if (!face) return 0;
+    // skin_seed_at_every_depth: the face must be as wide as a face at the blob's depth (within
+    // face_depth_tolerance): a blob at a wrong depth (a stereo mismatch) whose search region
+    // holds a face farther away or nearer makes no head there.
+    if (p.skin_seed_at_every_depth) {
+      const double ratio = face->width / (c->face_rect.width * p.face_width_ratio);
+      if (ratio < 1.0 / p.face_depth_tolerance || ratio > p.face_depth_tolerance) return 0;
+    }
     const auto model = LearnFaceSkinModel(frame->left_bgr, *face);
     if (!model) return 0;
     AddHead(c->T);
@@ -872,10 +883,14 @@ void Tracker::Impl::Search(TrackerOutput* out, int explored) {
   const HeadState* seen = nullptr;  // the tracked head if measured this step, else the first
   const HeadState* first_in_view = nullptr;
   bool young_in_view = false;
+  // search_startup_cycle: in the first view at start-up a young head state tried twice for a
+  // face without one (nor motion) is no longer activity: the wall's skin-coloured patches the
+  // fast exploration finds there at once would otherwise hold the view for their grace.
+  const bool startup = search.StartupWatch();
   for (const HeadState& h : heads) {
     if (!sighted(h)) {
-      young_in_view =
-          young_in_view || (h.in_view && h.updated && h.age_s <= p.search_grace_s && !dull(h));
+      young_in_view = young_in_view || (h.in_view && h.updated && h.age_s <= p.search_grace_s &&
+                                        !dull(h) && !(startup && h.face_run_misses >= 2));
       continue;
     }
     // In the view: predicted inside the image and measured lately (a state that stopped being
@@ -1011,7 +1026,7 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
 
   // seed 2.2.3: exploring, cycling through the depths (head_search: more while searching).
   const int per_step =
-      params.head_search && search.Turned()
+      params.head_search && (search.Turned() || search.StartupWatch())
           ? std::max(params.explore_depths_per_step, params.search_explore_depths_per_step)
           : params.explore_depths_per_step;
   int explored = 0;
@@ -1020,6 +1035,20 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
     next_depth = (next_depth + 1) % depths.size();
     out.new_heads += Explore(r);
     out.explored_depth_mm = r;
+  }
+
+  // skin_seed_at_every_depth: the face search also runs at the depth of each head state that has
+  // shown no face (a dark-skinned person's hand or body: their face is near that depth), so it
+  // does not wait for the exploration's cycle to come back to that depth.
+  if (params.skin_face_model && params.skin_seed_at_every_depth) {
+    std::vector<double> faceless;
+    for (const HeadState& h : heads)
+      if (h.updated && !(h.since_face_s < params.gamma_face_s) && h.T_mm.z() > 0)
+        faceless.push_back(h.T_mm.z());
+    for (double z : faceless) {
+      if (!(f.timestamp_s - last_seed_try_s >= params.skin_model_seed_interval_s)) break;
+      out.new_heads += SeedFromFace(z, MakeExploreTemplate(camera, params, z));
+    }
   }
 
   // seed 2.2.4: controlling.

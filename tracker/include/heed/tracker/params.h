@@ -313,6 +313,16 @@ struct TrackerParams {
   double skin_candidate_hue_max_deg = 70.0;
   double skin_candidate_sat_min = 8.0;
   double skin_candidate_val_min = 15.0;
+  /// Head states of the fixed bounds no longer keep skin_face_model's face search away: it runs
+  /// at every explored depth (not only where the fixed bounds form no head), and at the depth of
+  /// each head state without a face within gamma_face_s (a dark-skinned person's hand or body,
+  /// whose highlights pass the bounds: the face is near that depth), trying the candidate blobs
+  /// not already a head, at most once per skin_model_seed_interval_s as before. A face found
+  /// there makes a head only when its width fits the blob's depth (face_width_ratio, within
+  /// face_depth_tolerance). Otherwise the head state on the hand keeps the search from the
+  /// face's depth, and the face's own head forms only when the exploration's cycle (2.6 s at one
+  /// depth a step) comes back to it with no fixed-bounds match there.
+  bool skin_seed_at_every_depth = true;
 
   /// Re-identification (reid.h): a lost head state that counted as a person (a face within
   /// gamma_face_s) is kept as a dormant record for reid_memory_s (its id, last position and
@@ -353,6 +363,13 @@ struct TrackerParams {
   double search_tilt_max_deg = 5.0;
   double search_step_fraction = 0.8;
   double search_idle_s = 1.5;
+  /// At start-up, nobody seen yet: the first view is explored as fast as the views the search
+  /// turns to (search_explore_depths_per_step) and is left, instead of after search_idle_s, as
+  /// soon as one exploration cycle there has shown nobody: no motion, and no head state that may
+  /// still be a person (younger than search_grace_s with fewer than two face tries, or showing a
+  /// face or motion). Someone out of the view at start-up (a child's head below it) is looked
+  /// for about a second sooner.
+  bool search_startup_cycle = true;
   double search_dwell_s = 0.4;
   /// The home view (where the last head went, else where the search started) is watched again
   /// after every search_home_every views of the scan, for search_home_dwell_s; where the last

@@ -153,6 +153,13 @@ class HeadSearch {
   bool Turned() const {
     return phase_ == Phase::kLook || phase_ == Phase::kScan || phase_ == Phase::kHome;
   }
+  /// search_startup_cycle: nobody has been in the view since the tracker started, and the
+  /// search has not left the first view: it is explored at the search's rate, and left after one
+  /// exploration cycle there that showed nobody.
+  bool StartupWatch() const {
+    return params_.search_startup_cycle && !seen_ && !left_first_view_ &&
+           (phase_ == Phase::kOff || phase_ == Phase::kWait);
+  }
   /// The search ended this step because a head state came into the view.
   bool Found() const { return found_; }
   const std::vector<PanTiltAngles>& views() const { return views_; }
@@ -189,6 +196,8 @@ class HeadSearch {
   int since_home_ = 0;  ///< views visited since the home view was last watched
   bool activity_ = false;
   double last_active_s_ = -1e300;
+  bool seen_ = false;             ///< someone was in the view, or was looked for, since the start
+  bool left_first_view_ = false;  ///< the first scan has started
 };
 
 }  // namespace heed
