@@ -605,6 +605,59 @@ TEST(HeedProfile, FaceSizeDepthReseatsAHeadStateAtTheFacesDepth) {
   EXPECT_NEAR(DepthAfterSmallFace(seed_faces), 1800, 100);
 }
 
+// reseat_wide_band: a head state created at 0.9 m for a person at 2 m (frames 0-2 give it a
+// wrong depth map, as a stereo mismatch does) is re-seated by its face at the depth the face's
+// width gives, here 1.62 m (the cascade's box is 20 % wide of the usual). With d = 300 mm the
+// next update finds no skin in [1.32, 1.92] m and the state is never measured again; with the
+// band widened to 25 % of the depth it is measured at 2 m and followed.
+struct ReseatRun {
+  int frames_near = 0;  // frames after the re-seat with a head within 150 mm of the true one
+};
+ReseatRun RunReseat(const TrackerParams& p) {
+  Tracker tracker(p, RigGeometry());
+  const CameraModel cam;
+  const Eigen::Vector3d head(0, -100, 2000);
+  const testing::Scene scene = StandingPerson(head, false);
+  // The face box of a face at 1.62 m on the head's ray.
+  const Eigen::Vector3d at_face_depth = head * (1620.0 / head.z());
+  const int w = static_cast<int>(std::lround(cam.PixelsAt(140, 1620) * p.face_width_ratio));
+  const cv::Rect b = *FaceRect(cam, at_face_depth, 140, 168);
+  const cv::Rect face(b.x + (b.width - w) / 2, b.y + (b.height - w) / 2, w, w);
+  ReseatRun r;
+  for (int i = 0; i < 30; ++i) {
+    StereoFrame f = testing::MakeFrame(cam, scene, i / 15.0, DepthSource::kDepth);
+    f.known_faces = std::vector<KnownFace>{};
+    if (i < 3) {
+      // The person's surfaces at 0.45 of their depth: the exploration at 0.9 m (frame 2) finds
+      // the head there.
+      const cv::Mat near = f.depth_mm < 2100;
+      const cv::Mat scaled = f.depth_mm * 0.45;
+      scaled.copyTo(f.depth_mm, near);
+    } else {
+      f.known_faces->push_back({face});
+    }
+    const TrackerOutput out = tracker.Step(f);
+    if (i < 4) continue;
+    for (const HeadReport& h : out.heads)
+      if ((h.p_LoH_L_mm - head).norm() < 150) {
+        ++r.frames_near;
+        break;
+      }
+  }
+  return r;
+}
+
+TEST(HeedProfile, ReseatWideBandMeasuresAReseatedHeadAgain) {
+  TrackerParams narrow = Heed();
+  narrow.reseat_wide_band = false;
+  const ReseatRun heed = RunReseat(Heed());
+  const ReseatRun old = RunReseat(narrow);
+  std::printf("re-seated at 1.62 m for a head at 2 m: followed %d of 26 frames (%d without)\n",
+              heed.frames_near, old.frames_near);
+  EXPECT_GE(heed.frames_near, 24);
+  EXPECT_LE(old.frames_near, 2);
+}
+
 // report_head_centre: the reported head is T moved back along its ray and raised, with the
 // whole head's box around it; with the switch off it is T and faceRect(T).
 TEST(HeedProfile, ReportHeadCentreReportsTheHeadNotTheFace) {

@@ -114,6 +114,8 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(face_size_depth, C::kNone),
       F(face_width_ratio, C::kRange, 0.2, 5),
       F(face_depth_tolerance, C::kRange, 1.01, 10),
+      F(reseat_wide_band, C::kNone),
+      F(reseat_band_fraction, C::kRange, 0, 1),
       F(report_head_centre, C::kNone),
       F(head_box_width_mm, C::kPositive),
       F(head_box_height_mm, C::kPositive),
@@ -215,6 +217,7 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.skin_face_model = false;
     p.skin_seed_at_every_depth = false;
     p.search_startup_cycle = false;
+    p.reseat_wide_band = false;
     p.reidentify_heads = false;
   }
   return p;

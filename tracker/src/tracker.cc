@@ -191,7 +191,7 @@ struct Tracker::Impl {
   void ValidateFrame(const StereoFrame& f) const;
   void ComputeChannels(const StereoFrame& f);
   void UpdateHead(HeadState* h, double dt_s);
-  cv::Mat HeadJ(const HeadState& h, const cv::Rect& J_rect, double z_mm);
+  cv::Mat HeadJ(const HeadState& h, const cv::Rect& J_rect, double z_mm, double band_mm);
   std::optional<cv::Rect> TryFace(HeadState* h, const cv::Rect& S_rect, const cv::Rect& B);
   bool ReseatAtFaceDepth(HeadState* h, const cv::Rect& F, const cv::Rect& B, double predicted_z_mm);
   int Explore(double depth_mm);
@@ -352,13 +352,15 @@ bool Tracker::Impl::ReseatAtFaceDepth(HeadState* h, const cv::Rect& F, const cv:
   h->placed[0] = h->placed[1] = HeadState::Placed{};
   h->invisible_s = 0.0;
   h->updated = true;
+  h->reseated = true;
   return true;
 }
 
 // seed 2.2.2: J = C_m AND filter(D, T'_z - d, T'_z + d) over J_rect; skin_face_model: C_m or
 // this person's skin model. D is read (so matched) only where the skin mask is set: elsewhere J
 // is 0 whatever D holds.
-cv::Mat Tracker::Impl::HeadJ(const HeadState& h, const cv::Rect& J_rect, double z_mm) {
+cv::Mat Tracker::Impl::HeadJ(const HeadState& h, const cv::Rect& J_rect, double z_mm,
+                             double band_mm) {
   const TrackerParams& p = params;
   cv::Mat skin_j = skin_mask(J_rect);
   if (h.skin_model) {
@@ -368,7 +370,7 @@ cv::Mat Tracker::Impl::HeadJ(const HeadState& h, const cv::Rect& J_rect, double 
     skin_j = own;
   }
   EnsureMaskDepth(skin_j, J_rect.tl());
-  cv::Mat J = FilterDepth(depth, J_rect, z_mm - p.skin_depth_band_mm, z_mm + p.skin_depth_band_mm);
+  cv::Mat J = FilterDepth(depth, J_rect, z_mm - band_mm, z_mm + band_mm);
   cv::bitwise_and(J, skin_j, J);
   return J;
 }
@@ -446,7 +448,12 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   // D is read in all of S_rect (F_rect lies in it, and searchRect(T'') about where it is), in
   // J_rect only where the skin mask is set (HeadJ).
   EnsureDepth(S_rect);
-  cv::Mat J = HeadJ(*h, J_rect, T1.z());
+  // reseat_wide_band: a state re-seated at the depth its face's width gives (within about 20 %)
+  // looks for its skin within that uncertainty until it is measured again.
+  const double band = p.reseat_wide_band && h->reseated
+                          ? std::max(p.skin_depth_band_mm, p.reseat_band_fraction * T1.z())
+                          : p.skin_depth_band_mm;
+  cv::Mat J = HeadJ(*h, J_rect, T1.z(), band);
 
   std::optional<cv::Rect> F;
   if (h->since_face_try_s >= p.face_try_interval_s) {
@@ -547,6 +554,7 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   }
   h->invisible_s = 0.0;
   h->updated = true;
+  h->reseated = false;
   // Motion: count(M_m, faceRect(T(t+1))) > delta_m, only while the pan/tilt is still.
   if (motion_valid) {
     const auto fr = FaceRect(camera, h->T_mm, p.head_width_mm, p.head_height_mm);

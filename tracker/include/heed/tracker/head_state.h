@@ -74,6 +74,7 @@ struct HeadState {
   /// face (-1: no run). One failed try does not end a run, two in a row do.
   double face_run_s = -1.0;
   int face_run_misses = 0;
+  bool reseated = false;  ///< heed (reseat_wide_band): re-seated by a face, not measured since
   bool frontal_at_last_try = false;  ///< the last face try found a frontal face
   ForgettingAverage<double> m_hat;   ///< m-hat (alpha_m)
   ForgettingAverage<double> f_hat;   ///< f-hat (alpha_f)

@@ -273,6 +273,14 @@ struct TrackerParams {
   /// 0.8 of the head's width, not 1.03), and a tighter tolerance moved such heads to a wrong
   /// depth and lost them.
   double face_depth_tolerance = 1.5;
+  /// After a re-seat by face_size_depth, the head's J is taken within
+  /// reseat_band_fraction x the depth (at least skin_depth_band_mm) of the new depth until the
+  /// state is measured again: the face's width gives the depth within about 20 % (the cascade's
+  /// box varies 1.02-1.23 of faceRect), and with d = 300 mm a head re-seated at 1.62 m for a
+  /// face at 1.95 m (drinking, leave_return at start-up) finds no skin in the band, is never
+  /// measured and is removed 1 s later.
+  bool reseat_wide_band = true;
+  double reseat_band_fraction = 0.25;
 
   /// What is reported as the head (HeadReport.p_LoH_L_mm, p_PoH_P_mm, face_rect_px, and so
   /// what the scenario scoring compares with the ground-truth head): the head's centre and its
