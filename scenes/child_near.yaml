@@ -13,10 +13,11 @@ people:
     script:
       - {at_s: 0, do: face_robot}
     intent: [[0.5, 10]]
-# Thresholds: what the heed profile should meet. Measured today (heed profile, five seeds): the
-# search's first view below finds the head and every seed attends 2.67 s after the start (F1
-# 0.84-0.87, 3D IDF1 0.98); without the search the head is never in the image (F1 0, 3D IDF1 0).
+# Thresholds: what the heed profile should meet. Measured (heed profile, five seeds): the
+# search's first view below finds the head; with search_startup_cycle the first view is left after
+# one exploration cycle (0.27 s) and the seeds attend 1.20-1.33 s after the start (F1 0.92-0.96,
+# 3D IDF1 0.99-1.00; 2.67 s without it); without the search the head is never in the image.
 expect:
-  - {metric: attended_after_s, person: 1, op: "<=", value: 3}
+  - {metric: attended_after_s, person: 1, op: "<=", value: 1.5}
   - {metric: interest.f1, op: ">=", value: 0.8}
   - {metric: tracking_3d.identity.idf1, op: ">=", value: 0.8}

@@ -14,11 +14,12 @@ people:
       - {at_s: 2, do: face_robot}
     intent: [[2.5, 12]]
 # Thresholds: what the heed profile should meet. Without skin_face_model no head state ever forms
-# on the face (3D IDF1 0 and interest F1 0 on every seed). With it (heed profile, five seeds) the
-# head forms once a face is detected: interest F1 0.91-0.93, onset latency 0.9-1.1 s, but the
-# first second of the walk-in is missed, so 3D IDF1 is 0.86 on every seed (the same with
-# head_search on: the first view is watched at the exploration's own rate).
+# on the face (3D IDF1 0 and interest F1 0 on every seed). With it alone the head formed at the
+# first face detection on the face's depth, 3.0 s in (3D IDF1 0.86 on every seed); with
+# skin_seed_at_every_depth and search_startup_cycle (tracker/README.md, "Dark skin and the child
+# near the robot, measured") 0.99, 0.96, 0.74, 0.96, 0.99 (seed 3: a wrong-depth state in front
+# of the face, then a far-wall patch under its id), interest F1 0.98-1.00.
 expect:
-  - {metric: tracking_3d.identity.idf1, op: ">=", value: 0.9, known_failure: "the head forms only at the first face detection, about 1 s into the walk-in (IDF1 0.86 on 5 of 5 seeds)"}
+  - {metric: tracking_3d.identity.idf1, op: ">=", value: 0.9}
   - {metric: interest.f1, op: ">=", value: 0.9}
   - {metric: attended_after_s, person: 1, during_s: [2.5, 12], op: "<=", value: 1.5}
