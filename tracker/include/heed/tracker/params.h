@@ -361,7 +361,8 @@ struct TrackerParams {
   /// limits), views search_step_fraction of the field of view apart, dwelling search_dwell_s and
   /// at least one exploration cycle at each; nobody seen at all: the current view is watched
   /// search_idle_s first. While searching the exploration scans search_explore_depths_per_step
-  /// depths per step once the search has turned the unit (not while it watches the first view).
+  /// depths per step once the search has turned the unit (not while it watches the first view,
+  /// but see search_startup_cycle).
   /// A head state found by the search is centred until one is tracked (search_look_face_s). The
   /// seed has no search: the pan/tilt moves only to follow a head state (off in the seed
   /// profile).

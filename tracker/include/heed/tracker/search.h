@@ -149,7 +149,8 @@ class HeadSearch {
   bool Active() const { return phase_ != Phase::kOff; }
   /// The search has turned the unit to a view of its own (look, scan or home): the exploration
   /// may scan more depths per step there. Not while waiting: the first view is watched as the
-  /// tracker without a search watches it (someone may be walking in, unmeasured yet).
+  /// tracker without a search watches it (someone may be walking in, unmeasured yet), except at
+  /// start-up with search_startup_cycle (StartupWatch).
   bool Turned() const {
     return phase_ == Phase::kLook || phase_ == Phase::kScan || phase_ == Phase::kHome;
   }
