@@ -21,7 +21,7 @@
 #include "ptu46_reply.h"
 
 namespace heed::hw {
-namespace {
+namespace ptu46_test {
 
 using ::testing::AllOf;
 using ::testing::AnyOf;
@@ -383,14 +383,18 @@ TEST(Ptu46, ALongReplyLineIsRefusedNotParsed) {
 TEST(Ptu46, ABabblingUnitEndsWithinTheTimeout) {
   FakePtu fake;
   PanTiltOptions o = Options();
-  o.timeout_ms = 100;
+  // Long enough that the fake's babble (every 10 ms) never pauses for a whole timeout on a busy
+  // machine: a pause that long would read as the line going quiet (seen once at 100 ms, with
+  // eight processes on two cores).
+  o.timeout_ms = 300;
   auto ptu = Ptu46::Open(fake.Path(), o);
   fake.SetRawReply("PP", "");  // no reply line at all, only the babble
   fake.Babble(true);
   const auto t0 = std::chrono::steady_clock::now();
-  EXPECT_THAT([&] { ptu->Read(); }, testing::ThrowsMessage<std::runtime_error>(
-                                        AnyOf(HasSubstr("no complete reply to 'PP' within 100 ms"),
-                                              HasSubstr("keeps sending"))));
+  // The babble has no line end: within the timeout it can also outgrow a reply line.
+  EXPECT_THAT([&] { ptu->Read(); }, testing::ThrowsMessage<std::runtime_error>(AnyOf(
+                                        HasSubstr("no complete reply to 'PP' within 300 ms"),
+                                        HasSubstr("longer than 256"), HasSubstr("keeps sending"))));
   // And the next command refuses to talk over it, instead of hanging.
   EXPECT_THAT([&] { ptu->Command("TP"); },
               testing::ThrowsMessage<std::runtime_error>(HasSubstr("keeps sending")));
@@ -446,5 +450,5 @@ TEST(Ptu46, AnImpossibleResolutionFailsTheOpen) {
                   HasSubstr("resolution 0.000000 from 'PR' is not in (0, 3600]")));
 }
 
-}  // namespace
+}  // namespace ptu46_test
 }  // namespace heed::hw
