@@ -20,34 +20,59 @@ function(heed_use_test_pch target)
   endif()
 endfunction()
 
-# One GoogleTest executable per *_test.cc file, so a module's tests build and run on their own.
-# heed_add_tests(MODULE LIBS...) picks up tests/MODULE/*_test.cc.
+# One GoogleTest executable per module, MODULE_tests, from tests/MODULE/*_test.cc: with
+# HEED_UNITY_BUILD its files compile in batches of 8, so the code they share (GoogleTest's
+# macros, the OpenCV, Eigen and standard library templates they use) is instantiated and
+# optimised once a batch rather than once a file, and one executable is linked a module (the
+# tracker's 21 test files: 73 CPU s against 108 s one executable a file, with 7 of them still
+# compiled alone). A test file's helpers live in a namespace named after the file (search_test,
+# ...), as the files of a batch share one translation unit. A file that must run alone (a
+# device preload, one process for a shared fixture) gets its own executable
+# (heed_add_test_executable, tests/hardware). Each test case is still its own CTest entry,
+# MODULE.Suite.Name. COST, for a module whose cases run scenarios or the heed binary: `ctest -j`
+# starts them early (with the scenarios, tests/scenarios), so no long test is left running
+# alone at the end.
+function(heed_add_test_executable target)
+  cmake_parse_arguments(arg "" "PREFIX;COST" "SOURCES;LIBS" ${ARGN})
+  add_executable(${target} ${arg_SOURCES})
+  target_link_libraries(${target} PRIVATE ${arg_LIBS} heed_test_support GTest::gtest GTest::gmock
+                                          GTest::gtest_main)
+  heed_use_test_pch(${target})
+  if(NOT arg_COST)
+    set(arg_COST 0)
+  endif()
+  gtest_discover_tests(${target} TEST_PREFIX "${arg_PREFIX}." DISCOVERY_TIMEOUT 60
+                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                       PROPERTIES ENVIRONMENT "LP_NUM_THREADS=0;MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-cache"
+                                  COST ${arg_COST})
+endfunction()
+
+# heed_add_tests(MODULE LIBS... [ALONE FILE... ALONE_LIBS LIB...]): MODULE_tests from
+# tests/MODULE/*_test.cc linked with LIBS; each FILE listed after ALONE (a name without .cc) gets
+# its own executable, MODULE_FILE, linked with LIBS and ALONE_LIBS as well. That keeps a library
+# that costs every test process its load time out of the tests that do not use it: OpenCV's image
+# codecs bring about 120 more shared libraries (GDAL and its dependencies on Debian), 0.12 CPU s
+# at the start of each process against 0.01, and every test case is a process.
 function(heed_add_tests module)
+  cmake_parse_arguments(arg "" "" "ALONE;ALONE_LIBS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cc)
-  foreach(source ${sources})
-    get_filename_component(name ${source} NAME_WE)
-    set(target ${module}_${name})
-    # The command-line tests run whole scenarios (5 to 25 s each): `ctest -j` starts them early
-    # (with the scenarios, tests/scenarios) so no long test is left running alone at the end.
-    set(cost 0)
-    if(target MATCHES "^tools_(cli|replay)_test$")
-      set(cost 15)
-    elseif(target STREQUAL "app_sim_batch_test")
-      set(cost 10)  # 9 scenario runs of 5 frames, through the heed binary
-    endif()
-    add_executable(${target} ${source})
-    target_link_libraries(${target} PRIVATE ${ARGN} heed_test_support GTest::gtest GTest::gmock
-                                            GTest::gtest_main)
-    heed_use_test_pch(${target})
-    gtest_discover_tests(${target} TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60
-                         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-                         PROPERTIES ENVIRONMENT "LP_NUM_THREADS=0;MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-cache"
-                                    COST ${cost})
+  set(cost 0)
+  if(module STREQUAL "app_sim")
+    set(cost 10)  # scenario runs of a few frames, through the heed binary
+  endif()
+  foreach(name ${arg_ALONE})
+    set(source ${CMAKE_CURRENT_SOURCE_DIR}/${module}/${name}.cc)
+    list(REMOVE_ITEM sources ${source})
+    heed_add_test_executable(${module}_${name} PREFIX ${module} COST ${cost} SOURCES ${source}
+                             LIBS ${arg_UNPARSED_ARGUMENTS} ${arg_ALONE_LIBS})
   endforeach()
+  heed_add_test_executable(${module}_tests PREFIX ${module} COST ${cost} SOURCES ${sources}
+                           LIBS ${arg_UNPARSED_ARGUMENTS})
 endfunction()
 
 heed_add_tests(common heed_common)
-heed_add_tests(tracker heed_tracker opencv_imgcodecs)  # tests read images; the library does not
+# The face detector's tests read images (the library does not).
+heed_add_tests(tracker heed_tracker ALONE face_detector_test ALONE_LIBS opencv_imgcodecs)
 if(TARGET heed_io)
   heed_add_tests(io heed_io)
 endif()
@@ -79,16 +104,16 @@ if(TARGET heed_app)
   if(TARGET heed_sim_scenario)
     heed_add_tests(app_sim heed_app)  # the application's tests that play a scenario
     if(TARGET heed)
-      target_compile_definitions(app_sim_batch_test PRIVATE HEED_BINARY="$<TARGET_FILE:heed>")
-      add_dependencies(app_sim_batch_test heed)
+      target_compile_definitions(app_sim_tests PRIVATE HEED_BINARY="$<TARGET_FILE:heed>")
+      add_dependencies(app_sim_tests heed)
     endif()
   endif()
 endif()
 if(TARGET heed_view)
   heed_add_tests(tools heed_view)
   if(TARGET heed-view)
-    target_compile_definitions(tools_view_test PRIVATE HEED_VIEWER="$<TARGET_FILE:heed-view>")
-    add_dependencies(tools_view_test heed-view)
+    target_compile_definitions(tools_tests PRIVATE HEED_VIEWER="$<TARGET_FILE:heed-view>")
+    add_dependencies(tools_tests heed-view)
     if(TARGET heed)
       # The window itself, in a virtual X server (xvfb-run, installed by tools/setup.sh).
       add_test(NAME tools.live_view_under_xvfb

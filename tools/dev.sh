@@ -138,11 +138,11 @@ run_fuzzers() {
   return $failed
 }
 
-# The unit-test targets of the sanitizer build (every *_test target) whose name matches $1: not
-# the command line's tests (tools_*, calibrate_cli), which need the simulator.
+# The unit-test targets of the sanitizer build (every MODULE_tests and *_test target) whose name
+# matches $1: not the command line's tests (tools_*, calibrate_cli), which need the simulator.
 sanitized_test_targets() {
   cmake --build build-sanitize --target help |
-      sed -n 's/^\.\.\. \([a-z0-9_]*_test\)$/\1/p' |
+      sed -n 's/^\.\.\. \([a-z0-9_]*_tests\{0,1\}\)$/\1/p' |
       grep -v -e '^tools_' -e '^hardware_calibrate_cli_test$' | grep -E "$1"
 }
 
@@ -180,14 +180,16 @@ sanitized_tests_and_fuzz() {  # sanitized_build $1, then sanitized_run $2 $3 $4 
 # MCAP read-back (Node.js) and the scenarios (both need the simulator).
 sanitize_never='_NOT_BUILT|^tools\.|^hardware\.CalibrateCli|read_back|^scenario\.'
 
-# The unit tests of the readers of files and device replies (sanitize-ci): the checked
-# conversion, session folders, scenarios, MOT text, SVS and OpenCV calibrations, the PTU-D46 and
-# TrackerPod replies (the fuzz targets need the same libraries).
-sanitize_ci_targets='^(common_checked_number|io_[a-z_]+|scenes_scenario|scoring_mot_io|hardware_(svs_params|stereo_calibration|ptu46|trackerpod_protocol|trackerpod_umockdev))_test$'
+# The unit tests of the modules that read files and device replies (sanitize-ci): common (the
+# checked conversion), io (session folders), scenes (scenarios), scoring (MOT text, the metrics),
+# hardware (SVS and OpenCV calibrations, the PTU-D46 and TrackerPod replies, the devices behind
+# fakes); the fuzz targets need the same libraries.
+sanitize_ci_targets='^((common|io|scenes|scoring|hardware)_tests|hardware_trackerpod_umockdev_test)$'
 # Their ctest names; not the fuzz.NAME replays of the committed corpora, which each fuzz run
-# executes anyway before it mutates.
+# executes anyway before it mutates, nor the calibration from the real chessboard pairs (seconds
+# of corner detection each, under ASan; sanitize-libs leaves them out too).
 sanitize_ci_names='^(common|io|scenes|scoring|hardware)\.'
-sanitize_ci_except="$sanitize_never|^hardware\.calibrate_test"
+sanitize_ci_except="$sanitize_never|^hardware\.calibrate_test|^hardware\.CalibrateRun"
 
 case "$cmd" in
   demo)
@@ -290,7 +292,8 @@ case "$cmd" in
     # clang ASan + UBSan, then each fuzz target for SECONDS (default 5) on its committed corpus.
     seconds=${2:-5}
     tools/setup.sh
-    # The unit-test executables only (every *_test target), not heed, heed-view or the scenarios.
+    # The unit-test executables only (every MODULE_tests and *_test target), not heed, heed-view
+    # or the scenarios.
     sanitized_tests_and_fuzz '.' '.' "$sanitize_never" "$seconds" 0
     ;;
   soak)

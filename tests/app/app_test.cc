@@ -23,7 +23,7 @@
 #include "temp_files.h"
 
 namespace heed::app {
-namespace {
+namespace app_test {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
@@ -342,5 +342,5 @@ TEST(AppTest, ExportMcapWritesEveryFrameAndRefusesAForeignRun) {
   fs::remove_all(dir);
 }
 
-}  // namespace
+}  // namespace app_test
 }  // namespace heed::app

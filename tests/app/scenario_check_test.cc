@@ -16,7 +16,7 @@
 #include "temp_files.h"
 
 namespace heed::app {
-namespace {
+namespace scenario_check_test {
 
 namespace fs = std::filesystem;
 using ::testing::ElementsAre;
@@ -138,5 +138,5 @@ TEST(ProgressTest, TimeLeftFromWhatIsDone) {
   EXPECT_EQ(EtaText(10.0, 100, 100), "");  // done
 }
 
-}  // namespace
+}  // namespace scenario_check_test
 }  // namespace heed::app

@@ -13,7 +13,7 @@
 #include "temp_files.h"
 
 namespace heed::app {
-namespace {
+namespace summaries_test {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
@@ -170,5 +170,5 @@ TEST(CompareTest, TwoBatchesPairedByScenarioAndSeed) {
   fs::remove_all(dir);
 }
 
-}  // namespace
+}  // namespace summaries_test
 }  // namespace heed::app

@@ -15,7 +15,7 @@
 #include "heed/app/run.h"
 
 namespace heed::app {
-namespace {
+namespace batch_test {
 
 namespace fs = std::filesystem;
 using testing::ReadFile;
@@ -110,5 +110,5 @@ TEST(BatchTest, RerunLeavesNoFileOfAnEarlierRun) {
   fs::remove_all(dir);
 }
 
-}  // namespace
+}  // namespace batch_test
 }  // namespace heed::app

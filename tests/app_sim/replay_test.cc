@@ -16,7 +16,7 @@
 #include "heed/sim/pantilt.h"
 
 namespace heed::app {
-namespace {
+namespace replay_test {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
@@ -279,5 +279,5 @@ TEST(ReplayTest, ClockedSimPanTiltFollowsItsClock) {
   EXPECT_FALSE(unit->Read().moving);
 }
 
-}  // namespace
+}  // namespace replay_test
 }  // namespace heed::app

@@ -7,7 +7,7 @@
 #include <limits>
 
 namespace heed {
-namespace {
+namespace checked_number_test {
 
 using ::testing::HasSubstr;
 using ::testing::Not;
@@ -64,5 +64,5 @@ TEST(CheckedNumber, TextIsOneWholeNumber) {
               testing::ThrowsMessage<std::invalid_argument>(HasSubstr("9999...'")));
 }
 
-}  // namespace
+}  // namespace checked_number_test
 }  // namespace heed

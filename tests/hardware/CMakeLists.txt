@@ -1,26 +1,25 @@
-# Hardware backend tests, all without the devices. One GoogleTest executable per *_test.cc.
+# Hardware backend tests, all without the devices: one GoogleTest executable, hardware_tests,
+# for the *_test.cc files that need nothing special, and one each for those that do:
 # *_umockdev_test.cc run under umockdev-wrapper (LD_PRELOAD) as ONE ctest entry each; they fail
 # (never skip) when the preload is missing, and any "[  SKIPPED ]" in their output fails them.
-# calibrate_test is one ctest entry too (it shares one calibration across its cases).
+# calibrate_test is one ctest entry too (it shares one calibration across its cases), and
+# calibrate_cli_test runs the heed binary.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HEED_HW_TEST_USB REQUIRED IMPORTED_TARGET libusb-1.0)
 pkg_check_modules(HEED_HW_TEST_UMOCKDEV REQUIRED IMPORTED_TARGET umockdev-1.0)
 find_program(HEED_UMOCKDEV_WRAPPER umockdev-wrapper REQUIRED)
 
+set(hardware_test_libs heed_hardware opencv_videoio opencv_imgcodecs)
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+set(shared_sources "")
 foreach(source ${sources})
   get_filename_component(name ${source} NAME_WE)
   set(target hardware_${name})
-  add_executable(${target} ${source})
-  target_link_libraries(${target} PRIVATE heed_hardware opencv_videoio opencv_imgcodecs
-                                          heed_test_support GTest::gtest GTest::gmock
-                                          GTest::gtest_main)
-  heed_use_test_pch(${target})
-  # Tests may use the library's internal headers (message texts).
-  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/hardware/src)
   if(name MATCHES "_umockdev_test$")
-    target_link_libraries(${target} PRIVATE PkgConfig::HEED_HW_TEST_UMOCKDEV
-                                            PkgConfig::HEED_HW_TEST_USB)
+    add_executable(${target} ${source})
+    target_link_libraries(${target} PRIVATE ${hardware_test_libs} heed_test_support GTest::gtest
+                                            GTest::gmock GTest::gtest_main
+                                            PkgConfig::HEED_HW_TEST_UMOCKDEV PkgConfig::HEED_HW_TEST_USB)
     add_test(NAME hardware.${name}
              COMMAND ${HEED_UMOCKDEV_WRAPPER} $<TARGET_FILE:${target}>
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
@@ -32,19 +31,30 @@ foreach(source ${sources})
   elseif(name STREQUAL "calibrate_test")
     # One process for all its cases: the fixture detects the chessboards of the 13 real pairs
     # once (seconds of CPU) and every case reads that result.
+    add_executable(${target} ${source})
+    target_link_libraries(${target} PRIVATE ${hardware_test_libs} heed_test_support GTest::gtest
+                                            GTest::gmock GTest::gtest_main)
     add_test(NAME hardware.${name} COMMAND ${target}
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(hardware.${name} PROPERTIES FAIL_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
                          COST 60)  # among the longest: start it with the scenarios
+  elseif(name STREQUAL "calibrate_cli_test")
+    # Each case calibrates from the real pairs (5 to 50 s): start them early.
+    heed_add_test_executable(${target} PREFIX hardware COST 20 SOURCES ${source}
+                             LIBS ${hardware_test_libs})
+    target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/hardware/src)
+    continue()
   else()
-    set(cost 0)
-    if(name STREQUAL "calibrate_cli_test")
-      set(cost 20)  # each case calibrates from the real pairs (5 to 50 s): start them early
-    endif()
-    gtest_discover_tests(${target} TEST_PREFIX "hardware." DISCOVERY_TIMEOUT 60
-                         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES COST ${cost})
+    list(APPEND shared_sources ${source})
+    continue()
   endif()
+  heed_use_test_pch(${target})
+  # Tests may use the library's internal headers (message texts).
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/hardware/src)
 endforeach()
+heed_add_test_executable(hardware_tests PREFIX hardware SOURCES ${shared_sources}
+                         LIBS ${hardware_test_libs})
+target_include_directories(hardware_tests PRIVATE ${PROJECT_SOURCE_DIR}/hardware/src)
 
 # heed calibrate's command-line test runs the heed binary and writes a session with heed_io.
 if(TARGET heed AND TARGET heed_io AND TARGET hardware_calibrate_cli_test)

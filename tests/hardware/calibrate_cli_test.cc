@@ -19,7 +19,7 @@
 #endif
 
 namespace heed::hw {
-namespace {
+namespace calibrate_cli_test {
 
 namespace fs = std::filesystem;
 const std::string kDoc = "/usr/share/doc/opencv-doc/examples/data";
@@ -196,5 +196,5 @@ TEST(CalibrateCli, NeedsTheHeedBinary) {
 }
 #endif
 
-}  // namespace
+}  // namespace calibrate_cli_test
 }  // namespace heed::hw

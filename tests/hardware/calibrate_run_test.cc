@@ -11,7 +11,7 @@
 #include "heed/hardware/stereo_calibration.h"
 
 namespace heed::hw {
-namespace {
+namespace calibrate_run_test {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
@@ -57,5 +57,5 @@ TEST(CalibrateRun, BadInputIsNamed) {
   EXPECT_THROW(CalibrateFromImages({"a", "b"}, o, {}), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace calibrate_run_test
 }  // namespace heed::hw

@@ -17,7 +17,7 @@
 #include "heed/hardware/svs_params.h"
 
 namespace heed::hw {
-namespace {
+namespace calibrate_test {
 
 namespace fs = std::filesystem;
 const char* const kDocData = "/usr/share/doc/opencv-doc/examples/data";
@@ -472,5 +472,5 @@ TEST_F(CalibrateOnOpenCvPairs, CaptureFromARawVideoPairTakesPairsThatAddCoverage
   EXPECT_LT(r.epipolar_mean_px, 1.0) << CalibrationSummary(r);
 }
 
-}  // namespace
+}  // namespace calibrate_test
 }  // namespace heed::hw

@@ -9,7 +9,7 @@
 #include "heed/hardware/megadcs_camera.h"
 
 namespace heed::hw {
-namespace {
+namespace devices_test {
 
 using ::testing::AllOf;
 using ::testing::HasSubstr;
@@ -103,5 +103,5 @@ TEST(ListDevices, SaysPlainlyWhenNothingIsFound) {
   std::filesystem::remove_all(dir);
 }
 
-}  // namespace
+}  // namespace devices_test
 }  // namespace heed::hw

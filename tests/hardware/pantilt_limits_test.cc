@@ -8,7 +8,7 @@
 #include "heed/hardware/options.h"
 
 namespace heed::hw {
-namespace {
+namespace pantilt_limits_test {
 
 using ::testing::HasSubstr;
 
@@ -80,5 +80,5 @@ TEST(Options, ValidateNamesFieldAndValue) {
   EXPECT_NO_THROW(PanTiltOptions{}.Validate());
 }
 
-}  // namespace
+}  // namespace pantilt_limits_test
 }  // namespace heed::hw

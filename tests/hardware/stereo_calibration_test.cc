@@ -15,7 +15,7 @@
 #include "source_tree.h"
 
 namespace heed::hw {
-namespace {
+namespace stereo_calibration_test {
 
 using ::testing::HasSubstr;
 
@@ -325,5 +325,5 @@ TEST(OpenCvStereoCalibration, MatricesAreCheckedBeforeUse) {
               HasSubstr("is 2097152 bytes; a stereo calibration is at most 1048576"));
 }
 
-}  // namespace
+}  // namespace stereo_calibration_test
 }  // namespace heed::hw

@@ -6,7 +6,7 @@
 #include <vector>
 
 namespace heed::hw {
-namespace {
+namespace stereo_raw_test {
 
 using ::testing::HasSubstr;
 
@@ -153,5 +153,5 @@ TEST(StereoRawNames, ParseAndListAcceptedNames) {
               testing::ThrowsMessage<std::invalid_argument>(HasSubstr("left-first, right-first")));
 }
 
-}  // namespace
+}  // namespace stereo_raw_test
 }  // namespace heed::hw

@@ -10,7 +10,7 @@
 #include "source_tree.h"
 
 namespace heed::hw {
-namespace {
+namespace svs_params_test {
 
 using ::testing::AllOf;
 using ::testing::HasSubstr;
@@ -217,5 +217,5 @@ TEST(SvsCalibration, RejectsInconsistentCameras) {
       testing::ThrowsMessage<std::invalid_argument>(HasSubstr("another aspect ratio")));
 }
 
-}  // namespace
+}  // namespace svs_params_test
 }  // namespace heed::hw

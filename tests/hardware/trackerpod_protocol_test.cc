@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 namespace heed::hw::trackerpod {
-namespace {
+namespace trackerpod_protocol_test {
 
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
@@ -54,5 +54,5 @@ TEST(TrackerPodProtocol, DecodesPositionReplies) {
   EXPECT_EQ(RequestName(0x42), "unknown(0x42)");
 }
 
-}  // namespace
+}  // namespace trackerpod_protocol_test
 }  // namespace heed::hw::trackerpod

@@ -23,7 +23,7 @@
 #include "trackerpod_internal.h"
 
 namespace heed::hw {
-namespace {
+namespace trackerpod_umockdev_test {
 
 namespace tp = trackerpod;
 using ::testing::AllOf;
@@ -629,5 +629,5 @@ TEST_F(TrackerPodTest, RepliesOfTheWrongLengthAreRejectedCleanly) {
   EXPECT_NEAR(state.pan_rad, 10 * Options().trackerpod.pan_rad_per_step, 1e-12);
 }
 
-}  // namespace
+}  // namespace trackerpod_umockdev_test
 }  // namespace heed::hw

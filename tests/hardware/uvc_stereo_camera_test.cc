@@ -12,7 +12,7 @@
 #include "heed/hardware/devices.h"
 
 namespace heed::hw {
-namespace {
+namespace uvc_stereo_camera_test {
 
 using ::testing::AllOf;
 using ::testing::HasSubstr;
@@ -138,5 +138,5 @@ TEST_F(UvcStereoTest, ClearErrors) {
                   HasSubstr("uvc:97,98: cannot open video source '97' (no such camera")));
 }
 
-}  // namespace
+}  // namespace uvc_stereo_camera_test
 }  // namespace heed::hw

@@ -17,7 +17,7 @@
 #include "heed/sim/humans/humanoid.h"
 
 namespace heed::sim {
-namespace {
+namespace character_test {
 
 using ::testing::HasSubstr;
 constexpr double kDeg = M_PI / 180.0;
@@ -353,5 +353,5 @@ TEST_F(CharacterTest, BadPosesAreNamed) {
   EXPECT_THROW(character_->ClipDurationS("dance"), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace character_test
 }  // namespace heed::sim

@@ -11,7 +11,7 @@
 #include <opencv2/objdetect.hpp>
 
 namespace heed::sim {
-namespace {
+namespace face_test {
 
 using ::testing::HasSubstr;
 constexpr const char* kCascade = "/usr/share/opencv4/haarcascades/haarcascade_frontalface_alt.xml";
@@ -195,5 +195,5 @@ TEST(FaceTextureTest, ErrorsNameTheFieldOrFile) {
   }
 }
 
-}  // namespace
+}  // namespace face_test
 }  // namespace heed::sim

@@ -13,7 +13,7 @@
 #include "heed/sim/humans/character.h"
 
 namespace heed::sim {
-namespace {
+namespace formats_test {
 
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
@@ -235,5 +235,5 @@ TEST(FormatsTest, BadOptionsAreNamed) {
   EXPECT_THAT(err, HasSubstr("CharacterLoadOptions.head_joint: no joint 'B_NoSuchBone'"));
 }
 
-}  // namespace
+}  // namespace formats_test
 }  // namespace heed::sim

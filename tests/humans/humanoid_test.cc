@@ -20,7 +20,7 @@
 #include <nlohmann/json.hpp>
 
 namespace heed::sim {
-namespace {
+namespace humanoid_test {
 
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
@@ -267,5 +267,5 @@ TEST(HumanoidTest, HeightLimitsAreNamed) {
   }
 }
 
-}  // namespace
+}  // namespace humanoid_test
 }  // namespace heed::sim

@@ -17,7 +17,7 @@
 #include <gtest/gtest.h>
 
 namespace heed::io {
-namespace {
+namespace atomic_file_test {
 
 namespace fs = std::filesystem;
 using ::testing::ExitedWithCode;
@@ -105,5 +105,5 @@ TEST(AtomicFileTest, AWriteRefusedPartWayLeavesTheOldFileWhole) {
   fs::remove_all(dir);
 }
 
-}  // namespace
+}  // namespace atomic_file_test
 }  // namespace heed::io

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 namespace heed::io {
-namespace {
+namespace frame_truth_test {
 
 using ::testing::HasSubstr;
 
@@ -41,5 +41,5 @@ TEST(FrameTruthTest, MissingKeyIsNamed) {
   EXPECT_THROW(FrameTruthFromJson(no_people, "f:1"), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace frame_truth_test
 }  // namespace heed::io

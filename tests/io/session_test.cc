@@ -12,7 +12,7 @@
 #include "source_tree.h"
 
 namespace heed::io {
-namespace {
+namespace session_test {
 
 namespace fs = std::filesystem;
 using ::testing::AllOf;
@@ -391,5 +391,5 @@ TEST_F(SessionTest, NotASessionFolder) {
   }
 }
 
-}  // namespace
+}  // namespace session_test
 }  // namespace heed::io

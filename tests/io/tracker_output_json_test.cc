@@ -11,7 +11,7 @@
 #include "heed/io/json.h"
 
 namespace heed::io {
-namespace {
+namespace tracker_output_json_test {
 
 TrackerOutput Sample() {
   TrackerOutput o;
@@ -73,5 +73,5 @@ TEST(TrackerOutputJson, NamesFileLineAndKey) {
                   testing::HasSubstr("/nonexistent/outputs.jsonl: cannot open")));
 }
 
-}  // namespace
+}  // namespace tracker_output_json_test
 }  // namespace heed::io

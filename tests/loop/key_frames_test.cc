@@ -13,7 +13,7 @@
 #include "heed/tracker/tracker.h"
 
 namespace heed::loop {
-namespace {
+namespace key_frames_test {
 
 using ::testing::HasSubstr;
 using ::testing::Not;
@@ -84,5 +84,5 @@ TEST(KeyFramesTest, EventsAreCaptionedAndSpaced) {
   std::filesystem::remove_all(out);
 }
 
-}  // namespace
+}  // namespace key_frames_test
 }  // namespace heed::loop

@@ -13,7 +13,7 @@
 #include "fakes.h"
 
 namespace heed::loop {
-namespace {
+namespace loop_test {
 
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
@@ -203,5 +203,5 @@ TEST(LoopTest, EndReasonsHaveNames) {
   EXPECT_STREQ(ToString(EndReason::kDeviceError), "device error");
 }
 
-}  // namespace
+}  // namespace loop_test
 }  // namespace heed::loop

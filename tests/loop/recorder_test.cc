@@ -14,7 +14,7 @@
 #include "heed/loop/sinks.h"
 
 namespace heed::loop {
-namespace {
+namespace recorder_test {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
@@ -86,5 +86,5 @@ TEST(RecorderTest, AFullDiskStopsTheRecordingNotTheRun) {
   fs::remove_all(dir);
 }
 
-}  // namespace
+}  // namespace recorder_test
 }  // namespace heed::loop

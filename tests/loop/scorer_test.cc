@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 
 namespace heed::loop {
-namespace {
+namespace scorer_test {
 
 using ::testing::HasSubstr;
 
@@ -80,5 +80,5 @@ expect:
   EXPECT_EQ(ReadFile(out / "metrics.json"), m.dump(2) + "\n");
 }
 
-}  // namespace
+}  // namespace scorer_test
 }  // namespace heed::loop

@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 namespace heed::loop {
-namespace {
+namespace sinks_test {
 
 TEST(OutputsSinkTest, EachLineHoldsEveryHeadsEngagementLevel) {
   const std::string path =
@@ -46,5 +46,5 @@ TEST(OutputsSinkTest, EachLineHoldsEveryHeadsEngagementLevel) {
   EXPECT_EQ(lines[1]["heads"][0]["id"], 4);  // the tracker's output is all still there
 }
 
-}  // namespace
+}  // namespace sinks_test
 }  // namespace heed::loop

@@ -28,7 +28,7 @@
 #include "heed/loop/loop.h"
 
 namespace heed::loop {
-namespace {
+namespace stop_test {
 
 using ::testing::ExitedWithCode;
 using ::testing::HasSubstr;
@@ -312,5 +312,5 @@ TEST_F(StopTest, GuardWithoutAUnitDoesNothing) {
   EXPECT_EQ(guard.shared(), nullptr);
 }
 
-}  // namespace
+}  // namespace stop_test
 }  // namespace heed::loop

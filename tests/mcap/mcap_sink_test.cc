@@ -14,7 +14,7 @@
 #include "../loop/fakes.h"
 
 namespace heed::mcap {
-namespace {
+namespace mcap_sink_test {
 
 using testing_fakes::FakeCamera;
 
@@ -106,5 +106,5 @@ TEST(McapSink, AFileThatCannotBeCreatedIsNamed) {
   }
 }
 
-}  // namespace
+}  // namespace mcap_sink_test
 }  // namespace heed::mcap

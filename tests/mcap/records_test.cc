@@ -13,7 +13,7 @@
 #include "heed/mcap/writer.h"
 
 namespace heed::mcap {
-namespace {
+namespace records_test {
 
 std::string Bytes(std::initializer_list<int> b) {
   std::string s;
@@ -235,5 +235,5 @@ TEST(McapWriter, RejectsUnknownChannelAndUnwritablePath) {
       testing::ThrowsMessage<std::invalid_argument>(testing::HasSubstr("unknown schema 2")));
 }
 
-}  // namespace
+}  // namespace records_test
 }  // namespace heed::mcap

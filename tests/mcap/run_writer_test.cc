@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 namespace heed::mcap {
-namespace {
+namespace run_writer_test {
 
 std::filesystem::path Temp(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / "heed_run_writer_test";
@@ -154,5 +154,5 @@ TEST(RunWriter, TimeMustNotGoBack) {
   EXPECT_EQ(ToNanoseconds(1.5), 1500000000u);
 }
 
-}  // namespace
+}  // namespace run_writer_test
 }  // namespace heed::mcap

@@ -11,7 +11,7 @@
 #include "source_tree.h"
 
 namespace heed::scenes {
-namespace {
+namespace scenario_test {
 
 using ::testing::AllOf;
 using ::testing::HasSubstr;
@@ -555,5 +555,5 @@ TEST(ScenarioTest, SideStepTalkSitHeadKeysAndTimedWalks) {
               HasSubstr("people[0].head[1]: key times must increase"));
 }
 
-}  // namespace
+}  // namespace scenario_test
 }  // namespace heed::scenes

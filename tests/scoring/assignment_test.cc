@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 
 namespace heed::scoring {
-namespace {
+namespace assignment_test {
 
 using ::testing::HasSubstr;
 
@@ -127,5 +127,5 @@ TEST(AssignmentTest, RejectsNonFiniteCosts) {
   }
 }
 
-}  // namespace
+}  // namespace assignment_test
 }  // namespace heed::scoring

@@ -11,7 +11,7 @@
 #include "heed/scoring/run_metrics.h"
 
 namespace heed::scoring {
-namespace {
+namespace attention_test {
 
 using ::testing::Contains;
 using ::testing::ElementsAre;
@@ -247,5 +247,5 @@ TEST(MetricPathsTest, EveryScopeListsItsKeysAndSuggestsTheNearest) {
   EXPECT_EQ(NearestMetricPaths("recal", MetricScope::kPerson, 1)[0], "recall");
 }
 
-}  // namespace
+}  // namespace attention_test
 }  // namespace heed::scoring

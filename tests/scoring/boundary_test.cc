@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 #include "source_tree.h"
 
-namespace {
+namespace boundary_test {
 
 namespace fs = std::filesystem;
 
@@ -73,4 +73,4 @@ TEST(ScoringBoundary, ScoringLinksOnlyEigenAndJson) {
   }
 }
 
-}  // namespace
+}  // namespace boundary_test

@@ -8,7 +8,7 @@
 #include "heed/scoring/centring.h"
 
 namespace heed::scoring {
-namespace {
+namespace interest_test {
 
 using ::testing::HasSubstr;
 
@@ -218,5 +218,5 @@ TEST(CentringTest, RejectsBadParamsAndFaces) {
   }
 }
 
-}  // namespace
+}  // namespace interest_test
 }  // namespace heed::scoring

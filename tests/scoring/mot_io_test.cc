@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 namespace heed::scoring {
-namespace {
+namespace mot_io_test {
 
 using ::testing::HasSubstr;
 
@@ -124,5 +124,5 @@ TEST(MotIoTest, FilesAndSequences) {
   }
 }
 
-}  // namespace
+}  // namespace mot_io_test
 }  // namespace heed::scoring

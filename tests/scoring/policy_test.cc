@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 namespace heed::scoring {
-namespace {
+namespace policy_test {
 
 using ::testing::HasSubstr;
 
@@ -155,5 +155,5 @@ TEST(PolicyTest, CheckExpectationsCountsOnlyFailuresThatAreNotKnown) {
   EXPECT_EQ(metrics["expectations"][2]["known_failure"], "the last frame is dropped");
 }
 
-}  // namespace
+}  // namespace policy_test
 }  // namespace heed::scoring

@@ -15,7 +15,7 @@
 #include "heed/scoring/json.h"
 
 namespace heed::scoring {
-namespace {
+namespace report_test {
 
 using ::testing::HasSubstr;
 using ::testing::Not;
@@ -343,5 +343,5 @@ TEST(JsonTest, ResultsSerialise) {
   EXPECT_TRUE(jx.at("tracker_id").is_null());
 }
 
-}  // namespace
+}  // namespace report_test
 }  // namespace heed::scoring

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 namespace heed::scoring {
-namespace {
+namespace tracking_test {
 
 using ::testing::HasSubstr;
 using Frame = std::vector<HeadObservation>;
@@ -384,5 +384,5 @@ TEST(TrackingTest, RejectsBadSimilarityInput) {
   }
 }
 
-}  // namespace
+}  // namespace tracking_test
 }  // namespace heed::scoring

@@ -20,7 +20,7 @@
 #endif
 
 namespace heed::sim {
-namespace {
+namespace faces_test {
 
 constexpr const char* kCascade = "/usr/share/opencv4/haarcascades/haarcascade_frontalface_alt.xml";
 
@@ -133,5 +133,5 @@ TEST(Faces, GeneratedHumanoidFaceIsFoundAt1mAnd2m) {
 }
 #endif
 
-}  // namespace
+}  // namespace faces_test
 }  // namespace heed::sim

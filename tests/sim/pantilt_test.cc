@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 namespace heed::sim {
-namespace {
+namespace pantilt_test {
 
 using ::testing::HasSubstr;
 
@@ -144,5 +144,5 @@ TEST(SimulatedPanTilt, BadInputNamesTheField) {
               ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("t_s = 0.5")));
 }
 
-}  // namespace
+}  // namespace pantilt_test
 }  // namespace heed::sim

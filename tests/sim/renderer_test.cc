@@ -19,7 +19,7 @@
 #endif
 
 namespace heed::sim {
-namespace {
+namespace renderer_test {
 
 using testing::Flat;
 using ::testing::HasSubstr;
@@ -521,5 +521,5 @@ TEST(Renderer, BadInputNamesTheField) {
               ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("fx_px")));
 }
 
-}  // namespace
+}  // namespace renderer_test
 }  // namespace heed::sim

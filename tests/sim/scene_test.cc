@@ -15,7 +15,7 @@
 #include "sim_test_util.h"
 
 namespace heed::sim {
-namespace {
+namespace scene_test {
 
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
@@ -196,5 +196,5 @@ TEST(World, ObjectsPeopleAndIdsAreNamed) {
               ThrowsMessage<std::invalid_argument>(HasSubstr("RoomConfig.height_mm = 100")));
 }
 
-}  // namespace
+}  // namespace scene_test
 }  // namespace heed::sim

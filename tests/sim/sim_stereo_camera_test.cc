@@ -11,7 +11,7 @@
 #include "sim_test_util.h"
 
 namespace heed::sim {
-namespace {
+namespace sim_stereo_camera_test {
 
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
@@ -152,5 +152,5 @@ TEST(SimStereoCamera, BadConfigNamesTheField) {
               ThrowsMessage<std::invalid_argument>(HasSubstr("'magic'")));
 }
 
-}  // namespace
+}  // namespace sim_stereo_camera_test
 }  // namespace heed::sim

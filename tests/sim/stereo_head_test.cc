@@ -14,7 +14,7 @@
 #include "sim_test_util.h"
 
 namespace heed::sim {
-namespace {
+namespace stereo_head_test {
 
 using testing::Flat;
 using ::testing::HasSubstr;
@@ -352,5 +352,5 @@ TEST(StereoHead, BadConfigNamesTheField) {
               ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("1280x1024")));
 }
 
-}  // namespace
+}  // namespace stereo_head_test
 }  // namespace heed::sim

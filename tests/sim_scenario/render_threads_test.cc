@@ -14,7 +14,7 @@
 #include "source_tree.h"
 
 namespace heed::sim {
-namespace {
+namespace render_threads_test {
 
 namespace fs = std::filesystem;
 
@@ -141,5 +141,5 @@ TEST(RenderThreadsTest, AThreadCountOtherThanOneOrTwoIsRefused) {
   EXPECT_THROW(c.Validate(), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace render_threads_test
 }  // namespace heed::sim

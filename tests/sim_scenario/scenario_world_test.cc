@@ -13,7 +13,7 @@
 #include "source_tree.h"
 
 namespace heed::sim {
-namespace {
+namespace scenario_world_test {
 
 namespace fs = std::filesystem;
 
@@ -218,5 +218,5 @@ TEST(ScenarioWorldTest, SittingLowersTheHeadAndHeadKeysPitchIt) {
   fs::remove_all(dir);
 }
 
-}  // namespace
+}  // namespace scenario_world_test
 }  // namespace heed::sim

@@ -6,7 +6,7 @@
 #include <opencv2/core.hpp>
 
 namespace heed::view {
-namespace {
+namespace overlay_test {
 
 const cv::Vec3b kWhite(255, 255, 255);
 
@@ -67,5 +67,5 @@ TEST(OverlayTest, LabelsOfHeadsAtTheEdgeStayInsideTheImage) {
   EXPECT_GT(cv::countNonZero(white), 10);  // "P2" drawn, inside the bottom edge
 }
 
-}  // namespace
+}  // namespace overlay_test
 }  // namespace heed::view

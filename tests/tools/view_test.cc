@@ -17,7 +17,7 @@
 #include "heed/view/stream.h"
 
 namespace heed::view {
-namespace {
+namespace view_test {
 
 using ::testing::HasSubstr;
 
@@ -207,5 +207,5 @@ TEST(ViewTest, ViewerRefusesToStartWithoutADisplay) {
 }
 #endif
 
-}  // namespace
+}  // namespace view_test
 }  // namespace heed::view

@@ -9,7 +9,7 @@
 #include "synthetic_scene.h"
 
 namespace heed {
-namespace {
+namespace bad_input_test {
 
 using ::testing::HasSubstr;
 
@@ -97,5 +97,5 @@ TEST_F(BadInput, ImageSizeChangeWithinAStream) {
   EXPECT_THAT(Error(f), HasSubstr("image size changed from 320x240 to 160x120"));
 }
 
-}  // namespace
+}  // namespace bad_input_test
 }  // namespace heed

@@ -13,7 +13,7 @@
 #include <gtest/gtest.h>
 #include "source_tree.h"
 
-namespace {
+namespace boundary_test {
 
 namespace fs = std::filesystem;
 
@@ -129,4 +129,4 @@ TEST(Boundary, CommonIsStandardLibraryOnly) {
   EXPECT_EQ(LinkLinesOf("common"), "");
 }
 
-}  // namespace
+}  // namespace boundary_test

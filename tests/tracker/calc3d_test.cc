@@ -9,7 +9,7 @@
 #include "heed/tracker/head_state.h"
 
 namespace heed {
-namespace {
+namespace calc3d_test {
 
 TEST(Calc3D, ProjectBackProjectRoundTrip) {
   const CameraModel cam;
@@ -122,5 +122,5 @@ TEST(Calc3D, DisparityDepthConversions) {
   EXPECT_EQ(clean.at<float>(0, 2), 900.0f);
 }
 
-}  // namespace
+}  // namespace calc3d_test
 }  // namespace heed

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 namespace heed {
-namespace {
+namespace engagement_test {
 
 using L = EngagementLevel;
 using E = InterestEvidence;
@@ -184,5 +184,5 @@ TEST(Engagement, TrackerReportsABusyPersonAndLetsTheLevelFall) {
   EXPECT_EQ(step(false, 4).level, L::kEngaged);
 }
 
-}  // namespace
+}  // namespace engagement_test
 }  // namespace heed

@@ -14,7 +14,7 @@
 #include "synthetic_scene.h"
 
 namespace heed {
-namespace {
+namespace explore_test {
 
 double Score(const cv::Mat& mask, int x, int y, const ExploreTemplate& t) {
   cv::Mat ones, integral;
@@ -256,5 +256,5 @@ TEST(Explore, FindHeadMatchesEqualsTheScanOfEveryWindow) {
           .empty());
 }
 
-}  // namespace
+}  // namespace explore_test
 }  // namespace heed

@@ -11,7 +11,7 @@
 #include "heed/tracker/face_detector.h"
 
 namespace heed {
-namespace {
+namespace face_detector_test {
 
 std::string PhotoPath() {
   for (const char* p : {"/usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg",
@@ -154,5 +154,5 @@ TEST_F(FaceDetectorTest, ProfileFacesOnlyWhenOn) {
   }
 }
 
-}  // namespace
+}  // namespace face_detector_test
 }  // namespace heed

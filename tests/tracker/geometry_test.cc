@@ -7,7 +7,7 @@
 #include "heed/tracker/geometry.h"
 
 namespace heed {
-namespace {
+namespace geometry_test {
 
 TEST(Geometry, PanAndTiltSigns) {
   const Eigen::Vector3d axis = X_PN(0.3, 0.0).linear() * Eigen::Vector3d::UnitZ();
@@ -59,5 +59,5 @@ TEST(Geometry, CompensationKeepsBaseFixedPointsFixed) {
   EXPECT_LT(p_L1.x(), p_L0.x());
 }
 
-}  // namespace
+}  // namespace geometry_test
 }  // namespace heed

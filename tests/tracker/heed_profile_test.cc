@@ -11,7 +11,7 @@
 #include "synthetic_scene.h"
 
 namespace heed {
-namespace {
+namespace heed_profile_test {
 
 using testing::DepthSource;
 
@@ -634,11 +634,11 @@ TEST(HeedProfile, ReportHeadCentreReportsTheHeadNotTheFace) {
   EXPECT_GT(oa.heads[0].face_rect_px.height, ob.heads[0].face_rect_px.height);
 }
 
-}  // namespace
+}  // namespace heed_profile_test
 }  // namespace heed
 
 namespace heed {
-namespace {
+namespace heed_profile_test {
 
 // skin_exposure_relative: a person rendered at several light levels (the whole image scaled,
 // as dimmer light does) and skin tones; the fraction of the face's pixels that C_m accepts.
@@ -680,5 +680,5 @@ TEST(HeedProfile, SkinExposureRelativeKeepsSkinInDimLight) {
   EXPECT_EQ(cv::countNonZero(a != b), 0);
 }
 
-}  // namespace
+}  // namespace heed_profile_test
 }  // namespace heed

@@ -5,7 +5,7 @@
 #include "heed/tracker/control.h"
 
 namespace heed {
-namespace {
+namespace interest_test {
 
 HeadState Head(int id, Eigen::Vector3d v_hat, double f_hat, double m_hat = 0.0) {
   HeadState h;
@@ -273,11 +273,11 @@ TEST(Horopter, OffsetKeepsTheTargetInsideWithMargin) {
   EXPECT_EQ(ChooseHoropterOffset(103.9, {120.0}, 64, 48, p), 73);
 }
 
-}  // namespace
+}  // namespace interest_test
 }  // namespace heed
 
 namespace heed {
-namespace {
+namespace interest_test {
 
 // profile_faces: a head state on a person's body (under their head, at their depth) gets no
 // profile try; a head beside them, behind them, above them or under a head without a face does.
@@ -307,5 +307,5 @@ TEST(ProfileFaces, UnderAPersonsHeadIsTheirBody) {
   EXPECT_FALSE(UnderAPersonsHead(chest, {faceless, chest}, p));
 }
 
-}  // namespace
+}  // namespace interest_test
 }  // namespace heed

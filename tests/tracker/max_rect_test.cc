@@ -7,7 +7,7 @@
 #include "heed/tracker/channels.h"
 
 namespace heed {
-namespace {
+namespace max_rect_test {
 
 int BruteCount(const cv::Mat& m, const cv::Rect& r) {
   int n = 0;
@@ -97,5 +97,5 @@ TEST(MaxRect, FindsABlockAndBreaksTiesTowardsThePrediction) {
   EXPECT_FALSE(MaxRect(m, cv::Rect(0, 0, 5, 5), 0, 3, cv::Point2d()).has_value());
 }
 
-}  // namespace
+}  // namespace max_rect_test
 }  // namespace heed

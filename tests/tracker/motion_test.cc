@@ -7,7 +7,7 @@
 #include "synthetic_scene.h"
 
 namespace heed {
-namespace {
+namespace motion_test {
 
 TEST(Motion, ThresholdIsStrict) {
   cv::Mat a(4, 4, CV_8U, cv::Scalar(100)), b = a.clone(), m;
@@ -48,5 +48,5 @@ TEST(Motion, OnlyWhileThePanTiltIsStill) {
   EXPECT_EQ(cv::countNonZero(tracker.LastDebugImages().motion_mask), 0);  // nothing moved
 }
 
-}  // namespace
+}  // namespace motion_test
 }  // namespace heed

@@ -8,7 +8,7 @@
 #include "heed/tracker/ordering.h"
 
 namespace heed {
-namespace {
+namespace ordering_test {
 
 HeadState Head(int id, double z_mm, double age_s) {
   HeadState h;
@@ -155,5 +155,5 @@ TEST(Ordering, ATotalOrderComesOutSorted) {
   }
 }
 
-}  // namespace
+}  // namespace ordering_test
 }  // namespace heed

@@ -7,7 +7,7 @@
 #include "synthetic_scene.h"
 
 namespace heed {
-namespace {
+namespace pantilt_test {
 
 TEST(PanTilt, CommandSignsAndDeadBand) {
   const CameraModel cam;
@@ -85,5 +85,5 @@ TEST(PanTilt, TrackerCompensatesHeadStates) {
   EXPECT_LT((out.heads[0].p_PoH_P_mm - p_P).norm(), 20.0);
 }
 
-}  // namespace
+}  // namespace pantilt_test
 }  // namespace heed

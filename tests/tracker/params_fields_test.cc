@@ -11,7 +11,7 @@
 #include "source_tree.h"
 
 namespace heed {
-namespace {
+namespace params_fields_test {
 
 using ::testing::HasSubstr;
 
@@ -125,5 +125,5 @@ TEST(TrackerParamFields, CoversEveryFieldOfParamsHeader) {
   EXPECT_EQ(static_cast<int>(fields.size()), checked);
 }
 
-}  // namespace
+}  // namespace params_fields_test
 }  // namespace heed

@@ -7,7 +7,7 @@
 #include "heed/tracker/tracker.h"
 
 namespace heed {
-namespace {
+namespace params_test {
 
 using ::testing::HasSubstr;
 
@@ -144,5 +144,5 @@ TEST(Params, TrackerIsMovable) {
   EXPECT_TRUE(b.LastDebugImages().skin_mask.empty());
 }
 
-}  // namespace
+}  // namespace params_test
 }  // namespace heed

@@ -11,7 +11,7 @@
 #include "synthetic_scene.h"
 
 namespace heed {
-namespace {
+namespace reid_test {
 
 using testing::DepthSource;
 
@@ -200,5 +200,5 @@ TEST(Reid, TwoPeopleInViewAtOnceAreNeverMerged) {
   EXPECT_EQ(ids[0].size(), 1u);
 }
 
-}  // namespace
+}  // namespace reid_test
 }  // namespace heed

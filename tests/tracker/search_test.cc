@@ -13,7 +13,7 @@
 #include "synthetic_scene.h"
 
 namespace heed {
-namespace {
+namespace search_test {
 
 using testing::DepthSource;
 
@@ -596,5 +596,5 @@ TEST(PanTiltRule, CentreLeadKeepsADriftingHeadInTheBand) {
   EXPECT_GE(with.centred_fraction, 0.9);
 }
 
-}  // namespace
+}  // namespace search_test
 }  // namespace heed

@@ -14,7 +14,7 @@
 #include "synthetic_scene.h"
 
 namespace heed {
-namespace {
+namespace skin_model_test {
 
 using testing::DepthSource;
 
@@ -148,5 +148,5 @@ TEST(FaceSkinModel, SkinColouredFloorsAndShirtsWithoutAFaceMakeNoHead) {
   EXPECT_TRUE(dark.tracked_at_end);
 }
 
-}  // namespace
+}  // namespace skin_model_test
 }  // namespace heed

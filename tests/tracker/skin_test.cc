@@ -8,7 +8,7 @@
 #include "heed/tracker/channels.h"
 
 namespace heed {
-namespace {
+namespace skin_test {
 
 // BGR order, as OpenCV stores pixels.
 bool Skin(const SkinClassifier& c, int b, int g, int r) {
@@ -184,5 +184,5 @@ TEST(Skin, CandidateMaskAgreesWithTheFormula) {
   }
 }
 
-}  // namespace
+}  // namespace skin_test
 }  // namespace heed

@@ -10,7 +10,7 @@
 #include "synthetic_scene.h"
 
 namespace heed {
-namespace {
+namespace stereo_test {
 
 struct Pair {
   cv::Mat left, right;
@@ -207,5 +207,5 @@ TEST(Stereo, ARingAroundAMatchedPartIsMatchedWithoutIt) {
   }
 }
 
-}  // namespace
+}  // namespace stereo_test
 }  // namespace heed

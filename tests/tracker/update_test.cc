@@ -10,7 +10,7 @@
 #include "synthetic_scene.h"
 
 namespace heed {
-namespace {
+namespace update_test {
 
 using testing::DepthSource;
 
@@ -204,5 +204,5 @@ TEST(Update, DebugImagesAndIds) {
   EXPECT_EQ(*ids.begin(), 1);
 }
 
-}  // namespace
+}  // namespace update_test
 }  // namespace heed
