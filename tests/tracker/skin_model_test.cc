@@ -14,7 +14,7 @@
 #include "synthetic_scene.h"
 
 namespace heed {
-namespace {
+namespace skin_model_test {
 
 using testing::DepthSource;
 
@@ -245,5 +245,5 @@ TEST(FaceSkinModel, AFaceThatDoesNotFitTheBlobsDepthMakesNoHead) {
   EXPECT_GE(seeded(before), 1);
 }
 
-}  // namespace
+}  // namespace skin_model_test
 }  // namespace heed
