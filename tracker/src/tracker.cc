@@ -1030,6 +1030,12 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
 
   const Eigen::Isometry3d X = X_PL(rig, f.pantilt.pan_rad, f.pantilt.tilt_rad);
   for (const HeadState& h : heads) {
+    // hide_unmeasured_heads: a head state that has not been measured lately is not reported
+    // (unless it holds interest or is followed); it is kept, and reported again once measured.
+    const bool held = (out.interested_id && h.id == *out.interested_id) ||
+                      (out.tracked_id && h.id == *out.tracked_id);
+    if (params.hide_unmeasured_heads && !held && h.invisible_s > params.report_invisible_max_s)
+      continue;
     HeadReport r;
     r.id = h.id;
     // report_head_centre: the head's centre and whole box, else T and faceRect(T).

@@ -291,6 +291,15 @@ struct TrackerParams {
   double head_centre_raise_mm = 27.0;
   /// T in front of the head's centre: the visible surface lies 41-57 mm in front of it.
   double head_centre_depth_mm = 50.0;
+  /// A head state not measured for more than report_invisible_max_s is no longer reported
+  /// (TrackerOutput.heads), unless it holds the interest status or is the one the pan/tilt
+  /// follows. It stays in the state as before (predicted, measured again when its head is
+  /// there, removed after invisible_timeout_s), and is reported again, under its id, once it is
+  /// measured. A head state that fails to be measured two frames running has almost always lost
+  /// its person (walked out of the view, or the unit turned away): reported where it was last
+  /// measured, it was a head where nobody is, for up to invisible_timeout_s.
+  bool hide_unmeasured_heads = true;
+  double report_invisible_max_s = 0.15;
 
   /// V's lower bound follows the image's exposure: v_l x min(1, E / skin_exposure_ref), at least
   /// skin_val_min, with E the 95th percentile of max(B, G, R) over the frame (ExposureLevel):
