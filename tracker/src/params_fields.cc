@@ -121,6 +121,7 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(head_centre_depth_mm, C::kRange, -500, 500),
       F(hide_unmeasured_heads, C::kNone),
       F(report_invisible_max_s, C::kNonNegative),
+      F(explore_fast_unseen, C::kNone),
       F(skin_exposure_relative, C::kNone),
       F(skin_exposure_ref, C::kRange, 1, 255),
       F(skin_val_min, C::kRange, 0, 255),
@@ -211,6 +212,7 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.face_size_depth = false;
     p.report_head_centre = false;
     p.hide_unmeasured_heads = false;
+    p.explore_fast_unseen = false;
     p.head_search = false;
     p.skin_exposure_relative = false;
     p.skin_face_model = false;

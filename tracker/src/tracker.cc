@@ -1010,8 +1010,13 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
   if (params.reidentify_heads) Reidentify();
 
   // seed 2.2.3: exploring, cycling through the depths (head_search: more while searching).
+  // explore_fast_unseen: while nobody counts as a person, the whole depth cycle in a few steps.
+  const bool unseen = params.explore_fast_unseen &&
+                      std::none_of(heads.begin(), heads.end(), [&](const HeadState& h) {
+                        return h.since_face_s < params.gamma_face_s;
+                      });
   const int per_step =
-      params.head_search && search.Turned()
+      (params.head_search && search.Turned()) || unseen
           ? std::max(params.explore_depths_per_step, params.search_explore_depths_per_step)
           : params.explore_depths_per_step;
   int explored = 0;

@@ -300,6 +300,11 @@ struct TrackerParams {
   /// measured, it was a head where nobody is, for up to invisible_timeout_s.
   bool hide_unmeasured_heads = true;
   double report_invisible_max_s = 0.15;
+  /// While no head state counts as a person (a face within gamma_face_s), the exploration
+  /// scans search_explore_depths_per_step depths a step instead of explore_depths_per_step:
+  /// one depth a step is a 2.6 s cycle at 15 Hz, so a person already in the view was found
+  /// only when the cycle reached their depth (0.3-0.4 s at 2 m, 1.4 s at 7 m).
+  bool explore_fast_unseen = true;
 
   /// V's lower bound follows the image's exposure: v_l x min(1, E / skin_exposure_ref), at least
   /// skin_val_min, with E the 95th percentile of max(B, G, R) over the frame (ExposureLevel):
