@@ -104,7 +104,11 @@ TEST(Update, VelocityUsesRealTimeAcrossDroppedFrames) {
 }
 
 TEST(Update, RemovedAfterOneSecondInvisible) {
-  Tracker tracker{testing::ParamsReportingT(), RigGeometry()};
+  // The state's lifecycle as reported: hide_unmeasured_heads (lifecycle_test) would leave the
+  // kept, unmeasured state out of the report.
+  TrackerParams p = testing::ParamsReportingT();
+  p.hide_unmeasured_heads = false;
+  Tracker tracker{p, RigGeometry()};
   const CameraModel cam;
   testing::Scene with, without;
   with.heads.push_back({});

@@ -303,8 +303,12 @@ struct TrackerParams {
   /// While no head state counts as a person (a face within gamma_face_s), the exploration
   /// scans search_explore_depths_per_step depths a step instead of explore_depths_per_step:
   /// one depth a step is a 2.6 s cycle at 15 Hz, so a person already in the view was found
-  /// only when the cycle reached their depth (0.3-0.4 s at 2 m, 1.4 s at 7 m).
-  bool explore_fast_unseen = true;
+  /// only when the cycle reached their depth (0.3-0.4 s at 2 m, 1.4 s at 7 m). Off by default:
+  /// on the suite it cost `leave_return` interest F1 (0.93 on the median, under the scene's bound;
+  /// 0.92-0.93 on seeds 2, 4 and 5 against 0.97-0.98): the first step creates a head state at a
+  /// wrong depth that face_size_depth re-seats at another wrong one (tracker/README.md,
+  /// "Identity through a track's life, measured").
+  bool explore_fast_unseen = false;
 
   /// V's lower bound follows the image's exposure: v_l x min(1, E / skin_exposure_ref), at least
   /// skin_val_min, with E the 95th percentile of max(B, G, R) over the frame (ExposureLevel):
