@@ -1033,8 +1033,13 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
   if (params.reidentify_heads) Reidentify();
 
   // seed 2.2.3: exploring, cycling through the depths (head_search: more while searching).
+  // explore_fast_unseen: while nobody counts as a person, the whole depth cycle in a few steps.
+  const bool unseen = params.explore_fast_unseen &&
+                      std::none_of(heads.begin(), heads.end(), [&](const HeadState& h) {
+                        return h.since_face_s < params.gamma_face_s;
+                      });
   const int per_step =
-      params.head_search && (search.Turned() || search.StartupWatch())
+      (params.head_search && (search.Turned() || search.StartupWatch())) || unseen
           ? std::max(params.explore_depths_per_step, params.search_explore_depths_per_step)
           : params.explore_depths_per_step;
   int explored = 0;
@@ -1067,6 +1072,12 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
 
   const Eigen::Isometry3d X = X_PL(rig, f.pantilt.pan_rad, f.pantilt.tilt_rad);
   for (const HeadState& h : heads) {
+    // hide_unmeasured_heads: a head state that has not been measured lately is not reported
+    // (unless it holds interest or is followed); it is kept, and reported again once measured.
+    const bool held = (out.interested_id && h.id == *out.interested_id) ||
+                      (out.tracked_id && h.id == *out.tracked_id);
+    if (params.hide_unmeasured_heads && !held && h.invisible_s > params.report_invisible_max_s)
+      continue;
     HeadReport r;
     r.id = h.id;
     // report_head_centre: the head's centre and whole box, else T and faceRect(T).
