@@ -342,9 +342,11 @@ TEST(HeedProfile, BusyMotionLastsWhileSomethingIsHeldBeforeTheFace) {
 }
 
 TEST(HeedProfile, BusyMotionEndsInterestWhenAHandRisesBelowTheFace) {
-  TrackerParams off = Heed();
+  TrackerParams two_frames = Heed();  // busy_motion's own rule
+  two_frames.busy_front_motion = false;
+  TrackerParams off = two_frames;
   off.busy_motion = false;
-  const double with = InterestLostAfterHand(Heed(), -200);
+  const double with = InterestLostAfterHand(two_frames, -200);
   const double without = InterestLostAfterHand(off, -200);
   const double far_behind = InterestLostAfterHand(Heed(), 1200);
   std::printf("hand rising: interest lost %.2f s after it starts (off: %.2f; 1.2 m behind: %.2f)\n",
@@ -353,6 +355,65 @@ TEST(HeedProfile, BusyMotionEndsInterestWhenAHandRisesBelowTheFace) {
   EXPECT_LE(with, 0.5);  // measured 0.40 s: the hand enters the region 0.15 s in
   EXPECT_EQ(without, 99.0);
   EXPECT_EQ(far_behind, 99.0);  // motion at another depth is someone else's
+}
+
+// busy_front_motion: the hand of InterestLostAfterHand 250 mm before the face (before the body:
+// the synthetic torso is 40 mm behind the head's centre) ends the interest on the first frame its
+// motion covers the region; at the body's depth (the hand 0 mm before the head's centre, 40 mm
+// before the torso) the switch changes nothing.
+TEST(HeedProfile, BusyFrontMotionTellsAHandBeforeTheBodyOnOneFrame) {
+  TrackerParams off = Heed();
+  off.busy_front_motion = false;
+  const double dt = 1 / 15.0;
+  const double before = InterestLostAfterHand(Heed(), -250);
+  const double before_off = InterestLostAfterHand(off, -250);
+  const double at_body = InterestLostAfterHand(Heed(), 0);
+  const double at_body_off = InterestLostAfterHand(off, 0);
+  std::printf(
+      "hand 250 mm before the face: interest lost %.2f s in (off: %.2f); at the body's "
+      "depth %.2f s (off: %.2f)\n",
+      before, before_off, at_body, at_body_off);
+  ASSERT_LT(before_off, 99.0);
+  // The hand starts 450 mm under the head's centre: inside this region (2.5 head heights under
+  // the chin) from its first frame, below busy_motion's (1.5) until 0.15 s in. Measured: 0.07 s
+  // (the frame after it appeared), 0.40 s without the switch.
+  EXPECT_LE(before, 2 * dt + 1e-9);
+  EXPECT_LE(before, before_off - dt + 1e-9);
+  EXPECT_EQ(at_body, at_body_off);
+}
+
+// busy_front_motion, one frame of a jump: a grey patch (a pose that changed between two frames
+// and stays) appears about 170 mm under the chin at 3 s, so one frame shows motion. At the body's
+// depth it is not busy (busy_motion asks two frames); before the body it is, as a hand would be.
+bool BusyAfterOneFrameFlash(const TrackerParams& p, double dz_mm) {
+  Tracker tracker(p, RigGeometry());
+  const CameraModel cam;
+  const Eigen::Vector3d head(0, -100, 1800);
+  const double dt = 1 / 15.0;
+  bool busy = false;
+  for (int i = 0; i * dt < 4.0; ++i) {
+    const double t = i * dt;
+    testing::Scene scene = StandingPerson(head, false);
+    if (t >= 3.0 - dt / 2) {
+      testing::SceneHead patch;
+      patch.centre_mm = head + Eigen::Vector3d(120, 250, dz_mm);
+      patch.semi_x_mm = patch.semi_y_mm = 60;
+      patch.bgr = cv::Vec3b(230, 230, 230);
+      scene.heads.push_back(patch);
+    }
+    StereoFrame f = testing::MakeFrame(cam, scene, t, DepthSource::kDepth);
+    f.known_faces = std::vector<KnownFace>{{*FaceRect(cam, head, 140, 168)}};
+    for (const HeadReport& h : tracker.Step(f).heads) busy = busy || h.busy;
+  }
+  return busy;
+}
+
+TEST(HeedProfile, BusyFrontMotionIgnoresAOneFrameJumpAtTheBodysDepth) {
+  TrackerParams off = Heed();
+  off.busy_front_motion = false;
+  EXPECT_FALSE(BusyAfterOneFrameFlash(Heed(), 40));   // at the torso
+  EXPECT_TRUE(BusyAfterOneFrameFlash(Heed(), -300));  // before it
+  EXPECT_FALSE(BusyAfterOneFrameFlash(off, -300));    // busy_motion alone asks two frames
 }
 
 // A person who has faced the robot from the start: the seed grants interest at the first update

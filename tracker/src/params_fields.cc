@@ -111,6 +111,10 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(busy_depth_band_mm, C::kRange, 0, 5000),
       F(busy_cover_mm, C::kRange, 0, 500),
       F(busy_resume, C::kNone),
+      F(busy_front_motion, C::kNone),
+      F(busy_front_fraction, C::kRange, 0, 1),
+      F(busy_front_mm, C::kRange, 0, 5000),
+      F(busy_front_heights, C::kRange, 0, 10),
       F(face_size_depth, C::kNone),
       F(face_width_ratio, C::kRange, 0.2, 5),
       F(face_depth_tolerance, C::kRange, 1.01, 10),
@@ -203,6 +207,7 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.centre_lead = false;
     p.busy_motion = false;
     p.busy_resume = false;
+    p.busy_front_motion = false;
     p.interest_face_current = false;
     p.interest_face_hold = false;
     p.profile_faces = false;

@@ -194,6 +194,7 @@ struct Tracker::Impl {
   cv::Mat HeadJ(const HeadState& h, const cv::Rect& J_rect, double z_mm);
   std::optional<cv::Rect> TryFace(HeadState* h, const cv::Rect& S_rect, const cv::Rect& B);
   bool ReseatAtFaceDepth(HeadState* h, const cv::Rect& F, const cv::Rect& B, double predicted_z_mm);
+  bool FrontMotion(const HeadState& h, const cv::Rect& face_rect);
   int Explore(double depth_mm);
   struct Candidate {
     Eigen::Vector3d T;
@@ -572,9 +573,33 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
       }
       h->busy_frames = busy ? h->busy_frames + 1 : 0;
       if (h->busy_frames >= 2) h->since_busy_s = 0.0;
+      if (p.busy_front_motion && FrontMotion(*h, *fr)) h->since_busy_s = 0.0;
     }
   }
   if (p.busy_motion && h->covered) h->since_busy_s = 0.0;  // still held before the face
+}
+
+// busy_front_motion: motion before the body below the head, on this (still) frame. The body
+// sways and changes its pose at its own depth; a hand raising something is nearer. The region
+// reaches lower than busy_motion's (the hand enters the view from below), and the count needed
+// is a fraction of busy_motion's region before clipping, so it does not shrink with the image.
+bool Tracker::Impl::FrontMotion(const HeadState& h, const cv::Rect& fr) {
+  const TrackerParams& p = params;
+  const cv::Rect region =
+      ClipRect(cv::Rect(fr.x - fr.width, fr.y + fr.height, 3 * fr.width,
+                        static_cast<int>(std::lround(p.busy_front_heights * fr.height))),
+               camera.width_px, camera.height_px);
+  if (region.area() <= 0) return false;
+  const double need = std::max(1.0, p.busy_front_fraction * 3 * fr.width * (3 * fr.height / 2));
+  const int in_region = CountInRect(motion_mask, region);
+  // A change of the light moves the whole image (as busy_motion's test).
+  if (in_region < need || in_region < 3.0 * region.area() * MotionPixels() / motion_mask.total())
+    return false;
+  EnsureDepth(region);
+  cv::Mat before =
+      FilterDepth(depth, region, h.T_mm.z() - p.busy_depth_band_mm, h.T_mm.z() - p.busy_front_mm);
+  cv::bitwise_and(before, motion_mask(region), before);
+  return cv::countNonZero(before) >= need;
 }
 
 int Tracker::Impl::Explore(double r) {

@@ -256,6 +256,20 @@ struct TrackerParams {
   /// attended again only 0.8 s after the face came back (`drink_cup_front`: 0.47 s into the
   /// labelled intent after the drink).
   bool busy_resume = true;
+  /// Something that moves before the body below the head (a hand raising a glass) makes the
+  /// head busy on one frame: while the unit is still, motion M_m nearer than T by at least
+  /// busy_front_mm and at most busy_depth_band_mm, in the region below faceRect(T) three head
+  /// widths wide and busy_front_heights head heights high (clipped to the image), covers at least
+  /// busy_front_fraction of busy_motion's region (3 x 1.5 head boxes, before clipping). The idle
+  /// sway and a jump of the pose move the body at its own depth, so busy_motion asks two frames
+  /// of them; a hand held before the body is nearer (`drinking`: the glass and hand 300-400 mm
+  /// before the face as they enter the view from below, 0.53 s into the drink at 2 m, 0.67 s at
+  /// 1.4 m, the frame before busy_motion's two). The region reaches lower than busy_motion's, to
+  /// the image's bottom rows where the hand enters the view at 2 m.
+  bool busy_front_motion = true;
+  double busy_front_fraction = 0.01;
+  double busy_front_mm = 150.0;
+  double busy_front_heights = 2.5;
 
   /// The detected face's width measures depth: a face whose width, divided by
   /// face_width_ratio, differs from the expected head box width at the state's depth by more
