@@ -281,20 +281,6 @@ namespace {
 
 // profile_faces: a head state on a person's body (under their head, at their depth) gets no
 // profile try; a head beside them, behind them, above them or under a head without a face does.
-// profile_head_box: a head whose last face was a profile is reported its length wide; a
-// frontal face, or the switch off, gives the breadth.
-TEST(ProfileFaces, ProfileHeadIsReportedItsLengthWide) {
-  TrackerParams p;
-  HeadState h = Head(1, Eigen::Vector3d::Zero(), 1.0);
-  EXPECT_EQ(ReportedHeadWidthMm(h, p), p.head_box_width_mm);
-  h.profile_last = true;
-  EXPECT_EQ(ReportedHeadWidthMm(h, p), p.head_box_profile_width_mm);
-  EXPECT_GT(p.head_box_profile_width_mm, p.head_box_width_mm);
-  p.profile_head_box = false;
-  EXPECT_EQ(ReportedHeadWidthMm(h, p), p.head_box_width_mm);
-  EXPECT_FALSE(TrackerParams::ForProfile(TrackerProfile::kSeed).profile_head_box);
-}
-
 TEST(ProfileFaces, UnderAPersonsHeadIsTheirBody) {
   const TrackerParams p;
   HeadState person;

@@ -61,13 +61,12 @@ TEST(TrackerParamFields, SeedProfileTurnsEverySwitchOff) {
   EXPECT_FALSE(s.stop_detector || s.interest_face_current || s.interest_face_hold ||
                s.profile_faces || s.velocity_same_source || s.moving_border_search_only ||
                s.centre_lead || s.busy_motion || s.interest_stop_hold ||
-               s.vhat_after_first_update || s.busy_resume || s.busy_front_motion ||
-               s.profile_head_box);
+               s.vhat_after_first_update || s.busy_resume || s.busy_front_motion);
   EXPECT_FALSE(h.velocity_same_source);  // off in both (tracker/README.md)
   EXPECT_TRUE(h.stop_detector && h.interest_face_current && h.interest_face_hold &&
               h.profile_faces && h.moving_border_search_only && h.centre_lead &&
               h.interest_stop_hold && h.vhat_after_first_update && h.busy_resume &&
-              h.busy_front_motion && h.profile_head_box);
+              h.busy_front_motion);
   EXPECT_NO_THROW(s.Validate());
   EXPECT_NO_THROW(h.Validate());
   // The seed's numbers are shared: only the switches differ.

@@ -68,11 +68,6 @@ bool MeetsFallback(const HeadState& head, const TrackerParams& p) {
   return head.MHat() > p.mu_motion && head.FHat() > p.mu_face;
 }
 
-double ReportedHeadWidthMm(const HeadState& head, const TrackerParams& p) {
-  return p.profile_head_box && head.profile_last ? p.head_box_profile_width_mm
-                                                 : p.head_box_width_mm;
-}
-
 bool UnderAPersonsHead(const HeadState& head, const std::vector<HeadState>& heads,
                        const TrackerParams& p) {
   for (const HeadState& k : heads) {

@@ -121,8 +121,6 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(report_head_centre, C::kNone),
       F(head_box_width_mm, C::kPositive),
       F(head_box_height_mm, C::kPositive),
-      F(profile_head_box, C::kNone),
-      F(head_box_profile_width_mm, C::kPositive),
       F(head_centre_raise_mm, C::kRange, -500, 500),
       F(head_centre_depth_mm, C::kRange, -500, 500),
       F(skin_exposure_relative, C::kNone),
@@ -210,7 +208,6 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.busy_motion = false;
     p.busy_resume = false;
     p.busy_front_motion = false;
-    p.profile_head_box = false;
     p.interest_face_current = false;
     p.interest_face_hold = false;
     p.profile_faces = false;

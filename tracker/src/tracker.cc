@@ -389,7 +389,6 @@ std::optional<cv::Rect> Tracker::Impl::TryFace(HeadState* h, const cv::Rect& S_r
   if (face) {
     h->face_found = true;
     h->since_face_s = 0.0;
-    h->profile_last = false;
   } else if (p.profile_faces && !frame->known_faces &&
              h->since_face_s > p.profile_face_interval_s &&
              h->since_profile_try_s >= p.profile_face_interval_s &&
@@ -398,10 +397,7 @@ std::optional<cv::Rect> Tracker::Impl::TryFace(HeadState* h, const cv::Rect& S_r
     // face counts for gamma_face_s: a head with a face lately needs no profile try, and a head
     // turned away is tried once per profile_face_interval_s, not at every frontal try.
     h->since_profile_try_s = 0.0;
-    if (faces.DetectProfile(grey, S_rect, B)) {
-      h->since_face_s = 0.0;
-      h->profile_last = true;
-    }
+    if (faces.DetectProfile(grey, S_rect, B)) h->since_face_s = 0.0;
   }
   return face;
 }
@@ -1077,7 +1073,7 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
     r.invisible_s = h.invisible_s;
     const auto fr =
         params.report_head_centre
-            ? FaceRect(camera, centre, ReportedHeadWidthMm(h, params), params.head_box_height_mm)
+            ? FaceRect(camera, centre, params.head_box_width_mm, params.head_box_height_mm)
             : FaceRect(camera, h.T_mm, params.head_width_mm, params.head_height_mm);
     r.face_rect_px = fr ? *fr : cv::Rect();
     r.search_rect_px = h.search_rect_px;

@@ -45,11 +45,6 @@ bool ResettleIfStopped(HeadState* head, const TrackerParams& params);
 /// The fallback criterion (seed 2.2.4): m-hat > mu_motion and f-hat > mu_face.
 bool MeetsFallback(const HeadState& head, const TrackerParams& params);
 
-/// The width of the head's reported box (report_head_centre): head_box_width_mm, or
-/// head_box_profile_width_mm when its last face was seen in profile (profile_head_box): a head
-/// seen from the side is its length wide.
-double ReportedHeadWidthMm(const HeadState& head, const TrackerParams& p);
-
 /// heed (profile_faces): `head` lies under the head of a person (another state with a face
 /// within gamma_face_s), at its depth (within skin_depth_band_mm), within 1.5 head widths across
 /// and more than a head height lower: on that person's body (a skin-coloured shirt, a hand), so

@@ -75,7 +75,6 @@ struct HeadState {
   double face_run_s = -1.0;
   int face_run_misses = 0;
   bool frontal_at_last_try = false;  ///< the last face try found a frontal face
-  bool profile_last = false;         ///< heed (profile_head_box): the last face found was a profile
   ForgettingAverage<double> m_hat;   ///< m-hat (alpha_m)
   ForgettingAverage<double> f_hat;   ///< f-hat (alpha_f)
   double age_s = 0.0;

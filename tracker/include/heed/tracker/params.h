@@ -300,14 +300,6 @@ struct TrackerParams {
   bool report_head_centre = true;
   double head_box_width_mm = 154.0;   ///< head breadth of the simulated adult (sim/humans)
   double head_box_height_mm = 228.0;  ///< chin to crown of the simulated adult
-  /// A head whose last face was seen in profile (profile_faces) is reported
-  /// head_box_profile_width_mm wide: seen from the side a head is its length wide, not its
-  /// breadth (`group_face_turn`: the ground-truth boxes of the two heads turned sideways are
-  /// 191-202 mm wide at their depth, the 38-degree one 180 mm; the reported 154 mm boxes were
-  /// 0.78-0.87 of their width). A frontal face makes it head_box_width_mm again. Only with
-  /// report_head_centre (the whole head's box).
-  bool profile_head_box = true;
-  double head_box_profile_width_mm = 195.0;  ///< crown-to-face length of the simulated adult
   /// T below the head's centre: 27 mm, the median over scenes/default.yaml and
   /// two_interested.yaml (seed 1) of faceRect(T)'s centre below the ground-truth head box's.
   double head_centre_raise_mm = 27.0;
