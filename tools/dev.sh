@@ -149,8 +149,10 @@ sanitized_test_targets() {
 # Builds the unit-test targets matching $1 and the fuzz targets in build-sanitize/.
 sanitized_build() {
   local targets=$1 tests
-  # Called as `... || status=1`, where `set -e` does not apply: each failure returns.
-  configure_sanitize || return 1
+  # Called as `... || status=1`, where `set -e` does not apply: each failure returns. The first
+  # configure empties the group: a group cached by an earlier run can name targets that no
+  # longer exist (then the configure itself would fail).
+  configure_sanitize -DHEED_BUILD_GROUP= || return 1
   mapfile -t tests < <(sanitized_test_targets "$targets")
   [ ${#tests[@]} -gt 0 ] || { echo "sanitize: no test target matches $targets" >&2; return 1; }
   # One goal for make (CMakeLists.txt, HEED_BUILD_GROUP): several --targets would be built one
