@@ -195,6 +195,8 @@ struct Tracker::Impl {
   std::optional<cv::Rect> TryFace(HeadState* h, const cv::Rect& S_rect, const cv::Rect& B);
   bool ReseatAtFaceDepth(HeadState* h, const cv::Rect& F, const cv::Rect& B, double predicted_z_mm);
   bool FrontMotion(const HeadState& h, const cv::Rect& face_rect);
+  bool MovingAtDepth(const cv::Rect& region, double need, double z_lo_mm, double z_hi_mm);
+  bool SeedTryDue() const;
   int Explore(double depth_mm);
   struct Candidate {
     Eigen::Vector3d T;
@@ -567,18 +569,9 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
       const cv::Rect zone = ClipRect(
           cv::Rect(fr->x - fr->width, fr->y + fr->height, 3 * fr->width, 3 * fr->height / 2),
           camera.width_px, camera.height_px);
-      bool busy = false;
-      const double need = p.busy_motion_fraction * zone.area();
-      // A change of the light moves the whole image: the region must move at least three
-      // times as much of itself as the whole frame does.
-      const int in_zone = zone.area() > 0 ? CountInRect(motion_mask, zone) : 0;
-      if (in_zone >= need && in_zone >= 3.0 * zone.area() * MotionPixels() / motion_mask.total()) {
-        EnsureDepth(zone);
-        cv::Mat near = FilterDepth(depth, zone, h->T_mm.z() - p.busy_depth_band_mm,
-                                   h->T_mm.z() + p.busy_depth_band_mm);
-        cv::bitwise_and(near, motion_mask(zone), near);
-        busy = cv::countNonZero(near) >= need;
-      }
+      const bool busy =
+          MovingAtDepth(zone, p.busy_motion_fraction * zone.area(),
+                        h->T_mm.z() - p.busy_depth_band_mm, h->T_mm.z() + p.busy_depth_band_mm);
       h->busy_frames = busy ? h->busy_frames + 1 : 0;
       if (h->busy_frames >= 2) h->since_busy_s = 0.0;
       if (p.busy_front_motion && FrontMotion(*h, *fr)) h->since_busy_s = 0.0;
@@ -599,15 +592,22 @@ bool Tracker::Impl::FrontMotion(const HeadState& h, const cv::Rect& fr) {
                camera.width_px, camera.height_px);
   if (region.area() <= 0) return false;
   const double need = std::max(1.0, p.busy_front_fraction * 3 * fr.width * (3 * fr.height / 2));
-  const int in_region = CountInRect(motion_mask, region);
-  // A change of the light moves the whole image (as busy_motion's test).
+  return MovingAtDepth(region, need, h.T_mm.z() - p.busy_depth_band_mm,
+                       h.T_mm.z() - p.busy_front_mm);
+}
+
+// busy_motion, busy_front_motion: at least `need` pixels of `region` move (M_m) with D in
+// [z_lo_mm, z_hi_mm]. A change of the light moves the whole image: the region must also move at
+// least three times as much of itself as the whole frame does.
+bool Tracker::Impl::MovingAtDepth(const cv::Rect& region, double need, double z_lo_mm,
+                                  double z_hi_mm) {
+  const int in_region = region.area() > 0 ? CountInRect(motion_mask, region) : 0;
   if (in_region < need || in_region < 3.0 * region.area() * MotionPixels() / motion_mask.total())
     return false;
   EnsureDepth(region);
-  cv::Mat before =
-      FilterDepth(depth, region, h.T_mm.z() - p.busy_depth_band_mm, h.T_mm.z() - p.busy_front_mm);
-  cv::bitwise_and(before, motion_mask(region), before);
-  return cv::countNonZero(before) >= need;
+  cv::Mat moving = FilterDepth(depth, region, z_lo_mm, z_hi_mm);
+  cv::bitwise_and(moving, motion_mask(region), moving);
+  return cv::countNonZero(moving) >= need;
 }
 
 int Tracker::Impl::Explore(double r) {
@@ -643,8 +643,7 @@ int Tracker::Impl::Explore(double r) {
   const ExploreTemplate t = MakeExploreTemplate(cam, p, r);
   const std::vector<ExploreMatch> matches = FindHeadMatches(J, t, p.explore_match_threshold);
   // skin_face_model: no head of the fixed bounds here: a face on a candidate blob may make one.
-  const bool seed_face = !coarse && p.skin_face_model &&
-                         frame->timestamp_s - last_seed_try_s >= p.skin_model_seed_interval_s;
+  const bool seed_face = !coarse && p.skin_face_model && SeedTryDue();
   if (matches.empty() && seed_face) return SeedFromFace(r, t);
   const Eigen::Isometry3d X_PL_now = X_PL(rig, frame->pantilt.pan_rad, frame->pantilt.tilt_rad);
   int created = 0;
@@ -780,6 +779,12 @@ void Tracker::Impl::LearnSkin(HeadState* h, const cv::Rect& face) {
 // skin_face_model: the head-shaped blob of the candidate mask at depth r that is nearest to a
 // head, if no head state is there, is tried for a face (one try per skin_model_seed_interval_s);
 // a face creates the head with the skin model learned from it.
+// skin_face_model: the face search on candidate blobs runs at most once per
+// skin_model_seed_interval_s.
+bool Tracker::Impl::SeedTryDue() const {
+  return frame->timestamp_s - last_seed_try_s >= params.skin_model_seed_interval_s;
+}
+
 int Tracker::Impl::SeedFromFace(double r, const ExploreTemplate& t) {
   const TrackerParams& p = params;
   if (!candidate_done) {
@@ -1084,7 +1089,7 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
       if (h.updated && !(h.since_face_s < params.gamma_face_s) && h.T_mm.z() > 0)
         faceless.push_back(h.T_mm.z());
     for (double z : faceless) {
-      if (!(f.timestamp_s - last_seed_try_s >= params.skin_model_seed_interval_s)) break;
+      if (!SeedTryDue()) break;
       out.new_heads += SeedFromFace(z, MakeExploreTemplate(camera, params, z));
     }
   }
