@@ -7,12 +7,16 @@ seeds: [1, 2, 3, 4, 5]
 people:
   - id: 1
     character: {face: procedural, face_seed: 10}
-    start_m: [1.8, 2.6]
+    # Enters the view (half-width 0.5 m at 1.8 m) 0.2 s in and crosses it in 0.5 s, while the
+    # head still looks ahead in both profiles (walker_by.yaml says why that matters).
+    start_m: [1.8, 0.9]
     start_yaw_deg: -90
     script:
-      - {at_s: 0.5, do: leave, target_m: [1.8, -2.8], speed_m_s: 2.0}
+      - {at_s: 0, do: leave, target_m: [1.8, -2.8], speed_m_s: 2.0}
 # Thresholds: what the tracker achieves today, as the median over the five seeds (heed run
 # checks the medians), tightened as it improves.
 expect:
   - {metric: interest.attention_without_intent_s, op: "<=", value: 0.0}
   - {metric: interest.attention_unmatched_s, op: "<=", value: 0.0}
+  # The walker was in view, so the two checks above mean something.
+  - {metric: entered_view_s, person: 1, op: "<=", value: 1.0}

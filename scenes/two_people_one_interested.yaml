@@ -14,16 +14,25 @@ people:
     intent: [[4.5, 18]]
   - id: 2
     character: {height_m: 1.65, face: procedural, face_seed: 5, shirt: [0.6, 0.2, 0.2], hair: long}
-    start_m: [2.8, -1.0]
+    # In view beside person 1 the whole run (at [2.8, -1.0] they were 20 degrees to the side,
+    # outside the 31-degree view, so nothing here tested a second person in view).
+    start_m: [3.0, -0.3]
     start_yaw_deg: 90
     script:
       - {at_s: 0, do: stand}
-      - {at_s: 8, do: walk_to, target_m: [3.2, -1.4], speed_m_s: 0.5}
+      - {at_s: 8, do: walk_to, target_m: [3.3, -0.6], speed_m_s: 0.5}
       - {at_s: 10, do: look_away, yaw_deg: 80}
 # Thresholds: what the tracker achieves today, as the median over the five seeds (heed run
 # checks the medians), tightened as it improves.
 expect:
-  - {metric: tracking_3d.identity.idf1, op: ">=", value: 0.93}
+  - {metric: tracking_3d.identity.idf1, op: ">=", value: 0.93,
+     known_failure: "person 2, turned away, is never reported as a person: their head has a head
+       state but no face is ever found on it (frontal or profile), so each of their frames is a
+       miss (3D IDF1 0.68 in both profiles, person 1 tracked 0.99 of the run)"}
+  # Person 1 is tracked from the start without an identity switch, and person 2 is in view.
+  - {metric: tracked_ratio, person: 1, op: ">=", value: 0.95}
+  - {metric: idsw, person: 1, op: "<=", value: 0}
+  - {metric: entered_view_s, person: 2, op: "<=", value: 1.0}
   - {metric: interest.precision, op: ">=", value: 0.95}
   - {metric: interest.attention_switches, op: "<=", value: 0}
   - {metric: interest.attention_without_intent_s, op: "<=", value: 0.5}

@@ -7,7 +7,11 @@ seeds: [1, 2, 3, 4, 5]
 people:
   - id: 1
     character: {face: procedural, face_seed: 3}
-    start_m: [2.5, 2.6]
+    # Starts just outside the view's left edge (half-width 0.69 m at 2.5 m) and enters it at
+    # once: a walker who crossed later could pass while the head looks elsewhere (the heed
+    # profile's search leaves the first view after one exploration cycle with nobody), and
+    # the check below would then hold without anyone having been seen.
+    start_m: [2.5, 1.0]
     start_yaw_deg: -90
     script:
       - {at_s: 0, do: walk_to, target_m: [2.5, -2.6], speed_m_s: 1.0}
@@ -17,3 +21,5 @@ people:
 expect:
   - {metric: interest.attention_without_intent_s, op: "<=", value: 0.0}
   - {metric: interest.attention_unmatched_s, op: "<=", value: 0.0}
+  # The walker was in view (about 1.5 s), so the two checks above mean something.
+  - {metric: entered_view_s, person: 1, op: "<=", value: 1.0}
