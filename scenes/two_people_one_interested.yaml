@@ -26,9 +26,9 @@ people:
 # checks the medians), tightened as it improves.
 expect:
   - {metric: tracking_3d.identity.idf1, op: ">=", value: 0.93,
-     known_failure: "person 2, turned away, is never reported as a person: their head has a head
-       state but no face is ever found on it (frontal or profile), so each of their frames is a
-       miss (3D IDF1 0.68 in both profiles, person 1 tracked 0.99 of the run)"}
+     known_failure: "person 2 shows the robot the back of their head: a head state forms on it,
+       but a head counts as a person only once a face was seen on it, so each of their frames
+       is a miss (3D IDF1 0.68 in both profiles; person 1 is tracked 0.99 of the run)"}
   # Person 1 is tracked from the start without an identity switch, and person 2 is in view.
   - {metric: tracked_ratio, person: 1, op: ">=", value: 0.95}
   - {metric: idsw, person: 1, op: "<=", value: 0}
