@@ -32,7 +32,7 @@ expect:
   # Person 1 is tracked from the start without an identity switch, and person 2 is in view.
   - {metric: tracked_ratio, person: 1, op: ">=", value: 0.95}
   - {metric: idsw, person: 1, op: "<=", value: 0}
-  - {metric: entered_view_s, person: 2, op: "<=", value: 1.0}
+  - {metric: in_view_s, person: 2, op: ">=", value: 12}
   - {metric: interest.precision, op: ">=", value: 0.95}
   - {metric: interest.attention_switches, op: "<=", value: 0}
   - {metric: interest.attention_without_intent_s, op: "<=", value: 0.5}

@@ -22,4 +22,4 @@ expect:
   - {metric: interest.attention_without_intent_s, op: "<=", value: 0.0}
   - {metric: interest.attention_unmatched_s, op: "<=", value: 0.0}
   # The walker was in view (about 1.5 s), so the two checks above mean something.
-  - {metric: entered_view_s, person: 1, op: "<=", value: 1.0}
+  - {metric: in_view_s, person: 1, op: ">=", value: 1.0}

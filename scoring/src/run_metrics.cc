@@ -65,6 +65,7 @@ PersonScores ScorePerson(const std::vector<AttentionFrame>& frames, const RunSco
   const std::vector<double> dur = internal::FrameDurations(frames);
   int engaged_with_intent = 0;
   for (std::size_t i = 0; i < frames.size(); ++i) {
+    if (internal::Contains(frames[i].visible_gt_ids, id)) p.in_view_s += dur[i];
     if (!internal::Contains(frames[i].engaged_gt_ids, id)) continue;
     p.engaged_s += dur[i];
     if (internal::Contains(frames[i].intent_gt_ids, id)) ++engaged_with_intent;
@@ -171,6 +172,7 @@ void to_json(nlohmann::json& j, const PersonScores& v) {
   j = {{"entered_view_s", Opt(v.entered_view_s)},
        {"first_tracked_s", Opt(v.first_tracked_s)},
        {"time_to_first_track_s", Opt(v.time_to_first_track_s)},
+       {"in_view_s", v.in_view_s},
        {"tracked_ratio", v.tracked_ratio},
        {"idsw", v.idsw},
        {"intent_s", v.intent_s},

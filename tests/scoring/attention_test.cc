@@ -229,6 +229,30 @@ TEST(PersonScoresTest, GatheredPerPersonAndRelativeToTheWindow) {
   EXPECT_EQ(j["persons"]["1"]["attended_after_s"], 0.25);
 }
 
+// The visible rows of TimeToFirstTrackFromEnteringTheView, 0.25 s a frame: person 1 counts in
+// frames 1-6 (1.5 s), 2 in 2-6 (1.25 s), 3 in frame 6 (0.25 s); person 4 never, so 0 s, where
+// entered_view_s is null.
+TEST(PersonScoresTest, InViewSecondsCountTheFramesWhereTheHeadCounts) {
+  std::vector<AttentionFrame> frames;
+  const std::vector<std::vector<int>> visible = {{},     {1},    {1, 2},   {1, 2},
+                                                 {1, 2}, {1, 2}, {1, 2, 3}};
+  for (int i = 0; i < 7; ++i) {
+    frames.push_back(At(i));
+    frames.back().visible_gt_ids = visible[i];
+  }
+  RunScores s;
+  ScoreAttention(frames, {}, {1, 2, 3, 4}, &s);
+  ASSERT_EQ(s.persons.size(), 4u);
+  EXPECT_EQ(s.persons[0].in_view_s, 1.5);
+  EXPECT_EQ(s.persons[1].in_view_s, 1.25);
+  EXPECT_EQ(s.persons[2].in_view_s, 0.25);
+  EXPECT_EQ(s.persons[3].in_view_s, 0.0);
+  EXPECT_FALSE(s.persons[3].entered_view_s.has_value());
+  const nlohmann::json j = s;
+  EXPECT_EQ(j["persons"]["4"]["in_view_s"], 0.0);
+  EXPECT_TRUE(j["persons"]["4"]["entered_view_s"].is_null());
+}
+
 TEST(MetricPathsTest, EveryScopeListsItsKeysAndSuggestsTheNearest) {
   const std::vector<std::string>& run = MetricPaths(MetricScope::kRun);
   EXPECT_THAT(run, Contains("tracking.clear.mota"));

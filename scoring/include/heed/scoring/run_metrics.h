@@ -30,6 +30,9 @@ struct PersonScores {
   int gt_id = 0;
   // attention.first_track
   std::optional<double> entered_view_s, first_tracked_s, time_to_first_track_s;
+  /// Seconds of the frames in which the person's head counts (0 if never): unlike
+  /// entered_view_s never null, so the median over seeds of a person never seen stays 0.
+  double in_view_s = 0.0;
   // tracking_3d.clear.per_gt
   double tracked_ratio = 0.0;
   int idsw = 0;
