@@ -416,6 +416,46 @@ TEST(HeedProfile, BusyFrontMotionIgnoresAOneFrameJumpAtTheBodysDepth) {
   EXPECT_FALSE(BusyAfterOneFrameFlash(off, -300));    // busy_motion alone asks two frames
 }
 
+// busy_motion at the image's bottom edge: a still person facing the robot whose head sits so
+// low in the view that faceRect(T) reaches the bottom row, so the region below it is clipped to
+// nothing. An empty region shows no motion: the head is never busy (it was on every still frame)
+// and gains the interest status. The head is placed at several heights around that row (T moves
+// by a few pixels with the clipped search region); at least one run has faceRect(T) on the edge.
+TEST(HeedProfile, BusyMotionAnEmptyRegionBelowTheHeadIsNotBusy) {
+  const CameraModel cam;
+  const double dt = 1 / 15.0;
+  const double z = 1800;
+  int at_edge = 0, busy = 0, interested_at_edge = 0;
+  // The head's centre row: faceRect(head) 54 px high ends 8 to 1 rows above the bottom edge
+  // (lower, the face is not found and nobody is interested anyway).
+  for (double v = 205; v <= 212; v += 1.0) {
+    Tracker tracker(Heed(), RigGeometry());
+    const Eigen::Vector3d head(0, (v - cam.cy_px) * z / cam.fy_px, z);
+    const testing::Scene scene = StandingPerson(head, false);
+    bool edge = false, interested = false;
+    for (int i = 0; i * dt < 2.5; ++i) {
+      StereoFrame f = testing::MakeFrame(cam, scene, i * dt, DepthSource::kDepth);
+      f.known_faces = std::vector<KnownFace>{{*FaceRect(cam, head, 140, 168)}};
+      const TrackerOutput out = tracker.Step(f);
+      for (const HeadReport& h : out.heads) {
+        const bool on_edge = h.face_rect_px.y + h.face_rect_px.height >= cam.height_px;
+        edge = edge || on_edge;
+        if (h.busy) ++busy;
+      }
+      if (i * dt > 2.0 && out.interested_id) interested = true;
+    }
+    if (edge) ++at_edge;
+    if (edge && interested) ++interested_at_edge;
+  }
+  // Measured: 2 of the 8 heights reach the edge; before the fix both were busy on every frame
+  // (72 busy frames) and never interested.
+  std::printf("head at the bottom edge: %d of 8 heights reach it, %d interested, %d busy frames\n",
+              at_edge, interested_at_edge, busy);
+  ASSERT_GE(at_edge, 1);
+  EXPECT_EQ(busy, 0);
+  EXPECT_EQ(interested_at_edge, at_edge);
+}
+
 // A person who has faced the robot from the start: the seed grants interest at the first update
 // (f-hat = 1 after one face, V-hat_0 = 0); heed waits for evidence (interest_min_age_s, f-hat
 // from 0) and grants it within 1 s.

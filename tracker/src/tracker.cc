@@ -601,7 +601,10 @@ bool Tracker::Impl::FrontMotion(const HeadState& h, const cv::Rect& fr) {
 // least three times as much of itself as the whole frame does.
 bool Tracker::Impl::MovingAtDepth(const cv::Rect& region, double need, double z_lo_mm,
                                   double z_hi_mm) {
-  const int in_region = region.area() > 0 ? CountInRect(motion_mask, region) : 0;
+  // A region clipped to nothing (the head at the image's bottom edge) shows no motion: with
+  // need = a fraction of its area = 0 it would otherwise count as busy on every frame.
+  if (region.area() <= 0) return false;
+  const int in_region = CountInRect(motion_mask, region);
   if (in_region < need || in_region < 3.0 * region.area() * MotionPixels() / motion_mask.total())
     return false;
   EnsureDepth(region);
