@@ -805,7 +805,11 @@ int Tracker::Impl::SeedFromFace(double r, const ExploreTemplate& t) {
     if (!c) continue;
     last_seed_try_s = frame->timestamp_s;
     const cv::Rect S = ClipRect(c->search_rect, camera.width_px, camera.height_px);
-    const std::optional<cv::Rect> face = DetectFace(S, c->face_rect);
+    std::optional<cv::Rect> face = DetectFace(S, c->face_rect);
+    // seed_profile_faces: a face turned from the robot (the frontal cascade misses it beyond
+    // about 30 degrees) makes its head as a frontal one does; updates find it by profile_faces.
+    if (!face && p.seed_profile_faces && p.profile_faces && !frame->known_faces)
+      face = faces.DetectProfile(grey, S, c->face_rect);
     if (!face) return 0;
     // skin_seed_at_every_depth: the face must be as wide as a face at the blob's depth (within
     // face_depth_tolerance): a blob at a wrong depth (a stereo mismatch) whose search region

@@ -363,6 +363,13 @@ struct TrackerParams {
   /// face's depth, and the face's own head forms only when the exploration's cycle (2.6 s at one
   /// depth a step) comes back to it with no fixed-bounds match there.
   bool skin_seed_at_every_depth = true;
+  /// skin_face_model's face search on a candidate blob also tries the profile cascade (both
+  /// passes, as profile_faces does on a head state) when the frontal one finds nothing: a
+  /// person whose skin the fixed bounds reject and who stands turned from the robot (beyond
+  /// about 30 degrees, where the frontal cascade misses the face) otherwise never got a head
+  /// state (`group_face_turn`'s third person, skin tone 7 turned 38 degrees: none in 8 s in view;
+  /// head states that exist find such a face by profile_faces on about one try in four).
+  bool seed_profile_faces = true;
 
   /// Re-identification (reid.h): a lost head state that counted as a person (a face within
   /// gamma_face_s) is kept as a dormant record for reid_memory_s (its id, last position and
