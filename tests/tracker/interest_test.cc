@@ -80,6 +80,35 @@ TEST(Interest, GainedKeptUnderRelaxedBoundsAndLost) {
   EXPECT_EQ(s.reason, TrackReason::kNone);
 }
 
+// follow_hold: with nobody interested, the head followed before stays followed while it meets
+// the fallback criterion, whatever the order says this frame; the seed's rule takes the first.
+TEST(Interest, FollowHoldKeepsTheFollowedHead) {
+  TrackerParams heed;
+  ASSERT_FALSE(heed.follow_hold);  // off by default (tracker/README.md)
+  ASSERT_FALSE(kSeed.follow_hold);
+  heed.follow_hold = true;
+  HeadState a = Head(1, {300, 0, 0}, 0.15, 0.8);
+  HeadState b = Head(2, {300, 0, 0}, 0.15, 0.9);
+  // The order now puts b first; a was followed.
+  Selection s = SelectHeads({&b, &a}, std::nullopt, heed, 1);
+  EXPECT_EQ(s.tracked_id, 1);
+  EXPECT_EQ(s.reason, TrackReason::kFallback);
+  EXPECT_EQ(SelectHeads({&b, &a}, std::nullopt, kSeed, 1).tracked_id, 2);
+  // Nothing followed before: the first in the order, as in the seed.
+  EXPECT_EQ(SelectHeads({&b, &a}, std::nullopt, heed).tracked_id, 2);
+  // The followed head no longer meets the criterion (or is gone): the first that does.
+  a.m_hat.value = 0.4;
+  EXPECT_EQ(SelectHeads({&b, &a}, std::nullopt, heed, 1).tracked_id, 2);
+  EXPECT_EQ(SelectHeads({&b}, std::nullopt, heed, 1).tracked_id, 2);
+  // An interested head is followed whatever was followed before.
+  a.m_hat.value = 0.8;
+  HeadState c = Head(3, {0, 0, 0}, 0.9);
+  s = SelectHeads({&b, &a, &c}, 3, heed, 1);  // c holds the status
+  EXPECT_EQ(s.interested_id, 3);
+  EXPECT_EQ(s.tracked_id, 3);
+  EXPECT_EQ(s.reason, TrackReason::kInterested);
+}
+
 TEST(Interest, HeedAsksForAMinimumAgeToGainButNotToKeep) {
   const TrackerParams p;  // heed
   HeadState h = Head(1, {0, 0, 0}, 0.9);

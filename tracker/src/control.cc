@@ -81,7 +81,8 @@ bool UnderAPersonsHead(const HeadState& head, const std::vector<HeadState>& head
 }
 
 Selection SelectHeads(const std::vector<const HeadState*>& ordered,
-                      std::optional<int> previous_interested_id, const TrackerParams& params) {
+                      std::optional<int> previous_interested_id, const TrackerParams& params,
+                      std::optional<int> previous_tracked_id) {
   Selection s;
   // The holder keeps the status under the relaxed criterion.
   if (previous_interested_id) {
@@ -105,6 +106,16 @@ Selection SelectHeads(const std::vector<const HeadState*>& ordered,
     s.tracked_id = s.interested_id;
     s.reason = TrackReason::kInterested;
     return s;
+  }
+  // follow_hold: the head followed before keeps being followed while it meets the criterion.
+  if (params.follow_hold && previous_tracked_id) {
+    for (const HeadState* h : ordered) {
+      if (h->id == *previous_tracked_id && MeetsFallback(*h, params)) {
+        s.tracked_id = h->id;
+        s.reason = TrackReason::kFallback;
+        return s;
+      }
+    }
   }
   for (const HeadState* h : ordered) {
     if (MeetsFallback(*h, params)) {

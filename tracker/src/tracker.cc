@@ -117,6 +117,7 @@ struct Tracker::Impl {
   std::vector<HeadState> heads;
   int next_id = 1;  // monotonic, never reused
   std::optional<int> interested_id;
+  std::optional<int> tracked_id;  // the previous step's tracked head (follow_hold)
   int horopter_offset = 0;
 
   // head_search: the search, and the path of the last head seen (base frame P).
@@ -860,11 +861,12 @@ void Tracker::Impl::Control(TrackerOutput* out, int* removed) {
         h.interest_taken_by_busy = true;
   std::vector<const HeadState*> ordered;
   for (const HeadState& h : heads) ordered.push_back(&h);
-  const Selection sel = SelectHeads(ordered, interested_id, p);
+  const Selection sel = SelectHeads(ordered, interested_id, p, tracked_id);
   if (sel.interested_id)
     for (HeadState& h : heads)
       if (h.id == *sel.interested_id) h.interest_taken_by_busy = false;
   interested_id = sel.interested_id;
+  tracked_id = sel.tracked_id;
   out->interested_id = sel.interested_id;
   out->tracked_id = sel.tracked_id;
   out->tracked_reason = sel.reason;

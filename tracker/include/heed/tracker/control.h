@@ -61,9 +61,12 @@ struct Selection {
 /// Picks the interested and tracked heads among `ordered` (the kept heads in the controlling
 /// order). The previous holder keeps the status while it meets the relaxed criterion; otherwise
 /// the first head in the order meeting the strict criterion (and MayGainInterest) gets it. The
-/// tracked head is the interested one, else the first one meeting the fallback criterion.
+/// tracked head is the interested one, else the first one meeting the fallback criterion; with
+/// params.follow_hold the previously tracked head (`previous_tracked_id`) first, while it meets
+/// the fallback criterion.
 Selection SelectHeads(const std::vector<const HeadState*>& ordered,
-                      std::optional<int> previous_interested_id, const TrackerParams& params);
+                      std::optional<int> previous_interested_id, const TrackerParams& params,
+                      std::optional<int> previous_tracked_id = std::nullopt);
 
 /// Where the pan/tilt rule looks at the tracked head: T, or with params.centre_lead the position
 /// it will have in centre_lead_s, T + centre_lead_s V-hat (|V-hat| bounded by

@@ -231,6 +231,18 @@ struct TrackerParams {
   /// still (V-hat within eta_lat) is unchanged.
   bool centre_lead = true;
   double centre_lead_s = 0.3;
+  /// The head the pan/tilt follows under the fallback criterion (no head interested) stays
+  /// followed while it meets that criterion, rather than whichever head is first in the
+  /// controlling order this frame. The order compares |V| within beta_v_mm_s, and a head measured
+  /// while the unit turns towards it shows |V| of 100-400 mm/s (a head out of view keeps its
+  /// last V), so in a group the order flipped as the unit turned and the unit swung from one
+  /// person to another every few frames (`group_face_turn`: two people 20 degrees apart
+  /// alternated 5-10 times in the first 2 s; the followed face centred in 0.48 of the followed
+  /// frames, 0.80 with this). Off by default: settled on one side of that group, the unit keeps
+  /// out of view a person whose state then expires and whose new state shows no face for 4 s,
+  /// or keeps in view one turned 38 degrees that is found late, and the scene's 3D IDF1 falls
+  /// 0.88 -> 0.66 (under its bound on every seed); `two_interested` gains (HOTA 0.80 -> 0.88).
+  bool follow_hold = false;
   /// A head whose person moves their hands below it is busy, not attending the robot: while
   /// the unit is still, on two successive frames at least busy_motion_fraction of the region
   /// below faceRect(T) (three head widths wide, 1.5 head heights high, clipped to the image)
