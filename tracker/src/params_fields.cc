@@ -105,6 +105,7 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(moving_border_search_only, C::kNone),
       F(centre_lead, C::kNone),
       F(centre_lead_s, C::kRange, 0, 2),
+      F(follow_hold, C::kNone),
       F(busy_motion, C::kNone),
       F(busy_motion_fraction, C::kRange, 0, 1),
       F(busy_hold_s, C::kRange, 0, 10),
@@ -138,6 +139,7 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(skin_candidate_sat_min, C::kRange, 0, 255),
       F(skin_candidate_val_min, C::kRange, 0, 255),
       F(skin_seed_at_every_depth, C::kNone),
+      F(seed_profile_faces, C::kNone),
       F(reidentify_heads, C::kNone),
       F(reid_memory_s, C::kNonNegative),
       F(reid_decide_s, C::kNonNegative),
@@ -212,6 +214,7 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.velocity_same_source = false;
     p.moving_border_search_only = false;
     p.centre_lead = false;
+    p.follow_hold = false;
     p.busy_motion = false;
     p.busy_resume = false;
     p.busy_front_motion = false;
@@ -226,6 +229,7 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.skin_exposure_relative = false;
     p.skin_face_model = false;
     p.skin_seed_at_every_depth = false;
+    p.seed_profile_faces = false;
     p.search_startup_cycle = false;
     p.reseat_wide_band = false;
     p.reidentify_heads = false;

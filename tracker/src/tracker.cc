@@ -117,6 +117,7 @@ struct Tracker::Impl {
   std::vector<HeadState> heads;
   int next_id = 1;  // monotonic, never reused
   std::optional<int> interested_id;
+  std::optional<int> tracked_id;  // the previous step's tracked head (follow_hold)
   int horopter_offset = 0;
 
   // head_search: the search, and the path of the last head seen (base frame P).
@@ -601,7 +602,10 @@ bool Tracker::Impl::FrontMotion(const HeadState& h, const cv::Rect& fr) {
 // least three times as much of itself as the whole frame does.
 bool Tracker::Impl::MovingAtDepth(const cv::Rect& region, double need, double z_lo_mm,
                                   double z_hi_mm) {
-  const int in_region = region.area() > 0 ? CountInRect(motion_mask, region) : 0;
+  // A region clipped to nothing (the head at the image's bottom edge) shows no motion: with
+  // need = a fraction of its area = 0 it would otherwise count as busy on every frame.
+  if (region.area() <= 0) return false;
+  const int in_region = CountInRect(motion_mask, region);
   if (in_region < need || in_region < 3.0 * region.area() * MotionPixels() / motion_mask.total())
     return false;
   EnsureDepth(region);
@@ -802,7 +806,11 @@ int Tracker::Impl::SeedFromFace(double r, const ExploreTemplate& t) {
     if (!c) continue;
     last_seed_try_s = frame->timestamp_s;
     const cv::Rect S = ClipRect(c->search_rect, camera.width_px, camera.height_px);
-    const std::optional<cv::Rect> face = DetectFace(S, c->face_rect);
+    std::optional<cv::Rect> face = DetectFace(S, c->face_rect);
+    // seed_profile_faces: a face turned from the robot (the frontal cascade misses it beyond
+    // about 30 degrees) makes its head as a frontal one does; updates find it by profile_faces.
+    if (!face && p.seed_profile_faces && p.profile_faces && !frame->known_faces)
+      face = faces.DetectProfile(grey, S, c->face_rect);
     if (!face) return 0;
     // skin_seed_at_every_depth: the face must be as wide as a face at the blob's depth (within
     // face_depth_tolerance): a blob at a wrong depth (a stereo mismatch) whose search region
@@ -853,11 +861,12 @@ void Tracker::Impl::Control(TrackerOutput* out, int* removed) {
         h.interest_taken_by_busy = true;
   std::vector<const HeadState*> ordered;
   for (const HeadState& h : heads) ordered.push_back(&h);
-  const Selection sel = SelectHeads(ordered, interested_id, p);
+  const Selection sel = SelectHeads(ordered, interested_id, p, tracked_id);
   if (sel.interested_id)
     for (HeadState& h : heads)
       if (h.id == *sel.interested_id) h.interest_taken_by_busy = false;
   interested_id = sel.interested_id;
+  tracked_id = sel.tracked_id;
   out->interested_id = sel.interested_id;
   out->tracked_id = sel.tracked_id;
   out->tracked_reason = sel.reason;

@@ -231,6 +231,18 @@ struct TrackerParams {
   /// still (V-hat within eta_lat) is unchanged.
   bool centre_lead = true;
   double centre_lead_s = 0.3;
+  /// The head the pan/tilt follows under the fallback criterion (no head interested) stays
+  /// followed while it meets that criterion, rather than whichever head is first in the
+  /// controlling order this frame. The order compares |V| within beta_v_mm_s, and a head measured
+  /// while the unit turns towards it shows |V| of 100-400 mm/s (a head out of view keeps its
+  /// last V), so in a group the order flipped as the unit turned and the unit swung from one
+  /// person to another every few frames (`group_face_turn`: two people 20 degrees apart
+  /// alternated 5-10 times in the first 2 s; the followed face centred in 0.48 of the followed
+  /// frames, 0.80 with this). Off by default: settled on one side of that group, the unit keeps
+  /// out of view a person whose state then expires and whose new state shows no face for 4 s,
+  /// or keeps in view one turned 38 degrees that is found late, and the scene's 3D IDF1 falls
+  /// 0.88 -> 0.66 (under its bound on every seed); `two_interested` gains (HOTA 0.80 -> 0.88).
+  bool follow_hold = false;
   /// A head whose person moves their hands below it is busy, not attending the robot: while
   /// the unit is still, on two successive frames at least busy_motion_fraction of the region
   /// below faceRect(T) (three head widths wide, 1.5 head heights high, clipped to the image)
@@ -363,6 +375,13 @@ struct TrackerParams {
   /// face's depth, and the face's own head forms only when the exploration's cycle (2.6 s at one
   /// depth a step) comes back to it with no fixed-bounds match there.
   bool skin_seed_at_every_depth = true;
+  /// skin_face_model's face search on a candidate blob also tries the profile cascade (both
+  /// passes, as profile_faces does on a head state) when the frontal one finds nothing: a
+  /// person whose skin the fixed bounds reject and who stands turned from the robot (beyond
+  /// about 30 degrees, where the frontal cascade misses the face) otherwise never got a head
+  /// state (`group_face_turn`'s third person, skin tone 7 turned 38 degrees: none in 8 s in view;
+  /// head states that exist find such a face by profile_faces on about one try in four).
+  bool seed_profile_faces = true;
 
   /// Re-identification (reid.h): a lost head state that counted as a person (a face within
   /// gamma_face_s) is kept as a dormant record for reid_memory_s (its id, last position and
