@@ -17,10 +17,12 @@ using testing::DepthSource;
 
 TrackerParams Seed() { return TrackerParams::ForProfile(TrackerProfile::kSeed); }
 // The heed profile reporting T itself: these tests measure T against the synthetic head
-// (report_head_centre is tested on its own below).
+// (report_head_centre is tested on its own below). Their people stand without swaying, many
+// without a face for seconds, which background_heads takes for background (background_test).
 TrackerParams Heed() {
   TrackerParams p = TrackerParams::ForProfile(TrackerProfile::kHeed);
   p.report_head_centre = false;
+  p.background_heads = false;
   return p;
 }
 

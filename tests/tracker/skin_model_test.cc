@@ -164,7 +164,11 @@ PatchRun RunFaceBesidePatch(const TrackerParams& p, double face_width_scale = 1.
   patch.semi_x_mm = 60;
   patch.semi_y_mm = 70;
   scene.heads.push_back(patch);
-  Tracker tracker(p, RigGeometry());
+  // The patch keeps its head state: it stands still without a face, which background_heads
+  // would remove after background_after_s (background_test).
+  TrackerParams q = p;
+  q.background_heads = false;
+  Tracker tracker(q, RigGeometry());
   const CameraModel cam;
   const cv::Rect face = *FaceRect(cam, kHead, 140 * face_width_scale, 168 * face_width_scale);
   PatchRun r;

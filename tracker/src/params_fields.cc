@@ -127,6 +127,12 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(head_centre_depth_mm, C::kRange, -500, 500),
       F(hide_unmeasured_heads, C::kNone),
       F(report_invisible_max_s, C::kNonNegative),
+      F(background_heads, C::kNone),
+      F(background_after_s, C::kPositive),
+      F(background_memory_s, C::kNonNegative),
+      F(background_depth_band_mm, C::kPositive),
+      F(background_surface_test, C::kNone),
+      F(surface_disparity_px, C::kNonNegative),
       F(explore_fast_unseen, C::kNone),
       F(skin_exposure_relative, C::kNone),
       F(skin_exposure_ref, C::kRange, 1, 255),
@@ -221,6 +227,8 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.face_size_depth = false;
     p.report_head_centre = false;
     p.hide_unmeasured_heads = false;
+    p.background_heads = false;
+    p.background_surface_test = false;
     p.explore_fast_unseen = false;
     p.head_search = false;
     p.skin_exposure_relative = false;

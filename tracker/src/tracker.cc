@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -138,6 +139,18 @@ struct Tracker::Impl {
   };
   std::vector<DullDir> dull_dirs;  // where head states showed neither face nor motion
 
+  // background_heads: where head states were found to be background (base frame P), and when.
+  struct BackgroundPlace {
+    Eigen::Vector3d p_P_mm;
+    double t_s = 0.0;
+  };
+  std::vector<BackgroundPlace> background;
+  bool BackgroundHead(const HeadState& h) const;
+  void RemoveBackgroundHeads(int* removed);
+  bool OnBackground(const Eigen::Vector3d& T, const Eigen::Isometry3d& X_PL_now) const;
+  double last_background_try_s = -1e300;
+  bool MovingAt(const Eigen::Vector3d& p_L, const cv::Rect& face_rect);
+
   // reidentify_heads (reid.h): the lost people, and the hooks of the head states' lifecycle.
   Reidentifier reid;
   void LoseHead(const HeadState& h, const Eigen::Isometry3d& X);
@@ -207,6 +220,7 @@ struct Tracker::Impl {
                                             int min_pixels, bool match_depth,
                                             const Eigen::Isometry3d& X_PL_now);
   std::optional<cv::Rect> DetectFace(const cv::Rect& S_rect, const cv::Rect& B);
+  bool FaceAt(const Candidate& c);
   void AddHead(const Eigen::Vector3d& T);
   bool Known(const Eigen::Vector3d& T, const cv::Rect& face_rect) const;
   int SeedFromFace(double r, const ExploreTemplate& t);
@@ -560,6 +574,7 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   h->reseated = false;
   // Motion: count(M_m, faceRect(T(t+1))) > delta_m, only while the pan/tilt is still.
   if (motion_valid) {
+    h->still_seen_s += dt_s;  // background_heads: motion could be seen on this frame
     const auto fr = FaceRect(camera, h->T_mm, p.head_width_mm, p.head_height_mm);
     const bool m = fr && CountInRect(motion_mask, *fr) > p.motion_pixels_min;
     h->m_hat.Add(m ? 1.0 : 0.0, Alpha(p.alpha_m, p.tau_m_s, dt_s));
@@ -646,10 +661,34 @@ int Tracker::Impl::Explore(double r) {
   const bool seed_face = !coarse && p.skin_face_model && SeedTryDue();
   if (matches.empty() && seed_face) return SeedFromFace(r, t);
   const Eigen::Isometry3d X_PL_now = X_PL(rig, frame->pantilt.pan_rad, frame->pantilt.tilt_rad);
+  // background_surface_test: where one pixel of disparity spans more than delta_r, the match must
+  // also stand out on the skin mask within that span (a surface fills the strips as well).
+  cv::Mat wide_integral;
+  if (p.background_surface_test && !matches.empty()) {
+    const double k = p.surface_disparity_px;
+    if (r * r / (cam.fx_px * cam.baseline_mm) * k > p.explore_band_mm) {
+      // J's depths [r - delta_r, r + delta_r] widened by k pixels of disparity on either side.
+      const double d_near = cam.DisparityPx(std::max(1.0, r - p.explore_band_mm)) + k;
+      const double d_far = cam.DisparityPx(r + p.explore_band_mm) - k;
+      const double z_far = d_far > 0 ? cam.DepthMm(d_far) : std::numeric_limits<double>::max();
+      cv::Mat W = FilterDepth(depth_r, cv::Rect(0, 0, depth_r.cols, depth_r.rows),
+                              cam.DepthMm(d_near), z_far);
+      cv::bitwise_and(W, skin_r, W);
+      cv::min(W, 1, W);
+      cv::integral(W, wide_integral, CV_32S);
+    }
+  }
   int created = 0;
   for (const ExploreMatch& m : matches) {
     const auto c = MeasureCandidate(m, depth_r, cam, J, min_pixels, !coarse, X_PL_now);
     if (!c) continue;
+    // background_heads, background_surface_test: no head at a background place, nor on a
+    // surface, unless motion or a face is seen there.
+    const bool surface = !wide_integral.empty() &&
+                         !(ExploreScore(wide_integral, depth_r.cols, depth_r.rows, m.inner_px.x,
+                                        m.inner_px.y, t) > p.explore_match_threshold);
+    const bool background = p.background_heads && OnBackground(c->T, X_PL_now);
+    if ((surface || background) && !MovingAt(c->T, c->face_rect) && !FaceAt(*c)) continue;
     AddHead(c->T);
     ++created;
   }
@@ -707,6 +746,7 @@ void Tracker::Impl::AddHead(const Eigen::Vector3d& T) {
   h.V_hat_mm_s.Add(Eigen::Vector3d::Zero(), p.alpha_v);  // V-hat_0 = V_0 = 0 at creation
   if (p.interest_evidence) h.f_hat.Add(0.0, p.alpha_f);  // f-hat_0 = 0: faces must accumulate
   h.since_face_try_s = kNever;                           // never tried: the first update tries
+  h.born_P_mm = X_PL(rig, frame->pantilt.pan_rad, frame->pantilt.tilt_rad) * T;
   if (p.reidentify_heads) {
     h.born_t_s = frame->timestamp_s;
     h.reid_open = true;
@@ -818,6 +858,83 @@ int Tracker::Impl::SeedFromFace(double r, const ExploreTemplate& t) {
     return 1;
   }
   return 0;
+}
+
+// background_heads: a head state measured over background_after_s of still frames without a
+// face or motion is background (a person shows a face, frontal or profile, or moves).
+bool Tracker::Impl::BackgroundHead(const HeadState& h) const {
+  return h.updated && !std::isfinite(h.since_face_s) && !std::isfinite(h.since_motion_s) &&
+         h.still_seen_s >= params.background_after_s;
+}
+
+// background_heads: background head states are removed, and the places where they were created
+// and last measured remembered (base frame P); motion seen at a place's depth forgets it.
+void Tracker::Impl::RemoveBackgroundHeads(int* removed) {
+  const TrackerParams& p = params;
+  const double t = frame->timestamp_s;
+  const Eigen::Isometry3d X = X_PL(rig, frame->pantilt.pan_rad, frame->pantilt.tilt_rad);
+  const Eigen::Isometry3d X_LP = X.inverse();
+  background.erase(std::remove_if(background.begin(), background.end(),
+                                  [&](const BackgroundPlace& b) {
+                                    if (t - b.t_s > p.background_memory_s) return true;
+                                    if (!motion_valid) return false;
+                                    const Eigen::Vector3d q = X_LP * b.p_P_mm;
+                                    const auto fr =
+                                        FaceRect(camera, q, p.head_width_mm, p.head_height_mm);
+                                    return fr && MovingAt(q, *fr);
+                                  }),
+                   background.end());
+  const auto bg = std::stable_partition(heads.begin(), heads.end(),
+                                        [&](const HeadState& h) { return !BackgroundHead(h); });
+  *removed += static_cast<int>(heads.end() - bg);
+  constexpr std::size_t kMaxPlaces = 64;
+  for (auto it = bg; it != heads.end(); ++it)
+    for (const Eigen::Vector3d& q : {it->born_P_mm, Eigen::Vector3d(X * it->T_mm)}) {
+      if (background.size() >= kMaxPlaces) background.erase(background.begin());
+      background.push_back({q, t});
+    }
+  heads.erase(bg, heads.end());
+}
+
+// background_heads: motion (M_m, a still frame) at p_L's depth in face_rect, more than delta_m
+// pixels of it, as a head's motion is told.
+bool Tracker::Impl::MovingAt(const Eigen::Vector3d& p_L, const cv::Rect& face_rect) {
+  if (!motion_valid) return false;
+  const cv::Rect r = ClipRect(face_rect, camera.width_px, camera.height_px);
+  if (r.area() <= 0) return false;
+  const double band = std::max(params.background_depth_band_mm, 0.1 * p_L.z());
+  return MovingAtDepth(r, params.motion_pixels_min + 1, p_L.z() - band, p_L.z() + band);
+}
+
+// background_heads: T (frame L) lies at a remembered background place: within one head width
+// across, at its depth, and within background_depth_band_mm or a tenth of the depth in depth.
+bool Tracker::Impl::OnBackground(const Eigen::Vector3d& T,
+                                 const Eigen::Isometry3d& X_PL_now) const {
+  const TrackerParams& p = params;
+  const Eigen::Isometry3d X_LP = X_PL_now.inverse();
+  for (const BackgroundPlace& b : background) {
+    const Eigen::Vector3d q = X_LP * b.p_P_mm;
+    if (!(q.z() > 0)) continue;
+    const double band = std::max(p.background_depth_band_mm, 0.1 * q.z());
+    if (std::abs(q.z() - T.z()) > band) continue;
+    const Eigen::Vector3d at_depth = q * (T.z() / q.z());  // b's ray at T's depth
+    if ((at_depth - T).head<2>().norm() < p.head_width_mm) return true;
+  }
+  return false;
+}
+
+// background_heads, background_surface_test: a candidate held back as background is tried for
+// a face, one candidate per skin_model_seed_interval_s: someone standing still there who faces
+// the robot is a head.
+bool Tracker::Impl::FaceAt(const Candidate& c) {
+  if (frame->timestamp_s - last_background_try_s < params.skin_model_seed_interval_s) return false;
+  last_background_try_s = frame->timestamp_s;
+  const auto S =
+      SearchRect(camera, c.T, params.head_width_mm, params.head_height_mm, params.search_border_mm);
+  if (!S) return false;
+  const cv::Rect S_rect = ClipRect(*S, camera.width_px, camera.height_px);
+  if (S_rect.area() <= 0) return false;
+  return DetectFace(S_rect, c.face_rect).has_value();
 }
 
 void Tracker::Impl::Control(TrackerOutput* out, int* removed) {
@@ -1061,6 +1178,7 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
   }
   heads.erase(gone, heads.end());
   if (params.reidentify_heads) Reidentify();
+  if (params.background_heads) RemoveBackgroundHeads(&removed);
 
   // seed 2.2.3: exploring, cycling through the depths (head_search: more while searching).
   // explore_fast_unseen: while nobody counts as a person, the whole depth cycle in a few steps.

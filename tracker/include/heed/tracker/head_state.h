@@ -117,6 +117,10 @@ struct HeadState {
   ChestAppearance chest;
   double born_t_s = 0.0;
   bool reid_open = false;
+  /// heed (background_heads): where the state was created, in the base frame P, and how long it
+  /// has been measured on still frames (the pan/tilt still), when motion could be seen.
+  Eigen::Vector3d born_P_mm = Eigen::Vector3d::Zero();
+  double still_seen_s = 0.0;
   // Per-step bookkeeping for the output (not part of the seed's state).
   cv::Rect search_rect_px;
   bool in_view = true;  ///< this step's predicted faceRect lies wholly inside the image

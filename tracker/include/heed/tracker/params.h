@@ -322,6 +322,30 @@ struct TrackerParams {
   /// measured, it was a head where nobody is, for up to invisible_timeout_s.
   bool hide_unmeasured_heads = true;
   double report_invisible_max_s = 0.15;
+  /// A head state that has shown neither a face nor motion over background_after_s of still
+  /// frames (the pan/tilt still, the state measured) is background (a textured, skin-coloured
+  /// surface such as a wooden shelf, whose noisy depth at the exploration's depth forms
+  /// head-shaped blobs): it is removed, and where it was created and where it was last measured
+  /// are remembered in the base frame P for background_memory_s. The exploration creates no head
+  /// state within one head width across and background_depth_band_mm (at least a tenth of the
+  /// depth) in depth of such a place unless motion is seen there at that depth on that frame or
+  /// a face is found there (one such try per skin_model_seed_interval_s); motion seen there at
+  /// that depth on a still frame forgets the place. A person shows a face
+  /// (frontal or profile) or moves: a walker moves, someone standing turned away sways.
+  bool background_heads = true;
+  double background_after_s = 1.5;
+  double background_memory_s = 60.0;
+  double background_depth_band_mm = 500.0;
+  /// Where one pixel of disparity spans more than explore_band_mm (r^2 / (f B) x
+  /// surface_disparity_px > delta_r), a match of the exploration at depth r must also pass the
+  /// template score (explore.h) on the skin mask within J's depths [r - delta_r, r + delta_r]
+  /// widened by surface_disparity_px of disparity on either side: a head stands before a background
+  /// at another depth, while a skin-coloured surface (the fixed bounds pass a beige wall or a
+  /// wooden shelf under warm light) fills the strips beside and above the match as fully, the gaps
+  /// of its noisy far depth left aside. Nearer, nothing changes. A match with motion at its depth,
+  /// or a face found there, is a head however it scores (someone walking in far away).
+  bool background_surface_test = true;
+  double surface_disparity_px = 1.0;
   /// While no head state counts as a person (a face within gamma_face_s), the exploration
   /// scans search_explore_depths_per_step depths a step instead of explore_depths_per_step:
   /// one depth a step is a 2.6 s cycle at 15 Hz, so a person already in the view was found
