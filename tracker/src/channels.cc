@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include <Eigen/LU>
@@ -412,6 +413,66 @@ cv::Mat FilterDepth(const cv::Mat& depth_mm, const cv::Rect& roi, double low_mm,
   const double low = std::max(low_mm, static_cast<double>(std::numeric_limits<float>::min()));
   cv::inRange(depth_mm(c), low, high_mm, out);
   return out;
+}
+
+cv::Rect FilterDepthMasked(const cv::Mat& depth_mm, const cv::Mat& mask, double low_mm,
+                           double high_mm, cv::Mat* out) {
+  CV_Assert(depth_mm.type() == CV_32F && mask.type() == CV_8U && mask.size() == depth_mm.size());
+  // cv::inRange converts its bounds to the image's type, then tests lo <= v && v <= hi.
+  const float lo =
+      static_cast<float>(std::max(low_mm, static_cast<double>(std::numeric_limits<float>::min())));
+  const float hi = static_cast<float>(high_mm);
+  out->create(depth_mm.size(), CV_8U);
+  int x0 = depth_mm.cols, x1 = -1, y0 = -1, y1 = -1;
+  for (int y = 0; y < depth_mm.rows; ++y) {
+    const float* d = depth_mm.ptr<float>(y);
+    const std::uint8_t* m = mask.ptr<std::uint8_t>(y);
+    std::uint8_t* o = out->ptr<std::uint8_t>(y);
+    std::uint8_t any = 0;
+    int x = 0;
+#if CV_SIMD128
+    {
+      const cv::v_float32x4 vlo = cv::v_setall_f32(lo), vhi = cv::v_setall_f32(hi);
+      const cv::v_uint8x16 zero = cv::v_setzero_u8();
+      cv::v_uint8x16 acc = zero;
+      auto in_band = [&](int i) {
+        const cv::v_float32x4 v = cv::v_load(d + i);
+        return cv::v_reinterpret_as_s32((v >= vlo) & (v <= vhi));  // -1 or 0 per lane
+      };
+      for (; x + 16 <= depth_mm.cols; x += 16) {
+        // Signed saturating packs keep -1 and 0: 0xFF or 0 per pixel.
+        const cv::v_int16x8 a = cv::v_pack(in_band(x), in_band(x + 4));
+        const cv::v_int16x8 b = cv::v_pack(in_band(x + 8), in_band(x + 12));
+        const cv::v_uint8x16 v =
+            cv::v_reinterpret_as_u8(cv::v_pack(a, b)) & ~(cv::v_load(m + x) == zero);
+        cv::v_store(o + x, v);
+        acc = acc | v;
+      }
+      any = cv::v_check_any(acc) ? 255 : 0;
+    }
+#endif
+    for (; x < depth_mm.cols; ++x) {
+      const std::uint8_t v = m[x] != 0 && lo <= d[x] && d[x] <= hi ? 255 : 0;
+      o[x] = v;
+      any |= v;
+    }
+    if (any == 0) continue;
+    if (y0 < 0) y0 = y;
+    y1 = y;
+    // Only columns left of the box so far (right of it) can widen it.
+    for (int a = 0; a < x0; ++a)
+      if (o[a] != 0) {
+        x0 = a;
+        break;
+      }
+    for (int b = depth_mm.cols - 1; b > x1; --b)
+      if (o[b] != 0) {
+        x1 = b;
+        break;
+      }
+  }
+  if (y0 < 0) return cv::Rect();
+  return cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
 }
 
 int CountInRect(const cv::Mat& mask, const cv::Rect& r) {

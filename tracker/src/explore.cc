@@ -28,23 +28,27 @@ ExploreTemplate MakeExploreTemplate(const CameraModel& camera, const TrackerPara
 namespace {
 
 // Fraction of ones in [x0, x1) x [y0, y1) clipped to the image; 0 when nothing is inside.
+// `integral` may cover only a part of the image, whose pixel (0, 0) is the image's `origin`:
+// the rectangle, clipped to the image, must lie in that part.
 double ClippedFraction(const cv::Mat& integral, int width, int height, int x0, int y0, int x1,
-                       int y1) {
+                       int y1, const cv::Point& origin = cv::Point(0, 0)) {
   x0 = std::max(x0, 0);
   y0 = std::max(y0, 0);
   x1 = std::min(x1, width);
   y1 = std::min(y1, height);
   if (x1 <= x0 || y1 <= y0) return 0.0;
   const int area = (x1 - x0) * (y1 - y0);
-  return static_cast<double>(IntegralSum(integral, x0, y0, x1 - x0, y1 - y0)) / area;
+  return static_cast<double>(
+             IntegralSum(integral, x0 - origin.x, y0 - origin.y, x1 - x0, y1 - y0)) /
+         area;
 }
 
 double MarginFraction(const cv::Mat& integral, int width, int height, int x, int y,
-                      const ExploreTemplate& t) {
+                      const ExploreTemplate& t, const cv::Point& o = cv::Point(0, 0)) {
   const int w = t.inner_w_px, h = t.inner_h_px, m = t.side_margin_px, mt = t.top_margin_px;
-  const double left = ClippedFraction(integral, width, height, x - m, y, x, y + h);
-  const double right = ClippedFraction(integral, width, height, x + w, y, x + w + m, y + h);
-  const double top = ClippedFraction(integral, width, height, x - m, y - mt, x + w + m, y);
+  const double left = ClippedFraction(integral, width, height, x - m, y, x, y + h, o);
+  const double right = ClippedFraction(integral, width, height, x + w, y, x + w + m, y + h, o);
+  const double top = ClippedFraction(integral, width, height, x - m, y - mt, x + w + m, y, o);
   return std::max({left, right, top});
 }
 
@@ -59,22 +63,22 @@ double ExploreScore(const cv::Mat& integral01, int width, int height, int x, int
 }
 
 std::vector<ExploreMatch> FindHeadMatches(const cv::Mat& mask_j, const ExploreTemplate& t,
-                                          double threshold) {
+                                          double threshold,
+                                          const std::optional<cv::Rect>& known_box) {
   CV_Assert(mask_j.type() == CV_8U);
   std::vector<ExploreMatch> matches;
   const int width = mask_j.cols, height = mask_j.rows;
   const int w = t.inner_w_px, h = t.inner_h_px;
   if (w > width || h > height) return matches;
-  cv::Mat ones, integral;
-  cv::min(mask_j, 1, ones);
-  cv::integral(ones, integral, CV_32S);
   const int stride = w < 16 ? 1 : w / 16;
   const double area = static_cast<double>(w) * h;
   // A window holding no pixel of J has inner = 0 <= threshold: only the windows that meet J's
   // bounding box can match (the same positions of the stride's grid, in the same order).
   int x_begin = 0, y_begin = 0, x_end = width - w, y_end = height - h;  // last positions
+  // The part of the image the integral covers: every window scanned and its strips lie in it.
+  cv::Rect part(0, 0, width, height);
   if (threshold >= 0) {
-    const cv::Rect box = cv::boundingRect(mask_j);
+    const cv::Rect box = known_box ? *known_box : cv::boundingRect(mask_j);
     if (box.empty()) return matches;
     auto first_on_grid = [stride](int v) {
       return v <= 0 ? 0 : (v + stride - 1) / stride * stride;
@@ -83,12 +87,30 @@ std::vector<ExploreMatch> FindHeadMatches(const cv::Mat& mask_j, const ExploreTe
     y_begin = first_on_grid(box.y - h + 1);
     x_end = std::min(x_end, box.x + box.width - 1);
     y_end = std::min(y_end, box.y + box.height - 1);
+    if (x_end < x_begin || y_end < y_begin) return matches;
+    // J is 0 outside box, so sums over the windows [x_begin - m, x_end + w + m) x
+    // [y_begin - mt, y_end + h) (clipped to the image) are the same over this part alone.
+    part = cv::Rect(x_begin - t.side_margin_px, y_begin - t.top_margin_px,
+                    x_end + w + t.side_margin_px - (x_begin - t.side_margin_px),
+                    y_end + h - (y_begin - t.top_margin_px)) &
+           part;
   }
+  cv::Mat ones, integral;
+  cv::min(mask_j(part), 1, ones);
+  cv::integral(ones, integral, CV_32S);
+  const cv::Point o = part.tl();
   for (int y = y_begin; y <= y_end; y += stride) {
     for (int x = x_begin; x <= x_end; x += stride) {
-      const double inner = IntegralSum(integral, x, y, w, h) / area;
+      const double inner = IntegralSum(integral, x - o.x, y - o.y, w, h) / area;
       if (inner <= threshold) continue;  // score <= frac(I)
-      const double score = inner - MarginFraction(integral, width, height, x, y, t);
+      // score = inner - max(L, R, U) <= inner - each: a strip that fails alone ends the test.
+      const int m = t.side_margin_px, mt = t.top_margin_px;
+      const double left = ClippedFraction(integral, width, height, x - m, y, x, y + h, o);
+      if (inner - left <= threshold) continue;
+      const double right = ClippedFraction(integral, width, height, x + w, y, x + w + m, y + h, o);
+      if (inner - right <= threshold) continue;
+      const double top = ClippedFraction(integral, width, height, x - m, y - mt, x + w + m, y, o);
+      const double score = inner - std::max({left, right, top});
       if (score > threshold) matches.push_back({cv::Rect(x, y, w, h), score});
     }
   }

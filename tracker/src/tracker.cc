@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
 
@@ -187,6 +188,7 @@ struct Tracker::Impl {
   bool full_debug_depth = false;
   bool skin_depth_done = false;
   std::vector<cv::Rect> written;
+  std::vector<std::uint8_t> tile_rows;  // EnsureMaskDepth's OR of a row of tiles' mask rows
 
   void ValidateFrame(const StereoFrame& f) const;
   void ComputeChannels(const StereoFrame& f);
@@ -313,16 +315,30 @@ void Tracker::Impl::EnsureMaskDepth(const cv::Mat& mask, const cv::Point& origin
   const int tx0 = origin.x / kTile, ty0 = origin.y / kTile;
   const int tx1 = (origin.x + mask.cols - 1) / kTile, ty1 = (origin.y + mask.rows - 1) / kTile;
   cv::Mat tiles(ty1 - ty0 + 1, tx1 - tx0 + 1, CV_8U, cv::Scalar(0));
-  for (int y = 0; y < mask.rows; ++y) {
-    const std::uint8_t* s = mask.ptr<std::uint8_t>(y);
-    std::uint8_t* t = tiles.ptr<std::uint8_t>((origin.y + y) / kTile - ty0);
-    // Tile by tile: a tile already marked by a row above is not read again.
+  // A row of tiles at a time: the OR of its mask rows, then each tile's columns of that.
+  tile_rows.resize(mask.cols);
+  std::uint8_t* any = tile_rows.data();
+  for (int i = 0; i < tiles.rows; ++i) {
+    const int ya = std::max(0, (ty0 + i) * kTile - origin.y);
+    const int yb = std::min(mask.rows, (ty0 + i + 1) * kTile - origin.y);
+    std::copy_n(mask.ptr<std::uint8_t>(ya), mask.cols, any);
+    for (int y = ya + 1; y < yb; ++y) {
+      const std::uint8_t* s = mask.ptr<std::uint8_t>(y);
+      for (int x = 0; x < mask.cols; ++x) any[x] |= s[x];
+    }
+    std::uint8_t* t = tiles.ptr<std::uint8_t>(i);
     for (int j = 0; j < tiles.cols; ++j) {
-      if (t[j] != 0) continue;
       const int xa = std::max(0, (tx0 + j) * kTile - origin.x);
       const int xb = std::min(mask.cols, (tx0 + j + 1) * kTile - origin.x);
+      static_assert(kTile == sizeof(std::uint32_t));
+      if (xb - xa == kTile) {
+        std::uint32_t word;
+        std::memcpy(&word, any + xa, 4);
+        if (word != 0) t[j] = 255;
+        continue;
+      }
       for (int x = xa; x < xb; ++x)
-        if (s[x] != 0) {
+        if (any[x] != 0) {
           t[j] = 255;
           break;
         }
@@ -604,7 +620,8 @@ bool Tracker::Impl::MovingAtDepth(const cv::Rect& region, double need, double z_
   const int in_region = region.area() > 0 ? CountInRect(motion_mask, region) : 0;
   if (in_region < need || in_region < 3.0 * region.area() * MotionPixels() / motion_mask.total())
     return false;
-  EnsureDepth(region);
+  // D is read only where M_m is set.
+  EnsureMaskDepth(motion_mask(region), region.tl());
   cv::Mat moving = FilterDepth(depth, region, z_lo_mm, z_hi_mm);
   cv::bitwise_and(moving, motion_mask(region), moving);
   return cv::countNonZero(moving) >= need;
@@ -638,10 +655,10 @@ int Tracker::Impl::Explore(double r) {
     depth_r = depth;
   }
   // seed 2.2.3: J = C_m AND filter(D, r - delta_r, r + delta_r).
-  cv::Mat J = FilterDepth(depth_r, cv::Rect(0, 0, depth_r.cols, depth_r.rows), lo, hi);
-  cv::bitwise_and(J, skin_r, J);
+  cv::Mat J;
+  const cv::Rect box = FilterDepthMasked(depth_r, skin_r, lo, hi, &J);
   const ExploreTemplate t = MakeExploreTemplate(cam, p, r);
-  const std::vector<ExploreMatch> matches = FindHeadMatches(J, t, p.explore_match_threshold);
+  const std::vector<ExploreMatch> matches = FindHeadMatches(J, t, p.explore_match_threshold, box);
   // skin_face_model: no head of the fixed bounds here: a face on a candidate blob may make one.
   const bool seed_face = !coarse && p.skin_face_model && SeedTryDue();
   if (matches.empty() && seed_face) return SeedFromFace(r, t);
@@ -793,11 +810,11 @@ int Tracker::Impl::SeedFromFace(double r, const ExploreTemplate& t) {
     EnsureMaskDepth(candidate_mask);
     candidate_done = true;
   }
-  cv::Mat J = FilterDepth(depth, cv::Rect(0, 0, depth.cols, depth.rows), r - p.explore_band_mm,
-                          r + p.explore_band_mm);
-  cv::bitwise_and(J, candidate_mask, J);
+  cv::Mat J;
+  const cv::Rect box =
+      FilterDepthMasked(depth, candidate_mask, r - p.explore_band_mm, r + p.explore_band_mm, &J);
   const Eigen::Isometry3d X = X_PL(rig, frame->pantilt.pan_rad, frame->pantilt.tilt_rad);
-  for (const ExploreMatch& m : FindHeadMatches(J, t, p.explore_match_threshold)) {
+  for (const ExploreMatch& m : FindHeadMatches(J, t, p.explore_match_threshold, box)) {
     const auto c = MeasureCandidate(m, depth, camera, J, p.min_depth_pixels, true, X);
     if (!c) continue;
     last_seed_try_s = frame->timestamp_s;

@@ -123,6 +123,11 @@ void SanitizeDepth(const cv::Mat& depth_mm, cv::Mat* out);
 /// The seed's filter(D, a, b) (2.2.2) inside `roi` (clipped to the image): CV_8U of the ROI's
 /// size, 255 where a <= depth <= b and the depth is valid.
 cv::Mat FilterDepth(const cv::Mat& depth_mm, const cv::Rect& roi, double low_mm, double high_mm);
+/// FilterDepth over the whole image AND the CV_8U `mask` (same size) in one pass: `out` is 255
+/// where the mask is set and low <= depth <= high (as cv::inRange compares, in float), else 0.
+/// Returns the bounding box of out's set pixels (empty when none), as cv::boundingRect would.
+cv::Rect FilterDepthMasked(const cv::Mat& depth_mm, const cv::Mat& mask, double low_mm,
+                           double high_mm, cv::Mat* out);
 
 /// Clips r to the image rectangle [0, width) x [0, height).
 cv::Rect ClipRect(const cv::Rect& r, int width, int height);

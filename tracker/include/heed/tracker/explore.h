@@ -78,9 +78,11 @@ struct ExploreMatch {
 };
 
 /// All non-overlapping matches with score > threshold in the CV_8U mask J (non-zero = one), best
-/// first.
+/// first. `box`: the bounding box of J's pixels when the caller has it (FilterDepthMasked), so
+/// it is not searched for again.
 std::vector<ExploreMatch> FindHeadMatches(const cv::Mat& mask_j, const ExploreTemplate& t,
-                                          double threshold);
+                                          double threshold,
+                                          const std::optional<cv::Rect>& box = std::nullopt);
 
 /// The depths explored cyclically: min, min + step, ... <= max (400..9900 mm: 39 depths).
 std::vector<double> ExploreDepths(const TrackerParams& params);
