@@ -1,6 +1,7 @@
 // The exploration process (seed 2.2.3): the template score on synthetic masks, the dense search
 // with overlap suppression, and the tracker finding a head-shaped skin blob at a known depth but
 // not a large skin-coloured floor.
+#include <cmath>
 #include <random>
 #include <set>
 
@@ -254,6 +255,53 @@ TEST(Explore, FindHeadMatchesEqualsTheScanOfEveryWindow) {
   EXPECT_TRUE(
       FindHeadMatches(cv::Mat(50, 50, CV_8U, cv::Scalar(0)), ExploreTemplate{10, 12, 5, 3}, 0.15)
           .empty());
+}
+
+// FilterDepthMasked is FilterDepth over the whole image AND the mask, with cv::boundingRect's
+// box, bit for bit: on random depth maps (invalid 0, values on and one float step beside the
+// band's bounds, widths that are and are not a multiple of the SIMD lanes) and masks; and
+// FindHeadMatches given that box finds what it finds without it.
+TEST(Explore, FilterDepthMaskedEqualsFilterDepthAndTheMask) {
+  std::mt19937 rng(11);
+  const double lo = 1750.0, hi = 2250.0;
+  const float edges[] = {static_cast<float>(lo),
+                         static_cast<float>(hi),
+                         std::nextafter(static_cast<float>(lo), 0.f),
+                         std::nextafter(static_cast<float>(hi), 1e9f),
+                         0.f,
+                         2000.f};
+  std::uniform_int_distribution<int> pick(0, 9);
+  std::uniform_real_distribution<float> z(1000.f, 3000.f);
+  for (int trial = 0; trial < 16; ++trial) {
+    const int cols = trial % 2 == 0 ? 160 : 157, rows = 90 + trial;
+    cv::Mat depth(rows, cols, CV_32F), mask(rows, cols, CV_8U, cv::Scalar(0));
+    for (int y = 0; y < rows; ++y)
+      for (int x = 0; x < cols; ++x) {
+        const int k = pick(rng);
+        depth.at<float>(y, x) = k < 6 ? edges[k] : z(rng);
+      }
+    // A few blobs of mask (none at all in the last trial).
+    for (int k = 0; k < trial % 4 && trial < 15; ++k) {
+      std::uniform_int_distribution<int> ux(-10, cols), uy(-10, rows), us(2, 50);
+      const int w = us(rng), h = us(rng), y = uy(rng), x = ux(rng);
+      mask(cv::Rect(x, y, w, h) & cv::Rect(0, 0, cols, rows)).setTo(trial % 3 == 0 ? 1 : 255);
+    }
+    cv::Mat want = FilterDepth(depth, cv::Rect(0, 0, cols, rows), lo, hi), got;
+    cv::Mat m255;
+    cv::compare(mask, 0, m255, cv::CMP_NE);
+    cv::bitwise_and(want, m255, want);
+    const cv::Rect box = FilterDepthMasked(depth, mask, lo, hi, &got);
+    ASSERT_EQ(cv::countNonZero(want != got), 0) << trial;
+    EXPECT_EQ(box, cv::boundingRect(want)) << trial;
+    const ExploreTemplate t{12, 14, 6, 3};
+    const std::vector<ExploreMatch> a = FindHeadMatches(got, t, 0.15);
+    const std::vector<ExploreMatch> b = FindHeadMatches(got, t, 0.15, box);
+    ASSERT_EQ(a.size(), b.size()) << trial;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].inner_px, b[i].inner_px);
+      EXPECT_EQ(a[i].score, b[i].score);
+    }
+  }
 }
 
 }  // namespace explore_test

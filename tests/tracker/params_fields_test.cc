@@ -62,13 +62,14 @@ TEST(TrackerParamFields, SeedProfileTurnsEverySwitchOff) {
                s.profile_faces || s.velocity_same_source || s.moving_border_search_only ||
                s.centre_lead || s.busy_motion || s.interest_stop_hold ||
                s.vhat_after_first_update || s.busy_resume || s.skin_seed_at_every_depth ||
-               s.search_startup_cycle || s.reseat_wide_band || s.busy_front_motion);
+               s.search_startup_cycle || s.reseat_wide_band || s.busy_front_motion ||
+               s.skin_seed_head_rate);
   EXPECT_FALSE(h.velocity_same_source);  // off in both (tracker/README.md)
   EXPECT_TRUE(h.stop_detector && h.interest_face_current && h.interest_face_hold &&
               h.profile_faces && h.moving_border_search_only && h.centre_lead &&
               h.interest_stop_hold && h.vhat_after_first_update && h.busy_resume &&
               h.skin_seed_at_every_depth && h.search_startup_cycle && h.reseat_wide_band &&
-              h.busy_front_motion);
+              h.busy_front_motion && h.skin_seed_head_rate);
   EXPECT_NO_THROW(s.Validate());
   EXPECT_NO_THROW(h.Validate());
   // The seed's numbers are shared: only the switches differ.

@@ -216,6 +216,15 @@ TEST(FaceSkinModel, TheFaceSearchLooksAtTheDepthOfAHeadWithoutAFace) {
   ASSERT_GE(heed.first_on_face, 12);
   EXPECT_LE(heed.first_on_face, 15);
   EXPECT_TRUE(old.first_on_face < 0 || old.first_on_face > 40);
+  // skin_seed_head_rate: the search at the patch's depth runs once per 0.2 s (3 frames), not at
+  // every frame; the face is found within those 3 frames of when the search at every frame
+  // finds it.
+  TrackerParams every_frame = Heed();
+  every_frame.skin_seed_head_rate = false;
+  const PatchRun each = RunFaceBesidePatch(every_frame, 1.0, 12);
+  ASSERT_GE(each.first_on_face, 12);
+  EXPECT_GE(heed.first_on_face, each.first_on_face);
+  EXPECT_LT(heed.first_on_face, each.first_on_face + 3);
 }
 
 TEST(FaceSkinModel, AFaceThatDoesNotFitTheBlobsDepthMakesNoHead) {

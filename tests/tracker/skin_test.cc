@@ -184,5 +184,22 @@ TEST(Skin, CandidateMaskAgreesWithTheFormula) {
   }
 }
 
+// The candidate mask tests 16 pixels at a time in 16-bit lanes when its integer form gives the
+// tables' answer (the default bounds do): every colour, against the formula.
+TEST(Skin, CandidateMaskAgreesWithTheFormulaOnEveryColour) {
+  cv::Mat img(256 * 256, 256, CV_8UC3);  // row b * 256 + g, column r
+  for (int y = 0; y < img.rows; ++y)
+    for (int x = 0; x < img.cols; ++x) img.at<cv::Vec3b>(y, x) = cv::Vec3b(y / 256, y % 256, x);
+  cv::Mat mask;
+  SkinCandidateMask(img, 70.0, 8.0, 15.0, &mask);
+  long wrong = 0;
+  for (int y = 0; y < img.rows; ++y)
+    for (int x = 0; x < img.cols; ++x) {
+      const bool expected = CandidateByFormula(y / 256, y % 256, x, 70.0, 8.0, 15.0);
+      wrong += mask.at<uchar>(y, x) != (expected ? 255 : 0);
+    }
+  EXPECT_EQ(wrong, 0);
+}
+
 }  // namespace skin_test
 }  // namespace heed

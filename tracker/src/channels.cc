@@ -210,6 +210,9 @@ void SkinCandidateMask(const cv::Mat& bgr, double hue_max_deg, double sat_min, d
   struct Tables {
     double hue_max = -1, sat_min = -1, val_min = -1;
     std::vector<std::uint8_t> sv, hue;
+    // Both tables as integer tests in 16-bit lanes, when those give every entry exactly.
+    bool lanes = false;
+    int v_min = 0, s_min = 0, h_max = 0;
   };
   thread_local Tables t;
   if (t.sv.empty() || t.hue_max != hue_max_deg || t.sat_min != sat_min || t.val_min != val_min) {
@@ -228,6 +231,23 @@ void SkinCandidateMask(const cv::Mat& bgr, double hue_max_deg, double sat_min, d
           const double h = SectorHueDeg(sector, d, num);
           t.hue[(sector * 256 + d) * 511 + num + 255] = h >= 0.0 && h < hue_max_deg ? 1 : 0;
         }
+    // The lanes' tests: d > 0, max >= v_min, 255 d >= s_min max; R the largest: num >= 0 and
+    // 60 num < h_max d; G: 60 num < (h_max - 120) d. Used only if they match both tables.
+    t.v_min = static_cast<int>(std::ceil(val_min));
+    t.s_min = static_cast<int>(std::lround(sat_min));
+    t.h_max = static_cast<int>(std::lround(hue_max_deg));
+    t.lanes = t.s_min >= 0 && t.s_min <= 255 && t.h_max >= 0 && t.h_max <= 128;
+    for (int mx = 0; mx < 256 && t.lanes; ++mx)
+      for (int d = 0; d <= mx; ++d)
+        t.lanes = t.lanes &&
+                  t.sv[mx * 256 + d] == (d > 0 && mx >= t.v_min && 255 * d >= t.s_min * mx ? 1 : 0);
+    for (int d = 1; d < 256 && t.lanes; ++d)
+      for (int num = -d; num <= d; ++num) {
+        const bool r_ok = num >= 0 && 60 * num < t.h_max * d;
+        const bool g_ok = 60 * num < (t.h_max - 120) * d;
+        t.lanes = t.lanes && t.hue[d * 511 + num + 255] == (r_ok ? 1 : 0) &&
+                  t.hue[(256 + d) * 511 + num + 255] == (g_ok ? 1 : 0);
+      }
   }
   const std::uint8_t* sv = t.sv.data();
   const std::uint8_t* hue = t.hue.data();
@@ -235,7 +255,45 @@ void SkinCandidateMask(const cv::Mat& bgr, double hue_max_deg, double sat_min, d
   for (int y = 0; y < bgr.rows; ++y) {
     const std::uint8_t* row = bgr.ptr<std::uint8_t>(y);
     std::uint8_t* out = mask->ptr<std::uint8_t>(y);
-    for (int x = 0; x < bgr.cols; ++x) {
+    int x = 0;
+#if CV_SIMD128
+    if (t.lanes) {
+      const cv::v_uint16x8 v_min = cv::v_setall_u16(static_cast<std::uint16_t>(t.v_min));
+      const cv::v_uint16x8 s_min = cv::v_setall_u16(static_cast<std::uint16_t>(t.s_min));
+      const cv::v_uint16x8 k255 = cv::v_setall_u16(255), zero = cv::v_setzero_u16();
+      const cv::v_int16x8 k60 = cv::v_setall_s16(60);
+      const cv::v_int16x8 h_r = cv::v_setall_s16(static_cast<std::int16_t>(t.h_max));
+      const cv::v_int16x8 h_g = cv::v_setall_s16(static_cast<std::int16_t>(t.h_max - 120));
+      // Eight pixels in 16-bit lanes: 0xFFFF where the candidate test passes.
+      auto lane_ok = [&](const cv::v_uint16x8& b, const cv::v_uint16x8& g,
+                         const cv::v_uint16x8& r) {
+        const cv::v_uint16x8 mx = cv::v_max(cv::v_max(b, g), r);
+        const cv::v_uint16x8 d = mx - cv::v_min(cv::v_min(b, g), r);
+        const cv::v_uint16x8 sv_ok =
+            (d > zero) & (mx >= v_min) & (cv::v_mul_wrap(d, k255) >= cv::v_mul_wrap(mx, s_min));
+        const cv::v_int16x8 sd = cv::v_reinterpret_as_s16(d);
+        const cv::v_int16x8 num_r = cv::v_reinterpret_as_s16(g) - cv::v_reinterpret_as_s16(b);
+        const cv::v_int16x8 num_g = cv::v_reinterpret_as_s16(b) - cv::v_reinterpret_as_s16(r);
+        const cv::v_int16x8 r_ok =
+            (num_r >= cv::v_setzero_s16()) & (cv::v_mul_wrap(num_r, k60) < cv::v_mul_wrap(h_r, sd));
+        const cv::v_int16x8 g_ok = cv::v_mul_wrap(num_g, k60) < cv::v_mul_wrap(h_g, sd);
+        const cv::v_uint16x8 is_r = mx == r;
+        const cv::v_uint16x8 hue_ok =
+            (is_r & cv::v_reinterpret_as_u16(r_ok)) | (~is_r & cv::v_reinterpret_as_u16(g_ok));
+        return sv_ok & ~(mx == b) & hue_ok;
+      };
+      for (; x + 16 <= bgr.cols; x += 16) {
+        cv::v_uint8x16 b, g, r;
+        cv::v_load_deinterleave(row + 3 * x, b, g, r);
+        cv::v_uint16x8 b0, b1, g0, g1, r0, r1;
+        cv::v_expand(b, b0, b1);
+        cv::v_expand(g, g0, g1);
+        cv::v_expand(r, r0, r1);
+        cv::v_store(out + x, cv::v_pack(lane_ok(b0, g0, r0), lane_ok(b1, g1, r1)));
+      }
+    }
+#endif
+    for (; x < bgr.cols; ++x) {
       const int b = row[3 * x], g = row[3 * x + 1], r = row[3 * x + 2];
       const int mx = std::max({b, g, r}), mn = std::min({b, g, r});
       bool ok = false;

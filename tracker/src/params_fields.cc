@@ -138,6 +138,7 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(skin_candidate_sat_min, C::kRange, 0, 255),
       F(skin_candidate_val_min, C::kRange, 0, 255),
       F(skin_seed_at_every_depth, C::kNone),
+      F(skin_seed_head_rate, C::kNone),
       F(reidentify_heads, C::kNone),
       F(reid_memory_s, C::kNonNegative),
       F(reid_decide_s, C::kNonNegative),
@@ -226,6 +227,7 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.skin_exposure_relative = false;
     p.skin_face_model = false;
     p.skin_seed_at_every_depth = false;
+    p.skin_seed_head_rate = false;
     p.search_startup_cycle = false;
     p.reseat_wide_band = false;
     p.reidentify_heads = false;

@@ -429,6 +429,7 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   h->since_face_s += dt_s;
   h->since_face_try_s += dt_s;
   h->since_profile_try_s += dt_s;
+  h->since_seed_scan_s += dt_s;
   h->since_motion_s += dt_s;
   h->since_busy_s += dt_s;
   h->since_stop_s += dt_s;
@@ -1100,13 +1101,19 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
   // skin_seed_at_every_depth: the face search also runs at the depth of each head state that has
   // shown no face (a dark-skinned person's hand or body: their face is near that depth), so it
   // does not wait for the exploration's cycle to come back to that depth.
+  // skin_seed_head_rate: at most once per skin_model_seed_interval_s for each head state.
   if (params.skin_face_model && params.skin_seed_at_every_depth) {
-    std::vector<double> faceless;
-    for (const HeadState& h : heads)
-      if (h.updated && !(h.since_face_s < params.gamma_face_s) && h.T_mm.z() > 0)
-        faceless.push_back(h.T_mm.z());
-    for (double z : faceless) {
+    std::vector<std::size_t> faceless;  // indices: SeedFromFace may append a head state
+    for (std::size_t i = 0; i < heads.size(); ++i) {
+      const HeadState& h = heads[i];
+      if (h.updated && !(h.since_face_s < params.gamma_face_s) && h.T_mm.z() > 0 &&
+          !(params.skin_seed_head_rate && h.since_seed_scan_s < params.skin_model_seed_interval_s))
+        faceless.push_back(i);
+    }
+    for (std::size_t i : faceless) {
       if (!SeedTryDue()) break;
+      const double z = heads[i].T_mm.z();
+      heads[i].since_seed_scan_s = 0.0;
       out.new_heads += SeedFromFace(z, MakeExploreTemplate(camera, params, z));
     }
   }

@@ -70,6 +70,8 @@ struct HeadState {
   double since_face_s = kNever;                                                   ///< Delta_face
   double since_face_try_s = 0.0;                                                  ///< Delta_faceTry
   double since_profile_try_s = kNever;  ///< heed (profile_faces): since the last profile try
+  /// heed (skin_seed_head_rate): since the face search last ran at this head state's depth.
+  double since_seed_scan_s = kNever;
   /// heed (interest_face_hold): how long the current run of faces has lasted, from its first
   /// face (-1: no run). One failed try does not end a run, two in a row do.
   double face_run_s = -1.0;

@@ -363,6 +363,12 @@ struct TrackerParams {
   /// face's depth, and the face's own head forms only when the exploration's cycle (2.6 s at one
   /// depth a step) comes back to it with no fixed-bounds match there.
   bool skin_seed_at_every_depth = true;
+  /// skin_seed_at_every_depth's face search at the depth of a head state without a face runs
+  /// for that head state at most once per skin_model_seed_interval_s, not at every frame: where
+  /// the search finds no blob to try (every blob is a head state already), it is not repeated
+  /// at the same depth on the next frame. (A blob tried for a face already waits that long:
+  /// one try per skin_model_seed_interval_s.)
+  bool skin_seed_head_rate = true;
 
   /// Re-identification (reid.h): a lost head state that counted as a person (a face within
   /// gamma_face_s) is kept as a dormant record for reid_memory_s (its id, last position and
