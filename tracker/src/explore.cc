@@ -149,8 +149,12 @@ std::optional<ExploreMatch> BestHeadShape(const cv::Mat& mask, const cv::Rect& w
   double best_dist = 0.0;
   for (int y = r.y; y + h <= r.y + r.height; ++y) {
     for (int x = r.x; x + w <= r.x + r.width; ++x) {
-      if (IntegralSum(integral, x, y, w, h) == 0) continue;
-      const double score = ExploreScore(integral, mask.cols, mask.rows, x, y, tt);
+      const int n = IntegralSum(integral, x, y, w, h);
+      if (n == 0) continue;
+      // score = frac(I) - max(...) <= frac(I): below the best score it can neither win nor tie.
+      const double inner = static_cast<double>(n) / (static_cast<double>(w) * h);
+      if (best && inner < best->score) continue;
+      const double score = inner - MarginFraction(integral, mask.cols, mask.rows, x, y, tt);
       const double dx = x + (w - 1) / 2.0 - prefer_centre.x;
       const double dy = y + (h - 1) / 2.0 - prefer_centre.y;
       const double dist = dx * dx + dy * dy;
