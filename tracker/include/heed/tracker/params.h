@@ -406,6 +406,12 @@ struct TrackerParams {
   /// state (`group_face_turn`'s third person, skin tone 7 turned 38 degrees: none in 8 s in view;
   /// head states that exist find such a face by profile_faces on about one try in four).
   bool seed_profile_faces = true;
+  /// skin_seed_at_every_depth's face search at the depth of a head state without a face runs
+  /// for that head state at most once per skin_model_seed_interval_s, not at every frame: where
+  /// the search finds no blob to try (every blob is a head state already), it is not repeated
+  /// at the same depth on the next frame. (A blob tried for a face already waits that long:
+  /// one try per skin_model_seed_interval_s.)
+  bool skin_seed_head_rate = true;
 
   /// Re-identification (reid.h): a lost head state that counted as a person (a face within
   /// gamma_face_s) is kept as a dormant record for reid_memory_s (its id, last position and
