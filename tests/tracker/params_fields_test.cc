@@ -65,13 +65,14 @@ TEST(TrackerParamFields, SeedProfileTurnsEverySwitchOff) {
                s.search_startup_cycle || s.reseat_wide_band || s.busy_front_motion ||
                s.follow_hold || s.seed_profile_faces || s.skin_seed_head_rate ||
                s.background_heads || s.background_surface_test);
-  EXPECT_FALSE(h.velocity_same_source || h.follow_hold);  // off in both (tracker/README.md)
+  EXPECT_FALSE(h.velocity_same_source || h.follow_hold ||
+               h.background_surface_test);  // off in both (tracker/README.md)
   EXPECT_TRUE(h.stop_detector && h.interest_face_current && h.interest_face_hold &&
               h.profile_faces && h.moving_border_search_only && h.centre_lead &&
               h.interest_stop_hold && h.vhat_after_first_update && h.busy_resume &&
               h.skin_seed_at_every_depth && h.search_startup_cycle && h.reseat_wide_band &&
               h.busy_front_motion && h.seed_profile_faces && h.skin_seed_head_rate &&
-              h.background_heads && h.background_surface_test);
+              h.background_heads);
   EXPECT_NO_THROW(s.Validate());
   EXPECT_NO_THROW(h.Validate());
   // The seed's numbers are shared: only the switches differ.

@@ -356,7 +356,9 @@ struct TrackerParams {
   /// wooden shelf under warm light) fills the strips beside and above the match as fully, the gaps
   /// of its noisy far depth left aside. Nearer, nothing changes. A match with motion at its depth,
   /// or a face found there, is a head however it scores (someone walking in far away).
-  bool background_surface_test = true;
+  /// Off in both profiles: on the suite it cost `default` interest F1 (0.98 -> 0.96) and
+  /// `walk_out_stop` MOTA (0.95 -> 0.93) for fewer far states (tracker/README.md).
+  bool background_surface_test = false;
   double surface_disparity_px = 1.0;
   /// While no head state counts as a person (a face within gamma_face_s), the exploration
   /// scans search_explore_depths_per_step depths a step instead of explore_depths_per_step:
