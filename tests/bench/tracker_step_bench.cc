@@ -87,16 +87,21 @@ void TimeSteps(benchmark::State& state, heed::Tracker* tracker,
   }
 }
 
-// Arg 0: the seed profile, 1: heed (side by side in one run).
+// Arg 0: the seed profile, 1: heed (side by side in one run), 2: heed with background_heads
+// off. The discs show no face and, moving slowly or in depth only, no motion either, so the heed
+// profile takes the ones that hold still long enough for background and removes them (heads_median
+// 2 in Arg 1): Arg 2 keeps the three heads the target speaks of.
 void BM_TrackerStep(benchmark::State& state) {
   cv::setNumThreads(1);
   const heed::TrackerProfile profile =
       state.range(0) == 0 ? heed::TrackerProfile::kSeed : heed::TrackerProfile::kHeed;
-  state.SetLabel(state.range(0) == 0 ? "seed" : "heed");
-  heed::Tracker tracker{heed::TrackerParams::ForProfile(profile), heed::RigGeometry()};
+  state.SetLabel(state.range(0) == 0 ? "seed" : state.range(0) == 1 ? "heed" : "heed_keep_still");
+  heed::TrackerParams params = heed::TrackerParams::ForProfile(profile);
+  if (state.range(0) == 2) params.background_heads = false;
+  heed::Tracker tracker{params, heed::RigGeometry()};
   TimeSteps(state, &tracker, Frames());
 }
-BENCHMARK(BM_TrackerStep)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TrackerStep)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 void BM_WholeFrameHaar(benchmark::State& state) {
   cv::setNumThreads(1);
