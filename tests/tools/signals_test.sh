@@ -51,9 +51,11 @@ whole_json() {
 }
 
 "$heed" make-sequence "$work/seq" --duration 60 --fps 15 >/dev/null || exit 1
-# A scenario long enough to be interrupted.
-sed -e 's/^duration_s:.*/duration_s: 60/' -e '/^seeds:/d' "$src/scenes/walker_by.yaml" \
-    >"$work/long.yaml"
+# A scenario long enough to be interrupted, without its expectations: a run stopped after a few
+# frames may not meet them (the walker not yet in view), and a replay's exit 1 would then say
+# nothing about whether the recording replays.
+sed -e 's/^duration_s:.*/duration_s: 60/' -e '/^seeds:/d' -e '/^expect:/,$d' \
+    "$src/scenes/walker_by.yaml" >"$work/long.yaml"
 
 interrupt run_hup HUP "$work/run_hup/outputs.jsonl" 129 \
     run "$work/long.yaml" --out "$work/run_hup" --record "$work/rec_hup" --quiet
