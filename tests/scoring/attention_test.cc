@@ -28,9 +28,7 @@ AttentionFrame At(int i) {
 // frame:     0  1  2  3  4  5  6
 // visible:   -  1  12 12 12 12 123
 // tracked:   -  -  -  1  1  1  1
-// Person 1 enters at 0.25 and is tracked at 0.75 (0.5 s); 2 enters at 0.5, 3 at 1.5, never
-// tracked.
-TEST(AttentionTest, TimeToFirstTrackFromEnteringTheView) {
+std::vector<AttentionFrame> EnteringTheView() {
   std::vector<AttentionFrame> frames;
   const std::vector<std::vector<int>> visible = {{},     {1},    {1, 2},   {1, 2},
                                                  {1, 2}, {1, 2}, {1, 2, 3}};
@@ -40,6 +38,13 @@ TEST(AttentionTest, TimeToFirstTrackFromEnteringTheView) {
     if (i >= 3) f.tracked_gt_ids = {1};
     frames.push_back(f);
   }
+  return frames;
+}
+
+// Person 1 enters at 0.25 and is tracked at 0.75 (0.5 s); 2 enters at 0.5, 3 at 1.5, never
+// tracked.
+TEST(AttentionTest, TimeToFirstTrackFromEnteringTheView) {
+  const std::vector<AttentionFrame> frames = EnteringTheView();
   const AttentionMetrics m = ComputeAttentionMetrics(frames);
   ASSERT_EQ(m.first_track.size(), 3u);
   EXPECT_EQ(m.first_track[0].entered_view_s, 0.25);
@@ -229,19 +234,11 @@ TEST(PersonScoresTest, GatheredPerPersonAndRelativeToTheWindow) {
   EXPECT_EQ(j["persons"]["1"]["attended_after_s"], 0.25);
 }
 
-// The visible rows of TimeToFirstTrackFromEnteringTheView, 0.25 s a frame: person 1 counts in
-// frames 1-6 (1.5 s), 2 in 2-6 (1.25 s), 3 in frame 6 (0.25 s); person 4 never, so 0 s, where
-// entered_view_s is null.
+// EnteringTheView, 0.25 s a frame: person 1 counts in frames 1-6 (1.5 s), 2 in 2-6 (1.25 s), 3 in
+// frame 6 (0.25 s); person 4 never, so 0 s, where entered_view_s is null.
 TEST(PersonScoresTest, InViewSecondsCountTheFramesWhereTheHeadCounts) {
-  std::vector<AttentionFrame> frames;
-  const std::vector<std::vector<int>> visible = {{},     {1},    {1, 2},   {1, 2},
-                                                 {1, 2}, {1, 2}, {1, 2, 3}};
-  for (int i = 0; i < 7; ++i) {
-    frames.push_back(At(i));
-    frames.back().visible_gt_ids = visible[i];
-  }
   RunScores s;
-  ScoreAttention(frames, {}, {1, 2, 3, 4}, &s);
+  ScoreAttention(EnteringTheView(), {}, {1, 2, 3, 4}, &s);
   ASSERT_EQ(s.persons.size(), 4u);
   EXPECT_EQ(s.persons[0].in_view_s, 1.5);
   EXPECT_EQ(s.persons[1].in_view_s, 1.25);
