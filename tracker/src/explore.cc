@@ -43,13 +43,28 @@ double ClippedFraction(const cv::Mat& integral, int width, int height, int x0, i
          area;
 }
 
+// max(L, R, U) of the window at (x, y): the fractions of ones in the strips beside it (left,
+// right) and above it. A strip whose fraction makes `done` true ends the scan there, and its
+// fraction is returned (FindHeadMatches: a strip that alone fails the score decides).
+template <typename Done>
 double MarginFraction(const cv::Mat& integral, int width, int height, int x, int y,
-                      const ExploreTemplate& t, const cv::Point& o = cv::Point(0, 0)) {
+                      const ExploreTemplate& t, const cv::Point& o, Done done) {
   const int w = t.inner_w_px, h = t.inner_h_px, m = t.side_margin_px, mt = t.top_margin_px;
-  const double left = ClippedFraction(integral, width, height, x - m, y, x, y + h, o);
-  const double right = ClippedFraction(integral, width, height, x + w, y, x + w + m, y + h, o);
-  const double top = ClippedFraction(integral, width, height, x - m, y - mt, x + w + m, y, o);
-  return std::max({left, right, top});
+  const int strips[3][4] = {
+      {x - m, y, x, y + h}, {x + w, y, x + w + m, y + h}, {x - m, y - mt, x + w + m, y}};
+  double most = 0.0;  // fractions are >= 0
+  for (const auto& s : strips) {
+    const double f = ClippedFraction(integral, width, height, s[0], s[1], s[2], s[3], o);
+    if (done(f)) return f;
+    most = std::max(most, f);
+  }
+  return most;
+}
+
+double MarginFraction(const cv::Mat& integral, int width, int height, int x, int y,
+                      const ExploreTemplate& t) {
+  return MarginFraction(integral, width, height, x, y, t, cv::Point(0, 0),
+                        [](double) { return false; });
 }
 
 }  // namespace
@@ -104,13 +119,9 @@ std::vector<ExploreMatch> FindHeadMatches(const cv::Mat& mask_j, const ExploreTe
       const double inner = IntegralSum(integral, x - o.x, y - o.y, w, h) / area;
       if (inner <= threshold) continue;  // score <= frac(I)
       // score = inner - max(L, R, U) <= inner - each: a strip that fails alone ends the test.
-      const int m = t.side_margin_px, mt = t.top_margin_px;
-      const double left = ClippedFraction(integral, width, height, x - m, y, x, y + h, o);
-      if (inner - left <= threshold) continue;
-      const double right = ClippedFraction(integral, width, height, x + w, y, x + w + m, y + h, o);
-      if (inner - right <= threshold) continue;
-      const double top = ClippedFraction(integral, width, height, x - m, y - mt, x + w + m, y, o);
-      const double score = inner - std::max({left, right, top});
+      const double score =
+          inner - MarginFraction(integral, width, height, x, y, t, o,
+                                 [&](double strip) { return inner - strip <= threshold; });
       if (score > threshold) matches.push_back({cv::Rect(x, y, w, h), score});
     }
   }

@@ -623,7 +623,6 @@ bool Tracker::Impl::FrontMotion(const HeadState& h, const cv::Rect& fr) {
       ClipRect(cv::Rect(fr.x - fr.width, fr.y + fr.height, 3 * fr.width,
                         static_cast<int>(std::lround(p.busy_front_heights * fr.height))),
                camera.width_px, camera.height_px);
-  if (region.area() <= 0) return false;
   const double need = std::max(1.0, p.busy_front_fraction * 3 * fr.width * (3 * fr.height / 2));
   return MovingAtDepth(region, need, h.T_mm.z() - p.busy_depth_band_mm,
                        h.T_mm.z() - p.busy_front_mm);
@@ -838,15 +837,15 @@ void Tracker::Impl::LearnSkin(HeadState* h, const cv::Rect& face) {
   if (m) h->skin_model = *m;
 }
 
-// skin_face_model: the head-shaped blob of the candidate mask at depth r that is nearest to a
-// head, if no head state is there, is tried for a face (one try per skin_model_seed_interval_s);
-// a face creates the head with the skin model learned from it.
 // skin_face_model: the face search on candidate blobs runs at most once per
 // skin_model_seed_interval_s.
 bool Tracker::Impl::SeedTryDue() const {
   return frame->timestamp_s - last_seed_try_s >= params.skin_model_seed_interval_s;
 }
 
+// skin_face_model: the head-shaped blob of the candidate mask at depth r that is nearest to a
+// head, if no head state is there, is tried for a face (one try per skin_model_seed_interval_s);
+// a face creates the head with the skin model learned from it.
 int Tracker::Impl::SeedFromFace(double r, const ExploreTemplate& t) {
   const TrackerParams& p = params;
   if (!candidate_done) {
@@ -927,7 +926,6 @@ void Tracker::Impl::RemoveBackgroundHeads(int* removed) {
 bool Tracker::Impl::MovingAt(const Eigen::Vector3d& p_L, const cv::Rect& face_rect) {
   if (!motion_valid) return false;
   const cv::Rect r = ClipRect(face_rect, camera.width_px, camera.height_px);
-  if (r.area() <= 0) return false;
   const double band = std::max(params.background_depth_band_mm, 0.1 * p_L.z());
   return MovingAtDepth(r, params.motion_pixels_min + 1, p_L.z() - band, p_L.z() + band);
 }
