@@ -10,3 +10,6 @@ props:
 # checks the medians), tightened as it improves.
 expect:
   - {metric: interest.attention_unmatched_s, op: "<=", value: 0.0}
+  # The poster was wholly in view at least 3 s of the 10 (the heed profile's search looks
+  # elsewhere part of the time: 4.1 s; the seed profile never turns: 10 s).
+  - {metric: pictures.in_view_s, op: ">=", value: 3.0}

@@ -28,11 +28,22 @@ nlohmann::json ToJson(const FrameTruth& truth) {
                       {"face_box_px", BoxJson(p.face_box_px)},
                       {"p_WoH_W_mm", {p.p_WoH_W_mm.x(), p.p_WoH_W_mm.y(), p.p_WoH_W_mm.z()}}});
   }
-  return {{"t_s", truth.t_s},
-          {"pan_true_rad", truth.pantilt_true.pan_rad},
-          {"tilt_true_rad", truth.pantilt_true.tilt_rad},
-          {"moving_true", truth.pantilt_true.moving},
-          {"people", people}};
+  nlohmann::json j = {{"t_s", truth.t_s},
+                      {"pan_true_rad", truth.pantilt_true.pan_rad},
+                      {"tilt_true_rad", truth.pantilt_true.tilt_rad},
+                      {"moving_true", truth.pantilt_true.moving},
+                      {"people", people}};
+  // Written only when the scene has pictures, so sessions without them read as before.
+  if (!truth.pictures.empty()) {
+    nlohmann::json pictures = nlohmann::json::array();
+    for (const PictureTruth& p : truth.pictures) {
+      pictures.push_back({{"name", p.name},
+                          {"pixels_visible", p.pixels_visible},
+                          {"wholly_in_view", p.wholly_in_view}});
+    }
+    j["pictures"] = pictures;
+  }
+  return j;
 }
 
 FrameTruth FrameTruthFromJson(const nlohmann::json& j, const std::string& where) {
@@ -57,6 +68,21 @@ FrameTruth FrameTruthFromJson(const nlohmann::json& j, const std::string& where)
     const std::vector<double> c = RequireNumbers(pj, "p_WoH_W_mm", 3, at);
     p.p_WoH_W_mm = {c[0], c[1], c[2]};
     truth.people.push_back(p);
+  }
+  // Optional: sessions recorded before pictures were part of the ground truth have none.
+  if (j.contains("pictures")) {
+    if (!j["pictures"].is_array()) {
+      throw std::invalid_argument(where + ".pictures: expected an array of pictures");
+    }
+    for (std::size_t i = 0; i < j["pictures"].size(); ++i) {
+      const nlohmann::json& pj = j["pictures"][i];
+      const std::string at = where + ".pictures[" + std::to_string(i) + "]";
+      PictureTruth p;
+      p.name = Require<std::string>(pj, "name", at);
+      p.pixels_visible = Require<int>(pj, "pixels_visible", at);
+      p.wholly_in_view = Require<bool>(pj, "wholly_in_view", at);
+      truth.pictures.push_back(p);
+    }
   }
   return truth;
 }

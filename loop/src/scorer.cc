@@ -182,6 +182,8 @@ void ScorerSink::OnFrame(const FrameEvent& event) {
     tracker_heads.push_back({h.id, ToBox(h.face_rect_px), X_WP_ * h.p_PoH_P_mm, 1.0});
   }
   rec.interested_person = NearestPerson(output, gt_heads, X_WP_);
+  rec.pictures = static_cast<int>(truth.pictures.size());
+  for (const io::PictureTruth& p : truth.pictures) rec.pictures_in_view += p.wholly_in_view;
   gt_seq_.frames.push_back(std::move(gt_heads));
   tracker_seq_.frames.push_back(std::move(tracker_heads));
   records_.push_back(std::move(rec));
@@ -307,6 +309,8 @@ ScorerSink::Scores ScorerSink::Score(std::size_t begin, std::size_t end) const {
     a.pan_rad = r.pantilt.pan_rad;
     a.tilt_rad = r.pantilt.tilt_rad;
     a.bearings = r.bearings;
+    a.pictures = r.pictures;
+    a.pictures_in_view = r.pictures_in_view;
     for (int head : r.engaged_head_ids) {
       const std::optional<int> gt_id = scoring::GtIdOfTracker(m, head);
       if (gt_id) {

@@ -105,7 +105,13 @@ void ScoreAttention(const std::vector<AttentionFrame>& frames, const CentringPar
   s->following = ComputeFollowingMetrics(frames);
   s->engagement = ComputeEngagementMetrics(frames);
   s->persons.clear();
+  s->pictures = {};
   if (frames.empty()) return;
+  const std::vector<double> dur = internal::FrameDurations(frames);
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    s->pictures.count = std::max(s->pictures.count, frames[i].pictures);
+    if (frames[i].pictures_in_view > 0) s->pictures.in_view_s += dur[i];
+  }
   for (int id : person_ids) s->persons.push_back(ScorePerson(frames, *s, id));
 }
 
@@ -194,13 +200,16 @@ void to_json(nlohmann::json& j, const PersonScores& v) {
        {"engagement_recall", v.engagement_recall}};
 }
 
+void to_json(nlohmann::json& j, const PictureScores& v) {
+  j = {{"count", v.count}, {"in_view_s", v.in_view_s}};
+}
+
 void to_json(nlohmann::json& j, const RunScores& v) {
   nlohmann::json persons = nlohmann::json::object();
   for (const PersonScores& p : v.persons) persons[std::to_string(p.gt_id)] = p;
-  j = {{"tracking", v.tracking},     {"tracking_3d", v.tracking_3d},
-       {"interest", v.interest},     {"centring", v.centring},
-       {"attention", v.attention},   {"following", v.following},
-       {"engagement", v.engagement}, {"persons", persons}};
+  j = {{"tracking", v.tracking},     {"tracking_3d", v.tracking_3d}, {"interest", v.interest},
+       {"centring", v.centring},     {"attention", v.attention},     {"following", v.following},
+       {"engagement", v.engagement}, {"persons", persons},           {"pictures", v.pictures}};
 }
 
 const std::vector<std::string>& MetricPaths(MetricScope scope) {

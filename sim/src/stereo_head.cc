@@ -467,7 +467,7 @@ IdCounts CountIds(const cv::Mat& id_image, int W, int H, std::size_t objects, st
 
 // Every object but the props, where it is and how much of it the left camera sees.
 void AddObjects(const std::vector<World::Object>& objects, const IdCounts& counts,
-                const Eigen::Isometry3d& X_LW, FrameGroundTruth* gt) {
+                const Eigen::Isometry3d& X_LW, int W, int H, FrameGroundTruth* gt) {
   for (const World::Object& o : objects) {
     if (o.kind == ObjectKind::kProp) continue;
     ObjectGroundTruth og;
@@ -477,7 +477,11 @@ void AddObjects(const std::vector<World::Object>& objects, const IdCounts& count
     og.p_WoO_W_mm = o.X_WO.translation();
     og.p_LoO_L_mm = X_LW * og.p_WoO_W_mm;
     og.pixels_visible = o.visible ? counts.obj_count[o.id] : 0;
-    if (og.pixels_visible > 0) og.visible_box_pixels = counts.obj_box[o.id];
+    if (og.pixels_visible > 0) {
+      const cv::Rect& b = counts.obj_box[o.id];
+      og.visible_box_pixels = b;
+      og.wholly_in_view = b.x > 0 && b.y > 0 && b.x + b.width < W && b.y + b.height < H;
+    }
     gt->objects.push_back(og);
   }
 }
@@ -571,7 +575,7 @@ FrameGroundTruth StereoHead::ComputeGroundTruth(const StereoImages& images, Rend
   const auto& objects = world.Objects();
   const auto& people = world.People();
   const IdCounts counts = CountIds(images.ids, W, H, objects.size(), people.size());
-  AddObjects(objects, counts, X_LW, &gt);
+  AddObjects(objects, counts, X_LW, W, H, &gt);
 
   const double near_mm = config_.renderer.near_mm;
   for (size_t k = 0; k < people.size(); ++k) {

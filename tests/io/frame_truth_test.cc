@@ -41,5 +41,32 @@ TEST(FrameTruthTest, MissingKeyIsNamed) {
   EXPECT_THROW(FrameTruthFromJson(no_people, "f:1"), std::invalid_argument);
 }
 
+// Pictures come back as they went; a line without them (a session recorded before they were
+// part of the ground truth) reads as none, and a malformed one names the key.
+TEST(FrameTruthTest, PicturesRoundTripAndAreOptional) {
+  FrameTruth t;
+  t.pictures.push_back({"picture_0", 812, true});
+  t.pictures.push_back({"picture_1", 0, false});
+  const FrameTruth back = FrameTruthFromJson(nlohmann::json::parse(ToJson(t).dump()), "x");
+  ASSERT_EQ(back.pictures.size(), 2u);
+  EXPECT_EQ(back.pictures[0].name, "picture_0");
+  EXPECT_EQ(back.pictures[0].pixels_visible, 812);
+  EXPECT_TRUE(back.pictures[0].wholly_in_view);
+  EXPECT_FALSE(back.pictures[1].wholly_in_view);
+  FrameTruth none;
+  EXPECT_FALSE(ToJson(none).contains("pictures"));
+  EXPECT_TRUE(FrameTruthFromJson(ToJson(none), "x").pictures.empty());
+  nlohmann::json bad = ToJson(t);
+  bad["pictures"][1].erase("wholly_in_view");
+  try {
+    FrameTruthFromJson(bad, "g:4");
+    FAIL() << "accepted a picture without wholly_in_view";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("g:4.pictures[1]: missing key 'wholly_in_view'"));
+  }
+  bad["pictures"] = "poster";
+  EXPECT_THROW(FrameTruthFromJson(bad, "g:4"), std::invalid_argument);
+}
+
 }  // namespace frame_truth_test
 }  // namespace heed::io

@@ -234,6 +234,24 @@ TEST(PersonScoresTest, GatheredPerPersonAndRelativeToTheWindow) {
   EXPECT_EQ(j["persons"]["1"]["attended_after_s"], 0.25);
 }
 
+// Pictures: frames 0-6, 0.25 s each, one picture listed from frame 1, wholly in view in frames
+// 2, 3 and 5: 0.75 s; the count is the most listed in a frame.
+TEST(PictureScoresTest, InViewSecondsCountFramesWithAPictureWhollyInView) {
+  std::vector<AttentionFrame> frames = EnteringTheView();
+  for (std::size_t i = 1; i < frames.size(); ++i) frames[i].pictures = 1;
+  frames[4].pictures = 2;
+  for (int i : {2, 3, 5}) frames[i].pictures_in_view = 1;
+  RunScores s;
+  ScoreAttention(frames, {}, {}, &s);
+  EXPECT_EQ(s.pictures.count, 2);
+  EXPECT_EQ(s.pictures.in_view_s, 0.75);
+  const nlohmann::json j = s;
+  EXPECT_EQ(j["pictures"]["in_view_s"], 0.75);
+  ScoreAttention(EnteringTheView(), {}, {}, &s);  // no pictures: 0, not the last run's
+  EXPECT_EQ(s.pictures.count, 0);
+  EXPECT_EQ(s.pictures.in_view_s, 0.0);
+}
+
 // EnteringTheView, 0.25 s a frame: person 1 counts in frames 1-6 (1.5 s), 2 in 2-6 (1.25 s), 3 in
 // frame 6 (0.25 s); person 4 never, so 0 s, where entered_view_s is null.
 TEST(PersonScoresTest, InViewSecondsCountTheFramesWhereTheHeadCounts) {

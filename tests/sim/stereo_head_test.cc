@@ -316,6 +316,30 @@ TEST(StereoHead, VisibleFractionCountsOccludersAndTheImageEdge) {
   EXPECT_EQ(gt.people[0].head_box_pixels.x, 0);  // pixel boxes are
 }
 
+// A picture in front of the head is wholly in view; panned so the image's left edge cuts it, it
+// is visible but not wholly in view (what `pictures.in_view_s` counts).
+TEST(StereoHead, WhollyInViewMeansNoVisiblePixelOnTheImageBorder) {
+  PersonScene sc;
+  const Eigen::Vector3d head_W = sc.world.People()[0].state.X_WM * Eigen::Vector3d(0, 0, 1265);
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.translation() = Eigen::Vector3d(1500, head_W.y(), head_W.z());
+  sc.world.AddBox("poster", ObjectKind::kPicture, {10, 300, 300}, Flat(0.8f, 0.8f, 0.8f), X_WB);
+  FrameGroundTruth gt;
+  SharedHead().Render(sc.world, 0, sc.X_WL, {}, &gt);
+  ASSERT_EQ(gt.objects.size(), 1u);
+  EXPECT_GT(gt.objects[0].pixels_visible, 1000);
+  EXPECT_TRUE(gt.objects[0].wholly_in_view);
+  const CameraModel cam = SharedHead().Camera();
+  const double pan = std::atan((cam.cx_px + 0.5) / cam.fx_px);  // left edge onto the poster
+  RigGeometry rig;
+  const Eigen::Isometry3d X_WL = heed::X_WP(0, 0, rig.base_height_mm, 0) * heed::X_PL(rig, pan, 0);
+  SharedHead().Render(sc.world, 0, X_WL, {}, &gt);
+  ASSERT_EQ(gt.objects.size(), 1u);
+  EXPECT_GT(gt.objects[0].pixels_visible, 100);
+  EXPECT_EQ(gt.objects[0].visible_box_pixels.x, 0);
+  EXPECT_FALSE(gt.objects[0].wholly_in_view);
+}
+
 TEST(StereoHead, FaceYawAndPitchAreRelativeToTheLineOfSight) {
   PersonScene sc;
   PersonState s = sc.world.GetPersonState(42);

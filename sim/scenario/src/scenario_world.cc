@@ -300,6 +300,10 @@ io::FrameTruth TruthOf(const FrameGroundTruth& gt) {
     truth.people.push_back({p.id, p.intent, p.in_front, p.visible_fraction, p.head_box_px,
                             p.face_box_px, p.p_WoH_W_mm});
   }
+  for (const ObjectGroundTruth& o : gt.objects) {
+    if (o.kind != ObjectKind::kPicture) continue;
+    truth.pictures.push_back({o.name, o.pixels_visible, o.wholly_in_view});
+  }
   return truth;
 }
 

@@ -25,10 +25,18 @@ struct PersonTruth {
   Eigen::Vector3d p_WoH_W_mm = Eigen::Vector3d::Zero();
 };
 
+/// One picture (a poster, a painted face) in one frame: whether the left camera sees it whole.
+struct PictureTruth {
+  std::string name;  ///< the simulator's object name ("picture_0": the scenario's props[0])
+  int pixels_visible = 0;
+  bool wholly_in_view = false;  ///< visible, and none of its pixels on the image's border
+};
+
 struct FrameTruth {
   double t_s = 0.0;
   PanTiltState pantilt_true;  ///< the pan/tilt's true angles (a real unit: its reading)
   std::vector<PersonTruth> people;
+  std::vector<PictureTruth> pictures;  ///< in the order the scenario lists them
 };
 
 /// One line of a simulator session's ground_truth.jsonl.

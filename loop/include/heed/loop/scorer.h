@@ -96,6 +96,7 @@ class ScorerSink final : public Sink {
     std::optional<PanTiltCommand> commanded;  ///< the last move commanded, held
     /// The person nearest the interested head (head centres within 300 mm), for key frames.
     std::optional<int> interested_person;
+    int pictures = 0, pictures_in_view = 0;  ///< the ground truth's, whole in view
   };
   struct Scores;  // the metrics of the run and the per-frame samples of the report
 

@@ -46,6 +46,8 @@ struct AttentionFrame {
   std::vector<Bearing> bearings = {};             ///< of each person's head
   std::vector<int> engaged_gt_ids = {};           ///< persons whose matched head is ENGAGED
   int engaged_unmatched = 0;                      ///< ENGAGED heads that match nobody
+  int pictures = 0;          ///< pictures in the scene's ground truth this frame
+  int pictures_in_view = 0;  ///< of them, those wholly in view
 };
 
 /// The ground-truth id a tracker id was matched to in a frame (the CLEAR matches), if any.

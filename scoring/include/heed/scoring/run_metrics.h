@@ -11,6 +11,7 @@
 //   following              FollowingMetrics (pan/tilt lag and overshoot)
 //   engagement             EngagementMetrics
 //   persons.<id>           PersonScores, what `person: <id>` expectations address
+//   pictures               PictureScores (how long the scene's pictures were in view)
 
 #include <optional>
 #include <string>
@@ -60,6 +61,15 @@ struct PersonScores {
   double engagement_recall = 0.0;  ///< engaged-with-intent frames / intent frames
 };
 
+/// The scene's pictures (posters, painted faces): whether the camera looked at them at all, so
+/// that "no attention on a picture" is known to have been tested.
+struct PictureScores {
+  int count = 0;  ///< the most pictures listed in any frame's ground truth
+  /// Seconds of the frames in which at least one picture is wholly in view (visible, none of
+  /// its pixels on the image's border); 0 if never.
+  double in_view_s = 0.0;
+};
+
 struct RunScores {
   TrackingMetrics tracking, tracking_3d;
   InterestMetrics interest;
@@ -68,6 +78,7 @@ struct RunScores {
   FollowingMetrics following;
   EngagementMetrics engagement;
   std::vector<PersonScores> persons;  ///< by id
+  PictureScores pictures;
 };
 
 /// The attention-frame scores of a run: interest, centring, attention, following, engagement,
@@ -82,6 +93,7 @@ void to_json(nlohmann::json& j, const AttentionMetrics& v);
 void to_json(nlohmann::json& j, const FollowingMetrics& v);
 void to_json(nlohmann::json& j, const EngagementMetrics& v);
 void to_json(nlohmann::json& j, const PersonScores& v);
+void to_json(nlohmann::json& j, const PictureScores& v);
 /// The sections above; persons as an object keyed by the id ("persons": {"2": {...}}).
 void to_json(nlohmann::json& j, const RunScores& v);
 

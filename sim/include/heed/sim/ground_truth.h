@@ -74,6 +74,9 @@ struct ObjectGroundTruth {
   Eigen::Vector3d p_LoO_L_mm = Eigen::Vector3d::Zero();
   int pixels_visible = 0;
   cv::Rect visible_box_pixels;  ///< bounding box of its visible pixels (empty if none)
+  /// Visible, and none of its visible pixels on the image's border: the whole object is in the
+  /// view (occluders aside), not cut by its edge.
+  bool wholly_in_view = false;
 };
 
 struct FrameGroundTruth {
