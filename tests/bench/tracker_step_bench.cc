@@ -4,6 +4,7 @@
 #include <time.h>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -27,7 +28,10 @@ double ThreadCpuMs() {
 }
 
 // Three heads moving slowly in front of a textured wall; frames rendered once, outside timing.
-std::vector<heed::StereoFrame> MakeFrames() {
+// With `sway`, three people standing in view instead: each head holds its place and sways
+// sideways as a standing person does (20 mm, one period in the 2 s loop so the loop has no jump,
+// a third of a period apart: up to 2 mm a frame), so each shows motion.
+std::vector<heed::StereoFrame> MakeFrames(bool sway) {
   const heed::CameraModel cam;
   heed::testing::Scene scene;
   scene.background_z_mm = 4000;
@@ -38,14 +42,21 @@ std::vector<heed::StereoFrame> MakeFrames() {
     scene.heads[0].centre_mm = Eigen::Vector3d(-450 + 60 * t, 0, 1700);
     scene.heads[1].centre_mm = Eigen::Vector3d(50, -80, 2100 - 40 * t);
     scene.heads[2].centre_mm = Eigen::Vector3d(550, 40, 2600);
+    if (sway) {
+      const Eigen::Vector3d base[3] = {{-390, 0, 1700}, {50, -80, 2060}, {550, 40, 2600}};
+      for (int k = 0; k < 3; ++k)
+        scene.heads[k].centre_mm =
+            base[k] + Eigen::Vector3d(20 * std::sin(2 * M_PI * (t / 2.0 + k / 3.0)), 0, 0);
+    }
     frames.push_back(heed::testing::MakeFrame(cam, scene, t, heed::testing::DepthSource::kStereo));
   }
   return frames;
 }
 
-const std::vector<heed::StereoFrame>& Frames() {
-  static const std::vector<heed::StereoFrame> frames = MakeFrames();
-  return frames;
+const std::vector<heed::StereoFrame>& Frames(bool sway = false) {
+  static const std::vector<heed::StereoFrame> still = MakeFrames(false);
+  static const std::vector<heed::StereoFrame> swaying = MakeFrames(true);
+  return sway ? swaying : still;
 }
 
 // Steps `tracker` over `frames` in turn (30 Hz): 45 untimed steps first (one exploration cycle,
@@ -88,20 +99,22 @@ void TimeSteps(benchmark::State& state, heed::Tracker* tracker,
 }
 
 // Arg 0: the seed profile, 1: heed (side by side in one run), 2: heed with background_heads
-// off. The discs show no face and, moving slowly or in depth only, no motion either, so the heed
-// profile takes the ones that hold still long enough for background and removes them (heads_median
-// 2 in Arg 1): Arg 2 keeps the three heads the target speaks of.
+// off, 3: heed on the swaying discs. The discs show no face and, moving slowly or in depth only,
+// no motion either, so the heed profile takes the ones that hold still long enough for background
+// and removes them (heads_median 2 in Arg 1): Arg 2 keeps the three heads the target speaks of by
+// switching that off, Arg 3 by its own rules (each disc sways, as people in view do, so moves).
 void BM_TrackerStep(benchmark::State& state) {
   cv::setNumThreads(1);
   const heed::TrackerProfile profile =
       state.range(0) == 0 ? heed::TrackerProfile::kSeed : heed::TrackerProfile::kHeed;
-  state.SetLabel(state.range(0) == 0 ? "seed" : state.range(0) == 1 ? "heed" : "heed_keep_still");
+  static const char* const kLabels[] = {"seed", "heed", "heed_keep_still", "heed_swaying"};
+  state.SetLabel(kLabels[state.range(0)]);
   heed::TrackerParams params = heed::TrackerParams::ForProfile(profile);
   if (state.range(0) == 2) params.background_heads = false;
   heed::Tracker tracker{params, heed::RigGeometry()};
-  TimeSteps(state, &tracker, Frames());
+  TimeSteps(state, &tracker, Frames(state.range(0) == 3));
 }
-BENCHMARK(BM_TrackerStep)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TrackerStep)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
 
 void BM_WholeFrameHaar(benchmark::State& state) {
   cv::setNumThreads(1);
