@@ -207,5 +207,46 @@ TEST(Stereo, ARingAroundAMatchedPartIsMatchedWithoutIt) {
   }
 }
 
+// The exploration's coarse map (half resolution, the coarse window, an offset centring the
+// explored depth's slice) is matched in regions too: each region equals the whole frame's
+// result, for random rectangles and for the tiles of a mask, at every offset the exploration
+// uses (0 when the slice's disparity is small, up to the far side of the main map's range).
+TEST(Stereo, CoarseRegionsMatchExactlyLikeTheWholeFrame) {
+  for (const double head_z_mm : {600.0, 900.0, 2500.0}) {
+    const Pair p = MakePair(head_z_mm, 3000);
+    cv::Mat left, right;
+    cv::resize(p.left, left, cv::Size(160, 120), 0, 0, cv::INTER_AREA);
+    cv::resize(p.right, right, left.size(), 0, 0, cv::INTER_AREA);
+    StereoMatcherConfig config;
+    config.window_px = 7;
+    config.pad_left = true;
+    StereoMatcher whole{config}, regions{config};
+    std::mt19937 rng(11);
+    for (const int offset : {0, 3, 8, 17, 25, 40}) {
+      cv::Mat full;
+      whole.Compute(left, right, offset, &full);
+      regions.Begin(left, right, offset);
+      std::uniform_int_distribution<int> ux(-10, 160), uy(-10, 120), us(1, 60);
+      std::vector<cv::Rect> asked;
+      for (int k = 0; k < 16; ++k) {
+        const cv::Rect r(ux(rng), uy(rng), us(rng), us(rng));
+        regions.Ensure(r, nullptr);
+        asked.push_back(r & cv::Rect(0, 0, 160, 120));
+        for (const cv::Rect& a : asked) {
+          cv::Mat diff;
+          cv::compare(regions.disparity()(a), full(a), diff, cv::CMP_NE);
+          ASSERT_EQ(cv::countNonZero(diff), 0)
+              << "head " << head_z_mm << " offset " << offset << " rect " << a;
+        }
+      }
+      regions.Ensure(cv::Rect(0, 0, 160, 120), nullptr);
+      cv::Mat diff;
+      cv::compare(regions.disparity(), full, diff, cv::CMP_NE);
+      EXPECT_EQ(cv::countNonZero(diff), 0) << "head " << head_z_mm << " offset " << offset;
+      EXPECT_GT(cv::countNonZero(full), 0) << "head " << head_z_mm << " offset " << offset;
+    }
+  }
+}
+
 }  // namespace stereo_test
 }  // namespace heed

@@ -199,6 +199,14 @@ struct Tracker::Impl {
   void EnsureSkinDepth();  // every tile with a skin pixel (exploring on the main map)
   // Every tile with a pixel of mask, whose pixel (0, 0) is the image's `origin`.
   void EnsureMaskDepth(const cv::Mat& mask, const cv::Point& origin = cv::Point(0, 0));
+  // The bounding boxes (pixels) of the connected groups of tiles holding a pixel of mask.
+  void MaskTileBoxes(const cv::Mat& mask, const cv::Point& origin, std::vector<cv::Rect>* boxes);
+  // The exploration's coarse half-resolution map, matched in regions as the main one is:
+  // coarse_depth holds the whole-frame values wherever the exploration reads them (the skin
+  // mask's tiles, each match's searchRect), 0 elsewhere.
+  void EnsureCoarseDepth(const cv::Rect& r, const CameraModel& cam);
+  cv::Mat coarse_depth;
+  std::vector<cv::Rect> mask_boxes;
   bool full_debug_depth = false;
   bool skin_depth_done = false;
   std::vector<cv::Rect> written;
@@ -214,13 +222,14 @@ struct Tracker::Impl {
   bool MovingAtDepth(const cv::Rect& region, double need, double z_lo_mm, double z_hi_mm);
   bool SeedTryDue() const;
   int Explore(double depth_mm);
+  enum class DepthMap { kMain, kCoarse };  // which map a candidate's depth_r is
   struct Candidate {
     Eigen::Vector3d T;
     cv::Rect search_rect, face_rect;  // searchRect(T'') in the matched image's pixels, faceRect(T)
   };
   std::optional<Candidate> MeasureCandidate(const ExploreMatch& m, const cv::Mat& depth_r,
                                             const CameraModel& cam, const cv::Mat& J,
-                                            int min_pixels, bool match_depth,
+                                            int min_pixels, DepthMap map,
                                             const Eigen::Isometry3d& X_PL_now);
   std::optional<cv::Rect> DetectFace(const cv::Rect& S_rect, const cv::Rect& B);
   bool FaceAt(const Candidate& c);
@@ -326,6 +335,22 @@ void Tracker::Impl::EnsureSkinDepth() {
 void Tracker::Impl::EnsureMaskDepth(const cv::Mat& mask, const cv::Point& origin) {
   if (!matched || mask.empty()) return;
   // The tiles holding a pixel of mask, matched as the bounding boxes of their connected groups.
+  MaskTileBoxes(mask, origin, &mask_boxes);
+  for (const cv::Rect& r : mask_boxes) EnsureDepth(r);
+}
+
+void Tracker::Impl::EnsureCoarseDepth(const cv::Rect& r, const CameraModel& cam) {
+  written.clear();
+  coarse_matcher.Ensure(r, &written);
+  for (const cv::Rect& w : written) {
+    cv::Mat z = coarse_depth(w);
+    DepthFromDisparity(coarse_matcher.disparity()(w), cam, &z);
+  }
+}
+
+void Tracker::Impl::MaskTileBoxes(const cv::Mat& mask, const cv::Point& origin,
+                                  std::vector<cv::Rect>* boxes) {
+  boxes->clear();
   constexpr int kTile = StereoMatcher::kTilePx;
   const int tx0 = origin.x / kTile, ty0 = origin.y / kTile;
   const int tx1 = (origin.x + mask.cols - 1) / kTile, ty1 = (origin.y + mask.rows - 1) / kTile;
@@ -362,10 +387,10 @@ void Tracker::Impl::EnsureMaskDepth(const cv::Mat& mask, const cv::Point& origin
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(tiles, labels, stats, centroids, 8, CV_32S);
   for (int i = 1; i < n; ++i) {
-    EnsureDepth(cv::Rect((tx0 + stats.at<int>(i, cv::CC_STAT_LEFT)) * kTile,
-                         (ty0 + stats.at<int>(i, cv::CC_STAT_TOP)) * kTile,
-                         stats.at<int>(i, cv::CC_STAT_WIDTH) * kTile,
-                         stats.at<int>(i, cv::CC_STAT_HEIGHT) * kTile));
+    boxes->emplace_back((tx0 + stats.at<int>(i, cv::CC_STAT_LEFT)) * kTile,
+                        (ty0 + stats.at<int>(i, cv::CC_STAT_TOP)) * kTile,
+                        stats.at<int>(i, cv::CC_STAT_WIDTH) * kTile,
+                        stats.at<int>(i, cv::CC_STAT_HEIGHT) * kTile);
   }
 }
 
@@ -659,14 +684,20 @@ int Tracker::Impl::Explore(double r) {
   int min_pixels = p.min_depth_pixels;
   if (coarse) {
     cam = HalfResolution(camera);
-    cv::Mat l, rr, disp;
+    cv::Mat l, rr;
     cv::resize(grey, l, cv::Size(cam.width_px, cam.height_px), 0, 0, cv::INTER_AREA);
     cv::resize(right_grey, rr, l.size(), 0, 0, cv::INTER_AREA);
     const int offset =
         std::max(0, static_cast<int>(std::lround(d_r / 2 - coarse_matcher.disparities() / 2.0)));
-    coarse_matcher.Compute(l, rr, offset, &disp);
-    DepthFromDisparity(disp, cam, &depth_r);
     cv::resize(skin_mask, skin_r, l.size(), 0, 0, cv::INTER_NEAREST);
+    // Matched in regions (stereo_matcher.h), with the whole frame's values there: J below is 0
+    // wherever skin_r is, and MeasureCandidate matches each match's searchRect before reading it.
+    coarse_matcher.Begin(l, rr, offset);
+    coarse_depth.create(l.size(), CV_32F);
+    coarse_depth.setTo(0);
+    MaskTileBoxes(skin_r, cv::Point(0, 0), &mask_boxes);
+    for (const cv::Rect& b : mask_boxes) EnsureCoarseDepth(b, cam);
+    depth_r = coarse_depth;
     min_pixels = std::max(1, min_pixels / 4);
   } else {
     EnsureSkinDepth();  // J below is 0 wherever there is no skin
@@ -701,7 +732,8 @@ int Tracker::Impl::Explore(double r) {
   }
   int created = 0;
   for (const ExploreMatch& m : matches) {
-    const auto c = MeasureCandidate(m, depth_r, cam, J, min_pixels, !coarse, X_PL_now);
+    const auto c = MeasureCandidate(m, depth_r, cam, J, min_pixels,
+                                    coarse ? DepthMap::kCoarse : DepthMap::kMain, X_PL_now);
     if (!c) continue;
     // background_heads, background_surface_test: no head at a background place, nor on a
     // surface, unless motion or a face is seen there.
@@ -723,17 +755,18 @@ int Tracker::Impl::Explore(double r) {
 // seed 2.2.3: the head a match stands for, as the updating process measures it: T'' from J's
 // pixels in the match, then T = calc3DPos(D, searchRect(T''), K); nullopt when it cannot be
 // measured, lies where a head state already is (faceRects intersect, or within delta_q), or at a
-// height the controlling process would remove at once (2.2.4). `match_depth`: depth_r is the main
-// map, whose stereo is matched where it is read.
+// height the controlling process would remove at once (2.2.4). `map`: depth_r is the main map
+// or the exploration's coarse one, each matched where it is read.
 std::optional<Tracker::Impl::Candidate> Tracker::Impl::MeasureCandidate(
     const ExploreMatch& m, const cv::Mat& depth_r, const CameraModel& cam, const cv::Mat& J,
-    int min_pixels, bool match_depth, const Eigen::Isometry3d& X_PL_now) {
+    int min_pixels, DepthMap map, const Eigen::Isometry3d& X_PL_now) {
   const TrackerParams& p = params;
   const auto T2 = Calc3DPos(depth_r, cam, m.inner_px, &J, min_pixels);
   if (!T2) return std::nullopt;
   const auto S2 = SearchRect(cam, *T2, p.head_width_mm, p.head_height_mm, p.search_border_mm);
   if (!S2) return std::nullopt;
-  if (match_depth) EnsureDepth(*S2);
+  if (map == DepthMap::kMain) EnsureDepth(*S2);
+  if (map == DepthMap::kCoarse) EnsureCoarseDepth(*S2, cam);
   const auto T = Calc3DPosInBand(depth_r, cam, *S2, T2->z() - p.depth_closer_mm,
                                  T2->z() + p.depth_further_mm, min_pixels);
   if (!T) return std::nullopt;
@@ -859,7 +892,7 @@ int Tracker::Impl::SeedFromFace(double r, const ExploreTemplate& t) {
       FilterDepthMasked(depth, candidate_mask, r - p.explore_band_mm, r + p.explore_band_mm, &J);
   const Eigen::Isometry3d X = X_PL(rig, frame->pantilt.pan_rad, frame->pantilt.tilt_rad);
   for (const ExploreMatch& m : FindHeadMatches(J, t, p.explore_match_threshold, box)) {
-    const auto c = MeasureCandidate(m, depth, camera, J, p.min_depth_pixels, true, X);
+    const auto c = MeasureCandidate(m, depth, camera, J, p.min_depth_pixels, DepthMap::kMain, X);
     if (!c) continue;
     last_seed_try_s = frame->timestamp_s;
     const cv::Rect S = ClipRect(c->search_rect, camera.width_px, camera.height_px);
