@@ -505,9 +505,17 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
                               S_rect.height + shape.top_margin_px),
                      camera.width_px, camera.height_px)
           : S_rect;
-  // D is read in all of S_rect (F_rect lies in it, and searchRect(T'') about where it is), in
-  // J_rect only where the skin mask is set (HeadJ).
-  EnsureDepth(S_rect);
+  // D is read in searchRect(T'') (S2 below, about where searchRect(T') is), in F_rect (in
+  // S_rect) and in J_rect where the skin mask is set (HeadJ), each matched before it is read;
+  // searchRect(T') with S2's border is matched first, in one piece. With
+  // moving_border_search_only that border is not the doubled one of S_rect while the pan/tilt
+  // moves: the rest of S_rect is matched only where the skin mask or F_rect needs it.
+  const double b2 = p.moving_border_search_only ? p.search_border_mm : b;
+  if (b2 == b) {
+    EnsureDepth(S_rect);
+  } else if (const auto S1 = SearchRect(camera, T1, p.head_width_mm, p.head_height_mm, b2)) {
+    EnsureDepth(ClipRect(*S1, camera.width_px, camera.height_px));
+  }
   // reseat_wide_band: a state re-seated at the depth its face's width gives (within about 20 %)
   // looks for its skin within that uncertainty until it is measured again.
   const double band = p.reseat_wide_band && h->reseated
@@ -550,7 +558,6 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   // K = filter(D, T''_z - d_closer, T''_z + d_further); T(t+1) = calc3DPos(D, searchRect(T''), K).
   // moving_border_search_only: the doubled border widens the search (S_rect) only; averaged
   // over it, T would take in more of the neck and shoulders while the unit moves.
-  const double b2 = p.moving_border_search_only ? p.search_border_mm : b;
   const auto S2 = SearchRect(camera, *T2, p.head_width_mm, p.head_height_mm, b2);
   if (!S2) return invisible();
   EnsureDepth(*S2);
