@@ -127,12 +127,30 @@ Selection SelectHeads(const std::vector<const HeadState*>& ordered,
   return s;
 }
 
-Eigen::Vector3d AimPoint(const HeadState& head, const TrackerParams& p) {
+Eigen::Vector3d AimPoint(const HeadState& head, const TrackerParams& p, double lead_s) {
   if (!p.centre_lead) return head.T_mm;
   Eigen::Vector3d v = head.VHat();
   if (!(v.norm() > p.eta_lat_mm_s)) return head.T_mm;  // standing still: as it is
   if (v.norm() > p.max_head_speed_mm_s) v *= p.max_head_speed_mm_s / v.norm();
-  return head.T_mm + p.centre_lead_s * v;
+  return head.T_mm + (lead_s < 0 ? p.centre_lead_s : lead_s) * v;
+}
+
+double AdaptLead(double lead_s, const HeadState& head, const CameraModel& camera,
+                 const TrackerParams& p, bool unit_moving) {
+  if (!p.centre_lead || !p.centre_lead_adapt) return p.centre_lead_s;
+  const Eigen::Vector3d v = head.VHat();
+  if (!(v.norm() > p.eta_lat_mm_s)) return p.centre_lead_s;  // standing still: start again
+  const double across = std::hypot(v.x(), v.y());
+  if (!unit_moving || !(head.T_mm.z() > 0) || !(across > 0)) return lead_s;
+  const double omega = across / head.T_mm.z();
+  if (!(omega >= p.centre_lead_adapt_min_rad_s)) return lead_s;
+  // The head's offset along its motion across the view: > 0 ahead of the centre (the unit
+  // lags, the lead is too short), < 0 behind it (the unit has overtaken the head).
+  const Eigen::Vector2d uv = camera.Project(head.T_mm);
+  const double du = uv.x() - (camera.width_px - 1) / 2.0;
+  const double dv = uv.y() - (camera.height_px - 1) / 2.0;
+  const double d_rad = std::atan((du * v.x() + dv * v.y()) / across / camera.fx_px);
+  return std::clamp(lead_s + p.centre_lead_gain * d_rad / omega, 0.0, p.centre_lead_s);
 }
 
 PanTiltCommand CentreTarget(const RigGeometry& rig, const PanTiltState& current,

@@ -105,6 +105,9 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(moving_border_search_only, C::kNone),
       F(centre_lead, C::kNone),
       F(centre_lead_s, C::kRange, 0, 2),
+      F(centre_lead_adapt, C::kNone),
+      F(centre_lead_gain, C::kRange, 0, 2),
+      F(centre_lead_adapt_min_rad_s, C::kRange, 0, 10),
       F(follow_hold, C::kNone),
       F(busy_motion, C::kNone),
       F(busy_motion_fraction, C::kRange, 0, 1),
@@ -221,6 +224,7 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.velocity_same_source = false;
     p.moving_border_search_only = false;
     p.centre_lead = false;
+    p.centre_lead_adapt = false;
     p.follow_hold = false;
     p.busy_motion = false;
     p.busy_resume = false;

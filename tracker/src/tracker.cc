@@ -120,6 +120,8 @@ struct Tracker::Impl {
   int next_id = 1;  // monotonic, never reused
   std::optional<int> interested_id;
   std::optional<int> tracked_id;  // the previous step's tracked head (follow_hold)
+  double lead_s = -1;             // centre_lead_adapt: the lead for lead_head_id (-1: none)
+  std::optional<int> lead_head_id;
   int horopter_offset = 0;
 
   // head_search: the search, and the path of the last head seen (base frame P).
@@ -1009,8 +1011,15 @@ void Tracker::Impl::Control(TrackerOutput* out, int* removed) {
   const HeadState* tracked = nullptr;
   for (const HeadState& h : heads)
     if (sel.tracked_id && h.id == *sel.tracked_id) tracked = &h;
-  if (tracked)
-    out->command = PanTiltCommandFor(camera, rig, p, frame->pantilt, AimPoint(*tracked, p));
+  if (tracked) {
+    double lead = p.centre_lead_s;
+    if (p.centre_lead && p.centre_lead_adapt) {
+      if (lead_head_id != tracked->id || lead_s < 0) lead_s = p.centre_lead_s;
+      lead_head_id = tracked->id;
+      lead = lead_s = AdaptLead(lead_s, *tracked, camera, p, frame->pantilt.moving);
+    }
+    out->command = PanTiltCommandFor(camera, rig, p, frame->pantilt, AimPoint(*tracked, p, lead));
+  }
 
   // seed 2.1.3: the offset follows the tracked head (else the first head in the order).
   const HeadState* follow = tracked ? tracked : (heads.empty() ? nullptr : &heads.front());

@@ -71,7 +71,18 @@ Selection SelectHeads(const std::vector<const HeadState*>& ordered,
 /// Where the pan/tilt rule looks at the tracked head: T, or with params.centre_lead the position
 /// it will have in centre_lead_s, T + centre_lead_s V-hat (|V-hat| bounded by
 /// max_head_speed_mm_s), when V-hat exceeds eta_lat (a head standing still is aimed at as it is).
-Eigen::Vector3d AimPoint(const HeadState& head, const TrackerParams& params);
+/// `lead_s` (negative: params.centre_lead_s) replaces centre_lead_s (centre_lead_adapt).
+Eigen::Vector3d AimPoint(const HeadState& head, const TrackerParams& params, double lead_s = -1);
+
+/// heed (centre_lead_adapt): the lead for the tracked head after this frame, from `lead_s`, the
+/// lead used so far for it. centre_lead_s when the switch (or centre_lead) is off or the head
+/// stands still (|V-hat| within eta_lat, as AimPoint); unchanged while `unit_moving` is false or
+/// the head's angular speed across the view, omega = |(V-hat x, V-hat y)| / T z, is under
+/// centre_lead_adapt_min_rad_s; otherwise lead_s + centre_lead_gain d / omega within
+/// [0, centre_lead_s], d the head's offset from the image centre along (V-hat x, V-hat y) in
+/// radians (> 0: the unit lags the head).
+double AdaptLead(double lead_s, const HeadState& head, const CameraModel& camera,
+                 const TrackerParams& params, bool unit_moving);
 
 /// Absolute pan/tilt angles that put p_LoH_L (camera frame at the current angles) on the optical
 /// axis, accounting for the camera's offset from the axes (fixed-point iteration on X_PL).

@@ -231,6 +231,17 @@ struct TrackerParams {
   /// still (V-hat within eta_lat) is unchanged.
   bool centre_lead = true;
   double centre_lead_s = 0.3;
+  /// The lead of centre_lead adapts to the loop's own delay: while the unit turns after a head
+  /// that crosses the view at centre_lead_adapt_min_rad_s or faster, the head's offset from the
+  /// image centre along its motion (d, radians; > 0 the unit lags, < 0 it runs ahead) changes
+  /// the lead by centre_lead_gain d / omega (omega the head's angular speed), within
+  /// [0, centre_lead_s]. The fixed 0.3 s put the aim 0.2 rad ahead of a 1.4 m/s walker at 2 m:
+  /// the unit, which runs to each commanded angle as fast as it can, overtook the head once it
+  /// had caught up (`walk_out_stop`: the face 30-58 px on the leading side for 9-11 frames). The
+  /// lead starts at centre_lead_s for every head followed and again whenever it stands still.
+  bool centre_lead_adapt = true;
+  double centre_lead_gain = 0.5;
+  double centre_lead_adapt_min_rad_s = 0.2;
   /// The head the pan/tilt follows under the fallback criterion (no head interested) stays
   /// followed while it meets that criterion, rather than whichever head is first in the
   /// controlling order this frame. The order compares |V| within beta_v_mm_s, and a head measured
