@@ -336,5 +336,38 @@ TEST(ProfileFaces, UnderAPersonsHeadIsTheirBody) {
   EXPECT_FALSE(UnderAPersonsHead(chest, {faceless, chest}, p));
 }
 
+// centre_lead_adapt: the lead shortens while the unit, turning, has run ahead of the head along
+// its motion, grows back (never over centre_lead_s) while it lags, holds while the unit is still
+// or the head crosses the view slowly, and starts again when the head stands still.
+TEST(CentreLead, AdaptsToTheHeadsOffsetAlongItsMotion) {
+  const TrackerParams p = TrackerParams::ForProfile(TrackerProfile::kHeed);
+  const CameraModel cam;
+  HeadState h = Head(1, {1400, 0, 0}, 0.6);  // walking right at 2 m: 0.7 rad/s across the view
+  const double behind_u = -20;               // px left of the centre: behind the motion
+  h.T_mm = Eigen::Vector3d(behind_u / cam.fx_px * 2000, 0, 2000);
+  const double shorter = AdaptLead(p.centre_lead_s, h, cam, p, /*unit_moving=*/true);
+  EXPECT_NEAR(shorter, p.centre_lead_s + p.centre_lead_gain * std::atan(behind_u / cam.fx_px) / 0.7,
+              1e-3);
+  EXPECT_LT(shorter, p.centre_lead_s);
+  EXPECT_EQ(AdaptLead(0.1, h, cam, p, /*unit_moving=*/false), 0.1);  // the unit is still
+  h.T_mm.x() = 40 / cam.fx_px * 2000;                                // ahead: the unit lags
+  const double longer = AdaptLead(0.1, h, cam, p, true);
+  EXPECT_GT(longer, 0.1);
+  EXPECT_LE(AdaptLead(p.centre_lead_s, h, cam, p, true), p.centre_lead_s);
+  h.T_mm.x() = -200 / cam.fx_px * 2000;  // far behind: the lead at 0, not negative
+  EXPECT_EQ(AdaptLead(0.1, h, cam, p, true), 0.0);
+  // AimPoint uses the lead given.
+  EXPECT_NEAR((AimPoint(h, p, 0.1) - h.T_mm).x(), 140, 1e-6);
+  EXPECT_NEAR((AimPoint(h, p) - h.T_mm).x(), 1400 * p.centre_lead_s, 1e-6);
+  HeadState slow = Head(1, {300, 0, 0}, 0.6);  // 0.15 rad/s: under the adapting rate
+  slow.T_mm = h.T_mm;
+  EXPECT_EQ(AdaptLead(0.1, slow, cam, p, true), 0.1);
+  const HeadState still = Head(1, {10, 0, 0}, 0.6);
+  EXPECT_EQ(AdaptLead(0.1, still, cam, p, true), p.centre_lead_s);
+  TrackerParams seed = TrackerParams::ForProfile(TrackerProfile::kSeed);
+  EXPECT_FALSE(seed.centre_lead_adapt);
+  EXPECT_EQ(AdaptLead(0.1, h, cam, seed, true), seed.centre_lead_s);
+}
+
 }  // namespace interest_test
 }  // namespace heed

@@ -656,5 +656,29 @@ TEST(PanTiltRule, CentreLeadKeepsADriftingHeadInTheBand) {
   EXPECT_GE(with.centred_fraction, 0.9);
 }
 
+// centre_lead_adapt: a walker crossing the view at 1.3 m/s, 2 m away (0.65 rad/s). A fixed lead
+// of centre_lead_s (0.39 m, 0.2 rad) makes the unit, which runs to each target as fast as it
+// can, overtake the head once it has caught up; the adapted lead keeps the head in the band.
+TEST(PanTiltRule, AdaptedLeadKeepsAFastWalkerInTheBand) {
+  Person person;
+  person.p_P_mm = Eigen::Vector3d(-200, -100, 2000);
+  person.v_P_mm_s = Eigen::Vector3d(1300, 0, 0);
+  person.start_s = 2.0;
+  person.stop_s = 3.4;
+  // Followed under the fallback criterion, as a walker is: the synthetic frames show no motion,
+  // so any m-hat above 0 meets it.
+  TrackerParams adapted = HeedNoSearch();
+  adapted.mu_motion = 0.0;
+  TrackerParams fixed = adapted;
+  fixed.centre_lead_adapt = false;
+  // From 0.4 s into the walk (the unit's start) to its end.
+  const CentringRun with = RunCentring(adapted, person, 2.4, 3.4);
+  const CentringRun without = RunCentring(fixed, person, 2.4, 3.4);
+  std::printf("walking across at 1.3 m/s: centred %.2f, %d targets (fixed lead: %.2f, %d)\n",
+              with.centred_fraction, with.targets, without.centred_fraction, without.targets);
+  EXPECT_GT(with.centred_fraction, without.centred_fraction);
+  EXPECT_GE(with.centred_fraction, 0.8);
+}
+
 }  // namespace search_test
 }  // namespace heed

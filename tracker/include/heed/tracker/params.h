@@ -237,8 +237,8 @@ struct TrackerParams {
   /// the lead by centre_lead_gain d / omega (omega the head's angular speed), within
   /// [0, centre_lead_s]. The fixed 0.3 s put the aim 0.2 rad ahead of a 1.4 m/s walker at 2 m:
   /// the unit, which runs to each commanded angle as fast as it can, overtook the head once it
-  /// had caught up (`walk_out_stop`: the face 30-58 px on the leading side for 9-11 frames). The
-  /// lead starts at centre_lead_s for every head followed and again whenever it stands still.
+  /// had caught up (`walk_out_stop` seed 1: the face 32-58 px on the leading side for 11 frames).
+  /// The lead starts at centre_lead_s for every head followed and again whenever it stands still.
   bool centre_lead_adapt = true;
   double centre_lead_gain = 0.5;
   double centre_lead_adapt_min_rad_s = 0.2;
