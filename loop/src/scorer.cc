@@ -85,6 +85,40 @@ struct ScorerSink::Scores {
   std::vector<scoring::ReportSample> samples;
 };
 
+void ScorerSink::MotStream::Open(const std::string& file_path) {
+  path = file_path;
+  file.open(path, std::ios::binary);
+  if (!file) error = path + ": cannot open for writing";
+}
+
+void ScorerSink::MotStream::Add(std::int64_t frame_index,
+                                const std::vector<scoring::HeadObservation>& heads) {
+  if (!error.empty()) return;
+  std::vector<scoring::MotRecord> frame;
+  for (const scoring::HeadObservation& h : heads) {
+    frame.push_back(scoring::MotRecord{static_cast<int>(frame_index + 1), h.id, h.box_px,
+                                       h.confidence, h.p_WoH_W_mm});
+  }
+  try {
+    scoring::WriteMot(file, frame, records);
+  } catch (const std::invalid_argument& e) {
+    error = e.what();
+    bad_record = true;
+  }
+  records += frame.size();
+}
+
+void ScorerSink::MotStream::Close() {
+  if (error.empty()) {
+    file.flush();
+    if (!file) error = path + ": write failed";
+  }
+  file.close();
+  if (error.empty()) return;
+  if (bad_record) throw std::invalid_argument(error);
+  throw std::runtime_error(error);
+}
+
 void WriteJsonFile(const std::string& path, const nlohmann::json& value) {
   io::WriteFileAtomically(path, value.dump(2) + "\n");  // never half a file (io/atomic_file.h)
 }
@@ -139,7 +173,14 @@ ScorerSink::ScorerSink(const scenes::Scenario& scenario, const TrackerParams& pa
       options_(options),
       engagement_(params) {
   fs::create_directories(options_.out_dir);
+  gt_mot_.Open((fs::path(options_.out_dir) / "gt.txt").string());
+  tracker_mot_.Open((fs::path(options_.out_dir) / "tracks.txt").string());
   const std::int64_t n = options_.frames_total;
+  if (n > 0) {  // no doubling slack, no copy on growth
+    records_.reserve(static_cast<std::size_t>(n));
+    gt_seq_.frames.reserve(static_cast<std::size_t>(n));
+    tracker_seq_.frames.reserve(static_cast<std::size_t>(n));
+  }
   for (int k = 0; k < options_.key_frames && n > 0; ++k) {
     key_frame_indices_.push_back((n - 1) * (k + 1) / (options_.key_frames + 1));
   }
@@ -182,6 +223,8 @@ void ScorerSink::OnFrame(const FrameEvent& event) {
     tracker_heads.push_back({h.id, ToBox(h.face_rect_px), X_WP_ * h.p_PoH_P_mm, 1.0});
   }
   rec.interested_person = NearestPerson(output, gt_heads, X_WP_);
+  gt_mot_.Add(i, gt_heads);
+  tracker_mot_.Add(i, tracker_heads);
   gt_seq_.frames.push_back(std::move(gt_heads));
   tracker_seq_.frames.push_back(std::move(tracker_heads));
   records_.push_back(std::move(rec));
@@ -281,32 +324,56 @@ void ScorerSink::OnEnd(const Result&) {
 // Scoring (scoring/ knows neither the simulator nor the tracker). Interest and attention name
 // a person through the 3D matches (head centres within 300 mm): they judge whom the tracker
 // attends, not how well its box fits the head's silhouette.
-ScorerSink::Scores ScorerSink::Score(std::size_t begin, std::size_t end) const {
+ScorerSink::Scores ScorerSink::Score(std::size_t begin, std::size_t end) {
+  return Score(begin, end, false);
+}
+
+ScorerSink::Scores ScorerSink::ScoreWholeRunLast() { return Score(0, records_.size(), true); }
+
+ScorerSink::Scores ScorerSink::Score(std::size_t begin, std::size_t end, bool consume) {
   Scores s;
-  const scoring::HeadSequence gt{Slice(gt_seq_.frames, begin, end)};
-  const scoring::HeadSequence tracker{Slice(tracker_seq_.frames, begin, end)};
+  // The whole run is scored on the sequences kept, a window on copies of its frames.
+  const bool whole = begin == 0 && end == gt_seq_.frames.size();
+  scoring::HeadSequence gt_window, tracker_window;
+  if (!whole) {
+    gt_window.frames = Slice(gt_seq_.frames, begin, end);
+    tracker_window.frames = Slice(tracker_seq_.frames, begin, end);
+  }
+  scoring::HeadSequence& gt = whole ? gt_seq_ : gt_window;
+  scoring::HeadSequence& tracker = whole ? tracker_seq_ : tracker_window;
   std::vector<scoring::FrameMatches> matches;
   s.run.tracking = scoring::EvaluateBoxTracking(gt, tracker, {});
   s.run.tracking_3d = scoring::EvaluateCentreTracking(gt, tracker, {}, &matches);
   std::vector<scoring::AttentionFrame> attention;
+  attention.reserve(end - begin);
+  s.samples.reserve(end - begin);
   for (std::size_t i = begin; i < end; ++i) {
-    const FrameRecord& r = records_[i];
+    FrameRecord& r = records_[i];
     const scoring::FrameMatches& m = matches[i - begin];
     scoring::AttentionFrame a;
     a.time_s = r.t_s;
-    a.intent_gt_ids = r.intent_gt_ids;
+    a.intent_gt_ids = r.intent_gt_ids;  // the sample's copy below; moved when consumed
     a.attending = r.interested_id.has_value();
     if (a.attending) {
       a.attended_gt_id = scoring::GtIdOfTracker(m, *r.interested_id);
       a.attended_tracker_id = r.interested_id;
     }
     if (r.tracked_id) a.followed_gt_id = scoring::GtIdOfTracker(m, *r.tracked_id);
-    a.face_centres_px = r.faces;
     for (const scoring::HeadObservation& h : gt.frames[i - begin]) a.visible_gt_ids.push_back(h.id);
+    if (consume) {
+      // The last use of the frame's heads and of these fields (ScoreWholeRunLast): each frame
+      // gives back its memory as the attention frames fill, so the two are never both whole.
+      std::vector<scoring::HeadObservation>().swap(gt.frames[i - begin]);
+      std::vector<scoring::HeadObservation>().swap(tracker.frames[i - begin]);
+      a.face_centres_px = std::move(r.faces);
+      a.bearings = std::move(r.bearings);
+    } else {
+      a.face_centres_px = r.faces;
+      a.bearings = r.bearings;
+    }
     for (const scoring::Match& x : m) a.tracked_gt_ids.push_back(x.gt_id);
     a.pan_rad = r.pantilt.pan_rad;
     a.tilt_rad = r.pantilt.tilt_rad;
-    a.bearings = r.bearings;
     for (int head : r.engaged_head_ids) {
       const std::optional<int> gt_id = scoring::GtIdOfTracker(m, head);
       if (gt_id) {
@@ -319,7 +386,7 @@ ScorerSink::Scores ScorerSink::Score(std::size_t begin, std::size_t end) const {
 
     scoring::ReportSample sample;
     sample.time_s = r.t_s;
-    sample.intent_gt_ids = r.intent_gt_ids;
+    sample.intent_gt_ids = consume ? std::move(r.intent_gt_ids) : r.intent_gt_ids;
     sample.interested_gt_id = a.attended_gt_id;
     sample.interest_unmatched = a.attending && !a.attended_gt_id;
     if (r.tracked_id) {
@@ -333,12 +400,16 @@ ScorerSink::Scores ScorerSink::Score(std::size_t begin, std::size_t end) const {
       sample.commanded_pan_deg = r.commanded->pan_rad * 180.0 / kPi;
       sample.commanded_tilt_deg = r.commanded->tilt_rad * 180.0 / kPi;
     }
-    for (const scoring::Bearing& b : r.bearings) {
+    for (const scoring::Bearing& b : a.bearings) {
       if (b.gt_id != a.followed_gt_id) continue;
       sample.bearing_pan_deg = b.pan_rad * 180.0 / kPi;
       sample.bearing_tilt_deg = b.tilt_rad * 180.0 / kPi;
     }
-    s.samples.push_back(sample);
+    s.samples.push_back(std::move(sample));
+  }
+  if (consume) {
+    std::vector<std::vector<scoring::HeadObservation>>().swap(gt_seq_.frames);
+    std::vector<std::vector<scoring::HeadObservation>>().swap(tracker_seq_.frames);
   }
   scoring::CentringParams centring;
   centring.image_width_px = scenario_.rig.camera.width_px;
@@ -352,11 +423,11 @@ ScorerSink::Scores ScorerSink::Score(std::size_t begin, std::size_t end) const {
   return s;
 }
 
-std::vector<scoring::Measured> ScorerSink::Measure(const nlohmann::json& metrics) const {
-  std::vector<scoring::Measured> measured;
+std::vector<std::optional<double>> ScorerSink::MeasureWindows() {
+  std::vector<std::optional<double>> values;
   for (const scoring::ExpectationSpec& e : ExpectationsOf(scenario_)) {
     if (!e.during_s) {
-      measured.push_back(scoring::Summarise({LookUpScoped(metrics, e)}));
+      values.push_back(std::nullopt);
       continue;
     }
     // A window: the frames with from <= t < to, scored on their own.
@@ -370,7 +441,18 @@ std::vector<scoring::Measured> ScorerSink::Measure(const nlohmann::json& metrics
       window["frames"] = end - begin;
       value = LookUpScoped(window, e);
     }
-    measured.push_back(scoring::Summarise({value}));
+    values.push_back(value);
+  }
+  return values;
+}
+
+std::vector<scoring::Measured> ScorerSink::Measure(
+    const nlohmann::json& metrics, const std::vector<std::optional<double>>& windows) const {
+  std::vector<scoring::Measured> measured;
+  const std::vector<scoring::ExpectationSpec> specs = ExpectationsOf(scenario_);
+  for (std::size_t k = 0; k < specs.size(); ++k) {
+    measured.push_back(
+        scoring::Summarise({specs[k].during_s ? windows[k] : LookUpScoped(metrics, specs[k])}));
   }
   return measured;
 }
@@ -423,7 +505,7 @@ void ScorerSink::WriteTimeline(const Scores& scores) const {
   if (!f) throw std::runtime_error(path.string() + ": cannot write");
 }
 
-void ScorerSink::WriteReport(const Scores& scores, const nlohmann::json& metrics,
+void ScorerSink::WriteReport(Scores* scores, const nlohmann::json& metrics,
                              const std::vector<scoring::Expectation>& checked, bool pass) {
   const scenes::Scenario& s = scenario_;
   scoring::ReportInput report;
@@ -442,7 +524,7 @@ void ScorerSink::WriteReport(const Scores& scores, const nlohmann::json& metrics
   (void)pass;
   report.headline = HeadlineOf(metrics);
   report.expectations = checked;
-  const scoring::RunScores& run = scores.run;
+  const scoring::RunScores& run = scores->run;
   report.tables = {
       scoring::TrackingSummaryTable("Tracking (head boxes, IoU 0.5)", run.tracking),
       scoring::TrackingPerPersonTable("Tracking per person", run.tracking),
@@ -454,32 +536,35 @@ void ScorerSink::WriteReport(const Scores& scores, const nlohmann::json& metrics
   for (const scenes::PersonSpec& p : s.people) {
     report.persons.push_back({p.id, "person " + std::to_string(p.id)});
   }
-  report.samples = scores.samples;
+  report.samples = std::move(scores->samples);  // given back below: no copy of the timeline
   for (std::size_t k = 0; k < key_frames_.size(); ++k)
     key_frames_[k].png = EncodePng(key_frame_views_[k]);
   key_frame_views_.clear();
   report.key_frames = std::move(key_frames_);
   report.plan_view_png = options_.plan_view_png;
   scoring::WriteHtmlReport(report, fs::path(options_.out_dir) / "report.html");
+  scores->samples = std::move(report.samples);
 }
 
 RunResult ScorerSink::Finish(const Timing& timing) {
   if (video_.isOpened()) video_.release();
   const fs::path out(options_.out_dir);
-  const Scores scores = Score(0, records_.size());
+  // The windows first: the whole run's scoring is the last use of most of what was kept.
+  const std::vector<std::optional<double>> windows = MeasureWindows();
+  Scores scores = ScoreWholeRunLast();
   nlohmann::json metrics = MetricsJson(scores, timing);
   RunResult result;
   result.frames = frames();
   const std::vector<scoring::Expectation> checked = scoring::CheckExpectations(
-      ExpectationsOf(scenario_), Measure(metrics), &metrics, &result.expectations_failed);
+      ExpectationsOf(scenario_), Measure(metrics, windows), &metrics, &result.expectations_failed);
   result.expectations_hold = result.expectations_failed == 0;
   WriteJsonFile((out / "metrics.json").string(), metrics);
-  scoring::WriteMotFile(out / "gt.txt", scoring::ToMotRecords(gt_seq_));
-  scoring::WriteMotFile(out / "tracks.txt", scoring::ToMotRecords(tracker_seq_));
+  gt_mot_.Close();
+  tracker_mot_.Close();
   WriteTimeline(scores);
-  WriteReport(scores, metrics, checked, result.expectations_hold);
+  WriteReport(&scores, metrics, checked, result.expectations_hold);
   result.metrics = std::move(metrics);
-  result.samples = scores.samples;
+  result.samples = std::move(scores.samples);
   return result;
 }
 

@@ -122,10 +122,15 @@ std::vector<MotRecord> ReadMotFile(const std::filesystem::path& path) {
 }
 
 void WriteMot(std::ostream& out, const std::vector<MotRecord>& records) {
+  WriteMot(out, records, 0);
+}
+
+void WriteMot(std::ostream& out, const std::vector<MotRecord>& records, size_t first_index) {
   for (size_t i = 0; i < records.size(); ++i) {
     const MotRecord& r = records[i];
     if (const std::string problem = RecordProblem(r); !problem.empty()) {
-      throw std::invalid_argument("WriteMot: record " + std::to_string(i) + ": " + problem);
+      throw std::invalid_argument("WriteMot: record " + std::to_string(first_index + i) + ": " +
+                                  problem);
     }
     out << r.frame << ',' << r.id << ',' << FormatDouble(r.box_px.left_px) << ','
         << FormatDouble(r.box_px.top_px) << ',' << FormatDouble(r.box_px.width_px) << ','

@@ -234,7 +234,7 @@ TimeAxis MakeTimeAxis(const std::vector<ReportSample>& samples, const std::vecto
   return a;
 }
 
-void DrawTimeTicks(std::ostringstream& o, const TimeAxis& a, double top, double bottom) {
+void DrawTimeTicks(std::ostream& o, const TimeAxis& a, double top, double bottom) {
   for (int k = 0;; ++k) {
     const double t = a.ticks.lo + k * a.ticks.step;
     if (t > a.t1 + 1e-9 * a.ticks.step) break;
@@ -251,7 +251,7 @@ void DrawTimeTicks(std::ostringstream& o, const TimeAxis& a, double top, double 
     << "\" text-anchor=\"middle\">time (s)</text>\n";
 }
 
-void LegendItem(std::ostringstream& o, double x, double y, const char* colour, const char* text) {
+void LegendItem(std::ostream& o, double x, double y, const char* colour, const char* text) {
   o << "<rect x=\"" << Num(x) << "\" y=\"" << Num(y - 10) << "\" width=\"14\" height=\"10\" fill=\""
     << colour << "\"/><text x=\"" << Num(x + 19) << "\" y=\"" << Num(y) << "\">" << text
     << "</text>\n";
@@ -259,7 +259,7 @@ void LegendItem(std::ostringstream& o, double x, double y, const char* colour, c
 
 // One bar per maximal run of samples for which `on(i)` holds.
 template <typename Pred>
-void DrawRuns(std::ostringstream& o, const std::vector<ReportSample>& samples,
+void DrawRuns(std::ostream& o, const std::vector<ReportSample>& samples,
               const std::vector<double>& ends, const TimeAxis& axis, double y, double h,
               const char* colour, const char* what, Pred on) {
   size_t i = 0;
@@ -280,14 +280,13 @@ void DrawRuns(std::ostringstream& o, const std::vector<ReportSample>& samples,
   }
 }
 
-std::string TimelineSvg(const ReportInput& in) {
+void TimelineSvg(std::ostream& o, const ReportInput& in) {
   const std::vector<Lane> lanes = Lanes(in);
   const std::vector<double> ends = SampleEnds(in.samples);
   const TimeAxis axis = MakeTimeAxis(in.samples, ends);
   const double top = 34.0;
   const double bottom = top + kLaneHeight * lanes.size();
   const double height = bottom + 44.0;
-  std::ostringstream o;
   o << "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"timeline\" viewBox=\"0 0 "
     << Num(kSvgWidth) << " " << Num(height)
     << "\" role=\"img\" aria-label=\"intent and attention timeline\">\n";
@@ -325,12 +324,11 @@ std::string TimelineSvg(const ReportInput& in) {
     }
   }
   o << "</svg>\n";
-  return o.str();
 }
 
 // ---- pan/tilt ----
 
-std::string PanTiltSvg(const ReportInput& in) {
+void PanTiltSvg(std::ostream& o, const ReportInput& in) {
   const auto& s = in.samples;
   double lo = 0.0;
   double hi = 0.0;
@@ -351,7 +349,6 @@ std::string PanTiltSvg(const ReportInput& in) {
   const double top = 34.0;
   const double bottom = 294.0;
   auto Y = [&](double deg) { return bottom - (deg - yt.lo) / (yt.hi - yt.lo) * (bottom - top); };
-  std::ostringstream o;
   o << "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"pan-tilt\" viewBox=\"0 0 "
     << Num(kSvgWidth) << " " << Num(bottom + 44)
     << "\" role=\"img\" aria-label=\"pan and tilt angles\">\n";
@@ -417,12 +414,11 @@ std::string PanTiltSvg(const ReportInput& in) {
   draw(
       kTiltColour, [](const ReportSample& r) { return r.bearing_tilt_deg; }, "5 3");
   o << "</svg>\n";
-  return o.str();
 }
 
 // ---- tables ----
 
-void WriteTable(std::ostringstream& o, const ReportTable& t) {
+void WriteTable(std::ostream& o, const ReportTable& t) {
   if (t.title.empty() && !t.note.empty())
     o << "<p class=\"note\">" << EscapeHtml(t.note) << "</p>\n";
   o << "<div class=\"table-wrap\"><table class=\"metrics\">\n";
@@ -459,7 +455,7 @@ void WriteTable(std::ostringstream& o, const ReportTable& t) {
 
 // The headline: figures grouped (3D head centres, interest, ... , 2D head boxes), each with a
 // line on what it measures.
-void WriteHeadline(std::ostringstream& o, const std::vector<HeadlineFigure>& figures) {
+void WriteHeadline(std::ostream& o, const std::vector<HeadlineFigure>& figures) {
   if (figures.empty()) return;
   o << "<section id=\"headline\">\n<h2>Headline</h2>\n<div class=\"headline\">\n";
   std::string group;
@@ -489,18 +485,18 @@ std::string RowClass(const Expectation& e) {
   return e.pass ? "pass" : "fail";
 }
 
-void WriteRunPlots(std::ostringstream& o, const std::vector<ReportPerson>& persons,
+void WriteRunPlots(std::ostream& o, const std::vector<ReportPerson>& persons,
                    const std::vector<ReportRunPlot>& run_plots, const std::string& title,
                    const std::string& note);
 
 // The timeline and pan/tilt plot of this run, then of each other run (run_plots).
-void WritePlots(std::ostringstream& o, const ReportInput& in) {
+void WritePlots(std::ostream& o, const ReportInput& in) {
   if (!in.samples.empty() || in.run_plots.empty()) {
     o << "<section id=\"timeline\">\n<h2>Intent and attention</h2>\n";
     if (in.samples.empty()) {
       o << "<p class=\"empty\">No time series was recorded.</p>\n";
     } else {
-      o << TimelineSvg(in);
+      TimelineSvg(o, in);
     }
     o << "</section>\n";
     o << "<section id=\"pan-tilt\">\n<h2>Pan and tilt</h2>\n";
@@ -510,20 +506,20 @@ void WritePlots(std::ostringstream& o, const ReportInput& in) {
     if (!any_angle) {
       o << "<p class=\"empty\">No pan/tilt angles were recorded.</p>\n";
     } else {
-      o << PanTiltSvg(in);
+      PanTiltSvg(o, in);
     }
     o << "</section>\n";
   }
   WriteRunPlots(o, in.persons, in.run_plots, "Intent and attention, pan and tilt, per run", "");
 }
 
-void WriteHead(std::ostringstream& o, const std::string& title) {
+void WriteHead(std::ostream& o, const std::string& title) {
   o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
        "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>"
     << EscapeHtml(title) << "</title>\n<style>" << kCss << "</style>\n</head>\n<body>\n<main>\n";
 }
 
-void WriteSummaryList(std::ostringstream& o,
+void WriteSummaryList(std::ostream& o,
                       const std::vector<std::pair<std::string, std::string>>& summary) {
   if (summary.empty()) return;
   o << "<dl class=\"summary\">\n";
@@ -541,7 +537,7 @@ void WriteFile(const std::string& html, const std::filesystem::path& path) {
   if (!out) throw std::runtime_error(path.string() + ": write failed");
 }
 
-void WriteRunPlots(std::ostringstream& o, const std::vector<ReportPerson>& persons,
+void WriteRunPlots(std::ostream& o, const std::vector<ReportPerson>& persons,
                    const std::vector<ReportRunPlot>& run_plots, const std::string& title,
                    const std::string& note) {
   if (run_plots.empty()) return;
@@ -560,12 +556,15 @@ void WriteRunPlots(std::ostringstream& o, const std::vector<ReportPerson>& perso
       o << "<p class=\"empty\">No time series was recorded.</p>\n";
       continue;
     }
-    o << "<div class=\"run-plots\">" << TimelineSvg(one) << PanTiltSvg(one) << "</div>\n";
+    o << "<div class=\"run-plots\">";
+    TimelineSvg(o, one);
+    PanTiltSvg(o, one);
+    o << "</div>\n";
   }
   o << "</section>\n";
 }
 
-void WriteExpectations(std::ostringstream& o, const std::vector<Expectation>& ex) {
+void WriteExpectations(std::ostream& o, const std::vector<Expectation>& ex) {
   if (ex.empty()) {
     o << "<p class=\"empty\">No expectations were given.</p>\n";
     return;
@@ -724,9 +723,9 @@ Verdict VerdictOf(const std::vector<Expectation>& expectations) {
   return v;
 }
 
-std::string BuildHtmlReport(const ReportInput& in) {
-  ValidateInput(in);
-  std::ostringstream o;
+// The page of BuildHtmlReport, written to `o` as it is composed (a long run's report is never
+// held whole in memory); the input validated.
+void WriteHtmlReportTo(std::ostream& o, const ReportInput& in) {
   WriteHead(o, in.title);
 
   // Header: title, verdict, summary.
@@ -765,7 +764,7 @@ std::string BuildHtmlReport(const ReportInput& in) {
   // A report over several runs links each run's own report, which has its key frames.
   if (in.key_frames.empty() && !in.run_plots.empty()) {
     o << "</main>\n</body>\n</html>\n";
-    return o.str();
+    return;
   }
   o << "<section id=\"key-frames\">\n<h2>Key frames</h2>\n";
   if (in.key_frames.empty()) o << "<p class=\"empty\">No key frames were given.</p>\n";
@@ -779,11 +778,22 @@ std::string BuildHtmlReport(const ReportInput& in) {
       << "</figcaption></figure>\n";
   }
   o << "</div>\n</section>\n</main>\n</body>\n</html>\n";
+}
+
+std::string BuildHtmlReport(const ReportInput& in) {
+  ValidateInput(in);
+  std::ostringstream o;
+  WriteHtmlReportTo(o, in);
   return o.str();
 }
 
 void WriteHtmlReport(const ReportInput& input, const std::filesystem::path& path) {
-  WriteFile(BuildHtmlReport(input), path);
+  ValidateInput(input);  // before the file is opened: a bad input leaves no page behind
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw std::runtime_error(path.string() + ": cannot open for writing");
+  WriteHtmlReportTo(out, input);
+  out.flush();
+  if (!out) throw std::runtime_error(path.string() + ": write failed");
 }
 
 std::string BuildSummaryPage(const SummaryPageInput& in) {

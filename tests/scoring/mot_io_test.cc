@@ -124,5 +124,29 @@ TEST(MotIoTest, FilesAndSequences) {
   }
 }
 
+// A file written a frame at a time (the scorer's gt.txt and tracks.txt) is the file written
+// whole, and a bad record is named by its index in the whole file.
+TEST(MotIoTest, WrittenInPiecesAsWhole) {
+  HeadSequence seq;
+  seq.frames = {{{3, {1, 2, 3, 4}, {5, 6, 7}, 1.0}, {9, {0.5, 0, 1e-3, 2}, {}, 1.0}},
+                {},
+                {{3, {1.25, 2, 3, 4}, {-5, 6, 7e9}, 1.0}}};
+  const std::vector<MotRecord> all = ToMotRecords(seq);
+  std::ostringstream whole, pieces;
+  WriteMot(whole, all);
+  WriteMot(pieces, {all[0], all[1]}, 0);
+  WriteMot(pieces, {}, 2);
+  WriteMot(pieces, {all[2]}, 2);
+  EXPECT_EQ(pieces.str(), whole.str());
+  std::vector<MotRecord> bad = {all[2]};
+  bad[0].box_px.width_px = -1.0;
+  try {
+    WriteMot(pieces, bad, 7);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("WriteMot: record 7: "));
+  }
+}
+
 }  // namespace mot_io_test
 }  // namespace heed::scoring

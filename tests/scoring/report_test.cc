@@ -252,12 +252,26 @@ TEST(ReportTest, RejectsBadInput) {
 TEST(ReportTest, WritesAFile) {
   const std::filesystem::path path =
       std::filesystem::path(::testing::TempDir()) / "heed_scoring_report_test.html";
-  WriteHtmlReport(Input(), path);
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  EXPECT_EQ(ss.str(), BuildHtmlReport(Input()));
+  // Written as it is composed, the file is the page BuildHtmlReport returns: with this run's
+  // plots, other runs' plots, the plan view and key frames, and over runs without key frames.
+  ReportInput runs = Input();
+  runs.plan_view_png = kPng;
+  runs.run_plots = {{"seed 1", "seed_1/report.html", runs.samples}, {"seed 2", "", {}}};
+  ReportInput over_seeds;
+  over_seeds.run_plots = runs.run_plots;
+  for (const ReportInput& in : {Input(), runs, over_seeds}) {
+    WriteHtmlReport(in, path);
+    std::ifstream f(path, std::ios::binary);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    EXPECT_EQ(ss.str(), BuildHtmlReport(in));
+  }
   std::filesystem::remove(path);
+  // A bad input is refused before the file is opened.
+  ReportInput bad = Input();
+  bad.samples[3].time_s = bad.samples[2].time_s;
+  EXPECT_THROW(WriteHtmlReport(bad, path), std::invalid_argument);
+  EXPECT_FALSE(std::filesystem::exists(path));
   try {
     WriteHtmlReport(Input(), "/nonexistent-dir/report.html");
     FAIL();

@@ -7,7 +7,9 @@
 // timeline.jsonl and report.html (docs/metrics.md defines every key of metrics.json).
 // A scenario played over several seeds is summarised by WriteOverSeeds.
 
+#include <cstddef>
 #include <cstdint>
+#include <fstream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -99,17 +101,42 @@ class ScorerSink final : public Sink {
   };
   struct Scores;  // the metrics of the run and the per-frame samples of the report
 
+  /// A MOTChallenge file (gt.txt, tracks.txt) written frame by frame as the run goes, so its
+  /// records are never held; a failure is kept and thrown by Close, when the file used to be
+  /// written whole, so the outputs before it come out as before.
+  struct MotStream {
+    std::string path;
+    std::ofstream file;
+    std::size_t records = 0;
+    std::string error;        ///< the first failure; nothing more is written after it
+    bool bad_record = false;  ///< error is a record WriteMot rejects (std::invalid_argument)
+    void Open(const std::string& file_path);
+    void Add(std::int64_t frame_index, const std::vector<scoring::HeadObservation>& heads);
+    /// Throws std::runtime_error or std::invalid_argument (as WriteMotFile) on a failure.
+    void Close();
+  };
+
   void AddKeyFrameAndVideo(std::int64_t index, const FrameEvent& event);
   /// What happened at frame i against frame i - 1 ("intent onset: person 1; attention gained:
   /// head 3"), "" when nothing did.
   std::string EventsAt(std::size_t i) const;
-  /// Scores frames [begin, end): the whole run, or an expectation's time window.
-  Scores Score(std::size_t begin, std::size_t end) const;
-  /// Each expectation's value: in its scope, over its window.
-  std::vector<scoring::Measured> Measure(const nlohmann::json& metrics) const;
+  /// Scores frames [begin, end): an expectation's time window (or the whole run), keeping
+  /// what the frames kept.
+  Scores Score(std::size_t begin, std::size_t end);
+  /// Scores the whole run as the last use of the heads and of the records' faces, bearings and
+  /// intent ids: they are given up frame by frame as the scoring's own per-frame data fills.
+  Scores ScoreWholeRunLast();
+  Scores Score(std::size_t begin, std::size_t end, bool consume);
+  /// The value of each expectation with a window (during_s) scored on its frames; empty for
+  /// the others.
+  std::vector<std::optional<double>> MeasureWindows();
+  /// Each expectation's value: in its scope, over its window (`windows`: MeasureWindows).
+  std::vector<scoring::Measured> Measure(const nlohmann::json& metrics,
+                                         const std::vector<std::optional<double>>& windows) const;
   nlohmann::json MetricsJson(const Scores& scores, const Timing& timing) const;
   void WriteTimeline(const Scores& scores) const;
-  void WriteReport(const Scores& scores, const nlohmann::json& metrics,
+  /// Lends scores->samples to the report (they are back when it returns).
+  void WriteReport(Scores* scores, const nlohmann::json& metrics,
                    const std::vector<scoring::Expectation>& checked, bool pass);
 
   const scenes::Scenario& scenario_;
@@ -119,6 +146,7 @@ class ScorerSink final : public Sink {
   ScorerOptions options_;
   std::vector<std::int64_t> key_frame_indices_;
   cv::VideoWriter video_;
+  MotStream gt_mot_, tracker_mot_;
   scoring::HeadSequence gt_seq_, tracker_seq_;
   std::vector<FrameRecord> records_;
   std::vector<scoring::KeyFrame> key_frames_;  // .png filled in WriteReport

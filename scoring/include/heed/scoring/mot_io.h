@@ -2,6 +2,7 @@
 // MOTChallenge text: one line per head and frame, `frame,id,left,top,width,height,conf,x,y,z`,
 // frames numbered from 1. Here x, y, z carry the head centre in mm (-1 -1 -1 when unknown).
 
+#include <cstddef>
 #include <filesystem>
 #include <iosfwd>
 #include <string>
@@ -31,6 +32,9 @@ std::vector<MotRecord> ReadMotFile(const std::filesystem::path& path);
 /// Writes one line per record, numbers in their shortest exact decimal form (reads back
 /// bit-identical). Throws std::invalid_argument for records ParseMot would reject.
 void WriteMot(std::ostream& out, const std::vector<MotRecord>& records);
+/// The same for records that follow first_index others of one file (written as frames come):
+/// a record's error names its index in the whole file.
+void WriteMot(std::ostream& out, const std::vector<MotRecord>& records, std::size_t first_index);
 
 /// Throws std::runtime_error naming the file if it cannot be written.
 void WriteMotFile(const std::filesystem::path& path, const std::vector<MotRecord>& records);
