@@ -2,9 +2,11 @@
 // The scorer sink: scores a run against its ground truth, the same code for `heed run` and
 // `heed replay` of a recorded simulator session, so both give the same metrics.
 //
-// It keeps a few small numbers per frame (memory stays small on long runs), writes the video as
-// it goes, and at the end scores the run (scoring/) and writes metrics.json, gt.txt, tracks.txt,
-// timeline.jsonl and report.html (docs/metrics.md defines every key of metrics.json).
+// It writes gt.txt, tracks.txt and the video as it goes and keeps each frame's heads and a few
+// ids and numbers; at the end it scores the run (scoring/, whose metrics take whole sequences)
+// and writes metrics.json, timeline.jsonl and report.html (composed into the file, never held
+// whole; docs/metrics.md defines every key of metrics.json). So memory is not flat in run
+// length: about 1.1 KB a frame at the end-of-run peak (README.md, "Measured").
 // A scenario played over several seeds is summarised by WriteOverSeeds.
 
 #include <cstddef>
