@@ -6,7 +6,7 @@
 // ids and numbers; at the end it scores the run (scoring/, whose metrics take whole sequences)
 // and writes metrics.json, timeline.jsonl and report.html (composed into the file, never held
 // whole; docs/metrics.md defines every key of metrics.json). So memory is not flat in run
-// length: about 1.1 KB a frame at the end-of-run peak (README.md, "Measured").
+// length: 1 to 1.4 KB a frame at the end-of-run peak (README.md, "Measured").
 // A scenario played over several seeds is summarised by WriteOverSeeds.
 
 #include <cstddef>
