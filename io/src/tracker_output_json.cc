@@ -36,11 +36,12 @@ std::optional<int> OptionalId(const nlohmann::json& j, const char* key, const st
 }
 
 TrackReason Reason(const std::string& s, const std::string& where) {
-  for (TrackReason r : {TrackReason::kNone, TrackReason::kInterested, TrackReason::kFallback}) {
+  for (TrackReason r : {TrackReason::kNone, TrackReason::kInterested, TrackReason::kFallback,
+                        TrackReason::kGroup}) {
     if (s == ToString(r)) return r;
   }
-  throw std::invalid_argument(where +
-                              ".tracked_reason: expected none, interested or fallback, got " + s);
+  throw std::invalid_argument(
+      where + ".tracked_reason: expected none, interested, fallback or group, got " + s);
 }
 
 }  // namespace

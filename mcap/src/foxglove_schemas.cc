@@ -178,7 +178,7 @@ json Interest(const std::string& name) {
                  {"someone_interested", Type("boolean")},
                  {"interested_id", IdOrNull("the head holding the interest status")},
                  {"tracked_id", IdOrNull("the head the pan/tilt follows")},
-                 {"tracked_reason", Type("string", "none, interested or fallback")}});
+                 {"tracked_reason", Type("string", "none, interested, fallback or group")}});
 }
 json PanTiltCommand(const std::string& name) {
   return Object(name, "The absolute pan/tilt target the tracker asked for",

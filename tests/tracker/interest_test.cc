@@ -336,5 +336,48 @@ TEST(ProfileFaces, UnderAPersonsHeadIsTheirBody) {
   EXPECT_FALSE(UnderAPersonsHead(chest, {faceless, chest}, p));
 }
 
+// group_view: two or three people who count (a face within gamma_face_s) and fit in the view
+// with the margin are framed at the middle of their bearings; too wide a group, one person, or
+// a head state that never showed a face (not a person) gives no group.
+TEST(Interest, GroupAimPointFramesAGroupThatFits) {
+  const TrackerParams heed;
+  ASSERT_TRUE(heed.group_view);
+  ASSERT_FALSE(kSeed.group_view);
+  const CameraModel camera;  // 320 px at f = 577: 31 degrees across
+  std::vector<HeadState> heads;
+  auto person = [&heads](int id, double x, double z) {
+    heads.emplace_back();
+    heads.back().id = id;
+    heads.back().T_mm = Eigen::Vector3d(x, -100, z);
+    heads.back().since_face_s = 0.5;
+  };
+  // Three people 1.1 m across at 3 m (group_face_turn): 20.8 degrees, within 0.8 of 31.
+  person(1, 550, 3000);
+  person(2, -550, 3000);
+  person(3, 450, 3450);
+  auto aim = GroupAimPoint(heads, camera, heed);
+  ASSERT_TRUE(aim);
+  EXPECT_NEAR(std::atan2(aim->x(), aim->z()), 0.0, 1e-9);  // the middle of +-10.4 degrees
+  EXPECT_NEAR(aim->z(), (3000 + 3000 + 3450) / 3.0, 1e-9);
+  EXPECT_NEAR(aim->y() / aim->z(),
+              std::tan(0.5 * (std::atan2(-100.0, 3000.0) + std::atan2(-100.0, 3450.0))), 1e-9);
+  // A head state that never showed a face does not widen the group.
+  person(4, -2500, 3000);
+  heads.back().since_face_s = kNever;
+  EXPECT_TRUE(GroupAimPoint(heads, camera, heed));
+  // Someone 1.6 m to the side: 38 degrees across, no group.
+  heads.back().since_face_s = 0.1;
+  EXPECT_FALSE(GroupAimPoint(heads, camera, heed));
+  // The margin: 20.8 degrees fit within 1 - 2 x 0.1 of the view, not within 1 - 2 x 0.2.
+  heads.resize(2);
+  EXPECT_TRUE(GroupAimPoint(heads, camera, heed));
+  TrackerParams wide = heed;
+  wide.group_view_margin_fraction = 0.2;
+  EXPECT_FALSE(GroupAimPoint(heads, camera, wide));
+  // One person is not a group.
+  heads.resize(1);
+  EXPECT_FALSE(GroupAimPoint(heads, camera, heed));
+}
+
 }  // namespace interest_test
 }  // namespace heed

@@ -112,6 +112,7 @@ TEST(Params, TrackReasonNames) {
   EXPECT_STREQ(ToString(TrackReason::kNone), "none");
   EXPECT_STREQ(ToString(TrackReason::kInterested), "interested");
   EXPECT_STREQ(ToString(TrackReason::kFallback), "fallback");
+  EXPECT_STREQ(ToString(TrackReason::kGroup), "group");
 }
 
 TEST(Params, TrackerRejectsBadParamsAndMissingCascade) {

@@ -127,6 +127,30 @@ Selection SelectHeads(const std::vector<const HeadState*>& ordered,
   return s;
 }
 
+std::optional<Eigen::Vector3d> GroupAimPoint(const std::vector<HeadState>& heads,
+                                             const CameraModel& camera, const TrackerParams& p) {
+  int n = 0;
+  double x_lo = 0, x_hi = 0, y_lo = 0, y_hi = 0, z_sum = 0;
+  for (const HeadState& h : heads) {
+    if (!(h.since_face_s < p.gamma_face_s) || !(h.T_mm.z() > 0)) continue;
+    const double ax = std::atan2(h.T_mm.x(), h.T_mm.z());
+    const double ay = std::atan2(h.T_mm.y(), h.T_mm.z());
+    x_lo = n ? std::min(x_lo, ax) : ax;
+    x_hi = n ? std::max(x_hi, ax) : ax;
+    y_lo = n ? std::min(y_lo, ay) : ay;
+    y_hi = n ? std::max(y_hi, ay) : ay;
+    z_sum += h.T_mm.z();
+    ++n;
+  }
+  if (n < 2) return std::nullopt;
+  const double fov_x = 2 * std::atan(0.5 * camera.width_px / camera.fx_px);
+  const double fov_y = 2 * std::atan(0.5 * camera.height_px / camera.fy_px);
+  const double keep = 1 - 2 * p.group_view_margin_fraction;
+  if (x_hi - x_lo > keep * fov_x || y_hi - y_lo > keep * fov_y) return std::nullopt;
+  const double z = z_sum / n;
+  return Eigen::Vector3d(z * std::tan(0.5 * (x_lo + x_hi)), z * std::tan(0.5 * (y_lo + y_hi)), z);
+}
+
 Eigen::Vector3d AimPoint(const HeadState& head, const TrackerParams& p) {
   if (!p.centre_lead) return head.T_mm;
   Eigen::Vector3d v = head.VHat();

@@ -116,6 +116,8 @@ const char* ToString(TrackReason reason) {
       return "interested";
     case TrackReason::kFallback:
       return "fallback";
+    case TrackReason::kGroup:
+      return "group";
   }
   return "unknown";
 }

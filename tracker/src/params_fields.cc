@@ -106,6 +106,8 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(centre_lead, C::kNone),
       F(centre_lead_s, C::kRange, 0, 2),
       F(follow_hold, C::kNone),
+      F(group_view, C::kNone),
+      F(group_view_margin_fraction, C::kRange, 0, 0.45),
       F(busy_motion, C::kNone),
       F(busy_motion_fraction, C::kRange, 0, 1),
       F(busy_hold_s, C::kRange, 0, 10),
@@ -147,6 +149,11 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(skin_seed_at_every_depth, C::kNone),
       F(seed_profile_faces, C::kNone),
       F(skin_seed_head_rate, C::kNone),
+      F(seed_revisit_blobs, C::kNone),
+      F(seed_face_counts, C::kNone),
+      F(seed_revisit_s, C::kRange, 0, 60),
+      F(seed_revisit_gap_s, C::kRange, 0, 10),
+      F(seed_revisit_max, C::kRange, 1, 64),
       F(reidentify_heads, C::kNone),
       F(reid_memory_s, C::kNonNegative),
       F(reid_decide_s, C::kNonNegative),
@@ -222,6 +229,7 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.moving_border_search_only = false;
     p.centre_lead = false;
     p.follow_hold = false;
+    p.group_view = false;
     p.busy_motion = false;
     p.busy_resume = false;
     p.busy_front_motion = false;
@@ -240,6 +248,8 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.skin_seed_at_every_depth = false;
     p.seed_profile_faces = false;
     p.skin_seed_head_rate = false;
+    p.seed_revisit_blobs = false;
+    p.seed_face_counts = false;
     p.search_startup_cycle = false;
     p.reseat_wide_band = false;
     p.reidentify_heads = false;

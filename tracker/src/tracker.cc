@@ -226,7 +226,14 @@ struct Tracker::Impl {
   bool FaceAt(const Candidate& c);
   void AddHead(const Eigen::Vector3d& T);
   bool Known(const Eigen::Vector3d& T, const cv::Rect& face_rect) const;
-  int SeedFromFace(double r, const ExploreTemplate& t);
+  int SeedFromFace(double r, const ExploreTemplate& t, const Eigen::Vector3d* near_P = nullptr);
+  // seed_revisit_blobs: candidate blobs tried without a face (base frame P), tried again.
+  struct PendingBlob {
+    Eigen::Vector3d p_P_mm;
+    double first_t_s = 0.0, last_try_s = 0.0;
+  };
+  std::vector<PendingBlob> pending_blobs;
+  void RevisitBlob();
   void LearnSkin(HeadState* h, const cv::Rect& face);
   void Control(TrackerOutput* out, int* removed);
   void Search(TrackerOutput* out, int explored);
@@ -846,7 +853,7 @@ bool Tracker::Impl::SeedTryDue() const {
 // skin_face_model: the head-shaped blob of the candidate mask at depth r that is nearest to a
 // head, if no head state is there, is tried for a face (one try per skin_model_seed_interval_s);
 // a face creates the head with the skin model learned from it.
-int Tracker::Impl::SeedFromFace(double r, const ExploreTemplate& t) {
+int Tracker::Impl::SeedFromFace(double r, const ExploreTemplate& t, const Eigen::Vector3d* near_P) {
   const TrackerParams& p = params;
   if (!candidate_done) {
     SkinCandidateMask(frame->left_bgr, p.skin_candidate_hue_max_deg, p.skin_candidate_sat_min,
@@ -861,13 +868,45 @@ int Tracker::Impl::SeedFromFace(double r, const ExploreTemplate& t) {
   for (const ExploreMatch& m : FindHeadMatches(J, t, p.explore_match_threshold, box)) {
     const auto c = MeasureCandidate(m, depth, camera, J, p.min_depth_pixels, true, X);
     if (!c) continue;
+    const Eigen::Vector3d q = X * c->T;
+    if (near_P && (q - *near_P).norm() > p.head_width_mm) continue;  // not the blob revisited
+    // seed_revisit_blobs: a place tried lately without a face waits for its turn; the depth's
+    // next blob is tried instead.
+    if (p.seed_revisit_blobs && !near_P &&
+        std::any_of(pending_blobs.begin(), pending_blobs.end(), [&](const PendingBlob& b) {
+          return (b.p_P_mm - q).norm() <= p.head_width_mm &&
+                 frame->timestamp_s - b.last_try_s < p.seed_revisit_gap_s;
+        }))
+      continue;
     last_seed_try_s = frame->timestamp_s;
-    const cv::Rect S = ClipRect(c->search_rect, camera.width_px, camera.height_px);
+    // seed_revisit_blobs: a blob tried again may be the body below a turned face (its head
+    // neither in the fixed mask nor a blob at this depth): the face is looked for above it too.
+    cv::Rect S_wide = c->search_rect;
+    if (near_P) {
+      const int up = static_cast<int>(std::lround(camera.fy_px * p.head_height_mm / c->T.z()));
+      S_wide = cv::Rect(S_wide.x, S_wide.y - up, S_wide.width, S_wide.height + up);
+    }
+    const cv::Rect S = ClipRect(S_wide, camera.width_px, camera.height_px);
     std::optional<cv::Rect> face = DetectFace(S, c->face_rect);
     // seed_profile_faces: a face turned from the robot (the frontal cascade misses it beyond
     // about 30 degrees) makes its head as a frontal one does; updates find it by profile_faces.
     if (!face && p.seed_profile_faces && p.profile_faces && !frame->known_faces)
       face = faces.DetectProfile(grey, S, c->face_rect);
+    if (!face && p.seed_revisit_blobs && !near_P &&
+        !(p.background_heads && OnBackground(c->T, X))) {
+      // seed_revisit_blobs: this place is tried again (a known place keeps its first try's time).
+      const double now = frame->timestamp_s;
+      auto it = std::find_if(pending_blobs.begin(), pending_blobs.end(), [&](const PendingBlob& b) {
+        return (b.p_P_mm - q).norm() <= p.head_width_mm;
+      });
+      if (it != pending_blobs.end()) {
+        it->last_try_s = now;
+      } else {
+        if (static_cast<int>(pending_blobs.size()) >= p.seed_revisit_max)
+          pending_blobs.erase(pending_blobs.begin());
+        pending_blobs.push_back({q, now, now});
+      }
+    }
     if (!face) return 0;
     // skin_seed_at_every_depth: the face must be as wide as a face at the blob's depth (within
     // face_depth_tolerance): a blob at a wrong depth (a stereo mismatch) whose search region
@@ -878,11 +917,57 @@ int Tracker::Impl::SeedFromFace(double r, const ExploreTemplate& t) {
     }
     const auto model = LearnFaceSkinModel(frame->left_bgr, *face);
     if (!model) return 0;
-    AddHead(c->T);
+    if (near_P) {
+      // The head where the face is, at the blob's depth.
+      const double z = c->T.z();
+      const double u = face->x + 0.5 * face->width, v = face->y + 0.5 * face->height;
+      AddHead(Eigen::Vector3d((u - camera.cx_px) * z / camera.fx_px,
+                              (v - camera.cy_px) * z / camera.fy_px, z));
+    } else {
+      AddHead(c->T);
+    }
     heads.back().skin_model = *model;
+    // seed_face_counts: the face that made the head is a face seen on it.
+    if (p.seed_face_counts) heads.back().since_face_s = 0.0;
     return 1;
   }
   return 0;
+}
+
+// seed_revisit_blobs: the pending blob tried longest ago is tried again at its place (when it
+// lies in the image and on the main map's depths); places older than seed_revisit_s, or where
+// a head state now is, are dropped.
+void Tracker::Impl::RevisitBlob() {
+  const TrackerParams& p = params;
+  const double t = frame->timestamp_s;
+  const Eigen::Isometry3d X = X_PL(rig, frame->pantilt.pan_rad, frame->pantilt.tilt_rad);
+  const Eigen::Isometry3d X_LP = X.inverse();
+  pending_blobs.erase(std::remove_if(pending_blobs.begin(), pending_blobs.end(),
+                                     [&](const PendingBlob& b) {
+                                       if (t - b.first_t_s > p.seed_revisit_s) return true;
+                                       const Eigen::Vector3d q = X_LP * b.p_P_mm;
+                                       return std::any_of(
+                                           heads.begin(), heads.end(), [&](const HeadState& h) {
+                                             return (h.T_mm - q).norm() <= p.head_width_mm;
+                                           });
+                                     }),
+                      pending_blobs.end());
+  PendingBlob* pick = nullptr;
+  for (PendingBlob& b : pending_blobs) {
+    const Eigen::Vector3d q = X_LP * b.p_P_mm;
+    if (!(q.z() > 0)) continue;
+    const double d = camera.DisparityPx(q.z());
+    if (!(d >= horopter_offset && d < horopter_offset + main_matcher.disparities())) continue;
+    const auto fr = FaceRect(camera, q, p.head_width_mm, p.head_height_mm);
+    if (!fr || (ClipRect(*fr, camera.width_px, camera.height_px).area() < fr->area())) continue;
+    if (t - b.last_try_s < p.seed_revisit_gap_s) continue;
+    if (!pick || b.last_try_s < pick->last_try_s) pick = &b;
+  }
+  if (!pick) return;
+  pick->last_try_s = t;
+  const Eigen::Vector3d q_P = pick->p_P_mm;
+  const double z = (X_LP * q_P).z();
+  SeedFromFace(z, MakeExploreTemplate(camera, p, z), &q_P);
 }
 
 // background_heads: a head state measured over background_after_s of still frames without a
@@ -1011,6 +1096,14 @@ void Tracker::Impl::Control(TrackerOutput* out, int* removed) {
     if (sel.tracked_id && h.id == *sel.tracked_id) tracked = &h;
   if (tracked)
     out->command = PanTiltCommandFor(camera, rig, p, frame->pantilt, AimPoint(*tracked, p));
+  // group_view: with nobody interested, a group that fits in the view is framed as a whole.
+  if (p.group_view && sel.reason == TrackReason::kFallback) {
+    if (const auto aim = GroupAimPoint(heads, camera, p)) {
+      out->tracked_id = std::nullopt;
+      out->tracked_reason = TrackReason::kGroup;
+      out->command = PanTiltCommandFor(camera, rig, p, frame->pantilt, *aim);
+    }
+  }
 
   // seed 2.1.3: the offset follows the tracked head (else the first head in the order).
   const HeadState* follow = tracked ? tracked : (heads.empty() ? nullptr : &heads.front());
@@ -1165,7 +1258,8 @@ void Tracker::Impl::Search(TrackerOutput* out, int explored) {
   if (search.Found() && first_in_view &&
       (looking || first_in_view->since_face_s <= p.search_look_face_s))
     centre_found = true;
-  if (out->tracked_id || !first_in_view) centre_found = false;
+  if (out->tracked_id || out->tracked_reason == TrackReason::kGroup || !first_in_view)
+    centre_found = false;
   if (centre_found)
     out->command = PanTiltCommandFor(camera, rig, p, frame->pantilt, first_in_view->T_mm);
 }
@@ -1223,6 +1317,13 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
     out.explored_depth_mm = r;
   }
 
+  // seed_revisit_blobs: a blob tried without a face is tried again before the depths of faceless
+  // head states.
+  if (params.skin_face_model && params.seed_revisit_blobs && SeedTryDue()) {
+    const std::size_t before = heads.size();
+    RevisitBlob();
+    out.new_heads += static_cast<int>(heads.size() - before);
+  }
   // skin_seed_at_every_depth: the face search also runs at the depth of each head state that has
   // shown no face (a dark-skinned person's hand or body: their face is near that depth), so it
   // does not wait for the exploration's cycle to come back to that depth.

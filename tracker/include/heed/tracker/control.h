@@ -68,6 +68,15 @@ Selection SelectHeads(const std::vector<const HeadState*>& ordered,
                       std::optional<int> previous_interested_id, const TrackerParams& params,
                       std::optional<int> previous_tracked_id = std::nullopt);
 
+/// heed (group_view): the point to aim at to frame the group, or nullopt. The group: the head
+/// states counting as people (a face within gamma_face_s) in front of the camera; with two or
+/// more whose bearings (camera frame L, horizontally and vertically) span at most
+/// 1 - 2 group_view_margin_fraction of the field of view, the point at the middle of those
+/// bearings at their mean depth, so all of them lie inside the view with that margin.
+std::optional<Eigen::Vector3d> GroupAimPoint(const std::vector<HeadState>& heads,
+                                             const CameraModel& camera,
+                                             const TrackerParams& params);
+
 /// Where the pan/tilt rule looks at the tracked head: T, or with params.centre_lead the position
 /// it will have in centre_lead_s, T + centre_lead_s V-hat (|V-hat| bounded by
 /// max_head_speed_mm_s), when V-hat exceeds eta_lat (a head standing still is aimed at as it is).

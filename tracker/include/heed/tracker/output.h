@@ -23,6 +23,7 @@ enum class TrackReason {
   kNone,        ///< nobody is tracked
   kInterested,  ///< the head holds the "interested" status
   kFallback,    ///< nobody is interested; the head meets m-hat > mu_motion and f-hat > mu_face
+  kGroup,       ///< heed (group_view): nobody is interested; the unit frames a group, no one head
 };
 const char* ToString(TrackReason reason);
 

@@ -243,6 +243,17 @@ struct TrackerParams {
   /// or keeps in view one turned 38 degrees that is found late, and the scene's 3D IDF1 falls
   /// 0.88 -> 0.66 (under its bound on every seed); `two_interested` gains (HOTA 0.80 -> 0.88).
   bool follow_hold = false;
+  /// With nobody interested and a head meeting the fallback criterion, the pan/tilt frames the
+  /// group rather than one of its people: when two or more head states that count as people (a
+  /// face within gamma_face_s, not removed) lie within the view's width and height less
+  /// group_view_margin_fraction of it on either side once it is aimed at the middle of their
+  /// bearings, the unit is aimed there (moving only when that middle leaves the centre band) and
+  /// nobody is reported followed (tracked_id none, reason "group"). In a group the first head in
+  /// the order changed as the unit turned, and the unit swung between people 20 degrees apart,
+  /// turning the others out of the view; aimed at the middle it keeps them all in it. When they
+  /// do not fit, one head is followed as before.
+  bool group_view = true;
+  double group_view_margin_fraction = 0.1;
   /// A head whose person moves their hands below it is busy, not attending the robot: while
   /// the unit is still, on two successive frames at least busy_motion_fraction of the region
   /// below faceRect(T) (three head widths wide, 1.5 head heights high, clipped to the image)
@@ -414,6 +425,29 @@ struct TrackerParams {
   /// at the same depth on the next frame. (A blob tried for a face already waits that long:
   /// one try per skin_model_seed_interval_s.)
   bool skin_seed_head_rate = true;
+  /// A candidate blob the face search tried without a face (skin_face_model) is remembered (base
+  /// frame P; not on a background place) and tried again at its place, every seed_revisit_gap_s
+  /// for seed_revisit_s after its first try, when the exploration's own try is not due that step
+  /// (before the tries at the depths of faceless head states); the search region of such a try
+  /// reaches one head height above the blob, and a face found there makes the head where the
+  /// face is. Meanwhile the exploration's tries at that depth skip the place for the depth's next
+  /// blob. A person turned from the robot, whose face the fixed mask rejects, forms a blob on the
+  /// neck or chest only (`group_face_turn`'s third person, turned 38 degrees, skin tone 7), and
+  /// the exploration's cycle (39 depths at one a step) came back to the depth where the head
+  /// itself is a blob only every 2.6 s, each face try there taken by another blob or not due:
+  /// its head was made at 7.2 s on every seed with the group in view. At most seed_revisit_max
+  /// places; a head state there ends the revisits.
+  bool seed_revisit_blobs = true;
+  /// A head state made from a face on a candidate blob (skin_face_model) has seen that face
+  /// (Delta_face = 0 at creation), rather than waiting for its first update to find it again: a
+  /// turned face the cascades find on one try in four left the new state faceless, last in the
+  /// controlling order, and with the table full (five states, two of them faceless states on
+  /// bodies) the next new state pushed it out (`group_face_turn` seed 2: made at 1.93 s from a
+  /// profile face, removed at 2.07 s).
+  bool seed_face_counts = true;
+  double seed_revisit_s = 3.0;
+  double seed_revisit_gap_s = 0.8;
+  int seed_revisit_max = 8;
 
   /// Re-identification (reid.h): a lost head state that counted as a person (a face within
   /// gamma_face_s) is kept as a dormant record for reid_memory_s (its id, last position and
