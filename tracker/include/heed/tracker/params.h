@@ -443,8 +443,11 @@ struct TrackerParams {
   /// turned face the cascades find on one try in four left the new state faceless, last in the
   /// controlling order, and with the table full (five states, two of them faceless states on
   /// bodies) the next new state pushed it out (`group_face_turn` seed 2: made at 1.93 s from a
-  /// profile face, removed at 2.07 s).
-  bool seed_face_counts = true;
+  /// profile face, removed at 2.07 s). Off by default: a false face found once on a body blob
+  /// then counts as a person at once (`dark_skin` seed 3: a head state 0.45 m below the face,
+  /// counted for 173 frames, MOTA 0.86 -> 0.03), where without it the next update finds no face
+  /// there and it never counts; on `group_face_turn` it gains seed 2 (3D IDF1 0.86 -> 0.96).
+  bool seed_face_counts = false;
   double seed_revisit_s = 3.0;
   double seed_revisit_gap_s = 0.8;
   int seed_revisit_max = 8;
