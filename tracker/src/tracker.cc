@@ -865,71 +865,78 @@ int Tracker::Impl::SeedFromFace(double r, const ExploreTemplate& t, const Eigen:
   const cv::Rect box =
       FilterDepthMasked(depth, candidate_mask, r - p.explore_band_mm, r + p.explore_band_mm, &J);
   const Eigen::Isometry3d X = X_PL(rig, frame->pantilt.pan_rad, frame->pantilt.tilt_rad);
-  for (const ExploreMatch& m : FindHeadMatches(J, t, p.explore_match_threshold, box)) {
-    const auto c = MeasureCandidate(m, depth, camera, J, p.min_depth_pixels, true, X);
-    if (!c) continue;
-    const Eigen::Vector3d q = X * c->T;
-    if (near_P && (q - *near_P).norm() > p.head_width_mm) continue;  // not the blob revisited
-    // seed_revisit_blobs: a place tried lately without a face waits for its turn; the depth's
-    // next blob is tried instead.
-    if (p.seed_revisit_blobs && !near_P &&
-        std::any_of(pending_blobs.begin(), pending_blobs.end(), [&](const PendingBlob& b) {
-          return (b.p_P_mm - q).norm() <= p.head_width_mm &&
-                 frame->timestamp_s - b.last_try_s < p.seed_revisit_gap_s;
-        }))
-      continue;
-    last_seed_try_s = frame->timestamp_s;
-    // seed_revisit_blobs: a blob tried again may be the body below a turned face (its head
-    // neither in the fixed mask nor a blob at this depth): the face is looked for above it too.
-    cv::Rect S_wide = c->search_rect;
-    if (near_P) {
-      const int up = static_cast<int>(std::lround(camera.fy_px * p.head_height_mm / c->T.z()));
-      S_wide = cv::Rect(S_wide.x, S_wide.y - up, S_wide.width, S_wide.height + up);
-    }
-    const cv::Rect S = ClipRect(S_wide, camera.width_px, camera.height_px);
-    std::optional<cv::Rect> face = DetectFace(S, c->face_rect);
-    // seed_profile_faces: a face turned from the robot (the frontal cascade misses it beyond
-    // about 30 degrees) makes its head as a frontal one does; updates find it by profile_faces.
-    if (!face && p.seed_profile_faces && p.profile_faces && !frame->known_faces)
-      face = faces.DetectProfile(grey, S, c->face_rect);
-    if (!face && p.seed_revisit_blobs && !near_P &&
-        !(p.background_heads && OnBackground(c->T, X))) {
-      // seed_revisit_blobs: this place is tried again (a known place keeps its first try's time).
-      const double now = frame->timestamp_s;
-      auto it = std::find_if(pending_blobs.begin(), pending_blobs.end(), [&](const PendingBlob& b) {
-        return (b.p_P_mm - q).norm() <= p.head_width_mm;
-      });
-      if (it != pending_blobs.end()) {
-        it->last_try_s = now;
-      } else {
-        if (static_cast<int>(pending_blobs.size()) >= p.seed_revisit_max)
-          pending_blobs.erase(pending_blobs.begin());
-        pending_blobs.push_back({q, now, now});
+  const std::vector<ExploreMatch> matches = FindHeadMatches(J, t, p.explore_match_threshold, box);
+  // seed_revisit_blobs: a place tried lately without a face waits for its turn while the depth
+  // has another blob to try; with none, it is tried as before (pass 1).
+  bool skipped = false;
+  for (int pass = 0; pass < (p.seed_revisit_blobs && !near_P ? 2 : 1); ++pass) {
+    if (pass == 1 && !skipped) break;
+    for (const ExploreMatch& m : matches) {
+      const auto c = MeasureCandidate(m, depth, camera, J, p.min_depth_pixels, true, X);
+      if (!c) continue;
+      const Eigen::Vector3d q = X * c->T;
+      if (near_P && (q - *near_P).norm() > p.head_width_mm) continue;  // not the blob revisited
+      if (pass == 0 && p.seed_revisit_blobs && !near_P &&
+          std::any_of(pending_blobs.begin(), pending_blobs.end(), [&](const PendingBlob& b) {
+            return (b.p_P_mm - q).norm() <= p.head_width_mm &&
+                   frame->timestamp_s - b.last_try_s < p.seed_revisit_gap_s;
+          })) {
+        skipped = true;
+        continue;
       }
+      last_seed_try_s = frame->timestamp_s;
+      // seed_revisit_blobs: a blob tried again may be the body below a turned face (its head
+      // neither in the fixed mask nor a blob at this depth): the face is looked for above it too.
+      cv::Rect S_wide = c->search_rect;
+      if (near_P) {
+        const int up = static_cast<int>(std::lround(camera.fy_px * p.head_height_mm / c->T.z()));
+        S_wide = cv::Rect(S_wide.x, S_wide.y - up, S_wide.width, S_wide.height + up);
+      }
+      const cv::Rect S = ClipRect(S_wide, camera.width_px, camera.height_px);
+      std::optional<cv::Rect> face = DetectFace(S, c->face_rect);
+      // seed_profile_faces: a face turned from the robot (the frontal cascade misses it beyond
+      // about 30 degrees) makes its head as a frontal one does; updates find it by profile_faces.
+      if (!face && p.seed_profile_faces && p.profile_faces && !frame->known_faces)
+        face = faces.DetectProfile(grey, S, c->face_rect);
+      if (!face && p.seed_revisit_blobs && !near_P &&
+          !(p.background_heads && OnBackground(c->T, X))) {
+        // seed_revisit_blobs: this place is tried again (a known place keeps its first try's time).
+        const double now = frame->timestamp_s;
+        auto it = std::find_if(
+            pending_blobs.begin(), pending_blobs.end(),
+            [&](const PendingBlob& b) { return (b.p_P_mm - q).norm() <= p.head_width_mm; });
+        if (it != pending_blobs.end()) {
+          it->last_try_s = now;
+        } else {
+          if (static_cast<int>(pending_blobs.size()) >= p.seed_revisit_max)
+            pending_blobs.erase(pending_blobs.begin());
+          pending_blobs.push_back({q, now, now});
+        }
+      }
+      if (!face) return 0;
+      // skin_seed_at_every_depth: the face must be as wide as a face at the blob's depth (within
+      // face_depth_tolerance): a blob at a wrong depth (a stereo mismatch) whose search region
+      // holds a face farther away or nearer makes no head there.
+      if (p.skin_seed_at_every_depth) {
+        const double ratio = face->width / (c->face_rect.width * p.face_width_ratio);
+        if (ratio < 1.0 / p.face_depth_tolerance || ratio > p.face_depth_tolerance) return 0;
+      }
+      const auto model = LearnFaceSkinModel(frame->left_bgr, *face);
+      if (!model) return 0;
+      if (near_P) {
+        // The head where the face is, at the blob's depth.
+        const double z = c->T.z();
+        const double u = face->x + 0.5 * face->width, v = face->y + 0.5 * face->height;
+        AddHead(Eigen::Vector3d((u - camera.cx_px) * z / camera.fx_px,
+                                (v - camera.cy_px) * z / camera.fy_px, z));
+      } else {
+        AddHead(c->T);
+      }
+      heads.back().skin_model = *model;
+      // seed_face_counts: the face that made the head is a face seen on it.
+      if (p.seed_face_counts) heads.back().since_face_s = 0.0;
+      return 1;
     }
-    if (!face) return 0;
-    // skin_seed_at_every_depth: the face must be as wide as a face at the blob's depth (within
-    // face_depth_tolerance): a blob at a wrong depth (a stereo mismatch) whose search region
-    // holds a face farther away or nearer makes no head there.
-    if (p.skin_seed_at_every_depth) {
-      const double ratio = face->width / (c->face_rect.width * p.face_width_ratio);
-      if (ratio < 1.0 / p.face_depth_tolerance || ratio > p.face_depth_tolerance) return 0;
-    }
-    const auto model = LearnFaceSkinModel(frame->left_bgr, *face);
-    if (!model) return 0;
-    if (near_P) {
-      // The head where the face is, at the blob's depth.
-      const double z = c->T.z();
-      const double u = face->x + 0.5 * face->width, v = face->y + 0.5 * face->height;
-      AddHead(Eigen::Vector3d((u - camera.cx_px) * z / camera.fx_px,
-                              (v - camera.cy_px) * z / camera.fy_px, z));
-    } else {
-      AddHead(c->T);
-    }
-    heads.back().skin_model = *model;
-    // seed_face_counts: the face that made the head is a face seen on it.
-    if (p.seed_face_counts) heads.back().since_face_s = 0.0;
-    return 1;
   }
   return 0;
 }
