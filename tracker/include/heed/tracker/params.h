@@ -430,13 +430,13 @@ struct TrackerParams {
   /// for seed_revisit_s after its first try, when the exploration's own try is not due that step
   /// (before the tries at the depths of faceless head states); the search region of such a try
   /// reaches one head height above the blob, and a face found there makes the head where the
-  /// face is. Meanwhile the exploration's tries at that depth skip the place for the depth's next
-  /// blob. A person turned from the robot, whose face the fixed mask rejects, forms a blob on the
-  /// neck or chest only (`group_face_turn`'s third person, turned 38 degrees, skin tone 7), and
-  /// the exploration's cycle (39 depths at one a step) came back to the depth where the head
-  /// itself is a blob only every 2.6 s, each face try there taken by another blob or not due:
-  /// its head was made at 7.2 s on every seed with the group in view. At most seed_revisit_max
-  /// places; a head state there ends the revisits.
+  /// face is. Meanwhile the other face tries at that depth take the depth's next blob, if it has
+  /// one, before that place. A person turned from the robot, whose face the fixed mask rejects,
+  /// forms a blob on the neck or chest only (`group_face_turn`'s third person, turned 38 degrees,
+  /// skin tone 7), and the exploration's cycle (39 depths at one a step) came back to the depth
+  /// where the head itself is a blob only every 2.6 s, each face try there taken by another blob or
+  /// not due: its head was made at 7.2 s on every seed with the group in view. At most
+  /// seed_revisit_max places; a head state there ends the revisits.
   bool seed_revisit_blobs = true;
   /// A head state made from a face on a candidate blob (skin_face_model) has seen that face
   /// (Delta_face = 0 at creation), rather than waiting for its first update to find it again: a
@@ -446,7 +446,7 @@ struct TrackerParams {
   /// profile face, removed at 2.07 s). Off by default: a false face found once on a body blob
   /// then counts as a person at once (`dark_skin` seed 3: a head state 0.45 m below the face,
   /// counted for 173 frames, MOTA 0.86 -> 0.03), where without it the next update finds no face
-  /// there and it never counts; on `group_face_turn` it gains seed 2 (3D IDF1 0.86 -> 0.96).
+  /// there and it never counts; on `group_face_turn` it gained seed 2 (3D IDF1 0.86 -> 0.96).
   bool seed_face_counts = false;
   double seed_revisit_s = 3.0;
   double seed_revisit_gap_s = 0.8;
