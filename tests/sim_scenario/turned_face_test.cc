@@ -3,6 +3,7 @@
 // head state only when the face search on the loose mask's blobs also tries the profile cascade.
 // The pan/tilt is left at home, so the person stays in view the whole run.
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
@@ -18,17 +19,20 @@ namespace turned_face_test {
 
 namespace fs = std::filesystem;
 
-// Frames (of `frames`) in which a head that has shown a face lies on person `id`'s head: its
-// box's centre inside the person's ground-truth head box.
-int FramesWithAFaceOn(const scenes::Scenario& s, bool seed_profile_faces, int id, int frames) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("heed_turned_face_" + std::to_string(seed_profile_faces));
+// In the first `frames` frames: how many show a head that has shown a face on person `id`'s head
+// (its box's centre inside the person's ground-truth head box), and the first such frame (-1 if
+// none).
+struct FaceOnPerson {
+  int frames = 0;
+  int first = -1;
+};
+FaceOnPerson FacesOn(const scenes::Scenario& s, const TrackerParams& params, int id, int frames,
+                     const std::string& tag) {
+  const fs::path dir = fs::temp_directory_path() / ("heed_turned_face_" + tag);
   ScenarioCamera camera(s, dir, nullptr, 1);
-  TrackerParams params;  // the heed profile
-  params.seed_profile_faces = seed_profile_faces;
   Tracker tracker(params, s.rig.geometry);
   tracker.SetPanTiltLimits(camera.PanTilt().Limits());
-  int found = 0;
+  FaceOnPerson found;
   StereoFrame frame;
   for (int i = 0; i < frames && camera.Grab(&frame); ++i) {
     const TrackerOutput out = tracker.Step(frame);
@@ -38,7 +42,8 @@ int FramesWithAFaceOn(const scenes::Scenario& s, bool seed_profile_faces, int id
         const cv::Point2d c(h.face_rect_px.x + h.face_rect_px.width / 2.0,
                             h.face_rect_px.y + h.face_rect_px.height / 2.0);
         if (std::isfinite(h.since_face_s) && p.head_box_px.contains(c)) {
-          ++found;
+          ++found.frames;
+          if (found.first < 0) found.first = i;
           break;
         }
       }
@@ -46,6 +51,12 @@ int FramesWithAFaceOn(const scenes::Scenario& s, bool seed_profile_faces, int id
   }
   fs::remove_all(dir);
   return found;
+}
+
+int FramesWithAFaceOn(const scenes::Scenario& s, bool seed_profile_faces, int id, int frames) {
+  TrackerParams params;  // the heed profile
+  params.seed_profile_faces = seed_profile_faces;
+  return FacesOn(s, params, id, frames, std::to_string(seed_profile_faces)).frames;
 }
 
 TEST(TurnedFaceTest, ATurnedPersonWhoseSkinTheFixedBoundsRejectIsFoundByTheProfileCascade) {
@@ -60,6 +71,28 @@ TEST(TurnedFaceTest, ATurnedPersonWhoseSkinTheFixedBoundsRejectIsFoundByTheProfi
   EXPECT_EQ(FramesWithAFaceOn(s, false, 3, kFrames), 0);
   EXPECT_GT(FramesWithAFaceOn(s, true, 3, kFrames), 20);
   EXPECT_GT(FramesWithAFaceOn(s, false, 1, kFrames), kFrames / 2);
+}
+
+// seed_revisit_blobs: the third person's chest shows as a blob at its depth; the face search
+// there finds no face (the head lies above the blob), and the exploration's cycle comes back to
+// that depth only every 2.6 s. Tried again one head height higher, the blob gives the profile
+// face and the head state sooner.
+TEST(TurnedFaceTest, ABlobTriedAgainAboveFindsTheTurnedFaceSooner) {
+  scenes::Scenario s =
+      scenes::LoadScenario(heed::test::SourceDir() + "/scenes/group_face_turn.yaml");
+  s.seed = 1;
+  constexpr int kFrames = 150;
+  TrackerParams with;  // the heed profile: seed_profile_faces and seed_revisit_blobs on
+  ASSERT_TRUE(with.seed_revisit_blobs);
+  TrackerParams without = with;
+  without.seed_revisit_blobs = false;
+  const FaceOnPerson a = FacesOn(s, with, 3, kFrames, "revisit");
+  const FaceOnPerson b = FacesOn(s, without, 3, kFrames, "no_revisit");
+  std::printf("person 3: first face-head at frame %d with revisits (%d frames), %d without (%d)\n",
+              a.first, a.frames, b.first, b.frames);
+  ASSERT_GE(a.first, 0);
+  EXPECT_TRUE(b.first < 0 || a.first + 15 <= b.first);  // at least 1 s sooner
+  EXPECT_GT(a.frames, b.frames);  // seed 1: frame 42 and 108 frames, against 109 and 41
 }
 
 }  // namespace turned_face_test
