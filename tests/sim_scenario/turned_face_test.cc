@@ -65,8 +65,8 @@ TEST(TurnedFaceTest, ATurnedPersonWhoseSkinTheFixedBoundsRejectIsFoundByTheProfi
   s.seed = 1;
   // The scene's 10 s at 15 Hz. Persons 1 and 2, sideways to the robot, count from their profile
   // faces either way (head states exist on them: profile_faces); person 3, whose skin makes no
-  // head state, in 41 of the 150 frames with the switch, none without (the same on seeds 1-5:
-  // nothing in these images depends on the seed).
+  // head state, in 108 of the 150 frames with the switch (41 with seed_revisit_blobs off), none
+  // without (the same on seeds 1-5: nothing in these images depends on the seed).
   constexpr int kFrames = 150;
   EXPECT_EQ(FramesWithAFaceOn(s, false, 3, kFrames), 0);
   EXPECT_GT(FramesWithAFaceOn(s, true, 3, kFrames), 20);
