@@ -94,11 +94,8 @@ void ScorerSink::MotStream::Open(const std::string& file_path) {
 void ScorerSink::MotStream::Add(std::int64_t frame_index,
                                 const std::vector<scoring::HeadObservation>& heads) {
   if (!error.empty()) return;
-  std::vector<scoring::MotRecord> frame;
-  for (const scoring::HeadObservation& h : heads) {
-    frame.push_back(scoring::MotRecord{static_cast<int>(frame_index + 1), h.id, h.box_px,
-                                       h.confidence, h.p_WoH_W_mm});
-  }
+  const std::vector<scoring::MotRecord> frame =
+      scoring::ToMotRecords(static_cast<int>(frame_index + 1), heads);
   try {
     scoring::WriteMot(file, frame, records);
   } catch (const std::invalid_argument& e) {

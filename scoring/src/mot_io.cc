@@ -172,13 +172,19 @@ HeadSequence ToSequence(const std::vector<MotRecord>& records, int num_frames) {
   return seq;
 }
 
+std::vector<MotRecord> ToMotRecords(int frame_number, const std::vector<HeadObservation>& heads) {
+  std::vector<MotRecord> records;
+  records.reserve(heads.size());
+  for (const HeadObservation& h : heads)
+    records.push_back(MotRecord{frame_number, h.id, h.box_px, h.confidence, h.p_WoH_W_mm});
+  return records;
+}
+
 std::vector<MotRecord> ToMotRecords(const HeadSequence& sequence) {
   std::vector<MotRecord> records;
   for (size_t t = 0; t < sequence.frames.size(); ++t) {
-    for (const HeadObservation& h : sequence.frames[t]) {
-      records.push_back(
-          MotRecord{static_cast<int>(t + 1), h.id, h.box_px, h.confidence, h.p_WoH_W_mm});
-    }
+    const std::vector<MotRecord> frame = ToMotRecords(static_cast<int>(t + 1), sequence.frames[t]);
+    records.insert(records.end(), frame.begin(), frame.end());
   }
   return records;
 }

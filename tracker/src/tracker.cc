@@ -967,10 +967,8 @@ int Tracker::Impl::SeedFromFace(double r, const ExploreTemplate& t, const Eigen:
       if (!model) return 0;
       if (near_P) {
         // The head where the face is, at the blob's depth.
-        const double z = c->T.z();
-        const double u = face->x + 0.5 * face->width, v = face->y + 0.5 * face->height;
-        AddHead(Eigen::Vector3d((u - camera.cx_px) * z / camera.fx_px,
-                                (v - camera.cy_px) * z / camera.fy_px, z));
+        AddHead(camera.BackProject(face->x + 0.5 * face->width, face->y + 0.5 * face->height,
+                                   c->T.z()));
       } else {
         AddHead(c->T);
       }

@@ -45,5 +45,7 @@ HeadSequence ToSequence(const std::vector<MotRecord>& records, int num_frames);
 
 /// The records of a sequence, frame by frame.
 std::vector<MotRecord> ToMotRecords(const HeadSequence& sequence);
+/// The records of one frame's heads, numbered `frame_number` (MOTChallenge: from 1).
+std::vector<MotRecord> ToMotRecords(int frame_number, const std::vector<HeadObservation>& heads);
 
 }  // namespace heed::scoring
