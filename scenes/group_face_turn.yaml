@@ -33,3 +33,6 @@ expect:
   - {metric: attention.attending_s, during_s: [5, 10], op: "<=", value: 0.5}
   - {metric: tracking_3d.identity.idf1, op: ">=", value: 0.7}
   - {metric: tracking.clear.mota, op: ">=", value: 0.55}
+  # While the unit frames the group (tracked_reason "group", nobody followed), every tracked
+  # face is inside the image by 10 % of its size: 1.0 on each of the five seeds.
+  - {metric: centring.group_framed_fraction, op: ">=", value: 0.9}

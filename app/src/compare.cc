@@ -49,6 +49,7 @@ constexpr Figure kFigures[] = {
     {"attention on nobody (s)", "interest.attention_unmatched_s", 2, -1},
     {"engagement F1", "engagement.f1", 3, +1},
     {"centred while followed", "centring.followed_centred_fraction", 3, +1},
+    {"group framed", "centring.group_framed_fraction", 3, +1},
     {"pan lag, median (deg)", "following.pan_lag_median_deg", 1, -1},
     {"2D MOTA (head boxes)", "tracking.clear.mota", 3, +1},
     {"2D IDF1", "tracking.identity.idf1", 3, +1},

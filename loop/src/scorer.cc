@@ -358,6 +358,7 @@ ScorerSink::Scores ScorerSink::Score(std::size_t begin, std::size_t end, bool co
       a.attended_tracker_id = r.interested_id;
     }
     if (r.tracked_id) a.followed_gt_id = scoring::GtIdOfTracker(m, *r.tracked_id);
+    a.framing_group = r.tracked_reason == TrackReason::kGroup;
     for (const scoring::HeadObservation& h : gt.frames[i - begin]) a.visible_gt_ids.push_back(h.id);
     if (consume) {
       // The last use of the frame's heads and of these fields (ScoreWholeRunLast): each frame

@@ -1,5 +1,6 @@
 #include "heed/scoring/centring.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -38,6 +39,8 @@ void CentringParams::Validate() const {
           "a value in [0, image_height_px]");
   Require(band_fraction > 0.0 && band_fraction <= 1.0, "band_fraction", band_fraction,
           "a value in (0, 1]");
+  Require(group_margin_fraction >= 0.0 && group_margin_fraction < 0.5, "group_margin_fraction",
+          group_margin_fraction, "a value in [0, 0.5)");
 }
 
 CentringMetrics ComputeCentringMetrics(const std::vector<AttentionFrame>& frames,
@@ -65,8 +68,24 @@ CentringMetrics ComputeCentringMetrics(const std::vector<AttentionFrame>& frames
     return std::abs(face.u_px - params.cx_px) <= params.band_fraction * params.image_width_px &&
            std::abs(face.v_px - params.cy_px) <= params.band_fraction * params.image_height_px;
   };
+  const auto inside_margin = [&params](const FaceCentre& face) {
+    const double mu = params.group_margin_fraction * params.image_width_px;
+    const double mv = params.group_margin_fraction * params.image_height_px;
+    return face.u_px >= mu && face.u_px <= params.image_width_px - mu && face.v_px >= mv &&
+           face.v_px <= params.image_height_px - mv;
+  };
   for (const AttentionFrame& f : frames) {
     if (!r.first_intent_s.has_value() && !f.intent_gt_ids.empty()) r.first_intent_s = f.time_s;
+    if (f.framing_group) {
+      ++r.group_frames;
+      const bool framed =
+          !f.tracked_gt_ids.empty() &&
+          std::all_of(f.tracked_gt_ids.begin(), f.tracked_gt_ids.end(), [&](int id) {
+            const FaceCentre* face = FindFace(f, id);
+            return face != nullptr && inside_margin(*face);
+          });
+      if (framed) ++r.group_framed_frames;
+    }
     if (f.followed_gt_id.has_value()) {
       ++r.followed_frames;
       const FaceCentre* face = FindFace(f, *f.followed_gt_id);
@@ -106,6 +125,9 @@ CentringMetrics ComputeCentringMetrics(const std::vector<AttentionFrame>& frames
   r.centred_fraction = r.centred_frames / std::max(1.0, static_cast<double>(r.attended_frames));
   r.followed_centred_fraction =
       r.followed_centred_frames / std::max(1.0, static_cast<double>(r.followed_frames));
+  if (r.group_frames > 0) {
+    r.group_framed_fraction = r.group_framed_frames / static_cast<double>(r.group_frames);
+  }
   if (with_face > 0) {
     r.mean_abs_du_fraction = sum_du / with_face;
     r.mean_abs_dv_fraction = sum_dv / with_face;

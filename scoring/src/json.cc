@@ -152,6 +152,9 @@ void to_json(nlohmann::json& j, const CentringMetrics& v) {
        {"followed_centred_frames", v.followed_centred_frames},
        {"followed_no_face_frames", v.followed_no_face_frames},
        {"followed_centred_fraction", v.followed_centred_fraction},
+       {"group_frames", v.group_frames},
+       {"group_framed_frames", v.group_framed_frames},
+       {"group_framed_fraction", Optional(v.group_framed_fraction)},
        {"per_person", v.per_person}};
 }
 

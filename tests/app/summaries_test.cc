@@ -133,7 +133,7 @@ TEST(CompareTest, TwoRunsSideBySideWithDifferencesMarked) {
   EXPECT_THAT(html, HasSubstr("class=\"timeline\""));  // A's and B's timelines
   EXPECT_THAT(html, HasSubstr("class=\"pan-tilt\""));
   EXPECT_THAT(html, HasSubstr("href=\"../a/report.html\""));
-  EXPECT_THAT(r.text, HasSubstr("3 of 20 figures differ"));
+  EXPECT_THAT(r.text, HasSubstr("3 of 21 figures differ"));
   // The same run twice: nothing marked.
   const CompareResult same = CompareOutputs({o.a, o.a, o.out_dir});
   EXPECT_EQ(same.different, 0);

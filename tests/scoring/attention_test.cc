@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "heed/scoring/centring.h"
+#include "heed/scoring/json.h"
 #include "heed/scoring/run_metrics.h"
 
 namespace heed::scoring {
@@ -210,6 +211,45 @@ TEST(CentringTest, CentringOverEveryFollowedFrame) {
   EXPECT_EQ(m.followed_no_face_frames, 1);
   EXPECT_DOUBLE_EQ(m.followed_centred_fraction, 1.0 / 3.0);
   EXPECT_EQ(m.attended_frames, 0);  // nobody deemed interested
+}
+
+// A group framed (320x240, margin 0.1: u in [32, 288], v in [24, 216]): frame 0 both tracked
+// faces inside; frame 1 person 2's face at u = 300, past the margin; frame 2 nobody tracked;
+// frame 3 person 2 tracked without a face in the image; frame 4 follows person 1, no group.
+// 4 group frames, 1 framed; without group frames the fraction is empty.
+TEST(CentringTest, AGroupIsFramedWhenEveryTrackedFaceIsInsideTheMargin) {
+  std::vector<AttentionFrame> frames = {At(0), At(1), At(2), At(3), At(4)};
+  frames[0].face_centres_px = {{1, 100, 120}, {2, 280, 200}};
+  frames[1].face_centres_px = {{1, 100, 120}, {2, 300, 120}};
+  frames[2].face_centres_px = {{1, 100, 120}};
+  frames[3].face_centres_px = {{1, 100, 120}};
+  for (int i = 0; i < 4; ++i) frames[i].framing_group = true;
+  for (int i : {0, 1, 3}) frames[i].tracked_gt_ids = {1, 2};
+  frames[4].followed_gt_id = 1;
+  frames[4].face_centres_px = {{1, 160, 120}};
+  frames[4].tracked_gt_ids = {1};
+  CentringMetrics m = ComputeCentringMetrics(frames);
+  EXPECT_EQ(m.group_frames, 4);
+  EXPECT_EQ(m.group_framed_frames, 1);
+  ASSERT_TRUE(m.group_framed_fraction.has_value());
+  EXPECT_DOUBLE_EQ(*m.group_framed_fraction, 0.25);
+  EXPECT_EQ(m.followed_frames, 1);
+
+  CentringParams wide;
+  wide.group_margin_fraction = 0.0;  // u = 300 is inside the image: frames 0 and 1 framed
+  m = ComputeCentringMetrics(frames, wide);
+  EXPECT_EQ(m.group_framed_frames, 2);
+
+  frames.pop_back();
+  for (AttentionFrame& f : frames) f.framing_group = false;
+  m = ComputeCentringMetrics(frames);
+  EXPECT_EQ(m.group_frames, 0);
+  EXPECT_FALSE(m.group_framed_fraction.has_value());
+  const nlohmann::json j = m;
+  EXPECT_TRUE(j["group_framed_fraction"].is_null());
+
+  wide.group_margin_fraction = 0.5;
+  EXPECT_THROW(ComputeCentringMetrics(frames, wide), std::invalid_argument);
 }
 
 // The per-person scores of Intervals(), scored from frame 4 on (a window from t = 1.0): person

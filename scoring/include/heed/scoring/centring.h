@@ -16,6 +16,9 @@ struct CentringParams {
   double cy_px = 120.0;            ///< in [0, H]
   /// Centred: |u - cx| <= band_fraction * W and |v - cy| <= band_fraction * H. (0, 1].
   double band_fraction = 0.1;
+  /// A framed group: every tracked person's face centre at least group_margin_fraction * W
+  /// from the left and right edges and * H from the top and bottom. [0, 0.5).
+  double group_margin_fraction = 0.1;
   void Validate() const;
 };
 
@@ -47,6 +50,12 @@ struct CentringMetrics {
   int followed_centred_frames = 0;
   int followed_no_face_frames = 0;
   double followed_centred_fraction = 0.0;  ///< followed centred / max(1, followed)
+  /// Frames in which the pan/tilt frames a group (framing_group), and of them those in which
+  /// the group is framed: at least one person tracked, and every tracked person's face centre
+  /// inside the image by group_margin_fraction. The fraction is empty without such frames.
+  int group_frames = 0;
+  int group_framed_frames = 0;
+  std::optional<double> group_framed_fraction;
 };
 
 /// Throws std::invalid_argument on bad params, or bad frames as ComputeInterestMetrics does,

@@ -48,6 +48,9 @@ struct AttentionFrame {
   int engaged_unmatched = 0;                      ///< ENGAGED heads that match nobody
   int pictures = 0;          ///< pictures in the scene's ground truth this frame
   int pictures_in_view = 0;  ///< of them, those wholly in view
+  /// The pan/tilt frames a group rather than one person (the tracker's `tracked_reason`
+  /// "group"; followed_gt_id is then empty).
+  bool framing_group = false;
 };
 
 /// The ground-truth id a tracker id was matched to in a frame (the CLEAR matches), if any.
