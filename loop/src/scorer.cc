@@ -72,18 +72,7 @@ std::optional<int> NearestPerson(const TrackerOutput& output,
   return std::nullopt;
 }
 
-template <typename T>
-std::vector<T> Slice(const std::vector<T>& v, std::size_t begin, std::size_t end) {
-  return std::vector<T>(v.begin() + static_cast<std::ptrdiff_t>(begin),
-                        v.begin() + static_cast<std::ptrdiff_t>(end));
-}
-
 }  // namespace
-
-struct ScorerSink::Scores {
-  scoring::RunScores run;
-  std::vector<scoring::ReportSample> samples;
-};
 
 void ScorerSink::MotStream::Open(const std::string& file_path) {
   path = file_path;
@@ -170,14 +159,32 @@ ScorerSink::ScorerSink(const scenes::Scenario& scenario, const TrackerParams& pa
       options_(options),
       engagement_(params) {
   fs::create_directories(options_.out_dir);
-  gt_mot_.Open((fs::path(options_.out_dir) / "gt.txt").string());
-  tracker_mot_.Open((fs::path(options_.out_dir) / "tracks.txt").string());
-  const std::int64_t n = options_.frames_total;
-  if (n > 0) {  // no doubling slack, no copy on growth
-    records_.reserve(static_cast<std::size_t>(n));
-    gt_seq_.frames.reserve(static_cast<std::size_t>(n));
-    tracker_seq_.frames.reserve(static_cast<std::size_t>(n));
+  const fs::path out(options_.out_dir);
+  gt_mot_.Open((out / "gt.txt").string());
+  tracker_mot_.Open((out / "tracks.txt").string());
+  const fs::path timeline = out / "timeline.jsonl";
+  timeline_.open(timeline);
+  if (!timeline_) timeline_error_ = timeline.string() + ": cannot write";
+  scoring::CentringParams centring;
+  centring.image_width_px = scenario_.rig.camera.width_px;
+  centring.image_height_px = scenario_.rig.camera.height_px;
+  centring.cx_px = scenario_.rig.camera.cx_px;
+  centring.cy_px = scenario_.rig.camera.cy_px;
+  centring.band_fraction = params_.centre_band_fraction;
+  std::vector<int> ids;
+  for (const scenes::PersonSpec& p : scenario_.people) ids.push_back(p.id);
+  // HOTA's second pass reads each frame back from a spill file, removed once read.
+  run_ = std::make_unique<Scope>((out / ".hota-run").string(), centring, ids);
+  const std::vector<scoring::ExpectationSpec> specs = ExpectationsOf(scenario_);
+  for (std::size_t k = 0; k < specs.size(); ++k) {
+    windows_.push_back(
+        specs[k].during_s
+            ? std::make_unique<Scope>((out / (".hota-window-" + std::to_string(k))).string(),
+                                      centring, ids)
+            : nullptr);
   }
+  const std::int64_t n = options_.frames_total;
+  if (n > 0) samples_.reserve(static_cast<std::size_t>(n));  // no doubling slack
   for (int k = 0; k < options_.key_frames && n > 0; ++k) {
     key_frame_indices_.push_back((n - 1) * (k + 1) / (options_.key_frames + 1));
   }
@@ -224,16 +231,78 @@ void ScorerSink::OnFrame(const FrameEvent& event) {
   for (const io::PictureTruth& p : truth.pictures) rec.pictures_in_view += p.wholly_in_view;
   gt_mot_.Add(i, gt_heads);
   tracker_mot_.Add(i, tracker_heads);
-  gt_seq_.frames.push_back(std::move(gt_heads));
-  tracker_seq_.frames.push_back(std::move(tracker_heads));
-  records_.push_back(std::move(rec));
-  AddKeyFrameAndVideo(i, event);
+  ++frames_;
+  if (scoring_error_.empty()) {
+    try {
+      // An expectation's window: the frames with from <= t < to, scored on their own.
+      const std::vector<scoring::ExpectationSpec> specs = ExpectationsOf(scenario_);
+      for (std::size_t k = 0; k < windows_.size(); ++k) {
+        if (windows_[k] == nullptr) continue;
+        const std::pair<double, double>& during = *specs[k].during_s;
+        if (rec.t_s >= during.first && rec.t_s < during.second) {
+          windows_[k]->attention.Add(AddToScope(windows_[k].get(), rec, gt_heads, tracker_heads));
+        }
+      }
+      scoring::AttentionFrame a = AddToScope(run_.get(), rec, gt_heads, tracker_heads);
+      scoring::ReportSample sample;
+      sample.time_s = rec.t_s;
+      sample.intent_gt_ids = rec.intent_gt_ids;
+      sample.interested_gt_id = a.attended_gt_id;
+      sample.interest_unmatched = a.attending && !a.attended_gt_id;
+      if (rec.tracked_id) {
+        sample.attended_gt_id = a.followed_gt_id;
+        sample.attending_unmatched = !a.followed_gt_id;
+      }
+      sample.tracked_gt_ids = a.tracked_gt_ids;
+      sample.pan_deg = rec.pantilt.pan_rad * 180.0 / kPi;
+      sample.tilt_deg = rec.pantilt.tilt_rad * 180.0 / kPi;
+      if (rec.commanded) {
+        sample.commanded_pan_deg = rec.commanded->pan_rad * 180.0 / kPi;
+        sample.commanded_tilt_deg = rec.commanded->tilt_rad * 180.0 / kPi;
+      }
+      for (const scoring::Bearing& b : a.bearings) {
+        if (b.gt_id != a.followed_gt_id) continue;
+        sample.bearing_pan_deg = b.pan_rad * 180.0 / kPi;
+        sample.bearing_tilt_deg = b.tilt_rad * 180.0 / kPi;
+      }
+      AddTimelineLine(rec, a.attended_gt_id);
+      run_->attention.Add(std::move(a));
+      samples_.push_back(std::move(sample));
+    } catch (const std::invalid_argument& e) {
+      scoring_error_ = e.what();
+    }
+  }
+  AddKeyFrameAndVideo(i, event, rec);
+  previous_ = std::move(rec);
+  previous_tracker_heads_ = std::move(tracker_heads);
 }
 
-std::string ScorerSink::EventsAt(std::size_t i) const {
-  if (i == 0) return "";
-  const FrameRecord& now = records_[i];
-  const FrameRecord& before = records_[i - 1];
+void ScorerSink::AddTimelineLine(const FrameRecord& r, const std::optional<int>& interested_gt_id) {
+  if (!timeline_error_.empty()) return;
+  nlohmann::json intent = nlohmann::json::object();
+  for (const scenes::PersonSpec& p : scenario_.people) {
+    intent[std::to_string(p.id)] = p.IntendsAt(r.t_s);
+  }
+  timeline_ << nlohmann::json{{"frame", frames_},
+                              {"t_s", r.t_s},
+                              {"intent", intent},
+                              {"interested_id", OptionalId(r.interested_id)},
+                              {"interested_gt_id", OptionalId(interested_gt_id)},
+                              {"tracked_id", OptionalId(r.tracked_id)},
+                              {"tracked_reason", ToString(r.tracked_reason)},
+                              {"head_ids", r.head_ids},
+                              {"pan_rad", r.pantilt.pan_rad},
+                              {"tilt_rad", r.pantilt.tilt_rad}}
+                   .dump()
+            << "\n";
+  if (!timeline_) {
+    timeline_error_ = (fs::path(options_.out_dir) / "timeline.jsonl").string() + ": cannot write";
+  }
+}
+
+std::string ScorerSink::EventsAt(const FrameRecord& now) const {
+  if (!previous_) return "";
+  const FrameRecord& before = *previous_;
   std::vector<std::string> events;
   for (int id : now.intent_gt_ids) {
     if (std::find(before.intent_gt_ids.begin(), before.intent_gt_ids.end(), id) ==
@@ -256,7 +325,7 @@ std::string ScorerSink::EventsAt(std::size_t i) const {
     }
   }
   // A head that counted as a person (a face seen on it) and is gone.
-  for (const scoring::HeadObservation& h : tracker_seq_.frames[i - 1]) {
+  for (const scoring::HeadObservation& h : previous_tracker_heads_) {
     if (std::find(now.head_ids.begin(), now.head_ids.end(), h.id) == now.head_ids.end()) {
       events.push_back("head " + std::to_string(h.id) + " lost");
     }
@@ -266,10 +335,11 @@ std::string ScorerSink::EventsAt(std::size_t i) const {
   return text;
 }
 
-void ScorerSink::AddKeyFrameAndVideo(std::int64_t i, const FrameEvent& event) {
+void ScorerSink::AddKeyFrameAndVideo(std::int64_t i, const FrameEvent& event,
+                                     const FrameRecord& now) {
   const bool even = std::find(key_frame_indices_.begin(), key_frame_indices_.end(), i) !=
                     key_frame_indices_.end();
-  std::string what = EventsAt(static_cast<std::size_t>(i));
+  std::string what = EventsAt(now);
   const double t_s = event.truth->t_s;
   const bool at_event =
       !what.empty() && event_frames_ < options_.event_key_frames && t_s - last_event_t_s_ >= 0.5;
@@ -320,128 +390,68 @@ void ScorerSink::OnEnd(const Result&) {
   if (video_.isOpened()) video_.release();
 }
 
+ScorerSink::Scope::Scope(const std::string& spill_stem, const scoring::CentringParams& centring,
+                         std::vector<int> person_ids)
+    : box(scoring::BoxTrackingParams{}, spill_stem + "-2d.spill"),
+      centre(scoring::CentreTrackingParams{}, spill_stem + "-3d.spill"),
+      attention(centring, std::move(person_ids)) {}
+
 // Scoring (scoring/ knows neither the simulator nor the tracker). Interest and attention name
 // a person through the 3D matches (head centres within 300 mm): they judge whom the tracker
 // attends, not how well its box fits the head's silhouette.
-ScorerSink::Scores ScorerSink::Score(std::size_t begin, std::size_t end) {
-  return Score(begin, end, false);
+scoring::AttentionFrame ScorerSink::AddToScope(
+    Scope* scope, const FrameRecord& r, const std::vector<scoring::HeadObservation>& gt,
+    const std::vector<scoring::HeadObservation>& tracker) {
+  scope->box.Add(gt, tracker);
+  const scoring::FrameMatches m = scope->centre.Add(gt, tracker);
+  ++scope->frames;
+  scoring::AttentionFrame a;
+  a.time_s = r.t_s;
+  a.intent_gt_ids = r.intent_gt_ids;
+  a.attending = r.interested_id.has_value();
+  if (a.attending) {
+    a.attended_gt_id = scoring::GtIdOfTracker(m, *r.interested_id);
+    a.attended_tracker_id = r.interested_id;
+  }
+  if (r.tracked_id) a.followed_gt_id = scoring::GtIdOfTracker(m, *r.tracked_id);
+  for (const scoring::HeadObservation& h : gt) a.visible_gt_ids.push_back(h.id);
+  a.face_centres_px = r.faces;
+  a.bearings = r.bearings;
+  for (const scoring::Match& x : m) a.tracked_gt_ids.push_back(x.gt_id);
+  a.pan_rad = r.pantilt.pan_rad;
+  a.tilt_rad = r.pantilt.tilt_rad;
+  a.pictures = r.pictures;
+  a.pictures_in_view = r.pictures_in_view;
+  for (int head : r.engaged_head_ids) {
+    const std::optional<int> gt_id = scoring::GtIdOfTracker(m, head);
+    if (gt_id) {
+      a.engaged_gt_ids.push_back(*gt_id);
+    } else {
+      ++a.engaged_unmatched;
+    }
+  }
+  return a;
 }
 
-ScorerSink::Scores ScorerSink::ScoreWholeRunLast() { return Score(0, records_.size(), true); }
-
-ScorerSink::Scores ScorerSink::Score(std::size_t begin, std::size_t end, bool consume) {
-  Scores s;
-  // The whole run is scored on the sequences kept, a window on copies of its frames.
-  const bool whole = begin == 0 && end == gt_seq_.frames.size();
-  scoring::HeadSequence gt_window, tracker_window;
-  if (!whole) {
-    gt_window.frames = Slice(gt_seq_.frames, begin, end);
-    tracker_window.frames = Slice(tracker_seq_.frames, begin, end);
-  }
-  scoring::HeadSequence& gt = whole ? gt_seq_ : gt_window;
-  scoring::HeadSequence& tracker = whole ? tracker_seq_ : tracker_window;
-  std::vector<scoring::FrameMatches> matches;
-  s.run.tracking = scoring::EvaluateBoxTracking(gt, tracker, {});
-  s.run.tracking_3d = scoring::EvaluateCentreTracking(gt, tracker, {}, &matches);
-  std::vector<scoring::AttentionFrame> attention;
-  attention.reserve(end - begin);
-  s.samples.reserve(end - begin);
-  for (std::size_t i = begin; i < end; ++i) {
-    FrameRecord& r = records_[i];
-    const scoring::FrameMatches& m = matches[i - begin];
-    scoring::AttentionFrame a;
-    a.time_s = r.t_s;
-    a.intent_gt_ids = r.intent_gt_ids;  // the sample's copy below; moved when consumed
-    a.attending = r.interested_id.has_value();
-    if (a.attending) {
-      a.attended_gt_id = scoring::GtIdOfTracker(m, *r.interested_id);
-      a.attended_tracker_id = r.interested_id;
-    }
-    if (r.tracked_id) a.followed_gt_id = scoring::GtIdOfTracker(m, *r.tracked_id);
-    for (const scoring::HeadObservation& h : gt.frames[i - begin]) a.visible_gt_ids.push_back(h.id);
-    if (consume) {
-      // The last use of the frame's heads and of these fields (ScoreWholeRunLast): each frame
-      // gives back its memory as the attention frames fill, so the two are never both whole.
-      std::vector<scoring::HeadObservation>().swap(gt.frames[i - begin]);
-      std::vector<scoring::HeadObservation>().swap(tracker.frames[i - begin]);
-      a.face_centres_px = std::move(r.faces);
-      a.bearings = std::move(r.bearings);
-    } else {
-      a.face_centres_px = r.faces;
-      a.bearings = r.bearings;
-    }
-    for (const scoring::Match& x : m) a.tracked_gt_ids.push_back(x.gt_id);
-    a.pan_rad = r.pantilt.pan_rad;
-    a.tilt_rad = r.pantilt.tilt_rad;
-    a.pictures = r.pictures;
-    a.pictures_in_view = r.pictures_in_view;
-    for (int head : r.engaged_head_ids) {
-      const std::optional<int> gt_id = scoring::GtIdOfTracker(m, head);
-      if (gt_id) {
-        a.engaged_gt_ids.push_back(*gt_id);
-      } else {
-        ++a.engaged_unmatched;
-      }
-    }
-    attention.push_back(a);
-
-    scoring::ReportSample sample;
-    sample.time_s = r.t_s;
-    sample.intent_gt_ids = consume ? std::move(r.intent_gt_ids) : r.intent_gt_ids;
-    sample.interested_gt_id = a.attended_gt_id;
-    sample.interest_unmatched = a.attending && !a.attended_gt_id;
-    if (r.tracked_id) {
-      sample.attended_gt_id = a.followed_gt_id;
-      sample.attending_unmatched = !a.followed_gt_id;
-    }
-    sample.tracked_gt_ids = a.tracked_gt_ids;
-    sample.pan_deg = r.pantilt.pan_rad * 180.0 / kPi;
-    sample.tilt_deg = r.pantilt.tilt_rad * 180.0 / kPi;
-    if (r.commanded) {
-      sample.commanded_pan_deg = r.commanded->pan_rad * 180.0 / kPi;
-      sample.commanded_tilt_deg = r.commanded->tilt_rad * 180.0 / kPi;
-    }
-    for (const scoring::Bearing& b : a.bearings) {
-      if (b.gt_id != a.followed_gt_id) continue;
-      sample.bearing_pan_deg = b.pan_rad * 180.0 / kPi;
-      sample.bearing_tilt_deg = b.tilt_rad * 180.0 / kPi;
-    }
-    s.samples.push_back(std::move(sample));
-  }
-  if (consume) {
-    std::vector<std::vector<scoring::HeadObservation>>().swap(gt_seq_.frames);
-    std::vector<std::vector<scoring::HeadObservation>>().swap(tracker_seq_.frames);
-  }
-  scoring::CentringParams centring;
-  centring.image_width_px = scenario_.rig.camera.width_px;
-  centring.image_height_px = scenario_.rig.camera.height_px;
-  centring.cx_px = scenario_.rig.camera.cx_px;
-  centring.cy_px = scenario_.rig.camera.cy_px;
-  centring.band_fraction = params_.centre_band_fraction;
-  std::vector<int> ids;
-  for (const scenes::PersonSpec& p : scenario_.people) ids.push_back(p.id);
-  scoring::ScoreAttention(attention, centring, ids, &s.run);
-  return s;
+scoring::RunScores ScorerSink::ScoresOf(Scope* scope) {
+  scoring::RunScores run;
+  run.tracking = scope->box.Result();
+  run.tracking_3d = scope->centre.Result();
+  scope->attention.Result(&run);
+  return run;
 }
 
 std::vector<std::optional<double>> ScorerSink::MeasureWindows() {
   std::vector<std::optional<double>> values;
-  for (const scoring::ExpectationSpec& e : ExpectationsOf(scenario_)) {
-    if (!e.during_s) {
-      values.push_back(std::nullopt);
-      continue;
-    }
-    // A window: the frames with from <= t < to, scored on their own.
-    std::size_t begin = 0;
-    while (begin < records_.size() && records_[begin].t_s < e.during_s->first) ++begin;
-    std::size_t end = begin;
-    while (end < records_.size() && records_[end].t_s < e.during_s->second) ++end;
+  const std::vector<scoring::ExpectationSpec> specs = ExpectationsOf(scenario_);
+  for (std::size_t k = 0; k < specs.size(); ++k) {
     std::optional<double> value;
-    if (end > begin) {
-      nlohmann::json window = Score(begin, end).run;
-      window["frames"] = end - begin;
-      value = LookUpScoped(window, e);
+    if (windows_[k] != nullptr && windows_[k]->frames > 0) {
+      nlohmann::json window = ScoresOf(windows_[k].get());
+      window["frames"] = windows_[k]->frames;
+      value = LookUpScoped(window, specs[k]);
     }
+    windows_[k].reset();
     values.push_back(value);
   }
   return values;
@@ -459,9 +469,9 @@ std::vector<scoring::Measured> ScorerSink::Measure(
 }
 
 // The layout of metrics.json (docs/metrics.md defines every key).
-nlohmann::json ScorerSink::MetricsJson(const Scores& scores, const Timing& timing) const {
+nlohmann::json ScorerSink::MetricsJson(const scoring::RunScores& run, const Timing& timing) const {
   const scenes::Scenario& s = scenario_;
-  const auto frames = static_cast<std::int64_t>(records_.size());
+  const std::int64_t frames = frames_;
   const double dt_s = 1.0 / s.frame_rate_hz;
   nlohmann::json metrics;
   metrics["scenario"] = s.name;
@@ -471,7 +481,7 @@ nlohmann::json ScorerSink::MetricsJson(const Scores& scores, const Timing& timin
   metrics["tracker"] = io::ToJson(params_);
   metrics["frames"] = frames;
   metrics["duration_s"] = static_cast<double>(frames) * dt_s;
-  metrics.update(nlohmann::json(scores.run));
+  metrics.update(nlohmann::json(run));
   metrics["timing"] = {{"sim_ms_per_frame", scoring::UpperMedian(timing.source_ms)},
                        {"tracker_ms_per_frame", scoring::UpperMedian(timing.tracker_ms)},
                        {"wall_s", timing.wall_s},
@@ -481,32 +491,7 @@ nlohmann::json ScorerSink::MetricsJson(const Scores& scores, const Timing& timin
   return metrics;
 }
 
-void ScorerSink::WriteTimeline(const Scores& scores) const {
-  const fs::path path = fs::path(options_.out_dir) / "timeline.jsonl";
-  std::ofstream f(path);
-  for (std::size_t i = 0; i < records_.size(); ++i) {
-    const FrameRecord& r = records_[i];
-    nlohmann::json intent = nlohmann::json::object();
-    for (const scenes::PersonSpec& p : scenario_.people) {
-      intent[std::to_string(p.id)] = p.IntendsAt(r.t_s);
-    }
-    f << nlohmann::json{{"frame", i + 1},
-                        {"t_s", r.t_s},
-                        {"intent", intent},
-                        {"interested_id", OptionalId(r.interested_id)},
-                        {"interested_gt_id", OptionalId(scores.samples[i].interested_gt_id)},
-                        {"tracked_id", OptionalId(r.tracked_id)},
-                        {"tracked_reason", ToString(r.tracked_reason)},
-                        {"head_ids", r.head_ids},
-                        {"pan_rad", r.pantilt.pan_rad},
-                        {"tilt_rad", r.pantilt.tilt_rad}}
-             .dump()
-      << "\n";
-  }
-  if (!f) throw std::runtime_error(path.string() + ": cannot write");
-}
-
-void ScorerSink::WriteReport(Scores* scores, const nlohmann::json& metrics,
+void ScorerSink::WriteReport(const scoring::RunScores& run, const nlohmann::json& metrics,
                              const std::vector<scoring::Expectation>& checked, bool pass) {
   const scenes::Scenario& s = scenario_;
   scoring::ReportInput report;
@@ -516,7 +501,7 @@ void ScorerSink::WriteReport(Scores* scores, const nlohmann::json& metrics,
       {"seed", std::to_string(s.seed)},
       {"mode", s.mode},
       {"tracker profile", ToString(params_.profile)},
-      {"frames", std::to_string(records_.size())},
+      {"frames", std::to_string(frames_)},
       {"result", scoring::VerdictOf(checked).text},
       {"realtime factor", scoring::FormatFixed(metrics["timing"]["realtime_factor"], 2)}};
   if (!s.description.empty()) {
@@ -525,7 +510,6 @@ void ScorerSink::WriteReport(Scores* scores, const nlohmann::json& metrics,
   (void)pass;
   report.headline = HeadlineOf(metrics);
   report.expectations = checked;
-  const scoring::RunScores& run = scores->run;
   report.tables = {
       scoring::TrackingSummaryTable("Tracking (head boxes, IoU 0.5)", run.tracking),
       scoring::TrackingPerPersonTable("Tracking per person", run.tracking),
@@ -537,23 +521,23 @@ void ScorerSink::WriteReport(Scores* scores, const nlohmann::json& metrics,
   for (const scenes::PersonSpec& p : s.people) {
     report.persons.push_back({p.id, "person " + std::to_string(p.id)});
   }
-  report.samples = std::move(scores->samples);  // given back below: no copy of the timeline
+  report.samples = std::move(samples_);  // given back below: no copy of the timeline
   for (std::size_t k = 0; k < key_frames_.size(); ++k)
     key_frames_[k].png = EncodePng(key_frame_views_[k]);
   key_frame_views_.clear();
   report.key_frames = std::move(key_frames_);
   report.plan_view_png = options_.plan_view_png;
   scoring::WriteHtmlReport(report, fs::path(options_.out_dir) / "report.html");
-  scores->samples = std::move(report.samples);
+  samples_ = std::move(report.samples);
 }
 
 RunResult ScorerSink::Finish(const Timing& timing) {
   if (video_.isOpened()) video_.release();
   const fs::path out(options_.out_dir);
-  // The windows first: the whole run's scoring is the last use of most of what was kept.
+  if (!scoring_error_.empty()) throw std::invalid_argument(scoring_error_);
   const std::vector<std::optional<double>> windows = MeasureWindows();
-  Scores scores = ScoreWholeRunLast();
-  nlohmann::json metrics = MetricsJson(scores, timing);
+  const scoring::RunScores run = ScoresOf(run_.get());
+  nlohmann::json metrics = MetricsJson(run, timing);
   RunResult result;
   result.frames = frames();
   const std::vector<scoring::Expectation> checked = scoring::CheckExpectations(
@@ -562,10 +546,14 @@ RunResult ScorerSink::Finish(const Timing& timing) {
   WriteJsonFile((out / "metrics.json").string(), metrics);
   gt_mot_.Close();
   tracker_mot_.Close();
-  WriteTimeline(scores);
-  WriteReport(&scores, metrics, checked, result.expectations_hold);
+  timeline_.close();
+  if (timeline_error_.empty() && !timeline_) {
+    timeline_error_ = (out / "timeline.jsonl").string() + ": cannot write";
+  }
+  if (!timeline_error_.empty()) throw std::runtime_error(timeline_error_);
+  WriteReport(run, metrics, checked, result.expectations_hold);
   result.metrics = std::move(metrics);
-  result.samples = std::move(scores.samples);
+  result.samples = std::move(samples_);
   return result;
 }
 

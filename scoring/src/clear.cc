@@ -3,9 +3,9 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "heed/scoring/assignment.h"
-#include "id_index.h"
 #include "numeric.h"
 
 namespace heed::scoring {
@@ -56,118 +56,120 @@ const char* ToString(TrackedStatus status) {
 
 ClearResult ComputeClear(const SimilaritySequence& sequence, const ClearParams& params,
                          std::vector<FrameMatches>* matches) {
-  params.Validate();
-  ValidateSimilarity(sequence);
-  const internal::IndexedSequence seq = internal::Index(sequence);
-  const int num_gt = seq.gt.size();
-  const size_t num_frames = sequence.frames.size();
-  if (matches != nullptr) matches->assign(num_frames, FrameMatches{});
-
-  std::vector<int> gt_count(num_gt, 0);       // frames present (MT/PT/ML)
-  std::vector<int> matched_count(num_gt, 0);  // frames matched
-  std::vector<int> frag_count(num_gt, 0);     // times a track (re)started
-  std::vector<int> idsw_count(num_gt, 0);
-  for (const auto& g : seq.gt_idx) {
-    for (int i : g) ++gt_count[i];
+  ClearStream stream(params);
+  ValidateSimilarity(sequence);  // every frame before any is scored, as before
+  if (matches != nullptr) matches->assign(sequence.frames.size(), FrameMatches{});
+  for (size_t t = 0; t < sequence.frames.size(); ++t) {
+    FrameMatches m = stream.Add(sequence.frames[t]);
+    if (matches != nullptr) (*matches)[t] = std::move(m);
   }
+  return stream.Result();
+}
 
-  ClearResult r;
-  auto fill_per_gt = [&]() {
-    r.per_gt.clear();
-    for (int g = 0; g < num_gt; ++g) {
-      ClearPerGt p;
-      p.gt_id = seq.gt.ids[g];
-      p.frames = gt_count[g];
-      p.matched = matched_count[g];
-      p.tracked_ratio = p.frames > 0 ? static_cast<double>(p.matched) / p.frames : 0.0;
-      p.status = p.tracked_ratio > 0.8    ? TrackedStatus::kMostlyTracked
-                 : p.tracked_ratio >= 0.2 ? TrackedStatus::kPartiallyTracked
-                                          : TrackedStatus::kMostlyLost;
-      p.idsw = idsw_count[g];
-      p.frag = std::max(0, frag_count[g] - 1);
-      r.per_gt.push_back(p);
-    }
-  };
+ClearStream::ClearStream(const ClearParams& params) : params_(params) { params_.Validate(); }
 
-  // TrackEval returns early, without the derived fields, if either side is empty throughout.
-  if (seq.num_tracker_dets == 0) {
-    r.fn = seq.num_gt_dets;
-    r.ml = num_gt;
-    r.mlr = 1.0;
-    fill_per_gt();
-    return r;
+FrameMatches ClearStream::Add(const SimilarityFrame& frame) {
+  ValidateSimilarityFrame(frame, frames_);
+  ++frames_;
+  const std::vector<int>& g = frame.gt_ids;
+  const std::vector<int>& k = frame.tracker_ids;
+  gt_dets_ += static_cast<int>(g.size());
+  tracker_dets_ += static_cast<int>(k.size());
+  std::vector<Gt*> gt(g.size());
+  for (size_t i = 0; i < g.size(); ++i) {
+    gt[i] = &gt_[g[i]];
+    ++gt[i]->frames;
   }
-  if (seq.num_gt_dets == 0) {
-    r.fp = seq.num_tracker_dets;
-    r.mlr = 1.0;
-    fill_per_gt();
-    return r;
+  FrameMatches matches;
+  // Frames with one side empty leave the previous frame's pairs untouched (as TrackEval does).
+  if (g.empty()) {
+    fp_ += static_cast<int>(k.size());
+    return matches;
   }
-
+  if (k.empty()) {
+    fn_ += static_cast<int>(g.size());
+    return matches;
+  }
   // IDSW compares with the last tracker id each gt had (any number of frames back); matching
   // prefers the tracker id it had in the previous frame that had both gt and tracker output.
-  std::vector<int> prev_tracker(num_gt, -1);
-  std::vector<int> prev_step_tracker(num_gt, -1);
-  for (size_t t = 0; t < num_frames; ++t) {
-    const std::vector<int>& g = seq.gt_idx[t];
-    const std::vector<int>& k = seq.tracker_idx[t];
-    const Eigen::MatrixXd& sim = sequence.frames[t].similarity;
-    // Frames with one side empty leave prev_step_tracker untouched (as TrackEval does).
-    if (g.empty()) {
-      r.fp += static_cast<int>(k.size());
-      continue;
+  const Eigen::MatrixXd& sim = frame.similarity;
+  Eigen::MatrixXd neg_score(g.size(), k.size());
+  for (size_t i = 0; i < g.size(); ++i) {
+    for (size_t j = 0; j < k.size(); ++j) {
+      const double s = sim(i, j);
+      double score = (gt[i]->step_tracker == k[j] ? kContinueBonus : 0.0) + s;
+      if (s < params_.min_similarity - kEps || s <= kEps) score = 0.0;
+      neg_score(i, j) = -score;
     }
-    if (k.empty()) {
-      r.fn += static_cast<int>(g.size());
-      continue;
-    }
-    Eigen::MatrixXd neg_score(g.size(), k.size());
-    for (size_t i = 0; i < g.size(); ++i) {
-      for (size_t j = 0; j < k.size(); ++j) {
-        const double s = sim(i, j);
-        double score = (prev_step_tracker[g[i]] == k[j] ? kContinueBonus : 0.0) + s;
-        if (s < params.min_similarity - kEps || s <= kEps) score = 0.0;
-        neg_score(i, j) = -score;
-      }
-    }
-    const Assignment a = SolveAssignment(neg_score);
-
-    std::vector<int> matched_rows;
-    for (size_t i = 0; i < g.size(); ++i) {
-      const int j = a.col_for_row[i];
-      if (j >= 0 && -neg_score(i, j) > kEps) matched_rows.push_back(static_cast<int>(i));
-    }
-    for (int i : matched_rows) {
-      const int gi = g[i];
-      const int kj = k[a.col_for_row[i]];
-      if (prev_tracker[gi] >= 0 && prev_tracker[gi] != kj) {
-        ++r.idsw;
-        ++idsw_count[gi];
-      }
-    }
-    std::vector<char> was_tracked(num_gt);
-    for (int gi = 0; gi < num_gt; ++gi) was_tracked[gi] = prev_step_tracker[gi] >= 0;
-    std::fill(prev_step_tracker.begin(), prev_step_tracker.end(), -1);
-    for (int i : matched_rows) {
-      const int gi = g[i];
-      const int kj = k[a.col_for_row[i]];
-      ++matched_count[gi];
-      prev_tracker[gi] = kj;
-      prev_step_tracker[gi] = kj;
-      if (!was_tracked[gi]) ++frag_count[gi];
-      r.motp_sum += sim(i, a.col_for_row[i]);
-      if (matches != nullptr) {
-        (*matches)[t].push_back(
-            Match{seq.gt.ids[gi], seq.tracker.ids[kj], sim(i, a.col_for_row[i])});
-      }
-    }
-    const int m = static_cast<int>(matched_rows.size());
-    r.tp += m;
-    r.fn += static_cast<int>(g.size()) - m;
-    r.fp += static_cast<int>(k.size()) - m;
   }
+  const Assignment a = SolveAssignment(neg_score);
 
-  fill_per_gt();
+  std::vector<int> matched_rows;
+  for (size_t i = 0; i < g.size(); ++i) {
+    const int j = a.col_for_row[i];
+    if (j >= 0 && -neg_score(i, j) > kEps) matched_rows.push_back(static_cast<int>(i));
+  }
+  for (int i : matched_rows) {
+    const int kj = k[a.col_for_row[i]];
+    if (gt[i]->last_tracker && *gt[i]->last_tracker != kj) {
+      ++idsw_;
+      ++gt[i]->idsw;
+    }
+  }
+  // Whether each id was matched in the previous such frame, then only this frame's pairs.
+  std::vector<char> was_tracked(g.size());
+  for (size_t i = 0; i < g.size(); ++i) was_tracked[i] = gt[i]->step_tracker.has_value();
+  for (auto& [id, state] : gt_) state.step_tracker.reset();
+  for (int i : matched_rows) {
+    const int kj = k[a.col_for_row[i]];
+    Gt& state = *gt[i];
+    ++state.matched;
+    state.last_tracker = kj;
+    state.step_tracker = kj;
+    if (!was_tracked[i]) ++state.starts;
+    motp_sum_ += sim(i, a.col_for_row[i]);
+    matches.push_back(Match{g[i], kj, sim(i, a.col_for_row[i])});
+  }
+  const int m = static_cast<int>(matched_rows.size());
+  tp_ += m;
+  fn_ += static_cast<int>(g.size()) - m;
+  fp_ += static_cast<int>(k.size()) - m;
+  return matches;
+}
+
+ClearResult ClearStream::Result() const {
+  ClearResult r;
+  for (const auto& [id, state] : gt_) {
+    ClearPerGt p;
+    p.gt_id = id;
+    p.frames = state.frames;
+    p.matched = state.matched;
+    p.tracked_ratio = p.frames > 0 ? static_cast<double>(p.matched) / p.frames : 0.0;
+    p.status = p.tracked_ratio > 0.8    ? TrackedStatus::kMostlyTracked
+               : p.tracked_ratio >= 0.2 ? TrackedStatus::kPartiallyTracked
+                                        : TrackedStatus::kMostlyLost;
+    p.idsw = state.idsw;
+    p.frag = std::max(0, state.starts - 1);
+    r.per_gt.push_back(p);
+  }
+  const int num_gt = static_cast<int>(gt_.size());
+  // TrackEval returns early, without the derived fields, if either side is empty throughout.
+  if (tracker_dets_ == 0) {
+    r.fn = gt_dets_;
+    r.ml = num_gt;
+    r.mlr = 1.0;
+    return r;
+  }
+  if (gt_dets_ == 0) {
+    r.fp = tracker_dets_;
+    r.mlr = 1.0;
+    return r;
+  }
+  r.tp = tp_;
+  r.fn = fn_;
+  r.fp = fp_;
+  r.idsw = idsw_;
+  r.motp_sum = motp_sum_;
   for (const ClearPerGt& p : r.per_gt) {
     if (p.frames == 0) continue;
     if (p.status == TrackedStatus::kMostlyTracked) ++r.mt;
@@ -175,7 +177,7 @@ ClearResult ComputeClear(const SimilaritySequence& sequence, const ClearParams& 
     r.frag += p.frag;
   }
   r.ml = num_gt - r.mt - r.pt;
-  r.frames = static_cast<int>(num_frames);
+  r.frames = static_cast<int>(frames_);
   ComputeFinalFields(&r);
   return r;
 }

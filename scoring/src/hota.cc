@@ -1,10 +1,15 @@
 #include "heed/scoring/hota.h"
 
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
 #include <numeric>
+#include <sstream>
+#include <stdexcept>
+#include <system_error>
 
 #include "heed/scoring/assignment.h"
-#include "id_index.h"
 #include "numeric.h"
 
 namespace heed::scoring {
@@ -45,41 +50,110 @@ void ComputeMeans(HotaResult* r) {
 
 HotaResult ComputeHota(const SimilaritySequence& sequence) {
   ValidateSimilarity(sequence);
-  const internal::IndexedSequence seq = internal::Index(sequence);
-  const int ng = seq.gt.size();
-  const int nk = seq.tracker.size();
+  HotaStream stream;
+  for (const SimilarityFrame& f : sequence.frames) stream.Add(f);
+  return stream.Result();
+}
+
+// The second pass's input: per frame the id counts, the ids and the similarities (column-major,
+// as Eigen holds them), in a file or in memory.
+struct HotaStream::Spill {
+  std::string path;  ///< empty: in memory
+  std::fstream file;
+  std::stringstream memory;
+  std::iostream& io() { return path.empty() ? static_cast<std::iostream&>(memory) : file; }
+  void Fail(const char* what) const {
+    throw std::runtime_error(path + ": " + what + " (HOTA's spill file)");
+  }
+  void Write(const void* data, std::size_t bytes) {
+    io().write(static_cast<const char*>(data), static_cast<std::streamsize>(bytes));
+    if (!io()) Fail("cannot write");
+  }
+  void Read(void* data, std::size_t bytes) {
+    io().read(static_cast<char*>(data), static_cast<std::streamsize>(bytes));
+    if (!io()) Fail("cannot read back");
+  }
+  void Remove() {
+    if (path.empty()) return;
+    if (file.is_open()) file.close();
+    std::error_code ignored;
+    std::filesystem::remove(path, ignored);
+  }
+};
+
+HotaStream::HotaStream(std::string spill_path) : spill_(std::make_unique<Spill>()) {
+  spill_->path = std::move(spill_path);
+  if (!spill_->path.empty()) {
+    spill_->file.open(spill_->path,
+                      std::ios::binary | std::ios::in | std::ios::out | std::ios::trunc);
+    if (!spill_->file) spill_->Fail("cannot create");
+  }
+}
+
+HotaStream::~HotaStream() { spill_->Remove(); }
+
+void HotaStream::Add(const SimilarityFrame& frame) {
+  ValidateSimilarityFrame(frame, frames_);
+  ++frames_;
+  const auto& g = frame.gt_ids;
+  const auto& k = frame.tracker_ids;
+  gt_dets_ += static_cast<int>(g.size());
+  tracker_dets_ += static_cast<int>(k.size());
+  // Pass 1: per id pair, the sum over frames of a per-frame normalised similarity.
+  const Eigen::MatrixXd& sim = frame.similarity;
+  const Eigen::VectorXd row_sum = sim.rowwise().sum();
+  const Eigen::RowVectorXd col_sum = sim.colwise().sum();
+  for (size_t i = 0; i < g.size(); ++i) {
+    for (size_t j = 0; j < k.size(); ++j) {
+      const double denom = col_sum(j) + row_sum(i) - sim(i, j);
+      double& p = potential_[{g[i], k[j]}];
+      if (denom > kEps) p += sim(i, j) / denom;
+    }
+  }
+  for (int id : g) gt_count_[id] += 1.0;
+  for (int id : k) tracker_count_[id] += 1.0;
+  const std::uint32_t sizes[2] = {static_cast<std::uint32_t>(g.size()),
+                                  static_cast<std::uint32_t>(k.size())};
+  spill_->Write(sizes, sizeof sizes);
+  static_assert(sizeof(int) == 4, "the spill writes ids as 4 bytes");
+  spill_->Write(g.data(), g.size() * sizeof(int));
+  spill_->Write(k.data(), k.size() * sizeof(int));
+  spill_->Write(sim.data(), static_cast<std::size_t>(sim.size()) * sizeof(double));
+}
+
+HotaResult HotaStream::Result() {
   HotaResult r;
   Resize(&r);
-
   // TrackEval returns early (LocA = 1) if either side is empty throughout.
-  if (seq.num_tracker_dets == 0 || seq.num_gt_dets == 0) {
+  if (tracker_dets_ == 0 || gt_dets_ == 0) {
     for (int a = 0; a < kNumAlphas; ++a) {
-      r.fn[a] = seq.num_tracker_dets == 0 ? seq.num_gt_dets : 0;
-      r.fp[a] = seq.num_tracker_dets == 0 ? 0 : seq.num_tracker_dets;
+      r.fn[a] = tracker_dets_ == 0 ? gt_dets_ : 0;
+      r.fp[a] = tracker_dets_ == 0 ? 0 : tracker_dets_;
       r.loc_a[a] = 1.0;
     }
     ComputeMeans(&r);
+    spill_->Remove();
     return r;
   }
-
-  // Pass 1: per id pair, the sum over frames of a per-frame normalised similarity.
+  // Ids in sorted order, as TrackEval's preprocessing indexes them.
+  std::map<int, int> gt_index, tracker_index;
+  Eigen::VectorXd gt_count(static_cast<Eigen::Index>(gt_count_.size()));
+  Eigen::VectorXd tracker_count(static_cast<Eigen::Index>(tracker_count_.size()));
+  for (const auto& [id, c] : gt_count_) {
+    const int i = static_cast<int>(gt_index.size());
+    gt_index[id] = i;
+    gt_count(i) = c;
+  }
+  for (const auto& [id, c] : tracker_count_) {
+    const int j = static_cast<int>(tracker_index.size());
+    tracker_index[id] = j;
+    tracker_count(j) = c;
+  }
+  const int ng = static_cast<int>(gt_index.size());
+  const int nk = static_cast<int>(tracker_index.size());
   Eigen::MatrixXd potential = Eigen::MatrixXd::Zero(ng, nk);
-  Eigen::VectorXd gt_count = Eigen::VectorXd::Zero(ng);
-  Eigen::VectorXd tracker_count = Eigen::VectorXd::Zero(nk);
-  for (size_t t = 0; t < sequence.frames.size(); ++t) {
-    const auto& g = seq.gt_idx[t];
-    const auto& k = seq.tracker_idx[t];
-    const Eigen::MatrixXd& sim = sequence.frames[t].similarity;
-    const Eigen::VectorXd row_sum = sim.rowwise().sum();
-    const Eigen::RowVectorXd col_sum = sim.colwise().sum();
-    for (size_t i = 0; i < g.size(); ++i) {
-      for (size_t j = 0; j < k.size(); ++j) {
-        const double denom = col_sum(j) + row_sum(i) - sim(i, j);
-        if (denom > kEps) potential(g[i], k[j]) += sim(i, j) / denom;
-      }
-    }
-    for (int i : g) gt_count(i) += 1.0;
-    for (int j : k) tracker_count(j) += 1.0;
+  for (const auto& [pair, p] : potential_) {
+    potential(gt_index.at(pair.first), tracker_index.at(pair.second)) = p;
   }
   // Global alignment score: a Jaccard index of each id pair over the sequence.
   Eigen::MatrixXd alignment(ng, nk);
@@ -90,19 +164,33 @@ HotaResult ComputeHota(const SimilaritySequence& sequence) {
   }
 
   // Pass 2: per frame, match on alignment * similarity; count per alpha.
+  std::iostream& io = spill_->io();
+  io.flush();
+  if (!io) spill_->Fail("cannot write");
+  io.seekg(0);
   std::vector<Eigen::MatrixXd> matches_count(kNumAlphas, Eigen::MatrixXd::Zero(ng, nk));
   std::vector<double> loc_sum(kNumAlphas, 0.0);
-  for (size_t t = 0; t < sequence.frames.size(); ++t) {
-    const auto& g = seq.gt_idx[t];
-    const auto& k = seq.tracker_idx[t];
-    const Eigen::MatrixXd& sim = sequence.frames[t].similarity;
-    if (g.empty() || k.empty()) {
+  std::vector<int> g, k;
+  Eigen::MatrixXd sim;
+  for (size_t t = 0; t < frames_; ++t) {
+    std::uint32_t sizes[2];
+    spill_->Read(sizes, sizeof sizes);
+    std::vector<int> g_ids(sizes[0]), k_ids(sizes[1]);
+    spill_->Read(g_ids.data(), g_ids.size() * sizeof(int));
+    spill_->Read(k_ids.data(), k_ids.size() * sizeof(int));
+    sim.resize(sizes[0], sizes[1]);
+    spill_->Read(sim.data(), static_cast<std::size_t>(sim.size()) * sizeof(double));
+    if (g_ids.empty() || k_ids.empty()) {
       for (int a = 0; a < kNumAlphas; ++a) {
-        r.fp[a] += static_cast<int>(k.size());
-        r.fn[a] += static_cast<int>(g.size());
+        r.fp[a] += static_cast<int>(k_ids.size());
+        r.fn[a] += static_cast<int>(g_ids.size());
       }
       continue;
     }
+    g.resize(g_ids.size());
+    k.resize(k_ids.size());
+    for (size_t i = 0; i < g.size(); ++i) g[i] = gt_index.at(g_ids[i]);
+    for (size_t j = 0; j < k.size(); ++j) k[j] = tracker_index.at(k_ids[j]);
     Eigen::MatrixXd neg_score(g.size(), k.size());
     for (size_t i = 0; i < g.size(); ++i) {
       for (size_t j = 0; j < k.size(); ++j) neg_score(i, j) = -alignment(g[i], k[j]) * sim(i, j);
@@ -122,6 +210,7 @@ HotaResult ComputeHota(const SimilaritySequence& sequence) {
       r.fp[a] += static_cast<int>(k.size()) - num_matches;
     }
   }
+  spill_->Remove();
 
   for (int a = 0; a < kNumAlphas; ++a) {
     const Eigen::MatrixXd& mc = matches_count[a];

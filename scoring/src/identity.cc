@@ -1,11 +1,11 @@
 #include "heed/scoring/identity.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
 #include "heed/scoring/assignment.h"
-#include "id_index.h"
 #include "numeric.h"
 
 namespace heed::scoring {
@@ -25,47 +25,81 @@ void IdentityParams::Validate() const {
 }
 
 IdentityResult ComputeIdentity(const SimilaritySequence& sequence, const IdentityParams& params) {
-  params.Validate();
+  IdentityStream stream(params);
   ValidateSimilarity(sequence);
-  const internal::IndexedSequence seq = internal::Index(sequence);
-  const int ng = seq.gt.size();
-  const int nk = seq.tracker.size();
+  for (const SimilarityFrame& f : sequence.frames) stream.Add(f);
+  return stream.Result();
+}
 
+IdentityStream::IdentityStream(const IdentityParams& params) : params_(params) {
+  params_.Validate();
+}
+
+void IdentityStream::Add(const SimilarityFrame& frame) {
+  ValidateSimilarityFrame(frame, frames_);
+  ++frames_;
   // Frames in which each gt / tracker id is present, and in which each pair could match.
-  Eigen::MatrixXd potential = Eigen::MatrixXd::Zero(ng, nk);
-  std::vector<double> gt_count(ng, 0.0);
-  std::vector<double> tracker_count(nk, 0.0);
-  for (size_t t = 0; t < sequence.frames.size(); ++t) {
-    const auto& g = seq.gt_idx[t];
-    const auto& k = seq.tracker_idx[t];
-    const Eigen::MatrixXd& sim = sequence.frames[t].similarity;
-    for (size_t i = 0; i < g.size(); ++i) {
-      for (size_t j = 0; j < k.size(); ++j) {
-        const double s = sim(i, j);
-        if (s >= params.min_similarity && s > 0.0) potential(g[i], k[j]) += 1.0;
+  const Eigen::MatrixXd& sim = frame.similarity;
+  for (size_t i = 0; i < frame.gt_ids.size(); ++i) {
+    for (size_t j = 0; j < frame.tracker_ids.size(); ++j) {
+      const double s = sim(i, j);
+      if (s >= params_.min_similarity && s > 0.0) {
+        potential_[{frame.gt_ids[i], frame.tracker_ids[j]}] += 1.0;
       }
     }
-    for (int i : g) gt_count[i] += 1.0;
-    for (int j : k) tracker_count[j] += 1.0;
+  }
+  for (int id : frame.gt_ids) gt_count_[id] += 1.0;
+  for (int id : frame.tracker_ids) tracker_count_[id] += 1.0;
+  gt_dets_ += static_cast<int>(frame.gt_ids.size());
+  tracker_dets_ += static_cast<int>(frame.tracker_ids.size());
+}
+
+IdentityResult IdentityStream::Result() const {
+  // Ids in sorted order, as TrackEval's preprocessing indexes them.
+  std::vector<int> gt_ids, tracker_ids;
+  std::vector<double> gt_count, tracker_count;
+  std::map<int, int> tracker_index;
+  for (const auto& [id, c] : gt_count_) {
+    gt_ids.push_back(id);
+    gt_count.push_back(c);
+  }
+  for (const auto& [id, c] : tracker_count_) {
+    tracker_index[id] = static_cast<int>(tracker_ids.size());
+    tracker_ids.push_back(id);
+    tracker_count.push_back(c);
+  }
+  const int ng = static_cast<int>(gt_ids.size());
+  const int nk = static_cast<int>(tracker_ids.size());
+  Eigen::MatrixXd potential = Eigen::MatrixXd::Zero(ng, nk);
+  {
+    int i = -1, last_gt = 0;
+    for (const auto& [pair, c] : potential_) {
+      if (i < 0 || pair.first != last_gt) {
+        i = static_cast<int>(std::lower_bound(gt_ids.begin(), gt_ids.end(), pair.first) -
+                             gt_ids.begin());
+        last_gt = pair.first;
+      }
+      potential(i, tracker_index.at(pair.second)) = c;
+    }
   }
 
   IdentityResult r;
   auto init_per_gt = [&]() {
     for (int i = 0; i < ng; ++i) {
       IdentityPerGt p;
-      p.gt_id = seq.gt.ids[i];
+      p.gt_id = gt_ids[i];
       p.frames = static_cast<int>(gt_count[i]);
       r.per_gt.push_back(p);
     }
   };
   // TrackEval returns early if either side is empty throughout.
-  if (seq.num_tracker_dets == 0) {
-    r.idfn = seq.num_gt_dets;
+  if (tracker_dets_ == 0) {
+    r.idfn = gt_dets_;
     init_per_gt();
     return r;
   }
-  if (seq.num_gt_dets == 0) {
-    r.idfp = seq.num_tracker_dets;
+  if (gt_dets_ == 0) {
+    r.idfp = tracker_dets_;
     init_per_gt();
     return r;
   }
@@ -110,7 +144,7 @@ IdentityResult ComputeIdentity(const SimilaritySequence& sequence, const Identit
     const int j = a.col_for_row[i];
     // A pairing without a single common frame scores as if both were unassigned: report none.
     if (j < nk && potential(i, j) > 0.0) {
-      r.per_gt[i].tracker_id = seq.tracker.ids[j];
+      r.per_gt[i].tracker_id = tracker_ids[j];
       r.per_gt[i].idtp = static_cast<int>(potential(i, j));
     }
   }

@@ -75,36 +75,55 @@ double BoxIou(const Box2d& a, const Box2d& b) {
   return intersection / union_area;
 }
 
-void ValidateSimilarity(const SimilaritySequence& sequence) {
-  for (size_t t = 0; t < sequence.frames.size(); ++t) {
-    const SimilarityFrame& f = sequence.frames[t];
-    CheckUniqueIds(f.gt_ids, "ground truth", t);
-    CheckUniqueIds(f.tracker_ids, "tracker output", t);
-    if (f.similarity.rows() != static_cast<Eigen::Index>(f.gt_ids.size()) ||
-        f.similarity.cols() != static_cast<Eigen::Index>(f.tracker_ids.size())) {
-      throw std::invalid_argument("frame " + std::to_string(t + 1) + ": similarity is " +
-                                  std::to_string(f.similarity.rows()) + "x" +
-                                  std::to_string(f.similarity.cols()) + ", expected " +
-                                  std::to_string(f.gt_ids.size()) + "x" +
-                                  std::to_string(f.tracker_ids.size()) + " (gt ids x tracker ids)");
-    }
-    for (Eigen::Index i = 0; i < f.similarity.rows(); ++i) {
-      for (Eigen::Index j = 0; j < f.similarity.cols(); ++j) {
-        const double s = f.similarity(i, j);
-        if (!(s >= 0.0 && s <= 1.0)) {
-          throw std::invalid_argument("frame " + std::to_string(t + 1) + ": similarity(" +
-                                      std::to_string(i) + ", " + std::to_string(j) +
-                                      ") = " + std::to_string(s) + ", expected a value in [0, 1]");
-        }
+void ValidateSimilarityFrame(const SimilarityFrame& f, std::size_t t) {
+  CheckUniqueIds(f.gt_ids, "ground truth", t);
+  CheckUniqueIds(f.tracker_ids, "tracker output", t);
+  if (f.similarity.rows() != static_cast<Eigen::Index>(f.gt_ids.size()) ||
+      f.similarity.cols() != static_cast<Eigen::Index>(f.tracker_ids.size())) {
+    throw std::invalid_argument("frame " + std::to_string(t + 1) + ": similarity is " +
+                                std::to_string(f.similarity.rows()) + "x" +
+                                std::to_string(f.similarity.cols()) + ", expected " +
+                                std::to_string(f.gt_ids.size()) + "x" +
+                                std::to_string(f.tracker_ids.size()) + " (gt ids x tracker ids)");
+  }
+  for (Eigen::Index i = 0; i < f.similarity.rows(); ++i) {
+    for (Eigen::Index j = 0; j < f.similarity.cols(); ++j) {
+      const double s = f.similarity(i, j);
+      if (!(s >= 0.0 && s <= 1.0)) {
+        throw std::invalid_argument("frame " + std::to_string(t + 1) + ": similarity(" +
+                                    std::to_string(i) + ", " + std::to_string(j) +
+                                    ") = " + std::to_string(s) + ", expected a value in [0, 1]");
       }
     }
   }
 }
 
+void ValidateSimilarity(const SimilaritySequence& sequence) {
+  for (size_t t = 0; t < sequence.frames.size(); ++t)
+    ValidateSimilarityFrame(sequence.frames[t], t);
+}
+
 namespace {
 
-// One similarity matrix per frame: `check(head, side, t)` validates each observation and
+// One frame's similarity matrix: `check(head, side, t)` validates each observation and
 // `similarity(gt_head, tracker_head)` scores a pair.
+template <typename Check, typename Similarity>
+SimilarityFrame PairwiseFrame(const std::vector<HeadObservation>& g,
+                              const std::vector<HeadObservation>& k, size_t t, Check check,
+                              Similarity similarity) {
+  SimilarityFrame f;
+  f.gt_ids = IdsOf(g, "ground truth", t);
+  f.tracker_ids = IdsOf(k, "tracker output", t);
+  for (const auto& h : g) check(h, "ground truth", t);
+  for (const auto& h : k) check(h, "tracker output", t);
+  f.similarity.resize(static_cast<Eigen::Index>(g.size()), static_cast<Eigen::Index>(k.size()));
+  for (size_t i = 0; i < g.size(); ++i) {
+    for (size_t j = 0; j < k.size(); ++j) f.similarity(i, j) = similarity(g[i], k[j]);
+  }
+  return f;
+}
+
+// Every frame's.
 template <typename Check, typename Similarity>
 SimilaritySequence PairwiseSimilarity(const HeadSequence& gt, const HeadSequence& tracker,
                                       Check check, Similarity similarity) {
@@ -112,41 +131,52 @@ SimilaritySequence PairwiseSimilarity(const HeadSequence& gt, const HeadSequence
   SimilaritySequence out;
   out.frames.resize(gt.frames.size());
   for (size_t t = 0; t < gt.frames.size(); ++t) {
-    const auto& g = gt.frames[t];
-    const auto& k = tracker.frames[t];
-    SimilarityFrame& f = out.frames[t];
-    f.gt_ids = IdsOf(g, "ground truth", t);
-    f.tracker_ids = IdsOf(k, "tracker output", t);
-    for (const auto& h : g) check(h, "ground truth", t);
-    for (const auto& h : k) check(h, "tracker output", t);
-    f.similarity.resize(static_cast<Eigen::Index>(g.size()), static_cast<Eigen::Index>(k.size()));
-    for (size_t i = 0; i < g.size(); ++i) {
-      for (size_t j = 0; j < k.size(); ++j) f.similarity(i, j) = similarity(g[i], k[j]);
-    }
+    out.frames[t] = PairwiseFrame(gt.frames[t], tracker.frames[t], t, check, similarity);
   }
   return out;
 }
 
-}  // namespace
-
-SimilaritySequence BoxIouSimilarity(const HeadSequence& gt, const HeadSequence& tracker) {
-  return PairwiseSimilarity(gt, tracker, CheckBox,
-                            [](const HeadObservation& a, const HeadObservation& b) {
-                              return BoxIou(a.box_px, b.box_px);
-                            });
+double IouOf(const HeadObservation& a, const HeadObservation& b) {
+  return BoxIou(a.box_px, b.box_px);
 }
 
-SimilaritySequence CentreDistanceSimilarity(const HeadSequence& gt, const HeadSequence& tracker,
-                                            double threshold_mm) {
+void CheckThreshold(double threshold_mm) {
   if (!(threshold_mm > 0.0) || !std::isfinite(threshold_mm)) {
     throw std::invalid_argument("CentreDistanceSimilarity: threshold_mm = " +
                                 std::to_string(threshold_mm) + ", expected a finite value > 0");
   }
-  return PairwiseSimilarity(gt, tracker, CheckPosition,
-                            [threshold_mm](const HeadObservation& a, const HeadObservation& b) {
-                              const double d_mm = (a.p_WoH_W_mm - b.p_WoH_W_mm).norm();
-                              return std::max(0.0, 1.0 - d_mm / threshold_mm);
-                            });
+}
+
+struct CentreSimilarity {
+  double threshold_mm;
+  double operator()(const HeadObservation& a, const HeadObservation& b) const {
+    const double d_mm = (a.p_WoH_W_mm - b.p_WoH_W_mm).norm();
+    return std::max(0.0, 1.0 - d_mm / threshold_mm);
+  }
+};
+
+}  // namespace
+
+SimilaritySequence BoxIouSimilarity(const HeadSequence& gt, const HeadSequence& tracker) {
+  return PairwiseSimilarity(gt, tracker, CheckBox, IouOf);
+}
+
+SimilaritySequence CentreDistanceSimilarity(const HeadSequence& gt, const HeadSequence& tracker,
+                                            double threshold_mm) {
+  CheckThreshold(threshold_mm);
+  return PairwiseSimilarity(gt, tracker, CheckPosition, CentreSimilarity{threshold_mm});
+}
+
+SimilarityFrame BoxIouSimilarityFrame(const std::vector<HeadObservation>& gt,
+                                      const std::vector<HeadObservation>& tracker, size_t index) {
+  return PairwiseFrame(gt, tracker, index, CheckBox, IouOf);
+}
+
+SimilarityFrame CentreDistanceSimilarityFrame(const std::vector<HeadObservation>& gt,
+                                              const std::vector<HeadObservation>& tracker,
+                                              double threshold_mm, size_t index) {
+  CheckThreshold(threshold_mm);
+  return PairwiseFrame(gt, tracker, index, CheckPosition, CentreSimilarity{threshold_mm});
 }
 
 }  // namespace heed::scoring

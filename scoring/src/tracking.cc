@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace heed::scoring {
 
@@ -44,6 +45,53 @@ TrackingMetrics EvaluateCentreTracking(const HeadSequence& gt, const HeadSequenc
   m.clear = ComputeClear(sim, ClearParams{0.0}, matches);
   m.identity = ComputeIdentity(sim, IdentityParams{0.0});
   m.hota = ComputeHota(sim);
+  return m;
+}
+
+namespace {
+
+BoxTrackingParams Validated(const BoxTrackingParams& p) {
+  p.Validate();
+  return p;
+}
+
+CentreTrackingParams Validated(const CentreTrackingParams& p) {
+  p.Validate();
+  return p;
+}
+
+}  // namespace
+
+TrackingStream::TrackingStream(const BoxTrackingParams& params, std::string hota_spill_path)
+    : clear_(ClearParams{Validated(params).iou_threshold}),
+      identity_(IdentityParams{params.iou_threshold}),
+      hota_(std::move(hota_spill_path)) {}
+
+// Any positive similarity (d < threshold) may match.
+TrackingStream::TrackingStream(const CentreTrackingParams& params, std::string hota_spill_path)
+    : centre_(true),
+      distance_threshold_mm_(Validated(params).distance_threshold_mm),
+      clear_(ClearParams{0.0}),
+      identity_(IdentityParams{0.0}),
+      hota_(std::move(hota_spill_path)) {}
+
+FrameMatches TrackingStream::Add(const std::vector<HeadObservation>& gt,
+                                 const std::vector<HeadObservation>& tracker) {
+  const std::size_t t = clear_.frames();
+  const SimilarityFrame f =
+      centre_ ? CentreDistanceSimilarityFrame(gt, tracker, distance_threshold_mm_, t)
+              : BoxIouSimilarityFrame(gt, tracker, t);
+  FrameMatches matches = clear_.Add(f);
+  identity_.Add(f);
+  hota_.Add(f);
+  return matches;
+}
+
+TrackingMetrics TrackingStream::Result() {
+  TrackingMetrics m;
+  m.clear = clear_.Result();
+  m.identity = identity_.Result();
+  m.hota = hota_.Result();
   return m;
 }
 

@@ -2,16 +2,18 @@
 // The scorer sink: scores a run against its ground truth, the same code for `heed run` and
 // `heed replay` of a recorded simulator session, so both give the same metrics.
 //
-// It writes gt.txt, tracks.txt and the video as it goes and keeps each frame's heads and a few
-// ids and numbers; at the end it scores the run (scoring/, whose metrics take whole sequences)
-// and writes metrics.json, timeline.jsonl and report.html (composed into the file, never held
-// whole; docs/metrics.md defines every key of metrics.json). So memory is not flat in run
-// length: 1 to 1.4 KB a frame at the end-of-run peak (README.md, "Measured").
+// It writes gt.txt, tracks.txt, timeline.jsonl and the video as it goes and reduces each frame
+// into the metrics as it arrives (scoring's streams: CLEAR, identity and HOTA per variant, the
+// attention frames), for the whole run and for each expectation's time window; at the end it
+// writes metrics.json and report.html (composed into the file, never held whole; docs/metrics.md
+// defines every key of metrics.json). What it still keeps per frame: the report's samples and
+// the attention frames (README.md, "Measured").
 // A scenario played over several seeds is summarised by WriteOverSeeds.
 
 #include <cstddef>
 #include <cstdint>
 #include <fstream>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,6 +29,7 @@
 #include "heed/scoring/report.h"
 #include "heed/scoring/run_metrics.h"
 #include "heed/scoring/sequence.h"
+#include "heed/scoring/tracking.h"
 #include "heed/tracker/engagement.h"
 #include "heed/tracker/params.h"
 
@@ -79,7 +82,7 @@ class ScorerSink final : public Sink {
   /// Frame i (from 0, in order); throws std::invalid_argument when the event has no truth.
   void OnFrame(const FrameEvent& event) override;
   void OnEnd(const Result& result) override;
-  std::int64_t frames() const { return static_cast<std::int64_t>(records_.size()); }
+  std::int64_t frames() const { return frames_; }
 
   /// Scores the frames seen, checks the scenario's expectations and writes every output.
   /// Call after the loop ended; throws std::runtime_error naming a file that cannot be written.
@@ -102,7 +105,15 @@ class ScorerSink final : public Sink {
     std::optional<int> interested_person;
     int pictures = 0, pictures_in_view = 0;  ///< the ground truth's, whole in view
   };
-  struct Scores;  // the metrics of the run and the per-frame samples of the report
+  /// One scope's scoring, the whole run or an expectation's window (during_s): each variant's
+  /// tracking metrics and the attention frames, reduced frame by frame.
+  struct Scope {
+    Scope(const std::string& spill_stem, const scoring::CentringParams& centring,
+          std::vector<int> person_ids);
+    scoring::TrackingStream box, centre;
+    scoring::AttentionStream attention;
+    std::int64_t frames = 0;
+  };
 
   /// A MOTChallenge file (gt.txt, tracks.txt) written frame by frame as the run goes, so its
   /// records are never held; a failure is kept and thrown by Close, when the file used to be
@@ -119,27 +130,26 @@ class ScorerSink final : public Sink {
     void Close();
   };
 
-  void AddKeyFrameAndVideo(std::int64_t index, const FrameEvent& event);
-  /// What happened at frame i against frame i - 1 ("intent onset: person 1; attention gained:
-  /// head 3"), "" when nothing did.
-  std::string EventsAt(std::size_t i) const;
-  /// Scores frames [begin, end): an expectation's time window (or the whole run), keeping
-  /// what the frames kept.
-  Scores Score(std::size_t begin, std::size_t end);
-  /// Scores the whole run as the last use of the heads and of the records' faces, bearings and
-  /// intent ids: they are given up frame by frame as the scoring's own per-frame data fills.
-  Scores ScoreWholeRunLast();
-  Scores Score(std::size_t begin, std::size_t end, bool consume);
+  void AddKeyFrameAndVideo(std::int64_t index, const FrameEvent& event, const FrameRecord& now);
+  /// What happened at frame `now` against the frame before ("intent onset: person 1; attention
+  /// gained: head 3"), "" when nothing did.
+  std::string EventsAt(const FrameRecord& now) const;
+  /// Frame `r` (with its counted heads) into a scope; returns the frame's attention data.
+  static scoring::AttentionFrame AddToScope(Scope* scope, const FrameRecord& r,
+                                            const std::vector<scoring::HeadObservation>& gt,
+                                            const std::vector<scoring::HeadObservation>& tracker);
+  /// The scope's metrics (once, after the last frame).
+  static scoring::RunScores ScoresOf(Scope* scope);
+  void AddTimelineLine(const FrameRecord& r, const std::optional<int>& interested_gt_id);
   /// The value of each expectation with a window (during_s) scored on its frames; empty for
   /// the others.
   std::vector<std::optional<double>> MeasureWindows();
   /// Each expectation's value: in its scope, over its window (`windows`: MeasureWindows).
   std::vector<scoring::Measured> Measure(const nlohmann::json& metrics,
                                          const std::vector<std::optional<double>>& windows) const;
-  nlohmann::json MetricsJson(const Scores& scores, const Timing& timing) const;
-  void WriteTimeline(const Scores& scores) const;
-  /// Lends scores->samples to the report (they are back when it returns).
-  void WriteReport(Scores* scores, const nlohmann::json& metrics,
+  nlohmann::json MetricsJson(const scoring::RunScores& run, const Timing& timing) const;
+  /// Lends samples_ to the report (they are back when it returns).
+  void WriteReport(const scoring::RunScores& run, const nlohmann::json& metrics,
                    const std::vector<scoring::Expectation>& checked, bool pass);
 
   const scenes::Scenario& scenario_;
@@ -150,8 +160,16 @@ class ScorerSink final : public Sink {
   std::vector<std::int64_t> key_frame_indices_;
   cv::VideoWriter video_;
   MotStream gt_mot_, tracker_mot_;
-  scoring::HeadSequence gt_seq_, tracker_seq_;
-  std::vector<FrameRecord> records_;
+  std::ofstream timeline_;
+  std::string timeline_error_;
+  std::unique_ptr<Scope> run_;
+  std::vector<std::unique_ptr<Scope>> windows_;  ///< per expectation; null without during_s
+  /// The first frame that could not be scored (std::invalid_argument), thrown by Finish.
+  std::string scoring_error_;
+  std::int64_t frames_ = 0;
+  std::optional<FrameRecord> previous_;  ///< the frame before (for EventsAt)
+  std::vector<scoring::HeadObservation> previous_tracker_heads_;
+  std::vector<scoring::ReportSample> samples_;
   std::vector<scoring::KeyFrame> key_frames_;  // .png filled in WriteReport
   std::vector<cv::Mat> key_frame_views_;       // parallel to key_frames_: the images to encode
   EngagementTracker engagement_;

@@ -3,6 +3,9 @@
 // Hungarian matching that first keeps last frame's pairs (a bonus of 1000 per continuing pair),
 // then maximises similarity; a pair counts only if its similarity reaches the threshold.
 
+#include <cstddef>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -65,5 +68,34 @@ struct ClearResult {
 /// Throws std::invalid_argument on invalid params or input (see ValidateSimilarity).
 ClearResult ComputeClear(const SimilaritySequence& sequence, const ClearParams& params = {},
                          std::vector<FrameMatches>* matches = nullptr);
+
+/// CLEAR MOT reduced frame by frame as the frames arrive (ComputeClear is this over a
+/// sequence): what it keeps is per ground-truth id (its counts, its last and its previous
+/// frame's tracker id), not per frame.
+class ClearStream {
+ public:
+  /// Throws std::invalid_argument on invalid params.
+  explicit ClearStream(const ClearParams& params = {});
+  /// The next frame (validated as ValidateSimilarity does); returns its matched pairs.
+  FrameMatches Add(const SimilarityFrame& frame);
+  /// The metrics of the frames added so far.
+  ClearResult Result() const;
+  std::size_t frames() const { return frames_; }
+  /// Elements held: ground-truth ids (for tests: bounded by the ids, not the frames).
+  std::size_t retained() const { return gt_.size(); }
+
+ private:
+  struct Gt {
+    int frames = 0, matched = 0, starts = 0, idsw = 0;
+    std::optional<int> last_tracker;  ///< any number of frames back
+    std::optional<int> step_tracker;  ///< in the previous frame with both sides present
+  };
+  ClearParams params_;
+  std::map<int, Gt> gt_;  // by id: per_gt comes out sorted
+  std::size_t frames_ = 0;
+  int gt_dets_ = 0, tracker_dets_ = 0;
+  int tp_ = 0, fn_ = 0, fp_ = 0, idsw_ = 0;
+  double motp_sum_ = 0.0;
+};
 
 }  // namespace heed::scoring

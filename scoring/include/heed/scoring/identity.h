@@ -2,7 +2,10 @@
 // Identity metrics (IDF1, IDP, IDR) with TrackEval's definitions (trackeval/metrics/identity.py):
 // one global min-cost assignment of ground-truth ids to tracker ids over the whole sequence.
 
+#include <cstddef>
+#include <map>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "heed/scoring/sequence.h"
@@ -36,5 +39,25 @@ struct IdentityResult {
 /// Throws std::invalid_argument on invalid params or input (see ValidateSimilarity).
 IdentityResult ComputeIdentity(const SimilaritySequence& sequence,
                                const IdentityParams& params = {});
+
+/// The identity metrics reduced frame by frame (ComputeIdentity is this over a sequence): the
+/// counts per id and per id pair that could match; the global assignment is made by Result.
+class IdentityStream {
+ public:
+  explicit IdentityStream(const IdentityParams& params = {});
+  void Add(const SimilarityFrame& frame);  ///< validated as ValidateSimilarity does
+  IdentityResult Result() const;
+  /// Elements held: ids and id pairs (for tests).
+  std::size_t retained() const {
+    return gt_count_.size() + tracker_count_.size() + potential_.size();
+  }
+
+ private:
+  IdentityParams params_;
+  std::size_t frames_ = 0;
+  int gt_dets_ = 0, tracker_dets_ = 0;
+  std::map<int, double> gt_count_, tracker_count_;
+  std::map<std::pair<int, int>, double> potential_;  ///< (gt id, tracker id) -> frames
+};
 
 }  // namespace heed::scoring

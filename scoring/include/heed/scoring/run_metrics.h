@@ -13,6 +13,8 @@
 //   persons.<id>           PersonScores, what `person: <id>` expectations address
 //   pictures               PictureScores (how long the scene's pictures were in view)
 
+#include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -86,6 +88,27 @@ struct RunScores {
 /// Tracking is left to the caller (EvaluateBoxTracking, EvaluateCentreTracking).
 void ScoreAttention(const std::vector<AttentionFrame>& frames, const CentringParams& centring,
                     const std::vector<int>& person_ids, RunScores* scores);
+
+/// ScoreAttention's figures from the frames as they arrive (ScoreAttention is this over a
+/// sequence).
+class AttentionStream {
+ public:
+  AttentionStream(const CentringParams& centring, std::vector<int> person_ids);
+  ~AttentionStream();
+  AttentionStream(AttentionStream&&) noexcept;
+  AttentionStream& operator=(AttentionStream&&) noexcept;
+  void Add(AttentionFrame frame);
+  /// Fills the attention-frame sections of `scores` (once, after the last frame). Throws
+  /// std::invalid_argument on bad params or frames, as ScoreAttention does.
+  void Result(RunScores* scores);
+  std::size_t frames() const;
+  /// Elements held in memory (for tests).
+  std::size_t retained() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
 
 void to_json(nlohmann::json& j, const FirstTrack& v);
 void to_json(nlohmann::json& j, const IntervalAttention& v);

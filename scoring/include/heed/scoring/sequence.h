@@ -3,6 +3,7 @@
 // output), and the per-frame similarity matrices every tracking metric works on. Nothing here
 // knows the simulator or the tracker; the runner fills these structs.
 
+#include <cstddef>
 #include <vector>
 
 #include <Eigen/Core>
@@ -50,6 +51,8 @@ struct SimilaritySequence {
 /// Throws std::invalid_argument naming the frame (1-based) if ids repeat within a frame, the
 /// matrix shape does not match the ids, or a similarity is outside [0, 1] or not finite.
 void ValidateSimilarity(const SimilaritySequence& sequence);
+/// The same checks on one frame, `frame` its index from 0 (named 1-based in the message).
+void ValidateSimilarityFrame(const SimilarityFrame& frame, std::size_t index);
 
 /// Per frame, IoU of every ground-truth box with every tracker box. Throws std::invalid_argument
 /// if the sequences differ in length, a frame repeats an id, or a box is not finite or has a
@@ -60,6 +63,16 @@ SimilaritySequence BoxIouSimilarity(const HeadSequence& gt, const HeadSequence& 
 /// Same checks as BoxIouSimilarity; threshold_mm must be > 0.
 SimilaritySequence CentreDistanceSimilarity(const HeadSequence& gt, const HeadSequence& tracker,
                                             double threshold_mm);
+
+/// One frame of BoxIouSimilarity (frame `index` from 0, for the messages): what a streaming
+/// scorer computes as each frame arrives, the same arithmetic.
+SimilarityFrame BoxIouSimilarityFrame(const std::vector<HeadObservation>& gt,
+                                      const std::vector<HeadObservation>& tracker,
+                                      std::size_t index);
+/// One frame of CentreDistanceSimilarity.
+SimilarityFrame CentreDistanceSimilarityFrame(const std::vector<HeadObservation>& gt,
+                                              const std::vector<HeadObservation>& tracker,
+                                              double threshold_mm, std::size_t index);
 
 /// One ground-truth / tracker pair the CLEAR matching made in a frame.
 struct Match {

@@ -2,6 +2,7 @@
 // One call per variant: 2D head boxes (IoU) and 3D head centres (distance), each giving CLEAR,
 // identity and HOTA metrics plus the per-frame CLEAR matches.
 
+#include <string>
 #include <vector>
 
 #include "heed/scoring/clear.h"
@@ -38,5 +39,34 @@ TrackingMetrics EvaluateBoxTracking(const HeadSequence& gt, const HeadSequence& 
 TrackingMetrics EvaluateCentreTracking(const HeadSequence& gt, const HeadSequence& tracker,
                                        const CentreTrackingParams& params = {},
                                        std::vector<FrameMatches>* matches = nullptr);
+
+/// One variant's CLEAR, identity and HOTA metrics reduced as the frames arrive: the same
+/// figures as EvaluateBoxTracking / EvaluateCentreTracking over the frames added, with memory
+/// bounded by the ids (HOTA's second pass reads its spill file, hota.h).
+class TrackingStream {
+ public:
+  /// Head boxes, IoU. `hota_spill_path` as HotaStream's (empty: in memory).
+  TrackingStream(const BoxTrackingParams& params, std::string hota_spill_path);
+  /// Head centres, distance.
+  TrackingStream(const CentreTrackingParams& params, std::string hota_spill_path);
+  /// The next frame; returns its CLEAR matches. Throws std::invalid_argument as the batch
+  /// functions do for that frame (then nothing more may be added).
+  FrameMatches Add(const std::vector<HeadObservation>& gt,
+                   const std::vector<HeadObservation>& tracker);
+  /// Once, after the last frame.
+  TrackingMetrics Result();
+  std::size_t frames() const { return clear_.frames(); }
+  /// Elements held in memory (for tests: bounded by the ids, not the frames).
+  std::size_t retained() const {
+    return clear_.retained() + identity_.retained() + hota_.retained();
+  }
+
+ private:
+  bool centre_ = false;
+  double distance_threshold_mm_ = 0.0;
+  ClearStream clear_;
+  IdentityStream identity_;
+  HotaStream hota_;
+};
 
 }  // namespace heed::scoring
