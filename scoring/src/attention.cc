@@ -15,17 +15,8 @@ using IsOn = std::function<bool(const AttentionFrame&, int gt_id)>;
 
 constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 
-std::optional<double> MedianOf(std::vector<double> v) {
-  if (v.empty()) return std::nullopt;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-std::optional<double> MaxOf(const std::vector<double>& v) {
-  if (v.empty()) return std::nullopt;
-  return *std::max_element(v.begin(), v.end());
-}
+using internal::MaxOf;
+using internal::MedianOf;
 
 // What `on` (attended, engaged) does in and after one intent interval.
 struct OnOff {

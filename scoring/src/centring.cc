@@ -27,6 +27,22 @@ const FaceCentre* FindFace(const AttentionFrame& f, int gt_id) {
 
 }  // namespace
 
+namespace internal {
+
+void ValidateFaceCentres(const AttentionFrame& frame, std::size_t i) {
+  std::set<int> seen;
+  for (const FaceCentre& c : frame.face_centres_px) {
+    const std::string where =
+        "attention frame " + std::to_string(i) + ": face centre of " + std::to_string(c.gt_id);
+    if (!std::isfinite(c.u_px) || !std::isfinite(c.v_px)) {
+      throw std::invalid_argument(where + " is not finite");
+    }
+    if (!seen.insert(c.gt_id).second) throw std::invalid_argument(where + " is listed twice");
+  }
+}
+
+}  // namespace internal
+
 void CentringParams::Validate() const {
   Require(image_width_px > 0.0 && std::isfinite(image_width_px), "image_width_px", image_width_px,
           "a finite value > 0");
@@ -44,17 +60,7 @@ CentringMetrics ComputeCentringMetrics(const std::vector<AttentionFrame>& frames
                                        const CentringParams& params) {
   params.Validate();
   internal::ValidateAttentionFrames(frames);
-  for (size_t i = 0; i < frames.size(); ++i) {
-    std::set<int> seen;
-    for (const FaceCentre& c : frames[i].face_centres_px) {
-      const std::string where =
-          "attention frame " + std::to_string(i) + ": face centre of " + std::to_string(c.gt_id);
-      if (!std::isfinite(c.u_px) || !std::isfinite(c.v_px)) {
-        throw std::invalid_argument(where + " is not finite");
-      }
-      if (!seen.insert(c.gt_id).second) throw std::invalid_argument(where + " is listed twice");
-    }
-  }
+  for (size_t i = 0; i < frames.size(); ++i) internal::ValidateFaceCentres(frames[i], i);
 
   CentringMetrics r;
   std::map<int, CentringPerPerson> person;

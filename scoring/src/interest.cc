@@ -13,26 +13,29 @@
 namespace heed::scoring {
 namespace internal {
 
+void ValidateAttentionFrame(const AttentionFrame& f, const AttentionFrame* previous,
+                            std::size_t i) {
+  const std::string where = "attention frame " + std::to_string(i);
+  if (!std::isfinite(f.time_s)) throw std::invalid_argument(where + ": time_s is not finite");
+  if (previous != nullptr && !(f.time_s > previous->time_s)) {
+    throw std::invalid_argument(where + ": time_s = " + std::to_string(f.time_s) +
+                                " is not after the previous frame's " +
+                                std::to_string(previous->time_s));
+  }
+  std::set<int> seen;
+  for (int id : f.intent_gt_ids) {
+    if (!seen.insert(id).second) {
+      throw std::invalid_argument(where + ": intent_gt_ids lists " + std::to_string(id) + " twice");
+    }
+  }
+  if (f.attended_gt_id.has_value() && !f.attending) {
+    throw std::invalid_argument(where + ": attended_gt_id is set but attending is false");
+  }
+}
+
 void ValidateAttentionFrames(const std::vector<AttentionFrame>& frames) {
   for (size_t i = 0; i < frames.size(); ++i) {
-    const AttentionFrame& f = frames[i];
-    const std::string where = "attention frame " + std::to_string(i);
-    if (!std::isfinite(f.time_s)) throw std::invalid_argument(where + ": time_s is not finite");
-    if (i > 0 && !(f.time_s > frames[i - 1].time_s)) {
-      throw std::invalid_argument(where + ": time_s = " + std::to_string(f.time_s) +
-                                  " is not after the previous frame's " +
-                                  std::to_string(frames[i - 1].time_s));
-    }
-    std::set<int> seen;
-    for (int id : f.intent_gt_ids) {
-      if (!seen.insert(id).second) {
-        throw std::invalid_argument(where + ": intent_gt_ids lists " + std::to_string(id) +
-                                    " twice");
-      }
-    }
-    if (f.attended_gt_id.has_value() && !f.attending) {
-      throw std::invalid_argument(where + ": attended_gt_id is set but attending is false");
-    }
+    ValidateAttentionFrame(frames[i], i > 0 ? &frames[i - 1] : nullptr, i);
   }
 }
 

@@ -116,32 +116,6 @@ void ScoreAttention(const std::vector<AttentionFrame>& frames, const CentringPar
   for (int id : person_ids) s->persons.push_back(ScorePerson(frames, *s, id));
 }
 
-// For now the frames themselves, scored whole by Result.
-struct AttentionStream::State {
-  CentringParams centring;
-  std::vector<int> person_ids;
-  std::vector<AttentionFrame> frames;
-};
-
-AttentionStream::AttentionStream(const CentringParams& centring, std::vector<int> person_ids)
-    : state_(std::make_unique<State>()) {
-  state_->centring = centring;
-  state_->person_ids = std::move(person_ids);
-}
-AttentionStream::~AttentionStream() = default;
-AttentionStream::AttentionStream(AttentionStream&&) noexcept = default;
-AttentionStream& AttentionStream::operator=(AttentionStream&&) noexcept = default;
-
-void AttentionStream::Add(AttentionFrame frame) { state_->frames.push_back(std::move(frame)); }
-
-void AttentionStream::Result(RunScores* scores) {
-  ScoreAttention(state_->frames, state_->centring, state_->person_ids, scores);
-  std::vector<AttentionFrame>().swap(state_->frames);
-}
-
-std::size_t AttentionStream::frames() const { return state_->frames.size(); }
-std::size_t AttentionStream::retained() const { return state_->frames.size(); }
-
 void to_json(nlohmann::json& j, const FirstTrack& v) {
   j = {{"gt_id", v.gt_id},
        {"entered_view_s", v.entered_view_s},

@@ -2,12 +2,14 @@
 // The scorer sink: scores a run against its ground truth, the same code for `heed run` and
 // `heed replay` of a recorded simulator session, so both give the same metrics.
 //
-// It writes gt.txt, tracks.txt, timeline.jsonl and the video as it goes and reduces each frame
-// into the metrics as it arrives (scoring's streams: CLEAR, identity and HOTA per variant, the
-// attention frames), for the whole run and for each expectation's time window; at the end it
-// writes metrics.json and report.html (composed into the file, never held whole; docs/metrics.md
-// defines every key of metrics.json). What it still keeps per frame: the report's samples and
-// the attention frames (README.md, "Measured").
+// It writes gt.txt, tracks.txt, timeline.jsonl and the video as it goes, and reduces each frame
+// into the metrics as it arrives (scoring's streams: CLEAR, identity and HOTA per variant, with
+// HOTA's second pass read back from a spill file in the run's folder, and the attention frames),
+// for the whole run and, in scopes of their own, for each expectation's time window; at the end
+// it writes metrics.json and report.html (composed into the file, never held whole;
+// docs/metrics.md defines every key of metrics.json). What it still keeps per frame: the
+// report's samples (its plots, and the multi-seed report's) and, for the following's exact
+// medians, a pan and a tilt lag per frame that follows a person (README.md, "Measured").
 // A scenario played over several seeds is summarised by WriteOverSeeds.
 
 #include <cstddef>

@@ -89,8 +89,11 @@ struct RunScores {
 void ScoreAttention(const std::vector<AttentionFrame>& frames, const CentringParams& centring,
                     const std::vector<int>& person_ids, RunScores* scores);
 
-/// ScoreAttention's figures from the frames as they arrive (ScoreAttention is this over a
-/// sequence).
+/// ScoreAttention's figures reduced from the frames as they arrive, the same doubles
+/// (tests/scoring/streaming_test.cc): each frame when the next gives its duration, the last in
+/// Result. It keeps per person and per intent interval, and one pan and one tilt lag per frame
+/// that follows a person (the following's exact medians); Add does not throw, Result throws
+/// what ScoreAttention would.
 class AttentionStream {
  public:
   AttentionStream(const CentringParams& centring, std::vector<int> person_ids);
