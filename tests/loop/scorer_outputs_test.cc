@@ -1,7 +1,7 @@
 // The scorer's end-of-run outputs as it now writes them: gt.txt and tracks.txt written frame by
 // frame are the files WriteMot writes from the whole sequences; an expectation's time window is
-// scored before the whole run gives up the frames' heads, so a window over the whole run
-// measures what the whole run does; a file that cannot be written is named.
+// scored in a scope of its own, so a window over the whole run measures what the whole run does;
+// HOTA's spill files are gone after the run; a file that cannot be written is named.
 
 #include <filesystem>
 #include <fstream>
@@ -141,6 +141,36 @@ TEST(ScorerOutputsTest, AFileThatCannotBeWrittenIsNamed) {
     EXPECT_THAT(e.what(), HasSubstr((out / "tracks.txt").string() + ": cannot open for writing"));
   }
   EXPECT_TRUE(fs::exists(out / "metrics.json"));  // written before, as it was
+  fs::remove_all(out);
+}
+
+TEST(ScorerOutputsTest, SpillFilesAreRemovedAndTheTimelineHasEveryFrame) {
+  const fs::path out = fs::path(testing::TempDir()) / "scorer_outputs_spill";
+  fs::remove_all(out);
+  Play(out, 120);
+  for (const fs::directory_entry& e : fs::directory_iterator(out)) {
+    EXPECT_EQ(e.path().extension().string().find(".spill"), std::string::npos) << e.path();
+  }
+  std::ifstream timeline(out / "timeline.jsonl");
+  std::string line;
+  int lines = 0;
+  while (std::getline(timeline, line)) {
+    EXPECT_EQ(nlohmann::json::parse(line)["frame"].get<int>(), ++lines);
+  }
+  EXPECT_EQ(lines, 120);
+  fs::remove_all(out);
+}
+
+TEST(ScorerOutputsTest, ASpillFileThatCannotBeWrittenIsNamed) {
+  const fs::path out = fs::path(testing::TempDir()) / "scorer_outputs_spill_unwritable";
+  fs::remove_all(out);
+  fs::create_directories(out / ".hota-run-3d.spill");  // a folder where the spill file goes
+  try {
+    Play(out, 20);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr((out / ".hota-run-3d.spill").string() + ": cannot create"));
+  }
   fs::remove_all(out);
 }
 
