@@ -177,6 +177,7 @@ ScorerSink::ScorerSink(const scenes::Scenario& scenario, const TrackerParams& pa
   run_ = std::make_unique<Scope>((out / ".hota-run").string(), centring, ids);
   const std::vector<scoring::ExpectationSpec> specs = ExpectationsOf(scenario_);
   for (std::size_t k = 0; k < specs.size(); ++k) {
+    window_during_s_.push_back(specs[k].during_s.value_or(std::pair<double, double>{}));
     windows_.push_back(
         specs[k].during_s
             ? std::make_unique<Scope>((out / (".hota-window-" + std::to_string(k))).string(),
@@ -235,10 +236,9 @@ void ScorerSink::OnFrame(const FrameEvent& event) {
   if (scoring_error_.empty()) {
     try {
       // An expectation's window: the frames with from <= t < to, scored on their own.
-      const std::vector<scoring::ExpectationSpec> specs = ExpectationsOf(scenario_);
       for (std::size_t k = 0; k < windows_.size(); ++k) {
         if (windows_[k] == nullptr) continue;
-        const std::pair<double, double>& during = *specs[k].during_s;
+        const std::pair<double, double>& during = window_during_s_[k];
         if (rec.t_s >= during.first && rec.t_s < during.second) {
           windows_[k]->attention.Add(AddToScope(windows_[k].get(), rec, gt_heads, tracker_heads));
         }

@@ -18,6 +18,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -91,7 +92,7 @@ class ScorerSink final : public Sink {
   RunResult Finish(const Timing& timing);
 
  private:
-  // What the run keeps of each frame: a few ids and numbers.
+  // What the scorer takes of a frame (and keeps of the frame before, for its events).
   struct FrameRecord {
     double t_s = 0.0;
     std::optional<int> interested_id, tracked_id;
@@ -166,6 +167,7 @@ class ScorerSink final : public Sink {
   std::string timeline_error_;
   std::unique_ptr<Scope> run_;
   std::vector<std::unique_ptr<Scope>> windows_;  ///< per expectation; null without during_s
+  std::vector<std::pair<double, double>> window_during_s_;  ///< parallel: [from, to)
   /// The first frame that could not be scored (std::invalid_argument), thrown by Finish.
   std::string scoring_error_;
   std::int64_t frames_ = 0;
