@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <sstream>
+#include <utility>
 
 #include "attention_frames.h"
 #include "heed/scoring/json.h"

@@ -128,7 +128,7 @@ TEST(MotIoTest, FilesAndSequences) {
 // whole, and a bad record is named by its index in the whole file.
 TEST(MotIoTest, WrittenInPiecesAsWhole) {
   HeadSequence seq;
-  seq.frames = {{{3, {1, 2, 3, 4}, {5, 6, 7}, 1.0}, {9, {0.5, 0, 1e-3, 2}, {}, 1.0}},
+  seq.frames = {{{3, {1, 2, 3, 4}, {5, 6, 7}, 1.0}, {9, {0.5, 0, 1e-3, 2}, {0, 0, 0}, 1.0}},
                 {},
                 {{3, {1.25, 2, 3, 4}, {-5, 6, 7e9}, 1.0}}};
   const std::vector<MotRecord> all = ToMotRecords(seq);
