@@ -155,5 +155,43 @@ TEST(Ordering, ATotalOrderComesOutSorted) {
   }
 }
 
+// table_keeps_face_made: who gives way when more than max_heads states remain.
+TEST(Ordering, TheFullTableKeepsFacesFaceMadeAndMovingStatesFirst) {
+  TrackerParams p;
+  p.max_heads = 4;
+  // In the controlling order: a face (rank 0), two faceless motionless states nearer than the
+  // rest (3), one that moved lately (2), one made from a face 1 s ago (1), a far faceless one (3).
+  std::vector<HeadState> ordered = {Head(1, 2900, 2), Head(2, 2850, 2), Head(3, 2880, 0.3),
+                                    Head(4, 3000, 2), Head(5, 3400, 1), Head(6, 6600, 1.5)};
+  ordered[0].since_face_s = 1.9;
+  ordered[3].since_motion_s = 1.5;
+  ordered[4].made_by_face = true;
+  EXPECT_EQ(TableRank(ordered[0], p), 0);
+  EXPECT_EQ(TableRank(ordered[4], p), 1);
+  EXPECT_EQ(TableRank(ordered[3], p), 2);
+  EXPECT_EQ(TableRank(ordered[1], p), 3);
+  EXPECT_EQ(TableRank(ordered[5], p), 3);
+  const std::vector<bool> all(ordered.size(), true);
+  // Ranks 0, 1, 2 stay, then the first faceless one in the order; the rest give way.
+  EXPECT_EQ(KeepInTable(ordered, all, p),
+            (std::vector<bool>{true, true, false, true, true, false}));
+  // Outside the height band nothing stays, and the room goes to the next in rank and order.
+  std::vector<bool> band = all;
+  band[0] = false;
+  EXPECT_EQ(KeepInTable(ordered, band, p),
+            (std::vector<bool>{false, true, true, true, true, false}));
+  // A face seen after gamma_face_s, or made from one longer ago, no longer counts.
+  ordered[0].since_face_s = 25;
+  ordered[4].age_s = 25;
+  EXPECT_EQ(TableRank(ordered[0], p), 3);
+  EXPECT_EQ(TableRank(ordered[4], p), 3);
+  // A moving state outranks the faceless ones; within a rank the order decides.
+  EXPECT_EQ(KeepInTable(ordered, all, p),
+            (std::vector<bool>{true, true, true, true, false, false}));
+  // With room for all, all stay.
+  p.max_heads = 6;
+  EXPECT_EQ(KeepInTable(ordered, all, p), all);
+}
+
 }  // namespace ordering_test
 }  // namespace heed

@@ -2,6 +2,7 @@
 // so a head forms and is tracked across the simulator's skin-tone range (the Monk scale, 1 very
 // light to 10 very dark), where the fixed HSV bounds reject both ends, without turning
 // skin-coloured floors or shirts into heads.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -256,6 +257,85 @@ TEST(FaceSkinModel, AFaceThatDoesNotFitTheBlobsDepthMakesNoHead) {
   };
   EXPECT_EQ(seeded(Heed()), 0);
   EXPECT_GE(seeded(before), 1);
+}
+
+// table_keeps_face_made: a table of three, full with three light skin-coloured heads on bodies
+// at 1.5 m that never show a face nor move (the exploration reaches 1.5 m first), and a
+// dark-skinned person (Monk 9, which the fixed bounds reject) 2.6 m away whose face is found
+// once on its blob (the known face, given until a head state lies on it: a turned face the
+// cascades find on one try in several). The state made from that face is faceless, the farthest
+// and the youngest: last in the controlling order, it is the one the seed's table lets go.
+struct TableRun {
+  int made = -1;         // the first frame with a head state reported on the person's head
+  int kept_after = 0;    // frames from 45 on with a head state on the person's head
+  int max_heads = 0;     // the most head states reported in a frame
+  int discs_at_end = 0;  // head states on the faceless heads in the last frame
+};
+TableRun RunFullTable(bool keep_face_made) {
+  const Eigen::Vector3d head(0, -100, 2600);
+  testing::Scene scene = Person(MonkBgr(9));
+  scene.heads[0].centre_mm = head;
+  std::vector<Eigen::Vector3d> discs;
+  for (double x : {-250.0, 0.0, 250.0}) discs.emplace_back(x, 150, 1500);
+  for (const Eigen::Vector3d& c : discs) {
+    testing::SceneHead d;  // the default light skin colour
+    d.centre_mm = c;
+    d.body = true;
+    scene.heads.push_back(d);
+  }
+  TrackerParams p = Heed();
+  p.background_heads = false;  // the faceless heads stand still (background_test)
+  p.table_keeps_face_made = keep_face_made;
+  p.max_heads = 3;
+  Tracker tracker(p, RigGeometry());
+  const CameraModel cam;
+  const cv::Rect face = *FaceRect(cam, head, 140, 168);
+  TableRun r;
+  // The faceless heads' states are the first made (one frame); the next state made is the
+  // person's, from the face: from then on the face is not found again.
+  int first_new = -1;
+  bool seeded = false;
+  for (int i = 0; i < 60; ++i) {
+    StereoFrame f = testing::MakeFrame(cam, scene, i / 15.0, DepthSource::kDepth);
+    f.known_faces = std::vector<KnownFace>{};
+    if (!seeded) f.known_faces->push_back({face});
+    const TrackerOutput out = tracker.Step(f);
+    if (out.new_heads > 0 && first_new >= 0 && i > first_new) seeded = true;
+    if (out.new_heads > 0 && first_new < 0) first_new = i;
+    bool on_head = false;
+    int on_discs = 0;
+    for (const HeadReport& h : out.heads) {
+      if ((h.p_LoH_L_mm - head).norm() < 150) on_head = true;
+      for (const Eigen::Vector3d& c : discs)
+        if ((h.p_LoH_L_mm - c).norm() < 150) ++on_discs;
+    }
+    if (on_head && r.made < 0) r.made = i;
+    if (on_head) seeded = true;
+    if (on_head && i >= 45) ++r.kept_after;
+    r.max_heads = std::max(r.max_heads, static_cast<int>(out.heads.size()));
+    r.discs_at_end = on_discs;
+  }
+  return r;
+}
+
+TEST(FaceSkinModel, AHeadMadeFromAFaceKeepsItsPlaceInAFullTable) {
+  const TableRun heed = RunFullTable(true);
+  const TableRun seed_table = RunFullTable(false);
+  std::printf(
+      "full table: the face's head made at frame %d, kept %d of the last 15 frames, %d faceless "
+      "heads kept (without the switch: reported at %d, kept %d, %d faceless)\n",
+      heed.made, heed.kept_after, heed.discs_at_end, seed_table.made, seed_table.kept_after,
+      seed_table.discs_at_end);
+  EXPECT_LE(heed.max_heads, 3);
+  EXPECT_LE(seed_table.max_heads, 3);
+  // With the switch a faceless, motionless head gives way to the state the face made, which
+  // stays without showing the face again; without it that state is let go as it is made.
+  ASSERT_GE(heed.made, 0);
+  EXPECT_EQ(heed.kept_after, 15);
+  EXPECT_EQ(heed.discs_at_end, 2);
+  EXPECT_EQ(seed_table.made, -1);
+  EXPECT_EQ(seed_table.kept_after, 0);
+  EXPECT_EQ(seed_table.discs_at_end, 3);
 }
 
 }  // namespace skin_model_test

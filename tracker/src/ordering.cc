@@ -36,4 +36,27 @@ std::vector<int> OrderHeads(const std::vector<HeadState>& heads, const TrackerPa
       n, [&](int i, int j) { return Greater(heads[i], heads[j], params); }, age, id);
 }
 
+int TableRank(const HeadState& h, const TrackerParams& p) {
+  if (h.since_face_s < p.gamma_face_s) return 0;
+  if (h.made_by_face && h.age_s < p.gamma_face_s) return 1;
+  if (h.since_motion_s < p.gamma_motion_s) return 2;
+  return 3;
+}
+
+std::vector<bool> KeepInTable(const std::vector<HeadState>& ordered,
+                              const std::vector<bool>& in_band, const TrackerParams& p) {
+  const std::size_t n = ordered.size();
+  std::vector<std::size_t> band;
+  for (std::size_t i = 0; i < n; ++i)
+    if (in_band[i]) band.push_back(i);
+  // By rank, then by the order (the index): a strict total order.
+  std::stable_sort(band.begin(), band.end(), [&](std::size_t a, std::size_t b) {
+    return TableRank(ordered[a], p) < TableRank(ordered[b], p);
+  });
+  std::vector<bool> keep(n, false);
+  const std::size_t room = static_cast<std::size_t>(std::max(p.max_heads, 0));
+  for (std::size_t k = 0; k < band.size() && k < room; ++k) keep[band[k]] = true;
+  return keep;
+}
+
 }  // namespace heed

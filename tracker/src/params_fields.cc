@@ -154,6 +154,7 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(skin_seed_head_rate, C::kNone),
       F(seed_revisit_blobs, C::kNone),
       F(seed_face_counts, C::kNone),
+      F(table_keeps_face_made, C::kNone),
       F(seed_revisit_s, C::kRange, 0, 60),
       F(seed_revisit_gap_s, C::kRange, 0, 10),
       F(seed_revisit_max, C::kRange, 1, 64),
@@ -254,6 +255,7 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.skin_seed_head_rate = false;
     p.seed_revisit_blobs = false;
     p.seed_face_counts = false;
+    p.table_keeps_face_made = false;
     p.search_startup_cycle = false;
     p.reseat_wide_band = false;
     p.reidentify_heads = false;

@@ -973,6 +973,7 @@ int Tracker::Impl::SeedFromFace(double r, const ExploreTemplate& t, const Eigen:
         AddHead(c->T);
       }
       heads.back().skin_model = *model;
+      heads.back().made_by_face = true;
       // seed_face_counts: the face that made the head is a face seen on it.
       if (p.seed_face_counts) heads.back().since_face_s = 0.0;
       return 1;
@@ -1106,11 +1107,20 @@ void Tracker::Impl::Control(TrackerOutput* out, int* removed) {
     if (!close) merged.push_back(heads[i]);
   }
   const Eigen::Isometry3d X = X_PL(rig, frame->pantilt.pan_rad, frame->pantilt.tilt_rad);
+  std::vector<bool> in_band(merged.size());
+  for (std::size_t i = 0; i < merged.size(); ++i) {
+    const double height = HeightAboveFloorMm(rig, X * merged[i].T_mm);
+    in_band[i] = !(height < p.min_head_height_mm || height > p.max_head_height_mm);
+  }
+  // table_keeps_face_made: with more than max_heads in the band, those that give way are those
+  // of the highest TableRank (ordering.h: no face, no motion, not made from a face), the last in
+  // the order first.
+  std::vector<bool> table(merged.size(), true);
+  if (p.table_keeps_face_made) table = KeepInTable(merged, in_band, p);
   std::vector<HeadState> kept;
-  for (const HeadState& h : merged) {
-    const double height = HeightAboveFloorMm(rig, X * h.T_mm);
-    const bool keep = !(height < p.min_head_height_mm || height > p.max_head_height_mm) &&
-                      static_cast<int>(kept.size()) < p.max_heads;
+  for (std::size_t i = 0; i < merged.size(); ++i) {
+    const HeadState& h = merged[i];
+    const bool keep = in_band[i] && table[i] && static_cast<int>(kept.size()) < p.max_heads;
     if (keep)
       kept.push_back(h);
     else if (p.reidentify_heads)

@@ -123,6 +123,9 @@ struct HeadState {
   /// has been measured on still frames (the pan/tilt still), when motion could be seen.
   Eigen::Vector3d born_P_mm = Eigen::Vector3d::Zero();
   double still_seen_s = 0.0;
+  /// heed (table_keeps_face_made): made from a face found on a candidate blob (skin_face_model),
+  /// age_s ago.
+  bool made_by_face = false;
   // Per-step bookkeeping for the output (not part of the seed's state).
   cv::Rect search_rect_px;
   bool in_view = true;  ///< this step's predicted faceRect lies wholly inside the image

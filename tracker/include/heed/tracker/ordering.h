@@ -32,6 +32,18 @@ bool Greater(const HeadState& a, const HeadState& b, const TrackerParams& params
 /// Indices into `heads` in the controlling order (see above).
 std::vector<int> OrderHeads(const std::vector<HeadState>& heads, const TrackerParams& params);
 
+/// heed (table_keeps_face_made): which of the head states that remain after the merge and the
+/// height band stay when more than max_heads do. 0: a face within gamma_face_s; 1: made from a
+/// face on a candidate blob within gamma_face_s (HeadState::made_by_face, age_s); 2: motion
+/// within gamma_motion_s; 3: neither (a body, a skin-coloured patch of the room). Lower stays.
+int TableRank(const HeadState& h, const TrackerParams& params);
+
+/// `ordered` in the controlling order, `in_band[i]` whether ordered[i] lies in the height band:
+/// true for the states that stay, at most max_heads of those in the band, the lowest TableRank
+/// first and, within one rank, the first in the order (false for those outside the band).
+std::vector<bool> KeepInTable(const std::vector<HeadState>& ordered,
+                              const std::vector<bool>& in_band, const TrackerParams& params);
+
 /// The same ranking for any relation greater(i, j) on n items, with tie keys age (larger first)
 /// and id (smaller first): used by OrderHeads and by the tests with intransitive inputs.
 template <typename GreaterFn>

@@ -459,6 +459,19 @@ struct TrackerParams {
   /// counted for 173 frames, MOTA 0.86 -> 0.03), where without it the next update finds no face
   /// there and it never counts; on `group_face_turn` it gained seed 2 (3D IDF1 0.86 -> 0.96).
   bool seed_face_counts = false;
+  /// When more than max_heads states remain after the merge and the height band, the seed keeps
+  /// the first max_heads in the controlling order, which ranks a faceless state by its depth
+  /// (nearer first) and |V|: a state made from a face on a candidate blob is faceless until an
+  /// update finds that face again (a turned face: about one try in four), and it gave way to
+  /// faceless states on bodies and to new ones (`group_face_turn` seed 2: the third person's head,
+  /// made at 1.93 s from a profile face, 400 mm behind the others' bodies and with |V| 1500 mm/s
+  /// after its first update, pushed out at 2.07 s; its head found again at 7.2 s). With this on,
+  /// the states that give way are first those that have shown neither a face (within
+  /// gamma_face_s) nor motion (within gamma_motion_s) and were not made from a face (within
+  /// gamma_face_s), then those with motion only, then those made from a face; within each, the
+  /// last in the controlling order first (the farthest faceless ones: the far wall's). The order
+  /// of the states kept, and so what is followed, is the controlling order as before.
+  bool table_keeps_face_made = true;
   double seed_revisit_s = 3.0;
   double seed_revisit_gap_s = 0.8;
   int seed_revisit_max = 8;
