@@ -193,5 +193,20 @@ TEST(Ordering, TheFullTableKeepsFacesFaceMadeAndMovingStatesFirst) {
   EXPECT_EQ(KeepInTable(ordered, all, p), all);
 }
 
+// seed_revisit_nearest: which due place the revisit takes.
+TEST(Ordering, TheRevisitTakesTheNearerPlaceBeyondBetaZ) {
+  TrackerParams p;
+  // The third person's chest at 3.5 m, tried at 3.2 s, and the far wall at 6.9 m, tried at 3.0 s.
+  EXPECT_TRUE(RevisitBefore(3500, 3.2, 6900, 3.0, p));
+  EXPECT_FALSE(RevisitBefore(6900, 3.0, 3500, 3.2, p));
+  // Within beta_z (300 mm) the one tried longest ago, either way round.
+  EXPECT_TRUE(RevisitBefore(3700, 3.0, 3500, 3.2, p));
+  EXPECT_FALSE(RevisitBefore(3500, 3.2, 3700, 3.0, p));
+  // Without the switch always the one tried longest ago.
+  p.seed_revisit_nearest = false;
+  EXPECT_FALSE(RevisitBefore(3500, 3.2, 6900, 3.0, p));
+  EXPECT_TRUE(RevisitBefore(6900, 3.0, 3500, 3.2, p));
+}
+
 }  // namespace ordering_test
 }  // namespace heed

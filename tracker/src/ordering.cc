@@ -59,4 +59,10 @@ std::vector<bool> KeepInTable(const std::vector<HeadState>& ordered,
   return keep;
 }
 
+bool RevisitBefore(double z_a_mm, double last_a_s, double z_b_mm, double last_b_s,
+                   const TrackerParams& p) {
+  if (p.seed_revisit_nearest && std::abs(z_a_mm - z_b_mm) > p.beta_z_mm) return z_a_mm < z_b_mm;
+  return last_a_s < last_b_s;
+}
+
 }  // namespace heed

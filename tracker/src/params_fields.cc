@@ -155,6 +155,8 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(seed_revisit_blobs, C::kNone),
       F(seed_face_counts, C::kNone),
       F(table_keeps_face_made, C::kNone),
+      F(seed_revisit_nearest, C::kNone),
+      F(seed_revisit_at_place, C::kNone),
       F(seed_revisit_s, C::kRange, 0, 60),
       F(seed_revisit_gap_s, C::kRange, 0, 10),
       F(seed_revisit_max, C::kRange, 1, 64),
@@ -256,6 +258,8 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.seed_revisit_blobs = false;
     p.seed_face_counts = false;
     p.table_keeps_face_made = false;
+    p.seed_revisit_nearest = false;
+    p.seed_revisit_at_place = false;
     p.search_startup_cycle = false;
     p.reseat_wide_band = false;
     p.reidentify_heads = false;

@@ -908,6 +908,60 @@ int Tracker::Impl::SeedFromFace(double r, const ExploreTemplate& t, const Eigen:
       FilterDepthMasked(depth, candidate_mask, r - p.explore_band_mm, r + p.explore_band_mm, &J);
   const Eigen::Isometry3d X = X_PL(rig, frame->pantilt.pan_rad, frame->pantilt.tilt_rad);
   const std::vector<ExploreMatch> matches = FindHeadMatches(J, t, p.explore_match_threshold, box);
+  // One candidate tried for a face (c: the blob's, or the place's; q: its place in P).
+  auto try_candidate = [&](const Candidate* c, const Eigen::Vector3d& q) -> int {
+    last_seed_try_s = frame->timestamp_s;
+    // seed_revisit_blobs: a blob tried again may be the body below a turned face (its head
+    // neither in the fixed mask nor a blob at this depth): the face is looked for above it too.
+    cv::Rect S_wide = c->search_rect;
+    if (near_P) {
+      const int up = static_cast<int>(std::lround(camera.fy_px * p.head_height_mm / c->T.z()));
+      S_wide = cv::Rect(S_wide.x, S_wide.y - up, S_wide.width, S_wide.height + up);
+    }
+    const cv::Rect S = ClipRect(S_wide, camera.width_px, camera.height_px);
+    std::optional<cv::Rect> face = DetectFace(S, c->face_rect);
+    // seed_profile_faces: a face turned from the robot (the frontal cascade misses it beyond
+    // about 30 degrees) makes its head as a frontal one does; updates find it by profile_faces.
+    if (!face && p.seed_profile_faces && p.profile_faces && !frame->known_faces)
+      face = faces.DetectProfile(grey, S, c->face_rect);
+    if (!face && p.seed_revisit_blobs && !near_P &&
+        !(p.background_heads && OnBackground(c->T, X))) {
+      // seed_revisit_blobs: this place is tried again (a known place keeps its first try's time).
+      const double now = frame->timestamp_s;
+      auto it = std::find_if(pending_blobs.begin(), pending_blobs.end(), [&](const PendingBlob& b) {
+        return (b.p_P_mm - q).norm() <= p.head_width_mm;
+      });
+      if (it != pending_blobs.end()) {
+        it->last_try_s = now;
+      } else {
+        if (static_cast<int>(pending_blobs.size()) >= p.seed_revisit_max)
+          pending_blobs.erase(pending_blobs.begin());
+        pending_blobs.push_back({q, now, now});
+      }
+    }
+    if (!face) return 0;
+    // skin_seed_at_every_depth: the face must be as wide as a face at the blob's depth (within
+    // face_depth_tolerance): a blob at a wrong depth (a stereo mismatch) whose search region
+    // holds a face farther away or nearer makes no head there.
+    if (p.skin_seed_at_every_depth) {
+      const double ratio = face->width / (c->face_rect.width * p.face_width_ratio);
+      if (ratio < 1.0 / p.face_depth_tolerance || ratio > p.face_depth_tolerance) return 0;
+    }
+    const auto model = LearnFaceSkinModel(frame->left_bgr, *face);
+    if (!model) return 0;
+    if (near_P) {
+      // The head where the face is, at the blob's depth.
+      AddHead(
+          camera.BackProject(face->x + 0.5 * face->width, face->y + 0.5 * face->height, c->T.z()));
+    } else {
+      AddHead(c->T);
+    }
+    heads.back().skin_model = *model;
+    heads.back().made_by_face = true;
+    // seed_face_counts: the face that made the head is a face seen on it.
+    if (p.seed_face_counts) heads.back().since_face_s = 0.0;
+    return 1;
+  };
   // seed_revisit_blobs: a place tried lately without a face waits for its turn while the depth
   // has another blob to try; with none, it is tried as before (pass 1).
   bool skipped = false;
@@ -926,58 +980,20 @@ int Tracker::Impl::SeedFromFace(double r, const ExploreTemplate& t, const Eigen:
         skipped = true;
         continue;
       }
-      last_seed_try_s = frame->timestamp_s;
-      // seed_revisit_blobs: a blob tried again may be the body below a turned face (its head
-      // neither in the fixed mask nor a blob at this depth): the face is looked for above it too.
-      cv::Rect S_wide = c->search_rect;
-      if (near_P) {
-        const int up = static_cast<int>(std::lround(camera.fy_px * p.head_height_mm / c->T.z()));
-        S_wide = cv::Rect(S_wide.x, S_wide.y - up, S_wide.width, S_wide.height + up);
-      }
-      const cv::Rect S = ClipRect(S_wide, camera.width_px, camera.height_px);
-      std::optional<cv::Rect> face = DetectFace(S, c->face_rect);
-      // seed_profile_faces: a face turned from the robot (the frontal cascade misses it beyond
-      // about 30 degrees) makes its head as a frontal one does; updates find it by profile_faces.
-      if (!face && p.seed_profile_faces && p.profile_faces && !frame->known_faces)
-        face = faces.DetectProfile(grey, S, c->face_rect);
-      if (!face && p.seed_revisit_blobs && !near_P &&
-          !(p.background_heads && OnBackground(c->T, X))) {
-        // seed_revisit_blobs: this place is tried again (a known place keeps its first try's time).
-        const double now = frame->timestamp_s;
-        auto it = std::find_if(
-            pending_blobs.begin(), pending_blobs.end(),
-            [&](const PendingBlob& b) { return (b.p_P_mm - q).norm() <= p.head_width_mm; });
-        if (it != pending_blobs.end()) {
-          it->last_try_s = now;
-        } else {
-          if (static_cast<int>(pending_blobs.size()) >= p.seed_revisit_max)
-            pending_blobs.erase(pending_blobs.begin());
-          pending_blobs.push_back({q, now, now});
-        }
-      }
-      if (!face) return 0;
-      // skin_seed_at_every_depth: the face must be as wide as a face at the blob's depth (within
-      // face_depth_tolerance): a blob at a wrong depth (a stereo mismatch) whose search region
-      // holds a face farther away or nearer makes no head there.
-      if (p.skin_seed_at_every_depth) {
-        const double ratio = face->width / (c->face_rect.width * p.face_width_ratio);
-        if (ratio < 1.0 / p.face_depth_tolerance || ratio > p.face_depth_tolerance) return 0;
-      }
-      const auto model = LearnFaceSkinModel(frame->left_bgr, *face);
-      if (!model) return 0;
-      if (near_P) {
-        // The head where the face is, at the blob's depth.
-        AddHead(camera.BackProject(face->x + 0.5 * face->width, face->y + 0.5 * face->height,
-                                   c->T.z()));
-      } else {
-        AddHead(c->T);
-      }
-      heads.back().skin_model = *model;
-      heads.back().made_by_face = true;
-      // seed_face_counts: the face that made the head is a face seen on it.
-      if (p.seed_face_counts) heads.back().since_face_s = 0.0;
-      return 1;
+      return try_candidate(&*c, q);
     }
+  }
+  // seed_revisit_at_place: no blob of the loose mask at the place revisited matches the head
+  // template now (a chest's blob is noisy): the face is looked for at the place itself.
+  if (near_P && p.seed_revisit_at_place) {
+    Candidate c;
+    c.T = X.inverse() * *near_P;
+    const auto S = SearchRect(camera, c.T, p.head_width_mm, p.head_height_mm, p.search_border_mm);
+    const auto B = FaceRect(camera, c.T, p.head_width_mm, p.head_height_mm);
+    if (!(c.T.z() > 0) || !S || !B) return 0;
+    c.search_rect = ClipRect(*S, camera.width_px, camera.height_px);
+    c.face_rect = *B;
+    return try_candidate(&c, *near_P);
   }
   return 0;
 }
@@ -1001,6 +1017,7 @@ void Tracker::Impl::RevisitBlob() {
                                      }),
                       pending_blobs.end());
   PendingBlob* pick = nullptr;
+  double pick_z = 0.0;  // the pick's depth in L
   for (PendingBlob& b : pending_blobs) {
     const Eigen::Vector3d q = X_LP * b.p_P_mm;
     if (!(q.z() > 0)) continue;
@@ -1009,7 +1026,11 @@ void Tracker::Impl::RevisitBlob() {
     const auto fr = FaceRect(camera, q, p.head_width_mm, p.head_height_mm);
     if (!fr || (ClipRect(*fr, camera.width_px, camera.height_px).area() < fr->area())) continue;
     if (t - b.last_try_s < p.seed_revisit_gap_s) continue;
-    if (!pick || b.last_try_s < pick->last_try_s) pick = &b;
+    // seed_revisit_nearest: a place nearer by more than beta_z goes first (ordering.h).
+    if (!pick || RevisitBefore(q.z(), b.last_try_s, pick_z, pick->last_try_s, p)) {
+      pick = &b;
+      pick_z = q.z();
+    }
   }
   if (!pick) return;
   pick->last_try_s = t;
@@ -1112,9 +1133,8 @@ void Tracker::Impl::Control(TrackerOutput* out, int* removed) {
     const double height = HeightAboveFloorMm(rig, X * merged[i].T_mm);
     in_band[i] = !(height < p.min_head_height_mm || height > p.max_head_height_mm);
   }
-  // table_keeps_face_made: with more than max_heads in the band, those that give way are those
-  // of the highest TableRank (ordering.h: no face, no motion, not made from a face), the last in
-  // the order first.
+  // table_keeps_face_made: with more than max_heads in the band, those that give way are chosen
+  // by TableRank (faceless and motionless first), the last in the order first.
   std::vector<bool> table(merged.size(), true);
   if (p.table_keeps_face_made) table = KeepInTable(merged, in_band, p);
   std::vector<HeadState> kept;

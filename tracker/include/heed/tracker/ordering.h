@@ -44,6 +44,12 @@ int TableRank(const HeadState& h, const TrackerParams& params);
 std::vector<bool> KeepInTable(const std::vector<HeadState>& ordered,
                               const std::vector<bool>& in_band, const TrackerParams& params);
 
+/// seed_revisit_blobs: whether a due place at depth z_a_mm (frame L), last tried at last_a_s,
+/// is revisited before one at z_b_mm, last tried at last_b_s. The one tried longest ago; with
+/// seed_revisit_nearest, a place nearer by more than beta_z_mm first (the order's depth rule).
+bool RevisitBefore(double z_a_mm, double last_a_s, double z_b_mm, double last_b_s,
+                   const TrackerParams& params);
+
 /// The same ranking for any relation greater(i, j) on n items, with tie keys age (larger first)
 /// and id (smaller first): used by OrderHeads and by the tests with intransitive inputs.
 template <typename GreaterFn>

@@ -472,6 +472,24 @@ struct TrackerParams {
   /// last in the controlling order first (the farthest faceless ones: the far wall's). The order
   /// of the states kept, and so what is followed, is the controlling order as before.
   bool table_keeps_face_made = true;
+  /// seed_revisit_blobs takes the place tried longest ago among those due; on `group_face_turn`
+  /// most of the places are the far wall's patches (6.6-7.1 m, where the exploration's face
+  /// search tries blobs of the loose candidate mask), and the third person's chest waited behind
+  /// them (seed 3: its head made at 3.47 s, 2.73 s with this; seed 4: its chest's place passed
+  /// over at 4.2 s for a far one). With this on, a due place nearer than the other by more than
+  /// beta_z_mm goes first (the controlling order's depth rule, RevisitBefore in ordering.h);
+  /// within beta_z_mm the one tried longest ago, as before.
+  bool seed_revisit_nearest = true;
+  /// A place revisited by seed_revisit_blobs is tried only where a blob of the loose candidate
+  /// mask at its depth still matches the head template within a head width of it; a chest's
+  /// blob is noisy, and on `group_face_turn` seed 4 the third person's two places were picked at
+  /// 4.2 and 6.2 s with no such blob there, so no face was looked for. With this on, the face is
+  /// then looked for at the place itself (faceRect and searchRect of the place, one head height
+  /// higher as any revisit). Off in both profiles: it finds seed 4's third person at 2.73 s
+  /// (7.2 s without), but on `from_outside_view` seeds 2 and 3 it makes a head state at 1.0 m
+  /// that never shows a face (MOTA 0.955 -> 0.938 on seed 3), also when the place must still
+  /// hold 12 pixels of the loose mask at its depth.
+  bool seed_revisit_at_place = false;
   double seed_revisit_s = 3.0;
   double seed_revisit_gap_s = 0.8;
   int seed_revisit_max = 8;
