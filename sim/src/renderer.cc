@@ -129,6 +129,136 @@ void main() {
 }
 )";
 
+// Per-vertex lighting (RendererConfig::vertex_lighting_dynamic): the same ambient + Lambert +
+// Blinn-Phong terms and shadow spheres as kShadeFragmentShader, evaluated at the vertices with
+// the vertex normal and split into what multiplies the albedo (ambient + diffuse) and what adds
+// to it (specular); the fragment shader multiplies the interpolated light by its own albedo
+// (the texture per pixel). On the people's triangles of about 2 px the image barely changes and
+// each fragment saves the lights' code (sim/README.md, Speed). Which side is lit follows the
+// triangle's facing, not the vertex normal: a front face's vertices on a silhouette may face
+// away from the camera, and turning their normals would light them from the wrong side.
+// TWO_SIDED (double-sided materials) lights both sides and the fragment takes the one seen.
+// gl_Position and the camera-frame z are computed as in kVertexShader (the same depth, ids).
+const char* kLitVertexShader = R"(
+layout(location = 0) in vec3 a_pos_M;
+layout(location = 1) in vec3 a_nrm_M;
+layout(location = 2) in vec2 a_uv;
+uniform mat4 u_X_CM;
+uniform mat4 u_proj;
+uniform float u_specular;
+uniform vec3 u_ambient;
+uniform vec4 u_light_pos[8];
+uniform vec3 u_light_rgb[8];
+uniform float u_light_inv_range2[8];
+uniform uint u_id;
+out vec3 v_diffuse;
+out vec3 v_specular;
+#ifdef TWO_SIDED
+out vec3 v_diffuse_back;
+out vec3 v_specular_back;
+#endif
+out float v_z_C;
+out vec2 v_uv;
+#ifdef SHADOWS
+uniform vec4 u_sphere[SHADOWS];  // centre in C (mm), radius
+uniform uint u_sphere_skip[SHADOWS];
+// As in kShadeFragmentShader, at the vertex.
+float Visible(vec3 pos_C, vec3 l, float maxt) {
+  float v = 1.0;
+  for (int i = 0; i < SHADOWS; ++i) {
+    vec3 oc = u_sphere[i].xyz - pos_C;
+    float t = dot(oc, l);
+    float d = sqrt(max(dot(oc, oc) - t * t, 0.0));
+    float r = u_sphere[i].w;
+    bool between = t > 0.0 && t < maxt && u_sphere_skip[i] != u_id;
+    v *= between ? smoothstep(0.8 * r, 1.1 * r, d) : 1.0;
+  }
+  return v;
+}
+#define VIS(l, maxt) Visible(pos_C, l, maxt)
+#else
+#define VIS(l, maxt) 1.0
+#endif
+void Shine(vec3 l, float att, vec3 rgb, vec3 n, vec3 view, inout vec3 dif, inout vec3 spe) {
+  float lambert = max(dot(n, l), 0.0);
+  float s = max(dot(n, normalize(l + view)), 0.0);
+  s *= s;
+  s *= s;
+  s *= s;
+  s *= s;
+  s *= s;
+  dif += rgb * (att * lambert);
+  spe += rgb * (att * (lambert > 0.0 ? u_specular * s : 0.0));
+}
+#define DIRECTIONAL(i) Shine(u_light_pos[i].xyz, VIS(u_light_pos[i].xyz, 1e9), u_light_rgb[i], \
+                             n, view, dif, spe);
+#define POINT(i) { \
+    vec3 d = u_light_pos[i].xyz - pos_C; \
+    float il = inversesqrt(dot(d, d)); \
+    Shine(d * il, VIS(d * il, 1.0 / il), u_light_rgb[i], n, view, dif, spe); }
+#define POINT_FALLOFF(i) { \
+    vec3 d = u_light_pos[i].xyz - pos_C; \
+    float dd = dot(d, d); \
+    float il = inversesqrt(dd); \
+    Shine(d * il, VIS(d * il, 1.0 / il) * (1.0 / (1.0 + dd * u_light_inv_range2[i])), \
+          u_light_rgb[i], n, view, dif, spe); }
+void main() {
+  vec4 p = u_X_CM * vec4(a_pos_M, 1.0);
+  vec3 pos_C = p.xyz;
+  vec3 n = normalize(mat3(u_X_CM) * a_nrm_M);
+  vec3 view = normalize(-pos_C);
+  vec3 dif = u_ambient;
+  vec3 spe = vec3(0.0);
+  LIGHTS
+  v_diffuse = dif;
+  v_specular = spe;
+#ifdef TWO_SIDED
+  n = -n;
+  dif = u_ambient;
+  spe = vec3(0.0);
+  LIGHTS
+  v_diffuse_back = dif;
+  v_specular_back = spe;
+#endif
+  v_z_C = p.z;
+  v_uv = a_uv;
+  gl_Position = u_proj * p;
+}
+)";
+
+const char* kLitFragmentShader = R"(
+in vec3 v_diffuse;
+in vec3 v_specular;
+#ifdef TWO_SIDED
+in vec3 v_diffuse_back;
+in vec3 v_specular_back;
+#endif
+in float v_z_C;
+in vec2 v_uv;
+uniform vec3 u_base;
+uniform sampler2D u_tex;
+uniform uint u_id;
+layout(location = 0) out vec4 o_colour;
+layout(location = 1) out float o_z;
+layout(location = 2) out uint o_id;
+void main() {
+  vec3 albedo = u_base;
+#ifdef TEXTURED
+  albedo *= texture(u_tex, v_uv).rgb;
+#endif
+#ifdef TWO_SIDED
+  // The side seen: a front face (counter-clockwise outside, DrawRange sets the winding also for
+  // draws that are not culled) shows the normals' side, a back face the other.
+  o_colour = gl_FrontFacing ? vec4(albedo * v_diffuse + v_specular, 1.0)
+                            : vec4(albedo * v_diffuse_back + v_specular_back, 1.0);
+#else
+  o_colour = vec4(albedo * v_diffuse + v_specular, 1.0);
+#endif
+  o_z = v_z_C;
+  o_id = u_id;
+}
+)";
+
 const char* kIdFragmentShader = R"(#version 330 core
 uniform uint u_id;
 layout(location = 2) out uint o_id;
@@ -150,8 +280,10 @@ GLuint Compile(GLenum type, const char* source, const char* prefix = "") {
   return s;
 }
 
-GLuint Link(const char* vs, const char* fs, const char* fs_prefix = "") {
-  GLuint v = Compile(GL_VERTEX_SHADER, vs), f = Compile(GL_FRAGMENT_SHADER, fs, fs_prefix);
+GLuint Link(const char* vs, const char* fs, const char* fs_prefix = "",
+            const char* vs_prefix = "") {
+  GLuint v = Compile(GL_VERTEX_SHADER, vs, vs_prefix),
+         f = Compile(GL_FRAGMENT_SHADER, fs, fs_prefix);
   GLuint p = glCreateProgram();
   glAttachShader(p, v);
   glAttachShader(p, f);
@@ -380,18 +512,25 @@ struct Renderer::Impl {
     }
     return m;
   }
-  const ShadeProgram& Shade(bool textured, const std::string& lights, int spheres) {
+  // `vertex_lit`: the lights (and shadow spheres) per vertex (kLitVertexShader).
+  // `two_sided`: with vertex_lit, both sides lit (a double-sided material).
+  const ShadeProgram& Shade(bool textured, const std::string& lights, int spheres,
+                            bool vertex_lit = false, bool two_sided = false) {
     std::string key = textured ? "T" : "U";
     key += lights;
     if (spheres > 0) key += 'S' + std::to_string(spheres);
+    if (vertex_lit) key += two_sided ? "VD" : "V";
     auto it = shade.find(key);
     if (it != shade.end()) return it->second;
     ShadeProgram sp;
     std::string prefix = "#version 330 core\n";
     if (textured) prefix += "#define TEXTURED 1\n";
+    if (vertex_lit && two_sided) prefix += "#define TWO_SIDED 1\n";
     if (spheres > 0) prefix += "#define SHADOWS " + std::to_string(spheres) + "\n";
     prefix += "#define LIGHTS " + lights + "\n";
-    sp.prog = Link(kVertexShader, kShadeFragmentShader, prefix.c_str());
+    sp.prog = vertex_lit
+                  ? Link(kLitVertexShader, kLitFragmentShader, prefix.c_str(), prefix.c_str())
+                  : Link(kVertexShader, kShadeFragmentShader, prefix.c_str());
     const GLuint p = sp.prog;
     sp.X_CM = glGetUniformLocation(p, "u_X_CM");
     sp.proj = glGetUniformLocation(p, "u_proj");
@@ -439,12 +578,17 @@ struct Renderer::Impl {
     std::uint32_t id;
     std::shared_ptr<const Mesh> keep;  // static meshes stay alive while queued
     Sphere bound;
-    bool cull;  // !material.double_sided: skip back faces
+    bool cull;        // !material.double_sided: skip back faces
+    bool vertex_lit;  // the lights per vertex (a dynamic mesh, vertex_lighting_dynamic)
   };
   std::vector<std::pair<double, size_t>> order;  // per view: draw order
   int culled_draws = 0;                          // per view: draws outside the frustum
   // Per view: [receives shadows][textured]; without shadow spheres both rows are the same.
   const ShadeProgram* programs[2][2] = {{nullptr, nullptr}, {nullptr, nullptr}};
+  // The same with the lights per vertex, for vertex-lit draws, [receives][textured][two-sided]
+  // (set when a frame has one).
+  const ShadeProgram* lit_programs[2][2][2] = {};
+  bool any_vertex_lit = false;  // per frame: a queued draw is vertex-lit
   std::vector<Draw> draws;
   Lighting lighting;
   cv::Mat count_buffer;  // CountUnoccludedPixels' readback, reused
@@ -569,8 +713,16 @@ struct Renderer::Impl {
       programs[0][1] = &Shade(true, lights, 0);
       programs[1][0] = &Shade(false, lights, ns);
       programs[1][1] = &Shade(true, lights, ns);
-      for (const ShadeProgram* spp :
-           {programs[0][0], programs[0][1], programs[1][0], programs[1][1]}) {
+      // Compiled only once a frame has a vertex-lit draw (programs already set are skipped).
+      const ShadeProgram* all[12] = {programs[0][0], programs[0][1], programs[1][0],
+                                     programs[1][1]};
+      for (int k = 0; k < 8; ++k) {
+        const int receives = k >> 2, textured = (k >> 1) & 1, two_sided = k & 1;
+        all[4 + k] = lit_programs[receives][textured][two_sided] =
+            any_vertex_lit ? &Shade(textured, lights, receives ? ns : 0, true, two_sided) : nullptr;
+      }
+      for (const ShadeProgram* spp : all) {
+        if (spp == nullptr) continue;
         const ShadeProgram& sp = *spp;
         glUseProgram(sp.prog);
         glUniformMatrix4fv(sp.proj, 1, GL_FALSE, P.data());
@@ -617,25 +769,29 @@ struct Renderer::Impl {
     const Eigen::Isometry3d& X_CW = view_X_CW;
     const bool shading = view_shading;
     GLuint current = shading ? 0 : id_prog;
-    int cull_state = -1;  // 0 = off, 1 = cull (outside CCW), 2 = cull (mirrored pose)
+    int cull_state = -1;     // GL_CULL_FACE: 0 = off, 1 = on
+    GLenum front_state = 0;  // glFrontFace
     for (size_t o = begin; o < end; ++o) {
       const Draw& d = draws[order[o].second];
       const Eigen::Matrix4f X_CM = (X_CW * d.X_WM).matrix().cast<float>();
       // Projection() mirrors window space, so counter-clockwise outside faces arrive clockwise;
-      // a mirroring pose (negative determinant) flips them back.
-      const int cull = !d.cull ? 0 : (X_CM.topLeftCorner<3, 3>().determinant() < 0 ? 2 : 1);
-      if (cull != cull_state) {
-        if (cull == 0) {
-          glDisable(GL_CULL_FACE);
-        } else {
+      // a mirroring pose (negative determinant) flips them back. The winding matters to culled
+      // draws and to the vertex-lit ones (gl_FrontFacing picks the side lit).
+      if (d.cull || d.vertex_lit) {
+        const GLenum front = X_CM.topLeftCorner<3, 3>().determinant() < 0 ? GL_CCW : GL_CW;
+        if (front != front_state) glFrontFace(front_state = front);
+      }
+      if (int{d.cull} != cull_state) {
+        if (d.cull)
           glEnable(GL_CULL_FACE);
-          glFrontFace(cull == 1 ? GL_CW : GL_CCW);
-        }
-        cull_state = cull;
+        else
+          glDisable(GL_CULL_FACE);
+        cull_state = d.cull;
       }
       if (shading) {
         const bool receives = d.id >= lighting.shadow_receivers_from_id;
-        const ShadeProgram& sp = *programs[receives][d.tex != 0];
+        const ShadeProgram& sp = d.vertex_lit ? *lit_programs[receives][d.tex != 0][!d.cull]
+                                              : *programs[receives][d.tex != 0];
         if (current != sp.prog) glUseProgram(current = sp.prog);
         glUniformMatrix4fv(sp.X_CM, 1, GL_FALSE, X_CM.data());
         glUniform1ui(sp.id, d.id);
@@ -1013,6 +1169,7 @@ void Renderer::BeginFrame(const Lighting& lighting) {
   impl_->MakeCurrent();
   impl_->lighting = lighting;
   impl_->draws.clear();
+  impl_->any_vertex_lit = false;
   impl_->dynamic_used = 0;
   // Free GPU copies of static meshes and textures whose owners are gone.
   for (auto it = impl_->statics.begin(); it != impl_->statics.end();) {
@@ -1054,7 +1211,8 @@ void Renderer::DrawStatic(const std::shared_ptr<const Mesh>& mesh_M, const Eigen
   const Material& m = mesh_M->material;
   impl_->draws.push_back(Impl::Draw{it->second.gpu.vao, it->second.gpu.index_count,
                                     m.base_colour_rgb, m.specular, impl_->Texture(m.texture_rgb),
-                                    X_WM, instance_id, mesh_M, it->second.bound, !m.double_sided});
+                                    X_WM, instance_id, mesh_M, it->second.bound, !m.double_sided,
+                                    false});
 }
 
 void Renderer::DrawDynamic(const Mesh& mesh_M, const Eigen::Isometry3d& X_WM,
@@ -1076,9 +1234,11 @@ void Renderer::DrawDynamic(const Mesh& mesh_M, const Eigen::Isometry3d& X_WM,
       mesh_M.positions_M_mm.size() * (2 * sizeof(Eigen::Vector3f)) +
       mesh_M.uvs.size() * sizeof(Eigen::Vector2f) + (same_indices ? 0 : mesh_M.indices.size() * 4));
   const Material& m = mesh_M.material;
+  const bool lit = impl_->config.vertex_lighting_dynamic;
+  impl_->any_vertex_lit |= lit;
   impl_->draws.push_back(Impl::Draw{g.vao, g.index_count, m.base_colour_rgb, m.specular,
                                     impl_->Texture(m.texture_rgb), X_WM, instance_id, nullptr,
-                                    Bound(mesh_M), !m.double_sided});
+                                    Bound(mesh_M), !m.double_sided, lit});
 }
 
 RenderedView Renderer::Render(const CameraModel& camera, const Eigen::Isometry3d& X_WC,

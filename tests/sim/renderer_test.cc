@@ -2,10 +2,12 @@
 #include "heed/sim/renderer.h"
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 
 #include "heed/sim/shapes.h"
 #include "heed/sim/stereo_head.h"
@@ -307,6 +309,144 @@ TEST(Renderer, PointLightFallsOffAndLightsAdd) {
   EXPECT_GT(cv::norm(s, b), 100.0);  // the lights differ
 }
 
+// A square in O's plane x = 0 facing +x_O (as MakeQuad) made of cells x cells squares, so that
+// per-vertex lighting (RendererConfig::vertex_lighting_dynamic) has vertices to light.
+Mesh Grid(double size_mm, int cells, const Material& material) {
+  Mesh m;
+  m.material = material;
+  for (int j = 0; j <= cells; ++j)
+    for (int i = 0; i <= cells; ++i) {
+      const float y = static_cast<float>(size_mm * (static_cast<double>(i) / cells - 0.5));
+      const float z = static_cast<float>(size_mm * (0.5 - static_cast<double>(j) / cells));
+      m.positions_M_mm.emplace_back(0.0f, y, z);
+      m.normals_M.emplace_back(1.0f, 0.0f, 0.0f);
+      m.uvs.emplace_back(static_cast<float>(i) / cells, static_cast<float>(j) / cells);
+    }
+  const auto at = [cells](int i, int j) { return static_cast<std::uint32_t>(j * (cells + 1) + i); };
+  for (int j = 0; j < cells; ++j)
+    for (int i = 0; i < cells; ++i)
+      m.indices.insert(m.indices.end(), {at(i, j + 1), at(i + 1, j + 1), at(i + 1, j), at(i, j + 1),
+                                         at(i + 1, j), at(i, j)});
+  return m;
+}
+
+RendererConfig PerPixelOnly() {
+  RendererConfig rc;
+  rc.vertex_lighting_dynamic = false;
+  return rc;
+}
+
+Renderer& VertexLitRenderer() {
+  static Renderer r([] {
+    RendererConfig rc;
+    rc.vertex_lighting_dynamic = true;
+    return rc;
+  }());
+  return r;
+}
+
+// Dynamic meshes are lit per vertex: a two-triangle quad 300 mm behind a point light shows the
+// light of its corners (cos 0.728) also at its centre, where the light per pixel has cos 1; the
+// texture stays per pixel; depth and ids are those of the per-pixel program. Switched off, a
+// dynamic mesh gives the bytes of the same static one.
+TEST(Renderer, DynamicMeshesAreLitPerVertexTheTexturePerPixel) {
+  const CameraModel cam = CameraModel::MegaDcs320x240();
+  cv::Mat img(64, 64, CV_8UC3, cv::Scalar(255, 255, 255));
+  img(cv::Rect(0, 0, 32, 64)).setTo(cv::Scalar(255, 0, 0));  // left half red (RGB)
+  Material m = Flat(0.5f, 0.5f, 0.5f);
+  m.texture_rgb = std::make_shared<const cv::Mat>(img);
+  auto quad = std::make_shared<const Mesh>(MakeQuad(400, 400, m));
+  Lighting l;
+  l.ambient_rgb = Eigen::Vector3f::Zero();
+  Light p;
+  p.position_W_mm = Eigen::Vector3d(0, 0, 1200);
+  l.lights.push_back(p);
+  auto render = [&](Renderer* r, bool dynamic) {
+    r->BeginFrame(l);
+    if (dynamic)
+      r->DrawDynamic(*quad, QuadFacingCamera({0, 0, 1500}), 4);
+    else
+      r->DrawStatic(quad, QuadFacingCamera({0, 0, 1500}), 4);
+    return r->Render(cam, Eigen::Isometry3d::Identity());
+  };
+  Renderer per_pixel(PerPixelOnly());
+  Renderer& r = VertexLitRenderer();
+  const RenderedView vertex = render(&r, true), pixel = render(&r, false);
+  const RenderedView off = render(&per_pixel, true), off_static = render(&per_pixel, false);
+  const double corner_cos = 300.0 / std::sqrt(300.0 * 300.0 + 2 * 200.0 * 200.0);
+  // Right of the centre: white texture; left: red. Per pixel the centre has cos ~1.
+  EXPECT_NEAR(pixel.bgr.at<cv::Vec3b>(120, 170)[1], 0.5 * 255, 2.0);
+  for (const cv::Point q : {cv::Point(170, 120), cv::Point(200, 90), cv::Point(215, 170)})
+    EXPECT_NEAR(vertex.bgr.at<cv::Vec3b>(q)[1], 0.5 * 255 * corner_cos, 1.0) << q;
+  const cv::Vec3b red = vertex.bgr.at<cv::Vec3b>(120, 140);  // BGR
+  EXPECT_NEAR(red[2], 0.5 * 255 * corner_cos, 1.0);
+  EXPECT_EQ(red[1], 0);
+  EXPECT_EQ(testing::Hash(vertex.depth_mm), testing::Hash(pixel.depth_mm));
+  EXPECT_EQ(testing::Hash(vertex.ids), testing::Hash(pixel.ids));
+  EXPECT_EQ(testing::Hash(off.bgr), testing::Hash(off_static.bgr));
+  EXPECT_EQ(testing::Hash(off.bgr), testing::Hash(pixel.bgr));
+}
+
+// On a fine mesh (cells of 3.8 px) the lights per vertex give the image of the lights per pixel
+// within two levels: a point light with a range 300 mm in front, a directional light and a
+// second point light, with specular.
+TEST(Renderer, VertexLightingOnSmallTrianglesMatchesThePerPixelImage) {
+  const CameraModel cam = CameraModel::MegaDcs320x240();
+  const Mesh grid = Grid(400, 40, Flat(0.5f, 0.45f, 0.4f, 0.3f));
+  Lighting l;
+  l.ambient_rgb = Eigen::Vector3f::Constant(0.1f);
+  Light point;
+  point.position_W_mm = Eigen::Vector3d(30, -20, 1200);
+  point.intensity = 0.6f;
+  point.range_mm = 500;
+  Light sun;
+  sun.kind = Light::Kind::kDirectional;
+  sun.direction_W = Eigen::Vector3d(0.3, 0.2, 1.0);
+  sun.intensity = 0.3f;
+  Light bulb;
+  bulb.position_W_mm = Eigen::Vector3d(-400, 300, 200);
+  bulb.intensity = 0.25f;
+  l.lights = {point, sun, bulb};
+  auto render = [&](Renderer* r) {
+    r->BeginFrame(l);
+    r->DrawDynamic(grid, QuadFacingCamera({0, 0, 1500}), 2);
+    return r->Render(cam, Eigen::Isometry3d::Identity());
+  };
+  Renderer per_pixel(PerPixelOnly());
+  const RenderedView vertex = render(&VertexLitRenderer()), pixel = render(&per_pixel);
+  ASSERT_GT(cv::countNonZero(pixel.ids), 20000);
+  EXPECT_NE(testing::Hash(vertex.bgr), testing::Hash(pixel.bgr));  // not the same program
+  EXPECT_LE(cv::norm(vertex.bgr, pixel.bgr, cv::NORM_INF), 2.0);
+  EXPECT_EQ(testing::Hash(vertex.depth_mm), testing::Hash(pixel.depth_mm));
+}
+
+// Shadow spheres act per vertex on vertex-lit draws: as in ShadowSpheresBlockDirectLight, on a
+// fine dynamic mesh, the centre behind the sphere shows the ambient only, 80 px off the light
+// is unchanged, and the sphere's own draw is not shadowed.
+TEST(Renderer, ShadowSpheresBlockDirectLightPerVertex) {
+  Renderer& r = VertexLitRenderer();
+  const CameraModel cam = CameraModel::MegaDcs320x240();
+  const Mesh grid = Grid(1200, 120, Flat(1, 1, 1));
+  auto render = [&](const std::vector<ShadowSphere>& spheres, std::uint32_t id) {
+    Lighting l;
+    l.ambient_rgb = Eigen::Vector3f::Constant(0.1f);
+    Light p;
+    p.position_W_mm = Eigen::Vector3d(0, 0, 0);  // at the camera
+    p.intensity = 0.8f;
+    l.lights.push_back(p);
+    l.shadow_spheres = spheres;
+    r.BeginFrame(l);
+    r.DrawDynamic(grid, QuadFacingCamera({0, 0, 2000}), id);
+    return r.Render(cam, Eigen::Isometry3d::Identity()).bgr;
+  };
+  const std::vector<ShadowSphere> one = {{Eigen::Vector3d(0, 0, 1000), 100.0, 99}};
+  const cv::Mat lit = render({}, 5), shadowed = render(one, 5);
+  EXPECT_NEAR(lit.at<cv::Vec3b>(120, 160)[1], 0.9 * 255, 2);
+  EXPECT_NEAR(shadowed.at<cv::Vec3b>(120, 160)[1], 0.1 * 255, 2);
+  EXPECT_EQ(shadowed.at<cv::Vec3b>(120, 240), lit.at<cv::Vec3b>(120, 240));
+  EXPECT_EQ(cv::norm(render({{Eigen::Vector3d(0, 0, 1000), 100.0, 5}}, 5), lit, cv::NORM_INF), 0.0);
+}
+
 // Closed shapes skip their back faces (Material::double_sided false, shapes.h), also under a
 // mirroring pose; the images equal those drawn double-sided. A single-sided quad is seen from
 // its front only.
@@ -487,6 +627,68 @@ TEST(Renderer, GeneratedHumanoidIsCulledWithoutChangingItsImage) {
   EXPECT_GT(cv::countNonZero(culled.ids), 15000);
   EXPECT_EQ(testing::Hash(culled.bgr), testing::Hash(both.bgr));
   EXPECT_EQ(testing::Hash(culled.ids), testing::Hash(both.ids));
+}
+#endif
+
+#ifdef HEED_SIM_HAVE_HUMANS
+// The generated humanoid walking at 2 m and 4 m under the room's kind of lights (a point light
+// above with a range, a directional fill): lit per vertex its pixels differ from the per-pixel
+// image by about a grey level on average (sim/README.md, Renderer, gives the figures); depth
+// and ids are the same bytes.
+TEST(Renderer, GeneratedHumanoidLitPerVertexBarelyChanges) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "heed_sim_renderer_test_humanoid_v.glb").string();
+  WriteHumanoidGltf(HumanoidParams{}, path);
+  const std::shared_ptr<const Character> c = Character::Load(path);
+  std::filesystem::remove(path);
+  std::vector<Mesh> meshes;
+  CharacterPose pose;
+  pose.clips = {{"walk", 0.3, 1.0}};
+  c->Pose(pose, &meshes, nullptr);
+  const CameraModel cam = CameraModel::MegaDcs320x240();
+  Lighting light;
+  light.ambient_rgb = Eigen::Vector3f::Constant(0.3f);
+  Light lamp;
+  lamp.position_W_mm = Eigen::Vector3d(1000, 800, 2600);
+  lamp.intensity = 0.8f;
+  lamp.range_mm = 3000;
+  Light fill;
+  fill.kind = Light::Kind::kDirectional;
+  fill.direction_W = Eigen::Vector3d(-1, 0.3, -0.5);
+  fill.intensity = 0.3f;
+  light.lights = {lamp, fill};
+  Renderer per_pixel(PerPixelOnly());
+  for (const double distance : {2000.0, 4000.0}) {
+    // The camera in front of the character (which faces +x_M), at head height.
+    Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+    X_WC.linear().col(0) = Eigen::Vector3d::UnitY();
+    X_WC.linear().col(1) = -Eigen::Vector3d::UnitZ();
+    X_WC.linear().col(2) = -Eigen::Vector3d::UnitX();
+    X_WC.translation() = Eigen::Vector3d(distance, 0, 1300);
+    auto render = [&](Renderer* r) {
+      r->BeginFrame(light);
+      for (size_t i = 0; i < meshes.size(); ++i)
+        r->DrawDynamic(meshes[i], Eigen::Isometry3d::Identity(), static_cast<std::uint32_t>(i + 1));
+      return r->Render(cam, X_WC);
+    };
+    const RenderedView vertex = render(&VertexLitRenderer()), pixel = render(&per_pixel);
+    ASSERT_EQ(testing::Hash(vertex.ids), testing::Hash(pixel.ids));
+    EXPECT_EQ(testing::Hash(vertex.depth_mm), testing::Hash(pixel.depth_mm));
+    cv::Mat grey_v, grey_p, diff;
+    cv::cvtColor(vertex.bgr, grey_v, cv::COLOR_BGR2GRAY);
+    cv::cvtColor(pixel.bgr, grey_p, cv::COLOR_BGR2GRAY);
+    cv::absdiff(grey_v, grey_p, diff);
+    const cv::Mat person = vertex.ids > 0;
+    const int n = cv::countNonZero(person);
+    ASSERT_GT(n, 1000);
+    double max_diff = 0;
+    cv::minMaxLoc(diff, nullptr, &max_diff, nullptr, nullptr, person);
+    const double mean_diff = cv::mean(diff, person)[0];
+    std::printf("humanoid at %.0f mm: %d px, grey difference mean %.3f, max %.0f, > 4: %d px\n",
+                distance, n, mean_diff, max_diff, cv::countNonZero((diff > 4) & person));
+    EXPECT_LT(mean_diff, 1.5) << distance;
+    EXPECT_LE(max_diff, 48) << distance;  // a few silhouette pixels
+  }
 }
 #endif
 

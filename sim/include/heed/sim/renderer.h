@@ -71,6 +71,12 @@ struct RendererConfig {
   /// start the next view with the same camera, lights and tail from it, drawing only the rest.
   /// The bytes are those of a full render (see Renderer::Render); false draws everything.
   bool reuse_static_tail = true;
+  /// Light the dynamic (skinned) meshes per vertex: ambient, diffuse and specular evaluated at
+  /// the vertices and interpolated, the texture still per pixel. Their triangles are about
+  /// 2 px on screen, so the image barely changes and the lights' per-pixel code is saved
+  /// (sim/README.md, Renderer). Shadow spheres act per vertex on them too. false: every draw
+  /// is lit per pixel.
+  bool vertex_lighting_dynamic = false;
 
   void Validate() const;  ///< throws std::invalid_argument naming the field
 };
