@@ -106,10 +106,10 @@ void BM_SkinThreePeople(benchmark::State& state) {
 // iteration from the camera pose X_WL_of(i) of iteration i (0 is the warm-up: shader
 // compilation, static uploads). Arg 0: stand-ins, 1: humanoids.
 template <class CameraPose>
-void RenderPairs(benchmark::State& state, CameraPose X_WL_of) {
+void RenderPairs(benchmark::State& state, CameraPose X_WL_of, const StereoHeadConfig& config = {}) {
   const bool humanoid = state.range(0) == 1 && HaveHumans();
   Scene scene(humanoid);
-  StereoHead head;
+  StereoHead head(config);
   scene.SetTime(0, humanoid);
   head.PoseWorld(scene.world, 0);
   RenderRequest req;
@@ -126,6 +126,14 @@ void RenderPairs(benchmark::State& state, CameraPose X_WL_of) {
 // The pair from the scene's still camera.
 void BM_RenderStereoPair(benchmark::State& state) {
   RenderPairs(state, [](const Scene& scene, int) { return scene.X_WL; });
+}
+
+// The same pair with the people lit per vertex (RendererConfig::vertex_lighting_dynamic).
+void BM_RenderStereoPairVertexLighting(benchmark::State& state) {
+  StereoHeadConfig config;
+  config.renderer.vertex_lighting_dynamic = true;
+  RenderPairs(
+      state, [](const Scene& scene, int) { return scene.X_WL; }, config);
 }
 
 // The same pair with the camera panning a little every frame (0.05 deg a frame, back and forth),
@@ -273,6 +281,7 @@ void BM_FrameWithPeople(benchmark::State& state) {
 // Arg 1 = generated humanoids (Character), 0 = ~5k-triangle stand-ins re-uploaded as if skinned.
 BENCHMARK(BM_SkinThreePeople)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RenderStereoPair)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RenderStereoPairVertexLighting)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RenderStereoPairMovingCamera)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FullFrameWithGroundTruth)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RenderStereoPairShadows)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
