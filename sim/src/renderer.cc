@@ -713,7 +713,7 @@ struct Renderer::Impl {
       programs[0][1] = &Shade(true, lights, 0);
       programs[1][0] = &Shade(false, lights, ns);
       programs[1][1] = &Shade(true, lights, ns);
-      // Compiled only once a frame has a vertex-lit draw (programs already set are skipped).
+      // The vertex-lit programs are compiled and set only when the frame has such a draw.
       const ShadeProgram* all[12] = {programs[0][0], programs[0][1], programs[1][0],
                                      programs[1][1]};
       for (int k = 0; k < 8; ++k) {

@@ -74,8 +74,9 @@ struct RendererConfig {
   /// Light the dynamic (skinned) meshes per vertex: ambient, diffuse and specular evaluated at
   /// the vertices and interpolated, the texture still per pixel. Their triangles are about
   /// 2 px on screen, so the image barely changes and the lights' per-pixel code is saved
-  /// (sim/README.md, Renderer). Shadow spheres act per vertex on them too. false: every draw
-  /// is lit per pixel.
+  /// (sim/README.md, Renderer): the pair renders in about x0.78 the time. Shadow spheres act
+  /// per vertex on them too. false (the default: the closed-loop suite's runs move with the
+  /// pixels, sim/README.md "Speed"): every draw is lit per pixel, the bytes of before.
   bool vertex_lighting_dynamic = false;
 
   void Validate() const;  ///< throws std::invalid_argument naming the field
