@@ -2,6 +2,9 @@
 // of a scenario's expectations.
 #include "heed/scoring/policy.h"
 
+#include <limits>
+#include <optional>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -18,6 +21,15 @@ TEST(PolicyTest, WhatCounts) {
   EXPECT_FALSE(GroundTruthHeadCounts(p, false, 1.0));
   EXPECT_TRUE(CountsAsPerson(p, 19.9));
   EXPECT_FALSE(CountsAsPerson(p, 20.0));  // gamma_face itself: the face is too old
+  // The tracker's since_person_s (body_silhouette): a head without a face shown to be a
+  // person's otherwise counts within gamma_face too; not reported, the face alone decides.
+  const double never = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(CountsAsPerson(p, never, 0.0));
+  EXPECT_TRUE(CountsAsPerson(p, never, 19.9));
+  EXPECT_FALSE(CountsAsPerson(p, never, 20.0));
+  EXPECT_FALSE(CountsAsPerson(p, never, never));
+  EXPECT_FALSE(CountsAsPerson(p, never, std::nullopt));
+  EXPECT_TRUE(CountsAsPerson(p, 1.0, never));
 }
 
 TEST(PolicyTest, UpperMedian) {

@@ -157,6 +157,11 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(seed_revisit_s, C::kRange, 0, 60),
       F(seed_revisit_gap_s, C::kRange, 0, 10),
       F(seed_revisit_max, C::kRange, 1, 64),
+      F(body_silhouette, C::kNone),
+      F(silhouette_band_mm, C::kPositive),
+      F(silhouette_body_min, C::kRange, 0, 1),
+      F(silhouette_free_max, C::kRange, 0, 1),
+      F(silhouette_confirm_s, C::kNonNegative),
       F(reidentify_heads, C::kNone),
       F(reid_memory_s, C::kNonNegative),
       F(reid_decide_s, C::kNonNegative),
@@ -254,6 +259,7 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.skin_seed_head_rate = false;
     p.seed_revisit_blobs = false;
     p.seed_face_counts = false;
+    p.body_silhouette = false;
     p.search_startup_cycle = false;
     p.reseat_wide_band = false;
     p.reidentify_heads = false;

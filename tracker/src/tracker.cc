@@ -221,6 +221,16 @@ struct Tracker::Impl {
   std::optional<cv::Rect> TryFace(HeadState* h, const cv::Rect& S_rect, const cv::Rect& B);
   bool ReseatAtFaceDepth(HeadState* h, const cv::Rect& F, const cv::Rect& B, double predicted_z_mm);
   bool FrontMotion(const HeadState& h, const cv::Rect& face_rect);
+  struct DepthShare {
+    double near = 0.0;   // of the region's pixels, those within the band of the depth
+    double valid = 0.0;  // ... those with a depth
+    int area = 0;
+  };
+  DepthShare ShareNear(const Eigen::Vector3d& T, double x0_mm, double y0_mm, double x1_mm,
+                       double y1_mm, double band_mm);
+  bool HeadOnBody(const HeadState& h);
+  double SilhouetteBand(double z_mm) const;
+  std::optional<double> HeadTopMm(const Eigen::Vector3d& T);
   bool MovingAtDepth(const cv::Rect& region, double need, double z_lo_mm, double z_hi_mm);
   bool SeedTryDue() const;
   int Explore(double depth_mm);
@@ -483,10 +493,14 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   h->since_busy_s += dt_s;
   h->since_stop_s += dt_s;
   h->since_covered_s += dt_s;
+  h->since_silhouette_s += dt_s;
   if (h->face_run_s >= 0) h->face_run_s += dt_s;
   // Time since the last successful update: Delta, plus the frames the head was invisible.
   const double dt_meas = h->invisible_s + dt_s;
-  auto invisible = [&] { h->invisible_s += dt_s; };  // Delta_inv(t+1) = Delta_inv + Delta
+  auto invisible = [&] {  // Delta_inv(t+1) = Delta_inv + Delta
+    h->invisible_s += dt_s;
+    h->silhouette_s = 0.0;  // body_silhouette: its updates must be successive
+  };
 
   const bool moving = frame->pantilt.moving;
   const double b = moving ? 2.0 * p.search_border_mm : p.search_border_mm;
@@ -539,6 +553,25 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   }
   const bool relocated = F.has_value();  // a face detection placed F_rect
   if (F && p.face_size_depth && ReseatAtFaceDepth(h, *F, *B, T1.z())) return;
+  // body_silhouette: a faceless head shown to stand above a body, which its skin no longer
+  // measures (turned further away, the hair covers the neck), is measured by its shape in depth:
+  // the head's box below its top (HeadTopMm), over the pixels within the band of its depth.
+  const bool by_shape = p.body_silhouette && !(h->since_face_s < p.gamma_face_s) &&
+                        h->since_silhouette_s < p.gamma_face_s;
+  const auto shape_T2 = [&]() -> std::optional<Eigen::Vector3d> {
+    if (!by_shape) return std::nullopt;
+    const auto top = HeadTopMm(T1);
+    if (!top) return std::nullopt;
+    const auto fr = FaceRect(camera, Eigen::Vector3d(T1.x(), *top + p.head_height_mm / 2, T1.z()),
+                             p.head_width_mm, p.head_height_mm);
+    if (!fr) return std::nullopt;
+    const cv::Rect r = ClipRect(*fr, camera.width_px, camera.height_px);
+    if (r.area() <= 0) return std::nullopt;
+    EnsureDepth(r);
+    const double band = SilhouetteBand(T1.z());
+    return Calc3DPosInBand(depth, camera, r, T1.z() - band, T1.z() + band, p.min_depth_pixels);
+  };
+  std::optional<Eigen::Vector3d> T2;
   if (!F) {
     // Not tried, or tried and failed: F_rect = maxRect(J, S_rect, width(B_rect), height(B_rect)).
     const cv::Point2d centre(B->x + (B->width - 1) / 2.0 - J_rect.x,
@@ -550,20 +583,26 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
       t.inner_w_px = B->width;
       t.inner_h_px = B->height;
       const auto best = BestHeadShape(J, within, t, centre);
-      if (!best) return invisible();
-      F = best->inner_px + J_rect.tl();
+      if (best)
+        F = best->inner_px + J_rect.tl();
+      else if (!(T2 = shape_T2()))
+        return invisible();
     } else {
       const auto best = MaxRect(J, within, B->width, B->height, centre);
-      if (!best) return invisible();
-      F = best->rect + J_rect.tl();
+      if (best)
+        F = best->rect + J_rect.tl();
+      else if (!(T2 = shape_T2()))
+        return invisible();
     }
   }
-  // seed 2.2.2: T'' = calc3DPos(D, F_rect), over J's pixels (params.t2_skin_depth_mask).
-  EnsureDepth(*F);
-  const auto T2 = p.t2_skin_depth_mask
-                      ? Calc3DPos(depth, camera, *F, &J, p.min_depth_pixels, J_rect.tl())
-                      : Calc3DPos(depth, camera, *F, nullptr, p.min_depth_pixels);
-  if (!T2) return invisible();
+  if (!T2) {
+    // seed 2.2.2: T'' = calc3DPos(D, F_rect), over J's pixels (params.t2_skin_depth_mask).
+    EnsureDepth(*F);
+    T2 = p.t2_skin_depth_mask ? Calc3DPos(depth, camera, *F, &J, p.min_depth_pixels, J_rect.tl())
+                              : Calc3DPos(depth, camera, *F, nullptr, p.min_depth_pixels);
+    if (!T2) T2 = shape_T2();
+    if (!T2) return invisible();
+  }
   // K = filter(D, T''_z - d_closer, T''_z + d_further); T(t+1) = calc3DPos(D, searchRect(T''), K).
   // moving_border_search_only: the doubled border widens the search (S_rect) only; averaged
   // over it, T would take in more of the neck and shoulders while the unit moves.
@@ -652,6 +691,118 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
     }
   }
   if (p.busy_motion && h->covered) h->since_busy_s = 0.0;  // still held before the face
+  // body_silhouette: a faceless state shown to be a head above a body on successive updates.
+  if (p.body_silhouette && !(h->since_face_s < p.gamma_face_s)) {
+    if (HeadOnBody(*h)) {
+      h->silhouette_s += dt_s;
+      if (h->silhouette_s >= p.silhouette_confirm_s) h->since_silhouette_s = 0.0;
+    } else {
+      h->silhouette_s = 0.0;
+    }
+  }
+}
+
+// body_silhouette: the share of the pixels of the rectangle [x0, x1] x [y0, y1] (millimetres
+// from T, at T's depth, camera frame: y down) whose depth lies within band_mm of T's, and of
+// those with a depth. D is matched there first.
+Tracker::Impl::DepthShare Tracker::Impl::ShareNear(const Eigen::Vector3d& T, double x0_mm,
+                                                   double y0_mm, double x1_mm, double y1_mm,
+                                                   double band_mm) {
+  DepthShare s;
+  const cv::Rect r = ClipRect(RectFromCorners(camera.Project(T + Eigen::Vector3d(x0_mm, y0_mm, 0)),
+                                              camera.Project(T + Eigen::Vector3d(x1_mm, y1_mm, 0))),
+                              camera.width_px, camera.height_px);
+  s.area = r.area();
+  if (s.area <= 0) return s;
+  EnsureDepth(r);
+  int valid = 0, near = 0;
+  for (int y = r.y; y < r.y + r.height; ++y) {
+    const float* d = depth.ptr<float>(y);
+    for (int x = r.x; x < r.x + r.width; ++x) {
+      if (!(d[x] > 0)) continue;
+      ++valid;
+      if (std::abs(d[x] - T.z()) <= band_mm) ++near;
+    }
+  }
+  s.near = near / double(s.area);
+  s.valid = valid / double(s.area);
+  return s;
+}
+
+// body_silhouette: the depth band around a head: silhouette_band_mm, and at least 1.5 steps of
+// the disparity at that depth (z^2 / (f B) a pixel): far away, where a step is longer than the
+// band, a wall's noisy depth would fall outside it.
+double Tracker::Impl::SilhouetteBand(double z_mm) const {
+  return std::max(params.silhouette_band_mm,
+                  1.5 * z_mm * z_mm / (camera.fx_px * camera.baseline_mm));
+}
+
+// body_silhouette: the top of the head above T (camera frame y, mm): going up from T's row in a
+// column one head width wide, the last row of the run in which at least a quarter of the pixels
+// lie within the band of T's depth (two rows below that end the run), at most two head heights
+// above T. A state measured on the neck (hair, which is not skin, covers the back of the head)
+// lies below the head's centre; the head's top does not.
+std::optional<double> Tracker::Impl::HeadTopMm(const Eigen::Vector3d& T) {
+  const TrackerParams& p = params;
+  if (!(T.z() > 0)) return std::nullopt;
+  const double band = SilhouetteBand(T.z());
+  const cv::Rect r = ClipRect(
+      RectFromCorners(
+          camera.Project(T + Eigen::Vector3d(-p.head_width_mm / 2, -2 * p.head_height_mm, 0)),
+          camera.Project(T + Eigen::Vector3d(p.head_width_mm / 2, 0, 0))),
+      camera.width_px, camera.height_px);
+  if (r.width <= 0 || r.height <= 0) return std::nullopt;
+  EnsureDepth(r);
+  int top = -1, misses = 0;
+  for (int y = r.y + r.height - 1; y >= r.y; --y) {
+    const float* d = depth.ptr<float>(y);
+    int near = 0;
+    for (int x = r.x; x < r.x + r.width; ++x) near += d[x] > 0 && std::abs(d[x] - T.z()) <= band;
+    if (4 * near >= r.width) {
+      top = y;
+      misses = 0;
+    } else if (++misses >= 2) {
+      break;
+    }
+  }
+  if (top < 0) return std::nullopt;
+  // The matcher's window spreads a near surface by half its side over what lies behind it.
+  if (matched) top += p.stereo_window_px / 2;
+  return (top - camera.cy_px) * T.z() / camera.fy_px;
+}
+
+// body_silhouette: the head-and-shoulders test on this update's T (params.h). Each region must
+// lie in the image for at least half of its area: a head at the image's edge shows nothing.
+bool Tracker::Impl::HeadOnBody(const HeadState& h) {
+  const TrackerParams& p = params;
+  const Eigen::Vector3d& T = h.T_mm;
+  if (!(T.z() > 0)) return false;
+  const double W = p.head_width_mm, H = p.head_height_mm, band = SilhouetteBand(T.z());
+  // A state below (or on) a head that shows a face, at its depth, is that person's neck or body.
+  for (const HeadState& k : heads)
+    if (&k != &h && k.since_face_s < p.gamma_face_s && std::abs(k.T_mm.x() - T.x()) < W &&
+        T.y() - k.T_mm.y() > -H && T.y() - k.T_mm.y() < 3 * H &&
+        std::abs(k.T_mm.z() - T.z()) < band)
+      return false;
+  const auto full = [&](double w_mm, double h_mm) {
+    return 0.5 * camera.PixelsAt(w_mm, T.z()) * camera.PixelsAt(h_mm, T.z());
+  };
+  const auto in_image = [&](const DepthShare& s, double w_mm, double h_mm) {
+    return s.area >= full(w_mm, h_mm);
+  };
+  const auto free = [&](const DepthShare& s, double w_mm, double h_mm) {
+    return in_image(s, w_mm, h_mm) && s.valid >= 0.5 && s.near <= p.silhouette_free_max * s.valid;
+  };
+  const DepthShare body = ShareNear(T, -W, H, W, 2.5 * H, band);
+  const DepthShare left = ShareNear(T, -2.25 * W, -0.75 * H, -1.25 * W, 0.0, band);
+  const DepthShare right = ShareNear(T, 1.25 * W, -0.75 * H, 2.25 * W, 0.0, band);
+  const DepthShare above = ShareNear(T, -0.75 * W, -2.5 * H, 0.75 * W, -1.5 * H, band);
+  // A side strip outside the image (the head at its edge) tells nothing; the other must be free.
+  const bool left_in = in_image(left, W, 0.75 * H), right_in = in_image(right, W, 0.75 * H);
+  const bool sides = (left_in || right_in) && (!left_in || free(left, W, 0.75 * H)) &&
+                     (!right_in || free(right, W, 0.75 * H));
+  return body.area >= full(2 * W, 1.5 * H) && body.near >= p.silhouette_body_min && sides &&
+         free(above, 1.5 * W, H);
 }
 
 // busy_front_motion: motion before the body below the head, on this (still) frame. The body
@@ -828,7 +979,11 @@ void Tracker::Impl::AddHead(const Eigen::Vector3d& T) {
 
 // reidentify_heads: a removed head state that counted as a person becomes a dormant record.
 void Tracker::Impl::LoseHead(const HeadState& h, const Eigen::Isometry3d& X) {
-  if (!(h.since_face_s < params.gamma_face_s)) return;
+  // body_silhouette: a head shown to stand above a body counts as a person too.
+  // A state that took a person's id and was lost before it showed evidence keeps that id too.
+  const bool silhouette = params.body_silhouette &&
+                          (h.since_silhouette_s < params.gamma_face_s || h.claimed.has_value());
+  if (!(h.since_face_s < params.gamma_face_s) && !silhouette) return;
   const double t = frame->timestamp_s;
   DormantHead d;
   d.id = h.id;
@@ -857,6 +1012,7 @@ void Tracker::Impl::TryReidentify(HeadState* h, const Eigen::Isometry3d& X) {
   if (!h->skin_model) h->skin_model = d.skin_model;
   if (!h->chest.Known()) h->chest = d.chest;
   h->reid_open = false;
+  if (params.body_silhouette) h->claimed = std::move(d);
 }
 
 // reidentify_heads, after the updating process: each measured head's chest colour; a new head
@@ -1020,6 +1176,8 @@ void Tracker::Impl::RevisitBlob() {
 // background_heads: a head state measured over background_after_s of still frames without a
 // face or motion is background (a person shows a face, frontal or profile, or moves).
 bool Tracker::Impl::BackgroundHead(const HeadState& h) const {
+  // body_silhouette: a head shown to stand above a body is not background.
+  if (params.body_silhouette && h.since_silhouette_s < params.gamma_face_s) return false;
   return h.updated && !std::isfinite(h.since_face_s) && !std::isfinite(h.since_motion_s) &&
          h.still_seen_s >= params.background_after_s;
 }
@@ -1044,6 +1202,10 @@ void Tracker::Impl::RemoveBackgroundHeads(int* removed) {
   const auto bg = std::stable_partition(heads.begin(), heads.end(),
                                         [&](const HeadState& h) { return !BackgroundHead(h); });
   *removed += static_cast<int>(heads.end() - bg);
+  // body_silhouette: a background state that took a lost person's id gives the record back.
+  if (p.body_silhouette && p.reidentify_heads)
+    for (auto it = bg; it != heads.end(); ++it)
+      if (it->claimed) reid.Lose(*it->claimed);
   constexpr std::size_t kMaxPlaces = 64;
   for (auto it = bg; it != heads.end(); ++it)
     for (const Eigen::Vector3d& q : {it->born_P_mm, Eigen::Vector3d(X * it->T_mm)}) {
@@ -1415,7 +1577,13 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
     HeadReport r;
     r.id = h.id;
     // report_head_centre: the head's centre and whole box, else T and faceRect(T).
-    const Eigen::Vector3d centre = params.report_head_centre ? HeadCentre(h.T_mm) : h.T_mm;
+    Eigen::Vector3d centre = params.report_head_centre ? HeadCentre(h.T_mm) : h.T_mm;
+    // body_silhouette: a head that counts by its shape alone (no face: the state may lie on the
+    // neck) is reported from its top, the box's height below it.
+    if (params.body_silhouette && params.report_head_centre && h.updated &&
+        !(h.since_face_s < params.gamma_face_s) && h.since_silhouette_s < params.gamma_face_s)
+      if (const auto top = HeadTopMm(h.T_mm))
+        centre.y() = std::min(centre.y(), *top + params.head_box_height_mm / 2);
     r.p_LoH_L_mm = centre;
     r.p_PoH_P_mm = X * centre;
     r.height_above_floor_mm = HeightAboveFloorMm(rig, r.p_PoH_P_mm);
@@ -1425,6 +1593,7 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
     r.m_hat = h.MHat();
     r.age_s = h.age_s;
     r.since_face_s = h.since_face_s;
+    if (params.body_silhouette) r.since_person_s = std::min(h.since_face_s, h.since_silhouette_s);
     r.since_motion_s = h.since_motion_s;
     r.since_face_try_s = h.since_face_try_s;
     r.invisible_s = h.invisible_s;

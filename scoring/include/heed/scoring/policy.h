@@ -4,8 +4,11 @@
 //   - a ground-truth head counts (is expected to be tracked) when it is in front of the camera
 //     and at least min_visible_fraction of it is visible in the left image;
 //   - a tracker head counts as a person once a face has been seen on it within gamma_face_s
-//     (the tracker's gamma_face, the seed's first ordering criterion, 2.2.4), so head states on
-//     skin-coloured furniture that never showed a face are not scored as tracks.
+//     (the tracker's gamma_face, the seed's first ordering criterion, 2.2.4), or when the
+//     tracker reports that it showed itself a person's head otherwise within that time
+//     (`since_person_s`: heed's body_silhouette, a head standing free above a body in depth,
+//     so a person seen from behind counts), so head states on skin-coloured furniture or the
+//     far wall that never showed either are not scored as tracks.
 //
 // Also the policy of a scenario played over several seeds: the median of every metric
 // (MedianOfRuns), on which the expectations are checked (CheckExpectations).
@@ -37,9 +40,13 @@ inline bool GroundTruthHeadCounts(const ScoringPolicy& p, bool in_front, double 
   return in_front && visible_fraction >= p.min_visible_fraction;
 }
 
-/// `since_face_s`: seconds since a face was last seen on the head (the tracker's report).
-inline bool CountsAsPerson(const ScoringPolicy& p, double since_face_s) {
-  return since_face_s < p.gamma_face_s;
+/// `since_face_s`: seconds since a face was last seen on the head (the tracker's report);
+/// `since_person_s`: seconds since the tracker last showed the head to be a person's by any
+/// evidence (a face, or its shape in depth above a body: the tracker's body_silhouette), when it
+/// reports that. Either within gamma_face_s counts.
+inline bool CountsAsPerson(const ScoringPolicy& p, double since_face_s,
+                           std::optional<double> since_person_s = std::nullopt) {
+  return since_face_s < p.gamma_face_s || (since_person_s && *since_person_s < p.gamma_face_s);
 }
 
 /// The upper median (element n/2 in sorted order) of the values; 0 for none.

@@ -123,6 +123,15 @@ struct HeadState {
   /// has been measured on still frames (the pan/tilt still), when motion could be seen.
   Eigen::Vector3d born_P_mm = Eigen::Vector3d::Zero();
   double still_seen_s = 0.0;
+  /// heed (body_silhouette): how long the state's successive measured updates have shown a head
+  /// standing free above a body in depth, and the time since it last did once that lasted
+  /// silhouette_confirm_s (kNever: not yet).
+  double silhouette_s = 0.0;
+  double since_silhouette_s = kNever;
+  /// heed (body_silhouette, reidentify_heads): the lost person's record this state claimed, if
+  /// any. The state keeps that person's id when lost again before it showed evidence of its own
+  /// (it is not scored until it does), and a state removed as background gives the record back.
+  std::optional<DormantHead> claimed;
   // Per-step bookkeeping for the output (not part of the seed's state).
   cv::Rect search_rect_px;
   bool in_view = true;  ///< this step's predicted faceRect lies wholly inside the image

@@ -38,7 +38,11 @@ struct HeadReport {
   double f_hat = 0.0;                                      ///< average face detection rate
   double m_hat = 0.0;                                      ///< average motion detection rate
   double age_s = 0.0;
-  double since_face_s = 0.0;      ///< Delta_face
+  double since_face_s = 0.0;  ///< Delta_face
+  /// heed (body_silhouette): seconds since the head was last shown to be a person's head: a
+  /// face (Delta_face) or its shape in depth, a head standing free above a body (params.h).
+  /// Empty when the tracker does not tell (body_silhouette off): Delta_face alone then.
+  std::optional<double> since_person_s;
   double since_motion_s = 0.0;    ///< Delta_motion
   double since_face_try_s = 0.0;  ///< Delta_faceTry
   double invisible_s = 0.0;       ///< Delta_inv

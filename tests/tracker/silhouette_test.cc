@@ -1,0 +1,141 @@
+// body_silhouette: a head state that never showed a face is a person's head when it stands free
+// before what is behind it, above a body at its depth (a person turned away from the robot); a
+// skin-coloured patch on the wall and a skin-coloured shirt below a head are not. Synthetic
+// scenes: skin-coloured discs before a textured wall, a neck and a torso below the person's head,
+// no face supplied anywhere (the person shows the robot the back of their head).
+#include <map>
+#include <optional>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "heed/tracker/head_state.h"
+#include "heed/tracker/tracker.h"
+#include "synthetic_scene.h"
+
+namespace heed {
+namespace silhouette_test {
+
+using testing::DepthSource;
+
+TrackerParams Heed(bool silhouette) {
+  TrackerParams p;
+  p.report_head_centre = false;
+  p.head_search = false;  // the unit stays still
+  p.body_silhouette = silhouette;
+  return p;
+}
+
+constexpr double kDt = 1 / 15.0;
+
+// What the run showed at a place: the head states reported there, and the frames on which one
+// counted as a person by the scoring's rule (a face or the tracker's since_person_s).
+struct Place {
+  explicit Place(const Eigen::Vector3d& p) : p_mm(p) {}
+  Eigen::Vector3d p_mm;
+  std::map<int, bool> ids;
+  int frames = 0, counted = 0;  // from 4 s on
+  int reported = 0;             // head reports there over the run
+  bool since_person_reported = false;
+};
+
+// Counts from 4 s on (`late`: every head is found by the exploration's first cycle, 2.6 s);
+// the heads reported there over the whole run.
+void Look(const TrackerOutput& out, Place* place, double gamma_face_s, bool late) {
+  place->frames += late;
+  for (const HeadReport& h : out.heads) {
+    if ((h.p_LoH_L_mm - place->p_mm).head<2>().norm() > 150 ||
+        std::abs(h.p_LoH_L_mm.z() - place->p_mm.z()) > 300)
+      continue;
+    place->ids[h.id] = true;
+    ++place->reported;
+    if (h.since_person_s) place->since_person_reported = true;
+    if (!late) continue;
+    // The scoring's rule (scoring/include/heed/scoring/policy.h, CountsAsPerson).
+    if (h.since_face_s < gamma_face_s || (h.since_person_s && *h.since_person_s < gamma_face_s)) {
+      ++place->counted;
+      break;
+    }
+  }
+}
+
+// 8 s of a still scene, no faces; `person` at 2.5 m on a body, `patch` a disc on the wall at 4 m.
+void RunScene(const TrackerParams& p, const testing::Scene& scene, DepthSource source,
+              std::vector<Place*> places) {
+  Tracker tracker(p, RigGeometry());
+  const CameraModel cam;
+  for (int i = 0; i * kDt < 8.0; ++i) {
+    StereoFrame f = testing::MakeFrame(cam, scene, i * kDt, source);
+    f.known_faces = std::vector<KnownFace>{};
+    const TrackerOutput out = tracker.Step(f);
+    for (Place* place : places) Look(out, place, p.gamma_face_s, i * kDt >= 4.0);
+  }
+}
+
+testing::Scene PersonAndPatch(const Eigen::Vector3d& person, const Eigen::Vector3d& patch) {
+  testing::Scene scene;
+  scene.background_z_mm = 4000;
+  testing::SceneHead head;
+  head.centre_mm = person;
+  head.body = true;
+  testing::SceneHead disc;
+  disc.centre_mm = patch;
+  scene.heads = {head, disc};
+  return scene;
+}
+
+TEST(BodySilhouette, AFacelessHeadOnABodyCountsAPatchOnTheWallDoesNot) {
+  const Eigen::Vector3d person(350, -150, 2500), patch(-550, -150, 3990);
+  const testing::Scene scene = PersonAndPatch(person, patch);
+  Place on_person(person), on_patch(patch);
+  RunScene(Heed(true), scene, DepthSource::kDepth, {&on_person, &on_patch});
+  // The person's head: one state, counted on every frame from 4 s on (not background either).
+  EXPECT_EQ(on_person.ids.size(), 1u);
+  EXPECT_EQ(on_person.counted, on_person.frames);
+  EXPECT_TRUE(on_person.since_person_reported);
+  // The patch is a head state (the exploration takes it for one), but the wall beside and above
+  // it lies at its depth, so it never counts.
+  EXPECT_GT(on_patch.reported, 0);
+  EXPECT_EQ(on_patch.counted, 0);
+
+  // Off: since_person_s is not reported, and the person's faceless still head is
+  // background (removed after background_after_s): nothing counts, as before.
+  Place off_person(person), off_patch(patch);
+  RunScene(Heed(false), scene, DepthSource::kDepth, {&off_person, &off_patch});
+  EXPECT_GT(off_person.reported, 0);
+  EXPECT_FALSE(off_person.since_person_reported);
+  EXPECT_EQ(off_person.counted, 0);
+  EXPECT_EQ(off_patch.counted, 0);
+}
+
+TEST(BodySilhouette, MeasuredByStereoTheHeadOnABodyCountsToo) {
+  const Eigen::Vector3d person(350, -150, 2500), patch(-550, -150, 3990);
+  Place on_person(person), on_patch(patch);
+  RunScene(Heed(true), PersonAndPatch(person, patch), DepthSource::kStereo,
+           {&on_person, &on_patch});
+  EXPECT_EQ(on_person.ids.size(), 1u);
+  EXPECT_EQ(on_person.counted, on_person.frames);
+  EXPECT_GT(on_patch.reported, 0);
+  EXPECT_EQ(on_patch.counted, 0);
+}
+
+TEST(BodySilhouette, ASkinColouredPatchBeforeTheChestDoesNotCount) {
+  // A faceless person holding a skin-coloured, head-sized patch (a cushion) before their chest:
+  // beside the patch lie the arms and the torso, above it the neck and the head, at its depth.
+  testing::Scene scene;
+  scene.background_z_mm = 4000;
+  testing::SceneHead head;
+  head.centre_mm = Eigen::Vector3d(0, 0, 2500);
+  head.body = true;
+  testing::SceneHead patch;
+  patch.centre_mm = Eigen::Vector3d(0, 350, 2400);
+  scene.heads = {head, patch};
+  Place on_head(head.centre_mm), on_patch(patch.centre_mm);
+  RunScene(Heed(true), scene, DepthSource::kDepth, {&on_head, &on_patch});
+  EXPECT_EQ(on_head.counted, on_head.frames);
+  EXPECT_GT(on_patch.reported, 0);
+  EXPECT_EQ(on_patch.counted, 0);
+}
+
+}  // namespace silhouette_test
+}  // namespace heed
