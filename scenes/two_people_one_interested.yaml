@@ -26,15 +26,11 @@ people:
 # checks the medians), tightened as it improves.
 expect:
   # Person 2 shows the robot the back of their head: with body_silhouette (tracker/README.md) a
-  # head standing free before the background above a body counts as a person without a face,
-  # so they are scored (3D IDF1 0.68 -> 0.88 over the five seeds, person 2 tracked 0.32-0.83 of
-  # their frames).
-  - {metric: tracking_3d.identity.idf1, op: ">=", value: 0.93,
-     known_failure: "person 2, seen from behind, is tracked 0.56 of their frames (median): after
-       their walk (8-10 s) their head is partly outside the image's right edge, where no head
-       state is measured (faceRect must lie inside the image), and after the unit's first turn
-       to person 1 the exploration's cycle finds them again only at 4.4 s (3D IDF1 0.88)"}
-  - {metric: tracked_ratio, person: 2, op: ">=", value: 0.55}
+  # head standing free before the background above a body counts as a person without a face
+  # (3D IDF1 0.68 -> 0.95 over the five seeds; person 2 tracked 0.79-0.83 of their frames: the
+  # exploration's cycle finds them again only at 4.4 s after the unit's first turn to person 1).
+  - {metric: tracking_3d.identity.idf1, op: ">=", value: 0.94}
+  - {metric: tracked_ratio, person: 2, op: ">=", value: 0.78}
   # Person 1 is tracked from the start without an identity switch, and person 2 is in view.
   - {metric: tracked_ratio, person: 1, op: ">=", value: 0.95}
   - {metric: idsw, person: 1, op: "<=", value: 0}

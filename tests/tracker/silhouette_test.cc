@@ -3,6 +3,7 @@
 // skin-coloured patch on the wall and a skin-coloured shirt below a head are not. Synthetic
 // scenes: skin-coloured discs before a textured wall, a neck and a torso below the person's head,
 // no face supplied anywhere (the person shows the robot the back of their head).
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <vector>
@@ -135,6 +136,50 @@ TEST(BodySilhouette, ASkinColouredPatchBeforeTheChestDoesNotCount) {
   EXPECT_EQ(on_head.counted, on_head.frames);
   EXPECT_GT(on_patch.reported, 0);
   EXPECT_EQ(on_patch.counted, 0);
+}
+
+TEST(BodySilhouette, AHeadOnABodyAtTheViewsEdgeIsStillMeasured) {
+  // The faceless person stands until 4 s, then steps right at 0.15 m/s until their head's box
+  // is 40 % outside the image (the image's edge at 2.5 m: x = 693 mm), and stands there.
+  Tracker tracker(Heed(true), RigGeometry());
+  const CameraModel cam;
+  std::optional<int> id;
+  int edge_frames = 0, edge_counted = 0;
+  bool same_id = true;
+  for (int i = 0; i * kDt < 9.0; ++i) {
+    const double t = i * kDt;
+    const double x = std::min(450.0 + 150.0 * std::max(0.0, t - 4.0), 680.0);
+    testing::Scene scene;
+    scene.background_z_mm = 4000;
+    testing::SceneHead head;
+    head.centre_mm = Eigen::Vector3d(x, -150, 2500);
+    head.body = true;
+    scene.heads = {head};
+    StereoFrame f = testing::MakeFrame(cam, scene, t, DepthSource::kDepth);
+    f.known_faces = std::vector<KnownFace>{};
+    const TrackerOutput out = tracker.Step(f);
+    const auto box = FaceRect(cam, head.centre_mm, 140, 168);
+    ASSERT_TRUE(box.has_value());
+    const bool edge = !InsideImage(*box, cam.width_px, cam.height_px);
+    if (t < 3.5 || (!edge && t > 4.0)) continue;
+    const HeadReport* near = nullptr;
+    for (const HeadReport& h : out.heads)
+      if ((h.p_LoH_L_mm - head.centre_mm).norm() < 150) near = &h;
+    if (!edge) {  // 3.5-4 s: found and counted in the middle of the view
+      ASSERT_NE(near, nullptr);
+      ASSERT_TRUE(near->since_person_s.has_value());
+      EXPECT_LT(*near->since_person_s, 20.0);
+      id = near->id;
+      continue;
+    }
+    ++edge_frames;
+    if (!near) continue;
+    same_id = same_id && near->id == id;
+    edge_counted += near->since_person_s && *near->since_person_s < 20.0;
+  }
+  EXPECT_GT(edge_frames, 45);  // from about 5.8 s on
+  EXPECT_EQ(edge_counted, edge_frames);
+  EXPECT_TRUE(same_id);
 }
 
 }  // namespace silhouette_test

@@ -515,7 +515,14 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   const auto S = SearchRect(camera, T1, p.head_width_mm, p.head_height_mm, b);
   h->search_rect_px = S ? ClipRect(*S, camera.width_px, camera.height_px) : cv::Rect();
   h->in_view = B && InsideImage(*B, camera.width_px, camera.height_px);
-  if (!h->in_view) return invisible();
+  // body_silhouette: a faceless head shown to stand above a body, measured by its shape below
+  // (shape_T2) when its skin fails, is measured while at least half of B_rect lies in the image
+  // (someone standing at the view's edge), not only when all of it does.
+  const bool by_shape = p.body_silhouette && !(h->since_face_s < p.gamma_face_s) &&
+                        h->since_silhouette_s < p.gamma_face_s;
+  const bool at_edge = !h->in_view && by_shape && B &&
+                       2 * ClipRect(*B, camera.width_px, camera.height_px).area() >= B->area();
+  if (!h->in_view && !at_edge) return invisible();
   const cv::Rect S_rect = h->search_rect_px;
 
   // seed 2.2.2: J = C_m AND filter(D, T'_z - d, T'_z + d) over S_rect. head_shape_score: also
@@ -556,8 +563,6 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   // body_silhouette: a faceless head shown to stand above a body, which its skin no longer
   // measures (turned further away, the hair covers the neck), is measured by its shape in depth:
   // the head's box below its top (HeadTopMm), over the pixels within the band of its depth.
-  const bool by_shape = p.body_silhouette && !(h->since_face_s < p.gamma_face_s) &&
-                        h->since_silhouette_s < p.gamma_face_s;
   const auto shape_T2 = [&]() -> std::optional<Eigen::Vector3d> {
     if (!by_shape) return std::nullopt;
     const auto top = HeadTopMm(T1);
@@ -695,9 +700,14 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   if (p.body_silhouette && !(h->since_face_s < p.gamma_face_s)) {
     if (HeadOnBody(*h)) {
       h->silhouette_s += dt_s;
+      h->silhouette_fail_s = 0.0;
       if (h->silhouette_s >= p.silhouette_confirm_s) h->since_silhouette_s = 0.0;
     } else {
       h->silhouette_s = 0.0;
+      // Measured on still frames for silhouette_confirm_s without the shape (a state that
+      // drifted from the person onto furniture): no longer shown to be a head.
+      if (motion_valid) h->silhouette_fail_s += dt_s;
+      if (h->silhouette_fail_s >= p.silhouette_confirm_s) h->since_silhouette_s = kNever;
     }
   }
 }

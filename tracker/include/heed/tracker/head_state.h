@@ -128,6 +128,7 @@ struct HeadState {
   /// silhouette_confirm_s (kNever: not yet).
   double silhouette_s = 0.0;
   double since_silhouette_s = kNever;
+  double silhouette_fail_s = 0.0;  ///< still frames measured since it last passed
   /// heed (body_silhouette, reidentify_heads): the lost person's record this state claimed, if
   /// any. The state keeps that person's id when lost again before it showed evidence of its own
   /// (it is not scored until it does), and a state removed as background gives the record back.

@@ -465,17 +465,21 @@ struct TrackerParams {
   /// A head state without a face can still be shown to be a person's head by its shape in
   /// depth (head and shoulders): on a measured update, the region below faceRect(T) (two head
   /// widths wide, from one to 2.5 head heights below T) lies mostly (silhouette_body_min) within
-  /// silhouette_band_mm of T's depth (a body under the head), while the strips beside the head
-  /// (1.25 to 2.25 head widths from T on either side, from 0.75 head heights above T to T's
-  /// height) and the strip above it (1.5 to 2.5 head heights above T, 1.5 head widths wide) hold
-  /// depth that mostly (at most silhouette_free_max near T, at least half of the pixels with a
-  /// depth) lies elsewhere: a head stands free before what is behind it. A skin-coloured patch
-  /// on a wall has the wall at its depth beside and above it; a state on a chest or a hand has
-  /// the arms beside it and the neck and head above it. Held over silhouette_confirm_s of
-  /// successive measured updates, the state is a person's head from then on
+  /// the band of T's depth (silhouette_band_mm, at least 1.5 disparity steps) (a body under the
+  /// head), while the strips beside the head (1.25 to 2.25 head widths from T on either side, from
+  /// 0.75 head heights above T to T's height; one outside the image tells nothing) and the strip
+  /// above it (1.5 to 2.5 head heights above T, 1.5 head widths wide) hold depth that mostly (at
+  /// most silhouette_free_max near T, at least half of the pixels with a depth) lies elsewhere: a
+  /// head stands free before what is behind it. A skin-coloured patch on a wall has the wall at
+  /// its depth beside and above it; a state on a chest has the neck and the head above it; a
+  /// state below or on a head that shows a face is that person's neck. Held over
+  /// silhouette_confirm_s of successive measured updates, the state is a person's head
   /// (HeadReport::since_person_s: the time since it last passed, or since its last face if
-  /// later), and such a state is not background (background_heads). A person who shows the
-  /// robot the back of their head (`two_people_one_interested`) is a person.
+  /// later); failing on still frames for as long, it no longer is. Such a state is not
+  /// background (background_heads), leaves a re-identification record when lost, is measured by
+  /// its shape in depth where its skin fails (the head's box below the head's top) and while at
+  /// least half of B_rect lies in the image, and is reported from the head's top. A person who
+  /// shows the robot the back of their head (`two_people_one_interested`) is a person.
   bool body_silhouette = true;
   double silhouette_band_mm = 300.0;
   double silhouette_body_min = 0.5;
