@@ -239,7 +239,7 @@ nlohmann::json ToJson(const TrackerOutput& o) {
     // Written only when set (heed's busy_motion), so outputs without it are as before.
     if (h.busy) heads.back()["busy"] = true;
     // Written only when the tracker tells it (heed's body_silhouette); null: never.
-    if (h.since_person_s) heads.back()["since_person_s"] = *h.since_person_s;
+    if (h.person_told) heads.back()["since_person_s"] = h.since_person_s;
   }
   nlohmann::json j = {{"t_s", o.timestamp_s},
                       {"heads", heads},

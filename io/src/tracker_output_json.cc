@@ -76,7 +76,10 @@ TrackerOutput TrackerOutputFromJson(const nlohmann::json& j, const std::string& 
     r.face_tried = Require<bool>(h, "face_tried", at);
     r.face_found = Require<bool>(h, "face_found", at);
     // Optional (older recordings lack it): absent, the tracker did not tell; null, never.
-    if (h.contains("since_person_s")) r.since_person_s = Clock(h, "since_person_s", at);
+    if (h.contains("since_person_s")) {
+      r.person_told = true;
+      r.since_person_s = Clock(h, "since_person_s", at);
+    }
     if (const auto busy = h.find("busy"); busy != h.end()) {
       if (!busy->is_boolean()) throw std::invalid_argument(at + ".busy: expected a boolean");
       r.busy = busy->get<bool>();

@@ -216,7 +216,7 @@ void ScorerSink::OnFrame(const FrameEvent& event) {
     }
   }
   for (const HeadReport& h : output.heads) {
-    if (!scoring::CountsAsPerson(policy_, h.since_face_s, h.since_person_s)) continue;
+    if (!scoring::CountsAsPerson(policy_, h.since_face_s, h.SincePerson())) continue;
     tracker_heads.push_back({h.id, ToBox(h.face_rect_px), X_WP_ * h.p_PoH_P_mm, 1.0});
   }
   rec.interested_person = NearestPerson(output, gt_heads, X_WP_);

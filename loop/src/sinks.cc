@@ -87,7 +87,7 @@ void TracksSink::OnFrame(const FrameEvent& event) {
   std::vector<scoring::MotRecord> records;  // head boxes, MOTChallenge frames from 1
   for (const HeadReport& h : event.output.heads) {
     ids_.insert(h.id);
-    if (!scoring::CountsAsPerson(policy, h.since_face_s, h.since_person_s)) continue;
+    if (!scoring::CountsAsPerson(policy, h.since_face_s, h.SincePerson())) continue;
     const cv::Rect& r = h.face_rect_px;
     records.push_back({static_cast<int>(summary_.frames),
                        h.id,

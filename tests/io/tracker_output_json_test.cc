@@ -61,15 +61,16 @@ TEST(TrackerOutputJson, SincePersonIsOptional) {
   // Absent (the tracker does not tell, older recordings): not written, read back empty.
   TrackerOutput o = Sample();
   EXPECT_FALSE(ToJson(o)["heads"][0].contains("since_person_s"));
-  EXPECT_FALSE(TrackerOutputFromJson(ToJson(o), "x").heads[0].since_person_s.has_value());
+  EXPECT_FALSE(TrackerOutputFromJson(ToJson(o), "x").heads[0].person_told);
   // A number, and null for never.
+  o.heads[0].person_told = true;
   o.heads[0].since_person_s = 0.25;
   const nlohmann::json j = nlohmann::json::parse(ToJson(o).dump());
-  EXPECT_EQ(TrackerOutputFromJson(j, "x").heads[0].since_person_s, 0.25);
+  EXPECT_EQ(TrackerOutputFromJson(j, "x").heads[0].SincePerson(), 0.25);
   o.heads[0].since_person_s = std::numeric_limits<double>::infinity();
   const nlohmann::json never = nlohmann::json::parse(ToJson(o).dump());
   EXPECT_TRUE(never["heads"][0]["since_person_s"].is_null());
-  const auto r = TrackerOutputFromJson(never, "x").heads[0].since_person_s;
+  const auto r = TrackerOutputFromJson(never, "x").heads[0].SincePerson();
   ASSERT_TRUE(r.has_value());
   EXPECT_TRUE(std::isinf(*r));
 }

@@ -50,10 +50,10 @@ void Look(const TrackerOutput& out, Place* place, double gamma_face_s, bool late
       continue;
     place->ids[h.id] = true;
     ++place->reported;
-    if (h.since_person_s) place->since_person_reported = true;
+    if (h.person_told) place->since_person_reported = true;
     if (!late) continue;
     // The scoring's rule (scoring/include/heed/scoring/policy.h, CountsAsPerson).
-    if (h.since_face_s < gamma_face_s || (h.since_person_s && *h.since_person_s < gamma_face_s)) {
+    if (h.since_face_s < gamma_face_s || (h.person_told && h.since_person_s < gamma_face_s)) {
       ++place->counted;
       break;
     }
@@ -167,15 +167,15 @@ TEST(BodySilhouette, AHeadOnABodyAtTheViewsEdgeIsStillMeasured) {
       if ((h.p_LoH_L_mm - head.centre_mm).norm() < 150) near = &h;
     if (!edge) {  // 3.5-4 s: found and counted in the middle of the view
       ASSERT_NE(near, nullptr);
-      ASSERT_TRUE(near->since_person_s.has_value());
-      EXPECT_LT(*near->since_person_s, 20.0);
+      ASSERT_TRUE(near->person_told);
+      EXPECT_LT(near->since_person_s, 20.0);
       id = near->id;
       continue;
     }
     ++edge_frames;
     if (!near) continue;
     same_id = same_id && near->id == id;
-    edge_counted += near->since_person_s && *near->since_person_s < 20.0;
+    edge_counted += near->person_told && near->since_person_s < 20.0;
   }
   EXPECT_GT(edge_frames, 45);  // from about 5.8 s on
   EXPECT_EQ(edge_counted, edge_frames);

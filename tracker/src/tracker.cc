@@ -1603,7 +1603,10 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
     r.m_hat = h.MHat();
     r.age_s = h.age_s;
     r.since_face_s = h.since_face_s;
-    if (params.body_silhouette) r.since_person_s = std::min(h.since_face_s, h.since_silhouette_s);
+    if (params.body_silhouette) {
+      r.person_told = true;
+      r.since_person_s = std::min(h.since_face_s, h.since_silhouette_s);
+    }
     r.since_motion_s = h.since_motion_s;
     r.since_face_try_s = h.since_face_try_s;
     r.invisible_s = h.invisible_s;

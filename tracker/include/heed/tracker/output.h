@@ -41,8 +41,13 @@ struct HeadReport {
   double since_face_s = 0.0;  ///< Delta_face
   /// heed (body_silhouette): seconds since the head was last shown to be a person's head: a
   /// face (Delta_face) or its shape in depth, a head standing free above a body (params.h).
-  /// Empty when the tracker does not tell (body_silhouette off): Delta_face alone then.
-  std::optional<double> since_person_s;
+  /// Meaningful only with person_told (false: the tracker does not tell, body_silhouette off;
+  /// Delta_face alone then).
+  double since_person_s = 0.0;
+  bool person_told = false;
+  std::optional<double> SincePerson() const {
+    return person_told ? std::optional<double>(since_person_s) : std::nullopt;
+  }
   double since_motion_s = 0.0;    ///< Delta_motion
   double since_face_try_s = 0.0;  ///< Delta_faceTry
   double invisible_s = 0.0;       ///< Delta_inv
