@@ -191,6 +191,13 @@ TEST(Ordering, TheFullTableKeepsFacesFaceMadeAndMovingStatesFirst) {
   // With room for all, all stay.
   p.max_heads = 6;
   EXPECT_EQ(KeepInTable(ordered, all, p), all);
+  // A faceless head told from its shape in depth (body_silhouette) ranks with the faces.
+  ordered[5].since_silhouette_s = 0.5;
+  EXPECT_EQ(TableRank(ordered[5], p), p.body_silhouette ? 0 : 3);
+  p.body_silhouette = true;
+  EXPECT_EQ(TableRank(ordered[5], p), 0);
+  p.body_silhouette = false;
+  EXPECT_EQ(TableRank(ordered[5], p), 3);
 }
 
 // seed_revisit_nearest: which due place the revisit takes.

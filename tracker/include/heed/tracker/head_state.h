@@ -126,6 +126,16 @@ struct HeadState {
   /// heed (table_keeps_face_made): made from a face found on a candidate blob (skin_face_model),
   /// age_s ago.
   bool made_by_face = false;
+  /// heed (body_silhouette): how long the state's successive measured updates have shown a head
+  /// standing free above a body in depth, and the time since it last did once that lasted
+  /// silhouette_confirm_s (kNever: not yet).
+  double silhouette_s = 0.0;
+  double since_silhouette_s = kNever;
+  double silhouette_fail_s = 0.0;  ///< still frames measured since it last passed
+  /// heed (body_silhouette, reidentify_heads): the lost person's record this state claimed, if
+  /// any. The state keeps that person's id when lost again before it showed evidence of its own
+  /// (it is not scored until it does), and a state removed as background gives the record back.
+  std::optional<DormantHead> claimed;
   // Per-step bookkeeping for the output (not part of the seed's state).
   cv::Rect search_rect_px;
   bool in_view = true;  ///< this step's predicted faceRect lies wholly inside the image

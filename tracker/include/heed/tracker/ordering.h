@@ -33,7 +33,8 @@ bool Greater(const HeadState& a, const HeadState& b, const TrackerParams& params
 std::vector<int> OrderHeads(const std::vector<HeadState>& heads, const TrackerParams& params);
 
 /// heed (table_keeps_face_made): which of the head states that remain after the merge and the
-/// height band stay when more than max_heads do. 0: a face within gamma_face_s; 1: made from a
+/// height band stay when more than max_heads do. 0: a face within gamma_face_s (or, with
+/// body_silhouette, a head told from its shape in depth within it); 1: made from a
 /// face on a candidate blob within gamma_face_s (HeadState::made_by_face, age_s); 2: motion
 /// within gamma_motion_s; 3: neither (a body, a skin-coloured patch of the room). Lower stays.
 int TableRank(const HeadState& h, const TrackerParams& params);
