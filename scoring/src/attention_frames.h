@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "heed/scoring/interest.h"
+#include "heed/scoring/run_metrics.h"
 
 namespace heed::scoring::internal {
 
@@ -22,6 +23,11 @@ void ValidateFaceCentres(const AttentionFrame& frame, std::size_t index);
 std::vector<double> FrameDurations(const std::vector<AttentionFrame>& frames);
 
 bool Contains(const std::vector<int>& ids, int id);
+
+/// Every attention-frame section of a run scored through AttentionStream (run_metrics.h), for
+/// the batch functions of one section each. No persons.
+RunScores StreamAttention(const std::vector<AttentionFrame>& frames,
+                          const CentringParams& centring);
 
 /// The median (the mean of the two middle values for an even count); empty for none.
 inline std::optional<double> MedianOf(std::vector<double> v) {

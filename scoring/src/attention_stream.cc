@@ -611,4 +611,15 @@ std::size_t AttentionStream::retained() const {
          st.person.size() + st.pan_lag.size() + st.tilt_lag.size();
 }
 
+namespace internal {
+
+RunScores StreamAttention(const std::vector<AttentionFrame>& frames,
+                          const CentringParams& centring) {
+  RunScores scores;
+  ScoreAttention(frames, centring, {}, &scores);
+  return scores;
+}
+
+}  // namespace internal
+
 }  // namespace heed::scoring

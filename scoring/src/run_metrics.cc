@@ -16,66 +16,6 @@ nlohmann::json Opt(const std::optional<T>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json();
 }
 
-PersonScores ScorePerson(const std::vector<AttentionFrame>& frames, const RunScores& s, int id) {
-  PersonScores p;
-  p.gt_id = id;
-  for (const FirstTrack& t : s.attention.first_track) {
-    if (t.gt_id != id) continue;
-    p.entered_view_s = t.entered_view_s;
-    p.first_tracked_s = t.first_tracked_s;
-    p.time_to_first_track_s = t.time_to_first_track_s;
-  }
-  for (const ClearPerGt& g : s.tracking_3d.clear.per_gt) {
-    if (g.gt_id != id) continue;
-    p.tracked_ratio = g.tracked_ratio;
-    p.idsw = g.idsw;
-  }
-  int intent_frames = 0;
-  for (const InterestPerPerson& x : s.interest.per_person) {
-    if (x.gt_id != id) continue;
-    p.intent_s = x.intent_s;
-    p.attended_s = x.attended_s;
-    p.attended_without_intent_s = x.attended_without_intent_s;
-    intent_frames = x.intent_frames;
-    p.recall = x.intent_frames > 0
-                   ? static_cast<double>(x.attended_with_intent_frames) / x.intent_frames
-                   : 0.0;
-    p.intervals = x.intervals;
-    p.intervals_attended = x.intervals_attended;
-    p.mean_latency_s = x.mean_latency_s;
-  }
-  for (const AttentionFrame& f : frames) {
-    if (f.attended_gt_id != id) continue;
-    p.first_attended_s = f.time_s;
-    p.attended_after_s = f.time_s - frames.front().time_s;
-    break;
-  }
-  for (const IntervalAttention& iv : s.attention.intervals) {
-    if (iv.gt_id != id) continue;
-    if (iv.off_latency_s) {
-      p.off_latency_max_s = std::max(p.off_latency_max_s.value_or(0.0), *iv.off_latency_s);
-    }
-    p.gaps += iv.gaps;
-    p.gap_longest_s = std::max(p.gap_longest_s, iv.gap_longest_s);
-    p.gap_total_s += iv.gap_total_s;
-  }
-  p.attended_idsw = AttendedIdentitySwitches(frames, id);
-  for (const CentringPerPerson& c : s.centring.per_person) {
-    if (c.gt_id == id) p.centred_fraction = c.centred_fraction;
-  }
-  const std::vector<double> dur = internal::FrameDurations(frames);
-  int engaged_with_intent = 0;
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    if (internal::Contains(frames[i].visible_gt_ids, id)) p.in_view_s += dur[i];
-    if (!internal::Contains(frames[i].engaged_gt_ids, id)) continue;
-    p.engaged_s += dur[i];
-    if (internal::Contains(frames[i].intent_gt_ids, id)) ++engaged_with_intent;
-  }
-  p.engagement_recall =
-      intent_frames > 0 ? static_cast<double>(engaged_with_intent) / intent_frames : 0.0;
-  return p;
-}
-
 int EditDistance(const std::string& a, const std::string& b) {
   std::vector<int> row(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) row[j] = static_cast<int>(j);
@@ -100,20 +40,9 @@ std::string LastComponent(const std::string& path) {
 
 void ScoreAttention(const std::vector<AttentionFrame>& frames, const CentringParams& centring,
                     const std::vector<int>& person_ids, RunScores* s) {
-  s->interest = ComputeInterestMetrics(frames);
-  s->centring = ComputeCentringMetrics(frames, centring);
-  s->attention = ComputeAttentionMetrics(frames);
-  s->following = ComputeFollowingMetrics(frames);
-  s->engagement = ComputeEngagementMetrics(frames);
-  s->persons.clear();
-  s->pictures = {};
-  if (frames.empty()) return;
-  const std::vector<double> dur = internal::FrameDurations(frames);
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    s->pictures.count = std::max(s->pictures.count, frames[i].pictures);
-    if (frames[i].pictures_in_view > 0) s->pictures.in_view_s += dur[i];
-  }
-  for (int id : person_ids) s->persons.push_back(ScorePerson(frames, *s, id));
+  AttentionStream stream(centring, person_ids);
+  for (const AttentionFrame& f : frames) stream.Add(f);
+  stream.Result(s);
 }
 
 void to_json(nlohmann::json& j, const FirstTrack& v) {

@@ -1,8 +1,10 @@
-// The streaming scorer against the batch metrics: TrackingStream and AttentionStream fed frame
-// by frame give the same doubles as EvaluateBoxTracking, EvaluateCentreTracking and
-// ScoreAttention over the whole sequence (random sequences: ids appearing and disappearing,
-// empty frames, intent and attention switching), keep state bounded by the ids rather than the
-// frames, and HOTA's spill file fails naming its path and is removed once read.
+// The streaming scorer as the scorer uses it: TrackingStream and AttentionStream fed frame by
+// frame (with a spill file, the matches of each frame) give the same doubles as the sequence
+// functions EvaluateBoxTracking, EvaluateCentreTracking and ScoreAttention (random sequences:
+// ids appearing and disappearing, empty frames, intent and attention switching), keep state
+// bounded by the ids rather than the frames, and HOTA's spill file fails naming its path and is
+// removed once read. The sequence functions are themselves the streams run over a sequence, so
+// the hand-worked figures of tracking_test, interest_test and attention_test check the streams.
 
 #include <cstdio>
 #include <filesystem>

@@ -85,12 +85,13 @@ struct RunScores {
 
 /// The attention-frame scores of a run: interest, centring, attention, following, engagement,
 /// and persons (for `person_ids`, with the 3D tracking's per-person numbers of `tracking_3d`).
-/// Tracking is left to the caller (EvaluateBoxTracking, EvaluateCentreTracking).
+/// Tracking is left to the caller (EvaluateBoxTracking, EvaluateCentreTracking). An
+/// AttentionStream run over the frames.
 void ScoreAttention(const std::vector<AttentionFrame>& frames, const CentringParams& centring,
                     const std::vector<int>& person_ids, RunScores* scores);
 
-/// ScoreAttention's figures reduced from the frames as they arrive, the same doubles
-/// (tests/scoring/streaming_test.cc): each frame when the next gives its duration, the last in
+/// ScoreAttention's figures reduced from the frames as they arrive (the batch functions of
+/// interest.h, centring.h and attention.h are this stream over a sequence): each frame when the next gives its duration, the last in
 /// Result. It keeps per person and per intent interval, and one pan and one tilt lag per frame
 /// that follows a person (the following's exact medians); Add does not throw, Result throws
 /// what ScoreAttention would.
