@@ -66,10 +66,12 @@ struct HotaStream::Spill {
     throw std::runtime_error(path + ": " + what + " (HOTA's spill file)");
   }
   void Write(const void* data, std::size_t bytes) {
+    if (bytes == 0) return;  // an empty frame's ids or similarities: no data pointer
     io().write(static_cast<const char*>(data), static_cast<std::streamsize>(bytes));
     if (!io()) Fail("cannot write");
   }
   void Read(void* data, std::size_t bytes) {
+    if (bytes == 0) return;
     io().read(static_cast<char*>(data), static_cast<std::streamsize>(bytes));
     if (!io()) Fail("cannot read back");
   }
@@ -99,15 +101,19 @@ void HotaStream::Add(const SimilarityFrame& frame) {
   const auto& k = frame.tracker_ids;
   gt_dets_ += static_cast<int>(g.size());
   tracker_dets_ += static_cast<int>(k.size());
-  // Pass 1: per id pair, the sum over frames of a per-frame normalised similarity.
+  // Pass 1: per id pair, the sum over frames of a per-frame normalised similarity (no pair
+  // when either side is empty; Eigen's row or column sums of an empty matrix would offset a
+  // null pointer).
   const Eigen::MatrixXd& sim = frame.similarity;
-  const Eigen::VectorXd row_sum = sim.rowwise().sum();
-  const Eigen::RowVectorXd col_sum = sim.colwise().sum();
-  for (size_t i = 0; i < g.size(); ++i) {
-    for (size_t j = 0; j < k.size(); ++j) {
-      const double denom = col_sum(j) + row_sum(i) - sim(i, j);
-      double& p = potential_[{g[i], k[j]}];
-      if (denom > kEps) p += sim(i, j) / denom;
+  if (!g.empty() && !k.empty()) {
+    const Eigen::VectorXd row_sum = sim.rowwise().sum();
+    const Eigen::RowVectorXd col_sum = sim.colwise().sum();
+    for (size_t i = 0; i < g.size(); ++i) {
+      for (size_t j = 0; j < k.size(); ++j) {
+        const double denom = col_sum(j) + row_sum(i) - sim(i, j);
+        double& p = potential_[{g[i], k[j]}];
+        if (denom > kEps) p += sim(i, j) / denom;
+      }
     }
   }
   for (int id : g) gt_count_[id] += 1.0;
