@@ -91,10 +91,10 @@ void ScoreAttention(const std::vector<AttentionFrame>& frames, const CentringPar
                     const std::vector<int>& person_ids, RunScores* scores);
 
 /// ScoreAttention's figures reduced from the frames as they arrive (the batch functions of
-/// interest.h, centring.h and attention.h are this stream over a sequence): each frame when the next gives its duration, the last in
-/// Result. It keeps per person and per intent interval, and one pan and one tilt lag per frame
-/// that follows a person (the following's exact medians); Add does not throw, Result throws
-/// what ScoreAttention would.
+/// interest.h, centring.h and attention.h are this stream over a sequence): each frame when the
+/// next gives its duration, the last in Result. It keeps per person and per intent interval, and
+/// one pan and one tilt lag per frame that follows a person (the following's exact medians); Add
+/// does not throw, Result throws what ScoreAttention would.
 class AttentionStream {
  public:
   AttentionStream(const CentringParams& centring, std::vector<int> person_ids);
