@@ -39,7 +39,7 @@ std::vector<int> OrderHeads(const std::vector<HeadState>& heads, const TrackerPa
 int TableRank(const HeadState& h, const TrackerParams& p) {
   if (h.since_face_s < p.gamma_face_s) return 0;
   // A head told from its shape in depth (body_silhouette) is a person's as a face's is.
-  if (p.body_silhouette && h.since_silhouette_s < p.gamma_face_s) return 0;
+  if (ShownAboveBody(h, p)) return 0;
   if (h.made_by_face && h.age_s < p.gamma_face_s) return 1;
   if (h.since_motion_s < p.gamma_motion_s) return 2;
   return 3;

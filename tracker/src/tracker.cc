@@ -518,8 +518,7 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   // body_silhouette: a faceless head shown to stand above a body, measured by its shape below
   // (shape_T2) when its skin fails, is measured while at least half of B_rect lies in the image
   // (someone standing at the view's edge), not only when all of it does.
-  const bool by_shape = p.body_silhouette && !(h->since_face_s < p.gamma_face_s) &&
-                        h->since_silhouette_s < p.gamma_face_s;
+  const bool by_shape = !(h->since_face_s < p.gamma_face_s) && ShownAboveBody(*h, p);
   const bool at_edge = !h->in_view && by_shape && B &&
                        2 * ClipRect(*B, camera.width_px, camera.height_px).area() >= B->area();
   if (!h->in_view && !at_edge) return invisible();
@@ -991,8 +990,8 @@ void Tracker::Impl::AddHead(const Eigen::Vector3d& T) {
 void Tracker::Impl::LoseHead(const HeadState& h, const Eigen::Isometry3d& X) {
   // body_silhouette: a head shown to stand above a body counts as a person too.
   // A state that took a person's id and was lost before it showed evidence keeps that id too.
-  const bool silhouette = params.body_silhouette &&
-                          (h.since_silhouette_s < params.gamma_face_s || h.claimed.has_value());
+  const bool silhouette =
+      ShownAboveBody(h, params) || (params.body_silhouette && h.claimed.has_value());
   if (!(h.since_face_s < params.gamma_face_s) && !silhouette) return;
   const double t = frame->timestamp_s;
   DormantHead d;
@@ -1209,7 +1208,7 @@ void Tracker::Impl::RevisitBlob() {
 // face or motion is background (a person shows a face, frontal or profile, or moves).
 bool Tracker::Impl::BackgroundHead(const HeadState& h) const {
   // body_silhouette: a head shown to stand above a body is not background.
-  if (params.body_silhouette && h.since_silhouette_s < params.gamma_face_s) return false;
+  if (ShownAboveBody(h, params)) return false;
   return h.updated && !std::isfinite(h.since_face_s) && !std::isfinite(h.since_motion_s) &&
          h.still_seen_s >= params.background_after_s;
 }
@@ -1620,8 +1619,8 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
     Eigen::Vector3d centre = params.report_head_centre ? HeadCentre(h.T_mm) : h.T_mm;
     // body_silhouette: a head that counts by its shape alone (no face: the state may lie on the
     // neck) is reported from its top, the box's height below it.
-    if (params.body_silhouette && params.report_head_centre && h.updated &&
-        !(h.since_face_s < params.gamma_face_s) && h.since_silhouette_s < params.gamma_face_s)
+    if (params.report_head_centre && h.updated && !(h.since_face_s < params.gamma_face_s) &&
+        ShownAboveBody(h, params))
       if (const auto top = HeadTopMm(h.T_mm))
         centre.y() = std::min(centre.y(), *top + params.head_box_height_mm / 2);
     r.p_LoH_L_mm = centre;

@@ -32,6 +32,12 @@ bool Greater(const HeadState& a, const HeadState& b, const TrackerParams& params
 /// Indices into `heads` in the controlling order (see above).
 std::vector<int> OrderHeads(const std::vector<HeadState>& heads, const TrackerParams& params);
 
+/// heed (body_silhouette): the head state was shown to stand above a body (a person's head
+/// without a face) within gamma_face_s; always false with the switch off.
+inline bool ShownAboveBody(const HeadState& h, const TrackerParams& params) {
+  return params.body_silhouette && h.since_silhouette_s < params.gamma_face_s;
+}
+
 /// heed (table_keeps_face_made): which of the head states that remain after the merge and the
 /// height band stay when more than max_heads do. 0: a face within gamma_face_s (or, with
 /// body_silhouette, a head told from its shape in depth within it); 1: made from a
