@@ -4,5 +4,5 @@ file(GLOB HEED_SCORING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src
 if(HEED_SCORING_SOURCES)
   add_library(heed_scoring ${HEED_SCORING_SOURCES})
   target_include_directories(heed_scoring PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_link_libraries(heed_scoring PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+  target_link_libraries(heed_scoring PUBLIC heed_common Eigen3::Eigen nlohmann_json::nlohmann_json)
 endif()

@@ -9,6 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "heed/common/html.h"
 #include "heed/hardware/devices.h"
 #include "heed/hardware/stereo_calibrate.h"
 
@@ -20,29 +21,6 @@ std::string Fixed(double v, int precision) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", precision, v);
   return buf;
-}
-
-std::string HtmlEscape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
 }
 
 void WritePng(const std::string& path, const cv::Mat& image) {
@@ -132,7 +110,7 @@ void WriteCalibrationReport(const StereoCalibrateResult& result,
     << "<th>rectified</th></tr>\n";
   for (size_t i = 0; i < result.pairs.size(); ++i) {
     const PairError& e = result.pairs[i];
-    h << "<tr><td>" << HtmlEscape(e.left_name) << " / " << HtmlEscape(e.right_name) << "</td><td>"
+    h << "<tr><td>" << EscapeHtml(e.left_name) << " / " << EscapeHtml(e.right_name) << "</td><td>"
       << Fixed(e.rms_left_px, 3) << "</td><td>" << Fixed(e.rms_right_px, 3) << "</td><td>"
       << Fixed(e.epipolar_mean_px, 3) << "</td><td>" << Fixed(e.epipolar_max_px, 3)
       << "</td><td><a href=\"" << images[i] << "\">" << images[i] << "</a></td></tr>\n";
@@ -140,7 +118,7 @@ void WriteCalibrationReport(const StereoCalibrateResult& result,
   h << "</table>\n";
   if (!result.rejected.empty()) {
     h << "<h2>Rejected</h2>\n<ul>\n";
-    for (const std::string& s : result.rejected) h << "<li>" << HtmlEscape(s) << "</li>\n";
+    for (const std::string& s : result.rejected) h << "<li>" << EscapeHtml(s) << "</li>\n";
     h << "</ul>\n";
   }
   h << "<h2>Coverage of the left image</h2>\n<img src=\"coverage.png\" alt=\"coverage\">\n"

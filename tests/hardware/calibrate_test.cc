@@ -214,6 +214,19 @@ TEST_F(CalibrateOnOpenCvPairs, ReportHasThePageAndOneImagePerPair) {
   EXPECT_FALSE(cv::imread((dir_ / "report" / "coverage.png").string()).empty());
 }
 
+TEST_F(CalibrateOnOpenCvPairs, ReportEscapesTheNamesItShows) {
+  // A rejected pair's message quotes a file name, which may hold any character HTML gives a
+  // meaning: the page shows it as text.
+  StereoCalibrateResult result = Result();
+  result.rejected.push_back("pairs/<a&b>'s.jpg: no chessboard");
+  WriteCalibrationReport(result, Pairs(), kBoard, (dir_ / "escaped").string());
+  std::ifstream in(dir_ / "escaped" / "index.html");
+  const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(html.find("<li>pairs/&lt;a&amp;b&gt;&#39;s.jpg: no chessboard</li>"),
+            std::string::npos);
+  EXPECT_EQ(html.find("<a&b>"), std::string::npos);
+}
+
 // ---- Bad input: each a clear error naming the files ----
 
 std::string ErrorOf(const std::function<void()>& f) {

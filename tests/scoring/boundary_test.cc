@@ -1,6 +1,8 @@
-// scoring/ may include only Eigen, nlohmann-json, the C++ standard library and its own headers:
-// it reads ground truth and tracker outputs as plain data and knows neither the simulator, the
-// tracker, the scenario files nor OpenCV. Scans every scoring source file and its link line.
+// scoring/ may include only Eigen, nlohmann-json, the C++ standard library, its own headers and
+// the project's header-only common/ (which includes only standard headers: tracker/'s boundary test
+// checks that): it reads ground truth and tracker outputs as plain data and knows neither the
+// simulator, the tracker, the scenario files nor OpenCV. Scans every scoring source file and its
+// link line.
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
@@ -27,9 +29,11 @@ std::vector<fs::path> ScoringSources() {
   return files;
 }
 
-// An include is allowed when it is Eigen, nlohmann, scoring's own, or a standard header.
+// An include is allowed when it is Eigen, nlohmann, scoring's own, common/'s, or a standard header.
 bool Allowed(const std::string& target, bool angle) {
-  if (!angle) return target.rfind("heed/scoring/", 0) == 0 || target.find('/') == std::string::npos;
+  if (!angle)
+    return target.rfind("heed/scoring/", 0) == 0 || target.rfind("heed/common/", 0) == 0 ||
+           target.find('/') == std::string::npos;
   if (target.rfind("Eigen/", 0) == 0 || target.rfind("nlohmann/", 0) == 0) return true;
   return !target.empty() && std::all_of(target.begin(), target.end(),
                                         [](char c) { return c == '_' || std::islower(c); });
@@ -54,8 +58,8 @@ TEST(ScoringBoundary, ScoringIncludesOnlyEigenJsonAndStd) {
       ++includes;
       const std::string target = line.substr(open + 1, close - open - 1);
       EXPECT_TRUE(Allowed(target, line[open] == '<'))
-          << "include outside Eigen/nlohmann/std/scoring: " << file.string() << ":" << n << ": "
-          << target;
+          << "include outside Eigen/nlohmann/std/scoring/common: " << file.string() << ":" << n
+          << ": " << target;
     }
   }
   EXPECT_GT(includes, 30);

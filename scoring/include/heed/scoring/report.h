@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "heed/common/html.h"  // EscapeHtml, for the pages built on these reports
 #include "heed/scoring/centring.h"
 #include "heed/scoring/interest.h"
 #include "heed/scoring/tracking.h"
@@ -142,9 +143,6 @@ std::string BuildHtmlReport(const ReportInput& input);
 
 /// Writes BuildHtmlReport(input); throws std::runtime_error naming the file on failure.
 void WriteHtmlReport(const ReportInput& input, const std::filesystem::path& path);
-
-/// Escapes & < > " ' for HTML text and attribute values.
-std::string EscapeHtml(std::string_view text);
 
 /// Standard base64 (RFC 4648) with '=' padding.
 std::string Base64Encode(const std::vector<std::uint8_t>& bytes);
