@@ -113,16 +113,28 @@ std::vector<cv::Point2f> RectifyPoints(const std::vector<cv::Point2f>& points, c
 // opencv-doc's pairs: f 1062 px instead of 520, the principal point outside the image).
 constexpr int kIntrinsicFlags = cv::CALIB_FIX_K3;
 
+// The board's corners as OpenCV's calibration takes them: the board's points once per pair, and
+// the corners found in each left and each right image.
+struct BoardViews {
+  std::vector<std::vector<cv::Point3f>> object;
+  std::vector<std::vector<cv::Point2f>> left, right;
+};
+
+BoardViews BoardViewsOf(const std::vector<DetectedPair>& pairs, const ChessboardSpec& board) {
+  BoardViews v;
+  v.object.assign(pairs.size(), BoardPoints(board));
+  for (const DetectedPair& p : pairs) {
+    v.left.push_back(p.left_corners);
+    v.right.push_back(p.right_corners);
+  }
+  return v;
+}
+
 // One calibration run on `pairs`; per-pair errors filled.
 StereoCalibrateResult RunCalibration(const std::vector<DetectedPair>& pairs,
                                      const ChessboardSpec& board, cv::Size size) {
-  const std::vector<cv::Point3f> board_points = BoardPoints(board);
-  std::vector<std::vector<cv::Point3f>> object(pairs.size(), board_points);
-  std::vector<std::vector<cv::Point2f>> left, right;
-  for (const DetectedPair& p : pairs) {
-    left.push_back(p.left_corners);
-    right.push_back(p.right_corners);
-  }
+  const BoardViews views = BoardViewsOf(pairs, board);
+  const auto& [object, left, right] = views;
   // Each camera alone first (a good start), then both together refining everything.
   cv::Mat K1, D1, K2, D2, rvecs, tvecs;
   cv::calibrateCamera(object, left, size, K1, D1, rvecs, tvecs, kIntrinsicFlags);
@@ -195,13 +207,8 @@ double Median(std::vector<double> v) {
 std::vector<std::pair<size_t, std::string>> PoseOutliers(const std::vector<DetectedPair>& pairs,
                                                          const ChessboardSpec& board,
                                                          cv::Size size) {
-  const std::vector<cv::Point3f> board_points = BoardPoints(board);
-  std::vector<std::vector<cv::Point3f>> object(pairs.size(), board_points);
-  std::vector<std::vector<cv::Point2f>> left, right;
-  for (const DetectedPair& p : pairs) {
-    left.push_back(p.left_corners);
-    right.push_back(p.right_corners);
-  }
+  const BoardViews views = BoardViewsOf(pairs, board);
+  const auto& [object, left, right] = views;
   cv::Mat K1, D1, K2, D2;
   std::vector<cv::Mat> rl, tl, rr, tr;
   cv::calibrateCamera(object, left, size, K1, D1, rl, tl, kIntrinsicFlags);
