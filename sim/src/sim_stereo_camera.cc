@@ -92,6 +92,16 @@ Eigen::Isometry3d SimStereoCamera::X_WLAt(const PanTiltState& s) const {
   return X_WP() * heed::X_PL(config_.rig, s.pan_rad, s.tilt_rad);
 }
 
+bool SimStereoCamera::OracleDepth() const {
+  return config_.mode == PerceptionMode::kOracleDepth || config_.mode == PerceptionMode::kOracle;
+}
+
+void SimStereoCamera::StartFirstAhead(AheadFrame ahead) {
+  if (grabbed_) throw std::logic_error("SimStereoCamera::StartFirstAhead: after a Grab");
+  ahead.right = !OracleDepth() || config_.render_right_in_oracle_depth;  // as Grab asks
+  head_.StartAhead(*world_, std::move(ahead));
+}
+
 bool SimStereoCamera::Grab(StereoFrame* frame) {
   if (frame == nullptr) throw std::invalid_argument("SimStereoCamera::Grab: frame is null");
   const double t = pose_.time_s();
@@ -101,8 +111,7 @@ bool SimStereoCamera::Grab(StereoFrame* frame) {
        << " s: advance the pan/tilt's time between frames";
     throw std::runtime_error(os.str());
   }
-  const bool oracle_depth =
-      config_.mode == PerceptionMode::kOracleDepth || config_.mode == PerceptionMode::kOracle;
+  const bool oracle_depth = OracleDepth();
   const bool oracle_faces =
       config_.mode == PerceptionMode::kOracleFaces || config_.mode == PerceptionMode::kOracle;
   RenderRequest req;

@@ -407,6 +407,28 @@ void StereoHead::StartGroundTruth(const StereoImages& images, std::optional<Ahea
   });
 }
 
+void StereoHead::StartAhead(const World& world, AheadFrame ahead) {
+  if (!worker_) return;
+  SettleGroundTruth();
+  DiscardAhead();
+  worker_job_ = true;
+  ahead_.world = &world;
+  ahead_.t_s = ahead.t_s;
+  ahead_.X_WL = ahead.X_WL;
+  ahead_.right = ahead.right;
+  ahead_.auto_exposure = auto_exposure_;  // the state the first frame in order would start from
+  worker_->Start([this, &world, ahead = std::move(ahead)] {
+    try {
+      if (ahead.pose_world) ahead.pose_world();
+      PoseWorldHere(world, ahead.t_s);
+      ahead_.images = RenderAll(*worker_renderer_, ahead.X_WL, ahead.right, &ahead_.auto_exposure);
+      ahead_.ready = true;
+    } catch (...) {
+      // Not used: the frame is posed and rendered again in order, where the error shows.
+    }
+  });
+}
+
 FrameGroundTruth StereoHead::FinishGroundTruth() {
   if (gt_on_worker_) {
     gt_on_worker_ = false;

@@ -114,7 +114,7 @@ TEST(RenderThreadsTest, TwoThreadsGiveTheBytesOfOneInOtherScenes) {
     const Played two = Play(s, 2, 20);
     ASSERT_EQ(one.left.size(), 20u) << name;
     ExpectSame(one, two, name);
-    EXPECT_EQ(two.ahead_hits + two.ahead_misses, 19) << name;
+    EXPECT_EQ(two.ahead_hits + two.ahead_misses, 20) << name;  // frame 0 too, at start-up
   }
 }
 
@@ -132,7 +132,30 @@ TEST(RenderThreadsTest, AFrameRenderedAheadIsRenderedAgainWhenTheHeadsMotionChan
   ExpectSame(one, two, "nudged");
   EXPECT_GE(two.ahead_misses, 24 / 3 - 1);  // each nudge but the last frame's
   EXPECT_GT(two.ahead_hits, 0);
-  EXPECT_EQ(two.ahead_hits + two.ahead_misses, 23);  // every frame but the first was rendered ahead
+  EXPECT_EQ(two.ahead_hits + two.ahead_misses, 24);  // every frame was rendered ahead
+}
+
+// Frame 0 is rendered ahead while the caller goes on with its start-up: the first Grab takes
+// it (the bytes of one thread, noise and auto exposure on), and a camera dropped before any
+// Grab waits for that render first.
+TEST(RenderThreadsTest, TheFirstFrameIsRenderedAheadAtStartUp) {
+  scenes::Scenario s =
+      scenes::LoadScenario(heed::test::SourceDir() + "/scenes/two_people_one_interested.yaml");
+  s.seed = 2;
+  s.rig.noise_sigma = 2.0;
+  s.rig.auto_exposure = true;
+  const Played one = Play(s, 1, 1);
+  const Played two = Play(s, 2, 1);
+  ASSERT_EQ(two.left.size(), 1u);
+  ExpectSame(one, two, "first frame");
+  EXPECT_EQ(two.ahead_hits, 1);
+  EXPECT_EQ(two.ahead_misses, 0);
+  const fs::path dir = fs::temp_directory_path() / "heed_render_threads_dropped";
+  for (int k = 0; k < 3; ++k) {
+    ScenarioCamera dropped(s, dir, nullptr, 2);
+    EXPECT_EQ(dropped.AheadHits() + dropped.AheadMisses(), 0);
+  }
+  fs::remove_all(dir);
 }
 
 TEST(RenderThreadsTest, AThreadCountOtherThanOneOrTwoIsRefused) {

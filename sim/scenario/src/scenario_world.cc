@@ -342,23 +342,33 @@ ScenarioCamera::ScenarioCamera(const Scenario& s, const fs::path& characters_dir
       // when the world and the pose turn out bit-identical (StereoHead::Render).
       camera_->SetLookahead([this]() -> std::optional<AheadFrame> {
         if (next_ + 1 >= frames_) return std::nullopt;
-        SimulatedPanTilt unit = *sim_pantilt_;
-        AheadFrame a;
-        a.t_s = static_cast<double>(next_ + 1) * frame_period_s();
-        unit.AdvanceTo(a.t_s);
-        a.X_WL = camera_->X_WLAt(unit.TrueState());
-        ahead_t_s_ = a.t_s;
-        ahead_p_WoL_ = camera_->X_WL().translation();
-        ahead_posed_ = false;
-        a.pose_world = [this, t = a.t_s, p = ahead_p_WoL_] {
-          PoseWorld(scenario_, t, p, &world_);
-          ahead_posed_ = true;
-        };
-        return a;
+        return FrameAhead(next_ + 1);
       });
     }
   }
   frames_ = static_cast<std::int64_t>(std::floor(s.duration_s * s.frame_rate_hz));
+  if (!real_pantilt_ && render_threads == 2 && frames_ > 0) {
+    // Frame 0 is rendered ahead too, on the worker while the caller goes on with its start-up
+    // (the tracker's cascades, the sinks): its first render on a context, which compiles the
+    // renderer's shaders, is then out of the loop's first frame.
+    camera_->StartFirstAhead(FrameAhead(0));
+  }
+}
+
+AheadFrame ScenarioCamera::FrameAhead(std::int64_t index) {
+  SimulatedPanTilt unit = *sim_pantilt_;
+  AheadFrame a;
+  a.t_s = static_cast<double>(index) * frame_period_s();  // i * dt, as Grab
+  unit.AdvanceTo(a.t_s);
+  a.X_WL = camera_->X_WLAt(unit.TrueState());
+  ahead_t_s_ = a.t_s;
+  ahead_p_WoL_ = camera_->X_WL().translation();
+  ahead_posed_ = false;
+  a.pose_world = [this, t = a.t_s, p = ahead_p_WoL_] {
+    PoseWorld(scenario_, t, p, &world_);
+    ahead_posed_ = true;
+  };
+  return a;
 }
 
 bool ScenarioCamera::Grab(StereoFrame* frame) {

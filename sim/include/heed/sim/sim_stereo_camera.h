@@ -97,11 +97,17 @@ class SimStereoCamera final : public StereoCamera {
   void SetLookahead(std::function<std::optional<AheadFrame>()> next) {
     lookahead_ = std::move(next);
   }
+  /// The first frame rendered ahead, before any Grab (config.head.threads 2; nothing with 1):
+  /// StereoHead::StartAhead with this camera's world and right view; the first Grab uses it
+  /// under the same rules as the lookahead's frames.
+  void StartFirstAhead(AheadFrame ahead);
   Eigen::Isometry3d X_WP() const;
   const SimStereoCameraConfig& Config() const { return config_; }
   StereoHead& Head() { return head_; }
 
  private:
+  bool OracleDepth() const;  // the mode gives the tracker the true disparity
+
   SimStereoCameraConfig config_;
   std::shared_ptr<const World> world_;
   std::shared_ptr<SimulatedPanTilt> pantilt_;  ///< kept alive for `pose_` (may be null)

@@ -82,6 +82,10 @@ class ScenarioCamera final : public StereoCamera {
   Eigen::Isometry3d X_WP() const { return camera_->X_WP(); }
 
  private:
+  // Frame `index` to render ahead from where the simulated unit will be then if nothing
+  // changes its motion; notes its time and the camera position its world is posed for.
+  AheadFrame FrameAhead(std::int64_t index);
+
   const scenes::Scenario& scenario_;
   ScenarioWorld world_;
   std::shared_ptr<PanTiltUnit> real_pantilt_;
