@@ -411,22 +411,34 @@ void StereoHead::StartAhead(const World& world, AheadFrame ahead) {
   if (!worker_) return;
   SettleGroundTruth();
   DiscardAhead();
-  worker_job_ = true;
+  if (ahead.pose_world) ahead.pose_world();
+  PoseWorldHere(world, ahead.t_s);
   ahead_.world = &world;
   ahead_.t_s = ahead.t_s;
   ahead_.X_WL = ahead.X_WL;
   ahead_.right = ahead.right;
   ahead_.auto_exposure = auto_exposure_;  // the state the first frame in order would start from
-  worker_->Start([this, &world, ahead = std::move(ahead)] {
+  worker_job_ = true;
+  worker_->Start([this, X_WL = ahead.X_WL, right = ahead.right] {
     try {
-      if (ahead.pose_world) ahead.pose_world();
-      PoseWorldHere(world, ahead.t_s);
-      ahead_.images = RenderAll(*worker_renderer_, ahead.X_WL, ahead.right, &ahead_.auto_exposure);
+      ahead_.images = RenderAll(*worker_renderer_, X_WL, right, &ahead_.auto_exposure);
       ahead_.ready = true;
+      // The ground truth's renders once too (dropped: the frame's own is computed after its
+      // Grab), so that the first frame's finds their shaders compiled.
+      ComputeGroundTruth(ahead_.images, *worker_renderer_);
     } catch (...) {
       // Not used: the frame is posed and rendered again in order, where the error shows.
     }
   });
+  // This thread's context renders the same frame beside it, its images dropped (auto exposure
+  // from a copy), so that the first frame it renders in order (a frame ahead in vain) finds its
+  // shaders compiled too. Reading the posed world on both threads is what RenderPosed does.
+  std::optional<AutoExposure> ae = auto_exposure_;
+  try {
+    RenderAll(*renderer_, ahead.X_WL, ahead.right, &ae);
+  } catch (...) {
+    // Shows again when this context renders a frame in order.
+  }
 }
 
 FrameGroundTruth StereoHead::FinishGroundTruth() {

@@ -122,12 +122,14 @@ class StereoHead final {
   /// view is rasterised by one thread from the same draws, auto exposure continues from a copy
   /// of its state, and the noise is seeded by the frame's time.
   void StartGroundTruth(const StereoImages& images, std::optional<AheadFrame> ahead = {});
-  /// The first frame ahead (threads 2; nothing with 1): the worker poses `world` for it
-  /// (`ahead.pose_world`, then PoseWorld) and renders it on its own context at `ahead.X_WL`,
-  /// while the caller goes on with its start-up; the first Render takes those images under the
-  /// same bit-identity rules as StartGroundTruth's frame ahead. The world must not be touched
-  /// until then (or until DiscardAhead or WaitForWorker). A failure is not kept: the frame is
-  /// rendered again in order, where the error shows.
+  /// The first frame ahead (threads 2; nothing with 1), at start-up: poses `world` for it
+  /// (`ahead.pose_world`, then PoseWorld) and has the worker render it on its own context at
+  /// `ahead.X_WL` (and its ground truth once, dropped) while the caller goes on with its
+  /// start-up; this thread's context renders it too, dropping the images, so both contexts
+  /// have compiled their shaders before the first frame. The first Render takes the worker's
+  /// images under the same bit-identity rules as StartGroundTruth's frame ahead. The world
+  /// must not be changed until then (or until DiscardAhead or WaitForWorker). A failure is not
+  /// kept: the frame is rendered again in order, where the error shows.
   void StartAhead(const World& world, AheadFrame ahead);
   /// Forgets a frame rendered ahead (waits for it first): call it when the world was changed
   /// otherwise than by the AheadFrame's pose_world.
