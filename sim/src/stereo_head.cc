@@ -411,8 +411,12 @@ void StereoHead::StartAhead(const World& world, AheadFrame ahead) {
   if (!worker_) return;
   SettleGroundTruth();
   DiscardAhead();
-  if (ahead.pose_world) ahead.pose_world();
-  PoseWorldHere(world, ahead.t_s);
+  try {
+    if (ahead.pose_world) ahead.pose_world();
+    PoseWorldHere(world, ahead.t_s);
+  } catch (...) {
+    return;  // the frame is posed and rendered again in order, where the error shows
+  }
   ahead_.world = &world;
   ahead_.t_s = ahead.t_s;
   ahead_.X_WL = ahead.X_WL;
