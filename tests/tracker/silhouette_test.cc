@@ -182,5 +182,76 @@ TEST(BodySilhouette, AHeadOnABodyAtTheViewsEdgeIsStillMeasured) {
   EXPECT_TRUE(same_id);
 }
 
+// walker_silhouette: a faceless person walking sideways at 1 m/s, 2.5 m away, across the view
+// from its left edge; the depth is missing in the image's left 50 columns (the stereo matcher's
+// blind border, where the walker enters). Returns the frames on which the walker's head was
+// wholly in the view and on which a head state near it counted as a person, and the frames on
+// which one counted with no walker within 400 mm of it.
+struct Walk {
+  int in_view = 0, counted = 0, counted_elsewhere = 0;
+  int first_counted = -1;  // the first frame counted, from the first frame in the view
+};
+
+Walk RunWalker(bool walker_silhouette, bool body) {
+  TrackerParams p = Heed(true);
+  p.walker_silhouette = walker_silhouette;
+  Tracker tracker(p, RigGeometry());
+  const CameraModel cam;
+  Walk walk;
+  int first_in_view = -1;
+  for (int i = 0; i * kDt < 2.4; ++i) {
+    const double t = i * kDt;
+    testing::Scene scene;
+    scene.background_z_mm = 4000;
+    testing::SceneHead head;
+    head.centre_mm = Eigen::Vector3d(-900 + 1000 * t, -150, 2500);
+    head.body = body;
+    scene.heads = {head};
+    StereoFrame f = testing::MakeFrame(cam, scene, t, DepthSource::kDepth);
+    f.depth_mm.colRange(0, 50).setTo(0.0f);
+    f.known_faces = std::vector<KnownFace>{};
+    const TrackerOutput out = tracker.Step(f);
+    const auto box = FaceRect(cam, head.centre_mm, 140, 168);
+    const bool in_view = box && InsideImage(*box, cam.width_px, cam.height_px);
+    if (in_view && first_in_view < 0) first_in_view = i;
+    walk.in_view += in_view;
+    bool counted = false;
+    for (const HeadReport& h : out.heads) {
+      if (!(h.person_told && h.since_person_s < p.gamma_face_s)) continue;
+      if ((h.p_LoH_L_mm - head.centre_mm).norm() < 400)
+        counted = true;
+      else
+        ++walk.counted_elsewhere;
+    }
+    if (in_view && counted) {
+      ++walk.counted;
+      if (walk.first_counted < 0) walk.first_counted = i - first_in_view;
+    }
+  }
+  return walk;
+}
+
+TEST(WalkerSilhouette, AFacelessWalkerCountsSoonAfterEnteringTheView) {
+  const Walk on = RunWalker(true, true), off = RunWalker(false, true);
+  // In the view about 1.2 s (18 frames).
+  EXPECT_GE(on.in_view, 15);
+  // On: counted from at most 8 frames after entering (the state forms, three walking updates)
+  // to the view's edge; off, its left strip lacks depth until it is 110 px into the view and
+  // the standing rule then wants 0.4 s more.
+  EXPECT_GE(on.first_counted, 0);
+  EXPECT_LE(on.first_counted, 8);
+  EXPECT_GE(on.counted, on.in_view - 8);
+  EXPECT_LT(off.counted, on.counted - 2);
+  EXPECT_EQ(on.counted_elsewhere, 0);
+}
+
+TEST(WalkerSilhouette, AHeadSizedDiscWalkingWithoutABodyDoesNotCount) {
+  // The same walk of a skin-coloured disc with nothing below it (no neck, no torso).
+  const Walk disc = RunWalker(true, false);
+  EXPECT_GE(disc.in_view, 15);
+  EXPECT_EQ(disc.counted, 0);
+  EXPECT_EQ(disc.counted_elsewhere, 0);
+}
+
 }  // namespace silhouette_test
 }  // namespace heed

@@ -228,7 +228,7 @@ struct Tracker::Impl {
   };
   DepthShare ShareNear(const Eigen::Vector3d& T, double x0_mm, double y0_mm, double x1_mm,
                        double y1_mm, double band_mm);
-  bool HeadOnBody(const HeadState& h);
+  bool HeadOnBody(const HeadState& h, bool walking);
   double SilhouetteBand(double z_mm) const;
   std::optional<double> HeadTopMm(const Eigen::Vector3d& T);
   bool MovingAtDepth(const cv::Rect& region, double need, double z_lo_mm, double z_hi_mm);
@@ -500,6 +500,13 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   auto invisible = [&] {  // Delta_inv(t+1) = Delta_inv + Delta
     h->invisible_s += dt_s;
     h->silhouette_s = 0.0;  // body_silhouette: its updates must be successive
+    h->walker_s = 0.0;
+    // walker_silhouette: a state told by its walk that is not measured (the walker left the
+    // view, or the state lost them) no longer counts.
+    if (h->walker_told && !(h->since_face_s < p.gamma_face_s)) {
+      h->since_silhouette_s = kNever;
+      h->walker_told = false;
+    }
   };
 
   const bool moving = frame->pantilt.moving;
@@ -675,12 +682,14 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   h->updated = true;
   h->reseated = false;
   // Motion: count(M_m, faceRect(T(t+1))) > delta_m, only while the pan/tilt is still.
+  bool moved = false;  // walker_silhouette: motion in faceRect(T) on this still frame
   if (motion_valid) {
     h->still_seen_s += dt_s;  // background_heads: motion could be seen on this frame
     const auto fr = FaceRect(camera, h->T_mm, p.head_width_mm, p.head_height_mm);
     const bool m = fr && CountInRect(motion_mask, *fr) > p.motion_pixels_min;
     h->m_hat.Add(m ? 1.0 : 0.0, Alpha(p.alpha_m, p.tau_m_s, dt_s));
     if (m) h->since_motion_s = 0.0;
+    moved = m;
     if (fr && p.busy_motion) {
       // busy_motion: motion at the head's depth in the region below it, two frames running.
       const cv::Rect zone = ClipRect(
@@ -697,16 +706,35 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   if (p.busy_motion && h->covered) h->since_busy_s = 0.0;  // still held before the face
   // body_silhouette: a faceless state shown to be a head above a body on successive updates.
   if (p.body_silhouette && !(h->since_face_s < p.gamma_face_s)) {
-    if (HeadOnBody(*h)) {
+    // walker_silhouette: a head that walks is measured with the looser side strips and counts
+    // sooner (params.h).
+    const bool walking = p.walker_silhouette && moved &&
+                         std::hypot(h->V_mm_s.x(), h->V_mm_s.z()) >= p.walker_min_speed_mm_s;
+    if (HeadOnBody(*h, walking)) {
       h->silhouette_s += dt_s;
+      h->walker_s = walking ? h->walker_s + dt_s : 0.0;
       h->silhouette_fail_s = 0.0;
-      if (h->silhouette_s >= p.silhouette_confirm_s) h->since_silhouette_s = 0.0;
+      // Half a frame's slack: the sums of dt_s reach a multiple of the frame time only nearly.
+      const bool walked = walking && h->walker_s >= p.walker_confirm_s - 0.5 * dt_s;
+      // Told by its walk: counted first by a walk, and walking on every pass since.
+      if (!walking)
+        h->walker_told = false;
+      else if (walked && !(h->since_silhouette_s < p.gamma_face_s))
+        h->walker_told = true;
+      if (h->silhouette_s >= p.silhouette_confirm_s || walked) h->since_silhouette_s = 0.0;
     } else {
       h->silhouette_s = 0.0;
+      h->walker_s = 0.0;
       // Measured on still frames for silhouette_confirm_s without the shape (a state that
       // drifted from the person onto furniture): no longer shown to be a head.
       if (motion_valid) h->silhouette_fail_s += dt_s;
-      if (h->silhouette_fail_s >= p.silhouette_confirm_s) h->since_silhouette_s = kNever;
+      // walker_silhouette: a state told by its walk loses it as quickly as a walk gets it (the
+      // walker left the view, the state stays on the room behind).
+      if (h->walker_told ? h->silhouette_fail_s >= p.walker_confirm_s - 0.5 * dt_s
+                         : h->silhouette_fail_s >= p.silhouette_confirm_s) {
+        h->since_silhouette_s = kNever;
+        h->walker_told = false;
+      }
     }
   }
 }
@@ -782,7 +810,7 @@ std::optional<double> Tracker::Impl::HeadTopMm(const Eigen::Vector3d& T) {
 
 // body_silhouette: the head-and-shoulders test on this update's T (params.h). Each region must
 // lie in the image for at least half of its area: a head at the image's edge shows nothing.
-bool Tracker::Impl::HeadOnBody(const HeadState& h) {
+bool Tracker::Impl::HeadOnBody(const HeadState& h, bool walking) {
   const TrackerParams& p = params;
   const Eigen::Vector3d& T = h.T_mm;
   if (!(T.z() > 0)) return false;
@@ -807,11 +835,20 @@ bool Tracker::Impl::HeadOnBody(const HeadState& h) {
   const DepthShare right = ShareNear(T, 1.25 * W, -0.75 * H, 2.25 * W, 0.0, band);
   const DepthShare above = ShareNear(T, -0.75 * W, -2.5 * H, 0.75 * W, -1.5 * H, band);
   // A side strip outside the image (the head at its edge) tells nothing; the other must be free.
-  const bool left_in = in_image(left, W, 0.75 * H), right_in = in_image(right, W, 0.75 * H);
+  // walker_silhouette: while the head walks, neither does one with too little depth (params.h).
+  const auto tells = [&](const DepthShare& s) {
+    return in_image(s, W, 0.75 * H) && !(walking && s.valid < 0.5);
+  };
+  const bool left_in = tells(left), right_in = tells(right);
   const bool sides = (left_in || right_in) && (!left_in || free(left, W, 0.75 * H)) &&
                      (!right_in || free(right, W, 0.75 * H));
+  // walker_silhouette: the strip above with too little depth tells nothing either, while a side
+  // strip tells and is free.
+  const bool above_free =
+      free(above, 1.5 * W, H) ||
+      (walking && (left_in || right_in) && in_image(above, 1.5 * W, H) && above.valid < 0.5);
   return body.area >= full(2 * W, 1.5 * H) && body.near >= p.silhouette_body_min && sides &&
-         free(above, 1.5 * W, H);
+         above_free;
 }
 
 // busy_front_motion: motion before the body below the head, on this (still) frame. The body

@@ -132,6 +132,11 @@ struct HeadState {
   double silhouette_s = 0.0;
   double since_silhouette_s = kNever;
   double silhouette_fail_s = 0.0;  ///< still frames measured since it last passed
+  /// heed (walker_silhouette): how long its successive passing updates have been walking.
+  double walker_s = 0.0;
+  /// heed (walker_silhouette): told by its walk (counted first by walking passes, and walking on
+  /// every pass since).
+  bool walker_told = false;
   /// heed (body_silhouette, reidentify_heads): the lost person's record this state claimed, if
   /// any. The state keeps that person's id when lost again before it showed evidence of its own
   /// (it is not scored until it does), and a state removed as background gives the record back.
