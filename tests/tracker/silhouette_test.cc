@@ -190,6 +190,7 @@ TEST(BodySilhouette, AHeadOnABodyAtTheViewsEdgeIsStillMeasured) {
 struct Walk {
   int in_view = 0, counted = 0, counted_elsewhere = 0;
   int first_counted = -1;  // the first frame counted, from the first frame in the view
+  int counted_after = 0;   // frames with a head counted once the walker's box left the image
 };
 
 Walk RunWalker(bool walker_silhouette, bool body) {
@@ -216,8 +217,10 @@ Walk RunWalker(bool walker_silhouette, bool body) {
     if (in_view && first_in_view < 0) first_in_view = i;
     walk.in_view += in_view;
     bool counted = false;
+    const bool left = box && box->x >= cam.width_px;
     for (const HeadReport& h : out.heads) {
       if (!(h.person_told && h.since_person_s < p.gamma_face_s)) continue;
+      walk.counted_after += left;
       if ((h.p_LoH_L_mm - head.centre_mm).norm() < 400)
         counted = true;
       else
@@ -235,14 +238,18 @@ TEST(WalkerSilhouette, AFacelessWalkerCountsSoonAfterEnteringTheView) {
   const Walk on = RunWalker(true, true), off = RunWalker(false, true);
   // In the view about 1.2 s (18 frames).
   EXPECT_GE(on.in_view, 15);
-  // On: counted from at most 8 frames after entering (the state forms, three walking updates)
-  // to the view's edge; off, its left strip lacks depth until it is 110 px into the view and
-  // the standing rule then wants 0.4 s more.
+  // On: counted from at most 6 frames after entering (the state forms three frames in, then
+  // three walking updates) to the view's edge; off, its left strip lacks depth until it is
+  // 110 px into the view and the standing rule then wants 0.4 s more.
   EXPECT_GE(on.first_counted, 0);
-  EXPECT_LE(on.first_counted, 8);
-  EXPECT_GE(on.counted, on.in_view - 8);
+  EXPECT_LE(on.first_counted, 6);
+  EXPECT_GE(on.counted, on.in_view - 6);
   EXPECT_LT(off.counted, on.counted - 2);
   EXPECT_EQ(on.counted_elsewhere, 0);
+  // Told by its walk, the state stops counting as the walker leaves: none counts once the
+  // walker's box has left the image (0.6 s of the run).
+  EXPECT_EQ(on.counted_after, 0);
+  EXPECT_GT(off.counted_after, 0);  // off, the state was reported counted 0.13 s more
 }
 
 TEST(WalkerSilhouette, AHeadSizedDiscWalkingWithoutABodyDoesNotCount) {

@@ -708,8 +708,12 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   if (p.body_silhouette && !(h->since_face_s < p.gamma_face_s)) {
     // walker_silhouette: a head that walks is measured with the looser side strips and counts
     // sooner (params.h).
+    // Steadily: V not against the smoothed V-hat (a state that slid back onto the room does not
+    // walk).
+    const Eigen::Vector3d vhat = h->VHat();
     const bool walking = p.walker_silhouette && moved &&
-                         std::hypot(h->V_mm_s.x(), h->V_mm_s.z()) >= p.walker_min_speed_mm_s;
+                         std::hypot(h->V_mm_s.x(), h->V_mm_s.z()) >= p.walker_min_speed_mm_s &&
+                         h->V_mm_s.x() * vhat.x() + h->V_mm_s.z() * vhat.z() >= 0;
     if (HeadOnBody(*h, walking)) {
       h->silhouette_s += dt_s;
       h->walker_s = walking ? h->walker_s + dt_s : 0.0;
@@ -730,7 +734,9 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
       if (motion_valid) h->silhouette_fail_s += dt_s;
       // walker_silhouette: a state told by its walk loses it as quickly as a walk gets it (the
       // walker left the view, the state stays on the room behind).
-      if (h->walker_told ? h->silhouette_fail_s >= p.walker_confirm_s - 0.5 * dt_s
+      // At once when it fails on a still frame without walking on.
+      if (h->walker_told ? (motion_valid && !walking) ||
+                               h->silhouette_fail_s >= p.walker_confirm_s - 0.5 * dt_s
                          : h->silhouette_fail_s >= p.silhouette_confirm_s) {
         h->since_silhouette_s = kNever;
         h->walker_told = false;
@@ -842,11 +848,11 @@ bool Tracker::Impl::HeadOnBody(const HeadState& h, bool walking) {
   const bool left_in = tells(left), right_in = tells(right);
   const bool sides = (left_in || right_in) && (!left_in || free(left, W, 0.75 * H)) &&
                      (!right_in || free(right, W, 0.75 * H));
-  // walker_silhouette: the strip above with too little depth tells nothing either, while a side
-  // strip tells and is free.
+  // walker_silhouette: the strip above, outside the image (a walker near the robot) or with too
+  // little depth, tells nothing either, while a side strip tells and is free.
   const bool above_free =
       free(above, 1.5 * W, H) ||
-      (walking && (left_in || right_in) && in_image(above, 1.5 * W, H) && above.valid < 0.5);
+      (walking && (left_in || right_in) && (!in_image(above, 1.5 * W, H) || above.valid < 0.5));
   return body.area >= full(2 * W, 1.5 * H) && body.near >= p.silhouette_body_min && sides &&
          above_free;
 }

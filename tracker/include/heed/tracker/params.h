@@ -516,18 +516,20 @@ struct TrackerParams {
   double silhouette_body_min = 0.5;
   double silhouette_free_max = 0.3;
   double silhouette_confirm_s = 0.4;
-  /// With body_silhouette: a faceless state that walks (motion in faceRect(T) on a still frame
-  /// and a horizontal speed |(V_x, V_z)| of at least walker_min_speed_mm_s, frame L) is a person's
-  /// head once it passed the head-and-shoulders test on walker_confirm_s of successive walking
-  /// updates, not silhouette_confirm_s: a head-sized blob moving steadily at head height over a
-  /// body is not the room's furniture. While it walks, a side strip with depth on less than half
-  /// of its pixels tells nothing, like one outside the image (the other must be in and free):
-  /// the room behind a walker lies beyond the horopter that follows their depth (no disparity
-  /// in range) or in the matcher's blind left border, where the walker enters the view; so
-  /// does the strip above while a side strip tells and is free. A state told by its walk (counted
-  /// first by walking passes, walking on every pass since) loses the count as quickly: after
-  /// walker_confirm_s of still frames failing the test, or at once when it is not measured (the
-  /// walker left the view; the state would be reported report_invisible_max_s more).
+  /// With body_silhouette: a faceless state that walks (motion in faceRect(T) on a still frame,
+  /// a horizontal speed |(V_x, V_z)| of at least walker_min_speed_mm_s, frame L, and V not
+  /// against the smoothed V-hat) is a person's head once it passed the head-and-shoulders test on
+  /// walker_confirm_s of successive walking updates, not silhouette_confirm_s: a head-sized blob
+  /// moving steadily at head height over a body is not the room's furniture. While it walks, a
+  /// side strip with depth on less than half of its pixels tells nothing, like one outside the
+  /// image (the other must be in and free): the room behind a walker lies beyond the horopter
+  /// that follows their depth (no disparity in range) or in the matcher's blind left border,
+  /// where the walker enters the view; so does the strip above, with too little depth or outside
+  /// the image (a walker near the robot), while a side strip tells and is free. A state told by
+  /// its walk (counted first by walking passes, walking on every pass since) loses the count as
+  /// quickly: at once when it fails on a still frame without walking on (it slid back onto the
+  /// room) or is not measured (the walker left the view; it would be reported
+  /// report_invisible_max_s more), else after walker_confirm_s of still frames failing.
   bool walker_silhouette = true;
   double walker_min_speed_mm_s = 300.0;
   double walker_confirm_s = 0.2;
