@@ -76,11 +76,26 @@ TEST(TurnedFaceTest, ATurnedPersonWhoseSkinTheFixedBoundsRejectIsFoundByTheProfi
 // seed_revisit_blobs: the third person's chest shows as a blob at its depth; the face search
 // there finds no face (the head lies above the blob), and the exploration's cycle comes back to
 // that depth only every 2.6 s. Tried again one head height higher, the blob gives the profile
-// face and the head state sooner.
+// face and the head state sooner. The scene's own pose (turned 38 degrees, facing the group's
+// centre) no longer shows the difference on the people lit per vertex (RendererConfig::
+// vertex_lighting_dynamic, the default): its third face is found at the same frame either way
+// (frames 30, 45, 109, 109, 109 on seeds 1-5). Here the third person faces person 1 instead
+// (the point (3.0, 0.6) m), turned 26 degrees from the robot the other way, where the first try
+// at the blob finds no face.
 TEST(TurnedFaceTest, ABlobTriedAgainAboveFindsTheTurnedFaceSooner) {
   scenes::Scenario s =
       scenes::LoadScenario(heed::test::SourceDir() + "/scenes/group_face_turn.yaml");
   s.seed = 1;
+  bool turned = false;
+  for (scenes::PersonSpec& p : s.people) {
+    if (p.id != 3) continue;
+    for (scenes::ActionSpec& a : p.script) {
+      if (a.kind != scenes::ActionSpec::Kind::kFacePoint) continue;
+      a.target_W_mm = Eigen::Vector2d(3000.0, 600.0);
+      turned = true;
+    }
+  }
+  ASSERT_TRUE(turned);
   constexpr int kFrames = 150;
   TrackerParams with;  // the heed profile: seed_profile_faces and seed_revisit_blobs on
   ASSERT_TRUE(with.seed_revisit_blobs);
@@ -92,7 +107,8 @@ TEST(TurnedFaceTest, ABlobTriedAgainAboveFindsTheTurnedFaceSooner) {
               a.first, a.frames, b.first, b.frames);
   ASSERT_GE(a.first, 0);
   EXPECT_TRUE(b.first < 0 || a.first + 15 <= b.first);  // at least 1 s sooner
-  EXPECT_GT(a.frames, b.frames);  // seed 1: frame 42 and 108 frames, against 109 and 41
+  // Seed 1: frame 49 and 101 frames, against 109 and 41 (seeds 2-4: 90, 87, 49 against 109).
+  EXPECT_GT(a.frames, b.frames);
 }
 
 }  // namespace turned_face_test

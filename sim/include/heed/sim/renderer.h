@@ -75,9 +75,9 @@ struct RendererConfig {
   /// the vertices and interpolated, the texture still per pixel. Their triangles are about
   /// 2 px on screen, so the image barely changes and the lights' per-pixel code is saved
   /// (sim/README.md, Renderer): the pair renders in about x0.78 the time. Shadow spheres act
-  /// per vertex on them too. false (the default: the closed-loop suite's runs move with the
-  /// pixels, sim/README.md "Speed"): every draw is lit per pixel, the bytes of before.
-  bool vertex_lighting_dynamic = false;
+  /// per vertex on them too. true by default (every scenario renders so); false: every draw is
+  /// lit per pixel (the images before the switch, byte for byte).
+  bool vertex_lighting_dynamic = true;
 
   void Validate() const;  ///< throws std::invalid_argument naming the field
 };
