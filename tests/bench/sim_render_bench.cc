@@ -128,10 +128,11 @@ void BM_RenderStereoPair(benchmark::State& state) {
   RenderPairs(state, [](const Scene& scene, int) { return scene.X_WL; });
 }
 
-// The same pair with the people lit per vertex (RendererConfig::vertex_lighting_dynamic).
-void BM_RenderStereoPairVertexLighting(benchmark::State& state) {
+// The same pair with the people lit per pixel, as every draw was before
+// RendererConfig::vertex_lighting_dynamic became the default: what the lights per vertex save.
+void BM_RenderStereoPairPerPixel(benchmark::State& state) {
   StereoHeadConfig config;
-  config.renderer.vertex_lighting_dynamic = true;
+  config.renderer.vertex_lighting_dynamic = false;
   RenderPairs(
       state, [](const Scene& scene, int) { return scene.X_WL; }, config);
 }
@@ -281,7 +282,7 @@ void BM_FrameWithPeople(benchmark::State& state) {
 // Arg 1 = generated humanoids (Character), 0 = ~5k-triangle stand-ins re-uploaded as if skinned.
 BENCHMARK(BM_SkinThreePeople)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RenderStereoPair)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_RenderStereoPairVertexLighting)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RenderStereoPairPerPixel)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RenderStereoPairMovingCamera)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FullFrameWithGroundTruth)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RenderStereoPairShadows)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
