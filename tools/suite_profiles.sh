@@ -24,4 +24,6 @@ for profile in $profiles; do
   done
   wait
 done
-[ -d "$out/heed" ] && python3 "$root/tools/suite_table.py" "$out/seed" "$out/heed"
+if [ -d "$out/seed" ] && [ -d "$out/heed" ]; then
+  python3 "$root/tools/suite_table.py" "$out/seed" "$out/heed"
+fi
