@@ -65,8 +65,8 @@ TEST(TurnedFaceTest, ATurnedPersonWhoseSkinTheFixedBoundsRejectIsFoundByTheProfi
   s.seed = 1;
   // The scene's 10 s at 15 Hz. Persons 1 and 2, sideways to the robot, count from their profile
   // faces either way (head states exist on them: profile_faces); person 3, whose skin makes no
-  // head state, in 108 of the 150 frames with the switch (41 with seed_revisit_blobs off), none
-  // without (the same on seeds 1-5: nothing in these images depends on the seed).
+  // head state, from frame 30 on with the switch (seed 1; frames 30 to 109 on seeds 1-5 with the
+  // people lit per vertex, the same 42 on every seed on the per-pixel images), never without.
   constexpr int kFrames = 150;
   EXPECT_EQ(FramesWithAFaceOn(s, false, 3, kFrames), 0);
   EXPECT_GT(FramesWithAFaceOn(s, true, 3, kFrames), 20);
@@ -107,7 +107,7 @@ TEST(TurnedFaceTest, ABlobTriedAgainAboveFindsTheTurnedFaceSooner) {
               a.first, a.frames, b.first, b.frames);
   ASSERT_GE(a.first, 0);
   EXPECT_TRUE(b.first < 0 || a.first + 15 <= b.first);  // at least 1 s sooner
-  // Seed 1: frame 49 and 101 frames, against 109 and 41 (seeds 2-4: 90, 87, 49 against 109).
+  // Seed 1: frame 49 and 101 frames, against 109 and 41 (seeds 2-5: 90, 87, 49, 90 against 109).
   EXPECT_GT(a.frames, b.frames);
 }
 
