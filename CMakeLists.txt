@@ -83,7 +83,7 @@ if(HEED_BUILD_FUZZ)
 endif()
 
 # Only the OpenCV components used: highgui/viz would pull libGL into binaries that use OSMesa.
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d objdetect videoio)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d objdetect dnn videoio)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 

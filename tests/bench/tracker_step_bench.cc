@@ -103,18 +103,21 @@ void TimeSteps(benchmark::State& state, heed::Tracker* tracker,
 // no motion either, so the heed profile takes the ones that hold still long enough for background
 // and removes them (heads_median 2 in Arg 1): Arg 2 keeps the three heads the target speaks of by
 // switching that off, Arg 3 by its own rules (each disc sways, as people in view do, so moves).
+// Args 4 and 5: Args 1 and 3 with blazeface_faces (BlazeFace instead of the frontal cascade).
 void BM_TrackerStep(benchmark::State& state) {
   cv::setNumThreads(1);
   const heed::TrackerProfile profile =
       state.range(0) == 0 ? heed::TrackerProfile::kSeed : heed::TrackerProfile::kHeed;
-  static const char* const kLabels[] = {"seed", "heed", "heed_keep_still", "heed_swaying"};
+  static const char* const kLabels[] = {"seed",         "heed",           "heed_keep_still",
+                                        "heed_swaying", "heed_blazeface", "heed_swaying_blazeface"};
   state.SetLabel(kLabels[state.range(0)]);
   heed::TrackerParams params = heed::TrackerParams::ForProfile(profile);
   if (state.range(0) == 2) params.background_heads = false;
+  if (state.range(0) >= 4) params.blazeface_faces = true;
   heed::Tracker tracker{params, heed::RigGeometry()};
-  TimeSteps(state, &tracker, Frames(state.range(0) == 3));
+  TimeSteps(state, &tracker, Frames(state.range(0) == 3 || state.range(0) == 5));
 }
-BENCHMARK(BM_TrackerStep)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TrackerStep)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
 
 void BM_WholeFrameHaar(benchmark::State& state) {
   cv::setNumThreads(1);

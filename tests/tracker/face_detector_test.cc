@@ -1,7 +1,9 @@
 // detectFace(I, r) (seed 2.1.4): the Haar cascade on a real face photo from a Debian package
 // (grace_hopper.jpg, python-matplotlib-data), restricted to a region and upscaled when small;
-// and the selection among known faces.
+// and the selection among known faces. BlazeFace (blazeface_faces) on the same photo in colour.
 #include <filesystem>
+
+#include <opencv2/core/utility.hpp>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -28,12 +30,27 @@ class FaceDetectorTest : public ::testing::Test {
         << "grace_hopper.jpg missing: tools/setup.sh installs python-matplotlib-data";
     const cv::Mat bgr = cv::imread(path);
     ASSERT_FALSE(bgr.empty()) << path;
-    cv::cvtColor(bgr, grey_, cv::COLOR_BGR2GRAY);
     // 512x600 scaled to 240 rows, as in a 320x240 frame.
-    cv::resize(grey_, grey_, cv::Size(), 0.4, 0.4, cv::INTER_AREA);
+    cv::resize(bgr, bgr_, cv::Size(), 0.4, 0.4, cv::INTER_AREA);
+    cv::cvtColor(bgr_, grey_, cv::COLOR_BGR2GRAY);
   }
-  cv::Mat grey_;
+  cv::Mat grey_, bgr_;
 };
+
+double Iou(const cv::Rect& a, const cv::Rect& b) {
+  const double inter = (a & b).area();
+  return inter / (a.area() + b.area() - inter);
+}
+
+// The portrait's face, marked by hand on the 204x240 image: from ear to ear, from the eyebrows
+// to the chin.
+const cv::Rect kPortraitFace(68, 60, 76, 76);
+
+TrackerParams BlazeFaceParams() {
+  TrackerParams p;
+  p.blazeface_faces = true;
+  return p;
+}
 
 TEST_F(FaceDetectorTest, FindsTheFaceInARegionAndNotOutside) {
   FaceDetector d{TrackerParams()};
@@ -152,6 +169,95 @@ TEST_F(FaceDetectorTest, ProfileFacesOnlyWhenOn) {
   if (a) {
     EXPECT_NEAR(a->x + a->width / 2.0, grey_.cols - (b->x + b->width / 2.0), 6.0);
   }
+}
+
+// blazeface_faces: the shipped model decodes to one box on the face (anchors, offsets, sigmoid
+// threshold and suppression right), through Detect's size check and choice as well.
+TEST_F(FaceDetectorTest, BlazeFaceBoxLiesOnTheFace) {
+  FaceDetector d{BlazeFaceParams()};
+  ASSERT_TRUE(d.UsesBlazeFace()) << FaceDetector::ShippedBlazeFaceModel();
+  const cv::Rect region(0, 0, bgr_.cols, bgr_.rows), expected(70, 40, 70, 80);
+  const std::vector<cv::Rect> boxes = d.BlazeFaceBoxes(bgr_, region, expected);
+  ASSERT_EQ(boxes.size(), 1u);
+  EXPECT_GT(Iou(boxes[0], kPortraitFace), 0.5) << boxes[0];
+  const auto face = d.Detect(grey_, region, expected, bgr_);
+  ASSERT_TRUE(face);
+  EXPECT_GT(Iou(*face, kPortraitFace), 0.5) << *face;
+  // A small region around the face (one square scaled up) finds it too.
+  const auto near = d.Detect(grey_, cv::Rect(50, 40, 110, 110), expected, bgr_);
+  ASSERT_TRUE(near);
+  EXPECT_GT(Iou(*near, kPortraitFace), 0.5) << *near;
+  // Grey only (no colour image given): the grey image as colour.
+  const auto grey_face = d.Detect(grey_, region, expected);
+  ASSERT_TRUE(grey_face);
+  EXPECT_GT(Iou(*grey_face, kPortraitFace), 0.5) << *grey_face;
+  // The size check applies: an expected 30 px head rejects the 80 px face.
+  EXPECT_FALSE(d.Detect(grey_, region, cv::Rect(100, 70, 30, 36), bgr_));
+}
+
+// No face where there is none: a blank patch, noise, a chequerboard, and the portrait's uniform
+// below the face.
+TEST_F(FaceDetectorTest, BlazeFaceFindsNothingOnBlankOrTexturedPatches) {
+  FaceDetector d{BlazeFaceParams()};
+  ASSERT_TRUE(d.UsesBlazeFace());
+  const cv::Rect all(0, 0, 160, 160), expected(50, 50, 60, 60);
+  cv::Mat blank(160, 160, CV_8UC3, cv::Scalar(120, 140, 170));
+  EXPECT_TRUE(d.BlazeFaceBoxes(blank, all, expected).empty());
+  cv::Mat noise(160, 160, CV_8UC3);
+  cv::RNG rng(7);
+  rng.fill(noise, cv::RNG::UNIFORM, 0, 256);
+  EXPECT_TRUE(d.BlazeFaceBoxes(noise, all, expected).empty());
+  cv::Mat chequer(160, 160, CV_8UC3);
+  for (int y = 0; y < 160; ++y)
+    for (int x = 0; x < 160; ++x)
+      chequer.at<cv::Vec3b>(y, x) =
+          ((x / 10 + y / 10) % 2) ? cv::Vec3b(230, 230, 230) : cv::Vec3b(20, 20, 20);
+  EXPECT_TRUE(d.BlazeFaceBoxes(chequer, all, expected).empty());
+  EXPECT_TRUE(d.BlazeFaceBoxes(bgr_, cv::Rect(0, 150, 204, 90), cv::Rect(60, 160, 70, 80)).empty());
+}
+
+TEST(FaceDetector, BadBlazeFaceModelPathIsAnErrorNamingIt) {
+  TrackerParams p = BlazeFaceParams();
+  p.blazeface_model_path = "/no/such/dir/blazeface.onnx";
+  try {
+    FaceDetector d{p};
+    FAIL() << "a model path that cannot be loaded must not fall back";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("/no/such/dir/blazeface.onnx"));
+  }
+  // A file that is no ONNX model names the path too.
+  p.blazeface_model_path = TrackerParams().face_cascade_path;
+  EXPECT_THROW(FaceDetector{p}, std::runtime_error);
+}
+
+// Without the shipped model file (blazeface_model_path empty), the cascade finds the faces.
+TEST_F(FaceDetectorTest, BlazeFaceFallsBackToTheCascadeWhenTheShippedModelIsAbsent) {
+  FaceDetector d{BlazeFaceParams(), "/no/such/dir/shipped.onnx"};
+  EXPECT_FALSE(d.UsesBlazeFace());
+  FaceDetector haar{TrackerParams()};
+  const cv::Rect region(40, 10, 140, 140), expected(70, 40, 70, 80);
+  const auto a = d.Detect(grey_, region, expected, bgr_);
+  const auto b = haar.Detect(grey_, region, expected);
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(*a, *b);
+  EXPECT_TRUE(d.BlazeFaceBoxes(bgr_, region, expected).empty());
+}
+
+// The same image gives the same boxes whatever OpenCV's thread count.
+TEST_F(FaceDetectorTest, BlazeFaceIsTheSameOnOneOrTwoThreads) {
+  const int threads = cv::getNumThreads();
+  FaceDetector d{BlazeFaceParams()};
+  const cv::Rect region(0, 0, bgr_.cols, bgr_.rows), expected(70, 40, 70, 80);
+  cv::setNumThreads(1);
+  const std::vector<cv::Rect> one = d.BlazeFaceBoxes(bgr_, region, expected);
+  cv::setNumThreads(2);
+  const std::vector<cv::Rect> two = d.BlazeFaceBoxes(bgr_, region, expected);
+  FaceDetector fresh{BlazeFaceParams()};
+  const std::vector<cv::Rect> again = fresh.BlazeFaceBoxes(bgr_, region, expected);
+  cv::setNumThreads(threads);
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one, two);
+  EXPECT_EQ(one, again);
 }
 
 }  // namespace face_detector_test

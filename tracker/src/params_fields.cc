@@ -44,6 +44,12 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(profile_cascade_path, C::kNone),
       F(profile_face_interval_s, C::kNonNegative),
       F(profile_face_min_size_px, C::kRange, 1, 1000),
+      F(blazeface_faces, C::kNone),
+      F(blazeface_model_path, C::kNone),
+      F(blazeface_min_score, C::kRange, 0, 1),
+      F(blazeface_crop_faces, C::kRange, 1, 20),
+      F(blazeface_max_turn, C::kNonNegative),
+      F(blazeface_box_ratio, C::kRange, 0.25, 4),
       F(alpha_v, C::kRate),
       F(alpha_m, C::kRate),
       F(alpha_f, C::kRate),
@@ -259,6 +265,7 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.skin_face_model = false;
     p.skin_seed_at_every_depth = false;
     p.seed_profile_faces = false;
+    p.blazeface_faces = false;
     p.skin_seed_head_rate = false;
     p.seed_revisit_blobs = false;
     p.seed_face_counts = false;

@@ -956,7 +956,7 @@ std::optional<Tracker::Impl::Candidate> Tracker::Impl::MeasureCandidate(
 // seed 2.2.2's detectFace(I, S_rect), or the oracle's faces when the frame carries them.
 std::optional<cv::Rect> Tracker::Impl::DetectFace(const cv::Rect& S_rect, const cv::Rect& B) {
   return frame->known_faces ? faces.SelectKnown(*frame->known_faces, S_rect, B)
-                            : faces.Detect(grey, S_rect, B);
+                            : faces.Detect(grey, S_rect, B, frame->left_bgr);
 }
 
 bool Tracker::Impl::Known(const Eigen::Vector3d& T, const cv::Rect& fr) const {

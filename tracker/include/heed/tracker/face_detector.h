@@ -7,9 +7,16 @@
 // width lies in [face_min_relative_size, face_max_relative_size] x expected; of several, the one
 // whose centre is nearest to the expected centre wins.
 //
+// heed (blazeface_faces): the frontal detection is MediaPipe's BlazeFace instead of the cascade,
+// an ONNX model run by OpenCV's DNN module on the colour image: the region is cut into squares
+// about blazeface_crop_faces expected faces wide, each scaled to the model's 128x128 input, its
+// 896 anchors decoded and thresholded, overlapping boxes suppressed; the same size check and
+// choice follow. Without the shipped model file the cascade is used (said once).
+//
 // Known faces (frame.known_faces, the simulator's oracle mode) replace the cascade: the known box
 // whose centre lies inside r, passing the same size check, nearest to the expected centre.
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,12 +32,41 @@ namespace heed {
 class FaceDetector final {
  public:
   /// Loads params.face_cascade_path; throws std::runtime_error naming the path when it fails.
-  explicit FaceDetector(const TrackerParams& params);
+  /// With blazeface_faces, loads the model too: a blazeface_model_path that cannot be loaded
+  /// throws naming it; an empty one means `shipped_model`, and the cascade when it is absent.
+  explicit FaceDetector(const TrackerParams& params,
+                        const std::string& shipped_model = ShippedBlazeFaceModel());
+  ~FaceDetector();
+  FaceDetector(FaceDetector&&) noexcept;
+  FaceDetector& operator=(FaceDetector&&) noexcept;
 
   /// detectFace(I, region) on the CV_8U grey image. `expected_px` is the predicted face box
-  /// (B_rect): its width sets the size check and the upscaling, its centre breaks ties.
+  /// (B_rect): its width sets the size check and the upscaling, its centre breaks ties. BlazeFace
+  /// (UsesBlazeFace) looks at `bgr`, the CV_8UC3 colour image of `grey` (grey when empty).
   std::optional<cv::Rect> Detect(const cv::Mat& grey, const cv::Rect& region,
-                                 const cv::Rect& expected_px);
+                                 const cv::Rect& expected_px, const cv::Mat& bgr = cv::Mat());
+
+  /// BlazeFace's boxes (image coordinates, scaled by 1 / blazeface_box_ratio) in the squares
+  /// that cover `region`, before the size check and the choice; empty without BlazeFace.
+  std::vector<cv::Rect> BlazeFaceBoxes(const cv::Mat& bgr, const cv::Rect& region,
+                                       const cv::Rect& expected_px);
+
+  /// One BlazeFace detection: its box (as BlazeFaceBoxes), its score, and how far it is turned:
+  /// the nose tip's offset from the eyes' middle over half the eyes' distance (key points), about
+  /// tan(yaw), signed.
+  struct BlazeFaceDetection {
+    cv::Rect box;
+    float score = 0;
+    float turn = 0;
+  };
+  std::vector<BlazeFaceDetection> BlazeFaceDetections(const cv::Mat& bgr, const cv::Rect& region,
+                                                      const cv::Rect& expected_px);
+
+  /// Whether frontal faces are found by BlazeFace (blazeface_faces with a model loaded).
+  bool UsesBlazeFace() const { return blaze_ != nullptr; }
+
+  /// The shipped model file (tracker/models/blazeface), used when blazeface_model_path is empty.
+  static std::string ShippedBlazeFaceModel();
 
   /// heed (profile_faces): a face seen from the side, with params.profile_cascade_path (which
   /// finds faces turned to one side) on the region and on its mirror image, under the same
@@ -53,10 +89,12 @@ class FaceDetector final {
   std::vector<cv::Rect> Run(cv::CascadeClassifier* cascade, const cv::Mat& grey,
                             const cv::Rect& region, const cv::Rect& expected_px, bool mirror,
                             int min_size_px);
+  struct BlazeFace;
   TrackerParams params_;
+  std::unique_ptr<BlazeFace> blaze_;  // with blazeface_faces and a model
   cv::CascadeClassifier cascade_;
   cv::CascadeClassifier profile_cascade_;  // loaded only with params.profile_faces
-  cv::Mat roi_, scaled_, mirrored_;
+  cv::Mat roi_, scaled_, mirrored_, colour_;
 };
 
 }  // namespace heed

@@ -78,6 +78,29 @@ struct TrackerParams {
   /// heed (profile_faces): the profile cascade's search region is upscaled until the expected
   /// face is this wide (its window is 20 px, and a turned face at 3 m is about 27 px wide).
   int profile_face_min_size_px = 40;
+  /// heed: frontal faces are found by BlazeFace (MediaPipe's short-range face detector, an ONNX
+  /// model run by OpenCV's DNN module) instead of the Haar cascade, on the same search region,
+  /// with the same size check and choice. The region is cut into squares about
+  /// blazeface_crop_faces expected faces wide (at most four), each scaled to the model's 128x128
+  /// input. Profile faces (profile_faces) stay with the profile cascade.
+  bool blazeface_faces = false;
+  /// The ONNX model. Empty: the model shipped in tracker/models/blazeface; when that file is
+  /// absent the Haar cascade is used (said once on stderr). A path given here that cannot be
+  /// loaded is an error naming it.
+  std::string blazeface_model_path;
+  /// A detection counts when its sigmoid score is at least this (MediaPipe's short-range
+  /// detector uses 0.5; the portrait of tests/tracker/face_detector_test scores 0.7-0.95).
+  double blazeface_min_score = 0.5;
+  /// The side of one square the model sees, in expected face widths.
+  double blazeface_crop_faces = 2.5;
+  /// A BlazeFace detection is a frontal face while |turn| (the nose tip's offset from the eyes'
+  /// middle over half their distance, about tan(yaw)) is at most this.
+  double blazeface_max_turn = 10.0;
+  /// BlazeFace's box width over the Haar cascade's on the same face (0.94 on the rendered faces
+  /// of tests/sim_scenario/blazeface_rendered_test, 0.84 on the portrait): its boxes are scaled by
+  /// 1 / this about their centre so the face's width means what the cascade's did (the size check,
+  /// face_width_ratio, the face box of the output).
+  double blazeface_box_ratio = 0.94;
 
   // --- 2.2.1 head state ---
   double alpha_v = 0.05;  ///< forgetting rate of V-hat

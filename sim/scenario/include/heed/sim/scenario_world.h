@@ -79,6 +79,8 @@ class ScenarioCamera final : public StereoCamera {
   std::int64_t AheadMisses() const { return camera_->Head().AheadMisses(); }
   /// Ground truth of the last Grab (waits for it when it is computed on the render thread).
   io::FrameTruth LastTruth() const { return TruthOf(camera_->LastGroundTruth()); }
+  /// The simulator's own ground truth of the last Grab (face angles and visibility too).
+  const FrameGroundTruth& LastGroundTruth() const { return camera_->LastGroundTruth(); }
   Eigen::Isometry3d X_WP() const { return camera_->X_WP(); }
 
  private:
