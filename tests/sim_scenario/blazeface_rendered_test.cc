@@ -5,6 +5,9 @@
 // detection is a false face. Faces are split by the simulator's own label: frontal (face_visible:
 // |yaw| and |pitch| <= 30 degrees, half the head visible) and turned (the rest with |yaw| <= 90).
 // Pictures: the picture's visible box as the region, half its width as the expected face.
+// Printed besides: BlazeFace's width and centre against the cascade's on the same face
+// (blazeface_box_ratio, blazeface_box_shift), its scores on heads and pictures
+// (blazeface_min_score) and its turn by the true yaw (blazeface_max_turn).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -34,7 +37,7 @@ struct Counts {
   Tally frontal, turned, pictures;
   bool same_on_two_threads = true;
   int threads_checked = 0;
-  double width_ratio_sum = 0;
+  double width_ratio_sum = 0, dy_sum = 0;
   int width_ratios = 0;
   // |turn| of BlazeFace's detections on the head by the true |yaw| in 15 degree bins.
   double turn_sum[6] = {}, turn_max[6] = {}, turn_min[6] = {9, 9, 9, 9, 9, 9};
@@ -60,7 +63,8 @@ std::array<Counts, 2> Measure(const std::string& scene, int frames) {
   ScenarioCamera camera(s, dir, nullptr, 1);
   TrackerParams haar_params, blaze_params;
   blaze_params.blazeface_faces = true;
-  blaze_params.blazeface_box_ratio = 1.0;  // the widths as the model gives them
+  blaze_params.blazeface_box_ratio = 1.0;  // the boxes as the model gives them
+  blaze_params.blazeface_box_shift = 0.0;
   FaceDetector haar{haar_params}, blaze{blaze_params};
   EXPECT_TRUE(blaze.UsesBlazeFace());
   std::array<Counts, 2> counts;
@@ -98,6 +102,9 @@ std::array<Counts, 2> Measure(const std::string& scene, int frames) {
       }
       if (faces[0] && faces[1]) {  // BlazeFace's width over the cascade's, on the same face
         counts[1].width_ratio_sum += static_cast<double>(faces[1]->width) / faces[0]->width;
+        counts[1].dy_sum +=
+            (faces[1]->y + faces[1]->height / 2.0 - faces[0]->y - faces[0]->height / 2.0) /
+            faces[1]->width;
         ++counts[1].width_ratios;
       }
       // The same boxes whatever OpenCV's thread count, on rendered faces.
@@ -140,8 +147,9 @@ std::array<Counts, 2> Measure(const std::string& scene, int frames) {
         c.pictures.false_faces, c.pictures.tries);
   }
   if (counts[1].width_ratios > 0)
-    std::printf("%-16s width blazeface / haar %.3f over %d faces\n", scene.c_str(),
-                counts[1].width_ratio_sum / counts[1].width_ratios, counts[1].width_ratios);
+    std::printf("%-16s width blazeface / haar %.3f, centre %.3f widths lower, over %d faces\n",
+                scene.c_str(), counts[1].width_ratio_sum / counts[1].width_ratios,
+                counts[1].dy_sum / counts[1].width_ratios, counts[1].width_ratios);
   std::printf("%-16s scores: on heads >= %.3f, on pictures <= %.3f (|turn| >= %.2f)\n",
               scene.c_str(), counts[1].person_score_min, counts[1].picture_score_max,
               counts[1].picture_turn_min);

@@ -213,8 +213,8 @@ std::vector<FaceDetector::BlazeFaceDetection> FaceDetector::BlazeFaceDetections(
   const double k = 1.0 / params_.blazeface_box_ratio;
   for (const BlazeFace::Box* d : kept) {
     const cv::Rect2d& b = d->box;
-    const double cx = b.x + b.width / 2, cy = b.y + b.height / 2;
     const double w = b.width * k, h = b.height * k;
+    const double cx = b.x + b.width / 2, cy = b.y + b.height / 2 - params_.blazeface_box_shift * w;
     result.push_back({cv::Rect(static_cast<int>(std::lround(cx - w / 2)),
                                static_cast<int>(std::lround(cy - h / 2)),
                                static_cast<int>(std::lround(w)), static_cast<int>(std::lround(h))),

@@ -50,6 +50,7 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(blazeface_crop_faces, C::kRange, 1, 20),
       F(blazeface_max_turn, C::kNonNegative),
       F(blazeface_box_ratio, C::kRange, 0.25, 4),
+      F(blazeface_box_shift, C::kRange, -1, 1),
       F(alpha_v, C::kRate),
       F(alpha_m, C::kRate),
       F(alpha_f, C::kRate),

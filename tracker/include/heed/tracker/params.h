@@ -87,20 +87,28 @@ struct TrackerParams {
   /// The ONNX model. Empty: the model shipped in tracker/models/blazeface; when that file is
   /// absent the Haar cascade is used (said once on stderr). A path given here that cannot be
   /// loaded is an error naming it.
-  std::string blazeface_model_path;
-  /// A detection counts when its sigmoid score is at least this (MediaPipe's short-range
-  /// detector uses 0.5; the portrait of tests/tracker/face_detector_test scores 0.7-0.95).
-  double blazeface_min_score = 0.5;
+  std::string blazeface_model_path = "";
+  /// A detection counts when its sigmoid score is at least this. MediaPipe's short-range
+  /// detector uses 0.5; rendered faces score 0.57-1.0, the portrait 0.7-0.95 and the cartoon
+  /// poster (`cartoon_face`, built not to pass the cascade) up to 0.63, which 0.5 takes for a face.
+  double blazeface_min_score = 0.7;
   /// The side of one square the model sees, in expected face widths.
   double blazeface_crop_faces = 2.5;
   /// A BlazeFace detection is a frontal face while |turn| (the nose tip's offset from the eyes'
   /// middle over half their distance, about tan(yaw)) is at most this.
-  double blazeface_max_turn = 10.0;
+  /// (0.6, about 31 degrees: the rendered faces within 30 degrees of the camera read 0.01-0.79,
+  /// mean 0.19; those at 30-45 degrees 0.58-0.93.)
+  double blazeface_max_turn = 0.6;
   /// BlazeFace's box width over the Haar cascade's on the same face (0.94 on the rendered faces
   /// of tests/sim_scenario/blazeface_rendered_test, 0.84 on the portrait): its boxes are scaled by
   /// 1 / this about their centre so the face's width means what the cascade's did (the size check,
   /// face_width_ratio, the face box of the output).
   double blazeface_box_ratio = 0.94;
+  /// BlazeFace's box centre lies this many of its (scaled) widths below the cascade's on the same
+  /// face (its box runs from the brows to the chin, the cascade's from the forehead): its boxes
+  /// are moved up by it.
+  /// (0.12 on the rendered faces and 0.14 on the portrait.)
+  double blazeface_box_shift = 0.12;
 
   // --- 2.2.1 head state ---
   double alpha_v = 0.05;  ///< forgetting rate of V-hat
