@@ -184,8 +184,10 @@ ScorerSink::ScorerSink(const scenes::Scenario& scenario, const TrackerParams& pa
                                       centring, ids)
             : nullptr);
   }
+  // The report's samples go to a file as they come (read back by the plots, removed with the
+  // last holder: the run's result, which a multi-seed report plots).
+  samples_ = std::make_shared<scoring::SampleSpill>((out / ".report-samples.spill").string());
   const std::int64_t n = options_.frames_total;
-  if (n > 0) samples_.reserve(static_cast<std::size_t>(n));  // no doubling slack
   for (int k = 0; k < options_.key_frames && n > 0; ++k) {
     key_frame_indices_.push_back((n - 1) * (k + 1) / (options_.key_frames + 1));
   }
@@ -267,7 +269,7 @@ void ScorerSink::OnFrame(const FrameEvent& event) {
       }
       AddTimelineLine(rec, a.attended_gt_id);
       run_->attention.Add(std::move(a));
-      samples_.push_back(std::move(sample));
+      samples_->Add(sample);
     } catch (const std::invalid_argument& e) {
       scoring_error_ = e.what();
     }
@@ -394,7 +396,7 @@ ScorerSink::Scope::Scope(const std::string& spill_stem, const scoring::CentringP
                          std::vector<int> person_ids)
     : box(scoring::BoxTrackingParams{}, spill_stem + "-2d.spill"),
       centre(scoring::CentreTrackingParams{}, spill_stem + "-3d.spill"),
-      attention(centring, std::move(person_ids)) {}
+      attention(centring, std::move(person_ids), spill_stem) {}
 
 // Scoring (scoring/ knows neither the simulator nor the tracker). Interest and attention name
 // a person through the 3D matches (head centres within 300 mm): they judge whom the tracker
@@ -522,14 +524,13 @@ void ScorerSink::WriteReport(const scoring::RunScores& run, const nlohmann::json
   for (const scenes::PersonSpec& p : s.people) {
     report.persons.push_back({p.id, "person " + std::to_string(p.id)});
   }
-  report.samples = std::move(samples_);  // given back below: no copy of the timeline
+  report.sample_spill = samples_;
   for (std::size_t k = 0; k < key_frames_.size(); ++k)
     key_frames_[k].png = EncodePng(key_frame_views_[k]);
   key_frame_views_.clear();
   report.key_frames = std::move(key_frames_);
   report.plan_view_png = options_.plan_view_png;
   scoring::WriteHtmlReport(report, fs::path(options_.out_dir) / "report.html");
-  samples_ = std::move(report.samples);
 }
 
 RunResult ScorerSink::Finish(const Timing& timing) {
@@ -554,7 +555,7 @@ RunResult ScorerSink::Finish(const Timing& timing) {
   if (!timeline_error_.empty()) throw std::runtime_error(timeline_error_);
   WriteReport(run, metrics, checked, result.expectations_hold);
   result.metrics = std::move(metrics);
-  result.samples = std::move(samples_);
+  result.samples = samples_;
   return result;
 }
 
@@ -723,7 +724,7 @@ RunResult WriteOverSeeds(const scenes::Scenario& s, const std::vector<SeedRun>& 
   }
   for (const SeedRun& r : seed_runs) {
     report.run_plots.push_back(
-        {"seed " + std::to_string(r.seed), r.name + "/report.html", r.result.samples});
+        {"seed " + std::to_string(r.seed), r.name + "/report.html", {}, r.result.samples});
   }
   report.tables = {SpreadTable(seed_runs, metrics["over_seeds"], checked, measured), table};
   report.plan_view_png = plan_view_png;

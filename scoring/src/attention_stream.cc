@@ -14,6 +14,7 @@
 #include "attention_frames.h"
 #include "heed/scoring/policy.h"
 #include "heed/scoring/run_metrics.h"
+#include "heed/scoring/spill.h"
 
 namespace heed::scoring {
 namespace internal {
@@ -112,7 +113,7 @@ struct AttentionStream::State {
   std::vector<int> attended_order;
   // Following.
   FollowingMetrics following;
-  std::vector<double> pan_lag, tilt_lag;
+  ValueSpill pan_lag, tilt_lag;  ///< in a spill file each when the stream has a spill stem
   double pan_over = 0.0, tilt_over = 0.0;
   struct Previous {
     bool following = false;
@@ -244,8 +245,8 @@ void AttentionStream::State::Reduce(const AttentionFrame& f, int i, double dur) 
     ++following.frames;
     const double pan_err = *f.pan_rad - b->pan_rad;  // > 0: right of the bearing
     const double tilt_err = *f.tilt_rad - b->tilt_rad;
-    pan_lag.push_back(std::abs(pan_err) * kStreamDegPerRad);
-    tilt_lag.push_back(std::abs(tilt_err) * kStreamDegPerRad);
+    pan_lag.Add(std::abs(pan_err) * kStreamDegPerRad);
+    tilt_lag.Add(std::abs(tilt_err) * kStreamDegPerRad);
     if (previous.following && previous.gt_id == b->gt_id) {
       const double pan_v = *f.pan_rad - previous.pan_rad;
       const double tilt_v = *f.tilt_rad - previous.tilt_rad;
@@ -473,10 +474,10 @@ void AttentionStream::State::Finish(RunScores* s) {
   // Following.
   FollowingMetrics& fm = following;
   if (fm.frames > 0) {
-    fm.pan_lag_peak_deg = MaxOf(pan_lag);
-    fm.pan_lag_median_deg = MedianOf(pan_lag);
-    fm.tilt_lag_peak_deg = MaxOf(tilt_lag);
-    fm.tilt_lag_median_deg = MedianOf(tilt_lag);
+    fm.pan_lag_peak_deg = pan_lag.Max();
+    fm.pan_lag_median_deg = pan_lag.Median();
+    fm.tilt_lag_peak_deg = tilt_lag.Max();
+    fm.tilt_lag_median_deg = tilt_lag.Median();
     fm.pan_overshoot_deg = pan_over;
     fm.tilt_overshoot_deg = tilt_over;
   }
@@ -554,8 +555,13 @@ void AttentionStream::State::Finish(RunScores* s) {
   }
 }
 
-AttentionStream::AttentionStream(const CentringParams& centring, std::vector<int> person_ids)
+AttentionStream::AttentionStream(const CentringParams& centring, std::vector<int> person_ids,
+                                 const std::string& spill_stem)
     : state_(std::make_unique<State>()) {
+  if (!spill_stem.empty()) {
+    state_->pan_lag = ValueSpill(spill_stem + "-pan-lag.spill", "the following's pan lags");
+    state_->tilt_lag = ValueSpill(spill_stem + "-tilt-lag.spill", "the following's tilt lags");
+  }
   state_->centring_params = centring;
   state_->person_ids = std::move(person_ids);
 }
@@ -608,7 +614,7 @@ std::size_t AttentionStream::retained() const {
   const State& st = *state_;
   return st.interest_person.size() + st.open.size() + st.closed.size() + st.first_track.size() +
          st.attended_switches.size() + st.attended_order.size() + st.centring_person.size() +
-         st.person.size() + st.pan_lag.size() + st.tilt_lag.size();
+         st.person.size() + st.pan_lag.retained() + st.tilt_lag.retained();
 }
 
 namespace internal {

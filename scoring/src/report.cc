@@ -137,12 +137,37 @@ bool IsNumericCell(const std::string& s) {
   return ec == std::errc() && ptr == s.data() + s.size();
 }
 
-void ValidateInput(const ReportInput& in) {
-  for (size_t i = 0; i < in.samples.size(); ++i) {
-    const ReportSample& s = in.samples[i];
+// A run's samples, held (a vector) or spilled (SampleSpill): the plots read them in order, pass
+// after pass, never by index, so a spilled run's are never all in memory.
+struct Series {
+  const std::vector<ReportSample>* memory = nullptr;
+  const SampleSpill* spill = nullptr;
+  size_t size() const { return spill != nullptr ? spill->size() : memory->size(); }
+  bool empty() const { return size() == 0; }
+  template <typename F>
+  void ForEach(F&& f) const {
+    if (spill != nullptr) {
+      spill->ForEach(f);
+    } else {
+      for (const ReportSample& s : *memory) f(s);
+    }
+  }
+};
+
+Series SeriesOf(const std::vector<ReportSample>& samples,
+                const std::shared_ptr<const SampleSpill>& spill) {
+  return spill != nullptr ? Series{nullptr, spill.get()} : Series{&samples, nullptr};
+}
+Series SeriesOf(const ReportInput& in) { return SeriesOf(in.samples, in.sample_spill); }
+Series SeriesOf(const ReportRunPlot& r) { return SeriesOf(r.samples, r.sample_spill); }
+
+void ValidateSeries(const Series& series) {
+  size_t i = 0;
+  double previous_t_s = 0.0;
+  series.ForEach([&](const ReportSample& s) {
     const std::string where = "report sample " + std::to_string(i);
     if (!std::isfinite(s.time_s)) throw std::invalid_argument(where + ": time_s is not finite");
-    if (i > 0 && !(s.time_s > in.samples[i - 1].time_s)) {
+    if (i > 0 && !(s.time_s > previous_t_s)) {
       throw std::invalid_argument(where + ": time_s = " + std::to_string(s.time_s) +
                                   " is not after the previous sample's");
     }
@@ -150,7 +175,13 @@ void ValidateInput(const ReportInput& in) {
                           s.commanded_pan_deg, s.commanded_tilt_deg}) {
       if (v && !std::isfinite(*v)) throw std::invalid_argument(where + ": an angle is not finite");
     }
-  }
+    previous_t_s = s.time_s;
+    ++i;
+  });
+}
+
+void ValidateInput(const ReportInput& in) {
+  ValidateSeries(SeriesOf(in));
   static constexpr std::array<std::uint8_t, 8> kPngSignature = {0x89, 'P',  'N',  'G',
                                                                 '\r', '\n', 0x1a, '\n'};
   const auto is_png = [](const std::vector<std::uint8_t>& png) {
@@ -181,23 +212,20 @@ struct Lane {
   std::string label;
 };
 
-std::vector<Lane> Lanes(const ReportInput& in) {
+std::vector<Lane> Lanes(const std::vector<ReportPerson>& persons, const Series& series) {
   std::vector<Lane> lanes;
-  if (!in.persons.empty()) {
-    for (const ReportPerson& p : in.persons) lanes.push_back({p.gt_id, p.label});
-  } else {
-    std::set<int> ids;
-    for (const ReportSample& s : in.samples) {
-      ids.insert(s.intent_gt_ids.begin(), s.intent_gt_ids.end());
-      ids.insert(s.tracked_gt_ids.begin(), s.tracked_gt_ids.end());
-      if (s.interested_gt_id) ids.insert(*s.interested_gt_id);
-      if (s.attended_gt_id) ids.insert(*s.attended_gt_id);
-    }
-    for (int id : ids) lanes.push_back({id, "person " + std::to_string(id)});
-  }
-  const bool any_unmatched = std::any_of(
-      in.samples.begin(), in.samples.end(),
-      [](const ReportSample& s) { return s.interest_unmatched || s.attending_unmatched; });
+  for (const ReportPerson& p : persons) lanes.push_back({p.gt_id, p.label});
+  std::set<int> ids;
+  bool any_unmatched = false;
+  series.ForEach([&](const ReportSample& s) {
+    any_unmatched = any_unmatched || s.interest_unmatched || s.attending_unmatched;
+    if (!persons.empty()) return;
+    ids.insert(s.intent_gt_ids.begin(), s.intent_gt_ids.end());
+    ids.insert(s.tracked_gt_ids.begin(), s.tracked_gt_ids.end());
+    if (s.interested_gt_id) ids.insert(*s.interested_gt_id);
+    if (s.attended_gt_id) ids.insert(*s.attended_gt_id);
+  });
+  for (int id : ids) lanes.push_back({id, "person " + std::to_string(id)});
   if (any_unmatched) lanes.push_back({std::nullopt, "no person"});
   return lanes;
 }
@@ -206,30 +234,27 @@ bool Has(const std::vector<int>& ids, int id) {
   return std::find(ids.begin(), ids.end(), id) != ids.end();
 }
 
-// End time of each sample: the next sample's time; the last as long as the one before it.
-std::vector<double> SampleEnds(const std::vector<ReportSample>& samples) {
-  std::vector<double> end(samples.size());
-  for (size_t i = 0; i + 1 < samples.size(); ++i) end[i] = samples[i + 1].time_s;
-  if (samples.size() >= 2) {
-    end.back() =
-        samples.back().time_s + (samples.back().time_s - samples[samples.size() - 2].time_s);
-  } else if (samples.size() == 1) {
-    end.back() = samples.back().time_s + 1.0;
-  }
-  return end;
-}
-
+// A sample ends at the next sample's time; the last lasts as long as the one before it (1 s
+// when it is alone).
 struct TimeAxis {
   double t0 = 0.0;
-  double t1 = 1.0;
+  double t1 = 1.0;  ///< the last sample's end
   Ticks ticks;
   double X(double t) const { return kPlotLeft + (t - t0) / (t1 - t0) * kPlotWidth; }
 };
 
-TimeAxis MakeTimeAxis(const std::vector<ReportSample>& samples, const std::vector<double>& ends) {
+TimeAxis MakeTimeAxis(const Series& series) {
+  size_t n = 0;
+  double first = 0.0, last = 0.0, before_last = 0.0;
+  series.ForEach([&](const ReportSample& s) {
+    if (n == 0) first = s.time_s;
+    before_last = last;
+    last = s.time_s;
+    ++n;
+  });
   TimeAxis a;
-  a.t0 = samples.front().time_s;
-  a.t1 = ends.back();
+  a.t0 = first;
+  a.t1 = n >= 2 ? last + (last - before_last) : last + 1.0;
   a.ticks = NiceTicks(a.t0, a.t1, 10);
   return a;
 }
@@ -257,33 +282,35 @@ void LegendItem(std::ostream& o, double x, double y, const char* colour, const c
     << "</text>\n";
 }
 
-// One bar per maximal run of samples for which `on(i)` holds.
+// One bar per maximal run of samples for which `on(sample)` holds: from the run's first sample
+// to the end of its last (the next sample's time, or the axis' end).
 template <typename Pred>
-void DrawRuns(std::ostream& o, const std::vector<ReportSample>& samples,
-              const std::vector<double>& ends, const TimeAxis& axis, double y, double h,
+void DrawRuns(std::ostream& o, const Series& series, const TimeAxis& axis, double y, double h,
               const char* colour, const char* what, Pred on) {
-  size_t i = 0;
-  while (i < samples.size()) {
-    if (!on(i)) {
-      ++i;
-      continue;
-    }
-    size_t j = i;
-    while (j + 1 < samples.size() && on(j + 1)) ++j;
-    const double x0 = axis.X(samples[i].time_s);
-    const double x1 = axis.X(ends[j]);
+  std::optional<double> start;
+  const auto bar = [&](double from, double to) {
+    const double x0 = axis.X(from);
+    const double x1 = axis.X(to);
     o << "<rect x=\"" << Num(x0) << "\" y=\"" << Num(y) << "\" width=\""
       << Num(std::max(0.5, x1 - x0)) << "\" height=\"" << Num(h) << "\" fill=\"" << colour
-      << "\"><title>" << what << " " << FormatFixed(samples[i].time_s, 2) << " - "
-      << FormatFixed(ends[j], 2) << " s</title></rect>\n";
-    i = j + 1;
-  }
+      << "\"><title>" << what << " " << FormatFixed(from, 2) << " - " << FormatFixed(to, 2)
+      << " s</title></rect>\n";
+  };
+  series.ForEach([&](const ReportSample& s) {
+    const bool is_on = on(s);
+    if (start && !is_on) {
+      bar(*start, s.time_s);
+      start.reset();
+    } else if (!start && is_on) {
+      start = s.time_s;
+    }
+  });
+  if (start) bar(*start, axis.t1);
 }
 
-void TimelineSvg(std::ostream& o, const ReportInput& in) {
-  const std::vector<Lane> lanes = Lanes(in);
-  const std::vector<double> ends = SampleEnds(in.samples);
-  const TimeAxis axis = MakeTimeAxis(in.samples, ends);
+void TimelineSvg(std::ostream& o, const std::vector<ReportPerson>& persons, const Series& s) {
+  const std::vector<Lane> lanes = Lanes(persons, s);
+  const TimeAxis axis = MakeTimeAxis(s);
   const double top = 34.0;
   const double bottom = top + kLaneHeight * lanes.size();
   const double height = bottom + 44.0;
@@ -303,24 +330,23 @@ void TimelineSvg(std::ostream& o, const ReportInput& in) {
       << "\" text-anchor=\"end\">" << EscapeHtml(lanes[l].label) << "</text>\n";
   }
   DrawTimeTicks(o, axis, top, bottom);
-  const auto& s = in.samples;
   for (size_t l = 0; l < lanes.size(); ++l) {
     const double y = top + kLaneHeight * l;
     if (lanes[l].gt_id.has_value()) {
       const int id = *lanes[l].gt_id;
-      DrawRuns(o, s, ends, axis, y + 5, 12, kIntentColour, "intent",
-               [&](size_t i) { return Has(s[i].intent_gt_ids, id); });
-      DrawRuns(o, s, ends, axis, y + 19, 12, kInterestColour, "interest",
-               [&](size_t i) { return s[i].interested_gt_id == id; });
-      DrawRuns(o, s, ends, axis, y + 33, 12, kAttendedColour, "attended",
-               [&](size_t i) { return s[i].attended_gt_id == id; });
-      DrawRuns(o, s, ends, axis, y + 48, 5, kTrackedColour, "tracked",
-               [&](size_t i) { return Has(s[i].tracked_gt_ids, id); });
+      DrawRuns(o, s, axis, y + 5, 12, kIntentColour, "intent",
+               [&](const ReportSample& r) { return Has(r.intent_gt_ids, id); });
+      DrawRuns(o, s, axis, y + 19, 12, kInterestColour, "interest",
+               [&](const ReportSample& r) { return r.interested_gt_id == id; });
+      DrawRuns(o, s, axis, y + 33, 12, kAttendedColour, "attended",
+               [&](const ReportSample& r) { return r.attended_gt_id == id; });
+      DrawRuns(o, s, axis, y + 48, 5, kTrackedColour, "tracked",
+               [&](const ReportSample& r) { return Has(r.tracked_gt_ids, id); });
     } else {
-      DrawRuns(o, s, ends, axis, y + 19, 12, kInterestColour, "interest on no person",
-               [&](size_t i) { return s[i].interest_unmatched; });
-      DrawRuns(o, s, ends, axis, y + 33, 12, kAttendedColour, "attending no person",
-               [&](size_t i) { return s[i].attending_unmatched; });
+      DrawRuns(o, s, axis, y + 19, 12, kInterestColour, "interest on no person",
+               [&](const ReportSample& r) { return r.interest_unmatched; });
+      DrawRuns(o, s, axis, y + 33, 12, kAttendedColour, "attending no person",
+               [&](const ReportSample& r) { return r.attending_unmatched; });
     }
   }
   o << "</svg>\n";
@@ -328,12 +354,11 @@ void TimelineSvg(std::ostream& o, const ReportInput& in) {
 
 // ---- pan/tilt ----
 
-void PanTiltSvg(std::ostream& o, const ReportInput& in) {
-  const auto& s = in.samples;
+void PanTiltSvg(std::ostream& o, const Series& s) {
   double lo = 0.0;
   double hi = 0.0;
   bool any_bearing = false, any_command = false;
-  for (const ReportSample& r : s) {
+  s.ForEach([&](const ReportSample& r) {
     any_bearing = any_bearing || r.bearing_pan_deg || r.bearing_tilt_deg;
     any_command = any_command || r.commanded_pan_deg || r.commanded_tilt_deg;
     for (const auto& v : {r.pan_deg, r.tilt_deg, r.bearing_pan_deg, r.bearing_tilt_deg,
@@ -342,10 +367,9 @@ void PanTiltSvg(std::ostream& o, const ReportInput& in) {
       lo = std::min(lo, *v);
       hi = std::max(hi, *v);
     }
-  }
+  });
   const Ticks yt = NiceTicks(lo, hi, 6);
-  const std::vector<double> ends = SampleEnds(s);
-  const TimeAxis axis = MakeTimeAxis(s, ends);
+  const TimeAxis axis = MakeTimeAxis(s);
   const double top = 34.0;
   const double bottom = 294.0;
   auto Y = [&](double deg) { return bottom - (deg - yt.lo) / (yt.hi - yt.lo) * (bottom - top); };
@@ -377,31 +401,34 @@ void PanTiltSvg(std::ostream& o, const ReportInput& in) {
   o << "<line class=\"axis\" x1=\"" << Num(kPlotLeft) << "\" y1=\"" << Num(top) << "\" x2=\""
     << Num(kPlotLeft) << "\" y2=\"" << Num(bottom) << "\"/>\n";
   DrawTimeTicks(o, axis, top, bottom);
-  // One polyline per run of samples that have the angle.
+  // One polyline per run of samples that have the angle, its points written as they come.
   auto draw = [&](const char* colour, auto get, const char* dash = nullptr) {
-    std::string points;
-    auto flush = [&]() {
-      if (!points.empty()) {
+    bool open = false;
+    auto close = [&]() {
+      if (open) o << "\"/>\n";
+      open = false;
+    };
+    s.ForEach([&](const ReportSample& r) {
+      const std::optional<double> v = get(r);
+      if (!v) {
+        close();
+        return;
+      }
+      if (!open) {
         o << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"";
         if (dash != nullptr) {
           o << "1.5\" stroke-dasharray=\"" << dash;
         } else {
           o << "2";
         }
-        o << "\" points=\"" << points << "\"/>\n";
+        o << "\" points=\"";
+        open = true;
+      } else {
+        o << ' ';
       }
-      points.clear();
-    };
-    for (const ReportSample& r : s) {
-      const std::optional<double> v = get(r);
-      if (!v) {
-        flush();
-        continue;
-      }
-      if (!points.empty()) points += ' ';
-      points += Num(axis.X(r.time_s)) + "," + Num(Y(*v));
-    }
-    flush();
+      o << Num(axis.X(r.time_s)) << "," << Num(Y(*v));
+    });
+    close();
   };
   draw(kPanColour, [](const ReportSample& r) { return r.pan_deg; });
   draw(kTiltColour, [](const ReportSample& r) { return r.tilt_deg; });
@@ -491,22 +518,24 @@ void WriteRunPlots(std::ostream& o, const std::vector<ReportPerson>& persons,
 
 // The timeline and pan/tilt plot of this run, then of each other run (run_plots).
 void WritePlots(std::ostream& o, const ReportInput& in) {
-  if (!in.samples.empty() || in.run_plots.empty()) {
+  const Series series = SeriesOf(in);
+  if (!series.empty() || in.run_plots.empty()) {
     o << "<section id=\"timeline\">\n<h2>Intent and attention</h2>\n";
-    if (in.samples.empty()) {
+    if (series.empty()) {
       o << "<p class=\"empty\">No time series was recorded.</p>\n";
     } else {
-      TimelineSvg(o, in);
+      TimelineSvg(o, in.persons, series);
     }
     o << "</section>\n";
     o << "<section id=\"pan-tilt\">\n<h2>Pan and tilt</h2>\n";
-    const bool any_angle = std::any_of(in.samples.begin(), in.samples.end(), [](const auto& s) {
-      return s.pan_deg.has_value() || s.tilt_deg.has_value();
+    bool any_angle = false;
+    series.ForEach([&](const ReportSample& s) {
+      any_angle = any_angle || s.pan_deg.has_value() || s.tilt_deg.has_value();
     });
     if (!any_angle) {
       o << "<p class=\"empty\">No pan/tilt angles were recorded.</p>\n";
     } else {
-      PanTiltSvg(o, in);
+      PanTiltSvg(o, series);
     }
     o << "</section>\n";
   }
@@ -544,20 +573,18 @@ void WriteRunPlots(std::ostream& o, const std::vector<ReportPerson>& persons,
   o << "<section id=\"runs\">\n<h2>" << EscapeHtml(title) << "</h2>\n";
   if (!note.empty()) o << "<p class=\"note\">" << EscapeHtml(note) << "</p>\n";
   for (const ReportRunPlot& r : run_plots) {
-    ReportInput one;
-    one.persons = persons;
-    one.samples = r.samples;
+    const Series one = SeriesOf(r);
     o << "<h3>" << EscapeHtml(r.title);
     if (!r.href.empty()) {
       o << " <a href=\"" << EscapeHtml(r.href) << "\">(its report)</a>";
     }
     o << "</h3>\n";
-    if (one.samples.empty()) {
+    if (one.empty()) {
       o << "<p class=\"empty\">No time series was recorded.</p>\n";
       continue;
     }
     o << "<div class=\"run-plots\">";
-    TimelineSvg(o, one);
+    TimelineSvg(o, persons, one);
     PanTiltSvg(o, one);
     o << "</div>\n";
   }
@@ -797,11 +824,7 @@ void WriteHtmlReport(const ReportInput& input, const std::filesystem::path& path
 }
 
 std::string BuildSummaryPage(const SummaryPageInput& in) {
-  for (const ReportRunPlot& r : in.run_plots) {
-    ReportInput check;
-    check.samples = r.samples;
-    ValidateInput(check);
-  }
+  for (const ReportRunPlot& r : in.run_plots) ValidateSeries(SeriesOf(r));
   std::ostringstream o;
   WriteHead(o, in.title);
   o << "<header>\n<h1>" << EscapeHtml(in.title) << "</h1>\n";

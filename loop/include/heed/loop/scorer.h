@@ -43,9 +43,11 @@ struct RunResult {
   bool expectations_hold = false;
   int expectations_failed = 0;
   std::int64_t frames = 0;
-  bool stopped = false;                        ///< the stop flag ended the run early
-  nlohmann::json metrics;                      ///< what metrics.json holds
-  std::vector<scoring::ReportSample> samples;  ///< the timeline (a multi-seed report plots it)
+  bool stopped = false;    ///< the stop flag ended the run early
+  nlohmann::json metrics;  ///< what metrics.json holds
+  /// The timeline, spilled in the run's folder (a multi-seed report plots it); the file goes
+  /// with the last copy of the result.
+  std::shared_ptr<const scoring::SampleSpill> samples;
 };
 
 /// The headline of a report: the figures whose meaning is clear first (3D head centres,
@@ -151,7 +153,6 @@ class ScorerSink final : public Sink {
   std::vector<scoring::Measured> Measure(const nlohmann::json& metrics,
                                          const std::vector<std::optional<double>>& windows) const;
   nlohmann::json MetricsJson(const scoring::RunScores& run, const Timing& timing) const;
-  /// Lends samples_ to the report (they are back when it returns).
   void WriteReport(const scoring::RunScores& run, const nlohmann::json& metrics,
                    const std::vector<scoring::Expectation>& checked, bool pass);
 
@@ -173,9 +174,9 @@ class ScorerSink final : public Sink {
   std::int64_t frames_ = 0;
   std::optional<FrameRecord> previous_;  ///< the frame before (for EventsAt)
   std::vector<scoring::HeadObservation> previous_tracker_heads_;
-  std::vector<scoring::ReportSample> samples_;
-  std::vector<scoring::KeyFrame> key_frames_;  // .png filled in WriteReport
-  std::vector<cv::Mat> key_frame_views_;       // parallel to key_frames_: the images to encode
+  std::shared_ptr<scoring::SampleSpill> samples_;  ///< the report's, spilled as they arrive
+  std::vector<scoring::KeyFrame> key_frames_;      // .png filled in WriteReport
+  std::vector<cv::Mat> key_frame_views_;           // parallel to key_frames_: the images to encode
   EngagementTracker engagement_;
   std::optional<PanTiltCommand> last_command_;
   int event_frames_ = 0;

@@ -5,6 +5,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -13,6 +15,7 @@
 
 #include "heed/scoring/centring.h"
 #include "heed/scoring/interest.h"
+#include "heed/scoring/spill.h"
 #include "heed/scoring/tracking.h"
 
 namespace heed::scoring {
@@ -88,11 +91,35 @@ struct ReportSample {
   std::optional<double> commanded_tilt_deg = std::nullopt;
 };
 
+/// A run's samples spilled to a compact binary file as they arrive (a run of any length holds
+/// none of them), read back in order by the plots, as often as they need. The file (in the run's
+/// folder) is created on the first sample and removed with the last owner; an empty path keeps
+/// the bytes in memory.
+class SampleSpill {
+ public:
+  explicit SampleSpill(std::string path);
+  /// Throws std::runtime_error naming the file when it cannot be written, std::invalid_argument
+  /// for more than 65,535 ids in one of the sample's lists.
+  void Add(const ReportSample& sample);
+  std::size_t size() const { return n_; }
+  const std::string& path() const { return file_.path(); }
+  /// Calls `f` on each sample, in the order added; throws std::runtime_error naming the file
+  /// when it cannot be read back.
+  void ForEach(const std::function<void(const ReportSample&)>& f) const;
+
+ private:
+  mutable SpillFile file_;
+  std::size_t n_ = 0;
+  std::vector<char> buffer_;
+};
+
 /// Another run's timeline and pan/tilt plot (a multi-seed report shows one per seed).
 struct ReportRunPlot {
   std::string title;
   std::string href;  ///< that run's own report, relative
   std::vector<ReportSample> samples;
+  /// Set: the samples are read from this spill instead (`samples` is then empty).
+  std::shared_ptr<const SampleSpill> sample_spill = nullptr;
 };
 
 struct KeyFrame {
@@ -113,6 +140,9 @@ struct ReportInput {
   /// Timeline lanes, in this order; if empty, one lane per id seen in samples, by id.
   std::vector<ReportPerson> persons;
   std::vector<ReportSample> samples;
+  /// Set: the samples are read from this spill instead (`samples` is then empty); the page's
+  /// bytes are the same.
+  std::shared_ptr<const SampleSpill> sample_spill = nullptr;
   std::vector<KeyFrame> key_frames;
   /// The scenario's plan view (PNG file bytes; heed check draws it); empty: no such section.
   std::vector<std::uint8_t> plan_view_png = {};

@@ -92,12 +92,15 @@ void ScoreAttention(const std::vector<AttentionFrame>& frames, const CentringPar
 
 /// ScoreAttention's figures reduced from the frames as they arrive (the batch functions of
 /// interest.h, centring.h and attention.h are this stream over a sequence): each frame when the
-/// next gives its duration, the last in Result. It keeps per person and per intent interval, and
-/// one pan and one tilt lag per frame that follows a person (the following's exact medians); Add
-/// does not throw, Result throws what ScoreAttention would.
+/// next gives its duration, the last in Result. It keeps per person and per intent interval; the
+/// one pan and one tilt lag per frame that follows a person (the following's exact medians) go
+/// to two spill files SPILL_STEM-pan-lag.spill and -tilt-lag.spill (spill.h: created on the
+/// first lag, removed with the stream; in memory without a stem). Add throws only what its
+/// spill throws (std::runtime_error naming the file); Result throws what ScoreAttention would.
 class AttentionStream {
  public:
-  AttentionStream(const CentringParams& centring, std::vector<int> person_ids);
+  AttentionStream(const CentringParams& centring, std::vector<int> person_ids,
+                  const std::string& spill_stem = "");
   ~AttentionStream();
   AttentionStream(AttentionStream&&) noexcept;
   AttentionStream& operator=(AttentionStream&&) noexcept;
