@@ -44,6 +44,7 @@ LiveSummary RunLive(StereoCamera& camera, PanTiltUnit* pantilt, const LiveOption
   config.stop = &stop;
   config.read_pantilt = true;
   config.device_errors_end_run = true;
+  config.timing_spill_stem = (fs::path(o.out_dir) / ".timing").string();  // hours: none held
   loop::Loop live(camera, pantilt, tracker, config);
   loop::OutputsSink outputs((fs::path(o.out_dir) / "outputs.jsonl").string(), o.params, true);
   std::unique_ptr<loop::RecorderSink> recorder;

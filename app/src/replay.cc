@@ -80,6 +80,7 @@ TrackResult RunTrack(StereoCamera& source, const TrackOptions& o) {
   tracker.SetWholeFrameDepth(o.on_frame || !o.mcap_path.empty());  // the view, MCAP: all of D
   loop::Config config;
   config.stop = o.stop;
+  config.timing_spill_stem = (fs::path(o.out_dir) / ".timing").string();
   loop::Loop track(source, nullptr, tracker, config);
   loop::OutputsSink outputs((fs::path(o.out_dir) / "outputs.jsonl").string(), params);
   loop::TracksSink tracks((fs::path(o.out_dir) / "tracks.txt").string(), params);
@@ -94,7 +95,7 @@ TrackResult RunTrack(StereoCamera& source, const TrackOptions& o) {
     if (sink) track.AddSink(sink);
   }
   const loop::Result ran = track.Run();
-  return {tracks.Summary(), scoring::UpperMedian(ran.timing.tracker_ms)};
+  return {tracks.Summary(), ran.timing.tracker_ms.UpperMedian()};
 }
 
 ReplayResult ReplaySession(const ReplayOptions& options) {
@@ -132,6 +133,7 @@ ReplayResult ReplaySession(const ReplayOptions& options) {
                              !options.mcap_path.empty());  // the view and MCAP show all of D
   loop::Config config;
   config.stop = options.stop;
+  config.timing_spill_stem = (fs::path(options.out_dir) / ".timing").string();
   const std::string gt_file = (fs::path(options.session_dir) / "ground_truth.jsonl").string();
   config.truth = [&reader, &gt_file](std::int64_t i) {
     const nlohmann::json* gt = reader.LastGroundTruth();

@@ -65,6 +65,7 @@ RunResult RunScenario(const RunOptions& options) {
 
   loop::Config config;
   config.max_frames = camera.frames();
+  config.timing_spill_stem = (out / ".timing").string();
   config.stop = options.stop;
   config.truth = [&camera](std::int64_t) { return camera.LastTruth(); };
   if (real_pantilt) {

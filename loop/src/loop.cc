@@ -44,6 +44,12 @@ Loop::Loop(StereoCamera& camera, PanTiltUnit* pantilt, Tracker& tracker, Config 
 
 Result Loop::Run() {
   Result result;
+  if (!config_.timing_spill_stem.empty()) {
+    const std::string& stem = config_.timing_spill_stem;
+    result.timing.source_ms = scoring::ValueSpill(stem + "-source-ms.spill", "the source timings");
+    result.timing.tracker_ms =
+        scoring::ValueSpill(stem + "-tracker-ms.spill", "the tracker timings");
+  }
   result.timing.paced = config_.target_period_s > 0;
   const auto wall_start = Stopwatch::now();
   const double clock_start_s = result.timing.paced ? config_.clock_s() : 0.0;
@@ -108,8 +114,8 @@ bool Loop::Step(std::int64_t index, Result* result) {
   std::optional<io::FrameTruth> truth;
   if (config_.truth) truth = config_.truth(index);
   const auto t4 = Stopwatch::now();
-  result->timing.source_ms.push_back(MsBetween(t0, t1) + MsBetween(t3, t4));
-  result->timing.tracker_ms.push_back(MsBetween(t1, t2));
+  result->timing.source_ms.Add(MsBetween(t0, t1) + MsBetween(t3, t4));
+  result->timing.tracker_ms.Add(MsBetween(t1, t2));
   const FrameEvent event{index, frame, output, tracker_.LastDebugImages(),
                          truth ? &*truth : nullptr};
   for (Sink* sink : sinks_) sink->OnFrame(event);

@@ -485,8 +485,8 @@ nlohmann::json ScorerSink::MetricsJson(const scoring::RunScores& run, const Timi
   metrics["frames"] = frames;
   metrics["duration_s"] = static_cast<double>(frames) * dt_s;
   metrics.update(nlohmann::json(run));
-  metrics["timing"] = {{"sim_ms_per_frame", scoring::UpperMedian(timing.source_ms)},
-                       {"tracker_ms_per_frame", scoring::UpperMedian(timing.tracker_ms)},
+  metrics["timing"] = {{"sim_ms_per_frame", timing.source_ms.UpperMedian()},
+                       {"tracker_ms_per_frame", timing.tracker_ms.UpperMedian()},
                        {"wall_s", timing.wall_s},
                        {"realtime_factor", timing.wall_s > 0 ? frames * dt_s / timing.wall_s : 0.0},
                        {"paced", timing.paced},

@@ -55,8 +55,8 @@ void SpillFile::Read(void* data, std::size_t bytes) {
 }
 
 void SpillFile::Remove() {
-  if (path_.empty()) return;
-  if (file_.is_open()) file_.close();
+  if (path_.empty() || !file_.is_open()) return;  // never created: nothing of ours to remove
+  file_.close();
   std::error_code ignored;
   std::filesystem::remove(path_, ignored);
   bytes_ = 0;
@@ -81,6 +81,8 @@ double ValueOfOrderKey(std::uint64_t key) {
 }
 
 }  // namespace
+
+ValueSpill::ValueSpill() = default;
 
 ValueSpill::ValueSpill(std::string path, std::string what) {
   if (!path.empty()) file_ = std::make_unique<SpillFile>(std::move(path), std::move(what));

@@ -69,8 +69,8 @@ TEST(KeyFramesTest, EventsAreCaptionedAndSpaced) {
     if (i >= 6 && i < 8) output.interested_id = 6;  // switched at frame 7, lost at frame 9
     frame.timestamp_s = truth.t_s;
     sink.OnFrame({i, frame, output, debug, &truth});
-    timing.source_ms.push_back(1.0);
-    timing.tracker_ms.push_back(1.0);
+    timing.source_ms.Add(1.0);
+    timing.tracker_ms.Add(1.0);
   }
   sink.Finish(timing);
   const std::string html = ReadFile(out / "report.html");

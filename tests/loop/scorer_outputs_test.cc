@@ -93,8 +93,8 @@ Played Play(const fs::path& out, int frames) {
     played.tracker.frames.push_back(tracker);
     frame.timestamp_s = truth.t_s;
     sink.OnFrame({i, frame, output, debug, &truth});
-    timing.source_ms.push_back(1.0);
-    timing.tracker_ms.push_back(1.0);
+    timing.source_ms.Add(1.0);
+    timing.tracker_ms.Add(1.0);
   }
   played.result = sink.Finish(timing);
   return played;
@@ -126,7 +126,7 @@ TEST(ScorerOutputsTest, AWindowOverTheWholeRunMeasuresTheWholeRun) {
   EXPECT_GT(e[2]["value"].get<double>(), 0.0);
   EXPECT_TRUE(e[4]["value"].is_number());
   // The run's samples are handed back after the report borrowed them.
-  EXPECT_EQ(p.result.samples.size(), 120u);
+  EXPECT_EQ(p.result.samples->size(), 120u);
   fs::remove_all(out);
 }
 

@@ -51,7 +51,9 @@ expect:
     scoring::ReportSample sample;
     sample.time_s = 0.0;
     sample.pan_deg = 1.0;
-    r.result.samples = {sample};
+    auto spill = std::make_shared<scoring::SampleSpill>("");  // in memory
+    spill->Add(sample);
+    r.result.samples = spill;
     runs.push_back(r);
   }
   const std::filesystem::path out = std::filesystem::path(testing::TempDir()) / "over_seeds";

@@ -136,8 +136,9 @@ int main(int argc, char** argv) {
             "  frame %8lld  t %8.1f s  ends %7.1f ms after due  source %6.1f ms  "
             "tracker %6.1f ms  file sinks %6.1f ms\n",
             static_cast<long long>(f.index), static_cast<double>(f.index) * period_s, f.late_ms,
-            i < r.timing.source_ms.size() ? r.timing.source_ms[i] : -1.0,
-            i < r.timing.tracker_ms.size() ? r.timing.tracker_ms[i] : -1.0, f.sinks_ms);
+            i < r.timing.source_ms.values().size() ? r.timing.source_ms.values()[i] : -1.0,
+            i < r.timing.tracker_ms.values().size() ? r.timing.tracker_ms.values()[i] : -1.0,
+            f.sinks_ms);
       }
     }
     const double growth = warm_mb < 0 ? 0.0 : last_mb - warm_mb;

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "heed/io/frame_truth.h"
+#include "heed/scoring/spill.h"
 #include "heed/tracker/frame.h"
 #include "heed/tracker/output.h"
 #include "heed/tracker/ports.h"
@@ -42,10 +43,12 @@ const char* ToString(EndReason reason);
 
 /// Wall-clock cost of the frames run (measured with std::chrono::steady_clock; reported in
 /// metrics.json `timing`, never used to decide anything).
+/// The per-frame figures are kept for their exact upper medians only: spilled to files
+/// (Config::timing_spill_stem) or held in memory.
 struct Timing {
-  std::vector<double> source_ms;   ///< per frame: camera Grab (rendering, reading a session)
+  scoring::ValueSpill source_ms;   ///< per frame: camera Grab (rendering, reading a session)
                                    ///< plus the wait for the frame's truth after the step
-  std::vector<double> tracker_ms;  ///< per frame: Tracker::Step
+  scoring::ValueSpill tracker_ms;  ///< per frame: Tracker::Step
   double wall_s = 0.0;
   int late_frames = 0;  ///< paced runs: frames that started more than half a period late
   bool paced = false;   ///< the loop kept a target real-time rate
@@ -92,6 +95,9 @@ struct Config {
   /// A std::runtime_error from the camera, the pan/tilt or a sink ends the run with
   /// kDeviceError and its message, keeping what the sinks wrote; off: it propagates.
   bool device_errors_end_run = false;
+  /// Set: the per-frame timings go to STEM-source-ms.spill and STEM-tracker-ms.spill (spill.h;
+  /// removed with the Result), so a run of any length holds none of them; empty: in memory.
+  std::string timing_spill_stem;
   /// The ground truth of the frame just grabbed (index from 0); empty or nullopt: none.
   std::function<std::optional<io::FrameTruth>(std::int64_t index)> truth;
 };

@@ -7,9 +7,10 @@
 // HOTA's second pass read back from a spill file in the run's folder, and the attention frames),
 // for the whole run and, in scopes of their own, for each expectation's time window; at the end
 // it writes metrics.json and report.html (composed into the file, never held whole;
-// docs/metrics.md defines every key of metrics.json). What it still keeps per frame: the
-// report's samples (its plots, and the multi-seed report's) and, for the following's exact
-// medians, a pan and a tilt lag per frame that follows a person (README.md, "Measured").
+// docs/metrics.md defines every key of metrics.json). Nothing is kept per frame: the report's
+// samples (its plots, and the multi-seed report's) and the following's lags (their exact
+// medians) go to spill files in the run's folder as they arrive (scoring/spill.h), read back at
+// the end and removed (README.md, "Measured").
 // A scenario played over several seeds is summarised by WriteOverSeeds.
 
 #include <cstddef>

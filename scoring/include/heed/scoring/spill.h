@@ -54,7 +54,8 @@ class SpillFile {
 /// results).
 class ValueSpill {
  public:
-  explicit ValueSpill(std::string path = "", std::string what = "values");
+  ValueSpill();  ///< in memory
+  explicit ValueSpill(std::string path, std::string what = "values");
   ~ValueSpill();
   ValueSpill(ValueSpill&&) noexcept;
   ValueSpill& operator=(ValueSpill&&) noexcept;
@@ -72,6 +73,8 @@ class ValueSpill {
   double UpperMedian() const;
   /// Values held in memory (0 when spilled to a file): what a run keeps of them.
   std::size_t retained() const { return memory_.size(); }
+  /// The values in the order added, when held in memory (empty when spilled).
+  const std::vector<double>& values() const { return memory_; }
 
  private:
   std::unique_ptr<SpillFile> file_;  ///< null: in memory
