@@ -4,6 +4,7 @@
 #include "heed/loop/loop.h"
 
 #include <atomic>
+#include <filesystem>
 #include <stdexcept>
 #include <vector>
 
@@ -61,6 +62,31 @@ TEST(LoopTest, EndsWithTheStreamAndTellsEverySink) {
   EXPECT_EQ(rig.sink.end_reason, EndReason::kEndOfStream);
   EXPECT_EQ(r.timing.tracker_ms.size(), 4u);
   EXPECT_FALSE(r.timing.paced);
+}
+
+TEST(LoopTest, TimingsSpilledAreNotHeldAndGoWithTheResult) {
+  const std::string stem = ::testing::TempDir() + "/loop_test_timing";
+  for (int frames : {100, 400}) {
+    FakeCamera camera(frames);
+    Rig rig;
+    Config config;
+    config.timing_spill_stem = stem;
+    {
+      const Result r = Loop(camera, nullptr, rig.tracker, config).Run();
+      EXPECT_EQ(r.timing.tracker_ms.size(), static_cast<std::size_t>(frames));
+      EXPECT_EQ(r.timing.tracker_ms.retained(), 0u);  // whatever the run's length
+      EXPECT_EQ(r.timing.source_ms.retained(), 0u);
+      EXPECT_GE(r.timing.tracker_ms.UpperMedian(), 0.0);
+      EXPECT_TRUE(std::filesystem::exists(stem + "-tracker-ms.spill"));
+      EXPECT_TRUE(std::filesystem::exists(stem + "-source-ms.spill"));
+    }
+    EXPECT_FALSE(std::filesystem::exists(stem + "-tracker-ms.spill"));
+    EXPECT_FALSE(std::filesystem::exists(stem + "-source-ms.spill"));
+  }
+  FakeCamera camera(50);
+  Rig rig;
+  const Result held = Loop(camera, nullptr, rig.tracker, {}).Run();
+  EXPECT_EQ(held.timing.tracker_ms.retained(), 50u);  // no stem: in memory
 }
 
 TEST(LoopTest, FrameLimitComesBeforeTheNextGrab) {

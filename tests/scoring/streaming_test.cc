@@ -144,7 +144,7 @@ RunScores Batch(const Sequence& s) {
 RunScores Streamed(const Sequence& s, const std::string& spill = "") {
   TrackingStream box(BoxTrackingParams{}, spill.empty() ? "" : spill + "-2d");
   TrackingStream centre(CentreTrackingParams{}, spill.empty() ? "" : spill + "-3d");
-  AttentionStream attention(Centring(), kPersons);
+  AttentionStream attention(Centring(), kPersons, spill.empty() ? "" : spill + "-attention");
   for (std::size_t t = 0; t < s.gt.frames.size(); ++t) {
     box.Add(s.gt.frames[t], s.tracker.frames[t]);
     const FrameMatches m = centre.Add(s.gt.frames[t], s.tracker.frames[t]);
@@ -187,9 +187,13 @@ TEST(StreamingTest, ShortAndEmptySequencesAsBatch) {
 TEST(StreamingTest, SpillFileGivesTheSameAndIsRemoved) {
   const std::string stem = ::testing::TempDir() + "/streaming_test_hota";
   const Sequence s = RandomSequence(5, 300);
-  EXPECT_EQ(nlohmann::json(Batch(s)), nlohmann::json(Streamed(s, stem)));
+  const RunScores streamed = Streamed(s, stem);
+  EXPECT_GT(streamed.following.frames, 100);  // the lags' medians come from their spill files
+  EXPECT_EQ(nlohmann::json(Batch(s)), nlohmann::json(streamed));
   EXPECT_FALSE(std::filesystem::exists(stem + "-2d"));
   EXPECT_FALSE(std::filesystem::exists(stem + "-3d"));
+  EXPECT_FALSE(std::filesystem::exists(stem + "-attention-pan-lag.spill"));
+  EXPECT_FALSE(std::filesystem::exists(stem + "-attention-tilt-lag.spill"));
   {
     HotaStream dropped(stem + "-dropped");  // never read: removed with the stream
     EXPECT_TRUE(std::filesystem::exists(stem + "-dropped"));
@@ -222,10 +226,12 @@ TEST(StreamingTest, SpillFileThatCannotBeWrittenNamesThePath) {
 }
 
 // A scene of fixed ids repeated: what the streams hold after 1,000 frames and after 10,000.
-std::size_t RetainedAfter(int frames) {
+// `follow`: person 1 followed throughout, the attention stream's lags spilled (`spill`) or held.
+std::size_t RetainedAfter(int frames, bool follow = false, bool spill = true) {
   TrackingStream box(BoxTrackingParams{}, ::testing::TempDir() + "/streaming_retained-2d");
   TrackingStream centre(CentreTrackingParams{}, ::testing::TempDir() + "/streaming_retained-3d");
-  AttentionStream attention(Centring(), kPersons);
+  AttentionStream attention(Centring(), kPersons,
+                            spill ? ::testing::TempDir() + "/streaming_retained-attention" : "");
   const Sequence s = RandomSequence(11, 200);
   for (int t = 0; t < frames; ++t) {
     const std::size_t i = static_cast<std::size_t>(t % 200);
@@ -242,6 +248,10 @@ std::size_t RetainedAfter(int frames) {
     AttentionFrame a = AttentionOf(s, i, m);
     a.time_s = 0.1 * t;
     a.followed_gt_id.reset();
+    if (follow) {
+      a.followed_gt_id = 1;
+      a.bearings = {{1, 0.3 + 0.001 * (t % 17), 0.01}};
+    }
     a.intent_gt_ids = {1};  // one interval over the whole run
     attention.Add(std::move(a));
   }
@@ -252,6 +262,14 @@ TEST(StreamingTest, RetainedStateDoesNotGrowWithFrames) {
   const std::size_t thousand = RetainedAfter(1000);
   EXPECT_GT(thousand, 0u);
   EXPECT_EQ(thousand, RetainedAfter(10000));
+}
+
+TEST(StreamingTest, SpilledLagsAreNotRetainedWhileFollowing) {
+  // Held in memory the lags grow with the following frames (two a frame); spilled they do not.
+  EXPECT_EQ(RetainedAfter(10000, true, false) - RetainedAfter(1000, true, false), 2u * 9000u);
+  const std::size_t thousand = RetainedAfter(1000, true);
+  EXPECT_EQ(thousand, RetainedAfter(10000, true));
+  EXPECT_EQ(thousand, RetainedAfter(1000));
 }
 
 }  // namespace streaming_test
