@@ -10,6 +10,7 @@
 #include <system_error>
 
 #include "heed/scoring/assignment.h"
+#include "heed/scoring/spill.h"
 #include "numeric.h"
 
 namespace heed::scoring {
@@ -78,8 +79,7 @@ struct HotaStream::Spill {
   void Remove() {
     if (path.empty()) return;
     if (file.is_open()) file.close();
-    std::error_code ignored;
-    std::filesystem::remove(path, ignored);
+    RemoveSpillFile(path);
   }
 };
 

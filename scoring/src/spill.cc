@@ -57,9 +57,16 @@ void SpillFile::Read(void* data, std::size_t bytes) {
 void SpillFile::Remove() {
   if (path_.empty() || !file_.is_open()) return;  // never created: nothing of ours to remove
   file_.close();
-  std::error_code ignored;
-  std::filesystem::remove(path_, ignored);
+  RemoveSpillFile(path_);
   bytes_ = 0;
+}
+
+void RemoveSpillFile(const std::string& path) {
+  // Only a regular file: a spill's path that names a device (/dev/full in a test) or anything
+  // else that was there before is written to, never deleted.
+  std::error_code ignored;
+  if (std::filesystem::is_regular_file(std::filesystem::symlink_status(path, ignored)))
+    std::filesystem::remove(path, ignored);
 }
 
 namespace {

@@ -212,6 +212,31 @@ bool Same(const ReportSample& a, const ReportSample& b) {
          a.commanded_tilt_deg == b.commanded_tilt_deg;
 }
 
+TEST(SpillTest, OnlyARegularFileIsRemoved) {
+  // What a spill's path names may be something that was there before: a folder, or a device
+  // (/dev/full, which the tests use for a full disk). The spill's end leaves those alone.
+  const std::string dir = ::testing::TempDir() + "/spill_test_a_folder";
+  std::filesystem::create_directories(dir);
+  RemoveSpillFile(dir);
+  EXPECT_TRUE(std::filesystem::is_directory(dir));
+  std::filesystem::remove(dir);
+  if (!std::filesystem::is_character_file("/dev/full"))
+    GTEST_SKIP() << "/dev/full is missing (mknod -m 666 /dev/full c 1 7): the device case is "
+                    "not checked";
+  {
+    SpillFile full("/dev/full", "values");
+    const std::vector<char> block(1 << 20, 'x');
+    try {
+      for (int i = 0; i < 64; ++i) full.Write(block.data(), block.size());
+      full.Rewind();
+      FAIL() << "no error";
+    } catch (const std::runtime_error& e) {
+      EXPECT_THAT(e.what(), HasSubstr("/dev/full: cannot write"));
+    }
+  }
+  EXPECT_TRUE(std::filesystem::is_character_file("/dev/full")) << "the spill deleted /dev/full";
+}
+
 TEST(SpillTest, SamplesReadBackAsWritten) {
   const std::vector<ReportSample> samples = RandomSamples(3, 500);
   const std::string path = Temp("samples");

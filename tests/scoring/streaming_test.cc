@@ -209,8 +209,12 @@ TEST(StreamingTest, SpillFileThatCannotBeWrittenNamesThePath) {
   } catch (const std::runtime_error& e) {
     EXPECT_THAT(e.what(), HasSubstr(path));
   }
-  // Full once open: /dev/full takes the open and fails every write.
-  if (std::filesystem::exists("/dev/full")) {
+  // Full once open: /dev/full takes the open and fails every write. The stream's end must not
+  // delete the device node (it once did, run as root).
+  if (!std::filesystem::is_character_file("/dev/full"))
+    GTEST_SKIP() << "/dev/full is missing (mknod -m 666 /dev/full c 1 7): the full-device case "
+                    "is not checked";
+  {
     HotaStream full("/dev/full");
     SimilarityFrame f;
     f.gt_ids = {1};
@@ -223,6 +227,7 @@ TEST(StreamingTest, SpillFileThatCannotBeWrittenNamesThePath) {
       EXPECT_THAT(e.what(), HasSubstr("/dev/full"));
     }
   }
+  EXPECT_TRUE(std::filesystem::is_character_file("/dev/full")) << "the spill deleted /dev/full";
 }
 
 // A scene of fixed ids repeated: what the streams hold after 1,000 frames and after 10,000.

@@ -16,6 +16,11 @@
 
 namespace heed::scoring {
 
+/// Removes the spill file at `path` if it is a regular file; anything else found there (a device
+/// such as /dev/full, a folder) is left as it is. Errors are ignored: a spill left behind is
+/// harmless, a deleted device node is not.
+void RemoveSpillFile(const std::string& path);
+
 /// Bytes appended, then read back from the start any number of times (appending may resume
 /// after a read). Failures throw std::runtime_error "PATH: cannot write (WHAT)" or "PATH:
 /// cannot read back (WHAT)".
@@ -23,7 +28,7 @@ class SpillFile {
  public:
   /// `what` names the content in errors ("the report's samples").
   SpillFile(std::string path, std::string what);
-  ~SpillFile();  ///< removes the file
+  ~SpillFile();  ///< removes the file (RemoveSpillFile)
   SpillFile(const SpillFile&) = delete;
   SpillFile& operator=(const SpillFile&) = delete;
 
