@@ -5,6 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -14,6 +18,7 @@
 
 #include "../tracker/synthetic_scene.h"
 #include "bench_camera.h"
+#include "heed/tracker/params_fields.h"
 #include "heed/tracker/tracker.h"
 
 namespace {
@@ -104,6 +109,32 @@ void TimeSteps(benchmark::State& state, heed::Tracker* tracker,
 // and removes them (heads_median 2 in Arg 1): Arg 2 keeps the three heads the target speaks of by
 // switching that off, Arg 3 by its own rules (each disc sways, as people in view do, so moves).
 // Args 4 and 5: Args 1 and 3 with blazeface_faces (BlazeFace instead of the frontal cascade).
+// HEED_BENCH_TRACKER="name=value,name=value": tracker parameters set after the profile (the
+// names and values of a scenario's `tracker:` mapping), e.g. `body_silhouette=false` to time the
+// step without one switch, side by side with the same binary. A bad name or value is reported
+// and the benchmark skipped.
+bool ApplyBenchOverrides(benchmark::State& state, heed::TrackerParams* params) {
+  const char* text = std::getenv("HEED_BENCH_TRACKER");
+  if (text == nullptr) return true;
+  std::stringstream items(text);
+  std::string item;
+  try {
+    while (std::getline(items, item, ',')) {
+      if (item.empty()) continue;
+      const std::size_t eq = item.find('=');
+      if (eq == std::string::npos)
+        throw std::invalid_argument("HEED_BENCH_TRACKER: '" + item + "': expected name=value");
+      heed::SetTrackerParam({item.substr(0, eq), item.substr(eq + 1), "HEED_BENCH_TRACKER"},
+                            params);
+    }
+    params->Validate();
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return false;
+  }
+  return true;
+}
+
 void BM_TrackerStep(benchmark::State& state) {
   cv::setNumThreads(1);
   const heed::TrackerProfile profile =
@@ -114,6 +145,7 @@ void BM_TrackerStep(benchmark::State& state) {
   heed::TrackerParams params = heed::TrackerParams::ForProfile(profile);
   if (state.range(0) == 2) params.background_heads = false;
   if (state.range(0) >= 4) params.blazeface_faces = true;
+  if (!ApplyBenchOverrides(state, &params)) return;
   heed::Tracker tracker{params, heed::RigGeometry()};
   TimeSteps(state, &tracker, Frames(state.range(0) == 3 || state.range(0) == 5));
 }

@@ -836,10 +836,13 @@ bool Tracker::Impl::HeadOnBody(const HeadState& h, bool walking) {
   const auto free = [&](const DepthShare& s, double w_mm, double h_mm) {
     return in_image(s, w_mm, h_mm) && s.valid >= 0.5 && s.near <= p.silhouette_free_max * s.valid;
   };
+  // The regions in turn, each matched only when the ones before pass (the matcher's disparity
+  // in a region does not depend on which regions were matched, so skipping one changes nothing
+  // else): the body below, the strips beside, the strip above.
   const DepthShare body = ShareNear(T, -W, H, W, 2.5 * H, band);
+  if (!(body.area >= full(2 * W, 1.5 * H) && body.near >= p.silhouette_body_min)) return false;
   const DepthShare left = ShareNear(T, -2.25 * W, -0.75 * H, -1.25 * W, 0.0, band);
   const DepthShare right = ShareNear(T, 1.25 * W, -0.75 * H, 2.25 * W, 0.0, band);
-  const DepthShare above = ShareNear(T, -0.75 * W, -2.5 * H, 0.75 * W, -1.5 * H, band);
   // A side strip outside the image (the head at its edge) tells nothing; the other must be free.
   // walker_silhouette: while the head walks, neither does one with too little depth (params.h).
   const auto tells = [&](const DepthShare& s) {
@@ -848,13 +851,12 @@ bool Tracker::Impl::HeadOnBody(const HeadState& h, bool walking) {
   const bool left_in = tells(left), right_in = tells(right);
   const bool sides = (left_in || right_in) && (!left_in || free(left, W, 0.75 * H)) &&
                      (!right_in || free(right, W, 0.75 * H));
+  if (!sides) return false;
   // walker_silhouette: the strip above, outside the image (a walker near the robot) or with too
   // little depth, tells nothing either, while a side strip tells and is free.
-  const bool above_free =
-      free(above, 1.5 * W, H) ||
-      (walking && (left_in || right_in) && (!in_image(above, 1.5 * W, H) || above.valid < 0.5));
-  return body.area >= full(2 * W, 1.5 * H) && body.near >= p.silhouette_body_min && sides &&
-         above_free;
+  const DepthShare above = ShareNear(T, -0.75 * W, -2.5 * H, 0.75 * W, -1.5 * H, band);
+  return free(above, 1.5 * W, H) ||
+         (walking && (!in_image(above, 1.5 * W, H) || above.valid < 0.5));
 }
 
 // busy_front_motion: motion before the body below the head, on this (still) frame. The body
