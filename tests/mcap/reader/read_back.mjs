@@ -224,7 +224,9 @@ if (expect.depth) {
 }
 
 if (expect.outputs) {
-  // Engagement: legal transitions only, one message per frame the head exists plus one UNKNOWN.
+  // Engagement: legal transitions only, one message per frame the head is reported plus one
+  // UNKNOWN each time it stops being reported (it may be reported again: a head kept but not
+  // measured lately is hidden, and its id comes back once it is measured).
   const legal = {
     UNKNOWN: ["DISENGAGED"],
     DISENGAGED: ["ENGAGING"],
@@ -234,9 +236,14 @@ if (expect.outputs) {
   };
   const heads = all.filter((m) => m.topic === "/heed/tracker/heads");
   const framesWith = new Map();
+  const gone = new Map();  // times a head reported in one frame is not in the next
   const interestedRun = new Map();
   let longestInterest = new Map();
+  let before = new Set();
   for (const h of heads) {
+    const now = new Set(h.value.heads.map((head) => head.id));
+    for (const id of before) if (!now.has(id)) gone.set(id, (gone.get(id) ?? 0) + 1);
+    before = now;
     for (const head of h.value.heads) framesWith.set(head.id, (framesWith.get(head.id) ?? 0) + 1);
     for (const id of framesWith.keys()) {
       const run = h.value.interested_id === id ? (interestedRun.get(id) ?? 0) + 1 : 0;
@@ -244,13 +251,12 @@ if (expect.outputs) {
       longestInterest.set(id, Math.max(longestInterest.get(id) ?? 0, run));
     }
   }
-  const lastIds = new Set(heads[heads.length - 1].value.heads.map((h) => h.id));
   let engagementTopics = 0;
   for (const [id, n] of framesWith) {
     const topic = `/humans/persons/p${id}/engagement_status`;
     const levels = all.filter((m) => m.topic === topic).map((m) => m.value);
     engagementTopics++;
-    const expected = n + (lastIds.has(id) ? 0 : 1);
+    const expected = n + (gone.get(id) ?? 0);
     let legalOnly = levels.length > 0 && levels[0].level_name === "DISENGAGED";
     for (let i = 1; i < levels.length; i++) {
       const a = levels[i - 1].level_name;
