@@ -49,12 +49,46 @@ void main() {
 }
 )";
 
+// What the per-pixel (kShadeFragmentShader) and the per-vertex (kLitVertexShader) lighting
+// share, placed after each one's uniforms (u_id among them): the shadow spheres' visibility of a
+// light at a point in C, and Blinn-Phong's highlight.
+const char* kLightingGlsl = R"(
+#ifdef SHADOWS
+uniform vec4 u_sphere[SHADOWS];  // centre in C (mm), radius
+uniform uint u_sphere_skip[SHADOWS];
+// How much of a light arriving at pos_C along unit l from distance maxt no sphere blocks: 0
+// where the ray passes within 0.8 radii of a centre, 1 beyond 1.1 radii, smooth between.
+float Visible(vec3 pos_C, vec3 l, float maxt) {
+  float v = 1.0;
+  for (int i = 0; i < SHADOWS; ++i) {
+    vec3 oc = u_sphere[i].xyz - pos_C;
+    float t = dot(oc, l);
+    float d = sqrt(max(dot(oc, oc) - t * t, 0.0));
+    float r = u_sphere[i].w;
+    bool between = t > 0.0 && t < maxt && u_sphere_skip[i] != u_id;
+    v *= between ? smoothstep(0.8 * r, 1.1 * r, d) : 1.0;
+  }
+  return v;
+}
+#endif
+// Blinn-Phong's specular term, exponent 32, of a light along unit l: five squarings.
+float Highlight(vec3 n, vec3 l, vec3 view) {
+  float s = max(dot(n, normalize(l + view)), 0.0);
+  s *= s;
+  s *= s;
+  s *= s;
+  s *= s;
+  s *= s;
+  return s;
+}
+)";
+
 // Compiled per (TEXTURED, LIGHTS) on first use. LIGHTS lists the frame's lights by kind, e.g.
 // "POINT(0) DIRECTIONAL(1)", so each light's code is straight-line: llvmpipe runs both sides of
 // a branch and every iteration of a loop over a uniform count (that loop made the shader ten
 // times slower than a constant one). The specular power is five squarings, not pow() (exp2 and
 // log2 in llvmpipe). With back-face culling, the empty furnished room went 1.7 -> 1.4 ms a view.
-const char* kShadeFragmentShader = R"(
+const std::string kShadeFragmentShader = R"(
 in vec3 v_pos_C;
 in vec3 v_nrm_C;
 in vec2 v_uv;
@@ -66,24 +100,9 @@ uniform vec4 u_light_pos[8];
 uniform vec3 u_light_rgb[8];
 uniform float u_light_inv_range2[8];
 uniform uint u_id;
+)" + std::string(kLightingGlsl) + R"(
 #ifdef SHADOWS
-uniform vec4 u_sphere[SHADOWS];  // centre in C (mm), radius
-uniform uint u_sphere_skip[SHADOWS];
-// How much of a light arriving along unit l from distance maxt no sphere blocks: 0 where the
-// ray passes within 0.8 radii of a centre, 1 beyond 1.1 radii, smooth between.
-float Visible(vec3 l, float maxt) {
-  float v = 1.0;
-  for (int i = 0; i < SHADOWS; ++i) {
-    vec3 oc = u_sphere[i].xyz - v_pos_C;
-    float t = dot(oc, l);
-    float d = sqrt(max(dot(oc, oc) - t * t, 0.0));
-    float r = u_sphere[i].w;
-    bool between = t > 0.0 && t < maxt && u_sphere_skip[i] != u_id;
-    v *= between ? smoothstep(0.8 * r, 1.1 * r, d) : 1.0;
-  }
-  return v;
-}
-#define VIS(l, maxt) Visible(l, maxt)
+#define VIS(l, maxt) Visible(v_pos_C, l, maxt)
 #else
 #define VIS(l, maxt) 1.0
 #endif
@@ -93,12 +112,7 @@ layout(location = 2) out uint o_id;
 // Lambert + Blinn-Phong (exponent 32) of one light arriving along unit l.
 vec3 Shine(vec3 l, float att, vec3 rgb, vec3 n, vec3 view, vec3 albedo) {
   float lambert = max(dot(n, l), 0.0);
-  float s = max(dot(n, normalize(l + view)), 0.0);
-  s *= s;
-  s *= s;
-  s *= s;
-  s *= s;
-  s *= s;
+  float s = Highlight(n, l, view);
   return rgb * att * (albedo * lambert + vec3(lambert > 0.0 ? u_specular * s : 0.0));
 }
 #define DIRECTIONAL(i) c += Shine(u_light_pos[i].xyz, VIS(u_light_pos[i].xyz, 1e9), \
@@ -139,7 +153,7 @@ void main() {
 // away from the camera, and turning their normals would light them from the wrong side.
 // TWO_SIDED (double-sided materials) lights both sides and the fragment takes the one seen.
 // gl_Position and the camera-frame z are computed as in kVertexShader (the same depth, ids).
-const char* kLitVertexShader = R"(
+const std::string kLitVertexShader = R"(
 layout(location = 0) in vec3 a_pos_M;
 layout(location = 1) in vec3 a_nrm_M;
 layout(location = 2) in vec2 a_uv;
@@ -159,34 +173,15 @@ out vec3 v_specular_back;
 #endif
 out float v_z_C;
 out vec2 v_uv;
+)" + std::string(kLightingGlsl) + R"(
 #ifdef SHADOWS
-uniform vec4 u_sphere[SHADOWS];  // centre in C (mm), radius
-uniform uint u_sphere_skip[SHADOWS];
-// As in kShadeFragmentShader, at the vertex.
-float Visible(vec3 pos_C, vec3 l, float maxt) {
-  float v = 1.0;
-  for (int i = 0; i < SHADOWS; ++i) {
-    vec3 oc = u_sphere[i].xyz - pos_C;
-    float t = dot(oc, l);
-    float d = sqrt(max(dot(oc, oc) - t * t, 0.0));
-    float r = u_sphere[i].w;
-    bool between = t > 0.0 && t < maxt && u_sphere_skip[i] != u_id;
-    v *= between ? smoothstep(0.8 * r, 1.1 * r, d) : 1.0;
-  }
-  return v;
-}
 #define VIS(l, maxt) Visible(pos_C, l, maxt)
 #else
 #define VIS(l, maxt) 1.0
 #endif
 void Shine(vec3 l, float att, vec3 rgb, vec3 n, vec3 view, inout vec3 dif, inout vec3 spe) {
   float lambert = max(dot(n, l), 0.0);
-  float s = max(dot(n, normalize(l + view)), 0.0);
-  s *= s;
-  s *= s;
-  s *= s;
-  s *= s;
-  s *= s;
+  float s = Highlight(n, l, view);
   dif += rgb * (att * lambert);
   spe += rgb * (att * (lambert > 0.0 ? u_specular * s : 0.0));
 }
@@ -528,9 +523,9 @@ struct Renderer::Impl {
     if (vertex_lit && two_sided) prefix += "#define TWO_SIDED 1\n";
     if (spheres > 0) prefix += "#define SHADOWS " + std::to_string(spheres) + "\n";
     prefix += "#define LIGHTS " + lights + "\n";
-    sp.prog = vertex_lit
-                  ? Link(kLitVertexShader, kLitFragmentShader, prefix.c_str(), prefix.c_str())
-                  : Link(kVertexShader, kShadeFragmentShader, prefix.c_str());
+    sp.prog = vertex_lit ? Link(kLitVertexShader.c_str(), kLitFragmentShader, prefix.c_str(),
+                                prefix.c_str())
+                         : Link(kVertexShader, kShadeFragmentShader.c_str(), prefix.c_str());
     const GLuint p = sp.prog;
     sp.X_CM = glGetUniformLocation(p, "u_X_CM");
     sp.proj = glGetUniformLocation(p, "u_proj");
