@@ -162,9 +162,9 @@ ScorerSink::ScorerSink(const scenes::Scenario& scenario, const TrackerParams& pa
   const fs::path out(options_.out_dir);
   gt_mot_.Open((out / "gt.txt").string());
   tracker_mot_.Open((out / "tracks.txt").string());
-  const fs::path timeline = out / "timeline.jsonl";
-  timeline_.open(timeline);
-  if (!timeline_) timeline_error_ = timeline.string() + ": cannot write";
+  timeline_path_ = (out / "timeline.jsonl").string();
+  timeline_.open(timeline_path_);
+  CheckTimeline();
   scoring::CentringParams centring;
   centring.image_width_px = scenario_.rig.camera.width_px;
   centring.image_height_px = scenario_.rig.camera.height_px;
@@ -177,12 +177,12 @@ ScorerSink::ScorerSink(const scenes::Scenario& scenario, const TrackerParams& pa
   run_ = std::make_unique<Scope>((out / ".hota-run").string(), centring, ids);
   const std::vector<scoring::ExpectationSpec> specs = ExpectationsOf(scenario_);
   for (std::size_t k = 0; k < specs.size(); ++k) {
-    window_during_s_.push_back(specs[k].during_s.value_or(std::pair<double, double>{}));
     windows_.push_back(
-        specs[k].during_s
-            ? std::make_unique<Scope>((out / (".hota-window-" + std::to_string(k))).string(),
-                                      centring, ids)
-            : nullptr);
+        {specs[k].during_s
+             ? std::make_unique<Scope>((out / (".hota-window-" + std::to_string(k))).string(),
+                                       centring, ids)
+             : nullptr,
+         specs[k].during_s.value_or(std::pair<double, double>{})});
   }
   // The report's samples go to a file as they come (read back by the plots, removed with the
   // last holder: the run's result, which a multi-seed report plots).
@@ -237,13 +237,9 @@ void ScorerSink::OnFrame(const FrameEvent& event) {
   ++frames_;
   if (scoring_error_.empty()) {
     try {
-      // An expectation's window: the frames with from <= t < to, scored on their own.
-      for (std::size_t k = 0; k < windows_.size(); ++k) {
-        if (windows_[k] == nullptr) continue;
-        const std::pair<double, double>& during = window_during_s_[k];
-        if (rec.t_s >= during.first && rec.t_s < during.second) {
-          windows_[k]->attention.Add(AddToScope(windows_[k].get(), rec, gt_heads, tracker_heads));
-        }
+      for (Window& w : windows_) {
+        if (w.scope != nullptr && rec.t_s >= w.during_s.first && rec.t_s < w.during_s.second)
+          w.scope->attention.Add(AddToScope(w.scope.get(), rec, gt_heads, tracker_heads));
       }
       scoring::AttentionFrame a = AddToScope(run_.get(), rec, gt_heads, tracker_heads);
       scoring::ReportSample sample;
@@ -297,9 +293,11 @@ void ScorerSink::AddTimelineLine(const FrameRecord& r, const std::optional<int>&
                               {"tilt_rad", r.pantilt.tilt_rad}}
                    .dump()
             << "\n";
-  if (!timeline_) {
-    timeline_error_ = (fs::path(options_.out_dir) / "timeline.jsonl").string() + ": cannot write";
-  }
+  CheckTimeline();
+}
+
+void ScorerSink::CheckTimeline() {
+  if (timeline_error_.empty() && !timeline_) timeline_error_ = timeline_path_ + ": cannot write";
 }
 
 std::string ScorerSink::EventsAt(const FrameRecord& now) const {
@@ -449,12 +447,13 @@ std::vector<std::optional<double>> ScorerSink::MeasureWindows() {
   const std::vector<scoring::ExpectationSpec> specs = ExpectationsOf(scenario_);
   for (std::size_t k = 0; k < specs.size(); ++k) {
     std::optional<double> value;
-    if (windows_[k] != nullptr && windows_[k]->frames > 0) {
-      nlohmann::json window = ScoresOf(windows_[k].get());
-      window["frames"] = windows_[k]->frames;
+    std::unique_ptr<Scope>& scope = windows_[k].scope;
+    if (scope != nullptr && scope->frames > 0) {
+      nlohmann::json window = ScoresOf(scope.get());
+      window["frames"] = scope->frames;
       value = LookUpScoped(window, specs[k]);
     }
-    windows_[k].reset();
+    scope.reset();
     values.push_back(value);
   }
   return values;
@@ -549,9 +548,7 @@ RunResult ScorerSink::Finish(const Timing& timing) {
   gt_mot_.Close();
   tracker_mot_.Close();
   timeline_.close();
-  if (timeline_error_.empty() && !timeline_) {
-    timeline_error_ = (out / "timeline.jsonl").string() + ": cannot write";
-  }
+  CheckTimeline();
   if (!timeline_error_.empty()) throw std::runtime_error(timeline_error_);
   WriteReport(run, metrics, checked, result.expectations_hold);
   result.metrics = std::move(metrics);

@@ -146,6 +146,8 @@ class ScorerSink final : public Sink {
                                             const std::vector<scoring::HeadObservation>& tracker);
   /// The scope's metrics (once, after the last frame).
   static scoring::RunScores ScoresOf(Scope* scope);
+  /// Notes the timeline's first failure to write (timeline_error_, thrown by Finish).
+  void CheckTimeline();
   void AddTimelineLine(const FrameRecord& r, const std::optional<int>& interested_gt_id);
   /// The value of each expectation with a window (during_s) scored on its frames; empty for
   /// the others.
@@ -165,11 +167,17 @@ class ScorerSink final : public Sink {
   std::vector<std::int64_t> key_frame_indices_;
   cv::VideoWriter video_;
   MotStream gt_mot_, tracker_mot_;
+  std::string timeline_path_;
   std::ofstream timeline_;
   std::string timeline_error_;
   std::unique_ptr<Scope> run_;
-  std::vector<std::unique_ptr<Scope>> windows_;  ///< per expectation; null without during_s
-  std::vector<std::pair<double, double>> window_during_s_;  ///< parallel: [from, to)
+  /// An expectation's window: the frames with from <= t < to (during_s), scored in a scope of
+  /// their own.
+  struct Window {
+    std::unique_ptr<Scope> scope;  ///< null without during_s, and once measured
+    std::pair<double, double> during_s;
+  };
+  std::vector<Window> windows_;  ///< per expectation
   /// The first frame that could not be scored (std::invalid_argument), thrown by Finish.
   std::string scoring_error_;
   std::int64_t frames_ = 0;
