@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -82,9 +84,13 @@ std::string RunResultText(const nlohmann::json& metrics) {
   return metrics["pass"].get<bool>() ? "pass" : "FAIL";
 }
 
-// A run's timeline.jsonl as report samples (intent, detected interest, pan/tilt).
-std::vector<scoring::ReportSample> ReadTimeline(const fs::path& path, std::set<int>* ids) {
-  std::vector<scoring::ReportSample> samples;
+// A run's timeline.jsonl as report samples (intent, detected interest, pan/tilt), spilled as
+// they are read to `spill_path` (removed with the last owner of the spill), so a comparison of
+// runs of any length holds none of their frames.
+std::shared_ptr<const scoring::SampleSpill> ReadTimeline(const fs::path& path, std::set<int>* ids,
+                                                         const fs::path& spill_path) {
+  auto samples = std::make_shared<scoring::SampleSpill>(spill_path.string());
+  std::optional<double> last_time_s;
   std::ifstream in(path);
   std::string line;
   int n = 0;
@@ -94,7 +100,7 @@ std::vector<scoring::ReportSample> ReadTimeline(const fs::path& path, std::set<i
     const nlohmann::json j = io::ParseJson(line, path.string() + ":" + std::to_string(n));
     scoring::ReportSample s;
     s.time_s = j.value("t_s", 0.0);
-    if (!samples.empty() && !(s.time_s > samples.back().time_s)) continue;
+    if (last_time_s && !(s.time_s > *last_time_s)) continue;
     const nlohmann::json intent = j.value("intent", nlohmann::json::object());
     for (const auto& [id, on] : intent.items()) {
       const std::optional<int> parsed = ParseIntegerIn<int>(id, 0);
@@ -117,7 +123,8 @@ std::vector<scoring::ReportSample> ReadTimeline(const fs::path& path, std::set<i
     if (j.contains("tilt_rad") && j["tilt_rad"].is_number()) {
       s.tilt_deg = j["tilt_rad"].get<double>() * 180.0 / kPi;
     }
-    samples.push_back(std::move(s));
+    samples->Add(s);
+    last_time_s = s.time_s;
   }
   return samples;
 }
@@ -137,9 +144,12 @@ void AddRunPlots(const std::string& tag, const std::string& dir, const nlohmann:
   }
   for (const auto& [title, run] : runs) {
     if (!fs::exists(run / "timeline.jsonl")) continue;
+    const fs::path spill =
+        fs::path(out_dir) / (".timeline_" + std::to_string(plots->size()) + ".spill");
     plots->push_back({tag + (title.empty() ? "" : ", " + title) + ": " + run.string(),
                       RelativeLink((run / "report.html").string(), out_dir),
-                      ReadTimeline(run / "timeline.jsonl", ids)});
+                      {},
+                      ReadTimeline(run / "timeline.jsonl", ids, spill)});
   }
 }
 

@@ -16,6 +16,7 @@ namespace heed::app {
 namespace summaries_test {
 
 namespace fs = std::filesystem;
+using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 using ::testing::Not;
 using testing::ReadFile;
@@ -134,6 +135,10 @@ TEST(CompareTest, TwoRunsSideBySideWithDifferencesMarked) {
   EXPECT_THAT(html, HasSubstr("class=\"pan-tilt\""));
   EXPECT_THAT(html, HasSubstr("href=\"../a/report.html\""));
   EXPECT_THAT(r.text, HasSubstr("3 of 21 figures differ"));
+  // The timelines were read through spill files in the output folder; none is left.
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(dir / "cmp")) left.push_back(e.path().filename());
+  EXPECT_THAT(left, ElementsAre("compare.html"));
   // The same run twice: nothing marked.
   const CompareResult same = CompareOutputs({o.a, o.a, o.out_dir});
   EXPECT_EQ(same.different, 0);
