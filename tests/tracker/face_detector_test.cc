@@ -94,6 +94,35 @@ TEST_F(FaceDetectorTest, UpscalesASmallFace) {
   EXPECT_FALSE(no_upscale.Detect(small, region, expected));
 }
 
+// face_resolution_limit: the portrait shrunk until its face box is about 12 px (a face at 7 m).
+// With the switch off the upscaled cascade finds it where the expected face is 9 px; with it on no
+// face is looked for there (frontal or profile), and one 11 px wide is looked for and found.
+TEST_F(FaceDetectorTest, NoFaceLookedForBelowTheResolutionLimit) {
+  TrackerParams p;
+  p.face_resolution_limit = false;
+  FaceDetector off{p};
+  const auto big =
+      off.Detect(grey_, cv::Rect(0, 0, grey_.cols, grey_.rows), cv::Rect(70, 40, 70, 80));
+  ASSERT_TRUE(big);
+  const double s = 12.0 / big->width;
+  cv::Mat small;
+  cv::resize(grey_, small, cv::Size(), s, s, cv::INTER_AREA);
+  const cv::Point c(cvRound((big->x + big->width / 2.0) * s),
+                    cvRound((big->y + big->height / 2.0) * s));
+  const cv::Rect region(c.x - 12, c.y - 12, 24, 24);
+  const cv::Rect expected9(c.x - 4, c.y - 5, 9, 11), expected11(c.x - 5, c.y - 6, 11, 13);
+  ASSERT_TRUE(off.Detect(small, region, expected9)) << "the 12 px face is not found at all";
+  TrackerParams q;  // heed: on
+  ASSERT_TRUE(q.face_resolution_limit);
+  q.profile_faces = true;
+  FaceDetector on{q};
+  EXPECT_TRUE(on.BelowResolution(expected9));
+  EXPECT_FALSE(on.Detect(small, region, expected9));
+  EXPECT_FALSE(on.DetectProfile(small, region, expected9));
+  EXPECT_FALSE(on.BelowResolution(expected11));
+  EXPECT_TRUE(on.Detect(small, region, expected11));
+}
+
 // profile_faces: the profile cascade's region is upscaled until the expected face is
 // profile_face_min_size_px wide (a turned face at 3 m is 27 px, near its 20 px window), while the
 // frontal cascade keeps face_min_size_px; both are bounded by face_max_upscale.

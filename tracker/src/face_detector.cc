@@ -300,11 +300,17 @@ std::vector<cv::Rect> FaceDetector::Run(cv::CascadeClassifier* cascade, const cv
   return found;
 }
 
+// face_resolution_limit: a face narrower than face_min_expected_px is not looked for.
+bool FaceDetector::BelowResolution(const cv::Rect& expected_px) const {
+  return params_.face_resolution_limit && expected_px.width < params_.face_min_expected_px;
+}
+
 std::optional<cv::Rect> FaceDetector::Detect(const cv::Mat& grey, const cv::Rect& region,
                                              const cv::Rect& expected_px, const cv::Mat& bgr) {
   CV_Assert(grey.type() == CV_8U);
   const cv::Rect r = ClipRect(region, grey.cols, grey.rows);
   if (r.width < 8 || r.height < 8) return std::nullopt;
+  if (BelowResolution(expected_px)) return std::nullopt;
   if (blaze_) {
     const cv::Mat* colour = &bgr;
     if (bgr.empty()) {
@@ -328,6 +334,7 @@ std::optional<cv::Rect> FaceDetector::DetectProfile(const cv::Mat& grey, const c
   CV_Assert(grey.type() == CV_8U);
   const cv::Rect r = ClipRect(region, grey.cols, grey.rows);
   if (r.width < 8 || r.height < 8) return std::nullopt;
+  if (BelowResolution(expected_px)) return std::nullopt;
   // The cascade finds faces turned one way; the mirror image finds those turned the other.
   const int min_size = params_.profile_face_min_size_px;
   std::vector<cv::Rect> found = Run(&profile_cascade_, grey, r, expected_px, false, min_size);

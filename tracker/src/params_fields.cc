@@ -44,6 +44,8 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(profile_cascade_path, C::kNone),
       F(profile_face_interval_s, C::kNonNegative),
       F(profile_face_min_size_px, C::kRange, 1, 1000),
+      F(face_resolution_limit, C::kNone),
+      F(face_min_expected_px, C::kRange, 0, 1000),
       F(blazeface_faces, C::kNone),
       F(blazeface_model_path, C::kNone),
       F(blazeface_min_score, C::kRange, 0, 1),
@@ -258,6 +260,7 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.interest_face_current = false;
     p.interest_face_hold = false;
     p.profile_faces = false;
+    p.face_resolution_limit = false;
     p.face_size_depth = false;
     p.report_head_centre = false;
     p.hide_unmeasured_heads = false;

@@ -82,6 +82,10 @@ class FaceDetector final {
   /// wide (params.face_min_size_px by default), at most params.face_max_upscale.
   double UpscaleFor(int expected_width_px, int min_size_px = -1) const;
 
+  /// heed (face_resolution_limit): the expected face is narrower than
+  /// params.face_min_expected_px, where Detect and DetectProfile look for no face.
+  bool BelowResolution(const cv::Rect& expected_px) const;
+
  private:
   std::optional<cv::Rect> Best(const std::vector<cv::Rect>& boxes, const cv::Rect& region,
                                const cv::Rect& expected_px) const;

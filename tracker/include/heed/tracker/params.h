@@ -78,6 +78,14 @@ struct TrackerParams {
   /// heed (profile_faces): the profile cascade's search region is upscaled until the expected
   /// face is this wide (its window is 20 px, and a turned face at 3 m is about 27 px wide).
   int profile_face_min_size_px = 40;
+  /// heed: no face is looked for, by either cascade, where the expected face (faceRect's width
+  /// at the head's depth) is narrower than face_min_expected_px. The cascades' windows are 20 px:
+  /// a face under half of that is found only in a region enlarged more than twice, where the
+  /// enlargement, not the scene, makes the detail the cascade answers to (the profile cascade
+  /// fires on a wall's texture at 8.6 m, where a face is 9 px wide). 10 px is a face 140 mm wide
+  /// at 8.1 m (f = 577 px); the nearest faces found on people in the suite were 12 px wide.
+  bool face_resolution_limit = true;
+  double face_min_expected_px = 10.0;
   /// heed: frontal faces are found by BlazeFace (MediaPipe's short-range face detector, an ONNX
   /// model run by OpenCV's DNN module) instead of the Haar cascade, on the same search region,
   /// with the same size check and choice. The region is cut into squares about
