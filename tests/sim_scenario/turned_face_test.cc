@@ -111,5 +111,29 @@ TEST(TurnedFaceTest, ABlobTriedAgainAboveFindsTheTurnedFaceSooner) {
   EXPECT_GT(a.frames, b.frames);
 }
 
+// seed_revisit_chest: on seed 3 the third person's blob at its depth is the chest, about three
+// head heights below the face; a revisit that looks one head height above it misses the face,
+// and the head's own blob is tried only when the exploration's cycle reaches the head's depth.
+// Reaching three head heights above, a revisit of the chest finds the profile face.
+TEST(TurnedFaceTest, ARevisitOfTheChestReachesTheTurnedFaceAboveIt) {
+  scenes::Scenario s =
+      scenes::LoadScenario(heed::test::SourceDir() + "/scenes/group_face_turn.yaml");
+  s.seed = 3;
+  constexpr int kFrames = 150;
+  TrackerParams with;  // the heed profile
+  ASSERT_TRUE(with.seed_revisit_chest);
+  TrackerParams without = with;
+  without.seed_revisit_chest = false;
+  const FaceOnPerson a = FacesOn(s, with, 3, kFrames, "chest");
+  const FaceOnPerson b = FacesOn(s, without, 3, kFrames, "no_chest");
+  std::printf(
+      "person 3: first face-head at frame %d with the chest's reach (%d frames), %d "
+      "without (%d)\n",
+      a.first, a.frames, b.first, b.frames);
+  ASSERT_GE(a.first, 0);
+  EXPECT_TRUE(b.first < 0 || a.first + 15 <= b.first);  // at least 1 s sooner
+  EXPECT_GT(a.frames, b.frames);
+}
+
 }  // namespace turned_face_test
 }  // namespace heed::sim

@@ -166,6 +166,8 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(table_keeps_face_made, C::kNone),
       F(seed_revisit_nearest, C::kNone),
       F(seed_revisit_at_place, C::kNone),
+      F(seed_revisit_chest, C::kNone),
+      F(seed_revisit_up_heads, C::kRange, 0, 10),
       F(seed_revisit_s, C::kRange, 0, 60),
       F(seed_revisit_gap_s, C::kRange, 0, 10),
       F(seed_revisit_max, C::kRange, 1, 64),
@@ -279,6 +281,7 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.table_keeps_face_made = false;
     p.seed_revisit_nearest = false;
     p.seed_revisit_at_place = false;
+    p.seed_revisit_chest = false;
     p.body_silhouette = false;
     p.walker_silhouette = false;
     p.search_startup_cycle = false;

@@ -1125,7 +1125,10 @@ int Tracker::Impl::SeedFromFace(double r, const ExploreTemplate& t, const Eigen:
     // neither in the fixed mask nor a blob at this depth): the face is looked for above it too.
     cv::Rect S_wide = c->search_rect;
     if (near_P) {
-      const int up = static_cast<int>(std::lround(camera.fy_px * p.head_height_mm / c->T.z()));
+      // seed_revisit_chest: a chest's blob lies about three head heights below the face.
+      const double up_mm =
+          p.head_height_mm * (p.seed_revisit_chest ? p.seed_revisit_up_heads : 1.0);
+      const int up = static_cast<int>(std::lround(camera.fy_px * up_mm / c->T.z()));
       S_wide = cv::Rect(S_wide.x, S_wide.y - up, S_wide.width, S_wide.height + up);
     }
     const cv::Rect S = ClipRect(S_wide, camera.width_px, camera.height_px);

@@ -529,6 +529,14 @@ struct TrackerParams {
   /// that never shows a face (MOTA 0.955 -> 0.938 on seed 3), also when the place must still
   /// hold 12 pixels of the loose mask at its depth.
   bool seed_revisit_at_place = false;
+  /// A place revisited by seed_revisit_blobs looks for the face up to one head height above the
+  /// blob's search region; a person's chest, which the loose candidate mask holds when the face
+  /// turned from the robot is no blob at that depth, lies about three head heights (500 mm)
+  /// below the face's centre, so the face was out of reach (`group_face_turn` seed 3: the
+  /// third person's chest revisited at 2.7 and 4.9 s, its face's top about 280 mm above the
+  /// region). With this on, the region reaches seed_revisit_up_heads head heights above.
+  bool seed_revisit_chest = true;
+  double seed_revisit_up_heads = 3.0;
   double seed_revisit_s = 3.0;
   double seed_revisit_gap_s = 0.8;
   int seed_revisit_max = 8;
