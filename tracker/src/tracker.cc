@@ -227,7 +227,7 @@ struct Tracker::Impl {
     int area = 0;
   };
   DepthShare ShareNear(const Eigen::Vector3d& T, double x0_mm, double y0_mm, double x1_mm,
-                       double y1_mm, double band_mm);
+                       double y1_mm, double band_mm, double min_area = 0.0);
   bool HeadOnBody(const HeadState& h, bool walking);
   double SilhouetteBand(double z_mm) const;
   std::optional<double> HeadTopMm(const Eigen::Vector3d& T);
@@ -747,16 +747,17 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
 
 // body_silhouette: the share of the pixels of the rectangle [x0, x1] x [y0, y1] (millimetres
 // from T, at T's depth, camera frame: y down) whose depth lies within band_mm of T's, and of
-// those with a depth. D is matched there first.
+// those with a depth. D is matched there first; not when less than min_area pixels of the
+// rectangle lie in the image (the caller reads only the area then: the region tells nothing).
 Tracker::Impl::DepthShare Tracker::Impl::ShareNear(const Eigen::Vector3d& T, double x0_mm,
                                                    double y0_mm, double x1_mm, double y1_mm,
-                                                   double band_mm) {
+                                                   double band_mm, double min_area) {
   DepthShare s;
   const cv::Rect r = ClipRect(RectFromCorners(camera.Project(T + Eigen::Vector3d(x0_mm, y0_mm, 0)),
                                               camera.Project(T + Eigen::Vector3d(x1_mm, y1_mm, 0))),
                               camera.width_px, camera.height_px);
   s.area = r.area();
-  if (s.area <= 0) return s;
+  if (s.area <= 0 || s.area < min_area) return s;
   EnsureDepth(r);
   int valid = 0, near = 0;
   for (int y = r.y; y < r.y + r.height; ++y) {
@@ -836,25 +837,31 @@ bool Tracker::Impl::HeadOnBody(const HeadState& h, bool walking) {
   const auto free = [&](const DepthShare& s, double w_mm, double h_mm) {
     return in_image(s, w_mm, h_mm) && s.valid >= 0.5 && s.near <= p.silhouette_free_max * s.valid;
   };
-  // The regions in turn, each matched only when the ones before pass (the matcher's disparity
-  // in a region does not depend on which regions were matched, so skipping one changes nothing
-  // else): the body below, the strips beside, the strip above.
-  const DepthShare body = ShareNear(T, -W, H, W, 2.5 * H, band);
+  // The regions in turn, each matched only when the ones before pass and only when enough of
+  // it lies in the image to tell (the matcher's disparity in a region does not depend on which
+  // regions were matched, so skipping one changes nothing else): the body below, the strips
+  // beside, the strip above.
+  const DepthShare body = ShareNear(T, -W, H, W, 2.5 * H, band, full(2 * W, 1.5 * H));
   if (!(body.area >= full(2 * W, 1.5 * H) && body.near >= p.silhouette_body_min)) return false;
-  const DepthShare left = ShareNear(T, -2.25 * W, -0.75 * H, -1.25 * W, 0.0, band);
-  const DepthShare right = ShareNear(T, 1.25 * W, -0.75 * H, 2.25 * W, 0.0, band);
   // A side strip outside the image (the head at its edge) tells nothing; the other must be free.
   // walker_silhouette: while the head walks, neither does one with too little depth (params.h).
   const auto tells = [&](const DepthShare& s) {
     return in_image(s, W, 0.75 * H) && !(walking && s.valid < 0.5);
   };
-  const bool left_in = tells(left), right_in = tells(right);
-  const bool sides = (left_in || right_in) && (!left_in || free(left, W, 0.75 * H)) &&
-                     (!right_in || free(right, W, 0.75 * H));
+  // The right strip is not matched when the left one tells and is not free (no sides then).
+  const DepthShare left =
+      ShareNear(T, -2.25 * W, -0.75 * H, -1.25 * W, 0.0, band, full(W, 0.75 * H));
+  const bool left_in = tells(left);
+  if (left_in && !free(left, W, 0.75 * H)) return false;
+  const DepthShare right =
+      ShareNear(T, 1.25 * W, -0.75 * H, 2.25 * W, 0.0, band, full(W, 0.75 * H));
+  const bool right_in = tells(right);
+  const bool sides = (left_in || right_in) && (!right_in || free(right, W, 0.75 * H));
   if (!sides) return false;
   // walker_silhouette: the strip above, outside the image (a walker near the robot) or with too
   // little depth, tells nothing either, while a side strip tells and is free.
-  const DepthShare above = ShareNear(T, -0.75 * W, -2.5 * H, 0.75 * W, -1.5 * H, band);
+  const DepthShare above =
+      ShareNear(T, -0.75 * W, -2.5 * H, 0.75 * W, -1.5 * H, band, full(1.5 * W, H));
   return free(above, 1.5 * W, H) ||
          (walking && (!in_image(above, 1.5 * W, H) || above.valid < 0.5));
 }
