@@ -193,9 +193,10 @@ struct Walk {
   int counted_after = 0;   // frames with a head counted once the walker's box left the image
 };
 
-Walk RunWalker(bool walker_silhouette, bool body) {
+Walk RunWalker(bool walker_silhouette, bool body, bool interval = false) {
   TrackerParams p = Heed(true);
   p.walker_silhouette = walker_silhouette;
+  p.silhouette_interval = interval;  // tested on every frame unless asked
   Tracker tracker(p, RigGeometry());
   const CameraModel cam;
   Walk walk;
@@ -250,6 +251,14 @@ TEST(WalkerSilhouette, AFacelessWalkerCountsSoonAfterEnteringTheView) {
   // walker's box has left the image (0.6 s of the run).
   EXPECT_EQ(on.counted_after, 0);
   EXPECT_GT(off.counted_after, 0);  // off, the state was reported counted 0.13 s more
+  // silhouette_interval: the walker's shape is not settled (new, then a run of passes), so it
+  // is tested at every update: counted as soon, and still not once it left.
+  const Walk sparse = RunWalker(true, true, true);
+  EXPECT_GE(sparse.first_counted, 0);
+  EXPECT_LE(sparse.first_counted, 6);
+  EXPECT_GE(sparse.counted, on.counted - 1);
+  EXPECT_EQ(sparse.counted_elsewhere, 0);
+  EXPECT_EQ(sparse.counted_after, 0);
 }
 
 TEST(WalkerSilhouette, AHeadSizedDiscWalkingWithoutABodyDoesNotCount) {
@@ -258,6 +267,58 @@ TEST(WalkerSilhouette, AHeadSizedDiscWalkingWithoutABodyDoesNotCount) {
   EXPECT_GE(disc.in_view, 15);
   EXPECT_EQ(disc.counted, 0);
   EXPECT_EQ(disc.counted_elsewhere, 0);
+}
+
+// silhouette_interval: a faceless person stands on a body until 5 s, then the body goes (a
+// disc on its own, as a state that slid onto the room's furniture), 8 s at 30 Hz. Returns the
+// times the head state near the person first counted and, after 5 s, first did not.
+struct CountTimes {
+  double first_counted_s = -1, lost_s = -1;
+};
+
+CountTimes RunBodyThenNone(bool interval) {
+  TrackerParams p = Heed(true);
+  p.silhouette_interval = interval;
+  Tracker tracker(p, RigGeometry());
+  const CameraModel cam;
+  const Eigen::Vector3d person(350, -150, 2500);
+  CountTimes times;
+  constexpr double kDt30 = 1 / 30.0;
+  for (int i = 0; i * kDt30 < 8.0; ++i) {
+    const double t = i * kDt30;
+    testing::Scene scene;
+    scene.background_z_mm = 4000;
+    testing::SceneHead head;
+    head.centre_mm = person;
+    head.body = t < 5.0;
+    scene.heads = {head};
+    StereoFrame f = testing::MakeFrame(cam, scene, t, DepthSource::kDepth);
+    f.known_faces = std::vector<KnownFace>{};
+    const TrackerOutput out = tracker.Step(f);
+    bool counted = false;
+    for (const HeadReport& h : out.heads)
+      counted = counted || ((h.p_LoH_L_mm - person).norm() < 200 && h.person_told &&
+                            h.since_person_s < p.gamma_face_s);
+    if (counted && times.first_counted_s < 0) times.first_counted_s = t;
+    if (!counted && t >= 5.0 && times.lost_s < 0) times.lost_s = t;
+  }
+  return times;
+}
+
+TEST(SilhouetteInterval, ALoneHeadIsCountedAndLostWithinAnInterval) {
+  const CountTimes every = RunBodyThenNone(false), sparse = RunBodyThenNone(true);
+  const double interval = TrackerParams().silhouette_interval_s, frame = 1 / 30.0;
+  ASSERT_GE(every.first_counted_s, 0);
+  ASSERT_GE(every.lost_s, 5.0);
+  ASSERT_GE(sparse.first_counted_s, 0);
+  ASSERT_GE(sparse.lost_s, 5.0);
+  // Tested at every update until a run of passes lasted silhouette_confirm_s: counted on the
+  // same frame. Then, settled, at intervals, a test's result standing for the updates since
+  // the last one: lost once silhouette_confirm_s of them failed on still frames, at most an
+  // interval (and a frame's rounding) sooner or later than when every frame is tested.
+  EXPECT_NEAR(sparse.first_counted_s, every.first_counted_s, 1e-9);
+  EXPECT_NEAR(sparse.lost_s, every.lost_s, interval + frame + 1e-9);
+  EXPECT_LT(every.lost_s, 5.0 + TrackerParams().silhouette_confirm_s + interval);
 }
 
 }  // namespace silhouette_test

@@ -172,6 +172,8 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(silhouette_body_min, C::kRange, 0, 1),
       F(silhouette_free_max, C::kRange, 0, 1),
       F(silhouette_confirm_s, C::kNonNegative),
+      F(silhouette_interval, C::kNone),
+      F(silhouette_interval_s, C::kNonNegative),
       F(walker_silhouette, C::kNone),
       F(walker_min_speed_mm_s, C::kNonNegative),
       F(walker_confirm_s, C::kNonNegative),
@@ -277,6 +279,7 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.seed_revisit_nearest = false;
     p.seed_revisit_at_place = false;
     p.body_silhouette = false;
+    p.silhouette_interval = false;
     p.walker_silhouette = false;
     p.search_startup_cycle = false;
     p.reseat_wide_band = false;

@@ -210,6 +210,8 @@ struct Tracker::Impl {
   cv::Mat coarse_depth;
   std::vector<cv::Rect> mask_boxes;
   bool full_debug_depth = false;
+  double silhouette_clock_s = 0.0;  // silhouette_interval: time since the last silhouette frame
+  bool silhouette_frame = false;    // ... this frame is one
   bool skin_depth_done = false;
   std::vector<cv::Rect> written;
   std::vector<std::uint8_t> tile_rows;  // EnsureMaskDepth's OR of a row of tiles' mask rows
@@ -501,6 +503,8 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
     h->invisible_s += dt_s;
     h->silhouette_s = 0.0;  // body_silhouette: its updates must be successive
     h->walker_s = 0.0;
+    h->silhouette_wait_s = 0.0;  // silhouette_interval: nor are they waited for
+    h->silhouette_wait_still_s = 0.0;
     // walker_silhouette: a state told by its walk that is not measured (the walker left the
     // view, or the state lost them) no longer counts.
     if (h->walker_told && !(h->since_face_s < p.gamma_face_s)) {
@@ -705,18 +709,40 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   }
   if (p.busy_motion && h->covered) h->since_busy_s = 0.0;  // still held before the face
   // body_silhouette: a faceless state shown to be a head above a body on successive updates.
-  if (p.body_silhouette && !(h->since_face_s < p.gamma_face_s)) {
-    // walker_silhouette: a head that walks is measured with the looser side strips and counts
-    // sooner (params.h).
-    // Steadily: V not against the smoothed V-hat (a state that slid back onto the room does not
-    // walk).
-    const Eigen::Vector3d vhat = h->VHat();
-    const bool walking = p.walker_silhouette && moved &&
-                         std::hypot(h->V_mm_s.x(), h->V_mm_s.z()) >= p.walker_min_speed_mm_s &&
-                         h->V_mm_s.x() * vhat.x() + h->V_mm_s.z() * vhat.z() >= 0;
+  // silhouette_interval: a head whose shape is settled (a run of passes has lasted
+  // silhouette_confirm_s, or it failed on still frames as long) is tested on the tracker's
+  // silhouette frames only, each test standing for the measured updates since the last one
+  // (dt_t: their time, dt_still: that of the still ones); any other at every update, so a head
+  // is counted, and starts to lose the count, when it would be.
+  const bool shape_tested = p.body_silhouette && !(h->since_face_s < p.gamma_face_s);
+  if (!shape_tested || !p.silhouette_interval) {
+    h->silhouette_wait_s = 0.0;
+    h->silhouette_wait_still_s = 0.0;
+  } else {
+    h->silhouette_wait_s += dt_s;
+    if (motion_valid) h->silhouette_wait_still_s += dt_s;
+  }
+  // walker_silhouette: a head that walks is measured with the looser side strips and counts
+  // sooner (params.h).
+  // Steadily: V not against the smoothed V-hat (a state that slid back onto the room does not
+  // walk).
+  const Eigen::Vector3d vhat = h->VHat();
+  const bool walking = shape_tested && p.walker_silhouette && moved &&
+                       std::hypot(h->V_mm_s.x(), h->V_mm_s.z()) >= p.walker_min_speed_mm_s &&
+                       h->V_mm_s.x() * vhat.x() + h->V_mm_s.z() * vhat.z() >= 0;
+  // An update not tested breaks a walk as a tested one would (either way walker_s is 0).
+  if (shape_tested && !walking) h->walker_s = 0.0;
+  // Not one told by its walk: it loses the count at the first still failing update.
+  const bool settled = !h->walker_told && (h->silhouette_s >= p.silhouette_confirm_s ||
+                                           h->silhouette_fail_s >= p.silhouette_confirm_s);
+  if (shape_tested && (!p.silhouette_interval || silhouette_frame || !settled)) {
+    const double dt_t = p.silhouette_interval ? h->silhouette_wait_s : dt_s;
+    const double dt_still = h->silhouette_wait_still_s;
+    h->silhouette_wait_s = 0.0;
+    h->silhouette_wait_still_s = 0.0;
     if (HeadOnBody(*h, walking)) {
-      h->silhouette_s += dt_s;
-      h->walker_s = walking ? h->walker_s + dt_s : 0.0;
+      h->silhouette_s += dt_t;
+      h->walker_s = walking ? h->walker_s + dt_s : 0.0;  // one walking update: not dt_t
       h->silhouette_fail_s = 0.0;
       // Half a frame's slack: the sums of dt_s reach a multiple of the frame time only nearly.
       const bool walked = walking && h->walker_s >= p.walker_confirm_s - 0.5 * dt_s;
@@ -731,7 +757,11 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
       h->walker_s = 0.0;
       // Measured on still frames for silhouette_confirm_s without the shape (a state that
       // drifted from the person onto furniture): no longer shown to be a head.
-      if (motion_valid) h->silhouette_fail_s += dt_s;
+      if (!p.silhouette_interval) {
+        if (motion_valid) h->silhouette_fail_s += dt_s;
+      } else {
+        h->silhouette_fail_s += dt_still;
+      }
       // walker_silhouette: a state told by its walk loses it as quickly as a walk gets it (the
       // walker left the view, the state stays on the room behind).
       // At once when it fails on a still frame without walking on.
@@ -1593,6 +1623,11 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
 
   // seed 2.2.2: updating; removal after delta_inv invisible.
   int removed = 0;
+  // silhouette_interval: the frames on which the head-and-shoulders test runs, one every
+  // silhouette_interval_s (a quarter frame's slack: the sums of dt_s reach it only nearly).
+  silhouette_clock_s += dt_s;
+  silhouette_frame = silhouette_clock_s >= params.silhouette_interval_s - 0.25 * dt_s;
+  if (silhouette_frame) silhouette_clock_s = 0.0;
   for (HeadState& h : heads) UpdateHead(&h, dt_s);
   const auto gone = std::stable_partition(heads.begin(), heads.end(), [&](const HeadState& h) {
     return !(h.invisible_s > params.invisible_timeout_s);

@@ -137,6 +137,10 @@ struct HeadState {
   /// heed (walker_silhouette): told by its walk (counted first by walking passes, and walking on
   /// every pass since).
   bool walker_told = false;
+  /// heed (silhouette_interval): the time of the measured updates since its last
+  /// head-and-shoulders test, and of the still ones among them.
+  double silhouette_wait_s = 0.0;
+  double silhouette_wait_still_s = 0.0;
   /// heed (body_silhouette, reidentify_heads): the lost person's record this state claimed, if
   /// any. The state keeps that person's id when lost again before it showed evidence of its own
   /// (it is not scored until it does), and a state removed as background gives the record back.

@@ -547,6 +547,19 @@ struct TrackerParams {
   double silhouette_body_min = 0.5;
   double silhouette_free_max = 0.3;
   double silhouette_confirm_s = 0.4;
+  /// With body_silhouette: a faceless head state whose shape is settled (a run of passes has
+  /// lasted silhouette_confirm_s, or it failed on still frames as long) is tested on one frame
+  /// every silhouette_interval_s only (every sixth at 30 Hz; the same frames for every head),
+  /// not at every measured update; each result stands for the measured updates since the
+  /// head's last test (their time counts towards silhouette_confirm_s when it passes, that of
+  /// the still ones towards losing the count when it fails). Any other head is tested at every
+  /// update, so a head is counted when it would be, and loses the count at most
+  /// silhouette_interval_s sooner or later. The test matches D in a region of two head widths
+  /// by 1.5 head heights below each head (and, when that passes, the strips beside and above):
+  /// with three faceless heads in view, about a third of the step's instructions
+  /// (tracker/README.md "Speed").
+  bool silhouette_interval = true;
+  double silhouette_interval_s = 0.2;
   /// With body_silhouette: a faceless state that walks (motion in faceRect(T) on a still frame,
   /// a horizontal speed |(V_x, V_z)| of at least walker_min_speed_mm_s, frame L, and V not
   /// against the smoothed V-hat) is a person's head once it passed the head-and-shoulders test on
