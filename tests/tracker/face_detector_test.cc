@@ -34,6 +34,19 @@ class FaceDetectorTest : public ::testing::Test {
     cv::resize(bgr, bgr_, cv::Size(), 0.4, 0.4, cv::INTER_AREA);
     cv::cvtColor(bgr_, grey_, cv::COLOR_BGR2GRAY);
   }
+  // The portrait shrunk until the face `detector` finds at full size is `face_px` wide; that
+  // face's box at full size in *big, the scale in *scale.
+  cv::Mat ShrunkPortrait(FaceDetector& detector, double face_px, cv::Rect* big,
+                         double* scale) const {
+    const auto found =
+        detector.Detect(grey_, cv::Rect(0, 0, grey_.cols, grey_.rows), cv::Rect(70, 40, 70, 80));
+    if (!found) return cv::Mat();
+    *big = *found;
+    *scale = face_px / found->width;
+    cv::Mat small;
+    cv::resize(grey_, small, cv::Size(), *scale, *scale, cv::INTER_AREA);
+    return small;
+  }
   cv::Mat grey_, bgr_;
 };
 
@@ -71,16 +84,13 @@ TEST_F(FaceDetectorTest, FindsTheFaceInARegionAndNotOutside) {
 TEST_F(FaceDetectorTest, UpscalesASmallFace) {
   TrackerParams p;
   FaceDetector d{p};
-  // Locate the face at full size first.
-  const auto big =
-      d.Detect(grey_, cv::Rect(0, 0, grey_.cols, grey_.rows), cv::Rect(70, 40, 70, 80));
-  ASSERT_TRUE(big);
   // Shrink so the face is ~17 px: below the cascade's 20 px window.
-  const double s = 17.0 / big->width;
-  cv::Mat small;
-  cv::resize(grey_, small, cv::Size(), s, s, cv::INTER_AREA);
-  const cv::Rect expected(cvRound(big->x * s), cvRound(big->y * s), cvRound(big->width * s),
-                          cvRound(big->height * s));
+  cv::Rect big;
+  double s = 0;
+  const cv::Mat small = ShrunkPortrait(d, 17.0, &big, &s);
+  ASSERT_FALSE(small.empty()) << "no face at full size";
+  const cv::Rect expected(cvRound(big.x * s), cvRound(big.y * s), cvRound(big.width * s),
+                          cvRound(big.height * s));
   const cv::Rect region(expected.x - 12, expected.y - 12, expected.width + 24,
                         expected.height + 24);
   EXPECT_GT(d.UpscaleFor(expected.width), 1.5);
@@ -101,14 +111,12 @@ TEST_F(FaceDetectorTest, NoFaceLookedForBelowTheResolutionLimit) {
   TrackerParams p;
   p.face_resolution_limit = false;
   FaceDetector off{p};
-  const auto big =
-      off.Detect(grey_, cv::Rect(0, 0, grey_.cols, grey_.rows), cv::Rect(70, 40, 70, 80));
-  ASSERT_TRUE(big);
-  const double s = 12.0 / big->width;
-  cv::Mat small;
-  cv::resize(grey_, small, cv::Size(), s, s, cv::INTER_AREA);
-  const cv::Point c(cvRound((big->x + big->width / 2.0) * s),
-                    cvRound((big->y + big->height / 2.0) * s));
+  cv::Rect big;
+  double s = 0;
+  const cv::Mat small = ShrunkPortrait(off, 12.0, &big, &s);
+  ASSERT_FALSE(small.empty()) << "no face at full size";
+  const cv::Point c(cvRound((big.x + big.width / 2.0) * s),
+                    cvRound((big.y + big.height / 2.0) * s));
   const cv::Rect region(c.x - 12, c.y - 12, 24, 24);
   const cv::Rect expected9(c.x - 4, c.y - 5, 9, 11), expected11(c.x - 5, c.y - 6, 11, 13);
   ASSERT_TRUE(off.Detect(small, region, expected9)) << "the 12 px face is not found at all";
