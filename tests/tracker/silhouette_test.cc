@@ -240,8 +240,8 @@ TEST(WalkerSilhouette, AFacelessWalkerCountsSoonAfterEnteringTheView) {
   // In the view about 1.2 s (18 frames).
   EXPECT_GE(on.in_view, 15);
   // On: counted from at most 6 frames after entering (the state forms three frames in, then
-  // three walking updates) to the view's edge; off, its left strip lacks depth until it is
-  // 110 px into the view and the standing rule then wants 0.4 s more.
+  // walker_confirm_s of walking updates) to the view's edge; off, its left strip lacks depth until
+  // it is 110 px into the view and the standing rule then wants 0.4 s more.
   EXPECT_GE(on.first_counted, 0);
   EXPECT_LE(on.first_counted, 6);
   EXPECT_GE(on.counted, on.in_view - 6);

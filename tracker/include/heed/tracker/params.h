@@ -592,7 +592,7 @@ struct TrackerParams {
   /// report_invisible_max_s more), else after walker_confirm_s of still frames failing.
   bool walker_silhouette = true;
   double walker_min_speed_mm_s = 300.0;
-  double walker_confirm_s = 0.2;
+  double walker_confirm_s = 0.13;
 
   /// Re-identification (reid.h): a lost head state that counted as a person (a face within
   /// gamma_face_s) is kept as a dormant record for reid_memory_s (its id, last position and
