@@ -20,3 +20,6 @@ expect:
   - {metric: interest.attention_unmatched_s, op: "<=", value: 0.0}
   # The walker was in view (about 0.5 s), so the two checks above mean something.
   - {metric: in_view_s, person: 1, op: ">=", value: 0.4}
+  # Counted after two walking passes (walker_silhouette), from the state's first frames with a
+  # depth: 3D IDF1 0.67 on four of the five seeds (0.22 on seed 2), 0.67 at seeds 11-15.
+  - {metric: tracking_3d.identity.idf1, op: ">=", value: 0.6}

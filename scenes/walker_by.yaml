@@ -23,3 +23,6 @@ expect:
   - {metric: interest.attention_unmatched_s, op: "<=", value: 0.0}
   # The walker was in view (about 1.5 s), so the two checks above mean something.
   - {metric: in_view_s, person: 1, op: ">=", value: 1.0}
+  # The heed profile tracks the walker from soon after they enter (walker_silhouette: counted
+  # after two walking passes): 3D IDF1 0.88-0.90 on the five seeds, 0.93 at seeds 11-15.
+  - {metric: tracking_3d.identity.idf1, op: ">=", value: 0.85}
