@@ -712,10 +712,11 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   // silhouette_interval: a head whose shape is settled (a run of passes has lasted
   // silhouette_confirm_s, or it failed on still frames as long) is tested on the tracker's
   // silhouette frames only, each test standing for the measured updates since the last one
-  // (dt_t: their time, dt_still: that of the still ones); any other at every update, so a head
-  // is counted, and starts to lose the count, when it would be.
+  // (dt_t: their time, dt_still: that of the still ones; without the switch every update is
+  // tested, and they are this update's); any other at every update, so a head is counted, and
+  // starts to lose the count, when it would be.
   const bool shape_tested = p.body_silhouette && !(h->since_face_s < p.gamma_face_s);
-  if (!shape_tested || !p.silhouette_interval) {
+  if (!shape_tested) {
     h->silhouette_wait_s = 0.0;
     h->silhouette_wait_still_s = 0.0;
   } else {
@@ -736,8 +737,7 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   const bool settled = !h->walker_told && (h->silhouette_s >= p.silhouette_confirm_s ||
                                            h->silhouette_fail_s >= p.silhouette_confirm_s);
   if (shape_tested && (!p.silhouette_interval || silhouette_frame || !settled)) {
-    const double dt_t = p.silhouette_interval ? h->silhouette_wait_s : dt_s;
-    const double dt_still = h->silhouette_wait_still_s;
+    const double dt_t = h->silhouette_wait_s, dt_still = h->silhouette_wait_still_s;
     h->silhouette_wait_s = 0.0;
     h->silhouette_wait_still_s = 0.0;
     if (HeadOnBody(*h, walking)) {
@@ -757,11 +757,7 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
       h->walker_s = 0.0;
       // Measured on still frames for silhouette_confirm_s without the shape (a state that
       // drifted from the person onto furniture): no longer shown to be a head.
-      if (!p.silhouette_interval) {
-        if (motion_valid) h->silhouette_fail_s += dt_s;
-      } else {
-        h->silhouette_fail_s += dt_still;
-      }
+      h->silhouette_fail_s += dt_still;
       // walker_silhouette: a state told by its walk loses it as quickly as a walk gets it (the
       // walker left the view, the state stays on the room behind).
       // At once when it fails on a still frame without walking on.

@@ -137,8 +137,9 @@ struct HeadState {
   /// heed (walker_silhouette): told by its walk (counted first by walking passes, and walking on
   /// every pass since).
   bool walker_told = false;
-  /// heed (silhouette_interval): the time of the measured updates since its last
-  /// head-and-shoulders test, and of the still ones among them.
+  /// heed (body_silhouette): the time of the measured updates since its last head-and-shoulders
+  /// test, and of the still ones among them (this update's alone unless silhouette_interval
+  /// skips tests).
   double silhouette_wait_s = 0.0;
   double silhouette_wait_still_s = 0.0;
   /// heed (body_silhouette, reidentify_heads): the lost person's record this state claimed, if
