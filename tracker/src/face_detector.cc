@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
-#include <numeric>
 #include <stdexcept>
 
 #include <opencv2/dnn.hpp>
@@ -38,12 +37,6 @@ void LoadCascade(const std::string& path, const char* field, cv::CascadeClassifi
 constexpr int kBlazeInput = 128;  // the front model's input side
 constexpr int kBlazeAnchors = 896;
 constexpr int kBlazeMaxSquares = 4;
-
-double Iou(const cv::Rect2d& a, const cv::Rect2d& b) {
-  const double inter = (a & b).area();
-  const double uni = a.area() + b.area() - inter;
-  return uni > 0 ? inter / uni : 0.0;
-}
 
 }  // namespace
 
@@ -197,21 +190,19 @@ std::vector<FaceDetector::BlazeFaceDetection> FaceDetector::BlazeFaceDetections(
           bgr, cv::Rect(static_cast<int>(std::lround(x0)), static_cast<int>(std::lround(y0)), s, s),
           params_.blazeface_min_score, &found);
     }
-  // Non-maximum suppression, best score first (ties: the order found, so the result is fixed).
-  std::vector<std::size_t> order(found.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return found[a].score > found[b].score; });
-  std::vector<const BlazeFace::Box*> kept;
-  for (std::size_t i : order) {
-    const cv::Rect2d& b = found[i].box;
-    if (std::any_of(kept.begin(), kept.end(),
-                    [&](const BlazeFace::Box* k) { return Iou(k->box, b) > 0.3; }))
-      continue;
-    kept.push_back(&found[i]);
+  // Non-maximum suppression (OpenCV's: best score first, ties in the order found, a box dropped
+  // when its IoU with a kept one exceeds 0.3).
+  std::vector<cv::Rect2d> rects;
+  std::vector<float> scores;
+  for (const BlazeFace::Box& f : found) {
+    rects.push_back(f.box);
+    scores.push_back(f.score);
   }
+  std::vector<int> kept;
+  cv::dnn::NMSBoxes(rects, scores, 0.0f, 0.3f, kept);
   const double k = 1.0 / params_.blazeface_box_ratio;
-  for (const BlazeFace::Box* d : kept) {
+  for (const int i : kept) {
+    const BlazeFace::Box* d = &found[i];
     const cv::Rect2d& b = d->box;
     const double w = b.width * k, h = b.height * k;
     const double cx = b.x + b.width / 2, cy = b.y + b.height / 2 - params_.blazeface_box_shift * w;
