@@ -15,6 +15,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "heed/scoring/policy.h"
 #include "heed/scoring/report.h"
 
 namespace heed::scoring {
@@ -23,18 +24,6 @@ namespace spill_test {
 using ::testing::HasSubstr;
 
 std::string Temp(const std::string& name) { return ::testing::TempDir() + "/spill_test_" + name; }
-
-// The median as the batch metrics take it: sorted, the mean of the two middle values when even.
-double SortedMedian(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-double SortedUpperMedian(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
 
 // Random values of one kind: 0 many ties (a few integers), 1 wide (random exponents, both
 // signs), 2 lags (non-negative, zeros among them), 3 timings (positive milliseconds).
@@ -75,10 +64,12 @@ TEST(SpillTest, MedianFromTheFileEqualsSorting) {
       }
       EXPECT_EQ(spilled.retained(), 0u);
       EXPECT_EQ(held.retained(), n);
-      EXPECT_EQ(*spilled.Median(), SortedMedian(v)) << "kind " << kind << ", " << n << " values";
-      EXPECT_EQ(*held.Median(), SortedMedian(v));
-      EXPECT_EQ(spilled.UpperMedian(), SortedUpperMedian(v));
-      EXPECT_EQ(held.UpperMedian(), SortedUpperMedian(v));
+      // Against the batch metrics' medians (policy.h), which sort the values.
+      EXPECT_EQ(*spilled.Median(), *scoring::Median(v))
+          << "kind " << kind << ", " << n << " values";
+      EXPECT_EQ(*held.Median(), *scoring::Median(v));
+      EXPECT_EQ(spilled.UpperMedian(), scoring::UpperMedian(v));
+      EXPECT_EQ(held.UpperMedian(), scoring::UpperMedian(v));
       EXPECT_EQ(*spilled.Max(), *std::max_element(v.begin(), v.end()));
     }
   }
