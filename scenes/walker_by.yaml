@@ -24,5 +24,7 @@ expect:
   # The walker was in view (about 1.5 s), so the two checks above mean something.
   - {metric: in_view_s, person: 1, op: ">=", value: 1.0}
   # The heed profile tracks the walker from soon after they enter (walker_silhouette: counted
-  # after two walking passes): 3D IDF1 0.88-0.90 on the five seeds, 0.93 at seeds 11-15.
-  - {metric: tracking_3d.identity.idf1, op: ">=", value: 0.85}
+  # at the first walking pass): 3D IDF1 0.90-0.93 on the five seeds, 0.88-0.98 at seeds 11-15;
+  # boxed in profile (walk_head_box): 2D HOTA 0.70-0.73, 0.54-0.75 at seeds 11-15.
+  - {metric: tracking_3d.identity.idf1, op: ">=", value: 0.88}
+  - {metric: tracking.hota.hota, op: ">=", value: 0.5}

@@ -191,12 +191,23 @@ struct Walk {
   int in_view = 0, counted = 0, counted_elsewhere = 0;
   int first_counted = -1;  // the first frame counted, from the first frame in the view
   int counted_after = 0;   // frames with a head counted once the walker's box left the image
+  int entered = -1;        // the first frame in the view, from the run's start
 };
 
-Walk RunWalker(bool walker_silhouette, bool body, bool interval = false) {
+// Options: walker_confirm_s and walker_lose_s (< 0: the defaults) and a frame on which the
+// body below the walker's head is hidden (its depth that of the wall: the test fails once).
+struct WalkOptions {
+  double confirm_s = -1, lose_s = -1;
+  int body_hidden_frame = -1;
+};
+
+Walk RunWalker(bool walker_silhouette, bool body, bool interval = false,
+               const WalkOptions& options = {}) {
   TrackerParams p = Heed(true);
   p.walker_silhouette = walker_silhouette;
   p.silhouette_interval = interval;  // tested on every frame unless asked
+  if (options.confirm_s >= 0) p.walker_confirm_s = options.confirm_s;
+  if (options.lose_s >= 0) p.walker_lose_s = options.lose_s;
   Tracker tracker(p, RigGeometry());
   const CameraModel cam;
   Walk walk;
@@ -211,11 +222,16 @@ Walk RunWalker(bool walker_silhouette, bool body, bool interval = false) {
     scene.heads = {head};
     StereoFrame f = testing::MakeFrame(cam, scene, t, DepthSource::kDepth);
     f.depth_mm.colRange(0, 50).setTo(0.0f);
+    const auto box = FaceRect(cam, head.centre_mm, 140, 168);
+    if (i == options.body_hidden_frame && box) {
+      const int below = box->y + box->height;
+      f.depth_mm.rowRange(std::min(below, cam.height_px), cam.height_px)
+          .setTo(static_cast<float>(scene.background_z_mm));
+    }
     f.known_faces = std::vector<KnownFace>{};
     const TrackerOutput out = tracker.Step(f);
-    const auto box = FaceRect(cam, head.centre_mm, 140, 168);
     const bool in_view = box && InsideImage(*box, cam.width_px, cam.height_px);
-    if (in_view && first_in_view < 0) first_in_view = i;
+    if (in_view && first_in_view < 0) first_in_view = walk.entered = i;
     walk.in_view += in_view;
     bool counted = false;
     const bool left = box && box->x >= cam.width_px;
@@ -259,6 +275,101 @@ TEST(WalkerSilhouette, AFacelessWalkerCountsSoonAfterEnteringTheView) {
   EXPECT_GE(sparse.counted, on.counted - 1);
   EXPECT_EQ(sparse.counted_elsewhere, 0);
   EXPECT_EQ(sparse.counted_after, 0);
+}
+
+TEST(WalkerSilhouette, OneWalkingUpdateCountsAndOneFailingFrameDoesNotEndTheCount) {
+  // walker_confirm_s 0.067: counted on the first walking update (the frame after the state
+  // forms), one frame sooner than with two.
+  const Walk one = RunWalker(true, true), two = RunWalker(true, true, false, {0.13, -1, -1});
+  ASSERT_GE(one.first_counted, 0);
+  ASSERT_GE(two.first_counted, 0);
+  EXPECT_EQ(one.first_counted, two.first_counted - 1);
+  EXPECT_EQ(one.counted, two.counted + 1);
+  // The body below the head hidden on one frame mid-view: with walker_lose_s 0.13 the count
+  // holds through it; with 0.067 that frame ends it (the state is then counted again only after
+  // a new walking pass).
+  const int hidden = one.entered + one.first_counted + 6;  // mid-view, counted since 6 frames
+  const Walk holds = RunWalker(true, true, false, {-1, -1, hidden});
+  const Walk ends = RunWalker(true, true, false, {-1, 0.067, hidden});
+  EXPECT_EQ(holds.counted, one.counted);
+  EXPECT_LT(ends.counted, one.counted);
+  EXPECT_EQ(holds.counted_elsewhere, 0);
+}
+
+// walk_head_box: a faceless person walking across the view at 1 m/s, 2.5 m away, one walking
+// towards the robot from 3.5 m, and the first again showing the robot a frontal face: the
+// reported box's width at the reported centre, over the measured frames from 0.5 s on, against
+// the box of the head's length and of its breadth.
+struct BoxWidths {
+  double across_min = 1e9, across_max = 0;  // width / the length's width
+  double towards_max = 0;                   // width / the breadth's width
+  double frontal_max = 0;                   // width / the breadth's width
+  int across = 0, towards = 0, frontal = 0;
+};
+
+BoxWidths RunBoxWidths(bool walk_head_box) {
+  BoxWidths w;
+  const CameraModel cam;
+  for (const int run : {0, 1, 2}) {
+    const bool across = run != 1, face = run == 2;
+    TrackerParams p = Heed(true);
+    p.report_head_centre = true;
+    p.walk_head_box = walk_head_box;
+    Tracker tracker(p, RigGeometry());
+    for (int i = 0; i * kDt < 1.2; ++i) {
+      const double t = i * kDt;
+      testing::Scene scene;
+      scene.background_z_mm = 5000;
+      testing::SceneHead head;
+      head.centre_mm = across ? Eigen::Vector3d(-500 + 1000 * t, -150, 2500)
+                              : Eigen::Vector3d(100, -150, 3500 - 1000 * t);
+      head.body = true;
+      scene.heads = {head};
+      StereoFrame f = testing::MakeFrame(cam, scene, t, DepthSource::kDepth);
+      f.known_faces = std::vector<KnownFace>{};
+      const auto face_box = FaceRect(cam, head.centre_mm, 140, 168);
+      if (face && face_box) f.known_faces->push_back({*face_box});
+      const TrackerOutput out = tracker.Step(f);
+      if (t < 0.5) continue;
+      for (const HeadReport& h : out.heads) {
+        if (!h.updated || (h.p_LoH_L_mm - head.centre_mm).norm() > 300) continue;
+        const auto length = FaceRect(cam, h.p_LoH_L_mm, p.head_box_length_mm, 228);
+        const auto breadth = FaceRect(cam, h.p_LoH_L_mm, p.head_box_width_mm, 228);
+        if (!length || !breadth) continue;
+        if (face) {
+          w.frontal_max =
+              std::max(w.frontal_max, h.face_rect_px.width / static_cast<double>(breadth->width));
+          ++w.frontal;
+        } else if (across) {
+          const double r = h.face_rect_px.width / static_cast<double>(length->width);
+          w.across_min = std::min(w.across_min, r);
+          w.across_max = std::max(w.across_max, r);
+          ++w.across;
+        } else {
+          w.towards_max =
+              std::max(w.towards_max, h.face_rect_px.width / static_cast<double>(breadth->width));
+          ++w.towards;
+        }
+      }
+    }
+  }
+  return w;
+}
+
+TEST(WalkHeadBox, AWalkerAcrossTheViewIsReportedInProfileOneTowardsTheRobotFromTheFront) {
+  const BoxWidths on = RunBoxWidths(true), off = RunBoxWidths(false);
+  ASSERT_GE(on.across, 8);
+  ASSERT_GE(on.towards, 8);
+  // Across: the head's length wide (195 mm; within the box's rounding and the ray's angle).
+  EXPECT_GT(on.across_min, 0.9);
+  EXPECT_LT(on.across_max, 1.05);
+  // Towards the robot: its breadth (154 mm); so is a walker across who shows a frontal face.
+  EXPECT_LT(on.towards_max, 1.06);
+  ASSERT_GE(on.frontal, 8);
+  EXPECT_LT(on.frontal_max, 1.06);
+  // Off: the breadth across the view too, 154 / 195 of the length.
+  ASSERT_GE(off.across, 8);
+  EXPECT_LT(off.across_max, 0.85);
 }
 
 TEST(WalkerSilhouette, AHeadSizedDiscWalkingWithoutABodyDoesNotCount) {

@@ -138,6 +138,8 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(report_head_centre, C::kNone),
       F(head_box_width_mm, C::kPositive),
       F(head_box_height_mm, C::kPositive),
+      F(walk_head_box, C::kNone),
+      F(head_box_length_mm, C::kPositive),
       F(head_centre_raise_mm, C::kRange, -500, 500),
       F(head_centre_depth_mm, C::kRange, -500, 500),
       F(hide_unmeasured_heads, C::kNone),
@@ -181,6 +183,7 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(walker_silhouette, C::kNone),
       F(walker_min_speed_mm_s, C::kNonNegative),
       F(walker_confirm_s, C::kNonNegative),
+      F(walker_lose_s, C::kNonNegative),
       F(reidentify_heads, C::kNone),
       F(reid_memory_s, C::kNonNegative),
       F(reid_decide_s, C::kNonNegative),
@@ -287,6 +290,7 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.body_silhouette = false;
     p.silhouette_interval = false;
     p.walker_silhouette = false;
+    p.walk_head_box = false;
     p.search_startup_cycle = false;
     p.reseat_wide_band = false;
     p.reidentify_heads = false;

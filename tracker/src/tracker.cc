@@ -194,6 +194,20 @@ struct Tracker::Impl {
     c.y() -= params.head_centre_raise_mm;
     return c;
   }
+  // report_head_centre: the reported box's width at the head's centre c. walk_head_box: a head
+  // without a frontal face moving across the ray is seen in profile, as wide as the horizontal
+  // ellipse of its breadth and length at the angle between its motion and the ray (params.h).
+  double ReportedBoxWidthMm(const HeadState& h, const Eigen::Vector3d& c) const {
+    const double breadth = params.head_box_width_mm;
+    if (!params.walk_head_box || (h.since_face_s < params.gamma_face_s && h.frontal_at_last_try))
+      return breadth;
+    const Eigen::Vector2d v(h.V_mm_s.x(), h.V_mm_s.z()), ray(c.x(), c.z());
+    const double speed = v.norm(), range = ray.norm();
+    if (!(speed >= params.walker_min_speed_mm_s) || !(range > 0)) return breadth;
+    const double cos_t = std::min(std::abs(v.dot(ray)) / (speed * range), 1.0);
+    const double sin_t = std::sqrt(1.0 - cos_t * cos_t);
+    return 2.0 * std::hypot(0.5 * breadth * cos_t, 0.5 * params.head_box_length_mm * sin_t);
+  }
 
   // Matching in regions (stereo_matcher.h): D and depth hold the whole-frame values wherever
   // the step reads them, and 0 elsewhere. EnsureDepth(r) matches what r still lacks.
@@ -761,9 +775,9 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
       // walker_silhouette: a state told by its walk loses it as quickly as a walk gets it (the
       // walker left the view, the state stays on the room behind).
       // At once when it fails on a still frame without walking on.
-      if (h->walker_told ? (motion_valid && !walking) ||
-                               h->silhouette_fail_s >= p.walker_confirm_s - 0.5 * dt_s
-                         : h->silhouette_fail_s >= p.silhouette_confirm_s) {
+      if (h->walker_told
+              ? (motion_valid && !walking) || h->silhouette_fail_s >= p.walker_lose_s - 0.5 * dt_s
+              : h->silhouette_fail_s >= p.silhouette_confirm_s) {
         h->since_silhouette_s = kNever;
         h->walker_told = false;
       }
@@ -1727,7 +1741,7 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
     r.invisible_s = h.invisible_s;
     const auto fr =
         params.report_head_centre
-            ? FaceRect(camera, centre, params.head_box_width_mm, params.head_box_height_mm)
+            ? FaceRect(camera, centre, ReportedBoxWidthMm(h, centre), params.head_box_height_mm)
             : FaceRect(camera, h.T_mm, params.head_width_mm, params.head_height_mm);
     r.face_rect_px = fr ? *fr : cv::Rect();
     r.search_rect_px = h.search_rect_px;

@@ -381,6 +381,16 @@ struct TrackerParams {
   bool report_head_centre = true;
   double head_box_width_mm = 154.0;   ///< head breadth of the simulated adult (sim/humans)
   double head_box_height_mm = 228.0;  ///< chin to crown of the simulated adult
+  /// With report_head_centre: a head whose state moves horizontally at walker_min_speed_mm_s or
+  /// more, and whose last face try found no frontal face (a faceless head, or one seen in
+  /// profile), is taken to face the way it moves (people look where they walk), so the camera
+  /// sees it from an angle theta between that direction
+  /// and the ray to the head: its box is as wide as the head's horizontal ellipse seen from
+  /// there, 2 sqrt((b cos theta)^2 + (a sin theta)^2) with b half of head_box_width_mm (the
+  /// breadth) and a half of head_box_length_mm (nose to back). Across the view it is the head's
+  /// length wide, walking to or from the robot its breadth. false: always the breadth.
+  bool walk_head_box = true;
+  double head_box_length_mm = 195.0;  ///< nose to back of the simulated adult (sim/humans)
   /// T below the head's centre: 27 mm, the median over scenes/default.yaml and
   /// two_interested.yaml (seed 1) of faceRect(T)'s centre below the ground-truth head box's.
   double head_centre_raise_mm = 27.0;
@@ -586,13 +596,18 @@ struct TrackerParams {
   /// that follows their depth (no disparity in range) or in the matcher's blind left border,
   /// where the walker enters the view; so does the strip above, with too little depth or outside
   /// the image (a walker near the robot), while a side strip tells and is free. A state told by
-  /// its walk (counted first by walking passes, walking on every pass since) loses the count as
-  /// quickly: at once when it fails on a still frame without walking on (it slid back onto the
+  /// its walk (counted first by walking passes, walking on every pass since) loses the count
+  /// soon: at once when it fails on a still frame without walking on (it slid back onto the
   /// room) or is not measured (the walker left the view; it would be reported
-  /// report_invisible_max_s more), else after walker_confirm_s of still frames failing.
+  /// report_invisible_max_s more), else after walker_lose_s of still frames failing.
   bool walker_silhouette = true;
   double walker_min_speed_mm_s = 300.0;
-  double walker_confirm_s = 0.13;
+  /// One walking update at 15 Hz, two at 30 Hz: the head state is measured first on the frame
+  /// after it forms, and a walker crossing the view is in it for 0.5-1.5 s.
+  double walker_confirm_s = 0.067;
+  /// Two updates at 15 Hz: one failing frame (a strip briefly on the walker's own arm or the
+  /// room's edge) does not end the count of a head told by its walk.
+  double walker_lose_s = 0.13;
 
   /// Re-identification (reid.h): a lost head state that counted as a person (a face within
   /// gamma_face_s) is kept as a dormant record for reid_memory_s (its id, last position and
