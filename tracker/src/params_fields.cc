@@ -135,6 +135,7 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(face_depth_tolerance, C::kRange, 1.01, 10),
       F(reseat_wide_band, C::kNone),
       F(reseat_band_fraction, C::kRange, 0, 1),
+      F(reseat_beyond_map, C::kNone),
       F(report_head_centre, C::kNone),
       F(head_box_width_mm, C::kPositive),
       F(head_box_height_mm, C::kPositive),
@@ -289,6 +290,7 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.walker_silhouette = false;
     p.search_startup_cycle = false;
     p.reseat_wide_band = false;
+    p.reseat_beyond_map = false;
     p.reidentify_heads = false;
   }
   return p;

@@ -221,7 +221,11 @@ struct Tracker::Impl {
   void UpdateHead(HeadState* h, double dt_s);
   cv::Mat HeadJ(const HeadState& h, const cv::Rect& J_rect, double z_mm, double band_mm);
   std::optional<cv::Rect> TryFace(HeadState* h, const cv::Rect& S_rect, const cv::Rect& B);
-  bool ReseatAtFaceDepth(HeadState* h, const cv::Rect& F, const cv::Rect& B, double predicted_z_mm);
+  bool ReseatAtFaceDepth(HeadState* h, const cv::Rect& F, const cv::Rect& B, double predicted_z_mm,
+                         bool beyond_map);
+  // True when depth z_mm's disparity lies outside the main map's range (the horopter offset's
+  // disparities), so D cannot hold it.
+  bool OutsideMainMap(double z_mm) const;
   bool FrontMotion(const HeadState& h, const cv::Rect& face_rect);
   struct DepthShare {
     double near = 0.0;   // of the region's pixels, those within the band of the depth
@@ -420,11 +424,14 @@ void Tracker::Impl::MaskTileBoxes(const cv::Mat& mask, const cv::Point& origin,
 // depth that the horopter offset, which follows it, then keeps self-consistent (the true depth
 // falls outside the matcher's range); such a state is re-seated on the face's ray at the depth
 // its size gives, and the next frames measure it by stereo again. True when re-seated.
+// reseat_beyond_map (`beyond_map`): a state whose depth the main map cannot hold is re-seated
+// whatever the ratio (within the tolerance too), at the face's depth, not at the map's alias.
 bool Tracker::Impl::ReseatAtFaceDepth(HeadState* h, const cv::Rect& F, const cv::Rect& B,
-                                      double predicted_z_mm) {
+                                      double predicted_z_mm, bool beyond_map) {
   const TrackerParams& p = params;
   const double ratio = F.width / (B.width * p.face_width_ratio);
-  if (!(ratio < 1.0 / p.face_depth_tolerance || ratio > p.face_depth_tolerance)) return false;
+  if (!beyond_map && !(ratio < 1.0 / p.face_depth_tolerance || ratio > p.face_depth_tolerance))
+    return false;
   const double u = F.x + (F.width - 1) / 2.0, v = F.y + (F.height - 1) / 2.0;
   h->T_mm = camera.BackProject(u, v, predicted_z_mm / ratio);
   h->V_mm_s.setZero();
@@ -434,6 +441,12 @@ bool Tracker::Impl::ReseatAtFaceDepth(HeadState* h, const cv::Rect& F, const cv:
   h->updated = true;
   h->reseated = true;
   return true;
+}
+
+bool Tracker::Impl::OutsideMainMap(double z_mm) const {
+  if (!matched || !(z_mm > 0)) return false;
+  const double d = camera.DisparityPx(z_mm);
+  return !(d >= horopter_offset && d < horopter_offset + main_matcher.disparities());
 }
 
 // seed 2.2.2: J = C_m AND filter(D, T'_z - d, T'_z + d) over J_rect; skin_face_model: C_m or
@@ -569,7 +582,7 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
     if (F && p.skin_face_model) LearnSkin(h, *F);
   }
   const bool relocated = F.has_value();  // a face detection placed F_rect
-  if (F && p.face_size_depth && ReseatAtFaceDepth(h, *F, *B, T1.z())) return;
+  if (F && p.face_size_depth && ReseatAtFaceDepth(h, *F, *B, T1.z(), false)) return;
   // body_silhouette: a faceless head shown to stand above a body, which its skin no longer
   // measures (turned further away, the hair covers the neck), is measured by its shape in depth:
   // the head's box below its top (HeadTopMm), over the pixels within the band of its depth.
@@ -627,6 +640,14 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   const auto T_new = Calc3DPosInBand(depth, camera, *S2, T2->z() - p.depth_closer_mm,
                                      T2->z() + p.depth_further_mm, p.min_depth_pixels);
   if (!T_new) return invisible();
+  // reseat_beyond_map: the horopter offset follows another head (the first in the order, which
+  // may be a state from a mismatch nearer than this one), and this head's predicted depth lies
+  // outside the main map's disparities: the depth D just gave is a wrong match in the range, not
+  // the head's. A face found here gives the depth by its width instead. (When D gives nothing,
+  // the state stays where it was predicted, as before.)
+  if (relocated && p.face_size_depth && p.reseat_beyond_map && OutsideMainMap(T1.z()) &&
+      ReseatAtFaceDepth(h, *F, *B, T1.z(), true))
+    return;
   if (p.busy_motion) {
     // busy_motion: T(t+1), averaged over searchRect(T'') in the band K, lies behind the face's
     // skin (T'') by the hair, neck and shoulders; an object held before the face (a glass at the

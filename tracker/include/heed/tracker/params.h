@@ -368,6 +368,15 @@ struct TrackerParams {
   /// measured and is removed 1 s later.
   bool reseat_wide_band = true;
   double reseat_band_fraction = 0.25;
+  /// A head state whose depth (predicted for this frame) lies outside the main map's disparities
+  /// (the horopter offset follows another head) cannot be measured by stereo: D there holds a
+  /// wrong match at a depth in the range. A face found on it re-seats it at the depth the face's
+  /// width gives, however near that is to the state's depth (face_depth_tolerance does not
+  /// apply), instead of letting the stereo move it to the alias. On `drink_cup_front` seed 5 a
+  /// mismatch made a state at 0.67 m in the first frame, first in the order (the nearest), and
+  /// the offset it got put the person's head at 1.36 m out of the range: the person's state,
+  /// with its face, moved to 0.98 m (a factor of 1.4, within the tolerance) and stayed there.
+  bool reseat_beyond_map = true;
 
   /// What is reported as the head (HeadReport.p_LoH_L_mm, p_PoH_P_mm, face_rect_px, and so
   /// what the scenario scoring compares with the ground-truth head): the head's centre and its
