@@ -761,6 +761,60 @@ TEST(HeedProfile, ReseatWideBandMeasuresAReseatedHeadAgain) {
   EXPECT_LE(old.frames_near, 2);
 }
 
+// reseat_beyond_map: a skin disc at 0.66 m (as a stereo mismatch makes a state before a person)
+// and a person at 1.4 m, both made in the first frame. The disc is the nearest, first in the
+// order, and the horopter offset following it (44: disparities 44-91) leaves the person's (37
+// px) outside the main map. The person's face, shown from the second frame on, re-seats their
+// state at the face's depth; without the switch D's wrong match moves it to about 1.05 m.
+std::vector<double> PersonDepthsBeyondMap(const TrackerParams& p, int* offset_px) {
+  Tracker tracker(p, RigGeometry());
+  const CameraModel cam;
+  const Eigen::Vector3d person(-240, -60, 1400), disc(70, 0, 660);
+  testing::Scene scene;
+  scene.background_z_mm = 3500;
+  testing::SceneHead h;
+  h.centre_mm = person;
+  h.body = true;
+  scene.heads.push_back(h);
+  h.centre_mm = disc;
+  h.body = false;
+  scene.heads.push_back(h);
+  // The face box the cascade gives at the person's depth (face_width_ratio of faceRect).
+  const int w = static_cast<int>(std::lround(cam.PixelsAt(140, 1400) * p.face_width_ratio));
+  const cv::Rect b = *FaceRect(cam, person, 140, 168);
+  const cv::Rect face(b.x + (b.width - w) / 2, b.y + (b.height - w) / 2, w, w);
+  std::vector<double> z_mm;  // the person's state's depth after each step (0: none on the ray)
+  for (int i = 0; i < 6; ++i) {
+    StereoFrame f = testing::MakeFrame(cam, scene, i / 15.0, DepthSource::kStereo);
+    f.known_faces = std::vector<KnownFace>{};
+    if (i > 0) f.known_faces->push_back({face});
+    const TrackerOutput out = tracker.Step(f);
+    if (i == 1) *offset_px = out.horopter_offset_px;
+    double z = 0;
+    for (const HeadReport& hr : out.heads)  // on the person's ray (within 3 degrees)
+      if (std::acos(hr.p_LoH_L_mm.normalized().dot(person.normalized())) < 0.05)
+        z = hr.p_LoH_L_mm.z();
+    z_mm.push_back(z);
+  }
+  return z_mm;
+}
+
+TEST(HeedProfile, ReseatBeyondMapKeepsAFaceOutsideTheMainMapAtItsDepth) {
+  TrackerParams off = Heed();
+  off.reseat_beyond_map = false;
+  int offset_on = -1, offset_off = -1;
+  const std::vector<double> on = PersonDepthsBeyondMap(Heed(), &offset_on);
+  const std::vector<double> old = PersonDepthsBeyondMap(off, &offset_off);
+  for (std::size_t i = 0; i < on.size(); ++i)
+    std::printf("frame %zu: the person's state at %.0f mm (%.0f mm without)\n", i, on[i], old[i]);
+  // The person's disparity lies below the offset used in the second frame, in both runs.
+  const double d = CameraModel().DisparityPx(1400);
+  EXPECT_LT(d, offset_on);
+  EXPECT_LT(d, offset_off);
+  for (double z : on) EXPECT_NEAR(z, 1400, 60);
+  EXPECT_LT(old[1], 1200);  // moved by the wrong match
+}
+
 // report_head_centre: the reported head is T moved back along its ray and raised, with the
 // whole head's box around it; with the switch off it is T and faceRect(T).
 TEST(HeedProfile, ReportHeadCentreReportsTheHeadNotTheFace) {
