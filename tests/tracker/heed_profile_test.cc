@@ -646,6 +646,121 @@ TEST(HeedProfile, StopDetectorDoesNotStopASlowWalker) {
   EXPECT_EQ(interested, 0);
 }
 
+// interest_fit_velocity: a person who stands still at 1.8 m, facing the robot, whose measured
+// height jumps as at low light (`dim_ambient`: the shape's F_rect between two heights about
+// 50 mm apart): here the head itself is drawn `jitter_mm` above or below its place, at random
+// per frame (a fixed hash), the face box where it stands. After `walk_s` (if below 6 s) the
+// person walks across at `walk_mm_s`. Returns the fraction of frames interested over [2 s,
+// walk_s) and, when walking, the time from the walk's start until interest is gone for good.
+struct JitterRun {
+  double interested_fraction = 0.0;
+  int drops = 0;  ///< interest lost while standing (from 2 s)
+  double lost_after_walk_s = 99.0;
+};
+JitterRun RunJitteryStander(TrackerParams p, double jitter_mm, double walk_s = 99.0,
+                            double walk_mm_s = 0.0) {
+  // The drawn person moves from frame to frame, which busy_motion takes for hands at work below
+  // the head; at low light the images stand still and only the measurement jumps.
+  p.busy_motion = false;
+  Tracker tracker(p, RigGeometry());
+  const CameraModel cam;
+  const double dt = 1 / 15.0;
+  JitterRun r;
+  int frames = 0, interested = 0;
+  bool was = false;
+  double last_interested = -1.0;
+  for (int i = 0; i * dt < 7.0; ++i) {
+    const double t = i * dt;
+    const Eigen::Vector3d place(-300 + walk_mm_s * std::max(0.0, t - walk_s), -100, 2500);
+    const double up = (testing::Hash3(i, 0, 11) & 1) ? jitter_mm : -jitter_mm;
+    const testing::Scene scene = StandingPerson(place + Eigen::Vector3d(0, up, 0), false);
+    StereoFrame f = testing::MakeFrame(cam, scene, t, DepthSource::kDepth);
+    f.known_faces = std::vector<KnownFace>{{*FaceRect(cam, place, 140, 168)}};
+    const bool now = tracker.Step(f).interested_id.has_value();
+    if (now) last_interested = t;
+    if (t >= 2.0 && t < walk_s) {
+      ++frames;
+      if (now) ++interested;
+      if (!now && was) ++r.drops;
+    }
+    was = now;
+  }
+  r.interested_fraction = frames > 0 ? static_cast<double>(interested) / frames : 0.0;
+  if (walk_s < 7.0) r.lost_after_walk_s = last_interested + dt - walk_s;
+  return r;
+}
+
+TEST(HeedProfile, InterestFitVelocityHoldsAStanderWhoseHeightJitters) {
+  TrackerParams off = Heed();
+  off.interest_fit_velocity = false;
+  const JitterRun with = RunJitteryStander(Heed(), 25.0);
+  const JitterRun without = RunJitteryStander(off, 25.0);
+  const JitterRun still = RunJitteryStander(Heed(), 0.0);
+  std::printf(
+      "height +-25 mm per frame: interested %.2f, %d drops (off: %.2f, %d); no jitter %.2f\n",
+      with.interested_fraction, with.drops, without.interested_fraction, without.drops,
+      still.interested_fraction);
+  EXPECT_LT(without.interested_fraction, 0.8);
+  EXPECT_GE(with.interested_fraction, 0.95);
+  EXPECT_LE(with.drops, 0);
+  EXPECT_GE(still.interested_fraction, 0.99);
+}
+
+// ... and the same person walking across at 300 mm/s (six times eta_lat) from 3.5 s: without
+// jitter the first steps lie off the still window's line by many times its scatter, so V-hat
+// alone decides and interest ends when it would without the switch (measured 0.17 s; without the
+// step test 0.43 s). Within +-25 mm of jitter the walk is told as T's slope grows (0.43 s against
+// 0.17 s by V-hat alone, which drops the standing person's interest six times before).
+TEST(HeedProfile, InterestFitVelocityStillEndsInterestWhenThePersonWalksAcross) {
+  TrackerParams off = Heed();
+  off.interest_fit_velocity = false;
+  TrackerParams no_step_test = Heed();
+  no_step_test.interest_fit_spread = 1e9;
+  for (double jitter : {0.0, 25.0}) {
+    const JitterRun with = RunJitteryStander(Heed(), jitter, 3.5, 300.0);
+    const JitterRun without = RunJitteryStander(off, jitter, 3.5, 300.0);
+    const JitterRun slope_only = RunJitteryStander(no_step_test, jitter, 3.5, 300.0);
+    std::printf(
+        "jitter %.0f mm, walk across at 300 mm/s: interest gone %.2f s after (off %.2f s, "
+        "without the step test %.2f s)\n",
+        jitter, with.lost_after_walk_s, without.lost_after_walk_s, slope_only.lost_after_walk_s);
+    EXPECT_GE(with.interested_fraction, 0.95);  // interested before the walk
+    EXPECT_LE(with.lost_after_walk_s, 0.5);
+    if (jitter == 0.0) {
+      EXPECT_LE(with.lost_after_walk_s, without.lost_after_walk_s + 1e-9);
+      EXPECT_GT(slope_only.lost_after_walk_s, with.lost_after_walk_s + 0.1);
+    }
+  }
+}
+
+// RecentPositions::FitLine: the least-squares slope over the window, through a position that
+// alternates about a steady walk, and the newest position's distance from the line against the
+// others' scatter.
+TEST(HeedProfile, FitLineIsTheSlopeThroughJitterAndTellsAStep) {
+  RecentPositions r;
+  const double dt = 1 / 15.0;
+  for (int i = 0; i <= 30; ++i) {
+    const double jitter = (i % 2 == 0) ? 25.0 : -25.0;
+    r.Add(i * dt, Eigen::Vector3d(100.0 * i * dt, jitter, 2000.0), 2.0);
+  }
+  const auto v = r.FitVelocity(30 * dt, 1.0);
+  ASSERT_TRUE(v.has_value());
+  EXPECT_NEAR(v->x(), 100.0, 1e-6);
+  EXPECT_LT(std::abs(v->y()), 15.0);  // the alternation alone: 8.8 mm/s (step: 750 mm/s)
+  EXPECT_NEAR(v->z(), 0.0, 1e-6);
+  EXPECT_FALSE(r.FitVelocity(30 * dt, 3.0).has_value());  // less than 0.9 of the window held
+  // The newest lies within the others' scatter (about 25 mm); one step 150 mm further across
+  // lies off the line by many times it.
+  const auto fit = r.FitLine(30 * dt, 1.0);
+  ASSERT_TRUE(fit.has_value());
+  EXPECT_NEAR(fit->spread_mm, 25.0, 5.0);
+  EXPECT_LT(fit->newest_off_mm, 1.5 * fit->spread_mm);
+  r.Add(31 * dt, Eigen::Vector3d(100.0 * 31 * dt + 150.0, -25.0, 2000.0), 2.0);
+  const auto stepped = r.FitLine(31 * dt, 1.0);
+  ASSERT_TRUE(stepped.has_value());
+  EXPECT_GT(stepped->newest_off_mm, 3.0 * stepped->spread_mm);
+}
+
 // interest_face_hold: a person standing still shows no face for 2 s (turned to someone else),
 // then a face from 2 s for `face_s` seconds, then none again: the seconds of interest.
 double InterestAfterFaceFor(const TrackerParams& p, double face_s) {

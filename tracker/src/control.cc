@@ -11,7 +11,10 @@ namespace heed {
 bool MeetsInterest(const HeadState& head, const TrackerParams& p, bool relaxed) {
   const double k = relaxed ? p.interest_hysteresis : 1.0;
   const Eigen::Vector3d vh = head.VHat();
-  const double lateral = std::hypot(vh.x(), vh.y());
+  double lateral = std::hypot(vh.x(), vh.y());
+  // interest_fit_velocity: moving across only when T's slope over the last window says so too.
+  if (p.interest_fit_velocity && head.V_fit_mm_s)
+    lateral = std::min(lateral, std::hypot(head.V_fit_mm_s->x(), head.V_fit_mm_s->y()));
   const double front = p.interest_front_abs ? std::abs(vh.z()) : vh.z();
   // seed 2.2.4: sqrt(Vhx^2 + Vhy^2) < eta_lat, Vhz < eta_front, f-hat > theta_face (printed "<").
   // interest_evidence: a head state too young to have accumulated evidence is never interested.
@@ -229,6 +232,7 @@ void CompensateHead(const Eigen::Isometry3d& X_L1L0, HeadState* head) {
   head->V_mm_s = R * head->V_mm_s;
   if (head->V_hat_mm_s.initialised) head->V_hat_mm_s.value = R * head->V_hat_mm_s.value;
   for (RecentPositions::Sample& s : head->recent.samples) s.T_mm = X_L1L0 * s.T_mm;
+  if (head->V_fit_mm_s) head->V_fit_mm_s = R * *head->V_fit_mm_s;
   for (HeadState::Placed& s : head->placed) s.T_mm = X_L1L0 * s.T_mm;
 }
 

@@ -85,12 +85,14 @@ EngagementLevel NextEngagement(EngagementLevel current, InterestEvidence evidenc
 
 InterestEvidence EvidenceFor(const HeadReport& head, std::optional<int> interested_id,
                              const TrackerParams& params) {
-  // The criterion reads V-hat, f-hat and the age (interest_evidence); a report carries them.
+  // The criterion reads V-hat (and its fit), f-hat and the age (interest_evidence); a report
+  // carries them.
   HeadState state;
   state.id = head.id;
   state.age_s = head.age_s;
   state.V_hat_mm_s.value = head.v_hat_L_mm_s;
   state.V_hat_mm_s.initialised = true;
+  state.V_fit_mm_s = head.v_fit_L_mm_s;
   state.f_hat.value = head.f_hat;
   state.f_hat.initialised = true;
   const bool strict = MeetsInterest(state, params, /*relaxed=*/false);

@@ -91,6 +91,47 @@ std::optional<Eigen::Vector3d> RecentPositions::VelocitySinceOldest(double end_t
   return Eigen::Vector3d(b[1] - a[1], b[2] - a[2], b[3] - a[3]) / dt;
 }
 
+std::optional<RecentPositions::Fit> RecentPositions::FitLine(double end_t_s, double span_s) const {
+  std::size_t first = 0, last = samples.size();
+  while (first < samples.size() && samples[first].t_s < end_t_s - span_s - 1e-6) ++first;
+  while (last > first && samples[last - 1].t_s > end_t_s + 1e-6) --last;
+  const std::size_t n = last - first;
+  if (n < 4 || samples[last - 1].t_s - samples[first].t_s < 0.9 * span_s) return std::nullopt;
+  double t_mean = 0.0;
+  Eigen::Vector3d T_mean = Eigen::Vector3d::Zero();
+  for (std::size_t i = first; i < last; ++i) {
+    t_mean += samples[i].t_s;
+    T_mean += samples[i].T_mm;
+  }
+  t_mean /= static_cast<double>(n);
+  T_mean /= static_cast<double>(n);
+  double tt = 0.0;
+  Eigen::Vector3d tT = Eigen::Vector3d::Zero();
+  for (std::size_t i = first; i < last; ++i) {
+    const double dt = samples[i].t_s - t_mean;
+    tt += dt * dt;
+    tT += dt * (samples[i].T_mm - T_mean);
+  }
+  if (!(tt > 0)) return std::nullopt;
+  Fit fit;
+  fit.v_mm_s = tT / tt;
+  const auto off = [&](std::size_t i) {
+    const Eigen::Vector3d d = samples[i].T_mm - T_mean - fit.v_mm_s * (samples[i].t_s - t_mean);
+    return std::hypot(d.x(), d.y());
+  };
+  double ss = 0.0;
+  for (std::size_t i = first; i + 1 < last; ++i) ss += off(i) * off(i);
+  fit.spread_mm = std::sqrt(ss / static_cast<double>(n - 1));
+  fit.newest_off_mm = off(last - 1);
+  return fit;
+}
+
+std::optional<Eigen::Vector3d> RecentPositions::FitVelocity(double end_t_s, double span_s) const {
+  const std::optional<Fit> fit = FitLine(end_t_s, span_s);
+  if (!fit) return std::nullopt;
+  return fit->v_mm_s;
+}
+
 bool InsideImage(const cv::Rect& r, int width, int height) {
   return r.width > 0 && r.height > 0 && r.x >= 0 && r.y >= 0 && r.x + r.width <= width &&
          r.y + r.height <= height;

@@ -429,6 +429,7 @@ bool Tracker::Impl::ReseatAtFaceDepth(HeadState* h, const cv::Rect& F, const cv:
   h->T_mm = camera.BackProject(u, v, predicted_z_mm / ratio);
   h->V_mm_s.setZero();
   h->recent.Clear();  // the positions before measured another depth
+  h->V_fit_mm_s.reset();
   h->placed[0] = h->placed[1] = HeadState::Placed{};
   h->invisible_s = 0.0;
   h->updated = true;
@@ -671,8 +672,22 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
     h->V_hat_mm_s.Add(V_meas, Alpha(p.alpha_v, p.tau_v_s, dt_meas));
   }
   h->T_mm = *T_new;
+  if (p.stop_detector || p.interest_fit_velocity) {
+    // heed: the positions of the stop detector's two windows and the interest's fit (the longer).
+    const double keep_s = std::max(p.stop_detector ? 2 * p.stop_window_s : 0.0,
+                                   p.interest_fit_velocity ? p.interest_fit_window_s : 0.0);
+    h->recent.Add(frame->timestamp_s, h->T_mm, keep_s);
+  }
+  if (p.interest_fit_velocity) {
+    // interest_fit_velocity: T's slope over the window, unless the newest position lies off
+    // the line by more than interest_fit_spread times the window's own scatter: a step out of
+    // the noise (a walk that starts) is left to V-hat.
+    const auto fit = h->recent.FitLine(frame->timestamp_s, p.interest_fit_window_s);
+    h->V_fit_mm_s.reset();
+    if (fit && fit->newest_off_mm <= p.interest_fit_spread * fit->spread_mm)
+      h->V_fit_mm_s = fit->v_mm_s;
+  }
   if (p.stop_detector) {  // heed: a stop is told by the last stop_window_s of T (control.h)
-    h->recent.Add(frame->timestamp_s, h->T_mm, 2 * p.stop_window_s);
     // interest_stop_hold: the walk ended about the middle of the window that told the stop; a
     // stop told again within two windows is the same stop. A head with something held before
     // its face within those windows has not walked: what it held moved T (busy_motion's cover
@@ -1714,6 +1729,7 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
     r.height_above_floor_mm = HeightAboveFloorMm(rig, r.p_PoH_P_mm);
     r.v_L_mm_s = h.V_mm_s;
     r.v_hat_L_mm_s = h.VHat();
+    r.v_fit_L_mm_s = h.V_fit_mm_s;
     r.f_hat = h.FHat();
     r.m_hat = h.MHat();
     r.age_s = h.age_s;

@@ -55,6 +55,19 @@ struct RecentPositions {
   /// oldest samples before them, over the time between: how fast the head came to where it is
   /// now. nullopt without samples before the window or with fewer than 4 in it.
   std::optional<Eigen::Vector3d> VelocitySinceOldest(double end_t_s, double span_s) const;
+  /// heed (interest_fit_velocity): the least-squares slope of T over the samples in
+  /// [end_t_s - span_s, end_t_s], per component: a position that jumps from frame to frame
+  /// about where the head stands averages out, a steady walk does not. nullopt with fewer than
+  /// 4 samples there or when they span less than 0.9 span_s.
+  std::optional<Eigen::Vector3d> FitVelocity(double end_t_s, double span_s) const;
+  /// The same line through the samples, with how far from it the positions lie across (x, y):
+  /// the root mean square of the samples before the newest, and the newest's own distance.
+  struct Fit {
+    Eigen::Vector3d v_mm_s = Eigen::Vector3d::Zero();
+    double spread_mm = 0.0;      ///< RMS lateral distance from the line, all but the newest
+    double newest_off_mm = 0.0;  ///< the newest sample's lateral distance from the line
+  };
+  std::optional<Fit> FitLine(double end_t_s, double span_s) const;
 };
 
 /// "Never happened" for the Delta clocks (Delta_face, Delta_motion): +infinity.
@@ -82,7 +95,12 @@ struct HeadState {
   ForgettingAverage<double> f_hat;   ///< f-hat (alpha_f)
   double age_s = 0.0;
   double invisible_s = 0.0;  ///< Delta_inv
-  RecentPositions recent;    ///< heed (stop_detector): T over the last 2 stop_window_s
+  /// heed (stop_detector, interest_fit_velocity): T over the last 2 stop_window_s (or
+  /// interest_fit_window_s, the longer)
+  RecentPositions recent;
+  /// heed (interest_fit_velocity): RecentPositions::FitVelocity at the last update (camera
+  /// frame, compensated with V-hat); nullopt until the window is measured.
+  std::optional<Eigen::Vector3d> V_fit_mm_s;
   /// heed (velocity_same_source): the last T placed by each source of F_rect, [0] the shape or
   /// maxRect, [1] a face detection, with its time (t_s < 0: none yet). A face places T a few
   /// millimetres from where the shape does, so V-hat takes its samples between positions of

@@ -35,8 +35,12 @@ struct HeadReport {
   double height_above_floor_mm = 0.0;
   Eigen::Vector3d v_L_mm_s = Eigen::Vector3d::Zero();      ///< V, camera frame
   Eigen::Vector3d v_hat_L_mm_s = Eigen::Vector3d::Zero();  ///< V-hat, camera frame
-  double f_hat = 0.0;                                      ///< average face detection rate
-  double m_hat = 0.0;                                      ///< average motion detection rate
+  /// heed (interest_fit_velocity): T's slope over the last interest_fit_window_s, camera
+  /// frame, which the interest rule reads beside V-hat (nullopt: not measured; not written to
+  /// the outputs).
+  std::optional<Eigen::Vector3d> v_fit_L_mm_s;
+  double f_hat = 0.0;  ///< average face detection rate
+  double m_hat = 0.0;  ///< average motion detection rate
   double age_s = 0.0;
   double since_face_s = 0.0;  ///< Delta_face
   /// heed (body_silhouette): seconds since the head was last shown to be a person's head: a

@@ -228,6 +228,26 @@ struct TrackerParams {
   /// before the person's intent on the suite's walk-ups).
   bool stop_detector = true;
   double stop_window_s = 1.0;
+  /// The interest rule's lateral speed (across and up/down) is the smaller of |V-hat|'s and
+  /// that of the least-squares slope of T over the last interest_fit_window_s
+  /// (RecentPositions::FitLine, over the positions stop_detector keeps). At 30 % light the head
+  /// shape's F_rect of a person standing still jumps between two heights about 50 mm apart from
+  /// frame to frame (`dim_ambient` seed 2; a face try places T between them), and V-hat, which
+  /// forgets at tau_v_s (0.3 s), swung to 100-130 mm/s across eta_lat (50 mm/s): interest
+  /// dropped 12 times on a person facing the robot. The slope over 1 s of that noise stays under
+  /// 65 mm/s, within the relaxed bound. A head moving across is judged moving by both: the slope
+  /// of a walk that starts at v passes eta_lat after about sqrt(W^2 eta_lat / 3 v) (0.13 s at
+  /// 1 m/s, 0.24 s at 300 mm/s), and sooner by the step test: a newest position off the line by
+  /// more than interest_fit_spread times the RMS scatter of the window's other positions about
+  /// it (across) is a step out of the noise, and that update's V-hat alone decides (without the
+  /// test a walker who starts across at 300 mm/s kept interest 0.43 s, against 0.17 s by V-hat
+  /// alone, and `walk_out_stop`'s walk out one frame longer on three seeds of five). Within the
+  /// noise the walk is told only as the slope grows (0.43 s at 300 mm/s through +-25 mm). The
+  /// front bound stays on V-hat alone; a head with less than 0.9 of the window measured (found
+  /// less than a window ago, re-seated by face_size_depth) is judged by V-hat alone.
+  bool interest_fit_velocity = true;
+  double interest_fit_window_s = 1.0;
+  double interest_fit_spread = 3.0;
   /// A walker who stops gains interest only once their face has been held
   /// interest_face_hold_s since the walk ended (the middle of the window in which
   /// stop_detector told the stop; one stop per walk): facing the robot while walking up is where
