@@ -98,8 +98,9 @@ struct HeadState {
   /// heed (stop_detector, interest_fit_velocity): T over the last 2 stop_window_s (or
   /// interest_fit_window_s, the longer)
   RecentPositions recent;
-  /// heed (interest_fit_velocity): RecentPositions::FitVelocity at the last update (camera
-  /// frame, compensated with V-hat); nullopt until the window is measured.
+  /// heed (interest_fit_velocity): the slope of RecentPositions::FitLine at the last update
+  /// (camera frame, compensated with V-hat); nullopt until the window is measured, and when
+  /// that update's position was a step out of the window's scatter.
   std::optional<Eigen::Vector3d> V_fit_mm_s;
   /// heed (velocity_same_source): the last T placed by each source of F_rect, [0] the shape or
   /// maxRect, [1] a face detection, with its time (t_s < 0: none yet). A face places T a few
