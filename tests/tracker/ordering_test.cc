@@ -200,6 +200,39 @@ TEST(Ordering, TheFullTableKeepsFacesFaceMadeAndMovingStatesFirst) {
   EXPECT_EQ(TableRank(ordered[5], p), 3);
 }
 
+// merge_keeps_person: of two states closer than delta_q, a person's takes the place of one that
+// is not; otherwise the first in the order stays, as the seed's merge.
+std::vector<int> MergedIds(const std::vector<HeadState>& heads, const TrackerParams& p) {
+  std::vector<int> order(heads.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::vector<int> ids;
+  for (const HeadState& h : MergeClose(heads, order, p)) ids.push_back(h.id);
+  return ids;
+}
+
+TEST(Ordering, TheMergeKeepsTheStateCountedAsAPerson) {
+  TrackerParams p;
+  p.body_silhouette = true;
+  // In the order: an older state off the body (2), the walker's state counted by its shape 30 mm
+  // from it (4), a state 400 mm away (5).
+  std::vector<HeadState> heads = {Head(2, 1761, 0.4), Head(4, 1790, 0.2), Head(5, 2200, 1)};
+  heads[1].since_silhouette_s = 0.0;
+  EXPECT_EQ(MergedIds(heads, p), (std::vector<int>{4, 5}));
+  p.merge_keeps_person = false;  // the seed's: the first in the order stays
+  EXPECT_EQ(MergedIds(heads, p), (std::vector<int>{2, 5}));
+  p.merge_keeps_person = true;
+  // A face counts as well; when both are persons (or neither), the first stays.
+  heads[1].since_silhouette_s = kNever;
+  EXPECT_EQ(MergedIds(heads, p), (std::vector<int>{2, 5}));
+  heads[1].since_face_s = 1.0;
+  EXPECT_EQ(MergedIds(heads, p), (std::vector<int>{4, 5}));
+  heads[0].since_face_s = 0.5;
+  EXPECT_EQ(MergedIds(heads, p), (std::vector<int>{2, 5}));
+  // Farther apart than delta_q, both stay.
+  heads[1].T_mm.z() = 1761 + p.merge_distance_mm + 1;
+  EXPECT_EQ(MergedIds(heads, p), (std::vector<int>{2, 4, 5}));
+}
+
 // seed_revisit_nearest: which due place the revisit takes.
 TEST(Ordering, TheRevisitTakesTheNearerPlaceBeyondBetaZ) {
   TrackerParams p;

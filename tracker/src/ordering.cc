@@ -24,6 +24,24 @@ bool Greater(const HeadState& a, const HeadState& b, const TrackerParams& p) {
   return a.age_s > b.age_s;
 }
 
+std::vector<HeadState> MergeClose(const std::vector<HeadState>& heads,
+                                  const std::vector<int>& order, const TrackerParams& p) {
+  const auto person = [&](const HeadState& h) {
+    return h.since_face_s < p.gamma_face_s || ShownAboveBody(h, p);
+  };
+  std::vector<HeadState> merged;
+  for (int i : order) {
+    bool close = false;
+    for (HeadState& k : merged) {
+      if (!((k.T_mm - heads[i].T_mm).norm() < p.merge_distance_mm)) continue;
+      if (!close && p.merge_keeps_person && person(heads[i]) && !person(k)) k = heads[i];
+      close = true;
+    }
+    if (!close) merged.push_back(heads[i]);
+  }
+  return merged;
+}
+
 std::vector<int> OrderHeads(const std::vector<HeadState>& heads, const TrackerParams& params) {
   const int n = static_cast<int>(heads.size());
   std::vector<double> age(n);

@@ -82,6 +82,7 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(beta_z_mm, C::kNonNegative),
       F(beta_v_mm_s, C::kNonNegative),
       F(merge_distance_mm, C::kNonNegative),
+      F(merge_keeps_person, C::kNone),
       F(min_head_height_mm, C::kRange, -1e6, 1e6),
       F(max_head_height_mm, C::kNone),
       F(max_heads, C::kRange, 1, 1000),
@@ -296,6 +297,7 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.silhouette_interval = false;
     p.walker_silhouette = false;
     p.walk_head_box = false;
+    p.merge_keeps_person = false;
     p.search_startup_cycle = false;
     p.reseat_wide_band = false;
     p.reseat_beyond_map = false;

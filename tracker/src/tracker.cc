@@ -1422,13 +1422,7 @@ void Tracker::Impl::Control(TrackerOutput* out, int* removed) {
   // seed 2.2.4: order (ordering.h), merge closer than delta_q (earlier wins), height band,
   // keep the first max_heads.
   const std::vector<int> order = OrderHeads(heads, p);
-  std::vector<HeadState> merged;
-  for (int i : order) {
-    bool close = false;
-    for (const HeadState& k : merged)
-      if ((k.T_mm - heads[i].T_mm).norm() < p.merge_distance_mm) close = true;
-    if (!close) merged.push_back(heads[i]);
-  }
+  std::vector<HeadState> merged = MergeClose(heads, order, p);
   const Eigen::Isometry3d X = X_PL(rig, frame->pantilt.pan_rad, frame->pantilt.tilt_rad);
   std::vector<bool> in_band(merged.size());
   for (std::size_t i = 0; i < merged.size(); ++i) {

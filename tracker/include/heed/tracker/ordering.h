@@ -38,6 +38,13 @@ inline bool ShownAboveBody(const HeadState& h, const TrackerParams& params) {
   return params.body_silhouette && h.since_silhouette_s < params.gamma_face_s;
 }
 
+/// seed 2.2.4: `heads` in `order` (OrderHeads), each dropped when closer than delta_q
+/// (merge_distance_mm) to one listed before it. heed (merge_keeps_person): a state counted as a
+/// person (a face, or ShownAboveBody, within gamma_face_s) takes the place of the first such
+/// earlier state that is not, instead of being dropped.
+std::vector<HeadState> MergeClose(const std::vector<HeadState>& heads,
+                                  const std::vector<int>& order, const TrackerParams& params);
+
 /// heed (table_keeps_face_made): which of the head states that remain after the merge and the
 /// height band stay when more than max_heads do. 0: a face within gamma_face_s (or, with
 /// body_silhouette, a head told from its shape in depth within it); 1: made from a

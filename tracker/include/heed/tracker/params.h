@@ -166,6 +166,13 @@ struct TrackerParams {
   double beta_z_mm = 300.0;         ///< not given in the seed
   double beta_v_mm_s = 100.0;       ///< not given in the seed
   double merge_distance_mm = 50.0;  ///< delta_q
+  /// Of two head states closer than delta_q, the seed keeps the first in the controlling order
+  /// (ordering.h), which knows faces but not the head-and-shoulders shape: a walker's state
+  /// counted by its walk gave way to an older state from the walker's body that had slid up onto
+  /// the head (`fast_walker` seed 2, in the view 8 frames, counted on two). With this on, a state
+  /// counted as a person (a face, or with body_silhouette the shape, within gamma_face_s) takes
+  /// the place of one that is not; the order is otherwise the seed's.
+  bool merge_keeps_person = true;
   /// The seed's "too high or too low": heads outside this height band above the floor are
   /// removed (not given in the seed).
   double min_head_height_mm = 900.0;
