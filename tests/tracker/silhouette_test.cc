@@ -432,5 +432,62 @@ TEST(SilhouetteInterval, ALoneHeadIsCountedAndLostWithinAnInterval) {
   EXPECT_LT(every.lost_s, 5.0 + TrackerParams().silhouette_confirm_s + interval);
 }
 
+// silhouette_box_from_top: a faceless person on a body, 2.5 m away, whose head (the box's 228 mm
+// high, so its top is the crown) is measured on itself: T lies at the head's middle, not on the
+// neck, and HeadCentre(T)'s raise (measured on faces, whose T lies below the centre) would lift
+// the box above the crown. Returns the reported centres' y minus the head's, in mm, over the
+// frames from 4 s on on which the head counted as a person, their lowest and highest.
+struct CentreOffsets {
+  double min_mm = 1e9, max_mm = -1e9;
+  int frames = 0;
+};
+
+CentreOffsets RunFacelessHeadCentre(bool from_top, double wall_z_mm) {
+  TrackerParams p = Heed(true);
+  p.report_head_centre = true;
+  p.silhouette_box_from_top = from_top;
+  Tracker tracker(p, RigGeometry());
+  const CameraModel cam;
+  testing::Scene scene;
+  scene.background_z_mm = wall_z_mm;
+  testing::SceneHead head;
+  head.centre_mm = Eigen::Vector3d(250, -150, 2500);
+  head.semi_y_mm = p.head_box_height_mm / 2;
+  head.body = true;
+  scene.heads = {head};
+  CentreOffsets c;
+  for (int i = 0; i * kDt < 8.0; ++i) {
+    StereoFrame f = testing::MakeFrame(cam, scene, i * kDt, DepthSource::kDepth);
+    f.known_faces = std::vector<KnownFace>{};
+    const TrackerOutput out = tracker.Step(f);
+    if (i * kDt < 4.0) continue;
+    for (const HeadReport& h : out.heads) {
+      if (!h.updated || !h.person_told || !(h.since_person_s < p.gamma_face_s) ||
+          (h.p_LoH_L_mm - head.centre_mm).head<1>().norm() > 150)
+        continue;
+      const double dy = h.p_LoH_L_mm.y() - head.centre_mm.y();
+      c.min_mm = std::min(c.min_mm, dy);
+      c.max_mm = std::max(c.max_mm, dy);
+      ++c.frames;
+    }
+  }
+  return c;
+}
+
+TEST(SilhouetteBoxFromTop, AFacelessHeadMeasuredOnItselfIsBoxedFromItsCrown) {
+  const CentreOffsets on = RunFacelessHeadCentre(true, 4000),
+                      off = RunFacelessHeadCentre(false, 4000);
+  ASSERT_GE(on.frames, 50);
+  ASSERT_GE(off.frames, 50);
+  // On: the box hangs from the crown found in depth, its centre within 10 mm (2.4 px at 2.5 m)
+  // of the head's. Off: HeadCentre(T)'s raise (27 mm) lifts it about 19 mm above the head's.
+  EXPECT_LT(std::max(std::abs(on.min_mm), std::abs(on.max_mm)), 10.0);
+  EXPECT_LT(off.max_mm, -15.0);
+  // A wall 250 mm behind the head (inside the band, so the top's scan would run up it) leaves
+  // the strips beside and above the head at its depth: the head never counts by its shape, and
+  // its box is never taken from the top.
+  EXPECT_EQ(RunFacelessHeadCentre(true, 2750).frames, 0);
+}
+
 }  // namespace silhouette_test
 }  // namespace heed

@@ -1754,11 +1754,14 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
     // report_head_centre: the head's centre and whole box, else T and faceRect(T).
     Eigen::Vector3d centre = params.report_head_centre ? HeadCentre(h.T_mm) : h.T_mm;
     // body_silhouette: a head that counts by its shape alone (no face: the state may lie on the
-    // neck) is reported from its top, the box's height below it.
+    // neck) is reported from its top, the box's height below it. silhouette_box_from_top: also
+    // when that lies below HeadCentre(T) (T on the hair: the raise lifts it above the crown).
     if (params.report_head_centre && h.updated && !(h.since_face_s < params.gamma_face_s) &&
         ShownAboveBody(h, params))
-      if (const auto top = HeadTopMm(h.T_mm))
-        centre.y() = std::min(centre.y(), *top + params.head_box_height_mm / 2);
+      if (const auto top = HeadTopMm(h.T_mm)) {
+        const double from_top = *top + params.head_box_height_mm / 2;
+        centre.y() = params.silhouette_box_from_top ? from_top : std::min(centre.y(), from_top);
+      }
     r.p_LoH_L_mm = centre;
     r.p_PoH_P_mm = X * centre;
     r.height_above_floor_mm = HeightAboveFloorMm(rig, r.p_PoH_P_mm);

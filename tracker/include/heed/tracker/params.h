@@ -420,6 +420,13 @@ struct TrackerParams {
   /// length wide, walking to or from the robot its breadth. false: always the breadth.
   bool walk_head_box = true;
   double head_box_length_mm = 195.0;  ///< nose to back of the simulated adult (sim/humans)
+  /// silhouette_box_from_top (with body_silhouette and report_head_centre): a faceless head that
+  /// counts by its shape is reported with its box hanging from the top found in depth
+  /// (HeadTopMm), whether that centre lies above or below HeadCentre(T). T of such a head may lie
+  /// on the neck (below the centre) or on the hair of the head itself, and HeadCentre's raise
+  /// (head_centre_raise_mm, measured on faces) then lifts the box above the crown. false: the
+  /// higher of the two centres.
+  bool silhouette_box_from_top = true;
   /// T below the head's centre: 27 mm, the median over scenes/default.yaml and
   /// two_interested.yaml (seed 1) of faceRect(T)'s centre below the ground-truth head box's.
   double head_centre_raise_mm = 27.0;
