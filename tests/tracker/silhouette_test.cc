@@ -438,7 +438,7 @@ TEST(SilhouetteInterval, ALoneHeadIsCountedAndLostWithinAnInterval) {
 // the box above the crown. Returns the reported centres' y minus the head's, in mm, over the
 // frames from 4 s on on which the head counted as a person, their lowest and highest.
 struct CentreOffsets {
-  double min_mm = 1e9, max_mm = -1e9;
+  double min_mm = 1e9, max_mm = -1e9;  // (RunHeadAtTheEdge: image columns)
   int frames = 0;
 };
 
@@ -487,6 +487,55 @@ TEST(SilhouetteBoxFromTop, AFacelessHeadMeasuredOnItselfIsBoxedFromItsCrown) {
   // the strips beside and above the head at its depth: the head never counts by its shape, and
   // its box is never taken from the top.
   EXPECT_EQ(RunFacelessHeadCentre(true, 2750).frames, 0);
+}
+
+// silhouette_box_at_edge: the same person (the head the reported box's size) steps right at
+// 0.15 m/s from 4 s until their head runs 40 mm past the image's right edge, and stands there.
+// Returns the reported centre's column minus the head's over the frames from 7 s on on which it
+// counted, the lowest and highest.
+CentreOffsets RunHeadAtTheEdge(bool at_edge) {
+  TrackerParams p = Heed(true);
+  p.report_head_centre = true;
+  p.silhouette_box_at_edge = at_edge;
+  Tracker tracker(p, RigGeometry());
+  const CameraModel cam;
+  CentreOffsets c;
+  for (int i = 0; i * kDt < 9.0; ++i) {
+    const double t = i * kDt;
+    testing::Scene scene;
+    scene.background_z_mm = 4000;
+    testing::SceneHead head;
+    head.centre_mm =
+        Eigen::Vector3d(std::min(450.0 + 150.0 * std::max(0.0, t - 4.0), 655.0), -150, 2500);
+    head.semi_x_mm = p.head_box_width_mm / 2;
+    head.semi_y_mm = p.head_box_height_mm / 2;
+    head.body = true;
+    scene.heads = {head};
+    StereoFrame f = testing::MakeFrame(cam, scene, t, DepthSource::kDepth);
+    f.known_faces = std::vector<KnownFace>{};
+    const TrackerOutput out = tracker.Step(f);
+    if (t < 7.0) continue;
+    for (const HeadReport& h : out.heads) {
+      if (!h.updated || !h.person_told || !(h.since_person_s < p.gamma_face_s) ||
+          (h.p_LoH_L_mm - head.centre_mm).norm() > 200)
+        continue;
+      const double du = cam.Project(h.p_LoH_L_mm).x() - cam.Project(head.centre_mm).x();
+      c.min_mm = std::min(c.min_mm, du);
+      c.max_mm = std::max(c.max_mm, du);
+      ++c.frames;
+    }
+  }
+  return c;
+}
+
+TEST(SilhouetteBoxAtEdge, AHeadPastTheImagesEdgeIsPlacedByItsInnerSide) {
+  const CentreOffsets on = RunHeadAtTheEdge(true), off = RunHeadAtTheEdge(false);
+  ASSERT_GE(on.frames, 25);
+  ASSERT_GE(off.frames, 25);
+  // On: the box's left side on the head's (its centre within 2 px of the head's). Off: T, the
+  // mean of the head's visible part, puts it more than 2.5 px inside (3.2 px).
+  EXPECT_LT(std::max(std::abs(on.min_mm), std::abs(on.max_mm)), 2.0);
+  EXPECT_LT(off.max_mm, -2.5);
 }
 
 }  // namespace silhouette_test

@@ -251,6 +251,7 @@ struct Tracker::Impl {
   bool HeadOnBody(const HeadState& h, bool walking);
   double SilhouetteBand(double z_mm) const;
   std::optional<double> HeadTopMm(const Eigen::Vector3d& T);
+  std::optional<double> HeadSideU(const Eigen::Vector3d& T, double top_mm, bool left);
   bool MovingAtDepth(const cv::Rect& region, double need, double z_lo_mm, double z_hi_mm);
   bool SeedTryDue() const;
   int Explore(double depth_mm);
@@ -889,6 +890,47 @@ std::optional<double> Tracker::Impl::HeadTopMm(const Eigen::Vector3d& T) {
   // The matcher's window spreads a near surface by half its side over what lies behind it.
   if (matched) top += p.stereo_window_px / 2;
   return (top - camera.cy_px) * T.z() / camera.fy_px;
+}
+
+// silhouette_box_at_edge: one side of a head below its top top_mm (the image column of its
+// boundary): going from T's column leftwards (`left`) or rightwards over the rows of the head's
+// widest part (0.2-0.6 head heights below the top), the last column of the run in which at least
+// half of the rows lie within the band of T's depth (two columns below that end the run), at
+// most a head width from T. The caller takes the side away from an image edge the head reaches.
+std::optional<double> Tracker::Impl::HeadSideU(const Eigen::Vector3d& T, double top_mm, bool left) {
+  const TrackerParams& p = params;
+  if (!(T.z() > 0)) return std::nullopt;
+  const double band = SilhouetteBand(T.z());
+  const double u0 = camera.Project(T).x();
+  const double w_px = camera.PixelsAt(p.head_width_mm, T.z());
+  const int y0 = static_cast<int>(
+      std::lround(camera.cy_px + camera.fy_px * (top_mm + 0.2 * p.head_height_mm) / T.z()));
+  const int y1 = static_cast<int>(
+      std::lround(camera.cy_px + camera.fy_px * (top_mm + 0.6 * p.head_height_mm) / T.z()));
+  const int x_from = static_cast<int>(std::lround(u0));
+  const int x_to = static_cast<int>(std::lround(left ? u0 - w_px : u0 + w_px));
+  const cv::Rect r = ClipRect(RectFromCorners(Eigen::Vector2d(std::min(x_from, x_to), y0),
+                                              Eigen::Vector2d(std::max(x_from, x_to), y1)),
+                              camera.width_px, camera.height_px);
+  if (r.width <= 0 || r.height <= 0) return std::nullopt;
+  EnsureDepth(r);
+  const int step = left ? -1 : 1;
+  int side = -1, misses = 0;
+  for (int x = left ? r.x + r.width - 1 : r.x; x >= r.x && x < r.x + r.width; x += step) {
+    int near = 0;
+    for (int y = r.y; y < r.y + r.height; ++y) {
+      const float d = depth.ptr<float>(y)[x];
+      near += d > 0 && std::abs(d - T.z()) <= band;
+    }
+    if (2 * near >= r.height) {
+      side = x;
+      misses = 0;
+    } else if (++misses >= 2) {
+      break;
+    }
+  }
+  if (side < 0) return std::nullopt;
+  return static_cast<double>(side) + (left ? -0.5 : 0.5);
 }
 
 // body_silhouette: the head-and-shoulders test on this update's T (params.h). Each region must
@@ -1761,6 +1803,19 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
       if (const auto top = HeadTopMm(h.T_mm)) {
         const double from_top = *top + params.head_box_height_mm / 2;
         centre.y() = params.silhouette_box_from_top ? from_top : std::min(centre.y(), from_top);
+        // silhouette_box_at_edge: a head that runs past the image's edge is placed by its inner
+        // side.
+        if (params.silhouette_box_from_top && params.silhouette_box_at_edge) {
+          const auto l = HeadSideU(h.T_mm, *top, true), r = HeadSideU(h.T_mm, *top, false);
+          // The matcher leaves no depth within half its window of the image's edge.
+          const double margin = 1.0 + (matched ? params.stereo_window_px / 2 : 0);
+          const bool at_right = r && *r >= camera.width_px - margin, at_left = l && *l <= margin;
+          if (l && r && at_right != at_left) {
+            const double half = camera.fx_px * ReportedBoxWidthMm(h, centre) / (2 * centre.z());
+            const double u = at_right ? *l + half : *r - half;
+            centre.x() = (u - camera.cx_px) * centre.z() / camera.fx_px;
+          }
+        }
       }
     r.p_LoH_L_mm = centre;
     r.p_PoH_P_mm = X * centre;

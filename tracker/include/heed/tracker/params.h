@@ -427,6 +427,11 @@ struct TrackerParams {
   /// (head_centre_raise_mm, measured on faces) then lifts the box above the crown. false: the
   /// higher of the two centres.
   bool silhouette_box_from_top = true;
+  /// silhouette_box_at_edge (with silhouette_box_from_top): such a head whose reported box runs
+  /// past the image's left or right edge is placed by its inner side found in depth (HeadSideU):
+  /// T, the mean of the head's visible part, lies nearer the image's middle than the head's
+  /// centre. false: at HeadCentre(T) across.
+  bool silhouette_box_at_edge = true;
   /// T below the head's centre: 27 mm, the median over scenes/default.yaml and
   /// two_interested.yaml (seed 1) of faceRect(T)'s centre below the ground-truth head box's.
   double head_centre_raise_mm = 27.0;
