@@ -90,6 +90,23 @@ Eigen::Vector3d ClampNorm(const Eigen::Vector3d& v, double max_norm) {
   return n > max_norm ? Eigen::Vector3d(v * (max_norm / n)) : v;
 }
 
+// body_silhouette (HeadTopMm, HeadSideU): from index `from`, stepping by `step` while within
+// [lo, hi], the last index of the run for which `enough` holds; two in a row for which it does
+// not end the run. -1 when none holds.
+template <typename Enough>
+int RunEnd(int from, int step, int lo, int hi, Enough enough) {
+  int last = -1, misses = 0;
+  for (int i = from; i >= lo && i <= hi; i += step) {
+    if (enough(i)) {
+      last = i;
+      misses = 0;
+    } else if (++misses >= 2) {
+      break;
+    }
+  }
+  return last;
+}
+
 }  // namespace
 
 struct Tracker::Impl {
@@ -874,18 +891,12 @@ std::optional<double> Tracker::Impl::HeadTopMm(const Eigen::Vector3d& T) {
       camera.width_px, camera.height_px);
   if (r.width <= 0 || r.height <= 0) return std::nullopt;
   EnsureDepth(r);
-  int top = -1, misses = 0;
-  for (int y = r.y + r.height - 1; y >= r.y; --y) {
+  int top = RunEnd(r.y + r.height - 1, -1, r.y, r.y + r.height - 1, [&](int y) {
     const float* d = depth.ptr<float>(y);
     int near = 0;
     for (int x = r.x; x < r.x + r.width; ++x) near += d[x] > 0 && std::abs(d[x] - T.z()) <= band;
-    if (4 * near >= r.width) {
-      top = y;
-      misses = 0;
-    } else if (++misses >= 2) {
-      break;
-    }
-  }
+    return 4 * near >= r.width;
+  });
   if (top < 0) return std::nullopt;
   // The matcher's window spreads a near surface by half its side over what lies behind it.
   if (matched) top += p.stereo_window_px / 2;
@@ -914,21 +925,15 @@ std::optional<double> Tracker::Impl::HeadSideU(const Eigen::Vector3d& T, double 
                               camera.width_px, camera.height_px);
   if (r.width <= 0 || r.height <= 0) return std::nullopt;
   EnsureDepth(r);
-  const int step = left ? -1 : 1;
-  int side = -1, misses = 0;
-  for (int x = left ? r.x + r.width - 1 : r.x; x >= r.x && x < r.x + r.width; x += step) {
-    int near = 0;
-    for (int y = r.y; y < r.y + r.height; ++y) {
-      const float d = depth.ptr<float>(y)[x];
-      near += d > 0 && std::abs(d - T.z()) <= band;
-    }
-    if (2 * near >= r.height) {
-      side = x;
-      misses = 0;
-    } else if (++misses >= 2) {
-      break;
-    }
-  }
+  const int side =
+      RunEnd(left ? r.x + r.width - 1 : r.x, left ? -1 : 1, r.x, r.x + r.width - 1, [&](int x) {
+        int near = 0;
+        for (int y = r.y; y < r.y + r.height; ++y) {
+          const float d = depth.ptr<float>(y)[x];
+          near += d > 0 && std::abs(d - T.z()) <= band;
+        }
+        return 2 * near >= r.height;
+      });
   if (side < 0) return std::nullopt;
   return static_cast<double>(side) + (left ? -0.5 : 0.5);
 }
