@@ -743,16 +743,15 @@ TEST(HeedProfile, FitLineIsTheSlopeThroughJitterAndTellsAStep) {
     const double jitter = (i % 2 == 0) ? 25.0 : -25.0;
     r.Add(i * dt, Eigen::Vector3d(100.0 * i * dt, jitter, 2000.0), 2.0);
   }
-  const auto v = r.FitVelocity(30 * dt, 1.0);
-  ASSERT_TRUE(v.has_value());
-  EXPECT_NEAR(v->x(), 100.0, 1e-6);
-  EXPECT_LT(std::abs(v->y()), 15.0);  // the alternation alone: 8.8 mm/s (step: 750 mm/s)
-  EXPECT_NEAR(v->z(), 0.0, 1e-6);
-  EXPECT_FALSE(r.FitVelocity(30 * dt, 3.0).has_value());  // less than 0.9 of the window held
-  // The newest lies within the others' scatter (about 25 mm); one step 150 mm further across
-  // lies off the line by many times it.
   const auto fit = r.FitLine(30 * dt, 1.0);
   ASSERT_TRUE(fit.has_value());
+  const Eigen::Vector3d& v = fit->v_mm_s;
+  EXPECT_NEAR(v.x(), 100.0, 1e-6);
+  EXPECT_LT(std::abs(v.y()), 15.0);  // the alternation alone: 8.8 mm/s (step: 750 mm/s)
+  EXPECT_NEAR(v.z(), 0.0, 1e-6);
+  EXPECT_FALSE(r.FitLine(30 * dt, 3.0).has_value());  // less than 0.9 of the window held
+  // The newest lies within the others' scatter (about 25 mm); one step 150 mm further across
+  // lies off the line by many times it.
   EXPECT_NEAR(fit->spread_mm, 25.0, 5.0);
   EXPECT_LT(fit->newest_off_mm, 1.5 * fit->spread_mm);
   r.Add(31 * dt, Eigen::Vector3d(100.0 * 31 * dt + 150.0, -25.0, 2000.0), 2.0);

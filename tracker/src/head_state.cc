@@ -126,12 +126,6 @@ std::optional<RecentPositions::Fit> RecentPositions::FitLine(double end_t_s, dou
   return fit;
 }
 
-std::optional<Eigen::Vector3d> RecentPositions::FitVelocity(double end_t_s, double span_s) const {
-  const std::optional<Fit> fit = FitLine(end_t_s, span_s);
-  if (!fit) return std::nullopt;
-  return fit->v_mm_s;
-}
-
 bool InsideImage(const cv::Rect& r, int width, int height) {
   return r.width > 0 && r.height > 0 && r.x >= 0 && r.y >= 0 && r.x + r.width <= width &&
          r.y + r.height <= height;

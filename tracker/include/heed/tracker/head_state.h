@@ -55,13 +55,12 @@ struct RecentPositions {
   /// oldest samples before them, over the time between: how fast the head came to where it is
   /// now. nullopt without samples before the window or with fewer than 4 in it.
   std::optional<Eigen::Vector3d> VelocitySinceOldest(double end_t_s, double span_s) const;
-  /// heed (interest_fit_velocity): the least-squares slope of T over the samples in
-  /// [end_t_s - span_s, end_t_s], per component: a position that jumps from frame to frame
-  /// about where the head stands averages out, a steady walk does not. nullopt with fewer than
-  /// 4 samples there or when they span less than 0.9 span_s.
-  std::optional<Eigen::Vector3d> FitVelocity(double end_t_s, double span_s) const;
-  /// The same line through the samples, with how far from it the positions lie across (x, y):
-  /// the root mean square of the samples before the newest, and the newest's own distance.
+  /// heed (interest_fit_velocity): the least-squares line of T through the samples in
+  /// [end_t_s - span_s, end_t_s], per component (its slope v_mm_s: a position that jumps from
+  /// frame to frame about where the head stands averages out, a steady walk does not), with how
+  /// far from it the positions lie across (x, y): the root mean square of the samples before
+  /// the newest, and the newest's own distance. nullopt with fewer than 4 samples there or when
+  /// they span less than 0.9 span_s.
   struct Fit {
     Eigen::Vector3d v_mm_s = Eigen::Vector3d::Zero();
     double spread_mm = 0.0;      ///< RMS lateral distance from the line, all but the newest
