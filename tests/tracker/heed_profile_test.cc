@@ -658,7 +658,9 @@ struct JitterRun {
   double lost_after_walk_s = 99.0;
 };
 JitterRun RunJitteryStander(TrackerParams p, double jitter_mm, double walk_s = 99.0,
-                            double walk_mm_s = 0.0) {
+                            double walk_mm_s = 0.0,
+                            const Eigen::Vector3d& jitter_axis = Eigen::Vector3d::UnitY(),
+                            const Eigen::Vector3d& walk_axis = Eigen::Vector3d::UnitX()) {
   // The drawn person moves from frame to frame, which busy_motion takes for hands at work below
   // the head; at low light the images stand still and only the measurement jumps.
   p.busy_motion = false;
@@ -671,9 +673,10 @@ JitterRun RunJitteryStander(TrackerParams p, double jitter_mm, double walk_s = 9
   double last_interested = -1.0;
   for (int i = 0; i * dt < 7.0; ++i) {
     const double t = i * dt;
-    const Eigen::Vector3d place(-300 + walk_mm_s * std::max(0.0, t - walk_s), -100, 2500);
+    const Eigen::Vector3d place =
+        Eigen::Vector3d(-300, -100, 2500) + walk_mm_s * std::max(0.0, t - walk_s) * walk_axis;
     const double up = (testing::Hash3(i, 0, 11) & 1) ? jitter_mm : -jitter_mm;
-    const testing::Scene scene = StandingPerson(place + Eigen::Vector3d(0, up, 0), false);
+    const testing::Scene scene = StandingPerson(place + up * jitter_axis, false);
     StereoFrame f = testing::MakeFrame(cam, scene, t, DepthSource::kDepth);
     f.known_faces = std::vector<KnownFace>{{*FaceRect(cam, place, 140, 168)}};
     const bool now = tracker.Step(f).interested_id.has_value();
@@ -733,6 +736,36 @@ TEST(HeedProfile, InterestFitVelocityStillEndsInterestWhenThePersonWalksAcross) 
   }
 }
 
+// interest_fit_front: the same stander, whose measured depth jumps by +-15 mm from frame to
+// frame (the head drawn nearer or further), keeps interest (without the switch V-hat_z swings
+// past the bounds: measured 0.09 of the frames interested); and one who walks towards the robot
+// at 300 mm/s (fifteen times eta_front) from 3.5 s loses it as soon as without the switch, or
+// within 0.5 s through the jitter.
+TEST(HeedProfile, InterestFitFrontHoldsAStanderWhoseDepthJitters) {
+  TrackerParams off = Heed();
+  off.interest_fit_front = false;
+  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+  const JitterRun with = RunJitteryStander(Heed(), 15.0, 99.0, 0.0, z);
+  const JitterRun without = RunJitteryStander(off, 15.0, 99.0, 0.0, z);
+  std::printf("depth +-15 mm per frame: interested %.2f, %d drops (off: %.2f, %d)\n",
+              with.interested_fraction, with.drops, without.interested_fraction, without.drops);
+  EXPECT_LT(without.interested_fraction, 0.5);
+  EXPECT_GE(with.interested_fraction, 0.95);
+  EXPECT_LE(with.drops, 0);
+  for (double jitter : {0.0, 15.0}) {
+    const JitterRun walk = RunJitteryStander(Heed(), jitter, 3.5, -300.0, z, z);
+    const JitterRun walk_off = RunJitteryStander(off, jitter, 3.5, -300.0, z, z);
+    std::printf(
+        "depth jitter %.0f mm, walk towards at 300 mm/s: interest gone %.2f s after "
+        "(off %.2f s)\n",
+        jitter, walk.lost_after_walk_s, walk_off.lost_after_walk_s);
+    EXPECT_LE(walk.lost_after_walk_s, 0.5);
+    if (jitter == 0.0) {
+      EXPECT_LE(walk.lost_after_walk_s, walk_off.lost_after_walk_s + 1e-9);
+    }
+  }
+}
+
 // RecentPositions::FitLine: the least-squares slope over the window, through a position that
 // alternates about a steady walk, and the newest position's distance from the line against the
 // others' scatter.
@@ -758,6 +791,9 @@ TEST(HeedProfile, FitLineIsTheSlopeThroughJitterAndTellsAStep) {
   const auto stepped = r.FitLine(31 * dt, 1.0);
   ASSERT_TRUE(stepped.has_value());
   EXPECT_GT(stepped->newest_off_mm, 3.0 * stepped->spread_mm);
+  // Along the depth the walk has no scatter, so the step across is none there either.
+  EXPECT_NEAR(stepped->front_spread_mm, 0.0, 1e-6);
+  EXPECT_NEAR(stepped->newest_front_off_mm, 0.0, 1e-6);
 }
 
 // interest_face_hold: a person standing still shows no face for 2 s (turned to someone else),

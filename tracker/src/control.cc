@@ -15,7 +15,11 @@ bool MeetsInterest(const HeadState& head, const TrackerParams& p, bool relaxed) 
   // interest_fit_velocity: moving across only when T's slope over the last window says so too.
   if (p.interest_fit_velocity && head.V_fit_mm_s)
     lateral = std::min(lateral, std::hypot(head.V_fit_mm_s->x(), head.V_fit_mm_s->y()));
-  const double front = p.interest_front_abs ? std::abs(vh.z()) : vh.z();
+  double front = p.interest_front_abs ? std::abs(vh.z()) : vh.z();
+  // interest_fit_front: moving to or from the robot only when T's depth slope says so too.
+  if (p.interest_fit_front && head.V_fit_front_mm_s)
+    front = std::min(
+        front, p.interest_front_abs ? std::abs(*head.V_fit_front_mm_s) : *head.V_fit_front_mm_s);
   // seed 2.2.4: sqrt(Vhx^2 + Vhy^2) < eta_lat, Vhz < eta_front, f-hat > theta_face (printed "<").
   // interest_evidence: a head state too young to have accumulated evidence is never interested.
   if (p.interest_evidence && !relaxed && head.age_s < p.interest_min_age_s) return false;
@@ -233,6 +237,7 @@ void CompensateHead(const Eigen::Isometry3d& X_L1L0, HeadState* head) {
   if (head->V_hat_mm_s.initialised) head->V_hat_mm_s.value = R * head->V_hat_mm_s.value;
   for (RecentPositions::Sample& s : head->recent.samples) s.T_mm = X_L1L0 * s.T_mm;
   if (head->V_fit_mm_s) head->V_fit_mm_s = R * *head->V_fit_mm_s;
+  head->V_fit_front_mm_s.reset();  // a depth slope in the old frame: the next update refits
   for (HeadState::Placed& s : head->placed) s.T_mm = X_L1L0 * s.T_mm;
 }
 

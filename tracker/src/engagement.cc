@@ -93,6 +93,7 @@ InterestEvidence EvidenceFor(const HeadReport& head, std::optional<int> interest
   state.V_hat_mm_s.value = head.v_hat_L_mm_s;
   state.V_hat_mm_s.initialised = true;
   state.V_fit_mm_s = head.v_fit_L_mm_s;
+  state.V_fit_front_mm_s = head.v_fit_front_L_mm_s;
   state.f_hat.value = head.f_hat;
   state.f_hat.initialised = true;
   const bool strict = MeetsInterest(state, params, /*relaxed=*/false);

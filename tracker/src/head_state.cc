@@ -115,14 +115,22 @@ std::optional<RecentPositions::Fit> RecentPositions::FitLine(double end_t_s, dou
   if (!(tt > 0)) return std::nullopt;
   Fit fit;
   fit.v_mm_s = tT / tt;
+  const auto residual = [&](std::size_t i) {
+    return Eigen::Vector3d(samples[i].T_mm - T_mean - fit.v_mm_s * (samples[i].t_s - t_mean));
+  };
   const auto off = [&](std::size_t i) {
-    const Eigen::Vector3d d = samples[i].T_mm - T_mean - fit.v_mm_s * (samples[i].t_s - t_mean);
+    const Eigen::Vector3d d = residual(i);
     return std::hypot(d.x(), d.y());
   };
-  double ss = 0.0;
-  for (std::size_t i = first; i + 1 < last; ++i) ss += off(i) * off(i);
+  double ss = 0.0, ss_front = 0.0;
+  for (std::size_t i = first; i + 1 < last; ++i) {
+    ss += off(i) * off(i);
+    ss_front += residual(i).z() * residual(i).z();
+  }
   fit.spread_mm = std::sqrt(ss / static_cast<double>(n - 1));
   fit.newest_off_mm = off(last - 1);
+  fit.front_spread_mm = std::sqrt(ss_front / static_cast<double>(n - 1));
+  fit.newest_front_off_mm = std::abs(residual(last - 1).z());
   return fit;
 }
 

@@ -111,6 +111,7 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(interest_fit_velocity, C::kNone),
       F(interest_fit_window_s, C::kRange, 0.1, 10),
       F(interest_fit_spread, C::kPositive),
+      F(interest_fit_front, C::kNone),
       F(interest_stop_hold, C::kNone),
       F(vhat_after_first_update, C::kNone),
       F(velocity_same_source, C::kNone),
@@ -261,6 +262,7 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.forgetting_per_second = false;
     p.stop_detector = false;
     p.interest_fit_velocity = false;
+    p.interest_fit_front = false;
     p.interest_stop_hold = false;
     p.vhat_after_first_update = false;
     p.velocity_same_source = false;

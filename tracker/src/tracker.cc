@@ -469,6 +469,7 @@ bool Tracker::Impl::ReseatAtFaceDepth(HeadState* h, const cv::Rect& F, const cv:
   h->V_mm_s.setZero();
   h->recent.Clear();  // the positions before measured another depth
   h->V_fit_mm_s.reset();
+  h->V_fit_front_mm_s.reset();
   h->placed[0] = h->placed[1] = HeadState::Placed{};
   h->invisible_s = 0.0;
   h->updated = true;
@@ -725,20 +726,26 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
     h->V_hat_mm_s.Add(V_meas, Alpha(p.alpha_v, p.tau_v_s, dt_meas));
   }
   h->T_mm = *T_new;
-  if (p.stop_detector || p.interest_fit_velocity) {
+  const bool fit_velocity = p.interest_fit_velocity || p.interest_fit_front;
+  if (p.stop_detector || fit_velocity) {
     // heed: the positions of the stop detector's two windows and the interest's fit (the longer).
     const double keep_s = std::max(p.stop_detector ? 2 * p.stop_window_s : 0.0,
-                                   p.interest_fit_velocity ? p.interest_fit_window_s : 0.0);
+                                   fit_velocity ? p.interest_fit_window_s : 0.0);
     h->recent.Add(frame->timestamp_s, h->T_mm, keep_s);
   }
-  if (p.interest_fit_velocity) {
+  if (fit_velocity) {
     // interest_fit_velocity: T's slope over the window, unless the newest position lies off
     // the line by more than interest_fit_spread times the window's own scatter: a step out of
-    // the noise (a walk that starts) is left to V-hat.
+    // the noise (a walk that starts) is left to V-hat. interest_fit_front: the same along z.
     const auto fit = h->recent.FitLine(frame->timestamp_s, p.interest_fit_window_s);
     h->V_fit_mm_s.reset();
-    if (fit && fit->newest_off_mm <= p.interest_fit_spread * fit->spread_mm)
+    h->V_fit_front_mm_s.reset();
+    if (p.interest_fit_velocity && fit &&
+        fit->newest_off_mm <= p.interest_fit_spread * fit->spread_mm)
       h->V_fit_mm_s = fit->v_mm_s;
+    if (p.interest_fit_front && fit &&
+        fit->newest_front_off_mm <= p.interest_fit_spread * fit->front_spread_mm)
+      h->V_fit_front_mm_s = fit->v_mm_s.z();
   }
   if (p.stop_detector) {  // heed: a stop is told by the last stop_window_s of T (control.h)
     // interest_stop_hold: the walk ended about the middle of the window that told the stop; a
@@ -1822,6 +1829,7 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
     r.v_L_mm_s = h.V_mm_s;
     r.v_hat_L_mm_s = h.VHat();
     r.v_fit_L_mm_s = h.V_fit_mm_s;
+    r.v_fit_front_L_mm_s = h.V_fit_front_mm_s;
     r.f_hat = h.FHat();
     r.m_hat = h.MHat();
     r.age_s = h.age_s;

@@ -65,6 +65,9 @@ struct RecentPositions {
     Eigen::Vector3d v_mm_s = Eigen::Vector3d::Zero();
     double spread_mm = 0.0;      ///< RMS lateral distance from the line, all but the newest
     double newest_off_mm = 0.0;  ///< the newest sample's lateral distance from the line
+    /// heed (interest_fit_front): the same along the depth (z)
+    double front_spread_mm = 0.0;
+    double newest_front_off_mm = 0.0;
   };
   std::optional<Fit> FitLine(double end_t_s, double span_s) const;
 };
@@ -101,6 +104,10 @@ struct HeadState {
   /// (camera frame, compensated with V-hat); nullopt until the window is measured, and when
   /// that update's position was a step out of the window's scatter.
   std::optional<Eigen::Vector3d> V_fit_mm_s;
+  /// heed (interest_fit_front): the slope's depth component (z) at the last update; nullopt
+  /// until the window is measured, and when that update's depth was a step out of the window's
+  /// depth scatter.
+  std::optional<double> V_fit_front_mm_s;
   /// heed (velocity_same_source): the last T placed by each source of F_rect, [0] the shape or
   /// maxRect, [1] a face detection, with its time (t_s < 0: none yet). A face places T a few
   /// millimetres from where the shape does, so V-hat takes its samples between positions of

@@ -39,6 +39,9 @@ struct HeadReport {
   /// frame, which the interest rule reads beside V-hat (nullopt: not measured; not written to
   /// the outputs).
   std::optional<Eigen::Vector3d> v_fit_L_mm_s;
+  /// heed (interest_fit_front): that slope's depth component, where the interest rule reads it
+  /// (nullopt: not measured, or the newest depth a step; not written to the outputs).
+  std::optional<double> v_fit_front_L_mm_s;
   double f_hat = 0.0;  ///< average face detection rate
   double m_hat = 0.0;  ///< average motion detection rate
   double age_s = 0.0;

@@ -250,11 +250,20 @@ struct TrackerParams {
   /// test a walker who starts across at 300 mm/s kept interest 0.43 s, against 0.17 s by V-hat
   /// alone, and `walk_out_stop`'s walk out one frame longer on three seeds of five). Within the
   /// noise the walk is told only as the slope grows (0.43 s at 300 mm/s through +-25 mm). The
-  /// front bound stays on V-hat alone; a head with less than 0.9 of the window measured (found
+  /// front bound is interest_fit_front's; a head with less than 0.9 of the window measured (found
   /// less than a window ago, re-seated by face_size_depth) is judged by V-hat alone.
   bool interest_fit_velocity = true;
   double interest_fit_window_s = 1.0;
   double interest_fit_spread = 3.0;
+  /// The front bound reads the smaller of |V-hat_z| and |T's depth slope| over
+  /// interest_fit_window_s (the fit of interest_fit_velocity), and V-hat alone where the newest
+  /// depth lies off the line by more than interest_fit_spread times the window's depth scatter
+  /// (a walk towards or away from the robot that starts). Without it, people standing and
+  /// facing the robot lost interest for one frame now and then: V-hat_z (tau_v_s 0.3 s) swung
+  /// just past the relaxed front bound (40-52 mm/s against 40) on a frame where a face was
+  /// found, and interest came back on the next frame (49 such one-to-three-frame gaps over the
+  /// suite's 105 runs; tracker/README.md "Interest through depth noise, measured").
+  bool interest_fit_front = true;
   /// A walker who stops gains interest only once their face has been held
   /// interest_face_hold_s since the walk ended (the middle of the window in which
   /// stop_detector told the stop; one stop per walk): facing the robot while walking up is where
