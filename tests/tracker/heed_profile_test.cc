@@ -302,6 +302,47 @@ HeldRun InterestWithGlassHeld(const TrackerParams& p, bool face_hidden = false) 
   return r;
 }
 
+// cover_gap_per_posture: a person facing the robot at 2.2 m sits down from 3 s: the head (and
+// the body under it) drops 350 mm in 0.6 s, which busy_motion takes for hands at work, and
+// seated something nearer lies below the chin (a grey disc 80 mm before the face, as the
+// simulator's seated pose brings the shoulders forward), so T lies nearer T'' than the gap
+// learnt standing. Returns the seconds of interest from 5 s to 8 s (the person seated and
+// still, the face found).
+double InterestSeated(const TrackerParams& p) {
+  Tracker tracker(p, RigGeometry());
+  const CameraModel cam;
+  const double dt = 1 / 15.0;
+  double interested_s = 0.0;
+  for (int i = 0; i * dt < 8.0; ++i) {
+    const double t = i * dt;
+    const double drop_mm = 350.0 * std::clamp((t - 3.0) / 0.6, 0.0, 1.0);
+    const Eigen::Vector3d head(0, -100 + drop_mm, 2200);
+    testing::Scene scene = StandingPerson(head, false);
+    if (t >= 3.6) {
+      testing::SceneHead front;
+      front.centre_mm = head + Eigen::Vector3d(0, 110, -80);
+      front.semi_x_mm = 60;
+      front.semi_y_mm = 40;
+      front.bgr = cv::Vec3b(160, 160, 160);
+      scene.heads.push_back(front);
+    }
+    StereoFrame f = testing::MakeFrame(cam, scene, t, DepthSource::kDepth);
+    f.known_faces = std::vector<KnownFace>{{*FaceRect(cam, head, 140, 168)}};
+    if (tracker.Step(f).interested_id && t >= 5.0) interested_s += dt;
+  }
+  return interested_s;
+}
+
+TEST(HeedProfile, CoverGapPerPostureAttendsAPersonWhoSatDown) {
+  TrackerParams off = Heed();
+  off.cover_gap_per_posture = false;
+  const double with = InterestSeated(Heed());
+  const double without = InterestSeated(off);
+  std::printf("seated from 3.6 s: %.2f s of interest in 5-8 s (off: %.2f s)\n", with, without);
+  EXPECT_GE(with, 2.5);
+  EXPECT_LE(without, 0.5);
+}
+
 // busy_resume: the glass covers the face (no face found from 3.6 to 6 s, so the run of faces
 // ends); when it is lowered, the face is back. The drinker, whose interest the busy took, is
 // attended again once the busy ends (busy_hold_s after the glass left), without waiting

@@ -239,6 +239,7 @@ void CompensateHead(const Eigen::Isometry3d& X_L1L0, HeadState* head) {
   if (head->V_fit_mm_s) head->V_fit_mm_s = R * *head->V_fit_mm_s;
   head->V_fit_front_mm_s.reset();  // a depth slope in the old frame: the next update refits
   for (HeadState::Placed& s : head->placed) s.T_mm = X_L1L0 * s.T_mm;
+  head->face_gap_at_mm = X_L1L0 * head->face_gap_at_mm;
 }
 
 int ChooseHoropterOffset(std::optional<double> target_disparity_px,

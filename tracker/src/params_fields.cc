@@ -112,6 +112,8 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(interest_fit_window_s, C::kRange, 0.1, 10),
       F(interest_fit_spread, C::kPositive),
       F(interest_fit_front, C::kNone),
+      F(cover_gap_per_posture, C::kNone),
+      F(cover_posture_mm, C::kPositive),
       F(interest_stop_hold, C::kNone),
       F(vhat_after_first_update, C::kNone),
       F(velocity_same_source, C::kNone),
@@ -263,6 +265,7 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.stop_detector = false;
     p.interest_fit_velocity = false;
     p.interest_fit_front = false;
+    p.cover_gap_per_posture = false;
     p.interest_stop_hold = false;
     p.vhat_after_first_update = false;
     p.velocity_same_source = false;

@@ -687,10 +687,23 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
     // skin (T'') by the hair, neck and shoulders; an object held before the face (a glass at the
     // mouth) pulls it forward. Compared with the head's own usual gap, learnt while not busy.
     const double gap = T_new->z() - T2->z();
+    // cover_gap_per_posture: the usual gap belongs to the posture it was learnt in; a head that
+    // has since moved by more than cover_posture_mm (a person who sat down) learns it anew.
+    if (p.cover_gap_per_posture && h->face_gap_mm.initialised &&
+        (*T2 - h->face_gap_at_mm).norm() > p.cover_posture_mm)
+      h->face_gap_mm = ForgettingAverage<double>{};
     const bool busy = h->since_busy_s <= p.busy_hold_s;
     h->covered = busy && h->face_gap_mm.initialised && gap < h->face_gap_mm.value - p.busy_cover_mm;
     if (h->covered) h->since_covered_s = 0.0;
-    if (!busy) h->face_gap_mm.Add(gap, Alpha(p.alpha_v, p.tau_v_s * 10, dt_meas));
+    // cover_gap_per_posture: learnt where the head stands still (within the relaxed interest
+    // bounds), not on the way to a new posture.
+    const Eigen::Vector3d vh = h->VHat();
+    const bool still = std::hypot(vh.x(), vh.y()) < p.interest_hysteresis * p.eta_lat_mm_s &&
+                       std::abs(vh.z()) < p.interest_hysteresis * p.eta_front_mm_s;
+    if (!busy && (still || !p.cover_gap_per_posture)) {
+      h->face_gap_mm.Add(gap, Alpha(p.alpha_v, p.tau_v_s * 10, dt_meas));
+      h->face_gap_at_mm = *T2;
+    }
   }
   // V(t+1) = (T(t+1) - T(t)) / Delta, Delta in seconds from the timestamps.
   // V(t+1) = (T(t+1) - T(t)) / Delta'. robust_prediction: |V| bounded, and a relocation by a

@@ -131,6 +131,8 @@ struct HeadState {
   /// heed (busy_motion): the usual depth gap T_z - T''_z (T behind the face's skin), learnt
   /// while not busy, and whether an object before the face keeps a busy head busy.
   ForgettingAverage<double> face_gap_mm;
+  /// heed (cover_gap_per_posture): T'' where face_gap_mm last learnt (camera frame)
+  Eigen::Vector3d face_gap_at_mm = Eigen::Vector3d::Zero();
   bool covered = false;
   double since_covered_s = kNever;  ///< since `covered` was last set
   /// heed (busy_resume): the head held the interest status when it turned busy, and has not

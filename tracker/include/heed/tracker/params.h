@@ -358,6 +358,15 @@ struct TrackerParams {
   /// skin normally, 0-7 mm in front with the glass at the mouth, where the cascade may still
   /// find the face and the hands are still).
   double busy_cover_mm = 12.0;
+  /// The usual gap that busy_cover_mm is measured from belongs to the posture it was learnt
+  /// in: it is learnt only while the head stands still (V-hat within the relaxed interest
+  /// bounds), and once T'' lies more than cover_posture_mm from where it was last learnt, it is
+  /// learnt anew (after busy_hold_s, as the head is no longer kept busy). Without it a person
+  /// who sat down facing the robot stayed busy for good: the sitting was told as hands at work
+  /// below the head, and seated, T lies nearer T'' than the standing gap, which was never
+  /// learnt again because it is learnt only while not busy.
+  bool cover_gap_per_posture = true;
+  double cover_posture_mm = 100.0;
   /// A person whose interest busy_motion took (the holder turned busy) gains it back, when the
   /// face returns as the busy ends (the run of faces began no later than busy_hold_s after the
   /// last busy moment), without interest_face_hold's hold: the face was covered by the glass, not
