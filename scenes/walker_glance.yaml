@@ -40,3 +40,11 @@ expect:
   # Both were in view (3.7 s and 5.8 s), so the two checks above mean something.
   - {metric: in_view_s, person: 1, op: ">=", value: 1.0}
   - {metric: in_view_s, person: 2, op: ">=", value: 1.0}
+  # Each walker is one track: 3D IDF1 0.92-0.96 on four seeds; on seed 1 a state that formed
+  # before the robot slid onto walker 2's face and took over their track (0.73); 0.88-0.96 at
+  # seeds 11-15. Boxed as the head is turned (walk_head_box while it looks ahead, the face's box
+  # while it shows it, from the crown found in depth once it turned away again,
+  # lost_face_box_from_top): 2D HOTA 0.63-0.74, 0.61-0.75 at seeds 11-15 (0.56-0.68 from
+  # HeadCentre(T) on the nape).
+  - {metric: tracking_3d.identity.idf1, op: ">=", value: 0.88}
+  - {metric: tracking.hota.hota, op: ">=", value: 0.68}

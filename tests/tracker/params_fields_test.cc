@@ -58,17 +58,18 @@ TEST(TrackerParamFields, SeedProfileTurnsEverySwitchOff) {
                s.forgetting_per_second || s.face_size_depth || s.report_head_centre);
   EXPECT_TRUE(h.head_shape_score && h.robust_prediction && h.interest_evidence &&
               h.forgetting_per_second && h.face_size_depth && h.report_head_centre);
-  EXPECT_FALSE(
-      s.stop_detector || s.interest_face_current || s.interest_face_hold || s.profile_faces ||
-      s.velocity_same_source || s.moving_border_search_only || s.centre_lead || s.busy_motion ||
-      s.interest_stop_hold || s.vhat_after_first_update || s.busy_resume ||
-      s.skin_seed_at_every_depth || s.search_startup_cycle || s.reseat_wide_band ||
-      s.busy_front_motion || s.follow_hold || s.seed_profile_faces || s.skin_seed_head_rate ||
-      s.background_heads || s.background_surface_test || s.group_view || s.seed_face_counts ||
-      s.seed_revisit_blobs || s.table_keeps_face_made || s.seed_revisit_nearest ||
-      s.seed_revisit_at_place || s.face_resolution_limit || s.seed_revisit_chest ||
-      s.silhouette_interval || s.walk_head_box || s.reseat_beyond_map || s.interest_fit_velocity ||
-      s.silhouette_box_from_top || s.silhouette_box_at_edge || s.merge_keeps_person);
+  EXPECT_FALSE(s.stop_detector || s.interest_face_current || s.interest_face_hold ||
+               s.profile_faces || s.velocity_same_source || s.moving_border_search_only ||
+               s.centre_lead || s.busy_motion || s.interest_stop_hold ||
+               s.vhat_after_first_update || s.busy_resume || s.skin_seed_at_every_depth ||
+               s.search_startup_cycle || s.reseat_wide_band || s.busy_front_motion ||
+               s.follow_hold || s.seed_profile_faces || s.skin_seed_head_rate ||
+               s.background_heads || s.background_surface_test || s.group_view ||
+               s.seed_face_counts || s.seed_revisit_blobs || s.table_keeps_face_made ||
+               s.seed_revisit_nearest || s.seed_revisit_at_place || s.face_resolution_limit ||
+               s.seed_revisit_chest || s.silhouette_interval || s.walk_head_box ||
+               s.reseat_beyond_map || s.interest_fit_velocity || s.silhouette_box_from_top ||
+               s.silhouette_box_at_edge || s.merge_keeps_person || s.lost_face_box_from_top);
   EXPECT_FALSE(h.seed_face_counts || h.seed_revisit_at_place);  // off in both (tracker/README.md)
   EXPECT_FALSE(h.velocity_same_source || h.follow_hold ||
                h.background_surface_test);  // off in both (tracker/README.md)
@@ -81,7 +82,7 @@ TEST(TrackerParamFields, SeedProfileTurnsEverySwitchOff) {
               h.table_keeps_face_made && h.seed_revisit_nearest && h.face_resolution_limit &&
               h.seed_revisit_chest && h.silhouette_interval && h.walk_head_box &&
               h.reseat_beyond_map && h.interest_fit_velocity && h.silhouette_box_from_top &&
-              h.silhouette_box_at_edge && h.merge_keeps_person);
+              h.silhouette_box_at_edge && h.merge_keeps_person && h.lost_face_box_from_top);
   EXPECT_NO_THROW(s.Validate());
   EXPECT_NO_THROW(h.Validate());
   // The seed's numbers are shared: only the switches differ.

@@ -489,6 +489,81 @@ TEST(SilhouetteBoxFromTop, AFacelessHeadMeasuredOnItselfIsBoxedFromItsCrown) {
   EXPECT_EQ(RunFacelessHeadCentre(true, 2750).frames, 0);
 }
 
+// lost_face_box_from_top: a person on a body 2.5 m away shows the face (a known face, the head
+// all skin) for 3 s, then turns away: hair covers the head down to 40 mm below its centre, and
+// T, the mean of the skin left (the nape, the neck), lies below the head's centre. The reported
+// centres' y minus the head's, in mm: `face` over 1.5-3 s (the face shown), `away` from 4 s on
+// (the face 1-5 s back, within gamma_face_s: the head counts by it, not by its shape).
+struct TurnedAway {
+  CentreOffsets face, away;
+};
+
+TurnedAway RunTurnedAwayHeadCentre(bool from_top, double wall_z_mm) {
+  TrackerParams p = Heed(true);
+  p.report_head_centre = true;
+  p.lost_face_box_from_top = from_top;
+  p.background_heads = false;  // still and faceless from 3 s on: else removed as background
+  Tracker tracker(p, RigGeometry());
+  const CameraModel cam;
+  testing::SceneHead head;
+  head.centre_mm = Eigen::Vector3d(250, -150, 2500);
+  head.semi_x_mm = p.head_box_width_mm / 2;
+  head.semi_y_mm = p.head_box_height_mm / 2;
+  head.body = true;
+  TurnedAway c;
+  for (int i = 0; i * kDt < 8.0; ++i) {
+    const double t = i * kDt;
+    testing::Scene scene;
+    scene.background_z_mm = wall_z_mm;
+    scene.heads = {head};
+    if (t >= 3.0) scene.heads[0].hair_to_mm = 40.0;
+    StereoFrame f = testing::MakeFrame(cam, scene, t, DepthSource::kDepth);
+    f.known_faces = std::vector<KnownFace>{};
+    if (t < 3.0) f.known_faces->push_back({*FaceRect(cam, head.centre_mm, 140, 168)});
+    const TrackerOutput out = tracker.Step(f);
+    CentreOffsets* into = t >= 4.0 ? &c.away : t >= 1.5 && t < 3.0 ? &c.face : nullptr;
+    if (!into) continue;
+    for (const HeadReport& h : out.heads) {
+      if (!h.updated || !(h.since_face_s < p.gamma_face_s) ||
+          (h.p_LoH_L_mm - head.centre_mm).head<1>().norm() > 150)
+        continue;
+      const double dy = h.p_LoH_L_mm.y() - head.centre_mm.y();
+      into->min_mm = std::min(into->min_mm, dy);
+      into->max_mm = std::max(into->max_mm, dy);
+      ++into->frames;
+    }
+  }
+  return c;
+}
+
+TEST(LostFaceBoxFromTop, AHeadTurnedAwayIsBoxedFromItsCrown) {
+  const TurnedAway on = RunTurnedAwayHeadCentre(true, 4000),
+                   off = RunTurnedAwayHeadCentre(false, 4000);
+  ASSERT_GE(on.away.frames, 50);
+  ASSERT_EQ(on.away.frames, off.away.frames);
+  // Turned away: off, the box hangs from HeadCentre(T), T on the nape and the neck, about 100 mm
+  // (24 px at 2.5 m) below the head's centre; on, from the crown found in depth, within 10 mm.
+  EXPECT_GT(off.away.min_mm, 60.0);
+  EXPECT_LT(std::max(std::abs(on.away.min_mm), std::abs(on.away.max_mm)), 10.0);
+  // While the face is found the rule leaves the box where the face puts it.
+  ASSERT_GE(on.face.frames, 15);
+  EXPECT_EQ(on.face.frames, off.face.frames);
+  EXPECT_EQ(on.face.min_mm, off.face.min_mm);
+  EXPECT_EQ(on.face.max_mm, off.face.max_mm);
+}
+
+TEST(LostFaceBoxFromTop, ATopThatRunsUpTheWallBehindIsNotTaken) {
+  // A wall 250 mm behind the head lies within the band of its depth: the top's scan runs up it
+  // (to two head heights above T), further than half a box from HeadCentre(T), and is not
+  // taken: the box stays where it is without the switch.
+  const TurnedAway on = RunTurnedAwayHeadCentre(true, 2750),
+                   off = RunTurnedAwayHeadCentre(false, 2750);
+  ASSERT_GE(on.away.frames, 50);
+  EXPECT_EQ(on.away.frames, off.away.frames);
+  EXPECT_EQ(on.away.min_mm, off.away.min_mm);
+  EXPECT_EQ(on.away.max_mm, off.away.max_mm);
+}
+
 // silhouette_box_at_edge: the same person (the head the reported box's size) steps right at
 // 0.15 m/s from 4 s until their head runs 40 mm past the image's right edge, and stands there.
 // Returns the reported centre's column minus the head's over the frames from 7 s on on which it

@@ -29,6 +29,10 @@ struct SceneHead {
   double neck_width_mm = 110.0;                 ///< the neck: from the chin 100 mm down
   double torso_width_mm = 440.0;                ///< the torso (shoulders): 600 mm high
   cv::Vec3b torso_bgr{150, 70, 40};             ///< a blue shirt; the skin colour for a skin shirt
+  /// A head turned away: dark hair covers the disc down to this far below its centre (mm, the
+  /// camera's y); the skin shows below it (the nape, an ear). None: skin all over (a face).
+  std::optional<double> hair_to_mm;
+  cv::Vec3b hair_bgr{20, 25, 35};
 };
 
 /// A horizontal skin-coloured floor (plane y = y_mm in the camera frame, below the camera).
@@ -140,9 +144,10 @@ inline void RenderView(const CameraModel& cam, const Scene& scene, double camera
         z = zh;
         const double k =
             0.75 + 0.3 * Noise(ex * h.semi_x_mm, ey * h.semi_y_mm, 7.0, scene.seed + 10 + i);
-        c = cv::Vec3b(cv::saturate_cast<uchar>(h.bgr[0] * k),
-                      cv::saturate_cast<uchar>(h.bgr[1] * k),
-                      cv::saturate_cast<uchar>(h.bgr[2] * k));
+        const cv::Vec3b& own =
+            h.hair_to_mm && ey * h.semi_y_mm < *h.hair_to_mm ? h.hair_bgr : h.bgr;
+        c = cv::Vec3b(cv::saturate_cast<uchar>(own[0] * k), cv::saturate_cast<uchar>(own[1] * k),
+                      cv::saturate_cast<uchar>(own[2] * k));
       }
       bgr->at<cv::Vec3b>(v, u) = c;
       if (depth) depth->at<float>(v, u) = static_cast<float>(z);

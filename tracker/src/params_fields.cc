@@ -147,6 +147,7 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(head_box_length_mm, C::kPositive),
       F(silhouette_box_from_top, C::kNone),
       F(silhouette_box_at_edge, C::kNone),
+      F(lost_face_box_from_top, C::kNone),
       F(head_centre_raise_mm, C::kRange, -500, 500),
       F(head_centre_depth_mm, C::kRange, -500, 500),
       F(hide_unmeasured_heads, C::kNone),
@@ -302,6 +303,7 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.merge_keeps_person = false;
     p.silhouette_box_from_top = false;
     p.silhouette_box_at_edge = false;
+    p.lost_face_box_from_top = false;
     p.search_startup_cycle = false;
     p.reseat_wide_band = false;
     p.reseat_beyond_map = false;

@@ -1794,6 +1794,17 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
     r.id = h.id;
     // report_head_centre: the head's centre and whole box, else T and faceRect(T).
     Eigen::Vector3d centre = params.report_head_centre ? HeadCentre(h.T_mm) : h.T_mm;
+    // lost_face_box_from_top: a head that showed a face lately, on which a face try since found
+    // none (turned away: T, the mean of its skin, lies on the neck and the ear), is reported
+    // from its top as a head counted by its shape is (below), when that centre lies within half
+    // a box of HeadCentre(T) (a top found further up ran up a surface behind the head).
+    const bool face_lost = params.lost_face_box_from_top && h.since_face_s < params.gamma_face_s &&
+                           h.since_face_s > h.since_face_try_s;
+    if (params.report_head_centre && h.updated && face_lost)
+      if (const auto top = HeadTopMm(h.T_mm)) {
+        const double from_top = *top + params.head_box_height_mm / 2;
+        if (std::abs(from_top - centre.y()) <= params.head_box_height_mm / 2) centre.y() = from_top;
+      }
     // body_silhouette: a head that counts by its shape alone (no face: the state may lie on the
     // neck) is reported from its top, the box's height below it. silhouette_box_from_top: also
     // when that lies below HeadCentre(T) (T on the hair: the raise lifts it above the crown).

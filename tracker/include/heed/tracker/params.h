@@ -434,6 +434,12 @@ struct TrackerParams {
   /// (head_centre_raise_mm, measured on faces) then lifts the box above the crown. false: the
   /// higher of the two centres.
   bool silhouette_box_from_top = true;
+  /// lost_face_box_from_top (with report_head_centre): a head that showed a face within
+  /// gamma_face_s, and on which a face try since found none (turned away from the robot), is
+  /// reported with its box hanging from the top found in depth (HeadTopMm) when that centre lies
+  /// within half of head_box_height_mm of HeadCentre(T): T, the mean of its skin, then lies on
+  /// the neck and the ear, below the face it was measured on. false: at HeadCentre(T).
+  bool lost_face_box_from_top = true;
   /// silhouette_box_at_edge (with silhouette_box_from_top): such a head whose reported box runs
   /// past the image's left or right edge is placed by its inner side found in depth (HeadSideU):
   /// T, the mean of the head's visible part, lies nearer the image's middle than the head's
