@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <fstream>
 #include <regex>
+#include <set>
+#include <string>
+#include <variant>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -54,36 +57,34 @@ TEST(TrackerParamFields, ProfileFirstThenOverridesWhateverTheOrder) {
 TEST(TrackerParamFields, SeedProfileTurnsEverySwitchOff) {
   const TrackerParams s = TrackerParams::ForProfile(TrackerProfile::kSeed);
   const TrackerParams h = TrackerParams::ForProfile(TrackerProfile::kHeed);
-  EXPECT_FALSE(s.head_shape_score || s.robust_prediction || s.interest_evidence ||
-               s.forgetting_per_second || s.face_size_depth || s.report_head_centre);
-  EXPECT_TRUE(h.head_shape_score && h.robust_prediction && h.interest_evidence &&
-              h.forgetting_per_second && h.face_size_depth && h.report_head_centre);
-  EXPECT_FALSE(
-      s.stop_detector || s.interest_face_current || s.interest_face_hold || s.profile_faces ||
-      s.velocity_same_source || s.moving_border_search_only || s.centre_lead || s.busy_motion ||
-      s.interest_stop_hold || s.vhat_after_first_update || s.busy_resume ||
-      s.skin_seed_at_every_depth || s.search_startup_cycle || s.reseat_wide_band ||
-      s.busy_front_motion || s.follow_hold || s.seed_profile_faces || s.skin_seed_head_rate ||
-      s.background_heads || s.background_surface_test || s.group_view || s.seed_face_counts ||
-      s.seed_revisit_blobs || s.table_keeps_face_made || s.seed_revisit_nearest ||
-      s.seed_revisit_at_place || s.face_resolution_limit || s.seed_revisit_chest ||
-      s.silhouette_interval || s.walk_head_box || s.reseat_beyond_map || s.interest_fit_velocity ||
-      s.silhouette_box_from_top || s.silhouette_box_at_edge || s.merge_keeps_person ||
-      s.interest_fit_front || s.cover_gap_per_posture || s.lost_face_box_from_top);
-  EXPECT_FALSE(h.seed_face_counts || h.seed_revisit_at_place);  // off in both (tracker/README.md)
-  EXPECT_FALSE(h.velocity_same_source || h.follow_hold ||
-               h.background_surface_test);  // off in both (tracker/README.md)
-  EXPECT_TRUE(h.stop_detector && h.interest_face_current && h.interest_face_hold &&
-              h.profile_faces && h.moving_border_search_only && h.centre_lead &&
-              h.interest_stop_hold && h.vhat_after_first_update && h.busy_resume &&
-              h.skin_seed_at_every_depth && h.search_startup_cycle && h.reseat_wide_band &&
-              h.busy_front_motion && h.seed_profile_faces && h.skin_seed_head_rate &&
-              h.background_heads && h.group_view && h.seed_revisit_blobs &&
-              h.table_keeps_face_made && h.seed_revisit_nearest && h.face_resolution_limit &&
-              h.seed_revisit_chest && h.silhouette_interval && h.walk_head_box &&
-              h.reseat_beyond_map && h.interest_fit_velocity && h.silhouette_box_from_top &&
-              h.silhouette_box_at_edge && h.merge_keeps_person && h.interest_fit_front &&
-              h.cover_gap_per_posture && h.lost_face_box_from_top);
+  // Every boolean field is a heed switch (on in heed, off in the seed profile) except these,
+  // the same in both (tracker/README.md says why for each).
+  const std::set<std::string> on_in_both = {"interest_front_abs", "stereo_pad_left",
+                                            "t2_skin_depth_mask"};
+  const std::set<std::string> off_in_both = {
+      "background_surface_test", "blazeface_faces",       "explore_fast_unseen", "follow_hold",
+      "seed_face_counts",        "seed_revisit_at_place", "velocity_same_source"};
+  int switches = 0;
+  for (const TrackerParamField& f : TrackerParamFields()) {
+    const auto* member = std::get_if<bool TrackerParams::*>(&f.member);
+    if (!member) continue;
+    const std::string name = f.name;
+    if (on_in_both.count(name)) {
+      EXPECT_TRUE(s.**member && h.**member) << name;
+    } else if (off_in_both.count(name)) {
+      EXPECT_FALSE(s.**member || h.**member) << name;
+    } else {
+      EXPECT_TRUE(h.**member) << name << ": a heed switch, on in the heed profile";
+      EXPECT_FALSE(s.**member) << name << ": a heed switch, off in the seed profile";
+      ++switches;
+    }
+  }
+  EXPECT_GE(switches, 44);  // the switch table of tracker/README.md
+  // Spot checks by name, so the loop above cannot pass on an empty field list.
+  EXPECT_TRUE(h.head_shape_score && h.interest_fit_front && h.cover_gap_per_posture &&
+              h.lost_face_box_from_top);
+  EXPECT_FALSE(s.head_shape_score || s.interest_fit_front || s.cover_gap_per_posture ||
+               s.lost_face_box_from_top);
   EXPECT_NO_THROW(s.Validate());
   EXPECT_NO_THROW(h.Validate());
   // The seed's numbers are shared: only the switches differ.
