@@ -1,6 +1,7 @@
 // A head state's life as reported: hide_unmeasured_heads (a head state not measured lately is not
-// reported, but kept under its id) and explore_fast_unseen (off by default: a person already in
-// view is found in the first frames while nobody counts as a person), each against its switch
+// reported, but kept under its id), explore_fast_unseen (off by default: a person already in
+// view is found in the first frames while nobody counts as a person) and explore_motion_depth (a
+// person walking in is found at once at the depth of their moving skin), each against its switch
 // turned off, on synthetic people (a head on a neck and a torso, their faces supplied).
 #include <cmath>
 #include <optional>
@@ -144,6 +145,54 @@ TEST(ExploreFastUnseen, APersonInViewIsFoundInTheFirstSteps) {
     const double step = a.depths_after_face[k] - a.depths_after_face[k - 1];
     EXPECT_TRUE(std::abs(step - on.explore_step_mm) < 1e-6 || step < 0)
         << "step " << k << ": " << step << " mm";
+  }
+}
+
+// The first step at which a head state stands within 300 mm of a person walking across the view
+// at depth z_mm (from x0_mm at v_mm_s, no face supplied: seen from the side), and the first step
+// at which the person's faceRect lies inside the image.
+struct Crossing {
+  std::optional<int> found_step;
+  std::optional<int> inside_step;
+};
+Crossing WalkAcross(const TrackerParams& p, double z_mm, double x0_mm, double v_mm_s, int steps,
+                    DepthSource source) {
+  Tracker tracker(p, RigGeometry());
+  const CameraModel cam;
+  const double dt = 1 / 15.0;
+  Crossing r;
+  for (int i = 0; i < steps; ++i) {
+    const Eigen::Vector3d head(x0_mm + v_mm_s * i * dt, -150, z_mm);
+    testing::Scene scene;
+    scene.background_z_mm = 3500;
+    scene.heads.push_back(Person(head));
+    const TrackerOutput out = tracker.Step(testing::MakeFrame(cam, scene, i * dt, source));
+    const auto fr = FaceRect(cam, head, 140, 168);
+    if (fr && InsideImage(*fr, cam.width_px, cam.height_px) && !r.inside_step) r.inside_step = i;
+    for (const HeadReport& h : out.heads)
+      if ((h.p_LoH_L_mm - head).norm() < 300 && !r.found_step) r.found_step = i;
+  }
+  return r;
+}
+
+TEST(ExploreMotionDepth, AWalkerIsFoundWhenTheyEnterNotWhenTheCycleReachesTheirDepth) {
+  TrackerParams on = Heed();
+  on.head_search = false;  // the first view only: the search explores faster at start-up
+  ASSERT_TRUE(on.explore_motion_depth);  // heed: on
+  TrackerParams off = on;
+  off.explore_motion_depth = false;
+  // At 1.4 m (the 5th of the 39 depths, which the cycle scans at step 4), walking in from the
+  // left at 0.7 m/s: the head enters at about step 5, is inside the image from step 8 and leaves
+  // at about step 25, long before the cycle comes back to 1.4 m (step 43).
+  // D given with the frame, and our matcher's (the moving skin's D then from the half-resolution
+  // map).
+  for (const DepthSource source : {DepthSource::kDepth, DepthSource::kStereo}) {
+    const Crossing a = WalkAcross(on, 1400, -700, 700, 30, source);
+    const Crossing b = WalkAcross(off, 1400, -700, 700, 30, source);
+    ASSERT_TRUE(a.inside_step && b.inside_step);
+    ASSERT_TRUE(a.found_step);
+    EXPECT_LE(*a.found_step, *a.inside_step + 1);
+    EXPECT_FALSE(b.found_step) << "found at step " << *b.found_step;
   }
 }
 

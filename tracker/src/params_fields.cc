@@ -158,6 +158,8 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(background_surface_test, C::kNone),
       F(surface_disparity_px, C::kNonNegative),
       F(explore_fast_unseen, C::kNone),
+      F(explore_motion_depth, C::kNone),
+      F(explore_motion_min_pixels, C::kRange, 1, kBig),
       F(skin_exposure_relative, C::kNone),
       F(skin_exposure_ref, C::kRange, 1, 255),
       F(skin_val_min, C::kRange, 0, 255),
@@ -282,6 +284,7 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.background_heads = false;
     p.background_surface_test = false;
     p.explore_fast_unseen = false;
+    p.explore_motion_depth = false;
     p.head_search = false;
     p.skin_exposure_relative = false;
     p.skin_face_model = false;

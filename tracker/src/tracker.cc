@@ -151,6 +151,9 @@ struct Tracker::Impl {
   // on a candidate blob; this frame's candidate mask.
   double last_seed_try_s = -1e300;
   cv::Mat candidate_mask;
+  cv::Mat moving_skin;  // explore_motion_depth: C_m AND M_m outside every head state's region
+  cv::Mat half_left, half_right, half_mask;  // ... at half resolution, with the images
+  std::vector<int> motion_bins;
   bool candidate_done = false;
   double looked_for_s = -1e300;  // the sighting the search last looked for
   bool centre_found = false;     // centre the head the search found until one is tracked
@@ -272,6 +275,9 @@ struct Tracker::Impl {
   bool MovingAtDepth(const cv::Rect& region, double need, double z_lo_mm, double z_hi_mm);
   bool SeedTryDue() const;
   int Explore(double depth_mm);
+  // explore_motion_depth: the depth (of `depths`) holding the most moving skin no head state
+  // explains, when it holds explore_motion_min_pixels.
+  std::optional<double> MotionDepth();
   enum class DepthMap { kMain, kCoarse };  // which map a candidate's depth_r is
   struct Candidate {
     Eigen::Vector3d T;
@@ -1022,6 +1028,82 @@ bool Tracker::Impl::MovingAtDepth(const cv::Rect& region, double need, double z_
   return cv::countNonZero(moving) >= need;
 }
 
+// explore_motion_depth: C_m AND M_m (a moving head shows its skin moving), without the pixels
+// of each head state's searchRect, nor those of the column below its faceRect (five faceRect
+// widths down to the image's bottom: its body, arms and hands) at its depth or behind it, each
+// counted in the bin of the cycle's depth nearest its D. The bin with the most, when it holds
+// explore_motion_min_pixels.
+std::optional<double> Tracker::Impl::MotionDepth() {
+  const TrackerParams& p = params;
+  if (!motion_valid || depths.empty() || MotionPixels() < p.explore_motion_min_pixels)
+    return std::nullopt;
+  cv::bitwise_and(skin_mask, motion_mask, moving_skin);
+  const int w = camera.width_px, hgt = camera.height_px;
+  auto clear = [&](const cv::Rect& r) {
+    const cv::Rect c = ClipRect(r, w, hgt);
+    if (c.area() > 0) moving_skin(c).setTo(0);
+  };
+  struct Column {
+    cv::Rect r;
+    float z_min_mm;
+  };
+  std::vector<Column> columns;
+  for (const HeadState& h : heads) {
+    if (const auto s =
+            SearchRect(camera, h.T_mm, p.head_width_mm, p.head_height_mm, p.search_border_mm))
+      clear(*s);
+    if (const auto fr = FaceRect(camera, h.T_mm, p.head_width_mm, p.head_height_mm)) {
+      const cv::Rect c =
+          ClipRect(cv::Rect(fr->x - 2 * fr->width, fr->y, 5 * fr->width, hgt - fr->y), w, hgt);
+      if (c.area() > 0)
+        columns.push_back({c, static_cast<float>(h.T_mm.z() - p.busy_depth_band_mm)});
+    }
+  }
+  if (cv::countNonZero(moving_skin) < p.explore_motion_min_pixels) return std::nullopt;
+  // D for these pixels: the main map holds only the horopter's 48 disparities, and a head farther
+  // or nearer than that aliases into it; so our matcher's D here is the half-resolution map at
+  // offset 0 (96 full-resolution disparities: every depth from about 0.55 m), matched on the
+  // tiles of these pixels only, each of its pixels counting for the four it stands for. D given
+  // with the frame is read as it is.
+  const cv::Mat* z_map = &depth;
+  cv::Mat mask = moving_skin;
+  int weight = 1, scale = 1;
+  if (matched) {
+    const CameraModel cam = HalfResolution(camera);
+    const cv::Size size(cam.width_px, cam.height_px);
+    cv::resize(grey, half_left, size, 0, 0, cv::INTER_AREA);
+    cv::resize(right_grey, half_right, size, 0, 0, cv::INTER_AREA);
+    cv::resize(moving_skin, half_mask, size, 0, 0, cv::INTER_NEAREST);
+    coarse_matcher.Begin(half_left, half_right, 0);
+    coarse_depth.create(size, CV_32F);
+    coarse_depth.setTo(0);
+    MaskTileBoxes(half_mask, cv::Point(0, 0), &mask_boxes);
+    for (const cv::Rect& b : mask_boxes) EnsureCoarseDepth(b, cam);
+    z_map = &coarse_depth;
+    mask = half_mask;
+    weight = 4;
+    scale = 2;
+  }
+  motion_bins.assign(depths.size(), 0);
+  const double lo = depths.front(), step = p.explore_step_mm;
+  for (int y = 0; y < mask.rows; ++y) {
+    const std::uint8_t* m = mask.ptr<std::uint8_t>(y);
+    const float* z = z_map->ptr<float>(y);
+    for (int x = 0; x < mask.cols; ++x) {
+      if (m[x] == 0 || !(z[x] > 0)) continue;
+      const cv::Point q(x * scale, y * scale);
+      if (std::any_of(columns.begin(), columns.end(),
+                      [&](const Column& c) { return z[x] >= c.z_min_mm && c.r.contains(q); }))
+        continue;
+      const long i = std::lround((z[x] - lo) / step);
+      if (i >= 0 && i < static_cast<long>(motion_bins.size())) motion_bins[i] += weight;
+    }
+  }
+  const auto best = std::max_element(motion_bins.begin(), motion_bins.end());
+  if (*best < p.explore_motion_min_pixels) return std::nullopt;
+  return depths[best - motion_bins.begin()];
+}
+
 int Tracker::Impl::Explore(double r) {
   const TrackerParams& p = params;
   const double lo = r - p.explore_band_mm, hi = r + p.explore_band_mm;
@@ -1742,12 +1824,22 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
           ? std::max(params.explore_depths_per_step, params.search_explore_depths_per_step)
           : params.explore_depths_per_step;
   int explored = 0;
+  const std::size_t first_depth = next_depth;
   for (int k = 0; k < per_step && !depths.empty(); ++k, ++explored) {
     const double r = depths[next_depth];
     next_depth = (next_depth + 1) % depths.size();
     out.new_heads += Explore(r);
     out.explored_depth_mm = r;
   }
+  // explore_motion_depth: also the depth of the moving skin no head state explains (someone
+  // walking in), unless the cycle scanned it this step.
+  if (params.explore_motion_depth)
+    if (const auto r = MotionDepth()) {
+      bool scanned = false;
+      for (int k = 0; k < explored; ++k)
+        scanned = scanned || depths[(first_depth + k) % depths.size()] == *r;
+      if (!scanned) out.new_heads += Explore(*r);
+    }
 
   // seed_revisit_blobs: a blob tried without a face is tried again before the depths of faceless
   // head states.

@@ -488,6 +488,18 @@ struct TrackerParams {
   /// wrong depth that face_size_depth re-seats at another wrong one (tracker/README.md,
   /// "Identity through a track's life, measured").
   bool explore_fast_unseen = false;
+  /// The exploration also scans, besides the cycle's depths, the depth holding the most moving
+  /// skin (C_m AND M_m, seed 2.1) that no head state explains: pixels outside every head state's
+  /// searchRect and, at its depth or behind it, outside the column below its faceRect (five
+  /// faceRect widths: its body, arms and hands), counted in the bins of the cycle's depths. With
+  /// explore_motion_min_pixels or more there, that depth is scanned this frame, so a person
+  /// walking in is found when they enter, not when the cycle (2.6 s) reaches their depth. D there
+  /// is our matcher's half-resolution map at offset 0 (every depth from about 0.55 m, matched on
+  /// those pixels' tiles only), not the main map: a walker beyond the horopter's 48 disparities
+  /// aliases into it (`skin_clothing` seed 2: a state at 1.0 m for a person at 2.7 m). Only while
+  /// the pan/tilt is still (M_m valid); one extra depth a step at most.
+  bool explore_motion_depth = true;
+  int explore_motion_min_pixels = 60;
 
   /// V's lower bound follows the image's exposure: v_l x min(1, E / skin_exposure_ref), at least
   /// skin_val_min, with E the 95th percentile of max(B, G, R) over the frame (ExposureLevel):
