@@ -20,8 +20,9 @@ expect:
   - {metric: interest.attention_unmatched_s, op: "<=", value: 0.0}
   # The walker was in view (about 0.5 s), so the two checks above mean something.
   - {metric: in_view_s, person: 1, op: ">=", value: 0.4}
-  # Counted at the first walking pass (walker_silhouette), from the state's first frames with a
-  # depth: 3D IDF1 0.77 on the five seeds (seed 2 since merge_keeps_person) and at seeds 11-15;
-  # boxed in profile (walk_head_box): 2D HOTA 0.51-0.53, 0.51-0.52 at seeds 11-15.
-  - {metric: tracking_3d.identity.idf1, op: ">=", value: 0.7}
-  - {metric: tracking.hota.hota, op: ">=", value: 0.45}
+  # Made at the walker's first frame in view (explore_motion_depth) and counted at the first
+  # walking pass (walker_silhouette), the next frame: 3D IDF1 0.93 on the five seeds and at
+  # seeds 11-15 (0.77 before); boxed in profile (walk_head_box): 2D HOTA 0.78, 0.77-0.79 at
+  # seeds 11-15.
+  - {metric: tracking_3d.identity.idf1, op: ">=", value: 0.9}
+  - {metric: tracking.hota.hota, op: ">=", value: 0.7}
