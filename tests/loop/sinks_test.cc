@@ -27,9 +27,7 @@ TEST(OutputsSinkTest, EachLineHoldsEveryHeadsEngagementLevel) {
       TrackerOutput out;
       out.timestamp_s = 0.1 * i;
       if (i == 0) {
-        HeadReport h;
-        h.id = 4;
-        out.heads.push_back(h);
+        out.heads.emplace_back().id = 4;
       }
       sink.OnFrame(FrameEvent{i, frame, out, debug, nullptr});
     }

@@ -632,6 +632,7 @@ TEST(HeedProfile, ForgettingPerSecondIsTheSameAt15And30Hz) {
 TEST(HeedProfile, StopDetectorTellsAStopWithinTheWindow) {
   TrackerParams off = HeedNoStopHold();
   off.stop_detector = false;
+  off.interest_fit_front = false;  // V-hat alone
   for (double dt : {1 / 15.0, 1 / 30.0}) {
     const double with = StopLatency(HeedNoStopHold(), dt);
     const double without = StopLatency(off, dt);
