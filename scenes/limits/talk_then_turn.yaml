@@ -2,7 +2,11 @@
 # 2.6 m (each in profile to the robot); at 6 s one turns to the robot and stays. Measured (heed
 # profile, five seeds, December 25): interest F1 0.97, but 2D MOTA 0.80 (0.64-0.86) and 3D
 # IDF1 0.69-0.72: person 1 changes identity once on every seed, and 33-60 frames a seed carry a
-# box that misses the truth's (a false box and a miss at once). Not yet examined. tracker/README.md, "Known limits, measured".
+# box that misses the truth's (a false box and a miss at once). On seed 1, from about 3 s,
+# person 1's reported box (in profile at the image's left edge) flips between the head and
+# 31-32 px below it (the neck) every two to four frames, the head state with it; at the turn a
+# new state forms on the face and the old one is lost (the identity change). The cause of the
+# flips is not established. tracker/README.md, "Known limits, measured".
 name: talk, then turn to the robot
 description: Two talk facing each other; one turns to the robot and stays.
 duration_s: 14
