@@ -29,11 +29,9 @@ bool MeetsInterest(const HeadState& head, const TrackerParams& p, bool relaxed) 
          head.FHat() > p.theta_face / k;
 }
 
-namespace {
 bool WithinVelocityBounds(const Eigen::Vector3d& v, const TrackerParams& p, double k) {
   return std::hypot(v.x(), v.y()) < k * p.eta_lat_mm_s && std::abs(v.z()) < k * p.eta_front_mm_s;
 }
-}  // namespace
 
 bool ResettleIfStopped(HeadState* head, const TrackerParams& p) {
   if (!head->V_hat_mm_s.initialised || head->recent.samples.empty() ||

@@ -703,9 +703,7 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
     if (h->covered) h->since_covered_s = 0.0;
     // cover_gap_per_posture: learnt where the head stands still (within the relaxed interest
     // bounds), not on the way to a new posture.
-    const Eigen::Vector3d vh = h->VHat();
-    const bool still = std::hypot(vh.x(), vh.y()) < p.interest_hysteresis * p.eta_lat_mm_s &&
-                       std::abs(vh.z()) < p.interest_hysteresis * p.eta_front_mm_s;
+    const bool still = WithinVelocityBounds(h->VHat(), p, p.interest_hysteresis);
     if (!busy && (still || !p.cover_gap_per_posture)) {
       h->face_gap_mm.Add(gap, Alpha(p.alpha_v, p.tau_v_s * 10, dt_meas));
       h->face_gap_at_mm = *T2;

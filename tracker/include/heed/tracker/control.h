@@ -35,6 +35,10 @@ bool MeetsInterest(const HeadState& head, const TrackerParams& params, bool rela
 /// more. Each true when its switch is off.
 bool MayGainInterest(const HeadState& head, const TrackerParams& params);
 
+/// v within the interest criterion's velocity bounds scaled by k (1: strict;
+/// params.interest_hysteresis: relaxed): |(v_x, v_y)| < k eta_lat and |v_z| < k eta_front.
+bool WithinVelocityBounds(const Eigen::Vector3d& v, const TrackerParams& params, double k);
+
 /// heed (stop_detector): a stop, the robust velocity of the head's recent positions within the
 /// strict velocity bounds of the interest criterion over the last params.stop_window_s, after a
 /// walk (RecentPositions::VelocitySinceOldest outside the relaxed bounds), while V-hat is outside
