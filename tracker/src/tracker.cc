@@ -152,7 +152,9 @@ struct Tracker::Impl {
   double last_seed_try_s = -1e300;
   cv::Mat candidate_mask;
   cv::Mat moving_skin;  // explore_motion_depth: C_m AND M_m outside every head state's region
-  cv::Mat half_left, half_right, half_mask;  // ... at half resolution, with the images
+  cv::Mat half_mask;    // ... at half resolution
+  cv::Mat half_left, half_right;  // grey and right_grey at half resolution (MatchCoarseOn)
+  bool half_done = false;         // ... made this frame
   std::vector<int> motion_bins;
   bool candidate_done = false;
   double looked_for_s = -1e300;  // the sighting the search last looked for
@@ -241,6 +243,10 @@ struct Tracker::Impl {
   // coarse_depth holds the whole-frame values wherever the exploration reads them (the skin
   // mask's tiles, each match's searchRect), 0 elsewhere.
   void EnsureCoarseDepth(const cv::Rect& r, const CameraModel& cam);
+  // The coarse matcher begun at offset_px on this frame's half-resolution images and matched on
+  // the tiles of half_mask (a mask at half resolution): coarse_depth holds their depths, 0
+  // elsewhere.
+  void MatchCoarseOn(const cv::Mat& half_mask, int offset_px, const CameraModel& half);
   cv::Mat coarse_depth;
   std::vector<cv::Rect> mask_boxes;
   bool full_debug_depth = false;
@@ -352,6 +358,7 @@ void Tracker::Impl::ComputeChannels(const StereoFrame& f) {
   }
   skin.Compute(f.left_bgr, &skin_mask);  // C_m (2.1.2)
   candidate_done = false;
+  half_done = false;
   // seed 2.1.1: only while the pan/tilt is still, and was still at the previous frame.
   motion_valid = have_prev && !f.pantilt.moving && !prev_pantilt.moving;
   motion_pixels = -1;
@@ -409,6 +416,21 @@ void Tracker::Impl::EnsureCoarseDepth(const cv::Rect& r, const CameraModel& cam)
     cv::Mat z = coarse_depth(w);
     DepthFromDisparity(coarse_matcher.disparity()(w), cam, &z);
   }
+}
+
+void Tracker::Impl::MatchCoarseOn(const cv::Mat& half_mask, int offset_px,
+                                  const CameraModel& half) {
+  if (!half_done) {
+    const cv::Size size(half.width_px, half.height_px);
+    cv::resize(grey, half_left, size, 0, 0, cv::INTER_AREA);
+    cv::resize(right_grey, half_right, size, 0, 0, cv::INTER_AREA);
+    half_done = true;
+  }
+  coarse_matcher.Begin(half_left, half_right, offset_px);
+  coarse_depth.create(half_left.size(), CV_32F);
+  coarse_depth.setTo(0);
+  MaskTileBoxes(half_mask, cv::Point(0, 0), &mask_boxes);
+  for (const cv::Rect& b : mask_boxes) EnsureCoarseDepth(b, half);
 }
 
 void Tracker::Impl::MaskTileBoxes(const cv::Mat& mask, const cv::Point& origin,
@@ -1088,15 +1110,9 @@ std::optional<double> Tracker::Impl::MotionDepth() {
   int weight = 1, scale = 1;
   if (matched) {
     const CameraModel cam = HalfResolution(camera);
-    const cv::Size size(cam.width_px, cam.height_px);
-    cv::resize(grey, half_left, size, 0, 0, cv::INTER_AREA);
-    cv::resize(right_grey, half_right, size, 0, 0, cv::INTER_AREA);
-    cv::resize(moving_skin, half_mask, size, 0, 0, cv::INTER_NEAREST);
-    coarse_matcher.Begin(half_left, half_right, 0);
-    coarse_depth.create(size, CV_32F);
-    coarse_depth.setTo(0);
-    MaskTileBoxes(half_mask, cv::Point(0, 0), &mask_boxes);
-    for (const cv::Rect& b : mask_boxes) EnsureCoarseDepth(b, cam);
+    cv::resize(moving_skin, half_mask, cv::Size(cam.width_px, cam.height_px), 0, 0,
+               cv::INTER_NEAREST);
+    MatchCoarseOn(half_mask, 0, cam);
     z_map = &coarse_depth;
     mask = half_mask;
     weight = 4;
@@ -1135,19 +1151,12 @@ int Tracker::Impl::Explore(double r) {
   int min_pixels = p.min_depth_pixels;
   if (coarse) {
     cam = HalfResolution(camera);
-    cv::Mat l, rr;
-    cv::resize(grey, l, cv::Size(cam.width_px, cam.height_px), 0, 0, cv::INTER_AREA);
-    cv::resize(right_grey, rr, l.size(), 0, 0, cv::INTER_AREA);
     const int offset =
         std::max(0, static_cast<int>(std::lround(d_r / 2 - coarse_matcher.disparities() / 2.0)));
-    cv::resize(skin_mask, skin_r, l.size(), 0, 0, cv::INTER_NEAREST);
+    cv::resize(skin_mask, skin_r, cv::Size(cam.width_px, cam.height_px), 0, 0, cv::INTER_NEAREST);
     // Matched in regions (stereo_matcher.h), with the whole frame's values there: J below is 0
     // wherever skin_r is, and MeasureCandidate matches each match's searchRect before reading it.
-    coarse_matcher.Begin(l, rr, offset);
-    coarse_depth.create(l.size(), CV_32F);
-    coarse_depth.setTo(0);
-    MaskTileBoxes(skin_r, cv::Point(0, 0), &mask_boxes);
-    for (const cv::Rect& b : mask_boxes) EnsureCoarseDepth(b, cam);
+    MatchCoarseOn(skin_r, offset, cam);
     depth_r = coarse_depth;
     min_pixels = std::max(1, min_pixels / 4);
   } else {
