@@ -95,6 +95,8 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(mu_face, C::kRange, 0, 1),
       F(centre_band_fraction, C::kRange, 0, 0.5),
       F(head_shape_score, C::kNone),
+      F(shape_below_crown, C::kNone),
+      F(crown_drop_heights, C::kRange, 0, 10),
       F(robust_prediction, C::kNone),
       F(max_head_speed_mm_s, C::kPositive),
       F(max_prediction_s, C::kPositive),
@@ -262,6 +264,7 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
   if (profile == TrackerProfile::kSeed) {
     p.profile = TrackerProfile::kSeed;
     p.head_shape_score = false;
+    p.shape_below_crown = false;
     p.robust_prediction = false;
     p.interest_evidence = false;
     p.forgetting_per_second = false;

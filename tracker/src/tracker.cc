@@ -276,7 +276,8 @@ struct Tracker::Impl {
                        double y1_mm, double band_mm, double min_area = 0.0);
   bool HeadOnBody(const HeadState& h, bool walking);
   double SilhouetteBand(double z_mm) const;
-  std::optional<double> HeadTopMm(const Eigen::Vector3d& T);
+  std::optional<double> HeadTopMm(const Eigen::Vector3d& T, bool* at_limit = nullptr);
+  int LowestShapeTopPx(const Eigen::Vector3d& T1, const cv::Rect& B);
   std::optional<double> HeadSideU(const Eigen::Vector3d& T, double top_mm, bool left);
   bool MovingAtDepth(const cv::Rect& region, double need, double z_lo_mm, double z_hi_mm);
   bool SeedTryDue() const;
@@ -672,7 +673,17 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
       ExploreTemplate t = shape;
       t.inner_w_px = B->width;
       t.inner_h_px = B->height;
-      const auto best = BestHeadShape(J, within, t, centre);
+      auto best = BestHeadShape(J, within, t, centre);
+      // shape_below_crown: not hanging further below the head's top in depth than a head does.
+      if (best && p.shape_below_crown) {
+        const int lowest = LowestShapeTopPx(T1, *B) - J_rect.y;
+        if (best->inner_px.y > std::max(lowest, within.y)) {
+          cv::Rect high = within;  // its top row at least
+          high.height = std::clamp(lowest - within.y + t.inner_h_px, t.inner_h_px, within.height);
+          const auto best_high = BestHeadShape(J, high, t, centre);
+          if (best_high && best_high->score > p.explore_match_threshold) best = best_high;
+        }
+      }
       if (best)
         F = best->inner_px + J_rect.tl();
       else if (!(T2 = shape_T2()))
@@ -926,7 +937,7 @@ double Tracker::Impl::SilhouetteBand(double z_mm) const {
 // lie within the band of T's depth (two rows below that end the run), at most two head heights
 // above T. A state measured on the neck (hair, which is not skin, covers the back of the head)
 // lies below the head's centre; the head's top does not.
-std::optional<double> Tracker::Impl::HeadTopMm(const Eigen::Vector3d& T) {
+std::optional<double> Tracker::Impl::HeadTopMm(const Eigen::Vector3d& T, bool* at_limit) {
   const TrackerParams& p = params;
   if (!(T.z() > 0)) return std::nullopt;
   const double band = SilhouetteBand(T.z());
@@ -944,9 +955,22 @@ std::optional<double> Tracker::Impl::HeadTopMm(const Eigen::Vector3d& T) {
     return 4 * near >= r.width;
   });
   if (top < 0) return std::nullopt;
+  if (at_limit) *at_limit = top == r.y;  // two head heights above T, or the image's top row
   // The matcher's window spreads a near surface by half its side over what lies behind it.
   if (matched) top += p.stereo_window_px / 2;
   return (top - camera.cy_px) * T.z() / camera.fy_px;
+}
+
+// shape_below_crown: the lowest image row at which the top of the head-shaped F_rect of a head
+// predicted at T1 (B: faceRect(T1)) may lie: crown_drop_heights of B's height below the top of
+// the head found in depth. INT_MAX (no bound) when depth shows no top below the limit of the
+// search (far away the band of depth takes in the wall behind the head).
+int Tracker::Impl::LowestShapeTopPx(const Eigen::Vector3d& T1, const cv::Rect& B) {
+  bool at_limit = false;
+  const auto top = HeadTopMm(T1, &at_limit);
+  if (!top || at_limit) return std::numeric_limits<int>::max();
+  const double v = camera.Project(Eigen::Vector3d(T1.x(), *top, T1.z())).y();
+  return static_cast<int>(std::lround(v + params.crown_drop_heights * B.height));
 }
 
 // silhouette_box_at_edge: one side of a head below its top top_mm (the image column of its

@@ -196,6 +196,13 @@ struct TrackerParams {
   /// one covering most pixels of J (seed maxRect), which settles on the neck or a skin-coloured
   /// shirt.
   bool head_shape_score = true;
+  /// shape_below_crown (with head_shape_score): the head-shaped F_rect may not hang lower than
+  /// crown_drop_heights head heights below the head's top found in depth (HeadTopMm) when a
+  /// rectangle that high scores as a head (> explore_match_threshold). A head in profile shows
+  /// less skin than the neck and a skin-coloured shirt below it, which the shape score then
+  /// prefers; its top in depth does not move down with them.
+  bool shape_below_crown = true;
+  double crown_drop_heights = 0.65;
   /// The prediction T' = T + Delta' V is robust: a face detection that moves the head state is a
   /// relocation, not motion (V is kept); |V| is bounded by max_head_speed_mm_s and Delta' by
   /// max_prediction_s, so one frame cannot push the search rectangle off the head.
