@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "heed/tracker/explore.h"
+#include "heed/tracker/geometry.h"
 #include "heed/tracker/head_state.h"
 #include "heed/tracker/tracker.h"
 #include "synthetic_scene.h"
@@ -611,6 +613,70 @@ TEST(SilhouetteBoxAtEdge, AHeadPastTheImagesEdgeIsPlacedByItsInnerSide) {
   // mean of the head's visible part, puts it more than 2.5 px inside (3.2 px).
   EXPECT_LT(std::max(std::abs(on.min_mm), std::abs(on.max_mm)), 2.0);
   EXPECT_LT(off.max_mm, -2.5);
+}
+
+// explore_after_turn: the unit turns by `turn_rad` over five frames from 1 s on (the test moving
+// it as the controlling process or the search would) and stands; a faceless person on a body
+// before the wall stands 2.5 m away at the centre of the view it turned to (with 0.45 rad, 26
+// degrees to the side of the home view, outside its 31-degree view), there from the first still
+// frame on (as if they had walked in behind the turn). Returns the frames from the first still
+// frame after the turn to the first with a head state reported on the person (-1: none within the
+// run), and the depths the exploration's regular step scanned, frame by frame.
+struct AfterTurn {
+  int found_after = -1;
+  std::vector<double> regular_depths;
+};
+
+AfterTurn RunTurnToPerson(bool explore_after_turn, double turn_rad) {
+  TrackerParams p = Heed(true);
+  p.explore_after_turn = explore_after_turn;
+  const RigGeometry rig;
+  Tracker tracker(p, rig);
+  const CameraModel cam;
+  // The person where the view's centre is after the turn (base frame P).
+  const Eigen::Vector3d person_P = X_PL(rig, turn_rad, 0.0) * Eigen::Vector3d(0, -150, 2500);
+  const int turn_from = 15, turn_frames = 5, still_from = turn_from + turn_frames;
+  AfterTurn r;
+  for (int i = 0; i * kDt < 5.0; ++i) {
+    const double t = i * kDt;
+    PanTiltState pt;
+    pt.pan_rad = turn_rad * std::clamp(static_cast<double>(i - turn_from) / turn_frames, 0.0, 1.0);
+    pt.moving = i >= turn_from && i < still_from;
+    testing::Scene scene;
+    scene.background_z_mm = 4000;
+    testing::SceneHead head;
+    head.centre_mm = X_PL(rig, pt.pan_rad, 0.0).inverse() * person_P;
+    head.body = true;
+    if (i >= still_from) scene.heads = {head};
+    StereoFrame f = testing::MakeFrame(cam, scene, t, DepthSource::kDepth, pt);
+    f.known_faces = std::vector<KnownFace>{};
+    const TrackerOutput out = tracker.Step(f);
+    r.regular_depths.push_back(out.explored_depth_mm);
+    if (i < still_from) continue;
+    for (const HeadReport& h : out.heads)
+      if (r.found_after < 0 && (h.p_LoH_L_mm - head.centre_mm).norm() < 200)
+        r.found_after = i - still_from;
+  }
+  return r;
+}
+
+TEST(ExploreAfterTurn, APersonTheTurnBroughtIntoTheViewIsFoundWithinOneFastCycle) {
+  const AfterTurn on = RunTurnToPerson(true, 0.45), off = RunTurnToPerson(false, 0.45);
+  // On: the whole depth cycle in the five still frames after the turn, the person's head found
+  // in them. Off: one depth a step, the person found when the 2.6 s cycle reaches 2.5 m again
+  // (more than a second later).
+  ASSERT_GE(on.found_after, 0);
+  EXPECT_LE(on.found_after, 5);
+  ASSERT_GE(off.found_after, 0);
+  EXPECT_GT(off.found_after, 15);
+  // The extra depths come on top of the regular step: its cycle goes on as without the switch.
+  EXPECT_EQ(on.regular_depths, off.regular_depths);
+  // A turn under explore_turn_fraction of the view (0.03 rad of its 0.54) brings no fast cycle:
+  // the person is found when the regular cycle reaches them, as without the switch.
+  const AfterTurn small = RunTurnToPerson(true, 0.03), small_off = RunTurnToPerson(false, 0.03);
+  ASSERT_GE(small_off.found_after, 0);
+  EXPECT_GT(small_off.found_after, 15);
+  EXPECT_EQ(small.found_after, small_off.found_after);
 }
 
 }  // namespace silhouette_test

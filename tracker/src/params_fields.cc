@@ -166,6 +166,8 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(explore_fast_unseen, C::kNone),
       F(explore_motion_depth, C::kNone),
       F(explore_motion_min_pixels, C::kRange, 1, kBig),
+      F(explore_after_turn, C::kNone),
+      F(explore_turn_fraction, C::kPositive),
       F(skin_exposure_relative, C::kNone),
       F(skin_exposure_ref, C::kRange, 1, 255),
       F(skin_val_min, C::kRange, 0, 255),
@@ -294,6 +296,7 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.background_surface_test = false;
     p.explore_fast_unseen = false;
     p.explore_motion_depth = false;
+    p.explore_after_turn = false;
     p.head_search = false;
     p.skin_exposure_relative = false;
     p.skin_face_model = false;

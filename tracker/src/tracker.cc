@@ -131,6 +131,14 @@ struct Tracker::Impl {
   StereoMatcher coarse_matcher;
   std::vector<double> depths;
   std::size_t next_depth = 0;
+  // explore_after_turn: the view where the last fast cycle after a turn began (pan, tilt), and
+  // the steps of that cycle left.
+  std::optional<PanTiltAngles> explored_view;
+  int turn_cycle_steps = 0;
+  std::size_t turn_next_depth = 0;    // ... the next extra depth of that cycle
+  int turn_extra_left = 0;            // ... and the extra depths it has still to scan
+  bool turn_extra_exploring = false;  // ... Explore is scanning one of them
+  bool InPersonsColumn(const Eigen::Vector3d& T) const;
 
   // The state (seed 2.2: "uniquely determined by a set of head states"), in the last order.
   std::vector<HeadState> heads;
@@ -1194,7 +1202,9 @@ int Tracker::Impl::Explore(double r) {
   const ExploreTemplate t = MakeExploreTemplate(cam, p, r);
   const std::vector<ExploreMatch> matches = FindHeadMatches(J, t, p.explore_match_threshold, box);
   // skin_face_model: no head of the fixed bounds here: a face on a candidate blob may make one.
-  const bool seed_face = !coarse && p.skin_face_model && SeedTryDue();
+  // explore_after_turn: the extra depths make heads of the fixed bounds only (the face search's
+  // tries keep their own schedule).
+  const bool seed_face = !coarse && p.skin_face_model && SeedTryDue() && !turn_extra_exploring;
   if (matches.empty() && seed_face) return SeedFromFace(r, t);
   const Eigen::Isometry3d X_PL_now = X_PL(rig, frame->pantilt.pan_rad, frame->pantilt.tilt_rad);
   // background_surface_test: where one pixel of disparity spans more than delta_r, the match must
@@ -1226,6 +1236,9 @@ int Tracker::Impl::Explore(double r) {
                                         m.inner_px.y, t) > p.explore_match_threshold);
     const bool background = p.background_heads && OnBackground(c->T, X_PL_now);
     if ((surface || background) && !MovingAt(c->T, c->face_rect) && !FaceAt(*c)) continue;
+    // explore_after_turn: the extra depths make no head in the column of a person measured now
+    // (their neck, chest, or the head above a state that slid down onto the body).
+    if (turn_extra_exploring && InPersonsColumn(c->T)) continue;
     AddHead(c->T);
     ++created;
   }
@@ -1234,6 +1247,22 @@ int Tracker::Impl::Explore(double r) {
   // candidate blobs exclude every head state, those just created included.
   if (seed_face && p.skin_seed_at_every_depth) created += SeedFromFace(r, t);
   return created;
+}
+
+// explore_after_turn: T lies within a head width across, beta_z_mm in depth and three head heights
+// up or down of a head state measured lately (reported) that counts as a person (a face, or its
+// shape with body_silhouette, within gamma_face_s).
+bool Tracker::Impl::InPersonsColumn(const Eigen::Vector3d& T) const {
+  const TrackerParams& p = params;
+  for (const HeadState& h : heads) {
+    if (h.invisible_s > p.report_invisible_max_s) continue;
+    if (!(std::min(h.since_face_s, h.since_silhouette_s) < p.gamma_face_s)) continue;
+    const Eigen::Vector3d d = T - h.T_mm;
+    if (std::abs(d.x()) < p.head_width_mm && std::abs(d.z()) < p.beta_z_mm &&
+        std::abs(d.y()) < 3 * p.head_height_mm)
+      return true;
+  }
+  return false;
 }
 
 // seed 2.2.3: the head a match stands for, as the updating process measures it: T'' from J's
@@ -1870,10 +1899,11 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
                       std::none_of(heads.begin(), heads.end(), [&](const HeadState& h) {
                         return h.since_face_s < params.gamma_face_s;
                       });
+  const bool fast_search =
+      (params.head_search && (search.Turned() || search.StartupWatch())) || unseen;
   const int per_step =
-      (params.head_search && (search.Turned() || search.StartupWatch())) || unseen
-          ? std::max(params.explore_depths_per_step, params.search_explore_depths_per_step)
-          : params.explore_depths_per_step;
+      fast_search ? std::max(params.explore_depths_per_step, params.search_explore_depths_per_step)
+                  : params.explore_depths_per_step;
   int explored = 0;
   const std::size_t first_depth = next_depth;
   for (int k = 0; k < per_step && !depths.empty(); ++k, ++explored) {
@@ -1891,6 +1921,39 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
         scanned = scanned || depths[(first_depth + k) % depths.size()] == *r;
       if (!scanned) out.new_heads += Explore(*r);
     }
+  // explore_after_turn: the unit reads still in a view moved by more than explore_turn_fraction
+  // of the field of view from where the last such cycle began: the whole depth cycle there in a
+  // few steps (search_explore_depths_per_step a step), on top of the regular step, whose cycle
+  // goes on as before (the extra depths start where the regular steps of the cycle do not reach).
+  if (params.explore_after_turn && !depths.empty()) {
+    const PanTiltAngles now{f.pantilt.pan_rad, f.pantilt.tilt_rad};
+    if (!explored_view) explored_view = now;
+    const FieldOfView fov = FieldOfViewOf(camera);
+    if (!f.pantilt.moving && (std::abs(now.pan_rad - explored_view->pan_rad) >
+                                  params.explore_turn_fraction * fov.x_rad ||
+                              std::abs(now.tilt_rad - explored_view->tilt_rad) >
+                                  params.explore_turn_fraction * fov.y_rad)) {
+      explored_view = now;
+      const int n = static_cast<int>(depths.size());
+      const int fast = std::max(per_step + 1, params.search_explore_depths_per_step);
+      turn_cycle_steps = (n + fast - 1) / fast;
+      // The regular steps of this cycle scan the next turn_cycle_steps depths (this step's
+      // already); the extra ones the rest.
+      turn_next_depth = (next_depth + turn_cycle_steps - 1) % depths.size();
+      turn_extra_left = std::max(0, n - turn_cycle_steps * per_step);
+    }
+    if (turn_cycle_steps > 0 && !fast_search) {
+      const int fast = std::max(per_step + 1, params.search_explore_depths_per_step);
+      for (int k = 0; k < fast - per_step && turn_extra_left > 0; ++k, --turn_extra_left) {
+        const double r = depths[turn_next_depth];
+        turn_next_depth = (turn_next_depth + 1) % depths.size();
+        turn_extra_exploring = true;
+        out.new_heads += Explore(r);
+        turn_extra_exploring = false;
+      }
+    }
+    if (turn_cycle_steps > 0) --turn_cycle_steps;
+  }
 
   // seed_revisit_blobs: a blob tried without a face is tried again before the depths of faceless
   // head states.

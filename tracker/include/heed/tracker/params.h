@@ -531,6 +531,16 @@ struct TrackerParams {
   /// the pan/tilt is still (M_m valid); one extra depth a step at most.
   bool explore_motion_depth = true;
   int explore_motion_min_pixels = 60;
+  /// When the unit (turned by the controlling process, following a head, or by anything else)
+  /// reads still with its view moved by more than explore_turn_fraction of the field of view
+  /// (across or up/down) from the view where the last such cycle began, the exploration scans
+  /// the whole depth cycle in a few steps there (search_explore_depths_per_step depths a step: 5
+  /// frames), the extra depths on top of the regular step, whose cycle goes on as before: someone
+  /// the turn brought into the view, or back into it (a person at the view's edge whose head
+  /// state was lost there), was found only when the one-depth cycle (2.6 s) reached their depth
+  /// (`two_people_one_interested`'s faceless bystander, 1.1-1.4 s after the unit's turn back).
+  bool explore_after_turn = true;
+  double explore_turn_fraction = 0.1;
 
   /// V's lower bound follows the image's exposure: v_l x min(1, E / skin_exposure_ref), at least
   /// skin_val_min, with E the 95th percentile of max(B, G, R) over the frame (ExposureLevel):
