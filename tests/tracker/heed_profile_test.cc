@@ -115,6 +115,47 @@ TEST(HeedProfile, ShapeBelowCrownKeepsAHeadShowingLittleSkinHigher) {
   }
 }
 
+// shape_step_gate: a person stands still, then, from one frame to the next, their head and body
+// stand 120 mm to the side (as a search rectangle that catches skin-coloured furniture beside a
+// head sees it). Returns whether the state was measured on that frame, and how far it moved.
+struct JumpRun {
+  bool updated_at_jump = false;
+  double moved_mm = 0.0;
+};
+JumpRun RunSideJump(const TrackerParams& p) {
+  const testing::Scene before = StandingPerson({0, -100, 2000}, /*skin_shirt=*/false);
+  const testing::Scene after = StandingPerson({120, -100, 2000}, /*skin_shirt=*/false);
+  Tracker tracker(p, RigGeometry());
+  const CameraModel cam;
+  JumpRun r;
+  double x_before = 0.0;
+  for (int i = 0; i <= 30; ++i) {
+    StereoFrame f = testing::MakeFrame(cam, i < 30 ? before : after, i / 15.0, DepthSource::kDepth);
+    f.known_faces = std::vector<KnownFace>{};
+    const TrackerOutput out = tracker.Step(f);
+    if (out.heads.empty()) continue;
+    if (i == 29) x_before = out.heads[0].p_LoH_L_mm.x();
+    if (i == 30) {
+      r.updated_at_jump = out.heads[0].updated;
+      r.moved_mm = out.heads[0].p_LoH_L_mm.x() - x_before;
+    }
+  }
+  return r;
+}
+
+TEST(HeedProfile, ShapeStepGateTakesNoOneFrameJumpAcrossTheRay) {
+  TrackerParams without = Heed();
+  without.shape_step_gate = false;
+  const JumpRun off = RunSideJump(without);
+  const JumpRun on = RunSideJump(Heed());
+  std::printf("jump: without updated %d moved %.0f mm; with updated %d moved %.0f mm\n",
+              off.updated_at_jump, off.moved_mm, on.updated_at_jump, on.moved_mm);
+  EXPECT_TRUE(off.updated_at_jump);
+  EXPECT_GT(off.moved_mm, 100.0);
+  EXPECT_FALSE(on.updated_at_jump);
+  EXPECT_LT(std::abs(on.moved_mm), 20.0);
+}
+
 // Known faces at the head, then one detection 80 mm above it: the seed turns the jump into a
 // velocity of about 80 mm / dt; heed treats it as a relocation and keeps V bounded.
 struct RelocationRun {

@@ -97,6 +97,9 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(head_shape_score, C::kNone),
       F(shape_below_crown, C::kNone),
       F(crown_drop_heights, C::kRange, 0, 10),
+      F(shape_step_gate, C::kNone),
+      F(shape_gate_mm, C::kPositive),
+      F(shape_gate_min_age_s, C::kNonNegative),
       F(robust_prediction, C::kNone),
       F(max_head_speed_mm_s, C::kPositive),
       F(max_prediction_s, C::kPositive),
@@ -267,6 +270,7 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.profile = TrackerProfile::kSeed;
     p.head_shape_score = false;
     p.shape_below_crown = false;
+    p.shape_step_gate = false;
     p.robust_prediction = false;
     p.interest_evidence = false;
     p.forgetting_per_second = false;

@@ -721,6 +721,12 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   const auto T_new = Calc3DPosInBand(depth, camera, *S2, T2->z() - p.depth_closer_mm,
                                      T2->z() + p.depth_further_mm, p.min_depth_pixels);
   if (!T_new) return invisible();
+  // shape_step_gate: a faceless update does not jump across the ray, away from V-hat's path.
+  if (p.shape_step_gate && !relocated && h->age_s >= p.shape_gate_min_age_s &&
+      dt_meas <= 1.5 * dt_s) {
+    const Eigen::Vector3d off = *T_new - (h->T_mm + dt_meas * h->VHat());
+    if (std::hypot(off.x(), off.y()) > p.shape_gate_mm) return invisible();
+  }
   // reseat_beyond_map: the horopter offset follows another head (the first in the order, which
   // may be a state from a mismatch nearer than this one), and this head's predicted depth lies
   // outside the main map's disparities: the depth D just gave is a wrong match in the range, not

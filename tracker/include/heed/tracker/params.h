@@ -203,6 +203,15 @@ struct TrackerParams {
   /// prefers; its top in depth does not move down with them.
   bool shape_below_crown = true;
   double crown_drop_heights = 0.65;
+  /// shape_step_gate: an update placed without a face (the shape's F_rect, or the silhouette's)
+  /// that lands more than shape_gate_mm across the ray from where V-hat predicts it, one frame
+  /// after the last update of a head older than shape_gate_min_age_s, is not taken (the head
+  /// is invisible on that frame). A head cannot jump half its height in a frame; a search
+  /// rectangle that caught a neighbouring skin region (the neck and shirt below a head in
+  /// profile, skin-coloured furniture beside a walker leaving the view) can.
+  bool shape_step_gate = true;
+  double shape_gate_mm = 100.0;
+  double shape_gate_min_age_s = 0.3;
   /// The prediction T' = T + Delta' V is robust: a face detection that moves the head state is a
   /// relocation, not motion (V is kept); |V| is bounded by max_head_speed_mm_s and Delta' by
   /// max_prediction_s, so one frame cannot push the search rectangle off the head.
