@@ -168,14 +168,21 @@ StandingRun RunStandingWithOffsetFace(const TrackerParams& p, double face_up_mm,
 }
 
 TEST(HeedProfile, VelocitySameSourceTakesNoFaceOffsetForMotion) {
+  // shape_face_offset removes the offset itself (T between face tries stays where the face
+  // places it): off here, so the velocity's own remedy is what is measured.
   TrackerParams on = Heed();
   on.velocity_same_source = true;  // off by default (tracker/README.md)
-  TrackerParams off = Heed();
+  on.shape_face_offset = false;
+  TrackerParams off = on;
   off.velocity_same_source = false;
   for (double dt : {1 / 15.0, 1 / 30.0}) {
     const StandingRun with = RunStandingWithOffsetFace(on, 70.0, dt);
     const StandingRun without = RunStandingWithOffsetFace(off, 70.0, dt);
     const StandingRun aligned = RunStandingWithOffsetFace(off, 0.0, dt);
+    const StandingRun offset_only = RunStandingWithOffsetFace(Heed(), 70.0, dt);
+    std::printf("dt %.3f: face 70 mm up, shape_face_offset alone: max lateral V-hat %.0f mm/s\n",
+                dt, offset_only.max_lateral_v_hat_mm_s);
+    EXPECT_LT(offset_only.max_lateral_v_hat_mm_s, 0.1 * Heed().eta_lat_mm_s);
     std::printf(
         "dt %.3f: face 70 mm up: max lateral V-hat %.0f mm/s, interested %.2f (off: %.0f mm/s, "
         "%.2f); face on the head, off: %.0f mm/s, %.2f\n",

@@ -118,6 +118,11 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(vhat_after_first_update, C::kNone),
       F(velocity_same_source, C::kNone),
       F(same_source_max_span_s, C::kRange, 0.05, 10),
+      F(shape_face_offset, C::kNone),
+      F(shape_face_offset_alpha, C::kRange, 0.01, 1),
+      F(shape_face_offset_hold_s, C::kNonNegative),
+      F(shape_face_offset_tolerance, C::kNonNegative),
+      F(shape_face_raise_mm, C::kRange, -500, 500),
       F(moving_border_search_only, C::kNone),
       F(centre_lead, C::kNone),
       F(centre_lead_s, C::kRange, 0, 2),
@@ -272,6 +277,7 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
     p.interest_stop_hold = false;
     p.vhat_after_first_update = false;
     p.velocity_same_source = false;
+    p.shape_face_offset = false;
     p.moving_border_search_only = false;
     p.centre_lead = false;
     p.centre_lead_adapt = false;

@@ -210,11 +210,23 @@ struct Tracker::Impl {
     return std::clamp(1.0 - std::exp(-std::max(dt_s, 0.0) / tau_s), 1e-6, 1.0);
   }
   // report_head_centre: T moved back along its ray and raised to the head's centre.
-  Eigen::Vector3d HeadCentre(const Eigen::Vector3d& T) const {
+  // shape_face_offset: a head whose shape rectangle the face's offset moves has T where face
+  // detections place it, which lies nearer the head's centre: raised shape_face_raise_mm.
+  Eigen::Vector3d HeadCentre(const HeadState& h) const {
+    const Eigen::Vector3d& T = h.T_mm;
     const double n = T.norm();
     Eigen::Vector3d c = n > 0 ? Eigen::Vector3d(T * ((n + params.head_centre_depth_mm) / n)) : T;
-    c.y() -= params.head_centre_raise_mm;
+    c.y() -= FaceOffsetHolds(h) ? params.shape_face_raise_mm : params.head_centre_raise_mm;
     return c;
+  }
+  // shape_face_offset: a rectangle's centre relative to faceRect(T')'s, in its width and height.
+  static Eigen::Vector2d ShapeInBox(const cv::Rect& r, const cv::Rect& B) {
+    return Eigen::Vector2d(((r.x + r.width / 2.0) - (B.x + B.width / 2.0)) / B.width,
+                           ((r.y + r.height / 2.0) - (B.y + B.height / 2.0)) / B.height);
+  }
+  bool FaceOffsetHolds(const HeadState& h) const {
+    return params.shape_face_offset && params.head_shape_score && h.shape_face_offset.initialised &&
+           h.since_shape_face_offset_s <= params.shape_face_offset_hold_s;
   }
   // report_head_centre: the reported box's width at the head's centre c. walk_head_box: a head
   // without a frontal face moving across the ray is seen in profile, as wide as the horizontal
@@ -566,6 +578,7 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   h->since_face_try_s += dt_s;
   h->since_profile_try_s += dt_s;
   h->since_seed_scan_s += dt_s;
+  h->since_shape_face_offset_s += dt_s;
   h->since_motion_s += dt_s;
   h->since_busy_s += dt_s;
   h->since_stop_s += dt_s;
@@ -645,6 +658,33 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   }
   const bool relocated = F.has_value();  // a face detection placed F_rect
   if (F && p.face_size_depth && ReseatAtFaceDepth(h, *F, *B, T1.z(), false)) return;
+  const cv::Point2d centre(B->x + (B->width - 1) / 2.0 - J_rect.x,
+                           B->y + (B->height - 1) / 2.0 - J_rect.y);
+  const cv::Rect within(S_rect.x - J_rect.x, S_rect.y - J_rect.y, S_rect.width, S_rect.height);
+  const auto best_shape = [&]() -> std::optional<cv::Rect> {
+    ExploreTemplate t = shape;
+    t.inner_w_px = B->width;
+    t.inner_h_px = B->height;
+    const auto best = BestHeadShape(J, within, t, centre);
+    if (!best) return std::nullopt;
+    return best->inner_px + J_rect.tl();
+  };
+  if (F && p.shape_face_offset && p.head_shape_score) {
+    // shape_face_offset: where the shape's rectangle lies relative to the face on this frame.
+    if (const auto s = best_shape()) {
+      const Eigen::Vector2d offset(
+          ((F->x + F->width / 2.0) - (s->x + s->width / 2.0)) / B->width,
+          ((F->y + F->height / 2.0) - (s->y + s->height / 2.0)) / B->height);
+      if (!(h->since_shape_face_offset_s <= p.shape_face_offset_hold_s)) {  // stale: anew
+        const ForgettingAverage<Eigen::Vector2d> none{Eigen::Vector2d::Zero(), false};
+        h->shape_face_offset = none;
+        h->shape_in_box = none;
+      }
+      h->shape_face_offset.Add(offset, p.shape_face_offset_alpha);
+      h->shape_in_box.Add(ShapeInBox(*s, *B), p.shape_face_offset_alpha);
+      h->since_shape_face_offset_s = 0.0;
+    }
+  }
   // body_silhouette: a faceless head shown to stand above a body, which its skin no longer
   // measures (turned further away, the hair covers the neck), is measured by its shape in depth:
   // the head's box below its top (HeadTopMm), over the pixels within the band of its depth.
@@ -664,19 +704,19 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   std::optional<Eigen::Vector3d> T2;
   if (!F) {
     // Not tried, or tried and failed: F_rect = maxRect(J, S_rect, width(B_rect), height(B_rect)).
-    const cv::Point2d centre(B->x + (B->width - 1) / 2.0 - J_rect.x,
-                             B->y + (B->height - 1) / 2.0 - J_rect.y);
-    const cv::Rect within(S_rect.x - J_rect.x, S_rect.y - J_rect.y, S_rect.width, S_rect.height);
     if (p.head_shape_score) {
       // heed: the rectangle of the best head shape, not the most pixels (neck, shirt).
-      ExploreTemplate t = shape;
-      t.inner_w_px = B->width;
-      t.inner_h_px = B->height;
-      const auto best = BestHeadShape(J, within, t, centre);
-      if (best)
-        F = best->inner_px + J_rect.tl();
-      else if (!(T2 = shape_T2()))
-        return invisible();
+      F = best_shape();
+      if (F && FaceOffsetHolds(*h) &&
+          (ShapeInBox(*F, *B) - h->shape_in_box.value).lpNorm<Eigen::Infinity>() <=
+              p.shape_face_offset_tolerance) {
+        // shape_face_offset: moved to where the face was relative to it, when it lies where it
+        // lay then (not on another part of the head's J, where the face's offset is not its).
+        const Eigen::Vector2d& o = h->shape_face_offset.value;
+        F->x += static_cast<int>(std::lround(o.x() * B->width));
+        F->y += static_cast<int>(std::lround(o.y() * B->height));
+      }
+      if (!F && !(T2 = shape_T2())) return invisible();
     } else {
       const auto best = MaxRect(J, within, B->width, B->height, centre);
       if (best)
@@ -1912,7 +1952,7 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
     HeadReport r;
     r.id = h.id;
     // report_head_centre: the head's centre and whole box, else T and faceRect(T).
-    Eigen::Vector3d centre = params.report_head_centre ? HeadCentre(h.T_mm) : h.T_mm;
+    Eigen::Vector3d centre = params.report_head_centre ? HeadCentre(h) : h.T_mm;
     // lost_face_box_from_top: a head that showed a face lately, on which a face try since found
     // none (turned away: T, the mean of its skin, lies on the neck and the ear), is reported
     // from its top as a head counted by its shape is (below), when that centre lies within half

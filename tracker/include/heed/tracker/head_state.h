@@ -87,6 +87,12 @@ struct HeadState {
   double since_profile_try_s = kNever;  ///< heed (profile_faces): since the last profile try
   /// heed (skin_seed_head_rate): since the face search last ran at this head state's depth.
   double since_seed_scan_s = kNever;
+  /// heed (shape_face_offset): the shape rectangle's offset from the face found on the same frame
+  /// (x, y, in units of faceRect(T')'s width and height), and the time since its last sample.
+  ForgettingAverage<Eigen::Vector2d> shape_face_offset{Eigen::Vector2d::Zero(), false};
+  /// ... and where the shape's rectangle lay in faceRect(T') on those frames (the same units).
+  ForgettingAverage<Eigen::Vector2d> shape_in_box{Eigen::Vector2d::Zero(), false};
+  double since_shape_face_offset_s = kNever;
   /// heed (interest_face_hold): how long the current run of faces has lasted, from its first
   /// face (-1: no run). One failed try does not end a run, two in a row do.
   double face_run_s = -1.0;

@@ -291,6 +291,30 @@ struct TrackerParams {
   /// yet understood) for no gain the other switches do not give.
   bool velocity_same_source = false;
   double same_source_max_span_s = 0.5;
+  /// With head_shape_score, F_rect on a frame without a face detection is the rectangle of the
+  /// best head shape, which sits where the head's J is densest: below the face in full light
+  /// (the neck passes the fixed mask), above it where a skin model learnt from the face takes in
+  /// hair of the skin's colour (in dim light chromaticity is noise: 0.09 wide on tone 9 at 45 %
+  /// light, brown hair 0.045 from the skin) and, by depth, T(t+1) with it. A face detection
+  /// places F_rect on the face, so T jumped between the two every face try (13 px on
+  /// `limits/dark_skin_afro_dim`). The shape rectangle's offset from the face found on the same
+  /// frame (in units of faceRect(T')'s size) is learnt at each face detection (forgetting
+  /// average, shape_face_offset_alpha), and for shape_face_offset_hold_s after the last one the
+  /// shape's rectangle is moved by it. Faceless heads (turned away, bodies) are as before.
+  bool shape_face_offset = true;
+  double shape_face_offset_alpha = 0.3;
+  double shape_face_offset_hold_s = 1.0;
+  /// The offset moves a shape rectangle only while it lies within this (in faceRect(T')'s width
+  /// and height) of where it lay in faceRect(T') on the face frames: a rectangle found on
+  /// another part of J (the neck, the chest) is not moved, else T walked down the body frame
+  /// by frame (`dim_ambient` seed 5: 75 mm in one frame, interest lost for 4 s).
+  double shape_face_offset_tolerance = 0.15;
+  /// The raise of HeadCentre (report_head_centre) for a head whose shape rectangle the offset
+  /// moves, in place of head_centre_raise_mm: T placed as the face places it lies nearer the
+  /// head's centre than T placed by the shape (the neck). The median over the suite's runs
+  /// (five seeds) of the reported box's centre below the ground truth's on such heads: 10.5 mm
+  /// above it with 27.
+  double shape_face_raise_mm = 16.5;
   /// The border doubled while the pan/tilt moves (2 b_0) widens S_rect, where the head is
   /// looked for, not searchRect(T''), over which T(t+1) is averaged: there it took in 66 mm
   /// more of the neck and shoulders at the head's depth, and T sat about 60 mm lower while the
