@@ -1,10 +1,11 @@
 # A known limit of the heed profile, kept out of the suite: very dark skin (tone 9) with an afro
-# and glasses in a room lit at 45 %. Measured (heed profile, five seeds, December 25): 3D IDF1
-# 1.00, interest F1 0.97 and 2D MOTA 0.97 (0.89-0.98), but 2D HOTA 0.61: while the face is
-# frontal the reported head box sits 14-15 px (about 55 mm) above the truth's. With short hair
-# (and the glasses) HOTA 0.75, MOTA 0.99: the afro's dark hair is likely taken in by the skin
-# model learnt from the dark face (not yet established).
-# tracker/README.md, "Known limits, measured".
+# and glasses in a room lit at 45 %. Measured (heed profile, five seeds, December 25, with
+# shape_face_offset): 3D IDF1 1.00, interest F1 0.97, 2D MOTA 0.99, 2D HOTA 0.67: while the face is
+# frontal the reported box sits 4-5 px above the truth's (14-15 px, HOTA 0.61, before
+# shape_face_offset). With short hair (and the glasses) HOTA 0.81, 1-2 px above. The skin model
+# learnt from the face takes in the afro's brown hair (brighter than the cheeks, within the
+# model's chromaticity), about 3 px, and the afro's volume in T's depth mean the rest.
+# tracker/README.md, "Known limits, measured" and "The head's shape between face tries, measured".
 name: dark skin, afro and glasses in dim light
 description: A dark-skinned person with an afro and glasses faces the robot in a dim room.
 duration_s: 14
