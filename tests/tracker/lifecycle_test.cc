@@ -32,15 +32,15 @@ testing::SceneHead Person(const Eigen::Vector3d& head_mm) {
 }
 
 // One step of a scene holding `people` (faces supplied), pan/tilt still.
-TrackerOutput StepWith(Tracker* tracker, const std::vector<testing::SceneHead>& people,
-                       double t_s) {
+TrackerOutput StepWith(Tracker* tracker, const std::vector<testing::SceneHead>& people, double t_s,
+                       bool with_faces = true) {
   const CameraModel cam;
   testing::Scene scene;
   scene.background_z_mm = 3500;
   std::vector<KnownFace> faces;
   for (const testing::SceneHead& h : people) {
     scene.heads.push_back(h);
-    faces.push_back({*FaceRect(cam, h.centre_mm, 140, 168)});
+    if (with_faces) faces.push_back({*FaceRect(cam, h.centre_mm, 140, 168)});
   }
   StereoFrame f = testing::MakeFrame(cam, scene, t_s, DepthSource::kDepth);
   f.known_faces = faces;
@@ -52,21 +52,29 @@ struct Reported {
   double last_reported_s = -1;   // the last time a head was reported while the person was away
   std::optional<int> id_after;   // the id reported once the person is back
   bool only_measured_or_held = true;
+  double last_followed_unmeasured_s =
+      -1;  // the last time the followed head was reported unmeasured
 };
 
 // A person stands at 2 m from 0 to 3 s, is away for `away_s`, and stands there again until 5 s.
-Reported LeaveAndReturn(const TrackerParams& p, double away_s) {
+Reported LeaveAndReturn(const TrackerParams& p, double away_s, bool with_faces = true,
+                        double sway_mm = 0) {
   Tracker tracker(p, RigGeometry());
-  const testing::SceneHead person = Person({-100, -150, 2000});
+  testing::SceneHead person = Person({-100, -150, 2000});
   const double dt = 1 / 15.0;
   Reported r;
   for (int i = 0; i * dt < 5.0; ++i) {
     const double t = i * dt;
     const bool away = t >= 3.0 && t < 3.0 + away_s;
-    const TrackerOutput out =
-        StepWith(&tracker, away ? std::vector<testing::SceneHead>{} : std::vector{person}, t);
+    person.centre_mm.x() = -100 + sway_mm * std::sin(2 * M_PI * t);  // side to side, 1 Hz
+    const TrackerOutput out = StepWith(
+        &tracker, away ? std::vector<testing::SceneHead>{} : std::vector{person}, t, with_faces);
     for (const HeadReport& h : out.heads) {
-      const bool held = h.id == out.interested_id || h.id == out.tracked_id;
+      const bool held =
+          h.id == out.interested_id || (!p.hide_unmeasured_followed && h.id == out.tracked_id);
+      if (h.id == out.tracked_id && h.invisible_s > p.report_invisible_max_s)
+        r.last_followed_unmeasured_s = t;
+
       if (h.invisible_s > p.report_invisible_max_s && !held) r.only_measured_or_held = false;
       if (t < 3.0) r.id_before = h.id;
       if (away) r.last_reported_s = t;
@@ -90,6 +98,23 @@ TEST(HideUnmeasuredHeads, APersonWhoLeftIsNoLongerReportedWhereTheyWere) {
   EXPECT_GT(b.last_reported_s, 3.0 + 0.5);
   EXPECT_TRUE(a.only_measured_or_held);
   EXPECT_FALSE(b.only_measured_or_held);
+}
+
+// hide_unmeasured_followed: a person who faces the robot but is never judged interested (the
+// face criterion theta_face set out of reach) is followed, then leaves; their state, still
+// followed while kept, is no longer reported where they were.
+TEST(HideUnmeasuredHeads, TheFollowedHeadIsNotReportedUnmeasuredWithoutInterest) {
+  TrackerParams on = Heed();  // the search on: it follows the state where its head went
+  on.theta_face = 1.0;
+  TrackerParams off = on;
+  off.hide_unmeasured_followed = false;
+  // Swaying, so they move (the fallback criterion: m-hat > mu_motion and f-hat > mu_face).
+  const Reported a = LeaveAndReturn(on, 1.5, true, 60);
+  const Reported b = LeaveAndReturn(off, 1.5, true, 60);
+  ASSERT_TRUE(a.id_before && b.id_before);
+  EXPECT_GT(b.last_followed_unmeasured_s, 3.5) << "off: the followed state is reported";
+  EXPECT_LT(a.last_followed_unmeasured_s, 0.0) << "on: never reported unmeasured";
+  EXPECT_TRUE(a.only_measured_or_held);
 }
 
 TEST(HideUnmeasuredHeads, AKeptStateIsReportedAgainUnderItsIdWhenMeasured) {

@@ -165,6 +165,7 @@ const std::vector<TrackerParamField>& TrackerParamFields() {
       F(head_centre_depth_mm, C::kRange, -500, 500),
       F(hide_unmeasured_heads, C::kNone),
       F(report_invisible_max_s, C::kNonNegative),
+      F(hide_unmeasured_followed, C::kNone),
       F(background_heads, C::kNone),
       F(background_after_s, C::kPositive),
       F(background_memory_s, C::kNonNegative),
@@ -273,6 +274,7 @@ TrackerParams TrackerParams::ForProfile(TrackerProfile profile) {
   TrackerParams p;  // heed
   if (profile == TrackerProfile::kSeed) {
     p.profile = TrackerProfile::kSeed;
+    p.hide_unmeasured_followed = false;
     p.head_shape_score = false;
     p.shape_below_crown = false;
     p.shape_step_gate = false;

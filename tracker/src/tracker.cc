@@ -2038,8 +2038,10 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
   for (const HeadState& h : heads) {
     // hide_unmeasured_heads: a head state that has not been measured lately is not reported
     // (unless it holds interest or is followed); it is kept, and reported again once measured.
-    const bool held = (out.interested_id && h.id == *out.interested_id) ||
-                      (out.tracked_id && h.id == *out.tracked_id);
+    // hide_unmeasured_followed: the followed one too, unless it holds interest.
+    const bool held =
+        (out.interested_id && h.id == *out.interested_id) ||
+        (!params.hide_unmeasured_followed && out.tracked_id && h.id == *out.tracked_id);
     if (params.hide_unmeasured_heads && !held && h.invisible_s > params.report_invisible_max_s)
       continue;
     HeadReport r;

@@ -517,6 +517,12 @@ struct TrackerParams {
   /// measured, it was a head where nobody is, for up to invisible_timeout_s.
   bool hide_unmeasured_heads = true;
   double report_invisible_max_s = 0.15;
+  /// hide_unmeasured_followed (with hide_unmeasured_heads): the head state the pan/tilt follows
+  /// is not reported either once unmeasured for report_invisible_max_s, unless it holds the
+  /// interest status (the unit still follows it). A person who walks out of the view while
+  /// followed leaves their state where it was last measured; as the unit turns after them, the
+  /// state's box crosses the image where nobody is.
+  bool hide_unmeasured_followed = true;
   /// A head state that has shown neither a face nor motion over background_after_s of still
   /// frames (the pan/tilt still, the state measured) is background (a textured, skin-coloured
   /// surface such as a wooden shelf, whose noisy depth at the exploration's depth forms
