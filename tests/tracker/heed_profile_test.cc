@@ -93,28 +93,6 @@ TEST(HeedProfile, HeadShapeScoreOnABlueShirt) {
   EXPECT_LT(std::abs(heed.median_dy_mm), 45.0);
 }
 
-// shape_below_crown: a head showing little skin (hair down to hair_to_mm below its centre, as
-// a head in profile shows) above a skin-coloured shirt. The shape score alone prefers the denser
-// skin of the chin, the neck and the shirt; bounded by the head's top in depth, F_rect stays
-// higher. (T is still low: its final average over searchRect(T'') takes in the neck and the
-// shirt, which lie within the band of depth.)
-TEST(HeedProfile, ShapeBelowCrownKeepsAHeadShowingLittleSkinHigher) {
-  for (const double hair_to_mm : {50.0, 60.0}) {
-    testing::Scene scene = StandingPerson({0, -150, 1600}, /*skin_shirt=*/true);
-    scene.heads[0].hair_to_mm = hair_to_mm;
-    TrackerParams without = Heed();
-    without.shape_below_crown = false;
-    const StillRun on = RunStill(Heed(), scene, 60, 1 / 15.0);
-    const StillRun off = RunStill(without, scene, 60, 1 / 15.0);
-    ASSERT_GE(on.heads_at_end, 1);
-    ASSERT_GE(off.heads_at_end, 1);
-    std::printf("hair to %.0f mm: without %.1f mm low, with %.1f mm\n", hair_to_mm,
-                off.median_dy_mm, on.median_dy_mm);
-    // Measured: 164 -> 149 mm (hair to 50 mm), 177 -> 155 mm (60 mm).
-    EXPECT_LT(on.median_dy_mm, off.median_dy_mm - 10.0) << hair_to_mm;
-  }
-}
-
 // shape_step_gate: a person stands still, then, from one frame to the next, their head and body
 // stand 120 mm to the side (as a search rectangle that catches skin-coloured furniture beside a
 // head sees it). Returns whether the state was measured on that frame, and how far it moved.

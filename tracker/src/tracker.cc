@@ -676,7 +676,9 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
     t.inner_h_px = B->height;
     auto best = BestHeadShape(J, within, t, centre);
     // shape_below_crown: not hanging further below the head's top in depth than a head does.
-    if (best && p.shape_below_crown) {
+    // Only when the rectangle lies below the predicted faceRect: a head sliding down (the depth
+    // above it is matched then only).
+    if (best && p.shape_below_crown && best->inner_px.y + J_rect.y > B->y) {
       const int lowest = LowestShapeTopPx(T1, *B) - J_rect.y;
       if (best->inner_px.y > std::max(lowest, within.y)) {
         cv::Rect high = within;  // its top row at least
