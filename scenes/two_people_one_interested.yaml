@@ -27,10 +27,13 @@ people:
 expect:
   # Person 2 shows the robot the back of their head: with body_silhouette (tracker/README.md) a
   # head standing free before the background above a body counts as a person without a face
-  # (3D IDF1 0.68 -> 0.95 over the five seeds; person 2 tracked 0.79-0.83 of their frames: the
-  # exploration's cycle finds them again only at 4.4 s after the unit's first turn to person 1).
-  - {metric: tracking_3d.identity.idf1, op: ">=", value: 0.94}
-  - {metric: tracked_ratio, person: 2, op: ">=", value: 0.78}
+  # (3D IDF1 0.68 -> 0.95 over the five seeds). The unit's first turn to person 1 pushes them to
+  # the image's edge and their state is lost; with explore_after_turn the cycle after the turn
+  # back finds them again sooner (3D IDF1 0.95 -> 0.97-0.98, tracked
+  # 0.79-0.83 -> 0.92-0.94 of their frames on seeds 2-5, 0.86-0.94 on seeds 11 and 13-15; seeds 1
+  # and 12, 0.45 and 0.37, lose them again after their walk).
+  - {metric: tracking_3d.identity.idf1, op: ">=", value: 0.96}
+  - {metric: tracked_ratio, person: 2, op: ">=", value: 0.88}
   # Person 1 is tracked from the start without an identity switch, and person 2 is in view.
   - {metric: tracked_ratio, person: 1, op: ">=", value: 0.95}
   - {metric: idsw, person: 1, op: "<=", value: 0}
