@@ -227,10 +227,14 @@ struct Tracker::Impl {
     c.y() -= FaceOffsetHolds(h) ? params.shape_face_raise_mm : params.head_centre_raise_mm;
     return c;
   }
-  // shape_face_offset: a rectangle's centre relative to faceRect(T')'s, in its width and height.
+  // shape_face_offset: the centre of a relative to the centre of b, in B's width and height.
+  static Eigen::Vector2d CentreOffset(const cv::Rect& a, const cv::Rect& b, const cv::Rect& B) {
+    return Eigen::Vector2d(((a.x + a.width / 2.0) - (b.x + b.width / 2.0)) / B.width,
+                           ((a.y + a.height / 2.0) - (b.y + b.height / 2.0)) / B.height);
+  }
+  // ... a rectangle's centre relative to faceRect(T')'s.
   static Eigen::Vector2d ShapeInBox(const cv::Rect& r, const cv::Rect& B) {
-    return Eigen::Vector2d(((r.x + r.width / 2.0) - (B.x + B.width / 2.0)) / B.width,
-                           ((r.y + r.height / 2.0) - (B.y + B.height / 2.0)) / B.height);
+    return CentreOffset(r, B, B);
   }
   bool FaceOffsetHolds(const HeadState& h) const {
     return params.shape_face_offset && params.head_shape_score && h.shape_face_offset.initialised &&
@@ -693,9 +697,7 @@ void Tracker::Impl::UpdateHead(HeadState* h, double dt_s) {
   if (F && p.shape_face_offset && p.head_shape_score) {
     // shape_face_offset: where the shape's rectangle lies relative to the face on this frame.
     if (const auto s = best_shape()) {
-      const Eigen::Vector2d offset(
-          ((F->x + F->width / 2.0) - (s->x + s->width / 2.0)) / B->width,
-          ((F->y + F->height / 2.0) - (s->y + s->height / 2.0)) / B->height);
+      const Eigen::Vector2d offset = CentreOffset(*F, *s, *B);
       if (!(h->since_shape_face_offset_s <= p.shape_face_offset_hold_s)) {  // stale: anew
         const ForgettingAverage<Eigen::Vector2d> none{Eigen::Vector2d::Zero(), false};
         h->shape_face_offset = none;
@@ -1977,13 +1979,13 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
     const PanTiltAngles now{f.pantilt.pan_rad, f.pantilt.tilt_rad};
     if (!explored_view) explored_view = now;
     const FieldOfView fov = FieldOfViewOf(camera);
+    const int fast = std::max(per_step + 1, params.search_explore_depths_per_step);
     if (!f.pantilt.moving && (std::abs(now.pan_rad - explored_view->pan_rad) >
                                   params.explore_turn_fraction * fov.x_rad ||
                               std::abs(now.tilt_rad - explored_view->tilt_rad) >
                                   params.explore_turn_fraction * fov.y_rad)) {
       explored_view = now;
       const int n = static_cast<int>(depths.size());
-      const int fast = std::max(per_step + 1, params.search_explore_depths_per_step);
       turn_cycle_steps = (n + fast - 1) / fast;
       // The regular steps of this cycle scan the next turn_cycle_steps depths (this step's
       // already); the extra ones the rest.
@@ -1991,7 +1993,6 @@ TrackerOutput Tracker::Impl::Step(const StereoFrame& f) {
       turn_extra_left = std::max(0, n - turn_cycle_steps * per_step);
     }
     if (turn_cycle_steps > 0 && !fast_search) {
-      const int fast = std::max(per_step + 1, params.search_explore_depths_per_step);
       for (int k = 0; k < fast - per_step && turn_extra_left > 0; ++k, --turn_extra_left) {
         const double r = depths[turn_next_depth];
         turn_next_depth = (turn_next_depth + 1) % depths.size();

@@ -197,10 +197,12 @@ struct TrackerParams {
   /// shirt.
   bool head_shape_score = true;
   /// shape_below_crown (with head_shape_score): the head-shaped F_rect may not hang lower than
-  /// crown_drop_heights head heights below the head's top found in depth (HeadTopMm) when a
-  /// rectangle that high scores as a head (> explore_match_threshold). A head in profile shows
-  /// less skin than the neck and a skin-coloured shirt below it, which the shape score then
-  /// prefers; its top in depth does not move down with them.
+  /// crown_drop_heights of faceRect's height below the head's top found in depth (HeadTopMm)
+  /// when a rectangle that high scores as a head (> explore_match_threshold). Looked for only
+  /// when the best rectangle lies below the predicted faceRect (a slide begins so; the depth
+  /// above the head is matched for it then only). A head in profile shows less skin than the
+  /// neck and a skin-coloured shirt below it, which the shape score then prefers; its top in
+  /// depth does not move down with them.
   bool shape_below_crown = true;
   double crown_drop_heights = 0.65;
   /// shape_step_gate: an update placed without a face (the shape's F_rect, or the silhouette's)
